@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.16)
+project(quatcalc VERSION 1.0.0 LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------------------------
+# Options
+# ---------------------------------------------------------------------------------------------
+option(QC_BUILD_TESTS "Build the test suite (needs Check)" ON)
+option(QC_BUILD_EXAMPLES "Build the example programs" ON)
+option(QC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(QC_BUILD_FORTRAN "Build the Fortran module when a Fortran compiler is found" ON)
+option(QC_BUILD_PYTHON_TESTS "Register the Python binding tests (needs python3-numpy)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---------------------------------------------------------------------------------------------
+# The library: C++ core (src/core), C ABI (src/capi), batch kernels (src/batch)
+# ---------------------------------------------------------------------------------------------
+file(GLOB QC_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/core/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/capi/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/batch/*.cpp)
+
+# SIMD kernels are compiled per file for their instruction set and chosen at run time; the
+# rest of the library targets baseline x86-64 (no -march=native), so the binary runs anywhere.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  foreach(src IN LISTS QC_SOURCES)
+    if(src MATCHES "_avx2\\.cpp$")
+      set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    elseif(src MATCHES "_avx512\\.cpp$")
+      set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
+    endif()
+  endforeach()
+else()
+  list(FILTER QC_SOURCES EXCLUDE REGEX "_avx(2|512)\\.cpp$")
+endif()
+
+add_library(quatcalc SHARED ${QC_SOURCES})
+add_library(quatcalc::quatcalc ALIAS quatcalc)
+set(QC_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/src/quatcalc.map)
+target_include_directories(quatcalc PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(quatcalc PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+target_compile_definitions(quatcalc PRIVATE QC_BUILDING_LIBRARY EIGEN_NO_DEBUG EIGEN_MPL2_ONLY)
+target_compile_options(quatcalc PRIVATE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -fno-math-errno -ffp-contract=off>)
+target_link_options(quatcalc PRIVATE
+  "-Wl,--version-script=${QC_VERSION_SCRIPT}" "-Wl,--no-undefined" "-Wl,-z,relro,-z,now")
+set_target_properties(quatcalc PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  C_VISIBILITY_PRESET hidden
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${QC_VERSION_SCRIPT})
+
+# ---------------------------------------------------------------------------------------------
+# Install: header, library with SONAME links, pkg-config file, CMake package
+# ---------------------------------------------------------------------------------------------
+install(TARGETS quatcalc EXPORT quatcalcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/quatcalc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(QC_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(QC_PC_LIBDIR "\${exec_prefix}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(QC_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(QC_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+configure_file(quatcalc.pc.in ${PROJECT_BINARY_DIR}/quatcalc.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/quatcalc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+set(QC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quatcalc)
+install(EXPORT quatcalcTargets NAMESPACE quatcalc:: DESTINATION ${QC_CMAKE_DIR})
+configure_package_config_file(cmake/quatcalcConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/quatcalcConfig.cmake INSTALL_DESTINATION ${QC_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quatcalcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quatcalcConfig.cmake
+  ${PROJECT_BINARY_DIR}/quatcalcConfigVersion.cmake DESTINATION ${QC_CMAKE_DIR})
+
+# ---------------------------------------------------------------------------------------------
+# Consumers of the library: examples, bindings, tests, benchmarks
+# ---------------------------------------------------------------------------------------------
+if(QC_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(QC_BUILD_FORTRAN)
+  include(CheckLanguage)
+  check_language(Fortran)
+  if(CMAKE_Fortran_COMPILER)
+    enable_language(Fortran)
+    set(QC_HAVE_FORTRAN ON)
+  endif()
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/bindings/CMakeLists.txt)
+  add_subdirectory(bindings)
+endif()
+
+if(QC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(QC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

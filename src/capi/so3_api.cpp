@@ -1,0 +1,154 @@
+// extern "C" entry points of rotations (eq. 15-17): check, convert, call.
+#include <cmath>
+
+#include "../core/so3.hpp"
+#include "guard.hpp"
+
+using namespace quatcalc;
+using namespace quatcalc::capi;
+
+namespace {
+
+// A matrix is a rotation when R^T R = I within the tolerance and det R > 0.
+bool is_rotation(const Mat3& R, double* worst, double* det) {
+    const Mat3 e = R.transpose() * R - Mat3::Identity();
+    *worst = e.cwiseAbs().maxCoeff();
+    *det = R.determinant();
+    return *worst <= kRotationMatrixTolerance && *det > 0.0;
+}
+
+}  // namespace
+
+extern "C" {
+
+QC_API qc_status qc_expmap(const double v[3], double q[4]) {
+    return guard("qc_expmap", [&] {
+        Args a("qc_expmap");
+        a.ptr(v, "v").ptr(q, "q").finite(v, 3, "v");
+        if (!a) return a.status;
+        return a.store(expmap(Vec3(v[0], v[1], v[2])), q);
+    });
+}
+
+QC_API qc_status qc_logmap(const double q[4], double v[3]) {
+    return guard("qc_logmap", [&] {
+        Args a("qc_logmap");
+        Quat x;
+        a.ptr(q, "q").ptr(v, "v").finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        return a.store(logmap(x), v);
+    });
+}
+
+QC_API qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4]) {
+    return guard("qc_from_axis_angle", [&] {
+        Args a("qc_from_axis_angle");
+        a.ptr(axis, "axis").ptr(q, "q").finite(axis, 3, "axis").finite(angle, "angle");
+        if (!a) return a.status;
+        const Vec3 u(axis[0], axis[1], axis[2]);
+        if (u.isZero(0.0)) return a.fail_with(QC_ERR_ZERO_AXIS, "argument 'axis' is the zero vector").status;
+        return a.store(from_axis_angle(u, angle), q);
+    });
+}
+
+QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* angle) {
+    return guard("qc_to_axis_angle", [&] {
+        Args a("qc_to_axis_angle");
+        Quat x;
+        a.ptr(q, "q").ptr(axis, "axis").ptr(angle, "angle").finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        Vec3 u;
+        double th = 0.0;
+        to_axis_angle(x, u, th);
+        axis[0] = u.x();
+        axis[1] = u.y();
+        axis[2] = u.z();
+        *angle = th;
+        return QC_OK;
+    });
+}
+
+QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
+    return guard("qc_to_matrix", [&] {
+        Args a("qc_to_matrix");
+        Quat x;
+        a.ptr(q, "q").ptr(R, "R").finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        return a.store(to_matrix(x), R);
+    });
+}
+
+QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
+    return guard("qc_from_matrix", [&] {
+        Args a("qc_from_matrix");
+        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R");
+        if (!a) return a.status;
+        const Mat3 M = Eigen::Map<const Mat3>(R);
+        double worst = 0.0, det = 0.0;
+        if (!is_rotation(M, &worst, &det))
+            return a.fail_with(QC_ERR_NOT_ROTATION,
+                               "argument 'R' is not a rotation: max |R^T R - I| = %.3g "
+                               "(tolerance %g), det R = %.17g",
+                               worst, kRotationMatrixTolerance, det).status;
+        return a.store(from_matrix(M), q);
+    });
+}
+
+QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) {
+    return guard("qc_rotate", [&] {
+        Args a("qc_rotate");
+        Quat x;
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
+        if (!a) return a.status;
+        return a.store(rotate(x, Vec3(v[0], v[1], v[2])), out);
+    });
+}
+
+QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3]) {
+    return guard("qc_rotate_inverse", [&] {
+        Args a("qc_rotate_inverse");
+        Quat x;
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
+        if (!a) return a.status;
+        return a.store(rotate_inverse(x, Vec3(v[0], v[1], v[2])), out);
+    });
+}
+
+QC_API qc_status qc_angular_distance(const double q[4], const double p[4], double* out) {
+    return guard("qc_angular_distance", [&] {
+        Args a("qc_angular_distance");
+        Quat x, y;
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
+        a.unit(q, "q", x).unit(p, "p", y);
+        if (!a) return a.status;
+        return a.store(angular_distance(x, y), out);
+    });
+}
+
+QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance,
+                                   int32_t* out) {
+    return guard("qc_rotation_equal", [&] {
+        Args a("qc_rotation_equal");
+        Quat x, y;
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
+        a.finite(tolerance, "tolerance");
+        if (a && tolerance < 0.0)
+            a.fail_with(QC_ERR_INVALID_ARGUMENT, "argument 'tolerance' = %.17g is negative", tolerance);
+        a.unit(q, "q", x).unit(p, "p", y);
+        if (!a) return a.status;
+        *out = angular_distance(x, y) <= tolerance ? 1 : 0;
+        return QC_OK;
+    });
+}
+
+QC_API qc_status qc_canonicalize(const double q[4], double out[4]) {
+    return guard("qc_canonicalize", [&] {
+        Args a("qc_canonicalize");
+        Quat x;
+        a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        return a.store(canonical(x), out);
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,1 @@
+qc_add_check_test(test_algebra_basic test_algebra_basic.c)
