@@ -9,9 +9,46 @@
 
 namespace quatcalc {
 
-// Eq. 3: q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv].
-inline Quat compose(const Quat& q, const Quat& p) {
+// Eq. 3: q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv], as written (one rounding per
+// operation). Used where the last bit does not matter; compose() is the accurate one.
+inline Quat compose_plain(const Quat& q, const Quat& p) {
     return Quat(q.w * p.w - q.v.dot(p.v), q.w * p.v + p.w * q.v + q.v.cross(p.v));
+}
+
+// Eq. 3 with every component a sum of 4 exact products (Dekker) accumulated with their
+// errors (Ogita-Rump-Oishi Dot2) and rounded once: error <= u |r_i| + 2 gamma_4^2 sum |terms|,
+// i.e. ~0.5 ulp per component even under cancellation, so the vector part of a product of
+// small rotations keeps its relative accuracy (a plain product loses it: q0 pv + p0 qv with
+// q0, p0 ~ 1 rounds at O(u |pv|) per term). Components beyond 2^995 (where the split would
+// overflow) take the plain formula.
+inline Quat compose(const Quat& q, const Quat& p) {
+    const double a[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    const double b[4] = {p.w, p.v.x(), p.v.y(), p.v.z()};
+    if (!(max_abs(a, 4) < 0x1p995 && max_abs(b, 4) < 0x1p995)) return compose_plain(q, p);
+    DD sa[4], sb[4];
+    for (int i = 0; i < 4; ++i) {
+        sa[i] = split(a[i]);
+        sb[i] = split(b[i]);
+    }
+    // a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3, s_k = +-1 (sign flips are exact)
+    auto dot4 = [&](int i0, int j0, int i1, int j1, double s1, int i2, int j2, double s2,
+                    int i3, int j3, double s3) {
+        const DD t0 = two_prod(a[i0], sa[i0], b[j0], sb[j0]);
+        const DD t1 = two_prod(a[i1], sa[i1], b[j1], sb[j1]);
+        const DD t2 = two_prod(a[i2], sa[i2], b[j2], sb[j2]);
+        const DD t3 = two_prod(a[i3], sa[i3], b[j3], sb[j3]);
+        DD s = two_sum(t0.hi, s1 * t1.hi);
+        double e = s.lo + t0.lo + s1 * t1.lo;
+        s = two_sum(s.hi, s2 * t2.hi);
+        e += s.lo + s2 * t2.lo;
+        s = two_sum(s.hi, s3 * t3.hi);
+        e += s.lo + s3 * t3.lo;
+        return s.hi + e;
+    };
+    return Quat(dot4(0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0),
+                dot4(0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0),
+                dot4(0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0),
+                dot4(0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0));
 }
 
 inline Quat conjugate(const Quat& q) { return Quat(q.w, -q.v); }
@@ -26,18 +63,27 @@ inline Quat inverse(const Quat& q) {
 }
 
 inline Quat normalized(const Quat& q) {
-    const double n = norm(q);
+    double n = norm(q);
+    if (!std::isfinite(n)) {
+        // |q| > DBL_MAX (components near it): normalise q 2^-600 instead (exact scaling)
+        const Quat r = q * 0x1p-600;
+        n = norm(r);
+        return Quat(r.w / n, r.v / n);
+    }
     return Quat(q.w / n, q.v / n);
 }
 
-// log |q| with full accuracy near |q| = 1, where log(n) would lose the digits of n - 1.
+// log |q| with full accuracy near |q| = 1, where log(n) would lose the digits of n - 1:
+// there 0.5 log1p(|q|^2 - 1) with |q|^2 - 1 from exact squares (double-double), which keeps
+// its relative accuracy however close to 1 |q| is. Finite for every finite non-zero q.
 inline double log_norm(const Quat& q) {
     const double n = norm(q);
     if (n > 0.5 && n < 2.0) {
-        // |q|^2 - 1 exactly enough: the squares of the components sum with one rounding each.
-        const double s = (q.w * q.w - 1.0) + q.v.squaredNorm();
-        return 0.5 * std::log1p(s);
+        const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+        const DD s = dd_add(dd_sum_squares<4>(c), -1.0);
+        return 0.5 * std::log1p(s.hi + s.lo);
     }
+    if (!std::isfinite(n)) return std::log(norm(q * 0x1p-600)) + 600.0 * 0.69314718055994531;
     return std::log(n);
 }
 
@@ -54,14 +100,43 @@ inline Quat log(const Quat& q) {
     return Quat(ln, q.v * (theta / nv));
 }
 
-// Eq. 6: exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|].
-inline Quat exp(const Quat& q) {
-    const double nv = norm(q.v);
-    const double e = std::exp(q.w);
-    if (nv == 0.0) return Quat(e, 0.0, 0.0, 0.0);
-    const double s = std::sin(nv) / nv;  // accurate for every nv > 0 (sin is correctly rounded-ish)
-    return Quat(e * std::cos(nv), q.v * (e * s));
+// exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion; eq. 13: Exp(v) is
+// exp_pure(v/2)). Accuracy (docs/accuracy.md): h is rounded, and near h = pi/2 (rotations
+// near pi) the error of h passes to cos h at full size (d cos h = -sin h dh), so h is kept as
+// a double-double whose low part corrects both cos and sin. Below h = 1/16, sin(h)/h =
+// 1 - h^2/6 + ... by series, so that the vector part is a minus a small correction: one
+// rounding, relative accuracy down to the smallest |a|.
+inline Quat exp_pure(const Vec3& a) {
+    if (max_abs(a.data(), 3) == 0.0) return Quat::identity();
+    const double h0 = norm(a);
+    if (h0 < 0.0625) {
+        // truncation h^10/11! < 2^-60 relative; h's rounding is harmless here (relative weight
+        // h^2/3 in the vector part): a plain norm does.
+        const double h2 = h0 * h0;
+        const double c = h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0)));
+        const double w = 1.0 - 0.5 * h2 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0)));
+        return Quat(w, a - c * a);
+    }
+    if (h0 > 0x1p24) {
+        // h mod 2 pi is lost in h's rounding here: no point in a low part (and a's components
+        // may be beyond the split's range). Still a finite unit quaternion.
+        return Quat(std::cos(h0), a * (std::sin(h0) / h0));
+    }
+    const DD h = dd_norm<3>(a.data());
+    const double sh = std::sin(h.hi), ch = std::cos(h.hi);
+    // sin and cos of h.hi + h.lo to first order in h.lo (h.lo^2 < 2^-100)
+    const double w = ch - sh * h.lo;
+    const DD s = dd_div(fast_two_sum(sh, ch * h.lo), h);  // sin(h)/h, O(u^2) beyond sin's own
+    auto comp = [&](double x) {
+        const DD p = two_prod(s.hi, x);
+        return p.hi + (p.lo + s.lo * x);
+    };
+    return Quat(w, comp(a.x()), comp(a.y()), comp(a.z()));
 }
+
+// Eq. 6: exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|] = exp(q0) exp([0, qv]): exp_pure's care
+// for |qv| (its rounding would turn [cos, sin] by up to |qv| u) and for small |qv|.
+inline Quat exp(const Quat& q) { return exp_pure(q.v) * std::exp(q.w); }
 
 // Eq. 7: q^t = exp(t log q).
 inline Quat pow(const Quat& q, double t) {

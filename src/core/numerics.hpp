@@ -24,12 +24,21 @@ inline bool all_finite(const double* p, int n) {
 inline bool all_finite(const Vec3& v) { return all_finite(v.data(), 3); }
 inline bool all_finite(const Quat& q) { return is_finite(q.w) && all_finite(q.v); }
 
+// max |x_i| by plain comparisons (std::fmax is a libm call at -O2; inputs here are finite).
+inline double max_abs(const double* x, int n) {
+    double m = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double a = std::fabs(x[i]);
+        m = a > m ? a : m;
+    }
+    return m;
+}
+
 // sqrt(sum x_i^2) without spurious overflow or underflow: squares are taken directly while the
 // largest magnitude is in [2^-450, 2^450], otherwise after an exact power-of-two scaling.
 template <int N>
 inline double scaled_norm(const double* x) {
-    double m = 0.0;
-    for (int i = 0; i < N; ++i) m = std::fmax(m, std::fabs(x[i]));
+    const double m = max_abs(x, N);
     if (m > 0x1p-450 && m < 0x1p450) {
         double s = 0.0;
         for (int i = 0; i < N; ++i) s += x[i] * x[i];
@@ -50,6 +59,85 @@ inline double norm(const Vec3& v) { return scaled_norm<3>(v.data()); }
 inline double norm(const Quat& q) {
     const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     return scaled_norm<4>(c);
+}
+
+// ---- Error-free transformations (double-double arithmetic) ------------------------------
+// The library is built for baseline x86-64, where std::fma is a libm call; Dekker's product
+// (Veltkamp split) is exact without FMA hardware for |a|, |b| <= 2^995 whose product does not
+// underflow (callers keep their operands in that range). They need exact IEEE evaluation:
+// no FP contraction into FMA (the build sets -ffp-contract=off; a fused c - a in split()
+// would break it) and no -ffast-math. Used only where one rounding more
+// would cost the accuracy goals of the rotation maps (docs/accuracy.md).
+struct DD {
+    double hi, lo;  // value hi + lo, |lo| <= ulp(hi)/2
+};
+
+// s + e = a + b exactly.
+inline DD two_sum(double a, double b) {
+    const double s = a + b;
+    const double bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+// |a| >= |b| (or a == 0).
+inline DD fast_two_sum(double a, double b) {
+    const double s = a + b;
+    return {s, b - (s - a)};
+}
+inline DD split(double a) {
+    const double c = 134217729.0 * a;  // 2^27 + 1
+    const double hi = c - (c - a);
+    return {hi, a - hi};
+}
+// p + e = a b exactly, with the splits of a and b given (reused across products).
+inline DD two_prod(double a, const DD& sa, double b, const DD& sb) {
+    const double p = a * b;
+    const double e = ((sa.hi * sb.hi - p) + sa.hi * sb.lo + sa.lo * sb.hi) + sa.lo * sb.lo;
+    return {p, e};
+}
+inline DD two_prod(double a, double b) { return two_prod(a, split(a), b, split(b)); }
+
+// Double-double sums, error O(u^2) relative to the sum of the magnitudes.
+inline DD dd_add(const DD& x, const DD& y) {
+    const DD s = two_sum(x.hi, y.hi);
+    return fast_two_sum(s.hi, s.lo + x.lo + y.lo);
+}
+inline DD dd_add(const DD& x, double y) {
+    const DD s = two_sum(x.hi, y);
+    return fast_two_sum(s.hi, s.lo + x.lo);
+}
+// x / y for double-doubles, relative error O(u^2).
+inline DD dd_div(const DD& x, const DD& y) {
+    const double q = x.hi / y.hi;
+    const DD p = two_prod(q, y.hi);
+    const double r = ((x.hi - p.hi) - p.lo + x.lo - q * y.lo) / y.hi;
+    return fast_two_sum(q, r);
+}
+// sqrt of a double-double (x.hi > 0), relative error O(u^2).
+inline DD dd_sqrt(const DD& x) {
+    const double r = std::sqrt(x.hi);
+    const DD p = two_prod(r, r);
+    return fast_two_sum(r, ((x.hi - p.hi) - p.lo + x.lo) / (2.0 * r));
+}
+// sum of x_i^2 as a double-double, for |x_i| in [2^-450, 2^450] or 0 (squares exact).
+template <int N>
+inline DD dd_sum_squares(const double* x) {
+    DD s{0.0, 0.0};
+    for (int i = 0; i < N; ++i) s = dd_add(s, two_prod(x[i], x[i]));
+    return s;
+}
+// |x| as a double-double (relative error O(u^2)), for N = 3 or 4 components with the largest
+// magnitude m in [2^-450, 2^450]; other ranges are scaled by an exact power of two.
+template <int N>
+inline DD dd_norm(const double* x) {
+    const double m = max_abs(x, N);
+    if (m == 0.0) return {0.0, 0.0};
+    if (m > 0x1p-450 && m < 0x1p450) return dd_sqrt(dd_sum_squares<N>(x));
+    int e = 0;
+    std::frexp(m, &e);
+    double y[N];
+    for (int i = 0; i < N; ++i) y[i] = std::ldexp(x[i], -e);
+    const DD r = dd_sqrt(dd_sum_squares<N>(y));
+    return {std::ldexp(r.hi, e), std::ldexp(r.lo, e)};
 }
 
 // [v x], the cross-product matrix: hat(v) u = v x u.

@@ -28,23 +28,85 @@ inline Quat canonical(const Quat& q) {
     return flip ? -q : q;
 }
 
-// Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2)/theta v] (eq. 13, 15).
-inline Quat expmap(const Vec3& v) {
-    const double theta = norm(v);
-    const double h = 0.5 * theta;
-    // sin(h)/theta is accurate for any theta > 0: sin is within an ulp and the quotient rounds
-    // once. theta == 0 takes the limit 1/2.
-    const double s = theta == 0.0 ? 0.5 : std::sin(h) / theta;
-    return Quat(std::cos(h), s * v);
+// Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2)/theta v] (eq. 13, 15). Halving is exact
+// (but for subnormal components, where the result rounds the same way), so this is exactly
+// exp_pure's accuracy: see there.
+inline Quat expmap(const Vec3& v) { return exp_pure(0.5 * v); }
+
+// atan(y/x) for 0 <= y <= x, y = yh + yl (yl: the low part of a double-double norm, or 0),
+// as a double-double. atan2's own rounding (half an ulp of the angle: up to 1 u relative at
+// the bottom of a binade) would be the largest error left in logmap, so the angle is split
+// as c + atan((y - x T)/(x + y T)) with T = 2^-j the power of two nearest to y/x and
+// c = atan(T) a double-double constant: y - x T is exact (Sterbenz, y/x within sqrt 2 of T),
+// and the remaining atan is at most ~0.3 of the angle, so its rounding is too.
+inline DD atan_ratio(double yh, double yl, double x) {
+    static constexpr double kAtan[9][2] = {
+        {0.78539816339744828, 3.061616997868383e-17},     // atan(2^-0)
+        {0.46364760900080609, 2.2698777452961687e-17},    // atan(2^-1)
+        {0.24497866312686414, 1.0698755618734451e-17},    // atan(2^-2)
+        {0.12435499454676144, -3.1253241424539383e-18},   // atan(2^-3)
+        {0.06241880999595735, -1.5490756308295046e-18},   // atan(2^-4)
+        {0.031239833430268277, -1.188442711587748e-18},   // atan(2^-5)
+        {0.015623728620476831, -4.9136001365663039e-19},  // atan(2^-6)
+        {0.0078123410601011111, 1.5247608492487475e-19},  // atan(2^-7)
+        {0.0039062301319669718, 7.0238526236396441e-20},  // atan(2^-8)
+    };
+    const double t = yh / x;
+    if (!(t >= 0x1p-8)) {
+        // small angle: atan2's absolute error (< 2^-61) is negligible next to pi/2 or the
+        // caller's other terms; d atan/dy = x/(x^2 + y^2) for the low part
+        return fast_two_sum(std::atan2(yh, x), x * yl / (x * x + yh * yh));
+    }
+    int e = 0;
+    const double m = std::frexp(t, &e);  // t = m 2^e, m in [1/2, 1)
+    int j = m >= 0.70710678118654752 ? -e : 1 - e;
+    j = j < 0 ? 0 : (j > 8 ? 8 : j);
+    const double T = std::ldexp(1.0, -j);
+    const double a = std::atan2((yh - x * T) + yl, x + yh * T);
+    return dd_add(fast_two_sum(kAtan[j][0], a), kAtan[j][1]);
 }
 
 // Log(q): rotation vector, shortest branch (theta in [0, pi]). Scale invariant in q.
+// v = k qv with k = 2 phi/|qv|, phi = atan2(|qv|, w). Accuracy (docs/accuracy.md): k is formed
+// as a double-double and multiplied exactly, so v_i is one rounding from k's value. |qv| is a
+// double-double (its error would pass to phi at weight sin(theta)); phi = atan(|qv|/w) for
+// w > |qv| (theta < pi/2), else pi/2 - atan(w/|qv|), both by atan_ratio. Small angles (|qv| < w/128): k = 2/w (1 - t^2/3 + t^4/5 ...),
+// t = |qv|/w, with 2/w as a double-double: relative accuracy of v down to the smallest angle.
 inline Vec3 logmap(const Quat& q_in) {
     const Quat q = canonical(q_in);
-    const double nv = norm(q.v);
-    if (nv == 0.0) return Vec3::Zero();
-    const double theta = 2.0 * std::atan2(nv, q.w);
-    return q.v * (theta / nv);
+    const double nv0 = norm(q.v);
+    if (nv0 == 0.0) return Vec3::Zero();
+    DD k;
+    const double w = q.w;
+    if (nv0 < w * 0x1p-7) {
+        // |qv|'s rounding only enters through t^2/3: a plain norm does
+        const double t = nv0 / w, t2 = t * t;
+        // t^2/3 - t^4/5 + t^6/7 - t^8/9, truncation t^10/11 < 2^-70
+        const double d = t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0)));
+        const double ih = 2.0 / w;
+        const DD pr = two_prod(ih, w);
+        const double il = ((2.0 - pr.hi) - pr.lo) / w;
+        k = fast_two_sum(ih, il - ih * d);
+    } else {
+        const DD nv = dd_norm<3>(q.v.data());
+        DD phi;
+        if (w > nv.hi) {
+            phi = atan_ratio(nv.hi, nv.lo, w);
+        } else {
+            // phi = pi/2 - atan(w/|qv|); d phi/d|qv| = w/|q|^2 for the low part of |qv|
+            constexpr double kPio2Hi = 1.5707963267948966;     // pi/2 rounded
+            constexpr double kPio2Lo = 6.123233995736766e-17;  // pi/2 - kPio2Hi
+            const DD a = atan_ratio(w, 0.0, nv.hi);
+            const double corr = w * nv.lo / (w * w + nv.hi * nv.hi);
+            phi = dd_add(fast_two_sum(kPio2Hi, -a.hi), kPio2Lo - a.lo + corr);
+        }
+        k = dd_div(DD{2.0 * phi.hi, 2.0 * phi.lo}, nv);
+    }
+    auto comp = [&](double x) {
+        const DD p = two_prod(k.hi, x);
+        return p.hi + (p.lo + k.lo * x);
+    };
+    return Vec3(comp(q.v.x()), comp(q.v.y()), comp(q.v.z()));
 }
 
 // Eq. 15: rotation by angle about axis (any non-zero length).
@@ -62,50 +124,142 @@ inline void to_axis_angle(const Quat& q_in, Vec3& axis, double& angle) {
     angle = 2.0 * std::atan2(nv, q.w);
 }
 
-// Eq. 16, written with s = 2/|q|^2 so that it is R(q/|q|) for any non-zero q.
-inline Mat3 to_matrix(const Quat& q) {
+// Eq. 16 for q/|q|, in double-double: R = hi + lo with hi the entries rounded once.
+// Every entry is N/|q|^2 with N a quadratic form of q (R00 = (w^2 + x^2 - y^2 - z^2)/|q|^2,
+// R01 = 2 (xy - wz)/|q|^2, ...); the 10 products are exact (Dekker), N is summed exactly
+// enough in double-double and divided by |q|^2 (itself a double-double): no cancellation
+// (1 - 2(y^2 + z^2) near pi, xy - wz anywhere) and no error from |q| != 1 survives.
+// q is near unit (the C layer checks), so every operand is far from split overflow.
+inline void to_matrix_dd(const Quat& q, Mat3& hi, Mat3& lo) {
     const double w = q.w, x = q.v.x(), y = q.v.y(), z = q.v.z();
-    const double s = 2.0 / (w * w + x * x + y * y + z * z);
-    const double xx = s * x * x, yy = s * y * y, zz = s * z * z;
-    const double xy = s * x * y, xz = s * x * z, yz = s * y * z;
-    const double wx = s * w * x, wy = s * w * y, wz = s * w * z;
-    Mat3 R;
-    R << 1.0 - (yy + zz), xy - wz, xz + wy,
-         xy + wz, 1.0 - (xx + zz), yz - wx,
-         xz - wy, yz + wx, 1.0 - (xx + yy);
-    return R;
+    const DD sw = split(w), sx = split(x), sy = split(y), sz = split(z);
+    const DD ww = two_prod(w, sw, w, sw), xx = two_prod(x, sx, x, sx);
+    const DD yy = two_prod(y, sy, y, sy), zz = two_prod(z, sz, z, sz);
+    const DD xy = two_prod(x, sx, y, sy), xz = two_prod(x, sx, z, sz);
+    const DD yz = two_prod(y, sy, z, sz), wx = two_prod(w, sw, x, sx);
+    const DD wy = two_prod(w, sw, y, sy), wz = two_prod(w, sw, z, sz);
+    const DD n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
+    const DD inv = dd_div(DD{1.0, 0.0}, n2);
+    const DD inv2{2.0 * inv.hi, 2.0 * inv.lo};
+    auto neg = [](const DD& a) { return DD{-a.hi, -a.lo}; };
+    auto entry = [&](int i, int j, const DD& num, const DD& f) {
+        DD p = two_prod(num.hi, f.hi);
+        p = fast_two_sum(p.hi, p.lo + (num.hi * f.lo + num.lo * f.hi));
+        hi(i, j) = p.hi;
+        lo(i, j) = p.lo;
+    };
+    const DD wwxx = dd_add(ww, xx), yyzz = dd_add(yy, zz);
+    const DD wwyy = dd_add(ww, yy), xxzz = dd_add(xx, zz);
+    const DD wwzz = dd_add(ww, zz), xxyy = dd_add(xx, yy);
+    entry(0, 0, dd_add(wwxx, neg(yyzz)), inv);
+    entry(1, 1, dd_add(wwyy, neg(xxzz)), inv);
+    entry(2, 2, dd_add(wwzz, neg(xxyy)), inv);
+    entry(0, 1, dd_add(xy, neg(wz)), inv2);
+    entry(1, 0, dd_add(xy, wz), inv2);
+    entry(0, 2, dd_add(xz, wy), inv2);
+    entry(2, 0, dd_add(xz, neg(wy)), inv2);
+    entry(1, 2, dd_add(yz, neg(wx)), inv2);
+    entry(2, 1, dd_add(yz, wx), inv2);
 }
 
-// Shepperd's method: build q from the largest of 4 q0^2, 4 q1^2, 4 q2^2, 4 q3^2, so that the
-// square root is never taken of a cancelled small number. Result canonical, unit.
+inline Mat3 to_matrix(const Quat& q) {
+    Mat3 hi, lo;
+    to_matrix_dd(q, hi, lo);
+    return hi;
+}
+
+// Shepperd's method gives a first estimate c: the column of M(R) with the largest diagonal,
+// where M is the symmetric 4x4 with M(R(q)) = 4 q q^T, linear in R (m00 = 1 + tr R,
+// m01 = R21 - R12, ...), so the square root is never taken of a cancelled small number.
+// Then one step of power iteration, q = M c / |M c|: since q^T M q = tr(R(q)^T R) + 1, M's
+// dominant eigenvector is the quaternion of the rotation nearest to R (Frobenius norm,
+// Bar-Itzhack), and M's other eigenvalues are O(|R^T R - I|) against ~4, so the step removes
+// the first-order error of Shepperd's estimate (of the order of the rounding of R's entries,
+// up to ~2 u; more steps for a matrix further from orthonormal). The step is evaluated in double-double (M's entries are exact sums of R's,
+// products exact) so that its own rounding does not bring back what it removes. Result
+// canonical, unit.
 inline Quat from_matrix(const Mat3& R) {
-    const double t = R(0, 0) + R(1, 1) + R(2, 2);
-    Quat q;
-    if (t >= R(0, 0) && t >= R(1, 1) && t >= R(2, 2)) {
-        const double r = std::sqrt(1.0 + t);
-        const double s = 0.5 / r;
-        q = Quat(0.5 * r, (R(2, 1) - R(1, 2)) * s, (R(0, 2) - R(2, 0)) * s, (R(1, 0) - R(0, 1)) * s);
-    } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
-        const double r = std::sqrt(1.0 + R(0, 0) - R(1, 1) - R(2, 2));
-        const double s = 0.5 / r;
-        q = Quat((R(2, 1) - R(1, 2)) * s, 0.5 * r, (R(0, 1) + R(1, 0)) * s, (R(0, 2) + R(2, 0)) * s);
-    } else if (R(1, 1) >= R(2, 2)) {
-        const double r = std::sqrt(1.0 - R(0, 0) + R(1, 1) - R(2, 2));
-        const double s = 0.5 / r;
-        q = Quat((R(0, 2) - R(2, 0)) * s, (R(0, 1) + R(1, 0)) * s, 0.5 * r, (R(1, 2) + R(2, 1)) * s);
-    } else {
-        const double r = std::sqrt(1.0 - R(0, 0) - R(1, 1) + R(2, 2));
-        const double s = 0.5 / r;
-        q = Quat((R(1, 0) - R(0, 1)) * s, (R(0, 2) + R(2, 0)) * s, (R(1, 2) + R(2, 1)) * s, 0.5 * r);
+    auto sum3 = [](double a, double b, double c, double d) {  // a + b + c + d, double-double
+        return dd_add(dd_add(two_sum(a, b), c), d);
+    };
+    const double r00 = R(0, 0), r11 = R(1, 1), r22 = R(2, 2);
+    DD m[4][4];
+    m[0][0] = sum3(1.0, r00, r11, r22);
+    m[1][1] = sum3(1.0, r00, -r11, -r22);
+    m[2][2] = sum3(1.0, -r00, r11, -r22);
+    m[3][3] = sum3(1.0, -r00, -r11, r22);
+    m[0][1] = m[1][0] = two_sum(R(2, 1), -R(1, 2));
+    m[0][2] = m[2][0] = two_sum(R(0, 2), -R(2, 0));
+    m[0][3] = m[3][0] = two_sum(R(1, 0), -R(0, 1));
+    m[1][2] = m[2][1] = two_sum(R(0, 1), R(1, 0));
+    m[1][3] = m[3][1] = two_sum(R(0, 2), R(2, 0));
+    m[2][3] = m[3][2] = two_sum(R(1, 2), R(2, 1));
+    int k = 0;
+    for (int i = 1; i < 4; ++i)
+        if (m[i][i].hi > m[k][k].hi) k = i;
+    // one power-iteration step from the unit estimate c: M c / |M c|
+    auto step = [&m](const double* c, double* out) {
+        DD sc[4], p[4];
+        double ph[4];
+        for (int j = 0; j < 4; ++j) sc[j] = split(c[j]);
+        for (int i = 0; i < 4; ++i) {
+            DD s{0.0, 0.0};
+            for (int j = 0; j < 4; ++j) {
+                const DD t = two_prod(m[i][j].hi, split(m[i][j].hi), c[j], sc[j]);
+                s = dd_add(s, DD{t.hi, t.lo + m[i][j].lo * c[j]});
+            }
+            p[i] = s;
+            ph[i] = s.hi;
+        }
+        // |p| with p's low parts: |p_hi + p_lo| = |p_hi| + p_hi.p_lo/|p_hi| + O(u^2)
+        DD n = dd_norm<4>(ph);
+        n = fast_two_sum(n.hi, n.lo + (ph[0] * p[0].lo + ph[1] * p[1].lo + ph[2] * p[2].lo +
+                                       ph[3] * p[3].lo) / n.hi);
+        for (int i = 0; i < 4; ++i) out[i] = dd_div(p[i], n).hi;
+    };
+    double c[4] = {m[0][k].hi, m[1][k].hi, m[2][k].hi, m[3][k].hi};
+    const double cn = scaled_norm<4>(c);
+    for (double& ci : c) ci /= cn;
+    // Each step shrinks the error by ~|R^T R - I|/4: one step suffices for a matrix that is
+    // orthonormal to rounding; one further from it (up to the accepted tolerance) takes up to
+    // two more, detected by how far the step moved.
+    double r[4];
+    for (int it = 0; it < 3; ++it) {
+        step(c, r);
+        const double d = std::fabs(r[0] - c[0]) + std::fabs(r[1] - c[1]) +
+                         std::fabs(r[2] - c[2]) + std::fabs(r[3] - c[3]);
+        for (int i = 0; i < 4; ++i) c[i] = r[i];
+        if (d < 0x1p-30) break;
     }
-    return canonical(normalized(q));
+    const Quat q(c[0], c[1], c[2], c[3]);
+    return canonical(q);
 }
 
-// Eq. 17: R(q) v = q v q^-1, as v + w t + qv x t with t = 2/|q|^2 (qv x v).
+// Eq. 17: R(q) v = q v q^-1 for q/|q|, as R v with R from to_matrix_dd (entries within
+// ~u^2 of R(q/|q|)) and each component a compensated 3-term dot product: within ~0.5 ulp of
+// the exact rotation of v, however v and R(q) v are oriented. v is scaled by a power of two
+// into the split's safe range (exact, rotation is linear).
 inline Vec3 rotate(const Quat& q, const Vec3& v) {
-    const double s = 2.0 / (q.w * q.w + q.v.squaredNorm());
-    const Vec3 t = s * q.v.cross(v);
-    return v + q.w * t + q.v.cross(t);
+    Mat3 hi, lo;
+    to_matrix_dd(q, hi, lo);
+    const double m = max_abs(v.data(), 3);
+    if (m == 0.0) return Vec3::Zero();
+    int e = 0;
+    double x[3] = {v.x(), v.y(), v.z()};
+    if (!(m > 0x1p-400 && m < 0x1p400)) {
+        std::frexp(m, &e);
+        for (double& xi : x) xi = std::ldexp(xi, -e);
+    }
+    const DD sx[3] = {split(x[0]), split(x[1]), split(x[2])};
+    Vec3 r;
+    for (int i = 0; i < 3; ++i) {
+        DD s = two_prod(hi(i, 0), split(hi(i, 0)), x[0], sx[0]);
+        s = dd_add(s, two_prod(hi(i, 1), split(hi(i, 1)), x[1], sx[1]));
+        s = dd_add(s, two_prod(hi(i, 2), split(hi(i, 2)), x[2], sx[2]));
+        r[i] = s.hi + (s.lo + (lo(i, 0) * x[0] + lo(i, 1) * x[1] + lo(i, 2) * x[2]));
+        if (e != 0) r[i] = std::ldexp(r[i], e);
+    }
+    return r;
 }
 
 inline Vec3 rotate_inverse(const Quat& q, const Vec3& v) { return rotate(conjugate(q), v); }

@@ -1,0 +1,250 @@
+/* Accuracy of the rotation core against a __float128 reference (ref128.h) computed from the
+ * exact double inputs, over the angle regimes of issue 2. Error measures, in u = 2^-53:
+ *   normwise relative |x - ref| / |ref| (matrices: Frobenius norm), up to sign for quaternions
+ *   that are rotations; rotate: |r - ref| / |v|; "vec" columns: relative error of the vector
+ *   part alone, for the small-angle regimes (where it is ~ theta and a normwise measure would
+ *   hide a total loss of its digits).
+ * Inputs near the unit sphere are the quad rotation rounded to double (so not exactly unit);
+ * the reference is that of q/|q| computed in quad. Half the quaternions have their sign
+ * flipped. Prints one table (max error per regime) and asserts the goals of issue 2. */
+#include <check.h>
+#include <float.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "ref128.h"
+#include "testkit.h"
+
+#define N_SAMPLES 4000
+#define N_REG 15
+
+enum { F_EXPMAP, F_LOGMAP, F_COMPOSE, F_TOMAT, F_FROMMAT, F_ROTATE, F_ROTINV,
+       F_EXPMAP_V, F_COMPOSE_V, F_FROMMAT_V, N_F };
+static const char *const f_name[N_F] = {"expmap", "logmap", "compose", "to_mat", "from_mat",
+                                        "rotate", "rot_inv", "exp.vec", "cmp.vec", "fm.vec"};
+
+static const char *const reg_name[N_REG] = {"1e-300", "1e-20", "1e-12", "1e-8", "1e-6",
+                                            "1e-4", "1e-2", "0.5", "1", "2", "3", "pi-1e-4",
+                                            "pi-1e-8", "pi-1e-12", "pi"};
+static r128 reg_angle(int r) {
+    static const double small[11] = {1e-300, 1e-20, 1e-12, 1e-8, 1e-6, 1e-4, 1e-2, 0.5, 1, 2, 3};
+    if (r < 11) return (r128)small[r];
+    if (r == 11) return R128_PI - 1e-4Q;
+    if (r == 12) return R128_PI - 1e-8Q;
+    if (r == 13) return R128_PI - 1e-12Q;
+    return R128_PI;
+}
+/* the vector-part measure is reported for angles <= 1e-2 */
+static int reg_small(int r) { return r <= 6; }
+
+static double err_max[N_REG][N_F];
+static int n_call_failures; /* calls in measure() that did not return QC_OK */
+
+static double maxd(double a, double b) { return a > b ? a : b; }
+
+/* a random unit axis; one in 8 in a coordinate plane and one in 8 along a coordinate axis
+ * (zero components take other paths through the formulas) */
+static void rand_axis(tk_rng *g, double u[3]) {
+    uint64_t r = tk_next(g);
+    int i, j = (int)((r >> 8) % 3);
+    tk_unit_vector(g, u);
+    if ((r & 7) == 0) {
+        u[j] = 0.0;
+        {
+            r128 n = sqrtq((r128)u[0] * u[0] + (r128)u[1] * u[1] + (r128)u[2] * u[2]);
+            for (i = 0; i < 3; ++i) u[i] = (double)(u[i] / n);
+        }
+    } else if ((r & 7) == 1) {
+        for (i = 0; i < 3; ++i) u[i] = i == j ? ((r >> 12) & 1 ? -1.0 : 1.0) : 0.0;
+    }
+}
+
+/* the rotation by `angle` about a random axis, in quad, and rounded to double */
+static void rand_rotation(tk_rng *g, r128 angle, int flip, r128 *qr, double *qd) {
+    double u[3];
+    r128 s = sinq(angle / 2), c = cosq(angle / 2);
+    int i;
+    rand_axis(g, u);
+    qr[0] = c; qr[1] = s * u[0]; qr[2] = s * u[1]; qr[3] = s * u[2];
+    if (flip) for (i = 0; i < 4; ++i) qr[i] = -qr[i];
+    r128_store(qd, qr, 4);
+}
+
+static void measure(void) {
+    tk_rng g = {20261213};
+    int r, k, i;
+    for (r = 0; r < N_REG; ++r) {
+        r128 th = reg_angle(r);
+        for (i = 0; i < N_F; ++i) err_max[r][i] = 0.0;
+        for (k = 0; k < N_SAMPLES; ++k) {
+            int flip = k & 1;
+            double q[4], p[4], v[3], out[4], R[9], w[3];
+            r128 qr[4], pr[4], Q[4], P[4], ref[9], vr[3], Rr[9];
+
+            /* expmap: v = theta u rounded to double; reference from that exact v */
+            rand_axis(&g, v);
+            for (i = 0; i < 3; ++i) v[i] = (double)(th * v[i]);
+            r128_load(vr, v, 3);
+            r128_expmap(vr, ref);
+            if (qc_expmap(v, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_EXPMAP] = maxd(err_max[r][F_EXPMAP], r128_err_rel(out, ref, 4));
+            if (reg_small(r))
+                err_max[r][F_EXPMAP_V] =
+                    maxd(err_max[r][F_EXPMAP_V], r128_err_rel(out + 1, ref + 1, 3));
+
+            /* logmap of a near-unit q (either sign) */
+            rand_rotation(&g, th, flip, qr, q);
+            r128_load(Q, q, 4);
+            r128_logmap(Q, ref);
+            if (qc_logmap(q, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_LOGMAP] = maxd(err_max[r][F_LOGMAP], r128_err_rel(out, ref, 3));
+
+            /* compose of two rotations of the regime's angle (general product, no
+             * normalisation in the reference) */
+            rand_rotation(&g, th, !flip, pr, p);
+            r128_load(P, p, 4);
+            r128_compose(Q, P, ref);
+            if (qc_compose(q, p, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_COMPOSE] = maxd(err_max[r][F_COMPOSE], r128_err_rel(out, ref, 4));
+            if (reg_small(r))
+                err_max[r][F_COMPOSE_V] =
+                    maxd(err_max[r][F_COMPOSE_V], r128_err_rel(out + 1, ref + 1, 3));
+
+            /* to_matrix */
+            r128_to_matrix(Q, ref);
+            if (qc_to_matrix(q, R) != QC_OK) ++n_call_failures;
+            err_max[r][F_TOMAT] = maxd(err_max[r][F_TOMAT], r128_err_rel(R, ref, 9));
+
+            /* from_matrix of the quad R(q) rounded to double; reference: the quaternion of the
+             * rotation nearest to that double matrix */
+            r128_to_matrix(pr, Rr);
+            r128_store(R, Rr, 9);
+            r128_load(Rr, R, 9);
+            r128_from_matrix(Rr, ref);
+            if (qc_from_matrix(R, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_FROMMAT] = maxd(err_max[r][F_FROMMAT], r128_err_rel_sign(out, ref));
+            if (reg_small(r)) {
+                /* the small-angle result has w ~ 1 > 0: no sign ambiguity */
+                err_max[r][F_FROMMAT_V] =
+                    maxd(err_max[r][F_FROMMAT_V], r128_err_rel(out + 1, ref + 1, 3));
+            }
+
+            /* rotate and rotate_inverse of a vector of random length and direction */
+            for (i = 0; i < 3; ++i) w[i] = tk_normal(&g) * 4.0;
+            r128_load(vr, w, 3);
+            r128_rotate(Q, vr, ref);
+            if (qc_rotate(q, w, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_ROTATE] =
+                maxd(err_max[r][F_ROTATE], r128_err(out, ref, 3, r128_norm(vr, 3)));
+            r128_rotate_inverse(Q, vr, ref);
+            if (qc_rotate_inverse(q, w, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_ROTINV] =
+                maxd(err_max[r][F_ROTINV], r128_err(out, ref, 3, r128_norm(vr, 3)));
+        }
+    }
+}
+
+static void print_table(void) {
+    int r, i;
+    printf("max error in u = 2^-53 (%d samples per regime, half with q -> -q)\n", N_SAMPLES);
+    printf("%-9s", "angle");
+    for (i = 0; i < N_F; ++i) printf(" %8s", f_name[i]);
+    printf("\n");
+    for (r = 0; r < N_REG; ++r) {
+        printf("%-9s", reg_name[r]);
+        for (i = 0; i < N_F; ++i) {
+            if (i >= F_EXPMAP_V && !reg_small(r)) printf(" %8s", "-");
+            else printf(" %8.3f", err_max[r][i]);
+        }
+        printf("\n");
+    }
+    fflush(stdout);
+}
+
+/* worst regime of a column */
+static double worst(int f) {
+    double m = 0.0;
+    int r;
+    for (r = 0; r < N_REG; ++r)
+        if (f < F_EXPMAP_V || reg_small(r)) m = maxd(m, err_max[r][f]);
+    return m;
+}
+
+/* Goals of issue 2: 1.5 u normwise for expmap, logmap, compose, to_matrix, from_matrix; 2 u
+ * for rotate; 2 u for the vector part of small-angle results. */
+START_TEST(test_all_calls_ok) { ck_assert_int_eq(n_call_failures, 0); }
+END_TEST
+START_TEST(test_expmap_goal) { ck_assert_double_le(worst(F_EXPMAP), 1.5); }
+END_TEST
+START_TEST(test_logmap_goal) { ck_assert_double_le(worst(F_LOGMAP), 1.5); }
+END_TEST
+START_TEST(test_compose_goal) { ck_assert_double_le(worst(F_COMPOSE), 1.5); }
+END_TEST
+START_TEST(test_to_matrix_goal) { ck_assert_double_le(worst(F_TOMAT), 1.5); }
+END_TEST
+START_TEST(test_from_matrix_goal) { ck_assert_double_le(worst(F_FROMMAT), 1.5); }
+END_TEST
+START_TEST(test_rotate_goal) {
+    ck_assert_double_le(worst(F_ROTATE), 2.0);
+    ck_assert_double_le(worst(F_ROTINV), 2.0);
+}
+END_TEST
+START_TEST(test_small_angle_vector_part) {
+    ck_assert_double_le(worst(F_EXPMAP_V), 2.0);
+    ck_assert_double_le(worst(F_LOGMAP), 2.0);
+    ck_assert_double_le(worst(F_COMPOSE_V), 2.0);
+    ck_assert_double_le(worst(F_FROMMAT_V), 2.0);
+}
+END_TEST
+
+/* Any finite input gives a finite output: |v| up to 1e300 in expmap and rotate. */
+START_TEST(test_huge_inputs_finite) {
+    tk_rng g = {7};
+    double v[3], q[4], out[3], qq[4];
+    int k, i;
+    for (k = 0; k < 200; ++k) {
+        double scale = pow(10.0, tk_range(&g, 0.0, 300.0));
+        tk_unit_vector(&g, v);
+        for (i = 0; i < 3; ++i) v[i] *= scale;
+        ck_assert_int_eq(qc_expmap(v, q), QC_OK);
+        for (i = 0; i < 4; ++i) ck_assert(isfinite(q[i]));
+        ck_assert(fabs(tk_len(q, 4) - 1.0) < 4 * TK_U);
+        tk_unit_quat(&g, qq);
+        /* lengths compared after dividing by scale (the squares of 1e300 overflow) */
+        ck_assert_int_eq(qc_rotate(qq, v, out), QC_OK);
+        for (i = 0; i < 3; ++i) out[i] /= scale;
+        ck_assert(fabs(tk_len(out, 3) - 1.0) < 1e-14);
+        ck_assert_int_eq(qc_rotate_inverse(qq, v, out), QC_OK);
+        for (i = 0; i < 3; ++i) out[i] /= scale;
+        ck_assert(fabs(tk_len(out, 3) - 1.0) < 1e-14);
+    }
+    /* the largest finite components */
+    v[0] = DBL_MAX; v[1] = -DBL_MAX; v[2] = DBL_MAX;
+    ck_assert_int_eq(qc_expmap(v, q), QC_OK);
+    for (i = 0; i < 4; ++i) ck_assert(isfinite(q[i]));
+}
+END_TEST
+
+int main(void) {
+    Suite *s = suite_create("accuracy");
+    TCase *tc = tcase_create("goals");
+    SRunner *sr;
+    int failed;
+    measure();
+    print_table();
+    tcase_add_test(tc, test_all_calls_ok);
+    tcase_add_test(tc, test_expmap_goal);
+    tcase_add_test(tc, test_logmap_goal);
+    tcase_add_test(tc, test_compose_goal);
+    tcase_add_test(tc, test_to_matrix_goal);
+    tcase_add_test(tc, test_from_matrix_goal);
+    tcase_add_test(tc, test_rotate_goal);
+    tcase_add_test(tc, test_small_angle_vector_part);
+    tcase_add_test(tc, test_huge_inputs_finite);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
