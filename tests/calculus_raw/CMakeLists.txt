@@ -1,0 +1,2 @@
+qc_add_check_test(test_raw_jacobians test_raw_jacobians.c)
+qc_add_check_test(test_rates test_rates.c)
