@@ -1,0 +1,248 @@
+/* Differentiation of sampled rotations (qc_angular_velocity, qc_angular_acceleration):
+ * exactness on constant rate, fitted convergence orders on analytic motions (coning, tumbling
+ * body) with non-uniform sampling, frames, sign flips, and every error path. The truth is the
+ * closed-form angular velocity and acceleration of each motion (computed here from the
+ * notes' derivative rules, eq. 52), not the library. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "testkit.h"
+#include "timekit.h"
+
+/* A motion with closed-form q(t), body omega(t), body alpha(t). */
+typedef void (*motion_fn)(double t, double q[4], double w[3], double a[3]);
+
+/* constant rate: q = q0 Exp(w t) */
+static const double kW[3] = {0.7, -1.1, 0.4};
+static void constant_rate(double t, double q[4], double w[3], double a[3]) {
+    const double q0[4] = {0.5, 0.5, -0.5, 0.5};
+    double v[3] = {kW[0] * t, kW[1] * t, kW[2] * t};
+    tq_plus(q0, v, q);
+    w[0] = kW[0]; w[1] = kW[1]; w[2] = kW[2];
+    a[0] = a[1] = a[2] = 0.0;
+}
+
+/* coning: q = Exp(beta [cos Wt, sin Wt, 0]); omega = J_r(v) v' worked out by hand:
+ * W [-sin b sin Wt, sin b cos Wt, -(1 - cos b)], alpha its derivative. */
+static const double kBeta = 0.5, kOm = 2.0 * M_PI * 0.7;
+static void coning(double t, double q[4], double w[3], double a[3]) {
+    const double c = cos(kOm * t), s = sin(kOm * t);
+    q[0] = cos(0.5 * kBeta); q[1] = sin(0.5 * kBeta) * c; q[2] = sin(0.5 * kBeta) * s; q[3] = 0.0;
+    w[0] = -kOm * sin(kBeta) * s; w[1] = kOm * sin(kBeta) * c; w[2] = -kOm * (1.0 - cos(kBeta));
+    a[0] = -kOm * kOm * sin(kBeta) * c; a[1] = -kOm * kOm * sin(kBeta) * s; a[2] = 0.0;
+}
+
+/* tumbling: q = Exp(A t) Exp(B t) (two spins about different axes). By eq. 52
+ * omega = R(Exp(Bt))^T A + B, and alpha = -B x (R(Exp(Bt))^T A). */
+static const double kA[3] = {1.3, 0.2, -0.4}, kB[3] = {-0.3, 2.1, 0.9};
+static void tumbling(double t, double q[4], double w[3], double a[3]) {
+    double va[3] = {kA[0] * t, kA[1] * t, kA[2] * t}, vb[3] = {kB[0] * t, kB[1] * t, kB[2] * t};
+    double ea[4], eb[4], ra[3];
+    tq_exp(va, ea); tq_exp(vb, eb); tq_mul(ea, eb, q);
+    tq_rotate_inv(eb, kA, ra);
+    w[0] = ra[0] + kB[0]; w[1] = ra[1] + kB[1]; w[2] = ra[2] + kB[2];
+    tq_cross(kB, ra, a);
+    a[0] = -a[0]; a[1] = -a[1]; a[2] = -a[2];
+}
+
+/* smooth non-uniform times on [0, T]: spacing varies by +-15% */
+static void sample_times(double *t, int n, double T) {
+    int i;
+    for (i = 0; i < n; ++i) {
+        double s = (double)i / (n - 1);
+        t[i] = T * (s + 0.15 * sin(2.0 * M_PI * s) / (2.0 * M_PI));
+    }
+}
+
+/* max error over all samples of qc_angular_velocity (order 1) or _acceleration (order 2) */
+static double diff_error(motion_fn f, int n, int method, int order, int frame, double *h_out) {
+    double *t = malloc(n * sizeof *t), *q = malloc(4 * n * sizeof *q), *r = malloc(3 * n * sizeof *r);
+    double err = 0.0;
+    int i;
+    sample_times(t, n, 2.0);
+    for (i = 0; i < n; ++i) {
+        double w[3], a[3];
+        f(t[i], q + 4 * i, w, a);
+    }
+    ck_assert_int_eq(order == 1 ? qc_angular_velocity(t, q, n, method, frame, r)
+                                : qc_angular_acceleration(t, q, n, method, frame, r), QC_OK);
+    for (i = 0; i < n; ++i) {
+        double qq[4], w[3], a[3], truth[3];
+        f(t[i], qq, w, a);
+        if (frame == QC_FRAME_WORLD) tq_rotate(qq, order == 1 ? w : a, truth);
+        else memcpy(truth, order == 1 ? w : a, sizeof truth);
+        err = fmax(err, tq_dist3(r + 3 * i, truth));
+    }
+    *h_out = 2.0 / (n - 1);
+    free(t); free(q); free(r);
+    return err;
+}
+
+static const char *kMethodName[4] = {"forward", "backward", "central", "fourth"};
+static const double kNominal[4] = {1, 1, 2, 4};
+
+/* fits the order of every method on N = 41..641 samples over 2 s and asserts it within 0.2 of
+ * nominal; prints one row of the table per motion and quantity */
+static void check_orders(motion_fn f, const char *name, int frame) {
+    static const int ns[5] = {41, 81, 161, 321, 641};
+    int method, order, k;
+    for (order = 1; order <= 2; ++order) {
+        double p[4];
+        int used[4];
+        for (method = 0; method < 4; ++method) {
+            double h[5], e[5];
+            for (k = 0; k < 5; ++k) e[k] = diff_error(f, ns[k], method, order, frame, &h[k]);
+            p[method] = tk_fit_order(h, e, 5, 1e-10, &used[method]);
+        }
+        printf("%-16s %-5s %8.3f %8.3f %8.3f %8.3f\n", name, order == 1 ? "omega" : "alpha", p[0], p[1], p[2], p[3]);
+        for (method = 0; method < 4; ++method) {
+            ck_assert_int_ge(used[method], 3);
+            ck_assert_double_le(fabs(p[method] - kNominal[method]), 0.2);
+        }
+    }
+}
+
+START_TEST(test_constant_rate_exact) {
+    /* x(t) = (t - t_i) w is linear: every stencil is exact up to rounding, on any spacing */
+    tk_rng r = {7};
+    double t[12], q[48], om[36], al[36];
+    int i, m;
+    t[0] = 0.3;
+    for (i = 1; i < 12; ++i) t[i] = t[i - 1] + tk_range(&r, 0.01, 0.2);
+    for (i = 0; i < 12; ++i) { double w[3], a[3]; constant_rate(t[i], q + 4 * i, w, a); }
+    for (m = 0; m < 4; ++m) {
+        ck_assert_int_eq(qc_angular_velocity(t, q, 12, m, QC_FRAME_BODY, om), QC_OK);
+        ck_assert_int_eq(qc_angular_acceleration(t, q, 12, m, QC_FRAME_BODY, al), QC_OK);
+        for (i = 0; i < 12; ++i) {
+            ck_assert_double_le(tq_dist3(om + 3 * i, kW), 1e-12);
+            ck_assert_double_le(tq_norm3(al + 3 * i), 1e-9);
+        }
+    }
+}
+END_TEST
+
+START_TEST(test_orders_coning) {
+    printf("fitted orders (non-uniform spacing) %8s %8s %8s %8s\n", kMethodName[0], kMethodName[1], kMethodName[2],
+           kMethodName[3]);
+    check_orders(coning, "coning", QC_FRAME_BODY);
+}
+END_TEST
+START_TEST(test_orders_tumbling) { check_orders(tumbling, "tumbling", QC_FRAME_BODY); }
+END_TEST
+START_TEST(test_orders_world_frame) { check_orders(tumbling, "tumbling/world", QC_FRAME_WORLD); }
+END_TEST
+
+START_TEST(test_sign_flips_do_not_matter) {
+    double t[30], q[120], qf[120], a[90], b[90];
+    int i, m, k;
+    sample_times(t, 30, 2.0);
+    for (i = 0; i < 30; ++i) {
+        double w[3], al[3];
+        tumbling(t[i], q + 4 * i, w, al);
+        for (k = 0; k < 4; ++k) qf[4 * i + k] = (i % 3 == 1 || i % 7 == 0) ? -q[4 * i + k] : q[4 * i + k];
+    }
+    for (m = 0; m < 4; ++m) {
+        ck_assert_int_eq(qc_angular_velocity(t, q, 30, m, QC_FRAME_WORLD, a), QC_OK);
+        ck_assert_int_eq(qc_angular_velocity(t, qf, 30, m, QC_FRAME_WORLD, b), QC_OK);
+        ck_assert_double_le(tk_dist(a, b, 90), 1e-14);
+        ck_assert_int_eq(qc_angular_acceleration(t, q, 30, m, QC_FRAME_BODY, a), QC_OK);
+        ck_assert_int_eq(qc_angular_acceleration(t, qf, 30, m, QC_FRAME_BODY, b), QC_OK);
+        ck_assert_double_le(tk_dist(a, b, 90), 1e-11);
+    }
+}
+END_TEST
+
+START_TEST(test_in_place) {
+    /* the output may overlap the input quaternions */
+    double t[8], q[32], ref[24], buf[32];
+    int i;
+    sample_times(t, 8, 1.0);
+    for (i = 0; i < 8; ++i) { double w[3], a[3]; coning(t[i], q + 4 * i, w, a); }
+    memcpy(buf, q, sizeof q);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 8, QC_DIFF_FOURTH, QC_FRAME_BODY, ref), QC_OK);
+    ck_assert_int_eq(qc_angular_velocity(t, buf, 8, QC_DIFF_FOURTH, QC_FRAME_BODY, buf), QC_OK);
+    ck_assert_double_le(tk_dist(ref, buf, 24), 0.0);
+}
+END_TEST
+
+START_TEST(test_errors) {
+    double t[6] = {0, 0.1, 0.2, 0.3, 0.4, 0.5}, q[24], out[18];
+    int i;
+    for (i = 0; i < 6; ++i) { q[4 * i] = 1; q[4 * i + 1] = q[4 * i + 2] = q[4 * i + 3] = 0; }
+    tk_fill(out, 18);
+    ck_assert_int_eq(qc_angular_velocity(NULL, q, 6, 0, 0, out), QC_ERR_NULL_POINTER);
+    ck_assert_int_eq(qc_angular_velocity(t, NULL, 6, 0, 0, out), QC_ERR_NULL_POINTER);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 0, NULL), QC_ERR_NULL_POINTER);
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 6, 0, 0, NULL), QC_ERR_NULL_POINTER);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 4, 0, out), QC_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, -1, 0, out), QC_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 2, out), QC_ERR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "frame"));
+    /* minimum sample counts: omega 2, 2, 3, 5; alpha 3, 3, 4, 6 */
+    ck_assert_int_eq(qc_angular_velocity(t, q, 0, QC_DIFF_FORWARD, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 1, QC_DIFF_BACKWARD, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 2, QC_DIFF_BACKWARD, 0, out), QC_OK);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 2, QC_DIFF_CENTRAL, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 4, QC_DIFF_FOURTH, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_velocity(t, q, 5, QC_DIFF_FOURTH, 0, out), QC_OK);
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 2, QC_DIFF_FORWARD, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 3, QC_DIFF_CENTRAL, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 5, QC_DIFF_FOURTH, 0, out), QC_ERR_TOO_FEW_SAMPLES);
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 6, QC_DIFF_FOURTH, 0, out), QC_OK);
+    tk_fill(out, 18);
+    t[3] = NAN;
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 0, out), QC_ERR_NOT_FINITE);
+    ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "t[3]"));
+    t[3] = 0.3;
+    q[9] = INFINITY;
+    ck_assert_int_eq(qc_angular_acceleration(t, q, 6, 0, 0, out), QC_ERR_NOT_FINITE);
+    q[9] = 0.0;
+    t[2] = 0.1; /* repeated */
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 0, out), QC_ERR_UNSORTED);
+    t[2] = 0.05; /* decreasing */
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 0, out), QC_ERR_UNSORTED);
+    ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "qc_angular_velocity"));
+    t[2] = 0.2;
+    q[20] = 1.001;
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 1, out), QC_ERR_NOT_UNIT);
+    ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "sample 5"));
+    ck_assert(tk_untouched(out, 18));
+    {
+        /* spacing 1e-310: omega not representable */
+        const double tt[3] = {0, 1e-310, 2e-310}, qq[12] = {1, 0, 0, 0, 0.99875026039496628, 0.049979169270678331, 0, 0,
+                                                           0.99500416527802582, 0.099833416646828155, 0, 0};
+        ck_assert_int_eq(qc_angular_velocity(tt, qq, 3, QC_DIFF_CENTRAL, 0, out), QC_ERR_OVERFLOW);
+        ck_assert_int_eq(qc_angular_acceleration(tt, qq, 3, QC_DIFF_FORWARD, 0, out), QC_ERR_OVERFLOW);
+        ck_assert(tk_untouched(out, 18));
+    }
+    /* a huge n fails with QC_ERR_NOMEM before the arrays are read */
+    ck_assert_int_eq(qc_angular_velocity(t, q, (size_t)1 << 44, 0, 0, out), QC_ERR_NOMEM);
+    ck_assert_int_eq(qc_integrate_samples(t, q, (size_t)1 << 44, q, 0, out), QC_ERR_NOMEM);
+    ck_assert(tk_untouched(out, 18));
+    q[20] = 1.0 + 1e-7; /* within the unit tolerance */
+    ck_assert_int_eq(qc_angular_velocity(t, q, 6, 0, 1, out), QC_OK);
+}
+END_TEST
+
+int main(void) {
+    Suite *s = suite_create("time_differentiation");
+    TCase *tc = tcase_create("diff");
+    SRunner *sr;
+    int failed;
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_constant_rate_exact);
+    tcase_add_test(tc, test_orders_coning);
+    tcase_add_test(tc, test_orders_tumbling);
+    tcase_add_test(tc, test_orders_world_frame);
+    tcase_add_test(tc, test_sign_flips_do_not_matter);
+    tcase_add_test(tc, test_in_place);
+    tcase_add_test(tc, test_errors);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
