@@ -2,9 +2,12 @@
 // q1^-1 q2 (eq. 57), SLERP as linear interpolation in SO(3) (eq. 35-37) and the power of a
 // rotation (eq. 14). Unit quaternions in, shortest branch throughout.
 //
-// Accuracy: everything rests on compose (each component rounded ~once, even under
-// cancellation: q (-) p of nearby rotations is the small vector part of p^-1 q, which a plain
-// product would get only to ~u/|q (-) p| relative) and on expmap/logmap (so3.hpp).
+// Accuracy: boxminus and slerp carry p^-1 q, its Log, eta d, Exp and the final product as
+// double-doubles and round once per output component (q (-) p of nearby rotations is the
+// small vector part of p^-1 q, which a plain product would get only to ~u/|q (-) p|
+// relative; and every intermediate rounding of ~1 u normwise would add up to > 2 u). What is
+// left: that final rounding, atan2's (logmap) and sin/cos's (Exp), measured <= 1.2 u in
+// tests/calculus/test_calculus_accuracy.c. boxplus is compose(q, expmap(v)), ~1.6 u.
 #pragma once
 
 #include <cmath>
@@ -56,58 +59,123 @@ inline Quat boxplus(const Quat& q, const Vec3& v) { return compose(q, expmap(v))
 // Eq. 57: q1^-1 q2 for unit q1 (the inverse is the conjugate, eq. 11).
 inline Quat between(const Quat& q1, const Quat& q2) { return compose(conjugate(q1), q2); }
 
-// q1^-1 q2 = hi + lo: hi bitwise as between() (algebra.hpp's compose: each component of eq. 3
-// a sum of 4 exact products, Dot2, same term order) and lo its remaining error. (Could be
-// compose's own double-double form if algebra.hpp offered one.)
-inline void between_dd(const Quat& q1, const Quat& q2, Quat& hi, Quat& lo) {
-    const double a[4] = {q1.w, -q1.v.x(), -q1.v.y(), -q1.v.z()};
-    const double b[4] = {q2.w, q2.v.x(), q2.v.y(), q2.v.z()};
-    // sum of s_k a_ik b_jk, k < 4, as hi + lo
-    auto dot4 = [&](int i0, int j0, int i1, int j1, double s1, int i2, int j2, double s2,
-                    int i3, int j3, double s3, double& h, double& l) {
-        const DD t0 = two_prod(a[i0], b[j0]), t1 = two_prod(a[i1], b[j1]);
-        const DD t2 = two_prod(a[i2], b[j2]), t3 = two_prod(a[i3], b[j3]);
-        DD s = two_sum(t0.hi, s1 * t1.hi);
+namespace detail {
+// x (y + yl) = h + l for components a = x, b = y, bl = yl (bl may be null): eq. 3 with every
+// component's 4 products x_i y_j exact (Dekker) and summed with their errors (Dot2, term order
+// of algebra.hpp's compose, so that h is bitwise compose(x, y) when bl is null), x_i yl_j
+// added plainly into the error term (it is O(u) of the result), and h + l = fast_two_sum.
+inline void compose_dd(const double* a, const double* b, const double* bl, double* h,
+                       double* l) {
+    auto dot4 = [&](int r, int i0, int j0, int i1, int j1, double s1, int i2, int j2,
+                    double s2, int i3, int j3, double s3) {
+        const DD t0 = quatcalc::two_prod(a[i0], b[j0]), t1 = quatcalc::two_prod(a[i1], b[j1]);
+        const DD t2 = quatcalc::two_prod(a[i2], b[j2]), t3 = quatcalc::two_prod(a[i3], b[j3]);
+        DD s = quatcalc::two_sum(t0.hi, s1 * t1.hi);
         double e = s.lo + t0.lo + s1 * t1.lo;
-        s = two_sum(s.hi, s2 * t2.hi);
+        s = quatcalc::two_sum(s.hi, s2 * t2.hi);
         e += s.lo + s2 * t2.lo;
-        s = two_sum(s.hi, s3 * t3.hi);
+        s = quatcalc::two_sum(s.hi, s3 * t3.hi);
         e += s.lo + s3 * t3.lo;
-        const DD r = fast_two_sum(s.hi, e);
-        h = r.hi;
-        l = r.lo;
+        if (bl)
+            e += a[i0] * bl[j0] + s1 * a[i1] * bl[j1] + s2 * a[i2] * bl[j2] +
+                 s3 * a[i3] * bl[j3];
+        const DD rr = fast_two_sum(s.hi, e);
+        h[r] = rr.hi;
+        l[r] = rr.lo;
     };
-    double h[4], l[4];
-    dot4(0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0, h[0], l[0]);
-    dot4(0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0, h[1], l[1]);
-    dot4(0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0, h[2], l[2]);
-    dot4(0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0, h[3], l[3]);
+    dot4(0, 0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0);
+    dot4(1, 0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0);
+    dot4(2, 0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0);
+    dot4(3, 0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0);
+}
+inline void to_array(const Quat& q, double* a) {
+    a[0] = q.w;
+    a[1] = q.v.x();
+    a[2] = q.v.y();
+    a[3] = q.v.z();
+}
+}  // namespace detail
+
+// q1^-1 q2 = hi + lo: hi bitwise as between() (same products and term order as algebra.hpp's
+// compose) and lo its remaining error.
+inline void between_dd(const Quat& q1, const Quat& q2, Quat& hi, Quat& lo) {
+    double a[4], b[4], h[4], l[4];
+    detail::to_array(conjugate(q1), a);
+    detail::to_array(q2, b);
+    detail::compose_dd(a, b, nullptr, h, l);
     hi = Quat(h[0], h[1], h[2], h[3]);
     lo = Quat(l[0], l[1], l[2], l[3]);
 }
 
-// Log(hi + lo) for a small lo: Log(hi) plus its first-order change. hi + lo = hi (1 + hi^-1
-// lo) and 1 + hi^-1 lo = s Exp(e) + O(lo^2) with e = 2 vec(hi* lo)/|hi|^2, so
-// Log(hi + lo) = Log(hi) + J_r^-1(Log hi) e (the scale s does not change a rotation). J_r^-1
-// only needs ~1e-3 relative accuracy here (e is ~u |Log|), so its plain closed form serves.
-inline Vec3 logmap_dd(const Quat& hi, const Quat& lo) {
-    const Vec3 v = logmap(hi);
-    const Quat c = compose_plain(conjugate(hi), lo);
-    const Vec3 e = c.v * (2.0 / (hi.w * hi.w + hi.v.squaredNorm()));
-    const double t = norm(v);
-    const double k = t < 1e-2 ? 1.0 / 12 : 1.0 / (t * t) - 0.5 / (t * std::tan(0.5 * t));
-    // (logmap may work on -hi, canonical sign: -hi - lo gives the same e)
-    return v + (e + 0.5 * v.cross(e) + k * v.cross(v.cross(e)));
+// A rotation vector (or a quaternion) as an unevaluated sum hi + lo, |lo| <~ u |hi|.
+struct Vec3DD {
+    Vec3 hi, lo;
+};
+
+// Log(hi + lo) as a double-double vector: so3.hpp's logmap carried on with the low parts
+// (same branches, same atan_ratio), so that boxminus and slerp pay no intermediate rounding:
+// the only errors left are atan2's on the reduced argument (<~0.3 u of the angle) and O(u^2).
+// Sign: canonical on hi, exactly as logmap(hi) (hi is the rounding of hi + lo, so it has the
+// sign of the exact value). Components of hi in [2^-450, 2^450] keep their low parts; other
+// ranges (never a unit quaternion) take logmap(hi) with no low part.
+inline Vec3DD logmap_dd(const Quat& hi_in, const Quat& lo_in) {
+    const Quat c = canonical(hi_in);
+    const bool flip = c.w != hi_in.w || c.v != hi_in.v;
+    const Quat hi = c, lo = flip ? -lo_in : lo_in;
+    const double nv0 = norm(hi.v);
+    const double m = max_abs(hi.v.data(), 3);
+    if (nv0 == 0.0 || !(m > 0x1p-450 && m < 0x1p450 && std::fabs(hi.w) < 0x1p450))
+        return {logmap(hi), Vec3::Zero()};
+    const double w = hi.w, wl = lo.w;
+    DD k;
+    if (nv0 < w * 0x1p-7) {
+        // k = 2/(w + wl) (1 - t^2/3 + ...): the series term's own errors are < 2^-14 u
+        const double t = nv0 / w, t2 = t * t;
+        const double d = t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0)));
+        const DD i = dd_div(DD{2.0, 0.0}, fast_two_sum(w, wl));
+        k = fast_two_sum(i.hi, i.lo - i.hi * d);
+    } else {
+        // |qv + lo.v| = |qv| + qv.lo.v/|qv| to first order
+        DD nv = dd_norm<3>(hi.v.data());
+        nv = fast_two_sum(nv.hi, nv.lo + hi.v.dot(lo.v) / nv.hi);
+        const double r2 = w * w + nv.hi * nv.hi;
+        DD phi;
+        if (w > nv.hi) {
+            // d phi/dw = -|qv|/|q|^2 for w's low part
+            phi = atan_ratio(nv.hi, nv.lo, w);
+            phi = fast_two_sum(phi.hi, phi.lo - nv.hi * wl / r2);
+        } else {
+            constexpr double kPio2Hi = 1.5707963267948966;     // pi/2 rounded
+            constexpr double kPio2Lo = 6.123233995736766e-17;  // pi/2 - kPio2Hi
+            const DD a = atan_ratio(w, 0.0, nv.hi);
+            const double corr = (w * nv.lo - nv.hi * wl) / r2;
+            phi = dd_add(fast_two_sum(kPio2Hi, -a.hi), kPio2Lo - a.lo + corr);
+        }
+        k = dd_div(DD{2.0 * phi.hi, 2.0 * phi.lo}, nv);
+    }
+    Vec3DD r;
+    for (int i = 0; i < 3; ++i) {
+        const double x = hi.v[i];
+        const DD p = two_prod(k.hi, x);
+        const DD s = fast_two_sum(p.hi, p.lo + (k.lo * x + k.hi * lo.v[i]));
+        r.hi[i] = s.hi;
+        r.lo[i] = s.lo;
+    }
+    return r;
 }
 
 // Eq. 33: q (-) p = Log(p^-1 q), so that p (+) (q (-) p) = q up to sign. At exactly pi apart
 // (p . q = 0) logmap's sign rule picks one of the two opposite vectors, deterministically.
-// p^-1 q is kept as hi + lo (between_dd) so that its rounding (~1 u of the result) is not
-// added to logmap's.
-inline Vec3 boxminus(const Quat& q, const Quat& p) {
+// p^-1 q (between_dd) and its Log (logmap_dd) are carried as double-doubles and rounded once
+// at the end: the error is that rounding plus atan2's (table in test_calculus_accuracy).
+inline Vec3DD boxminus_dd(const Quat& q, const Quat& p) {
     Quat hi, lo;
     between_dd(p, q, hi, lo);
     return logmap_dd(hi, lo);
+}
+inline Vec3 boxminus(const Quat& q, const Quat& p) {
+    const Vec3DD d = boxminus_dd(q, p);
+    return d.hi + d.lo;
 }
 
 // Eq. 14 on the shortest branch: q^t = Exp(t Log q). Same result for q and -q.
@@ -121,18 +189,92 @@ inline bool slerp_end_flips(const Quat& q1, const Quat& q2) {
     return c.w != b.w || c.v != b.v;
 }
 
-// Eq. 35 given d = q2 (-) q1: q(eta) = q1 Exp(eta d) = q2' Exp((eta - 1) d), q2' = +-q2 the
-// geodesic's end. The second form is used for eta > 1/2 and |d| >= 1: the rotation handed to
-// Exp is then at most |d|/2 for eta in [0, 1] (smaller rounding in Exp, and d's own error
-// weighs |eta - 1| < 1/2 instead of eta), eta - 1 being exact there. eta = 0 gives q1 and
-// eta = 1 gives q2' bit for bit.
-inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3& d) {
+// Exp(a + al) = hi + lo, a + al a double-double rotation vector with |a| <= 2^20: algebra.hpp's
+// exp_pure(v/2) carried on with the low parts, so that the only errors left are those of
+// sin and cos of the (double) half angle, ~0.5 ulp each, and O(u^2).
+inline void expmap_dd(const Vec3& a_in, const Vec3& al_in, Quat& hi, Quat& lo) {
+    const Vec3 a = 0.5 * a_in, al = 0.5 * al_in;
+    const double h0 = norm(a);
+    if (h0 == 0.0) {
+        hi = Quat::identity();
+        lo = Quat(0.0, al);
+        return;
+    }
+    DD w;
+    DD s;  // sin(h)/h
+    if (h0 < 0.0625) {
+        // exp_pure's series; the rounding of h^2 (and al's effect on it) weighs h^2/6 < 2^-11
+        const double h2 = h0 * h0;
+        const double c = h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0)));
+        w = fast_two_sum(1.0, -0.5 * h2 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0))));
+        s = fast_two_sum(1.0, -c);
+    } else {
+        DD h = dd_norm<3>(a.data());
+        h = fast_two_sum(h.hi, h.lo + a.dot(al) / h.hi);
+        const double sh = std::sin(h.hi), ch = std::cos(h.hi);
+        w = two_sum(ch, -sh * h.lo);  // (ch may be below sh h.lo near h = pi/2)
+        s = dd_div(fast_two_sum(sh, ch * h.lo), h);
+    }
+    hi.w = w.hi;
+    lo.w = w.lo;
+    for (int i = 0; i < 3; ++i) {
+        const DD p = two_prod(s.hi, a[i]);
+        const DD r = fast_two_sum(p.hi, p.lo + (s.lo * a[i] + s.hi * al[i]));
+        hi.v[i] = r.hi;
+        lo.v[i] = r.lo;
+    }
+}
+
+// (1 + c) base Exp((s + sl) (d + dl)) rounded once per component (s + sl, d + dl
+// double-doubles, c a small scale correction).
+inline Quat compose_exp_scaled(const Quat& base, double s, double sl, const Vec3DD& d,
+                               double c = 0.0) {
+    if (!(std::fabs(s) < 0x1p18)) return compose(base, expmap(s * (d.hi + d.lo))) * (1.0 + c);
+    Vec3 a, al;
+    for (int i = 0; i < 3; ++i) {
+        const DD p = two_prod(s, d.hi[i]);
+        const DD r = fast_two_sum(p.hi, p.lo + (s * d.lo[i] + sl * d.hi[i]));
+        a[i] = r.hi;
+        al[i] = r.lo;
+    }
+    Quat eh, el;
+    expmap_dd(a, al, eh, el);
+    double x[4], y[4], yl[4], h[4], l[4];
+    detail::to_array(base, x);
+    detail::to_array(eh, y);
+    detail::to_array(el, yl);
+    detail::compose_dd(x, y, yl, h, l);
+    for (int i = 0; i < 4; ++i) h[i] += l[i] + c * h[i];
+    return Quat(h[0], h[1], h[2], h[3]);
+}
+
+// Eq. 35 given d = q2 (-) q1 (as a double-double): q(eta) = q1 Exp(eta d) = q2' Exp((eta - 1)
+// d), q2' = +-q2 the geodesic's end. The second form is used for eta > 1/2 and |d| >= 1: d's
+// own error then weighs |eta - 1| < 1/2 instead of eta for eta in [0, 1]. eta d, Exp and the
+// product are carried in double-double and rounded once at the end (compose_exp_scaled): the
+// error left is that rounding, sin/cos's and |eta d|/2 times d's relative error (atan2's).
+// eta = 0 gives q1 and eta = 1 gives q2' bit for bit.
+inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3DD& d) {
     if (eta == 0.0) return q1;
     // (for |d| < 1 the first form is as accurate, and it keeps q1's scale for near-unit input)
-    if (eta <= 0.5 || (eta != 1.0 && d.squaredNorm() < 1.0)) return compose(q1, expmap(eta * d));
+    if (eta <= 0.5 || (eta != 1.0 && d.hi.squaredNorm() < 1.0))
+        return compose_exp_scaled(q1, eta, 0.0, d);
     const Quat end = slerp_end_flips(q1, q2) ? -q2 : q2;
     if (eta == 1.0) return end;
-    return compose(end, expmap((eta - 1.0) * d));
+    const DD e1 = two_sum(eta, -1.0);  // eta - 1 exactly
+    // q1 Exp(eta d) has q1's norm; q2' Exp((eta - 1) d) has q2's: rescale by |q1|/|q2| =
+    // 1 + (|q1|^2 - |q2|^2)/2 + O(u^2) (unit inputs are only unit to ~u, which would
+    // otherwise pass to the result in full)
+    double a1[4], a2[4];
+    detail::to_array(q1, a1);
+    detail::to_array(q2, a2);
+    const DD n1 = dd_sum_squares<4>(a1), n2 = dd_sum_squares<4>(a2);
+    const double c = 0.5 * ((n1.hi - n2.hi) + (n1.lo - n2.lo));
+    return compose_exp_scaled(end, e1.hi, e1.lo, d, std::fabs(c) < 0x1p-20 ? c : 0.0);
+}
+// The same with d as a double (its rounding then weighs as above).
+inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3& d) {
+    return slerp_given(q1, q2, eta, Vec3DD{d, Vec3::Zero()});
 }
 
 // Eq. 35: q(eta) = q1 (+) eta (q2 (-) q1), the shortest geodesic, extrapolated for eta outside
@@ -140,7 +282,7 @@ inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3& 
 // At exactly 180 degrees (q1 . q2 = 0) the geodesic is the one of boxminus's sign rule.
 inline Quat slerp(const Quat& q1, const Quat& q2, double eta) {
     if (eta == 0.0) return q1;
-    return slerp_given(q1, q2, eta, boxminus(q2, q1));
+    return slerp_given(q1, q2, eta, boxminus_dd(q2, q1));
 }
 
 }  // namespace quatcalc

@@ -23,12 +23,7 @@
 
 #define NREG 10
 #define PER_REGIME 3000
-#define BOUND 2.0 /* units of u: the issue's bound */
-/* KNOWN GAP: boxminus (columns 3) and slerp (4) reach up to ~2.3 u in the mid-angle regimes
- * (two roundings: logmap's own and, for slerp, Exp's and the product's, each ~1 u normwise at
- * worst); the issue asks 2 u. Until that is closed they are held to GAP_BOUND, and the table
- * marks every entry above 2 u with '*'. */
-#define GAP_BOUND 2.5
+#define BOUND 2.0 /* units of u: the issue's bound, for every column */
 
 static const double LO[NREG] = {1e-300, 1e-100, 1e-20, 1e-9, 1e-5, 1e-2, 0.5, 2.0, 0, 0};
 static const double HI[NREG] = {1e-100, 1e-20, 1e-9, 1e-5, 1e-2, 0.5, 2.0, 0, 0, 0};
@@ -126,12 +121,10 @@ START_TEST(test_accuracy_table) {
         printf("%-20s", NAMES[k]);
         for (c = 0; c < 5; ++c) {
             printf(" %7.2f%s", worst[k][c], worst[k][c] > BOUND ? "*" : " ");
-            if (worst[k][c] > (c >= 3 ? GAP_BOUND : BOUND)) ++fails;
+            if (worst[k][c] > BOUND) ++fails;
         }
         printf("\n");
     }
-    fflush(stdout);
-    printf("(* above %.0f u; boxminus and slerp are held to %.1f u, see KNOWN GAP)\n", BOUND, GAP_BOUND);
     fflush(stdout);
     ck_assert_msg(fails == 0, "%d entries of the table exceed their bound", fails);
 }
