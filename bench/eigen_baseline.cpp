@@ -1,0 +1,46 @@
+// Eigen baselines (compiled -O3 -march=native): what a C++ user writes with Eigen::Quaterniond.
+#include <Eigen/Geometry>
+
+#include "baseline.hpp"
+
+namespace qcbench {
+using Q = Eigen::Quaterniond;
+using V = Eigen::Vector3d;
+using QMap = Eigen::Map<const Q>;
+using V3Map = Eigen::Map<const V>;
+
+void eigen_compose(const double* a, const double* b, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        Eigen::Map<Q>(out + 4 * i) = QMap(a + 4 * i) * QMap(b + 4 * i);
+}
+void eigen_rotate(const double* q, const double* v, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        Eigen::Map<V>(out + 3 * i) = QMap(q + 4 * i) * V3Map(v + 3 * i);
+}
+void eigen_expmap(const double* v, double* q, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const V w = V3Map(v + 3 * i);
+        const double t = w.norm();
+        Eigen::Map<Q>(q + 4 * i) =
+            t > 0.0 ? Q(Eigen::AngleAxisd(t, w / t)) : Q::Identity();
+    }
+}
+void eigen_logmap(const double* q, double* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::AngleAxisd aa(QMap(q + 4 * i));
+        Eigen::Map<V>(v + 3 * i) = aa.angle() * aa.axis();
+    }
+}
+void eigen_slerp(const double* a, const double* b, const double* eta, double* out,
+                 std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        Eigen::Map<Q>(out + 4 * i) = QMap(a + 4 * i).slerp(eta[i], QMap(b + 4 * i));
+}
+void eigen_to_matrix(const double* q, double* R, std::size_t n) {
+    using M = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+    for (std::size_t i = 0; i < n; ++i) Eigen::Map<M>(R + 9 * i) = QMap(q + 4 * i).toRotationMatrix();
+}
+void stream_copy(const double* src, double* dst, std::size_t m) {
+    for (std::size_t i = 0; i < m; ++i) dst[i] = src[i];
+}
+}  // namespace qcbench

@@ -1,0 +1,55 @@
+// The batch kernel table: one per code path (portable, AVX2, AVX-512), chosen at run time by
+// dispatch.cpp. A kernel handles whole blocks of `width` elements starting at element i while
+// every element of the block is valid, and returns the index of the first element it did not
+// store (a block holding a bad element, or the tail shorter than a block); the caller then runs
+// the scalar core on those elements and calls the kernel again. A null kernel means "all
+// scalar". Kernels perform the scalar core's IEEE operations in the same order (no FMA), so
+// their results are bitwise those of the core.
+#pragma once
+
+#include <cstddef>
+
+namespace quatcalc {
+namespace batch {
+
+// (i, n, a, b, out) -> first index not stored. a, b are n x 4 / n x 3 arrays, or a single
+// element for the broadcast forms.
+using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
+                               double* out);
+
+struct Kernels {
+    const char* name;
+    std::size_t width;     // elements per block
+    Kernel compose_nn;     // out_i = a_i b_i
+    Kernel compose_1n;     // out_i = a b_i
+    Kernel compose_n1;     // out_i = a_i b
+    Kernel between_nn;     // out_i = a_i^* b_i, a_i and b_i unit
+    Kernel rotate_nn;      // out_i = R(a_i) b_i
+    Kernel rotate_1n;      // out_i = R(a) b_i
+    Kernel rotinv_nn;      // out_i = R(a_i)^T b_i
+    Kernel rotinv_1n;      // out_i = R(a)^T b_i
+    Kernel to_matrix_n;    // out_i = R(a_i) (n x 9), b unused
+    Kernel inverse_n;      // out_i = a_i^-1, b unused
+    Kernel normalize_n;    // out_i = a_i / |a_i|, b unused
+};
+
+// The active table (never null). Thread-safe; the first call makes the automatic choice.
+const Kernels& active();
+// Selects by name ("portable", "avx2", "avx512", "auto"); returns false for an unknown name or
+// a path this CPU or build lacks (active table unchanged).
+bool select(const char* name, bool* unknown);
+// Whether a named path can run here; false with *unknown = true for an unknown name.
+bool supported(const char* name, bool* unknown);
+
+#if defined(__x86_64__) || defined(_M_X64)
+extern const Kernels kAvx2;    // kernels_avx2.cpp
+extern const Kernels kAvx512;  // kernels_avx512.cpp
+#endif
+
+// Bound of the unit-norm check (guard.hpp's kUnitTolerance), repeated here so that the SIMD
+// translation units need no core or Eigen header (they are compiled for other ISAs and must
+// not instantiate shared inline functions: the linker could pick their ISA-specific copy).
+constexpr double kUnitTol = 1e-5;
+
+}  // namespace batch
+}  // namespace quatcalc

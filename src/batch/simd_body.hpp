@@ -1,0 +1,306 @@
+// SIMD bodies of the batch kernels, written once over an ISA traits class I (I::V a vector of
+// I::W doubles with GCC vector-extension arithmetic, I::M a lane mask). Included only by
+// kernels_avx2.cpp and kernels_avx512.cpp, inside an anonymous namespace, so every function
+// has internal linkage (no inline function is shared with the baseline-ISA core).
+//
+// Bitwise equality with the scalar core. The core evaluates compose (algebra.hpp, eq. 3),
+// between (circle.hpp, eq. 57) and rotate (so3.hpp, eq. 16-17) with error-free transformations:
+// Dekker products (Veltkamp split, no FMA) and two-sums, accumulated in a fixed order. Here the
+// same sums are formed in the same order; only the exact product a b = p + e is obtained with
+// one FMA (e = fma(a, b, -p)) instead of Dekker's splitting. Both give the exact e whenever
+// Dekker's partial products neither overflow nor underflow, so the results are bitwise equal;
+// blocks with a component outside [2^-400, 2^400] (other than 0) are left to the scalar core,
+// which keeps its own handling of those ranges. Everything else is a plain IEEE operation in the
+// core's order (the library is built with -ffp-contract=off: no contraction).
+// tests/batch checks the bitwise equality on every path; if the core's algorithm changes, these
+// bodies must follow (the test fails until they do).
+//
+// Checks are done on the results and ranges: any NaN/inf input component reaches a result or
+// a range test, so a block whose results are all finite, whose operands are in range and whose
+// rotations pass the unit test is valid; otherwise the caller redoes the block with the scalar
+// path, which produces the exact status.
+
+template <class I>
+struct Ops {
+    using V = typename I::V;
+    using M = typename I::M;
+    struct D {
+        V hi, lo;
+    };
+    // p + e = a b exactly (numerics.hpp two_prod, via FMA).
+    static D two_prod(V a, V b) {
+        const V p = a * b;
+        return {p, I::fms(a, b, p)};
+    }
+    // numerics.hpp two_sum / fast_two_sum / dd_add / dd_div, operation for operation.
+    static D two_sum(V a, V b) {
+        const V s = a + b;
+        const V bb = s - a;
+        return {s, (a - (s - bb)) + (b - bb)};
+    }
+    static D fast_two_sum(V a, V b) {
+        const V s = a + b;
+        return {s, b - (s - a)};
+    }
+    static D dd_add(D x, D y) {
+        const D s = two_sum(x.hi, y.hi);
+        return fast_two_sum(s.hi, (s.lo + x.lo) + y.lo);
+    }
+    static D neg(D a) { return {-a.hi, -a.lo}; }
+    static D dd_div(D x, D y) {
+        const V q = x.hi / y.hi;
+        const D p = two_prod(q, y.hi);
+        const V r = ((((x.hi - p.hi) - p.lo) + x.lo) - q * y.lo) / y.hi;
+        return fast_two_sum(q, r);
+    }
+    // A component is in the exact-product range: 0, or 2^-400 <= |x| < 2^400.
+    static M in_range(V x) { return I::range(x, 0x1p-400, 0x1p400); }
+    static M in_range4(V a, V b, V c, V d) {
+        return I::mand(I::mand(in_range(a), in_range(b)), I::mand(in_range(c), in_range(d)));
+    }
+    // | |q| - 1 | <= tolerance with |q| summed as scaled_norm<4> does in its direct range
+    // (w, x, y, z order); outside that range |q| is far from 1 either way.
+    static M unit_ok(V w, V x, V y, V z) {
+        const V n = I::sqrt(((w * w + x * x) + y * y) + z * z);
+        return I::abs_le(n - I::set1(1.0), I::set1(quatcalc::batch::kUnitTol));
+    }
+    // | |q| - 1 | <= 4 DBL_EPSILON: unit to rounding (the bound of so3_calculus_api.cpp).
+    static M unit_exact(V w, V x, V y, V z) {
+        const V n = I::sqrt(((w * w + x * x) + y * y) + z * z);
+        return I::abs_le(n - I::set1(1.0), I::set1(4.0 * 0x1p-52));
+    }
+};
+
+// algebra.hpp compose(): each component a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3
+// accumulated as there (two_sum chain, errors summed in order), rounded once.
+template <class I>
+inline typename I::V compose_dot4(typename I::V a0, typename I::V b0, typename I::V a1,
+                                  typename I::V b1, typename I::V a2, typename I::V b2,
+                                  typename I::V a3, typename I::V b3) {
+    using O = Ops<I>;
+    using V = typename I::V;
+    // a1..a3 carry the sign s1..s3 already (negation is exact, so s * (a b) = (s a) b).
+    const typename O::D t0 = O::two_prod(a0, b0), t1 = O::two_prod(a1, b1);
+    const typename O::D t2 = O::two_prod(a2, b2), t3 = O::two_prod(a3, b3);
+    typename O::D s = O::two_sum(t0.hi, t1.hi);
+    V e = (s.lo + t0.lo) + t1.lo;
+    s = O::two_sum(s.hi, t2.hi);
+    e = e + (s.lo + t2.lo);
+    s = O::two_sum(s.hi, t3.hi);
+    e = e + (s.lo + t3.lo);
+    return s.hi + e;
+}
+
+// circle.hpp detail::dot4 (Ogita-Rump-Oishi Dot2 in that order), used by between().
+template <class I>
+inline typename I::V circle_dot4(typename I::V a0, typename I::V b0, typename I::V a1,
+                                 typename I::V b1, typename I::V a2, typename I::V b2,
+                                 typename I::V a3, typename I::V b3) {
+    using O = Ops<I>;
+    using V = typename I::V;
+    typename O::D t = O::two_prod(a0, b0);
+    V s = t.hi, e = t.lo;
+    typename O::D p = O::two_prod(a1, b1);
+    typename O::D r = O::two_sum(s, p.hi);
+    s = r.hi;
+    e = e + (p.lo + r.lo);
+    p = O::two_prod(a2, b2);
+    r = O::two_sum(s, p.hi);
+    s = r.hi;
+    e = e + (p.lo + r.lo);
+    p = O::two_prod(a3, b3);
+    r = O::two_sum(s, p.hi);
+    s = r.hi;
+    e = e + (p.lo + r.lo);
+    return s + e;
+}
+
+// Eq. 3: out = q p (BQ / BP: q / p is one broadcast element). BETWEEN: out = q^* p for unit q,
+// p (eq. 57), with circle.hpp's summation.
+template <class I, bool BQ, bool BP, bool BETWEEN>
+std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const double* p,
+                           double* out) {
+    using O = Ops<I>;
+    using V = typename I::V;
+    constexpr std::size_t W = I::W;
+    V qw, qx, qy, qz, pw, px, py, pz;
+    if (BQ) I::bcast4(q, qw, qx, qy, qz);
+    if (BP) I::bcast4(p, pw, px, py, pz);
+    for (; i + W <= n; i += W) {
+        if (!BQ) I::load4(q + 4 * i, qw, qx, qy, qz);
+        if (!BP) I::load4(p + 4 * i, pw, px, py, pz);
+        V ow, ox, oy, oz;
+        typename I::M ok = I::mand(O::in_range4(qw, qx, qy, qz), O::in_range4(pw, px, py, pz));
+        if (BETWEEN) {
+            const V a0 = qw, a1 = -qx, a2 = -qy, a3 = -qz;  // conjugate(q1)
+            ow = circle_dot4<I>(a0, pw, -a1, px, -a2, py, -a3, pz);
+            ox = circle_dot4<I>(a0, px, pw, a1, a2, pz, -a3, py);
+            oy = circle_dot4<I>(a0, py, pw, a2, a3, px, -a1, pz);
+            oz = circle_dot4<I>(a0, pz, pw, a3, a1, py, -a2, px);
+            // qc_between uses q as is only when | |q| - 1 | <= 4 DBL_EPSILON (else q/|q|)
+            ok = I::mand(ok, I::mand(O::unit_exact(qw, qx, qy, qz), O::unit_exact(pw, px, py, pz)));
+        } else {
+            ow = compose_dot4<I>(qw, pw, -qx, px, -qy, py, -qz, pz);
+            ox = compose_dot4<I>(qw, px, qx, pw, qy, pz, -qz, py);
+            oy = compose_dot4<I>(qw, py, qy, pw, qz, px, -qx, pz);
+            oz = compose_dot4<I>(qw, pz, qz, pw, qx, py, -qy, px);
+        }
+        ok = I::mand(ok, I::finite4(ow, ox, oy, oz));
+        if (!I::all(ok)) return i;
+        I::store4(out + 4 * i, ow, ox, oy, oz);
+    }
+    return i;
+}
+
+// Eq. 16 as so3.hpp's to_matrix_dd(): R = hi + lo, entries N/|q|^2 in double-double (the
+// 10 products exact, N summed in double-double, divided by |q|^2 as a double-double).
+template <class I>
+inline void matrix_dd(typename I::V w, typename I::V x, typename I::V y, typename I::V z,
+                      typename Ops<I>::D R[9]) {
+    using O = Ops<I>;
+    using D = typename O::D;
+    const D ww = O::two_prod(w, w), xx = O::two_prod(x, x);
+    const D yy = O::two_prod(y, y), zz = O::two_prod(z, z);
+    const D xy = O::two_prod(x, y), xz = O::two_prod(x, z);
+    const D yz = O::two_prod(y, z), wx = O::two_prod(w, x);
+    const D wy = O::two_prod(w, y), wz = O::two_prod(w, z);
+    const D n2 = O::dd_add(O::dd_add(ww, xx), O::dd_add(yy, zz));
+    const D inv = O::dd_div(D{I::set1(1.0), I::set1(0.0)}, n2);
+    const D inv2{I::set1(2.0) * inv.hi, I::set1(2.0) * inv.lo};
+    auto entry = [](const D& num, const D& f) {
+        D p = O::two_prod(num.hi, f.hi);
+        return O::fast_two_sum(p.hi, p.lo + (num.hi * f.lo + num.lo * f.hi));
+    };
+    const D wwxx = O::dd_add(ww, xx), yyzz = O::dd_add(yy, zz);
+    const D wwyy = O::dd_add(ww, yy), xxzz = O::dd_add(xx, zz);
+    const D wwzz = O::dd_add(ww, zz), xxyy = O::dd_add(xx, yy);
+    R[0] = entry(O::dd_add(wwxx, O::neg(yyzz)), inv);
+    R[1] = entry(O::dd_add(xy, O::neg(wz)), inv2);
+    R[2] = entry(O::dd_add(xz, wy), inv2);
+    R[3] = entry(O::dd_add(xy, wz), inv2);
+    R[4] = entry(O::dd_add(wwyy, O::neg(xxzz)), inv);
+    R[5] = entry(O::dd_add(yz, O::neg(wx)), inv2);
+    R[6] = entry(O::dd_add(xz, O::neg(wy)), inv2);
+    R[7] = entry(O::dd_add(yz, wx), inv2);
+    R[8] = entry(O::dd_add(wwzz, O::neg(xxyy)), inv);
+}
+
+// Eq. 17 as so3.hpp's rotate(): R from matrix_dd, then each component a compensated 3-term
+// dot product of hi's row with v plus lo's row times v. INV: rotate by the conjugate
+// (rotate_inverse).
+template <class I, bool BQ, bool INV>
+std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const double* v,
+                          double* out) {
+    using O = Ops<I>;
+    using V = typename I::V;
+    using D = typename O::D;
+    using M = typename I::M;
+    constexpr std::size_t W = I::W;
+    V qw, qx, qy, qz;
+    if (BQ) I::bcast4(q, qw, qx, qy, qz);
+    for (; i + W <= n; i += W) {
+        V vx, vy, vz;
+        if (!BQ) I::load4(q + 4 * i, qw, qx, qy, qz);
+        I::load3(v + 3 * i, vx, vy, vz);
+        const V w = qw;
+        const V x = INV ? -qx : qx, y = INV ? -qy : qy, z = INV ? -qz : qz;
+        D R[9];
+        matrix_dd<I>(w, x, y, z, R);
+        M ok = I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z));
+        // v = 0 (exact zero result) and |v| outside (2^-400, 2^400) (power-of-two scaling) are
+        // the scalar core's cases: max |v_i| must be in range and non-zero.
+        const V m = I::vmax(I::vmax(I::abs(vx), I::abs(vy)), I::abs(vz));
+        ok = I::mand(ok, I::range(m, 0x1p-399, 0x1p399));
+        ok = I::mand(ok, I::nonzero(m));
+        ok = I::mand(ok, I::mand(O::in_range(vx), I::mand(O::in_range(vy), O::in_range(vz))));
+        V o[3];
+        for (int r = 0; r < 3; ++r) {
+            ok = I::mand(ok, I::mand(O::in_range(R[3 * r].hi),
+                                     I::mand(O::in_range(R[3 * r + 1].hi), O::in_range(R[3 * r + 2].hi))));
+            D s = O::two_prod(R[3 * r].hi, vx);
+            s = O::dd_add(s, O::two_prod(R[3 * r + 1].hi, vy));
+            s = O::dd_add(s, O::two_prod(R[3 * r + 2].hi, vz));
+            o[r] = s.hi + (s.lo + ((R[3 * r].lo * vx + R[3 * r + 1].lo * vy) + R[3 * r + 2].lo * vz));
+        }
+        ok = I::mand(ok, I::finite3(o[0], o[1], o[2]));
+        if (!I::all(ok)) return i;
+        I::store3(out + 3 * i, o[0], o[1], o[2]);
+    }
+    return i;
+}
+
+// Eq. 16: R = to_matrix(q), the hi part of matrix_dd. out: n x 9 row-major.
+template <class I>
+std::size_t to_matrix_kernel(std::size_t i, std::size_t n, const double* q, const double*,
+                             double* out) {
+    using O = Ops<I>;
+    using V = typename I::V;
+    constexpr std::size_t W = I::W;
+    for (; i + W <= n; i += W) {
+        V w, x, y, z;
+        I::load4(q + 4 * i, w, x, y, z);
+        typename O::D R[9];
+        matrix_dd<I>(w, x, y, z, R);
+        const typename I::M ok = I::mand(
+            I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z)),
+            I::mand(I::finite3(R[0].hi, R[1].hi, R[2].hi),
+                    I::mand(I::finite3(R[3].hi, R[4].hi, R[5].hi), I::finite3(R[6].hi, R[7].hi, R[8].hi))));
+        if (!I::all(ok)) return i;
+        alignas(64) double t[9][W];
+        for (int k = 0; k < 9; ++k) I::store(t[k], R[k].hi);
+        double* o = out + 9 * i;
+        for (std::size_t l = 0; l < W; ++l)
+            for (int k = 0; k < 9; ++k) o[9 * l + k] = t[k][l];
+    }
+    return i;
+}
+
+// algebra.hpp inverse() (eq. 4: (q / |q|)^* / |q|) and normalized() (q / |q|), with |q| from
+// scaled_norm<4>'s direct branch (max |q_i| in (2^-450, 2^450); other blocks go scalar).
+template <class I, bool INV>
+std::size_t norm_kernel(std::size_t i, std::size_t n, const double* q, const double*,
+                        double* out) {
+    using V = typename I::V;
+    constexpr std::size_t W = I::W;
+    for (; i + W <= n; i += W) {
+        V w, x, y, z;
+        I::load4(q + 4 * i, w, x, y, z);
+        const V m = I::vmax(I::vmax(I::abs(w), I::abs(x)), I::vmax(I::abs(y), I::abs(z)));
+        const V nq = I::sqrt(((w * w + x * x) + y * y) + z * z);
+        V ow, ox, oy, oz;
+        if (INV) {
+            const V r = I::set1(1.0) / nq;
+            ow = (w * r) * r;
+            ox = (-(x * r)) * r;
+            oy = (-(y * r)) * r;
+            oz = (-(z * r)) * r;
+        } else {
+            ow = w / nq;
+            ox = x / nq;
+            oy = y / nq;
+            oz = z / nq;
+        }
+        const typename I::M ok = I::mand(I::mand(I::range(m, 0x1p-449, 0x1p449), I::nonzero(m)),
+                                         I::finite4(ow, ox, oy, oz));
+        if (!I::all(ok)) return i;
+        I::store4(out + 4 * i, ow, ox, oy, oz);
+    }
+    return i;
+}
+
+template <class I>
+constexpr quatcalc::batch::Kernels make_table(const char* name) {
+    return quatcalc::batch::Kernels{name,
+                                    I::W,
+                                    compose_kernel<I, false, false, false>,
+                                    compose_kernel<I, true, false, false>,
+                                    compose_kernel<I, false, true, false>,
+                                    compose_kernel<I, false, false, true>,
+                                    rotate_kernel<I, false, false>,
+                                    rotate_kernel<I, true, false>,
+                                    rotate_kernel<I, false, true>,
+                                    rotate_kernel<I, true, true>,
+                                    to_matrix_kernel<I>,
+                                    norm_kernel<I, true>,
+                                    norm_kernel<I, false>};
+}
