@@ -70,6 +70,12 @@ inline Quat normalized(const Quat& q) {
         n = norm(r);
         return Quat(r.w / n, r.v / n);
     }
+    if (n < 0x1p-500) {
+        // a tiny |q| is rounded (subnormal) or close to it: rescale exactly first
+        const Quat r = q * 0x1p600;
+        n = norm(r);
+        return Quat(r.w / n, r.v / n);
+    }
     return Quat(q.w / n, q.v / n);
 }
 

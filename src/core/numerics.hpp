@@ -56,6 +56,21 @@ inline double scaled_norm(const double* x) {
 }
 
 inline double norm(const Vec3& v) { return scaled_norm<3>(v.data()); }
+
+// v/|v| for any finite non-zero v. A norm that is subnormal (or near it) has lost bits, so
+// v is first scaled by an exact power of two; above DBL_MAX likewise downwards.
+inline Vec3 unit_vector(const Vec3& v) {
+    const double n = norm(v);
+    if (n < 0x1p-500) {
+        const Vec3 r = v * 0x1p600;
+        return r / norm(r);
+    }
+    if (!std::isfinite(n)) {
+        const Vec3 r = v * 0x1p-600;
+        return r / norm(r);
+    }
+    return v / n;
+}
 inline double norm(const Quat& q) {
     const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     return scaled_norm<4>(c);

@@ -112,7 +112,7 @@ inline Vec3 logmap(const Quat& q_in) {
 // Eq. 15: rotation by angle about axis (any non-zero length).
 inline Quat from_axis_angle(const Vec3& axis, double angle) {
     const double h = 0.5 * angle;
-    return Quat(std::cos(h), (axis / norm(axis)) * std::sin(h));
+    return Quat(std::cos(h), unit_vector(axis) * std::sin(h));
 }
 
 // Inverse of eq. 15 on the shortest branch: angle in [0, pi], unit axis ([1, 0, 0] at the
@@ -120,7 +120,7 @@ inline Quat from_axis_angle(const Vec3& axis, double angle) {
 inline void to_axis_angle(const Quat& q_in, Vec3& axis, double& angle) {
     const Quat q = canonical(q_in);
     const double nv = norm(q.v);
-    axis = nv == 0.0 ? Vec3(1.0, 0.0, 0.0) : Vec3(q.v / nv);
+    axis = nv == 0.0 ? Vec3(1.0, 0.0, 0.0) : unit_vector(q.v);
     angle = 2.0 * std::atan2(nv, q.w);
 }
 

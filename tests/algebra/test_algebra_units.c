@@ -410,6 +410,24 @@ START_TEST(test_conjugate_inverse_norm_normalize) {
 END_TEST
 
 /* components near DBL_MAX: |q| overflows, but normalize and log are representable */
+/* Found by fuzzing: a norm that overflows or is subnormal must not leak into the result.
+ * The expected unit results are exact by symmetry (equal components). */
+START_TEST(test_extreme_magnitudes_stay_unit) {
+    const double big[4] = {DBL_MAX, DBL_MAX, 0, 0}, tiny[4] = {5e-324, 5e-324, 0, 0};
+    const double axis_big[3] = {DBL_MAX, DBL_MAX, 0}, axis_tiny[3] = {5e-324, 5e-324, 5e-324};
+    const double h = 0.70710678118654752440, t = 0.57735026918962576451;
+    double out[4];
+    ck_assert_int_eq(qc_normalize(big, out), QC_OK);
+    ck_assert(fabs(out[0] - h) <= 2 * TK_U && fabs(out[1] - h) <= 2 * TK_U && out[2] == 0);
+    ck_assert_int_eq(qc_normalize(tiny, out), QC_OK);
+    ck_assert(fabs(out[0] - h) <= 2 * TK_U && fabs(out[1] - h) <= 2 * TK_U && out[2] == 0);
+    ck_assert_int_eq(qc_from_axis_angle(axis_big, 1.0, out), QC_OK);
+    ck_assert(fabs(out[1] - h * sin(0.5)) <= 4 * TK_U && out[3] == 0);
+    ck_assert_int_eq(qc_from_axis_angle(axis_tiny, 1.0, out), QC_OK);
+    ck_assert(fabs(out[1] - t * sin(0.5)) <= 4 * TK_U && fabs(out[3] - t * sin(0.5)) <= 4 * TK_U);
+}
+END_TEST
+
 START_TEST(test_huge_normalize_log) {
     const double q[4] = {DBL_MAX, DBL_MAX, 0, 0};
     double out[4];
@@ -761,6 +779,7 @@ int main(void) {
     tcase_add_test(tv, test_conjugate_inverse_norm_normalize);
     tcase_add_test(tv, test_dot);
     tcase_add_test(tv, test_huge_normalize_log);
+    tcase_add_test(tv, test_extreme_magnitudes_stay_unit);
     tcase_add_test(tv, test_log_exp_pow_real_quaternions);
     tcase_add_test(tv, test_general_vs_reference);
     tcase_add_test(tv, test_expmap_logmap_values);
