@@ -19,6 +19,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 99)
 
+# Sanitizers for the library and everything built with it (scripts/ci-asan.sh, ci-tsan.sh):
+# -DQC_SANITIZE=address,undefined or thread. Any finding aborts (no recovery).
+set(QC_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(QC_SANITIZE)
+  add_compile_options(-fsanitize=${QC_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${QC_SANITIZE})
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -85,6 +93,14 @@ if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
   set(QC_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
 else()
   set(QC_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+# Relocatable .pc: prefix found from the file's own place, so `cmake --install --prefix X` works.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(QC_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH QC_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+  string(REGEX REPLACE "/$" "" QC_PC_UP "${QC_PC_UP}")
+  set(QC_PC_PREFIX "\${pcfiledir}/${QC_PC_UP}")
 endif()
 configure_file(quatcalc.pc.in ${PROJECT_BINARY_DIR}/quatcalc.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/quatcalc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,34 @@
+# Packaging and ABI tests: exported names, header rules, C89/C++ compile, installed consumers.
+find_program(QC_PYTHON3 NAMES python3 REQUIRED)
+
+# nm -D of the library = the header's functions = the version script's names.
+add_test(NAME abi_exported_names
+  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/abi/names.py check $<TARGET_FILE:quatcalc>)
+# Rules of the header a compiler does not check (no function-like macros, allowed types, ...).
+add_test(NAME abi_header_lint
+  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/qcheader.py lint ${PROJECT_SOURCE_DIR}/include/quatcalc.h)
+
+# The header compiles as strict C89 and as C++98 / C++17, warnings as errors.
+set(_hdr ${CMAKE_CURRENT_SOURCE_DIR}/header_compile.c)
+set(_warn -Wall -Wextra -Werror -pedantic-errors)
+add_test(NAME abi_header_c89 COMMAND ${CMAKE_C_COMPILER} -std=c89 ${_warn} -Wstrict-prototypes
+  -Wmissing-prototypes -Wdeclaration-after-statement -fsyntax-only -I${PROJECT_SOURCE_DIR}/include ${_hdr})
+add_test(NAME abi_header_c99 COMMAND ${CMAKE_C_COMPILER} -std=c99 ${_warn} -fsyntax-only
+  -I${PROJECT_SOURCE_DIR}/include ${_hdr})
+foreach(std c++98 c++17)
+  string(REPLACE "+" "x" _n ${std})
+  add_test(NAME abi_header_${_n} COMMAND ${CMAKE_CXX_COMPILER} -x c++ -std=${std} ${_warn} -Wold-style-cast
+    -fsyntax-only -I${PROJECT_SOURCE_DIR}/include ${_hdr})
+endforeach()
+
+# Install into a temporary prefix, then build and run three consumers against it.
+set(_consumer_flags)
+if(QC_SANITIZE)
+  set(_consumer_flags -fsanitize=${QC_SANITIZE})
+endif()
+add_test(NAME abi_consumers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          $<TARGET_SONAME_FILE_NAME:quatcalc> ${CMAKE_C_COMPILER} ${_consumer_flags})
+set_tests_properties(abi_exported_names abi_header_lint abi_header_c89 abi_header_c99
+  abi_header_cxx98 abi_header_cxx17 abi_consumers PROPERTIES LABELS "abi")
+set_tests_properties(abi_consumers PROPERTIES TIMEOUT 120)
