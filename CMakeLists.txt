@@ -42,14 +42,17 @@ file(GLOB QC_SOURCES CONFIGURE_DEPENDS
 
 # SIMD kernels are compiled per file for their instruction set and chosen at run time; the
 # rest of the library targets baseline x86-64 (no -march=native), so the binary runs anywhere.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  foreach(src IN LISTS QC_SOURCES)
+function(qc_set_isa_flags)
+  foreach(src IN LISTS ARGN)
     if(src MATCHES "_avx2\\.cpp$")
       set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
     elseif(src MATCHES "_avx512\\.cpp$")
       set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
     endif()
   endforeach()
+endfunction()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  qc_set_isa_flags(${QC_SOURCES})
 else()
   list(FILTER QC_SOURCES EXCLUDE REGEX "_avx(2|512)\\.cpp$")
 endif()

@@ -4,14 +4,7 @@
 #  - -DQC_FUZZ=ON with clang: libFuzzer binaries (scripts/ci-fuzz.sh), linked with a static,
 #    instrumented copy of the library (-fsanitize=fuzzer-no-link,address,undefined).
 option(QC_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
-find_program(QC_PYTHON3 NAMES python3 REQUIRED)
-set(_tbl ${CMAKE_CURRENT_BINARY_DIR}/qa_table.c)
-add_custom_command(OUTPUT ${_tbl}
-  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen_api_table.py
-          ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt ${_tbl}
-  DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt
-          ${PROJECT_SOURCE_DIR}/scripts/gen_api_table.py ${PROJECT_SOURCE_DIR}/scripts/qcheader.py
-  COMMENT "Generating the API table from quatcalc.h" VERBATIM)
+qc_api_table(_tbl)
 set(QC_FUZZ_HARNESSES scalar batch trajectory)
 
 foreach(h IN LISTS QC_FUZZ_HARNESSES)
@@ -34,13 +27,7 @@ if(QC_FUZZ)
   target_link_libraries(quatcalc_fuzzlib PRIVATE Eigen3::Eigen)
   target_compile_definitions(quatcalc_fuzzlib PRIVATE QC_BUILDING_LIBRARY EIGEN_NO_DEBUG EIGEN_MPL2_ONLY)
   target_compile_options(quatcalc_fuzzlib PRIVATE -fno-math-errno -ffp-contract=off ${_san})
-  foreach(src IN LISTS QC_SOURCES)
-    if(src MATCHES "_avx2\\.cpp$")
-      set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-    elseif(src MATCHES "_avx512\\.cpp$")
-      set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
-    endif()
-  endforeach()
+  qc_set_isa_flags(${QC_SOURCES})
   foreach(h IN LISTS QC_FUZZ_HARNESSES)
     add_executable(fuzz_${h} fuzz_${h}.c ${_tbl})
     target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common ${CMAKE_CURRENT_SOURCE_DIR})
