@@ -1,0 +1,17 @@
+# Doxygen HTML of the C API from the header's comments (docs/doxygen_filter.py turns the
+# header's plain /* */ comments into doc comments). Undocumented API fails the build
+# (FAIL_ON_WARNINGS). Target: cmake --build <dir> --target docs -> <dir>/docs/html/index.html
+find_package(Doxygen QUIET)
+find_program(QC_DOCS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DOXYGEN_FOUND AND QC_DOCS_PYTHON)
+  set(QC_DOXY_FILTER "${QC_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doxygen_filter.py")
+  configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "Doxygen HTML of include/quatcalc.h -> ${CMAKE_CURRENT_BINARY_DIR}/html"
+    VERBATIM)
+  set(QC_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile PARENT_SCOPE)
+else()
+  message(STATUS "quatcalc: doxygen not found, no 'docs' target")
+endif()

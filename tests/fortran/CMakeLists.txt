@@ -1,0 +1,43 @@
+# Fortran binding tests: one program per area (values derived by hand or from identities, error
+# statuses) and a sweep generated from the header (every wrapper's error path). Each prints
+# "<area>: N passed, N failed".
+if(NOT QC_HAVE_FORTRAN OR NOT TARGET quatcalc_fortran)
+  return()
+endif()
+find_program(QC_FSWEEP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_library(qc_fortran_checks STATIC checks.f90)
+set_target_properties(qc_fortran_checks PROPERTIES
+  Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod)
+target_include_directories(qc_fortran_checks PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/mod)
+
+set(QC_F_TESTS)
+file(GLOB QC_F_AREA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.f90)
+list(APPEND QC_F_TESTS ${QC_F_AREA_TESTS})
+if(QC_FSWEEP_PYTHON)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
+    COMMAND ${QC_FSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gen_sweep.py
+            ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_sweep.py ${PROJECT_SOURCE_DIR}/include/quatcalc.h
+            ${PROJECT_SOURCE_DIR}/bindings/tools/genbindings.py
+            ${PROJECT_SOURCE_DIR}/bindings/tools/qcapi.py
+    COMMENT "Fortran NaN sweep over every wrapper")
+  list(APPEND QC_F_TESTS ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90)
+endif()
+foreach(src IN LISTS QC_F_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "^test_" "fortran_" tname ${name})
+  add_executable(${tname} ${src})
+  set_target_properties(${tname} PROPERTIES
+    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_${tname})
+  target_link_libraries(${tname} PRIVATE quatcalc_fortran qc_fortran_checks)
+  add_test(NAME ${tname} COMMAND ${tname})
+  set_tests_properties(${tname} PROPERTIES LABELS fortran TIMEOUT 60)
+endforeach()
+
+# The Fortran versions of the examples run (smoke tests)
+foreach(ex demo calculus_jacobians time_integration)
+  if(TARGET ${ex}_f)
+    add_test(NAME fortran_example_${ex} COMMAND ${ex}_f)
+    set_tests_properties(fortran_example_${ex} PROPERTIES LABELS "fortran;examples" TIMEOUT 60)
+  endif()
+endforeach()
