@@ -26,4 +26,5 @@ program demo
   call qc_logmap([0.5d0, 0d0, 0d0, 0d0], v, stat=s, errmsg=msg)
   print '(a, i0)', 'qc_logmap([0.5, 0, 0, 0]) -> status ', s
   print '(a, a)', '  message: ', msg
+  if (allocated(msg)) deallocate(msg)   ! main-program allocatables are not freed at exit
 end program demo

@@ -172,6 +172,7 @@ def generate():
         L.append("  end block")
     if "qc_trajectory_destroy" in a.by_name:
         L.append("  call qc_trajectory_destroy(traj)")
+    L.append("  if (allocated(msg)) deallocate(msg)  ! main-program allocatables are not freed at exit")
     L.append("  call check_summary('fortran sweep')")
     L.append("end program test_sweep")
     return "\n".join(l for l in L if l != "") + "\n", count

@@ -143,5 +143,8 @@ program test_algebra
   call qc_batch_set_dispatch(name)
   call check(qc_batch_dispatch_name() == name, 'dispatch restored')
 
+  ! main-program allocatables are not freed at exit: free them, or LeakSanitizer reports them
+  if (allocated(msg)) deallocate(msg)
+  if (allocated(name)) deallocate(name)
   call check_summary('fortran algebra')
 end program test_algebra
