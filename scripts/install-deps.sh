@@ -9,7 +9,7 @@ profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
 case "$profile" in
   build) ;;
-  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev) ;;
+  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen) ;;
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
              abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
