@@ -3,7 +3,8 @@
 
 The single source of truth for tools that must follow the API as it grows: the exported-name
 check (abi/names.py), the bad-input sweep generator (tests/sweep/gen_sweep.py), the fuzz
-dispatch generator (tests/fuzz/gen_dispatch.py) and the concurrency test.
+dispatch generator (tests/fuzz/gen_dispatch.py), the concurrency test and the binding generator
+(bindings/tools/qcapi.py builds on read_all with its own Param/Function subclasses).
 
     python3 scripts/qcheader.py names [include/quatcalc.h]   one exported name per line
     python3 scripts/qcheader.py dump  [include/quatcalc.h]   name, section, errors, parameters
@@ -56,16 +57,31 @@ class Function:
         return "%s %s(%s)" % (self.ret, self.name, ", ".join(p.text for p in self.params))
 
 
-def read(path=DEFAULT_HEADER):
-    """All QC_API functions of the header, in order, with the doc comment just before each."""
+class Header:
+    """What read_all finds, in header order: the QC_API functions, the `#` lines (preprocessor
+    directives, e.g. constants) and the typedefs as (text without comments, doc comment)."""
+
+    def __init__(self):
+        self.functions, self.directives, self.typedefs = [], [], []
+
+
+def params_of(plist, param=Param):
+    """The parameters of a C parameter list ("void" or empty: none)."""
+    plist = plist.strip()
+    return [] if plist in ("", "void") else [param(p) for p in plist.split(",")]
+
+
+def read_all(path=DEFAULT_HEADER, param=Param, function=Function):
+    """The header's declarations, each with the doc comment just before it; param and function
+    are the classes built for parameters and functions (subclasses add tool-specific views)."""
     text = open(path, encoding="utf-8").read()
-    out = []
+    h = Header()
     section = "CORE"
     # tokens: comments (kept, for docs and section markers) and declarations
     last_doc = ""
     group = ""
     prev_doc = None  # a declaration right after another one shares its comment
-    tok = re.compile(r"/\*.*?\*/|QC_API\s+[^;{]*?\(.*?\)\s*;|#[^\n]*", re.S)
+    tok = re.compile(r"/\*.*?\*/|QC_API\s+[^;{]*?\(.*?\)\s*;|typedef[^;]*;|#[^\n]*", re.S)
     for m in tok.finditer(text):
         s = m.group(0)
         if s.startswith("/*"):
@@ -81,20 +97,32 @@ def read(path=DEFAULT_HEADER):
             prev_doc = None
             continue
         if s.startswith("#"):
+            h.directives.append(s)
             last_doc = ""
             prev_doc = None
             continue
-        d = re.match(r"QC_API\s+(.*?)\b(qc_\w+)\s*\((.*)\)\s*;$", " ".join(s.split()), re.S)
+        flat = " ".join(re.sub(r"/\*.*?\*/", " ", s, flags=re.S).split())
+        if s.startswith("typedef"):
+            h.typedefs.append((flat, last_doc))
+            last_doc = ""
+            prev_doc = None
+            continue
+        d = re.match(r"QC_API\s+(.*?)\b(qc_\w+)\s*\((.*)\)\s*;$", flat, re.S)
         if not d:
             raise ValueError("cannot parse declaration: %s" % s)
-        ret, name, plist = d.group(1).strip(), d.group(2), d.group(3).strip()
-        params = [] if plist in ("", "void") else [Param(p) for p in plist.split(",")]
+        ret, name = d.group(1).strip(), d.group(2)
         line = text.count("\n", 0, m.start()) + 1
         doc = last_doc or prev_doc or ""
-        out.append(Function(name, ret, params, section, doc, line, group))
+        h.functions.append(function(name, ret, params_of(d.group(3), param), section, doc, line,
+                                    group))
         prev_doc = doc
         last_doc = ""
-    return out
+    return h
+
+
+def read(path=DEFAULT_HEADER):
+    """All QC_API functions of the header, in order, with the doc comment just before each."""
+    return read_all(path).functions
 
 
 def opaque_types(path=DEFAULT_HEADER):

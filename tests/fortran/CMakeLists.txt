@@ -19,7 +19,7 @@ if(QC_FSWEEP_PYTHON)
             ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_sweep.py ${PROJECT_SOURCE_DIR}/include/quatcalc.h
             ${PROJECT_SOURCE_DIR}/bindings/tools/genbindings.py
-            ${PROJECT_SOURCE_DIR}/bindings/tools/qcapi.py
+            ${PROJECT_SOURCE_DIR}/bindings/tools/qcapi.py ${PROJECT_SOURCE_DIR}/scripts/qcheader.py
     COMMENT "Fortran NaN sweep over every wrapper")
   list(APPEND QC_F_TESTS ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90)
 endif()
