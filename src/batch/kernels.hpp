@@ -9,6 +9,8 @@
 
 #include <cstddef>
 
+#include "../core/tolerances.hpp"
+
 namespace quatcalc {
 namespace batch {
 
@@ -46,10 +48,9 @@ extern const Kernels kAvx2;    // kernels_avx2.cpp
 extern const Kernels kAvx512;  // kernels_avx512.cpp
 #endif
 
-// Bound of the unit-norm check (guard.hpp's kUnitTolerance), repeated here so that the SIMD
-// translation units need no core or Eigen header (they are compiled for other ISAs and must
-// not instantiate shared inline functions: the linker could pick their ISA-specific copy).
-constexpr double kUnitTol = 1e-5;
+// Bound of the unit-norm check: the core's (tolerances.hpp has no Eigen and no inline code the
+// ISA-specific translation units could instantiate).
+constexpr double kUnitTol = quatcalc::kUnitTolerance;
 
 }  // namespace batch
 }  // namespace quatcalc

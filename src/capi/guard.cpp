@@ -37,7 +37,7 @@ Args& Args::unit(const double* q, const char* name, Quat& out) {
     if (status != QC_OK) return *this;
     const Quat v = Quat::load(q);
     const double n = norm(v);
-    if (!(std::fabs(n - 1.0) <= kUnitTolerance)) {
+    if (!within_unit_tolerance(n)) {
         char b[160];
         status = fail(fn, QC_ERR_NOT_UNIT, "argument '%s' = %s has norm %.17g, not within %g of 1",
                       name, format_values(b, sizeof b, q, 4), n, kUnitTolerance);
@@ -161,7 +161,7 @@ QC_API const char* qc_status_string(qc_status code) {
 
 QC_API const char* qc_last_error_message(void) { return t_message; }
 
-QC_API double qc_unit_tolerance(void) { return kUnitTolerance; }
-QC_API double qc_rotation_matrix_tolerance(void) { return kRotationMatrixTolerance; }
+QC_API double qc_unit_tolerance(void) { return quatcalc::kUnitTolerance; }
+QC_API double qc_rotation_matrix_tolerance(void) { return quatcalc::kRotationMatrixTolerance; }
 
 }  // extern "C"

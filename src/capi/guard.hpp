@@ -8,6 +8,7 @@
 #include <new>
 
 #include "../core/numerics.hpp"
+#include "../core/tolerances.hpp"
 #include "../core/types.hpp"
 #include "quatcalc.h"
 
@@ -62,8 +63,6 @@ struct Args {
     [[gnu::cold]] void overflow();
 };
 
-constexpr double kUnitTolerance = 1e-5;
-constexpr double kRotationMatrixTolerance = 1e-5;
 
 // Runs body (a callable returning qc_status) and turns any escaping exception into a status.
 template <class F>

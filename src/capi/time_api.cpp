@@ -23,6 +23,24 @@ namespace {
 
 constexpr std::size_t kMaxAdaptiveSteps = 10000000;
 
+// Sample times: every t[i] finite; strictly increasing.
+Args& check_times_finite(Args& a, const double* t, std::size_t n) {
+    if (!a) return a;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(t[i]))
+            return a.fail_with(QC_ERR_NOT_FINITE, "argument 't' has t[%zu] = %.17g, not finite", i, t[i]);
+    return a;
+}
+Args& check_times_sorted(Args& a, const double* t, std::size_t n) {
+    if (!a) return a;
+    for (std::size_t i = 1; i < n; ++i)
+        if (!(t[i] > t[i - 1]))
+            return a.fail_with(QC_ERR_UNSORTED,
+                               "argument 't' is not strictly increasing: t[%zu] = %.17g, t[%zu] = %.17g", i - 1,
+                               t[i - 1], i, t[i]);
+    return a;
+}
+
 // Sample arrays: reserve first (so a huge n fails with NOMEM before anything is read), then
 // finiteness of t and q, strictly increasing t, unit q. Fills q_out with the quaternions.
 Args& check_series(Args& a, const double* t, const double* q, std::size_t n, const char* qname,
@@ -30,24 +48,20 @@ Args& check_series(Args& a, const double* t, const double* q, std::size_t n, con
     if (!a) return a;
     if (n > static_cast<std::size_t>(PTRDIFF_MAX) / 64) throw std::bad_alloc();  // beyond any vector
     q_out.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(t[i]))
-            return a.fail_with(QC_ERR_NOT_FINITE, "argument 't' has t[%zu] = %.17g, not finite", i, t[i]);
+    check_times_finite(a, t, n);
+    if (!a) return a;
     for (std::size_t i = 0; i < n; ++i)
         if (!all_finite(q + 4 * i, 4)) {
             char b[160];
             return a.fail_with(QC_ERR_NOT_FINITE, "argument '%s' has sample %zu = %s, not finite", qname, i,
                                format_values(b, sizeof b, q + 4 * i, 4));
         }
-    for (std::size_t i = 1; i < n; ++i)
-        if (!(t[i] > t[i - 1]))
-            return a.fail_with(QC_ERR_UNSORTED,
-                               "argument 't' is not strictly increasing: t[%zu] = %.17g, t[%zu] = %.17g", i - 1,
-                               t[i - 1], i, t[i]);
+    check_times_sorted(a, t, n);
+    if (!a) return a;
     for (std::size_t i = 0; i < n; ++i) {
         const Quat x = Quat::load(q + 4 * i);
         const double nn = norm(x);
-        if (!(std::fabs(nn - 1.0) <= kUnitTolerance)) {
+        if (!within_unit_tolerance(nn)) {
             char b[160];
             return a.fail_with(QC_ERR_NOT_UNIT, "argument '%s' has sample %zu = %s of norm %.17g, not within %g of 1",
                                qname, i, format_values(b, sizeof b, q + 4 * i, 4), nn, kUnitTolerance);
@@ -58,16 +72,7 @@ Args& check_series(Args& a, const double* t, const double* q, std::size_t n, con
 }
 
 Args& check_times(Args& a, const double* t, std::size_t n) {
-    if (!a) return a;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(t[i]))
-            return a.fail_with(QC_ERR_NOT_FINITE, "argument 't' has t[%zu] = %.17g, not finite", i, t[i]);
-    for (std::size_t i = 1; i < n; ++i)
-        if (!(t[i] > t[i - 1]))
-            return a.fail_with(QC_ERR_UNSORTED,
-                               "argument 't' is not strictly increasing: t[%zu] = %.17g, t[%zu] = %.17g", i - 1,
-                               t[i - 1], i, t[i]);
-    return a;
+    return check_times_sorted(check_times_finite(a, t, n), t, n);
 }
 
 // Copies computed rows into the caller's array after checking they are all finite.
