@@ -15,24 +15,21 @@ inline Quat compose_plain(const Quat& q, const Quat& p) {
     return Quat(q.w * p.w - q.v.dot(p.v), q.w * p.v + p.w * q.v + q.v.cross(p.v));
 }
 
-// Eq. 3 with every component a sum of 4 exact products (Dekker) accumulated with their
-// errors (Ogita-Rump-Oishi Dot2) and rounded once: error <= u |r_i| + 2 gamma_4^2 sum |terms|,
-// i.e. ~0.5 ulp per component even under cancellation, so the vector part of a product of
-// small rotations keeps its relative accuracy (a plain product loses it: q0 pv + p0 qv with
-// q0, p0 ~ 1 rounds at O(u |pv|) per term). Components beyond 2^995 (where the split would
-// overflow) take the plain formula.
-inline Quat compose(const Quat& q, const Quat& p) {
-    const double a[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
-    const double b[4] = {p.w, p.v.x(), p.v.y(), p.v.z()};
-    if (!(max_abs(a, 4) < 0x1p995 && max_abs(b, 4) < 0x1p995)) return compose_plain(q, p);
+namespace detail {
+// Components a, b (and an optional low part bl of b): x (y + yl) = h + l by eq. 3, every
+// component's 4 products exact (Dekker, each factor split once) and summed with their errors
+// (Dot2); a_i bl_j enters the error term plainly (it is O(u) of the result); h + l is a
+// fast_two_sum, so h is the once-rounded product. Needs components below 2^995 (the split).
+inline void compose_dd(const double* a, const double* b, const double* bl, double* h,
+                       double* l) {
     DD sa[4], sb[4];
     for (int i = 0; i < 4; ++i) {
         sa[i] = split(a[i]);
         sb[i] = split(b[i]);
     }
     // a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3, s_k = +-1 (sign flips are exact)
-    auto dot4 = [&](int i0, int j0, int i1, int j1, double s1, int i2, int j2, double s2,
-                    int i3, int j3, double s3) {
+    auto dot4 = [&](int r, int i0, int j0, int i1, int j1, double s1, int i2, int j2,
+                    double s2, int i3, int j3, double s3) {
         const DD t0 = two_prod(a[i0], sa[i0], b[j0], sb[j0]);
         const DD t1 = two_prod(a[i1], sa[i1], b[j1], sb[j1]);
         const DD t2 = two_prod(a[i2], sa[i2], b[j2], sb[j2]);
@@ -43,12 +40,33 @@ inline Quat compose(const Quat& q, const Quat& p) {
         e += s.lo + s2 * t2.lo;
         s = two_sum(s.hi, s3 * t3.hi);
         e += s.lo + s3 * t3.lo;
-        return s.hi + e;
+        if (bl)
+            e += a[i0] * bl[j0] + s1 * a[i1] * bl[j1] + s2 * a[i2] * bl[j2] +
+                 s3 * a[i3] * bl[j3];
+        const DD rr = fast_two_sum(s.hi, e);
+        h[r] = rr.hi;
+        l[r] = rr.lo;
     };
-    return Quat(dot4(0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0),
-                dot4(0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0),
-                dot4(0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0),
-                dot4(0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0));
+    dot4(0, 0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0);
+    dot4(1, 0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0);
+    dot4(2, 0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0);
+    dot4(3, 0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0);
+}
+}  // namespace detail
+
+// Eq. 3 with every component a sum of 4 exact products (Dekker) accumulated with their
+// errors (Ogita-Rump-Oishi Dot2) and rounded once: error <= u |r_i| + 2 gamma_4^2 sum |terms|,
+// i.e. ~0.5 ulp per component even under cancellation, so the vector part of a product of
+// small rotations keeps its relative accuracy (a plain product loses it: q0 pv + p0 qv with
+// q0, p0 ~ 1 rounds at O(u |pv|) per term). Components beyond 2^995 (where the split would
+// overflow) take the plain formula.
+inline Quat compose(const Quat& q, const Quat& p) {
+    const double a[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    const double b[4] = {p.w, p.v.x(), p.v.y(), p.v.z()};
+    if (!(max_abs(a, 4) < 0x1p995 && max_abs(b, 4) < 0x1p995)) return compose_plain(q, p);
+    double h[4], l[4];
+    detail::compose_dd(a, b, nullptr, h, l);
+    return Quat(h[0], h[1], h[2], h[3]);
 }
 
 inline Quat conjugate(const Quat& q) { return Quat(q.w, -q.v); }

@@ -60,34 +60,7 @@ inline Quat boxplus(const Quat& q, const Vec3& v) { return compose(q, expmap(v))
 inline Quat between(const Quat& q1, const Quat& q2) { return compose(conjugate(q1), q2); }
 
 namespace detail {
-// x (y + yl) = h + l for components a = x, b = y, bl = yl (bl may be null): eq. 3 with every
-// component's 4 products x_i y_j exact (Dekker) and summed with their errors (Dot2, term order
-// of algebra.hpp's compose, so that h is bitwise compose(x, y) when bl is null), x_i yl_j
-// added plainly into the error term (it is O(u) of the result), and h + l = fast_two_sum.
-inline void compose_dd(const double* a, const double* b, const double* bl, double* h,
-                       double* l) {
-    auto dot4 = [&](int r, int i0, int j0, int i1, int j1, double s1, int i2, int j2,
-                    double s2, int i3, int j3, double s3) {
-        const DD t0 = quatcalc::two_prod(a[i0], b[j0]), t1 = quatcalc::two_prod(a[i1], b[j1]);
-        const DD t2 = quatcalc::two_prod(a[i2], b[j2]), t3 = quatcalc::two_prod(a[i3], b[j3]);
-        DD s = quatcalc::two_sum(t0.hi, s1 * t1.hi);
-        double e = s.lo + t0.lo + s1 * t1.lo;
-        s = quatcalc::two_sum(s.hi, s2 * t2.hi);
-        e += s.lo + s2 * t2.lo;
-        s = quatcalc::two_sum(s.hi, s3 * t3.hi);
-        e += s.lo + s3 * t3.lo;
-        if (bl)
-            e += a[i0] * bl[j0] + s1 * a[i1] * bl[j1] + s2 * a[i2] * bl[j2] +
-                 s3 * a[i3] * bl[j3];
-        const DD rr = fast_two_sum(s.hi, e);
-        h[r] = rr.hi;
-        l[r] = rr.lo;
-    };
-    dot4(0, 0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0);
-    dot4(1, 0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0);
-    dot4(2, 0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0);
-    dot4(3, 0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0);
-}
+// detail::compose_dd (algebra.hpp) is the compensated product used below.
 inline void to_array(const Quat& q, double* a) {
     a[0] = q.w;
     a[1] = q.v.x();
