@@ -3,8 +3,8 @@
 // every element of the block is valid, and returns the index of the first element it did not
 // store (a block holding a bad element, or the tail shorter than a block); the caller then runs
 // the scalar core on those elements and calls the kernel again. A null kernel means "all
-// scalar". Kernels perform the scalar core's IEEE operations in the same order (no FMA), so
-// their results are bitwise those of the core.
+// scalar". Kernels perform the scalar core's IEEE operations in the same order (src/core/
+// lanes.hpp), so their results are bitwise those of the core.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +33,8 @@ struct Kernels {
     Kernel to_matrix_n;    // out_i = R(a_i) (n x 9), b unused
     Kernel inverse_n;      // out_i = a_i^-1, b unused
     Kernel normalize_n;    // out_i = a_i / |a_i|, b unused
+    Kernel expmap_n;       // out_i = Exp(a_i) (a: n x 3), b unused
+    Kernel logmap_n;       // out_i = Log(a_i) (out: n x 3), b unused
 };
 
 // The active table (never null). Thread-safe; the first call makes the automatic choice.

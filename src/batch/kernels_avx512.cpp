@@ -7,95 +7,16 @@
 
 #include <cstddef>
 
+#include "../core/lanes.hpp"
 #include "kernels.hpp"
 
 namespace {
 
-inline __m512i idx(long long a0, long long a1, long long a2, long long a3, long long a4,
-                   long long a5, long long a6, long long a7) {
-    return _mm512_set_epi64(a7, a6, a5, a4, a3, a2, a1, a0);
-}
-inline __m512d perm(__m512d a, __m512i i, __m512d b) { return _mm512_permutex2var_pd(a, i, b); }
-
-struct Avx512 {
-    using V = __m512d;
-    using M = __mmask8;
-    static constexpr std::size_t W = 8;
-
-    static void store(double* p, V x) { _mm512_store_pd(p, x); }
-    static V set1(double x) { return _mm512_set1_pd(x); }
-    static V sqrt(V x) { return _mm512_sqrt_pd(x); }
-    static M abs_le(V x, V b) { return _mm512_cmp_pd_mask(_mm512_abs_pd(x), b, _CMP_LE_OQ); }
-    // x - x is 0 for finite x and NaN for inf/NaN; the ordered compare rejects NaN.
-    static M finite4(V a, V b, V c, V d) {
-        const V s = ((a - a) + (b - b)) + ((c - c) + (d - d));
-        return _mm512_cmp_pd_mask(s, _mm512_setzero_pd(), _CMP_EQ_OQ);
-    }
-    static M finite3(V a, V b, V c) {
-        const V s = ((a - a) + (b - b)) + (c - c);
-        return _mm512_cmp_pd_mask(s, _mm512_setzero_pd(), _CMP_EQ_OQ);
-    }
-    static M mand(M a, M b) { return static_cast<M>(a & b); }
-    static V fms(V a, V b, V c) { return _mm512_fmsub_pd(a, b, c); }  // a b - c, one rounding
-    static V abs(V x) { return _mm512_abs_pd(x); }
-    static V vmax(V a, V b) { return _mm512_max_pd(a, b); }
-    static M nonzero(V x) { return _mm512_cmp_pd_mask(x, _mm512_setzero_pd(), _CMP_NEQ_OQ); }
-    // x == 0 or lo <= |x| < hi (false for NaN)
-    static M range(V x, double lo, double hi) {
-        const V a = _mm512_abs_pd(x);
-        const M in = static_cast<M>(_mm512_cmp_pd_mask(a, _mm512_set1_pd(lo), _CMP_GE_OQ) &
-                                    _mm512_cmp_pd_mask(a, _mm512_set1_pd(hi), _CMP_LT_OQ));
-        return static_cast<M>(in | _mm512_cmp_pd_mask(a, _mm512_setzero_pd(), _CMP_EQ_OQ));
-    }
-    static bool all(M m) { return m == 0xff; }
-
-    static void bcast4(const double* p, V& w, V& x, V& y, V& z) {
-        w = _mm512_set1_pd(p[0]);
-        x = _mm512_set1_pd(p[1]);
-        y = _mm512_set1_pd(p[2]);
-        z = _mm512_set1_pd(p[3]);
-    }
-    // Two registers of 4 quaternions <-> [c0 x4 | c1 x4] and [c2 x4 | c3 x4] (an involution).
-    static void split(V r0, V r1, V& a, V& b) {
-        a = perm(r0, idx(0, 4, 8, 12, 1, 5, 9, 13), r1);
-        b = perm(r0, idx(2, 6, 10, 14, 3, 7, 11, 15), r1);
-    }
-    static void load4(const double* p, V& w, V& x, V& y, V& z) {
-        V a, b, c, d;
-        split(_mm512_loadu_pd(p), _mm512_loadu_pd(p + 8), a, b);
-        split(_mm512_loadu_pd(p + 16), _mm512_loadu_pd(p + 24), c, d);
-        w = _mm512_shuffle_f64x2(a, c, 0x44);
-        x = _mm512_shuffle_f64x2(a, c, 0xee);
-        y = _mm512_shuffle_f64x2(b, d, 0x44);
-        z = _mm512_shuffle_f64x2(b, d, 0xee);
-    }
-    static void store4(double* p, V w, V x, V y, V z) {
-        V r0, r1, r2, r3;
-        split(_mm512_shuffle_f64x2(w, x, 0x44), _mm512_shuffle_f64x2(y, z, 0x44), r0, r1);
-        split(_mm512_shuffle_f64x2(w, x, 0xee), _mm512_shuffle_f64x2(y, z, 0xee), r2, r3);
-        _mm512_storeu_pd(p, r0);
-        _mm512_storeu_pd(p + 8, r1);
-        _mm512_storeu_pd(p + 16, r2);
-        _mm512_storeu_pd(p + 24, r3);
-    }
-    // 8 vectors in 3 registers: element k of component c is double 3 k + c.
-    static void load3(const double* p, V& x, V& y, V& z) {
-        const V r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16);
-        x = perm(perm(r0, idx(0, 3, 6, 9, 12, 15, 0, 0), r1), idx(0, 1, 2, 3, 4, 5, 10, 13), r2);
-        y = perm(perm(r0, idx(1, 4, 7, 10, 13, 0, 0, 0), r1), idx(0, 1, 2, 3, 4, 8, 11, 14), r2);
-        z = perm(perm(r0, idx(2, 5, 8, 11, 14, 0, 0, 0), r1), idx(0, 1, 2, 3, 4, 9, 12, 15), r2);
-    }
-    static void store3(double* p, V x, V y, V z) {
-        _mm512_storeu_pd(p, perm(perm(x, idx(0, 8, 0, 1, 9, 0, 2, 10), y),
-                                 idx(0, 1, 8, 3, 4, 9, 6, 7), z));
-        _mm512_storeu_pd(p + 8, perm(perm(x, idx(0, 3, 11, 0, 4, 12, 0, 5), y),
-                                     idx(10, 1, 2, 11, 4, 5, 12, 7), z));
-        _mm512_storeu_pd(p + 16, perm(perm(x, idx(13, 0, 6, 14, 0, 7, 15, 0), y),
-                                      idx(0, 13, 2, 3, 14, 5, 6, 15), z));
-    }
-};
-
+#include "isa_avx512.hpp"
 #include "simd_body.hpp"
+#include "simd_expmap.hpp"
+#include "simd_logmap.hpp"
+#include "simd_table.hpp"
 
 }  // namespace
 

@@ -4,11 +4,11 @@
 // has internal linkage (no inline function is shared with the baseline-ISA core).
 //
 // Bitwise equality with the scalar core. The core evaluates compose (algebra.hpp, eq. 3),
-// between (circle.hpp, eq. 57) and rotate (so3.hpp, eq. 16-17) with error-free transformations:
-// Dekker products (Veltkamp split, no FMA) and two-sums, accumulated in a fixed order. Here the
-// same sums are formed in the same order; only the exact product a b = p + e is obtained with
-// one FMA (e = fma(a, b, -p)) instead of Dekker's splitting. Both give the exact e whenever
-// Dekker's partial products neither overflow nor underflow, so the results are bitwise equal;
+// between (circle.hpp, eq. 57) and rotate (so3.hpp, eq. 16-17) with error-free transformations
+// (src/core/lanes.hpp), accumulated in a fixed order. Here the same sums are formed in the same
+// order with the same lanes.hpp functions; only the exact product a b = p + e comes from one
+// FMA instead of Dekker's splitting. Both give the exact e whenever Dekker's partial products
+// neither overflow nor underflow, so the results are bitwise equal;
 // blocks with a component outside [2^-400, 2^400] (other than 0) are left to the scalar core,
 // which keeps its own handling of those ranges. Everything else is a plain IEEE operation in the
 // core's order (the library is built with -ffp-contract=off: no contraction).
@@ -24,35 +24,14 @@ template <class I>
 struct Ops {
     using V = typename I::V;
     using M = typename I::M;
-    struct D {
-        V hi, lo;
-    };
-    // p + e = a b exactly (numerics.hpp two_prod, via FMA).
-    static D two_prod(V a, V b) {
-        const V p = a * b;
-        return {p, I::fms(a, b, p)};
-    }
-    // numerics.hpp two_sum / fast_two_sum / dd_add / dd_div, operation for operation.
-    static D two_sum(V a, V b) {
-        const V s = a + b;
-        const V bb = s - a;
-        return {s, (a - (s - bb)) + (b - bb)};
-    }
-    static D fast_two_sum(V a, V b) {
-        const V s = a + b;
-        return {s, b - (s - a)};
-    }
-    static D dd_add(D x, D y) {
-        const D s = two_sum(x.hi, y.hi);
-        return fast_two_sum(s.hi, (s.lo + x.lo) + y.lo);
-    }
-    static D neg(D a) { return {-a.hi, -a.lo}; }
-    static D dd_div(D x, D y) {
-        const V q = x.hi / y.hi;
-        const D p = two_prod(q, y.hi);
-        const V r = ((((x.hi - p.hi) - p.lo) + x.lo) - q * y.lo) / y.hi;
-        return fast_two_sum(q, r);
-    }
+    // lanes.hpp's error-free transformations, in I's lanes (the core's own definitions).
+    using D = quatcalc::lanes::DDv<I>;
+    static D two_prod(V a, V b) { return quatcalc::lanes::two_prod<I>(a, b); }
+    static D two_sum(V a, V b) { return quatcalc::lanes::two_sum<I>(a, b); }
+    static D fast_two_sum(V a, V b) { return quatcalc::lanes::fast_two_sum<I>(a, b); }
+    static D dd_add(D x, D y) { return quatcalc::lanes::dd_add<I>(x, y); }
+    static D neg(D a) { return quatcalc::lanes::neg<I>(a); }
+    static D dd_div(D x, D y) { return quatcalc::lanes::dd_div<I>(x, y); }
     // A component is in the exact-product range: 0, or 2^-400 <= |x| < 2^400.
     static M in_range(V x) { return I::range(x, 0x1p-400, 0x1p400); }
     static M in_range4(V a, V b, V c, V d) {
@@ -288,19 +267,3 @@ std::size_t norm_kernel(std::size_t i, std::size_t n, const double* q, const dou
     return i;
 }
 
-template <class I>
-constexpr quatcalc::batch::Kernels make_table(const char* name) {
-    return quatcalc::batch::Kernels{name,
-                                    I::W,
-                                    compose_kernel<I, false, false, false>,
-                                    compose_kernel<I, true, false, false>,
-                                    compose_kernel<I, false, true, false>,
-                                    compose_kernel<I, false, false, true>,
-                                    rotate_kernel<I, false, false>,
-                                    rotate_kernel<I, true, false>,
-                                    rotate_kernel<I, false, true>,
-                                    rotate_kernel<I, true, true>,
-                                    to_matrix_kernel<I>,
-                                    norm_kernel<I, true>,
-                                    norm_kernel<I, false>};
-}

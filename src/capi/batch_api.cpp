@@ -253,7 +253,8 @@ QC_API qc_status qc_expmap_n(size_t n, const double* v, double* q, size_t* first
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{v, "v"}, {q, "q"}}, &st)) return st;
-        return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
+        const batch::Kernels& K = batch::active();
+        return run(fn, n, first_bad, n_bad, K.expmap_n, K.width, v, nullptr, q, [&](std::size_t i) {
             Args a(fn);
             a.finite(v + 3 * i, 3, "v");
             if (!a) return a.status;
@@ -268,7 +269,8 @@ QC_API qc_status qc_logmap_n(size_t n, const double* q, double* v, size_t* first
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}}, &st)) return st;
-        return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
+        const batch::Kernels& K = batch::active();
+        return run(fn, n, first_bad, n_bad, K.logmap_n, K.width, q, nullptr, v, [&](std::size_t i) {
             Args a(fn);
             Quat x;
             a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "lanes.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -83,56 +84,33 @@ inline double norm(const Quat& q) {
 // no FP contraction into FMA (the build sets -ffp-contract=off; a fused c - a in split()
 // would break it) and no -ffast-math. Used only where one rounding more
 // would cost the accuracy goals of the rotation maps (docs/accuracy.md).
-struct DD {
-    double hi, lo;  // value hi + lo, |lo| <= ulp(hi)/2
-};
+using DD = lanes::DDv<lanes::Scalar>;  // value hi + lo, |lo| <= ulp(hi)/2
 
-// s + e = a + b exactly.
-inline DD two_sum(double a, double b) {
-    const double s = a + b;
-    const double bb = s - a;
-    return {s, (a - (s - bb)) + (b - bb)};
-}
+// The scalar forms of lanes.hpp's error-free transformations (one definition for the core
+// and the batch kernels).
+inline DD two_sum(double a, double b) { return lanes::two_sum<lanes::Scalar>(a, b); }
 // |a| >= |b| (or a == 0).
-inline DD fast_two_sum(double a, double b) {
-    const double s = a + b;
-    return {s, b - (s - a)};
-}
+inline DD fast_two_sum(double a, double b) { return lanes::fast_two_sum<lanes::Scalar>(a, b); }
 inline DD split(double a) {
-    const double c = 134217729.0 * a;  // 2^27 + 1
-    const double hi = c - (c - a);
-    return {hi, a - hi};
+    DD r;
+    lanes::Scalar::split(a, r.hi, r.lo);
+    return r;
 }
 // p + e = a b exactly, with the splits of a and b given (reused across products).
 inline DD two_prod(double a, const DD& sa, double b, const DD& sb) {
-    const double p = a * b;
-    const double e = ((sa.hi * sb.hi - p) + sa.hi * sb.lo + sa.lo * sb.hi) + sa.lo * sb.lo;
-    return {p, e};
+    DD r;
+    lanes::Scalar::two_prod_split(a, sa.hi, sa.lo, b, sb.hi, sb.lo, r.hi, r.lo);
+    return r;
 }
-inline DD two_prod(double a, double b) { return two_prod(a, split(a), b, split(b)); }
+inline DD two_prod(double a, double b) { return lanes::two_prod<lanes::Scalar>(a, b); }
 
 // Double-double sums, error O(u^2) relative to the sum of the magnitudes.
-inline DD dd_add(const DD& x, const DD& y) {
-    const DD s = two_sum(x.hi, y.hi);
-    return fast_two_sum(s.hi, s.lo + x.lo + y.lo);
-}
-inline DD dd_add(const DD& x, double y) {
-    const DD s = two_sum(x.hi, y);
-    return fast_two_sum(s.hi, s.lo + x.lo);
-}
+inline DD dd_add(const DD& x, const DD& y) { return lanes::dd_add<lanes::Scalar>(x, y); }
+inline DD dd_add(const DD& x, double y) { return lanes::dd_add<lanes::Scalar>(x, y); }
 // x / y for double-doubles, relative error O(u^2).
-inline DD dd_div(const DD& x, const DD& y) {
-    const double q = x.hi / y.hi;
-    const DD p = two_prod(q, y.hi);
-    const double r = ((x.hi - p.hi) - p.lo + x.lo - q * y.lo) / y.hi;
-    return fast_two_sum(q, r);
-}
+inline DD dd_div(const DD& x, const DD& y) { return lanes::dd_div<lanes::Scalar>(x, y); }
 // sqrt of a double-double (x.hi > 0), relative error O(u^2).
-inline DD dd_sqrt(const DD& x) {
-    const double r = std::sqrt(x.hi);
-    const DD p = two_prod(r, r);
-    return fast_two_sum(r, ((x.hi - p.hi) - p.lo + x.lo) / (2.0 * r));
-}
+inline DD dd_sqrt(const DD& x) { return lanes::dd_sqrt<lanes::Scalar>(x); }
 // sum of x_i^2 as a double-double, for |x_i| in [2^-450, 2^450] or 0 (squares exact).
 template <int N>
 inline DD dd_sum_squares(const double* x) {

@@ -1,0 +1,21 @@
+// The kernel table of one ISA, from the bodies in simd_body.hpp, simd_expmap.hpp and
+// simd_logmap.hpp. Included last by kernels_avx2.cpp and kernels_avx512.cpp, inside their
+// anonymous namespace.
+template <class I>
+constexpr quatcalc::batch::Kernels make_table(const char* name) {
+    return quatcalc::batch::Kernels{name,
+                                    I::W,
+                                    compose_kernel<I, false, false, false>,
+                                    compose_kernel<I, true, false, false>,
+                                    compose_kernel<I, false, true, false>,
+                                    compose_kernel<I, false, false, true>,
+                                    rotate_kernel<I, false, false>,
+                                    rotate_kernel<I, true, false>,
+                                    rotate_kernel<I, false, true>,
+                                    rotate_kernel<I, true, true>,
+                                    to_matrix_kernel<I>,
+                                    norm_kernel<I, true>,
+                                    norm_kernel<I, false>,
+                                    expmap_kernel<I>,
+                                    logmap_kernel<I>};
+}

@@ -1,0 +1,148 @@
+// The value type the core's numerics are written over. A "lanes" traits class I supplies
+// I::V (one double, or a SIMD vector of I::W doubles), I::M (a lane mask) and a few
+// primitives; generic code uses +, -, *, / on I::V and the I:: functions below, and nothing else.
+// The core instantiates it with Scalar (this file); the batch kernels (src/batch/isa_*.hpp) with
+// their SIMD traits. Every lane then performs exactly the scalar core's IEEE operations in the
+// same order (the library is built with -ffp-contract=off: no contraction), so the batch results
+// are bitwise those of the single-element functions. The one primitive that differs is the exact
+// product: Dekker's split here, one FMA in the SIMD traits; both are exact, hence equal, while
+// the factors are below 2^995 and the product does not underflow (|a b| >= 2^-969).
+//
+// A traits class provides:
+//   V, M, W                       value, mask, lanes
+//   set1(x)                       broadcast
+//   sqrt, abs, vmax, vmin         IEEE sqrt, |x|, max/min of non-NaN values
+//   lt, le, gt, ge, eq            ordered comparisons -> M (false for NaN)
+//   mand, mor, mnot, any, all     mask logic
+//   select(m, a, b)               m ? a : b per lane
+//   two_prod(a, b, p, e)          p + e = a b exactly (see above)
+//   exp2i(k)                      2^k for integer-valued k in [-1022, 1023]
+//   exponent(x)                   floor(log2 |x|) for normal non-zero x (integer-valued)
+//   lookup16(t, k)                t[k] for integer-valued k in [0, 16), t a 16-entry table
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace quatcalc {
+namespace lanes {
+
+struct Scalar {
+    using V = double;
+    using M = bool;
+    static constexpr int W = 1;
+
+    static V set1(double x) { return x; }
+    static V sqrt(V x) { return std::sqrt(x); }
+    static V abs(V x) { return std::fabs(x); }
+    static V vmax(V a, V b) { return a > b ? a : b; }
+    static V vmin(V a, V b) { return a < b ? a : b; }
+    static M lt(V a, V b) { return a < b; }
+    static M le(V a, V b) { return a <= b; }
+    static M gt(V a, V b) { return a > b; }
+    static M ge(V a, V b) { return a >= b; }
+    static M eq(V a, V b) { return a == b; }
+    static M mand(M a, M b) { return a && b; }
+    static M mor(M a, M b) { return a || b; }
+    static M mnot(M a) { return !a; }
+    static bool any(M m) { return m; }
+    static bool all(M m) { return m; }
+    static V select(M m, V a, V b) { return m ? a : b; }
+
+    // Veltkamp split: a = hi + lo with hi of 26 bits (|a| <= 2^995).
+    static void split(V a, V& hi, V& lo) {
+        const double c = 134217729.0 * a;  // 2^27 + 1
+        hi = c - (c - a);
+        lo = a - hi;
+    }
+    // Dekker's product with the splits of a and b given (reused across products).
+    static void two_prod_split(V a, V ah, V al, V b, V bh, V bl, V& p, V& e) {
+        p = a * b;
+        e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    }
+    static void two_prod(V a, V b, V& p, V& e) {
+        double ah, al, bh, bl;
+        split(a, ah, al);
+        split(b, bh, bl);
+        two_prod_split(a, ah, al, b, bh, bl, p, e);
+    }
+    static V exp2i(V k) {
+        const uint64_t bits = static_cast<uint64_t>(static_cast<int64_t>(k) + 1023) << 52;
+        double r;
+        std::memcpy(&r, &bits, sizeof r);
+        return r;
+    }
+    static V exponent(V x) {
+        uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        return static_cast<double>(static_cast<int>((bits >> 52) & 0x7ff) - 1023);
+    }
+    static V lookup16(const double* t, V k) { return t[static_cast<int>(k)]; }
+};
+
+// A double-double hi + lo (|lo| <= ulp(hi)/2 after normalisation) in lanes of I.
+template <class I>
+struct DDv {
+    typename I::V hi, lo;
+};
+
+// s + e = a + b exactly (Knuth).
+template <class I>
+inline DDv<I> two_sum(typename I::V a, typename I::V b) {
+    const typename I::V s = a + b;
+    const typename I::V bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+// s + e = a + b exactly for |a| >= |b| or a == 0 (Dekker).
+template <class I>
+inline DDv<I> fast_two_sum(typename I::V a, typename I::V b) {
+    const typename I::V s = a + b;
+    return {s, b - (s - a)};
+}
+template <class I>
+inline DDv<I> two_prod(typename I::V a, typename I::V b) {
+    DDv<I> r;
+    I::two_prod(a, b, r.hi, r.lo);
+    return r;
+}
+// Double-double sums, error O(u^2) relative to the sum of the magnitudes.
+template <class I>
+inline DDv<I> dd_add(const DDv<I>& x, const DDv<I>& y) {
+    const DDv<I> s = two_sum<I>(x.hi, y.hi);
+    return fast_two_sum<I>(s.hi, (s.lo + x.lo) + y.lo);
+}
+template <class I>
+inline DDv<I> dd_add(const DDv<I>& x, typename I::V y) {
+    const DDv<I> s = two_sum<I>(x.hi, y);
+    return fast_two_sum<I>(s.hi, s.lo + x.lo);
+}
+template <class I>
+inline DDv<I> neg(const DDv<I>& x) {
+    return {-x.hi, -x.lo};
+}
+// x / y for double-doubles, relative error O(u^2).
+template <class I>
+inline DDv<I> dd_div(const DDv<I>& x, const DDv<I>& y) {
+    const typename I::V q = x.hi / y.hi;
+    const DDv<I> p = two_prod<I>(q, y.hi);
+    const typename I::V r = ((((x.hi - p.hi) - p.lo) + x.lo) - q * y.lo) / y.hi;
+    return fast_two_sum<I>(q, r);
+}
+// sqrt of a double-double (x.hi > 0), relative error O(u^2).
+template <class I>
+inline DDv<I> dd_sqrt(const DDv<I>& x) {
+    const typename I::V r = I::sqrt(x.hi);
+    const DDv<I> p = two_prod<I>(r, r);
+    return fast_two_sum<I>(r, (((x.hi - p.hi) - p.lo) + x.lo) / (I::set1(2.0) * r));
+}
+// The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only (the same in
+// every lane type; no libm).
+template <class I>
+inline typename I::V round_int(typename I::V x) {
+    const typename I::V m = I::set1(0x1.8p52);
+    return (x + m) - m;
+}
+
+}  // namespace lanes
+}  // namespace quatcalc
