@@ -35,6 +35,12 @@ struct Kernels {
     Kernel normalize_n;    // out_i = a_i / |a_i|, b unused
     Kernel expmap_n;       // out_i = Exp(a_i) (a: n x 3), b unused
     Kernel logmap_n;       // out_i = Log(a_i) (out: n x 3), b unused
+    // Single-element compose for qc_compose: writes out = a b and returns true, or returns
+    // false without writing (operands outside the exact-product range, or a non-finite result)
+    // for the scalar core to handle. Bitwise the core's result.
+    bool (*compose_one)(const double* a, const double* b, double* out);
+    // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
+    bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse);
 };
 
 // The active table (never null). Thread-safe; the first call makes the automatic choice.

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "../core/lanes.hpp"
+#include "../core/rodrigues.hpp"
 #include "kernels.hpp"
 
 namespace {
@@ -14,6 +15,7 @@ namespace {
 #include "simd_body.hpp"
 #include "simd_expmap.hpp"
 #include "simd_logmap.hpp"
+#include "simd_single.hpp"
 #include "simd_table.hpp"
 
 }  // namespace

@@ -8,14 +8,17 @@
 #include <cstddef>
 
 #include "../core/lanes.hpp"
+#include "../core/rodrigues.hpp"
 #include "kernels.hpp"
 
 namespace {
 
+#include "isa_avx2.hpp"
 #include "isa_avx512.hpp"
 #include "simd_body.hpp"
 #include "simd_expmap.hpp"
 #include "simd_logmap.hpp"
+#include "simd_single.hpp"
 #include "simd_table.hpp"
 
 }  // namespace

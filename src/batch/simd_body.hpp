@@ -164,15 +164,13 @@ inline void matrix_dd(typename I::V w, typename I::V x, typename I::V y, typenam
     R[8] = entry(O::dd_add(wwzz, O::neg(xxyy)), inv);
 }
 
-// Eq. 17 as so3.hpp's rotate(): R from matrix_dd, then each component a compensated 3-term
-// dot product of hi's row with v plus lo's row times v. INV: rotate by the conjugate
-// (rotate_inverse).
+// Eq. 17 as so3.hpp's rotate() for near-unit q: rodrigues.hpp in I's lanes. INV: rotate by
+// the conjugate (rotate_inverse).
 template <class I, bool BQ, bool INV>
 std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const double* v,
                           double* out) {
     using O = Ops<I>;
     using V = typename I::V;
-    using D = typename O::D;
     using M = typename I::M;
     constexpr std::size_t W = I::W;
     V qw, qx, qy, qz;
@@ -183,8 +181,7 @@ std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const d
         I::load3(v + 3 * i, vx, vy, vz);
         const V w = qw;
         const V x = INV ? -qx : qx, y = INV ? -qy : qy, z = INV ? -qz : qz;
-        D R[9];
-        matrix_dd<I>(w, x, y, z, R);
+        // unit_ok implies the core's Rodrigues branch (| |q|^2 - 1 | < 2.5e-5)
         M ok = I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z));
         // v = 0 (exact zero result) and |v| outside (2^-400, 2^400) (power-of-two scaling) are
         // the scalar core's cases: max |v_i| must be in range and non-zero.
@@ -192,18 +189,11 @@ std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const d
         ok = I::mand(ok, I::range(m, 0x1p-399, 0x1p399));
         ok = I::mand(ok, I::nonzero(m));
         ok = I::mand(ok, I::mand(O::in_range(vx), I::mand(O::in_range(vy), O::in_range(vz))));
-        V o[3];
-        for (int r = 0; r < 3; ++r) {
-            ok = I::mand(ok, I::mand(O::in_range(R[3 * r].hi),
-                                     I::mand(O::in_range(R[3 * r + 1].hi), O::in_range(R[3 * r + 2].hi))));
-            D s = O::two_prod(R[3 * r].hi, vx);
-            s = O::dd_add(s, O::two_prod(R[3 * r + 1].hi, vy));
-            s = O::dd_add(s, O::two_prod(R[3 * r + 2].hi, vz));
-            o[r] = s.hi + (s.lo + ((R[3 * r].lo * vx + R[3 * r + 1].lo * vy) + R[3 * r + 2].lo * vz));
-        }
-        ok = I::mand(ok, I::finite3(o[0], o[1], o[2]));
+        V ox, oy, oz;
+        quatcalc::lanes::rotate_rodrigues<I>(w, x, y, z, vx, vy, vz, ox, oy, oz);
+        ok = I::mand(ok, I::finite3(ox, oy, oz));
         if (!I::all(ok)) return i;
-        I::store3(out + 3 * i, o[0], o[1], o[2]);
+        I::store3(out + 3 * i, ox, oy, oz);
     }
     return i;
 }

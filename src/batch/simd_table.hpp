@@ -1,5 +1,5 @@
-// The kernel table of one ISA, from the bodies in simd_body.hpp, simd_expmap.hpp and
-// simd_logmap.hpp. Included last by kernels_avx2.cpp and kernels_avx512.cpp, inside their
+// The kernel table of one ISA, from the bodies in simd_body.hpp, simd_expmap.hpp,
+// simd_logmap.hpp and simd_single.hpp. Included last by kernels_avx2.cpp and kernels_avx512.cpp, inside their
 // anonymous namespace.
 template <class I>
 constexpr quatcalc::batch::Kernels make_table(const char* name) {
@@ -17,5 +17,7 @@ constexpr quatcalc::batch::Kernels make_table(const char* name) {
                                     norm_kernel<I, true>,
                                     norm_kernel<I, false>,
                                     expmap_kernel<I>,
-                                    logmap_kernel<I>};
+                                    logmap_kernel<I>,
+                                    compose_one,
+                                    rotate_one};
 }

@@ -1,4 +1,5 @@
 // extern "C" entry points of the general quaternion algebra (eq. 3-7): check, convert, call.
+#include "../batch/kernels.hpp"
 #include "../core/algebra.hpp"
 #include "guard.hpp"
 
@@ -10,7 +11,13 @@ extern "C" {
 QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4]) {
     return guard("qc_compose", [&] {
         Args a("qc_compose");
-        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
+        if (!a) return a.status;
+        // the dispatch path's vector form when it has one: bitwise the core's result; it
+        // declines (non-finite or extreme operands) before writing anything
+        const auto one = batch::active().compose_one;
+        if (one != nullptr && one(q, p, out)) return QC_OK;
+        a.finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
         return a.store(compose(Quat::load(q), Quat::load(p)), out);
     });

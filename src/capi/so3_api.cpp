@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "../core/so3.hpp"
+#include "../batch/kernels.hpp"
 #include "guard.hpp"
 
 using namespace quatcalc;
@@ -98,7 +99,12 @@ QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) 
     return guard("qc_rotate", [&] {
         Args a("qc_rotate");
         Quat x;
-        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
+        if (!a) return a.status;
+        // the dispatch path's vector form (bitwise the core's result; declines before writing)
+        const auto one = batch::active().rotate_one;
+        if (one != nullptr && one(q, v, out, false)) return QC_OK;
+        a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
         return a.store(rotate(x, Vec3(v[0], v[1], v[2])), out);
     });
@@ -108,7 +114,12 @@ QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double 
     return guard("qc_rotate_inverse", [&] {
         Args a("qc_rotate_inverse");
         Quat x;
-        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
+        if (!a) return a.status;
+        // the dispatch path's vector form (bitwise the core's result; declines before writing)
+        const auto one = batch::active().rotate_one;
+        if (one != nullptr && one(q, v, out, true)) return QC_OK;
+        a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
         return a.store(rotate_inverse(x, Vec3(v[0], v[1], v[2])), out);
     });

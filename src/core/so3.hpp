@@ -8,6 +8,7 @@
 
 #include "algebra.hpp"
 #include "numerics.hpp"
+#include "rodrigues.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -235,13 +236,13 @@ inline Quat from_matrix(const Mat3& R) {
     return canonical(q);
 }
 
-// Eq. 17: R(q) v = q v q^-1 for q/|q|, as R v with R from to_matrix_dd (entries within
-// ~u^2 of R(q/|q|)) and each component a compensated 3-term dot product: within ~0.5 ulp of
-// the exact rotation of v, however v and R(q) v are oriented. v is scaled by a power of two
-// into the split's safe range (exact, rotation is linear).
+// Eq. 17: R(q) v = q v q^-1 for q/|q|, within ~0.5 ulp of |v| per component however v and
+// R(q) v are oriented. Near-unit q (every rotation the C layer accepts): Rodrigues' form in
+// compensated arithmetic (rodrigues.hpp, shared with the batch kernels). Any other q: R from
+// to_matrix_dd (entries within ~u^2 of R(q/|q|)) times v, each component a compensated 3-term
+// dot product. v is scaled by a power of two into the exact-product range (exact, rotation is
+// linear).
 inline Vec3 rotate(const Quat& q, const Vec3& v) {
-    Mat3 hi, lo;
-    to_matrix_dd(q, hi, lo);
     const double m = max_abs(v.data(), 3);
     if (m == 0.0) return Vec3::Zero();
     int e = 0;
@@ -250,15 +251,24 @@ inline Vec3 rotate(const Quat& q, const Vec3& v) {
         std::frexp(m, &e);
         for (double& xi : x) xi = std::ldexp(xi, -e);
     }
-    const DD sx[3] = {split(x[0]), split(x[1]), split(x[2])};
     Vec3 r;
-    for (int i = 0; i < 3; ++i) {
-        DD s = two_prod(hi(i, 0), split(hi(i, 0)), x[0], sx[0]);
-        s = dd_add(s, two_prod(hi(i, 1), split(hi(i, 1)), x[1], sx[1]));
-        s = dd_add(s, two_prod(hi(i, 2), split(hi(i, 2)), x[2], sx[2]));
-        r[i] = s.hi + (s.lo + (lo(i, 0) * x[0] + lo(i, 1) * x[1] + lo(i, 2) * x[2]));
-        if (e != 0) r[i] = std::ldexp(r[i], e);
+    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
+    if (std::fabs(n2 - 1.0) < 2.5e-5) {
+        lanes::rotate_rodrigues<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), x[0], x[1], x[2],
+                                               r[0], r[1], r[2]);
+    } else {
+        Mat3 hi, lo;
+        to_matrix_dd(q, hi, lo);
+        const DD sx[3] = {split(x[0]), split(x[1]), split(x[2])};
+        for (int i = 0; i < 3; ++i) {
+            DD s = two_prod(hi(i, 0), split(hi(i, 0)), x[0], sx[0]);
+            s = dd_add(s, two_prod(hi(i, 1), split(hi(i, 1)), x[1], sx[1]));
+            s = dd_add(s, two_prod(hi(i, 2), split(hi(i, 2)), x[2], sx[2]));
+            r[i] = s.hi + (s.lo + (lo(i, 0) * x[0] + lo(i, 1) * x[1] + lo(i, 2) * x[2]));
+        }
     }
+    if (e != 0)
+        for (int i = 0; i < 3; ++i) r[i] = std::ldexp(r[i], e);
     return r;
 }
 

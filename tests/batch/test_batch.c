@@ -339,6 +339,58 @@ START_TEST(test_all_paths_equal_single) {
 }
 END_TEST
 
+/* The single-element qc_compose, qc_rotate and qc_rotate_inverse take the dispatch path's
+ * vector form when it has one: statuses and results must be those of the portable path (the
+ * scalar core) bit for bit, and a failing call must leave its output untouched. */
+START_TEST(test_single_calls_equal_on_every_path) {
+    enum { M = 3000 };
+    static double a[M][4], b[M][4], v[M][3], ref[3][M][4];
+    static int st_ref[3][M];
+    const char *saved = qc_batch_dispatch_name();
+    tk_rng g = {4242u};
+    int i, p, f, n_run = 0;
+    for (i = 0; i < M; ++i) {
+        gen(&g, (i & 1) ? K_QUAT : K_UNIT, a[i]);
+        gen(&g, (i & 2) ? K_QUAT : K_UNIT, b[i]);
+        gen(&g, K_VEC, v[i]);
+        if (i % 97 == 0) a[i][i % 4] = nan("");
+        if (i % 89 == 0) v[i][i % 3] = HUGE_VAL;
+        if (i % 83 == 0) a[i][0] *= 1.5; /* not unit */
+    }
+    for (p = 0; p < 3; ++p) {
+        int32_t ok = 0;
+        ck_assert_int_eq(qc_batch_dispatch_supported(k_paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
+        for (i = 0; i < M; ++i) {
+            for (f = 0; f < 3; ++f) {
+                double o[4] = {-7.0, -7.0, -7.0, -7.0};
+                int st = f == 0   ? qc_compose(a[i], b[i], o)
+                         : f == 1 ? qc_rotate(a[i], v[i], o)
+                                  : qc_rotate_inverse(a[i], v[i], o);
+                if (st != QC_OK) {
+                    int k;
+                    for (k = 0; k < 4; ++k) ck_assert(o[k] == -7.0);
+                }
+                if (p == 0) {
+                    st_ref[f][i] = st;
+                    memcpy(ref[f][i], o, sizeof o);
+                } else {
+                    ck_assert_msg(st == st_ref[f][i], "%s: fn %d element %d status %d vs %d",
+                                  k_paths[p], f, i, st, st_ref[f][i]);
+                    ck_assert_msg(memcmp(o, ref[f][i], sizeof o) == 0,
+                                  "%s: fn %d element %d differs from the portable path",
+                                  k_paths[p], f, i);
+                }
+            }
+        }
+        ++n_run;
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    printf("single calls (compose, rotate, rotate_inverse): %d paths agree bitwise\n", n_run);
+}
+END_TEST
+
 /* ---- argument errors, n = 0, broadcast of a bad element, one eta --------------------------- */
 
 START_TEST(test_null_and_empty) {
@@ -628,6 +680,7 @@ int main(int argc, char **argv) {
     tc = tcase_create("batch");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_all_paths_equal_single);
+    tcase_add_test(tc, test_single_calls_equal_on_every_path);
     tcase_add_test(tc, test_null_and_empty);
     tcase_add_test(tc, test_broadcast_bad_fails_all);
     tcase_add_test(tc, test_slerp_scalar_eta);
