@@ -13,6 +13,12 @@ void eigen_logmap(const double* q, double* v, std::size_t n);    // Quaternion -
 void eigen_slerp(const double* a, const double* b, const double* eta, double* out,
                  std::size_t n);
 void eigen_to_matrix(const double* q, double* R, std::size_t n);
+// The textbook formulas (eq. 3, eq. 17 in Rodrigues' form) in plain loops over w, x, y, z
+// arrays, compiled like the Eigen loops: what the hardware does with no compensation at all
+// (GCC 12 stores Eigen's quaternion product through the stack, which costs it a stalled
+// store-to-load forwarding per element; these loops show the machine without that).
+void plain_compose(const double* a, const double* b, double* out, std::size_t n);
+void plain_rotate(const double* q, const double* v, double* out, std::size_t n);
 // dst[i] = src[i] for m doubles (reads m, writes m doubles).
 void stream_copy(const double* src, double* dst, std::size_t m);
 }  // namespace qcbench

@@ -58,6 +58,15 @@ void BM_compose_eigen(benchmark::State& st) {
     }
     finish(st, n);
 }
+void BM_compose_plain(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        qcbench::plain_compose(d.q.data(), d.p.data(), d.out.data(), n);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
 void BM_compose_qc_n(benchmark::State& st) {
     const std::size_t n = st.range(0);
     Data& d = data(n);
@@ -83,6 +92,15 @@ void BM_rotate_eigen(benchmark::State& st) {
     Data& d = data(n);
     for (auto _ : st) {
         qcbench::eigen_rotate(d.q.data(), d.v.data(), d.out.data(), n);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
+void BM_rotate_plain(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        qcbench::plain_rotate(d.q.data(), d.v.data(), d.out.data(), n);
         benchmark::ClobberMemory();
     }
     finish(st, n);
@@ -206,9 +224,11 @@ void BM_copy_stream(benchmark::State& st) {
 #define QC_SIZES ->Arg(1000)->Arg(1000000)->UseRealTime()
 BENCHMARK(BM_copy_stream) QC_SIZES;
 BENCHMARK(BM_compose_eigen) QC_SIZES;
+BENCHMARK(BM_compose_plain) QC_SIZES;
 BENCHMARK(BM_compose_qc_n) QC_SIZES;
 BENCHMARK(BM_compose_qc_single) QC_SIZES;
 BENCHMARK(BM_rotate_eigen) QC_SIZES;
+BENCHMARK(BM_rotate_plain) QC_SIZES;
 BENCHMARK(BM_rotate_qc_n) QC_SIZES;
 BENCHMARK(BM_rotate_qc_1n) QC_SIZES;
 BENCHMARK(BM_rotate_qc_single) QC_SIZES;

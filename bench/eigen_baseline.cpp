@@ -40,6 +40,32 @@ void eigen_to_matrix(const double* q, double* R, std::size_t n) {
     using M = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
     for (std::size_t i = 0; i < n; ++i) Eigen::Map<M>(R + 9 * i) = QMap(q + 4 * i).toRotationMatrix();
 }
+void plain_compose(const double* __restrict a, const double* __restrict b,
+                   double* __restrict out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* q = a + 4 * i;
+        const double* p = b + 4 * i;
+        double* o = out + 4 * i;
+        o[0] = q[0] * p[0] - q[1] * p[1] - q[2] * p[2] - q[3] * p[3];
+        o[1] = q[0] * p[1] + q[1] * p[0] + q[2] * p[3] - q[3] * p[2];
+        o[2] = q[0] * p[2] + q[2] * p[0] + q[3] * p[1] - q[1] * p[3];
+        o[3] = q[0] * p[3] + q[3] * p[0] + q[1] * p[2] - q[2] * p[1];
+    }
+}
+void plain_rotate(const double* __restrict qs, const double* __restrict vs,
+                  double* __restrict out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* q = qs + 4 * i;
+        const double* v = vs + 3 * i;
+        // t = 2 u x v, v' = v + w t + u x t
+        const double tx = 2.0 * (q[2] * v[2] - q[3] * v[1]);
+        const double ty = 2.0 * (q[3] * v[0] - q[1] * v[2]);
+        const double tz = 2.0 * (q[1] * v[1] - q[2] * v[0]);
+        out[3 * i + 0] = v[0] + q[0] * tx + (q[2] * tz - q[3] * ty);
+        out[3 * i + 1] = v[1] + q[0] * ty + (q[3] * tx - q[1] * tz);
+        out[3 * i + 2] = v[2] + q[0] * tz + (q[1] * ty - q[2] * tx);
+    }
+}
 void stream_copy(const double* src, double* dst, std::size_t m) {
     for (std::size_t i = 0; i < m; ++i) dst[i] = src[i];
 }

@@ -38,8 +38,8 @@ def main():
     print("| benchmark | n | ns/element min | median | max | Eigen / this | this / copy-bandwidth time |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
     goals = []
-    order = ["copy_stream", "compose_eigen", "compose_qc_n", "compose_qc_single", "rotate_eigen",
-             "rotate_qc_n", "rotate_qc_1n", "rotate_qc_single", "expmap_eigen", "expmap_qc_n",
+    order = ["copy_stream", "compose_eigen", "compose_plain", "compose_qc_n", "compose_qc_single",
+             "rotate_eigen", "rotate_plain", "rotate_qc_n", "rotate_qc_1n", "rotate_qc_single", "expmap_eigen", "expmap_qc_n",
              "logmap_eigen", "logmap_qc_n", "slerp_eigen", "slerp_qc_n", "to_matrix_eigen",
              "to_matrix_qc_n"]
     for n in (1000, 1000000):
@@ -48,9 +48,12 @@ def main():
             s = stat.get((name, n))
             if s is None:
                 continue
-            op = name.rsplit("_qc_", 1)[0].rsplit("_eigen", 1)[0]
+            op = name.rsplit("_qc_", 1)[0].rsplit("_eigen", 1)[0].rsplit("_plain", 1)[0]
             base = stat.get((op + "_eigen", n))
             speed = "" if base is None or name.endswith("_eigen") else "%.2fx" % (base[0] / s[0])
+            plain = stat.get((op + "_plain", n))
+            if plain is not None and "_qc_" in name:
+                speed += " (plain loop / this: %.2fx)" % (plain[0] / s[0])
             key = "rotate_1n" if name == "rotate_qc_1n" else op.replace("copy_stream", "copy")
             bw = ""
             if copy is not None and key in BYTES and not name.endswith("single"):
