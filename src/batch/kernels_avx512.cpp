@@ -8,7 +8,7 @@
 #include <cstddef>
 
 #include "../core/lanes.hpp"
-#include "../core/rodrigues.hpp"
+#include "../core/rotation_lanes.hpp"
 #include "kernels.hpp"
 
 namespace {

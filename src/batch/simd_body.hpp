@@ -131,40 +131,7 @@ std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const 
     return i;
 }
 
-// Eq. 16 as so3.hpp's to_matrix_dd(): R = hi + lo, entries N/|q|^2 in double-double (the
-// 10 products exact, N summed in double-double, divided by |q|^2 as a double-double).
-template <class I>
-inline void matrix_dd(typename I::V w, typename I::V x, typename I::V y, typename I::V z,
-                      typename Ops<I>::D R[9]) {
-    using O = Ops<I>;
-    using D = typename O::D;
-    const D ww = O::two_prod(w, w), xx = O::two_prod(x, x);
-    const D yy = O::two_prod(y, y), zz = O::two_prod(z, z);
-    const D xy = O::two_prod(x, y), xz = O::two_prod(x, z);
-    const D yz = O::two_prod(y, z), wx = O::two_prod(w, x);
-    const D wy = O::two_prod(w, y), wz = O::two_prod(w, z);
-    const D n2 = O::dd_add(O::dd_add(ww, xx), O::dd_add(yy, zz));
-    const D inv = O::dd_div(D{I::set1(1.0), I::set1(0.0)}, n2);
-    const D inv2{I::set1(2.0) * inv.hi, I::set1(2.0) * inv.lo};
-    auto entry = [](const D& num, const D& f) {
-        D p = O::two_prod(num.hi, f.hi);
-        return O::fast_two_sum(p.hi, p.lo + (num.hi * f.lo + num.lo * f.hi));
-    };
-    const D wwxx = O::dd_add(ww, xx), yyzz = O::dd_add(yy, zz);
-    const D wwyy = O::dd_add(ww, yy), xxzz = O::dd_add(xx, zz);
-    const D wwzz = O::dd_add(ww, zz), xxyy = O::dd_add(xx, yy);
-    R[0] = entry(O::dd_add(wwxx, O::neg(yyzz)), inv);
-    R[1] = entry(O::dd_add(xy, O::neg(wz)), inv2);
-    R[2] = entry(O::dd_add(xz, wy), inv2);
-    R[3] = entry(O::dd_add(xy, wz), inv2);
-    R[4] = entry(O::dd_add(wwyy, O::neg(xxzz)), inv);
-    R[5] = entry(O::dd_add(yz, O::neg(wx)), inv2);
-    R[6] = entry(O::dd_add(xz, O::neg(wy)), inv2);
-    R[7] = entry(O::dd_add(yz, wx), inv2);
-    R[8] = entry(O::dd_add(wwzz, O::neg(xxyy)), inv);
-}
-
-// Eq. 17 as so3.hpp's rotate() for near-unit q: rodrigues.hpp in I's lanes. INV: rotate by
+// Eq. 17 as so3.hpp's rotate() for near-unit q: rotation_lanes.hpp in I's lanes. INV: rotate by
 // the conjugate (rotate_inverse).
 template <class I, bool BQ, bool INV>
 std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const double* v,
@@ -198,7 +165,8 @@ std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const d
     return i;
 }
 
-// Eq. 16: R = to_matrix(q), the hi part of matrix_dd. out: n x 9 row-major.
+// Eq. 16 as so3.hpp's to_matrix() for near-unit q (unit_ok implies its matrix_near_unit
+// branch). out: n x 9 row-major.
 template <class I>
 std::size_t to_matrix_kernel(std::size_t i, std::size_t n, const double* q, const double*,
                              double* out) {
@@ -208,15 +176,15 @@ std::size_t to_matrix_kernel(std::size_t i, std::size_t n, const double* q, cons
     for (; i + W <= n; i += W) {
         V w, x, y, z;
         I::load4(q + 4 * i, w, x, y, z);
-        typename O::D R[9];
-        matrix_dd<I>(w, x, y, z, R);
+        V R[9];
+        quatcalc::lanes::matrix_near_unit<I>(w, x, y, z, R);
         const typename I::M ok = I::mand(
             I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z)),
-            I::mand(I::finite3(R[0].hi, R[1].hi, R[2].hi),
-                    I::mand(I::finite3(R[3].hi, R[4].hi, R[5].hi), I::finite3(R[6].hi, R[7].hi, R[8].hi))));
+            I::mand(I::finite3(R[0], R[1], R[2]),
+                    I::mand(I::finite3(R[3], R[4], R[5]), I::finite3(R[6], R[7], R[8]))));
         if (!I::all(ok)) return i;
         alignas(64) double t[9][W];
-        for (int k = 0; k < 9; ++k) I::store(t[k], R[k].hi);
+        for (int k = 0; k < 9; ++k) I::store(t[k], R[k]);
         double* o = out + 9 * i;
         for (std::size_t l = 0; l < W; ++l)
             for (int k = 0; k < 9; ++k) o[9 * l + k] = t[k][l];

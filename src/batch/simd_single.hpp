@@ -29,7 +29,7 @@ inline bool compose_one(const double* q, const double* p, double* out) {
     return true;
 }
 
-// Single-element rotate / rotate_inverse (qc_rotate, qc_rotate_inverse): rodrigues.hpp's steps
+// Single-element rotate / rotate_inverse (qc_rotate, qc_rotate_inverse): rotation_lanes.hpp's steps
 // with one component per lane (x, y, z, and a spare lane), the cross products' operands
 // permuted into place, so each lane performs the scalar core's operations for its component.
 // Returns false without writing unless the core would take the same path: q and v in the

@@ -8,7 +8,7 @@
 
 #include "algebra.hpp"
 #include "numerics.hpp"
-#include "rodrigues.hpp"
+#include "rotation_lanes.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -163,8 +163,16 @@ inline void to_matrix_dd(const Quat& q, Mat3& hi, Mat3& lo) {
     entry(2, 1, dd_add(yz, wx), inv2);
 }
 
+// Eq. 16 rounded: near-unit q (every rotation the C layer accepts) by rotation_lanes.hpp's
+// matrix_near_unit (shared with the batch kernels), any other q by to_matrix_dd.
 inline Mat3 to_matrix(const Quat& q) {
-    Mat3 hi, lo;
+    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
+    Mat3 hi;
+    if (std::fabs(n2 - 1.0) < 2.5e-5) {
+        lanes::matrix_near_unit<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), hi.data());
+        return hi;
+    }
+    Mat3 lo;
     to_matrix_dd(q, hi, lo);
     return hi;
 }
@@ -238,7 +246,7 @@ inline Quat from_matrix(const Mat3& R) {
 
 // Eq. 17: R(q) v = q v q^-1 for q/|q|, within ~0.5 ulp of |v| per component however v and
 // R(q) v are oriented. Near-unit q (every rotation the C layer accepts): Rodrigues' form in
-// compensated arithmetic (rodrigues.hpp, shared with the batch kernels). Any other q: R from
+// compensated arithmetic (rotation_lanes.hpp, shared with the batch kernels). Any other q: R from
 // to_matrix_dd (entries within ~u^2 of R(q/|q|)) times v, each component a compensated 3-term
 // dot product. v is scaled by a power of two into the exact-product range (exact, rotation is
 // linear).

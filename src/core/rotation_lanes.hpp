@@ -1,5 +1,8 @@
-// Eq. 17, R(q) v = q v q^-1, in Rodrigues' form and compensated arithmetic, written once over
-// the lanes traits (lanes.hpp) for the scalar core (so3.hpp rotate) and the batch kernels.
+// Rotations of near-unit quaternions in compensated arithmetic, written once over the lanes
+// traits (lanes.hpp) for the scalar core (so3.hpp) and the batch kernels: eq. 16 (the matrix)
+// and eq. 17 in Rodrigues' form. Near unit means | |q|^2 - 1 | < 2.5e-5, which every rotation
+// the C layer accepts satisfies (| |q| - 1 | <= 1e-5); 1/|q|^2 is then a short series in
+// delta = |q|^2 - 1 instead of a double-double division.
 #pragma once
 
 #include "lanes.hpp"
@@ -59,6 +62,43 @@ inline typename I::V rodrigues_out(typename I::V v, const DDv<I>& d, typename I:
     const typename I::V two = I::set1(2.0);
     const DDv<I> r = two_sum<I>(v, two * d.hi);
     return r.hi + (r.lo + (two * d.lo + sl * d.hi));
+}
+
+// Eq. 16 for q/|q|: R = I - (2/|q|^2)([u x]^2 - w [u x]) written entry by entry as
+// R_ii = 1 - 2 (u_j^2 + u_k^2)/|q|^2 and R_ij = 2 (u_i u_j -+ w u_k)/|q|^2, with the ten
+// products exact, the sums double-doubles, and 1/|q|^2 = 1 + s_l/2: each entry is one
+// two_sum (diagonal) or exact doubling and one rounding: within ~0.5 ulp (no cancellation
+// survives in 1 - 2(y^2 + z^2) near pi or in u_i u_j - w u_k anywhere). R row-major.
+template <class I>
+inline void matrix_near_unit(typename I::V w, typename I::V x, typename I::V y, typename I::V z,
+                             typename I::V R[9]) {
+    using V = typename I::V;
+    using D = DDv<I>;
+    const D xx = two_prod<I>(x, x), yy = two_prod<I>(y, y), zz = two_prod<I>(z, z);
+    const D xy = two_prod<I>(x, y), xz = two_prod<I>(x, z), yz = two_prod<I>(y, z);
+    const D wx = two_prod<I>(w, x), wy = two_prod<I>(w, y), wz = two_prod<I>(w, z);
+    const V h = I::set1(0.5) * rodrigues_scale<I>(w, x, y, z);  // 1/|q|^2 - 1
+    const V one = I::set1(1.0), two = I::set1(2.0);
+    // 1 - 2 (a + b)(1 + h)
+    auto diag = [&](const D& a, const D& b) {
+        const D t = dd_add<I>(a, b);
+        const D r = two_sum<I>(one, -two * t.hi);
+        return r.hi + (r.lo - two * (t.lo + t.hi * h));
+    };
+    // 2 (a + b)(1 + h)
+    auto off = [&](const D& a, const D& b) {
+        const D t = dd_add<I>(a, b);
+        return two * (t.hi + (t.lo + t.hi * h));
+    };
+    R[0] = diag(yy, zz);
+    R[4] = diag(xx, zz);
+    R[8] = diag(xx, yy);
+    R[1] = off(xy, neg<I>(wz));
+    R[3] = off(xy, wz);
+    R[2] = off(xz, wy);
+    R[6] = off(xz, neg<I>(wy));
+    R[5] = off(yz, neg<I>(wx));
+    R[7] = off(yz, wx);
 }
 
 template <class I>
