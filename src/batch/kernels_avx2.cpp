@@ -6,7 +6,9 @@
 #include <cstddef>
 
 #include "../core/lanes.hpp"
+#include "../core/atan.hpp"
 #include "../core/rotation_lanes.hpp"
+#include "../core/trig.hpp"
 #include "kernels.hpp"
 
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "numerics.hpp"
+#include "trig.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -125,37 +126,19 @@ inline Quat log(const Quat& q) {
 }
 
 // exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion; eq. 13: Exp(v) is
-// exp_pure(v/2)). Accuracy (docs/accuracy.md): h is rounded, and near h = pi/2 (rotations
-// near pi) the error of h passes to cos h at full size (d cos h = -sin h dh), so h is kept as
-// a double-double whose low part corrects both cos and sin. Below h = 1/16, sin(h)/h =
-// 1 - h^2/6 + ... by series, so that the vector part is a minus a small correction: one
-// rounding, relative accuracy down to the smallest |a|.
+// exp_pure(v/2)). Three regimes by h (the first two generic over the lanes in trig.hpp, shared
+// with the batch kernel src/batch/simd_expmap.hpp): below 1/16 the series, up to 2^24 the
+// double-double one, above it a plain formula (h mod 2 pi is lost in h's rounding there: no
+// point in a low part, and a's components may be beyond the split's range; still a finite unit
+// quaternion).
 inline Quat exp_pure(const Vec3& a) {
     if (max_abs(a.data(), 3) == 0.0) return Quat::identity();
     const double h0 = norm(a);
-    if (h0 < 0.0625) {
-        // truncation h^10/11! < 2^-60 relative; h's rounding is harmless here (relative weight
-        // h^2/3 in the vector part): a plain norm does.
-        const double h2 = h0 * h0;
-        const double c = h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0)));
-        const double w = 1.0 - 0.5 * h2 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0)));
-        return Quat(w, a - c * a);
-    }
-    if (h0 > 0x1p24) {
-        // h mod 2 pi is lost in h's rounding here: no point in a low part (and a's components
-        // may be beyond the split's range). Still a finite unit quaternion.
-        return Quat(std::cos(h0), a * (std::sin(h0) / h0));
-    }
-    const DD h = dd_norm<3>(a.data());
-    const double sh = std::sin(h.hi), ch = std::cos(h.hi);
-    // sin and cos of h.hi + h.lo to first order in h.lo (h.lo^2 < 2^-100)
-    const double w = ch - sh * h.lo;
-    const DD s = dd_div(fast_two_sum(sh, ch * h.lo), h);  // sin(h)/h, O(u^2) beyond sin's own
-    auto comp = [&](double x) {
-        const DD p = two_prod(s.hi, x);
-        return p.hi + (p.lo + s.lo * x);
-    };
-    return Quat(w, comp(a.x()), comp(a.y()), comp(a.z()));
+    if (h0 > trig::kTrigMax) return Quat(std::cos(h0), a * (std::sin(h0) / h0));
+    const trig::Quat4<lanes::Scalar> r =
+        h0 < 0.0625 ? trig::exp_pure_series<lanes::Scalar>(a.x(), a.y(), a.z(), h0)
+                    : trig::exp_pure_dd<lanes::Scalar>(a.x(), a.y(), a.z());
+    return Quat(r.w, r.x, r.y, r.z);
 }
 
 // Eq. 6: exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|] = exp(q0) exp([0, qv]): exp_pure's care

@@ -86,8 +86,8 @@ struct Vec3DD {
 };
 
 // Log(hi + lo) as a double-double vector: so3.hpp's logmap carried on with the low parts
-// (same branches, same atan_ratio), so that boxminus and slerp pay no intermediate rounding:
-// the only errors left are atan2's on the reduced argument (<~0.3 u of the angle) and O(u^2).
+// (the same regimes of atan.hpp, with w's low part), so that boxminus and slerp pay no
+// intermediate rounding: the errors left are atan_ratio's (<= 0.015 u of the angle) and O(u^2).
 // Sign: canonical on hi, exactly as logmap(hi) (hi is the rounding of hi + lo, so it has the
 // sign of the exact value). Components of hi in [2^-450, 2^450] keep their low parts; other
 // ranges (never a unit quaternion) take logmap(hi) with no low part.
@@ -100,31 +100,16 @@ inline Vec3DD logmap_dd(const Quat& hi_in, const Quat& lo_in) {
     if (nv0 == 0.0 || !(m > 0x1p-450 && m < 0x1p450 && std::fabs(hi.w) < 0x1p450))
         return {logmap(hi), Vec3::Zero()};
     const double w = hi.w, wl = lo.w;
+    using S = lanes::Scalar;
     DD k;
     if (nv0 < w * 0x1p-7) {
-        // k = 2/(w + wl) (1 - t^2/3 + ...): the series term's own errors are < 2^-14 u
-        const double t = nv0 / w, t2 = t * t;
-        const double d = t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0)));
-        const DD i = dd_div(DD{2.0, 0.0}, fast_two_sum(w, wl));
-        k = fast_two_sum(i.hi, i.lo - i.hi * d);
+        // the series term's own errors are < 2^-14 u
+        k = lanes::log_k_series<S>(w, wl, 1.0 / w, nv0);
     } else {
         // |qv + lo.v| = |qv| + qv.lo.v/|qv| to first order
         DD nv = dd_norm<3>(hi.v.data());
         nv = fast_two_sum(nv.hi, nv.lo + hi.v.dot(lo.v) / nv.hi);
-        const double r2 = w * w + nv.hi * nv.hi;
-        DD phi;
-        if (w > nv.hi) {
-            // d phi/dw = -|qv|/|q|^2 for w's low part
-            phi = atan_ratio(nv.hi, nv.lo, w);
-            phi = fast_two_sum(phi.hi, phi.lo - nv.hi * wl / r2);
-        } else {
-            constexpr double kPio2Hi = 1.5707963267948966;     // pi/2 rounded
-            constexpr double kPio2Lo = 6.123233995736766e-17;  // pi/2 - kPio2Hi
-            const DD a = atan_ratio(w, 0.0, nv.hi);
-            const double corr = (w * nv.lo - nv.hi * wl) / r2;
-            phi = dd_add(fast_two_sum(kPio2Hi, -a.hi), kPio2Lo - a.lo + corr);
-        }
-        k = dd_div(DD{2.0 * phi.hi, 2.0 * phi.lo}, nv);
+        k = lanes::log_k_atan<S>(w, wl, 1.0 / w, nv, 1.0 / nv.hi);
     }
     Vec3DD r;
     for (int i = 0; i < 3; ++i) {
@@ -164,7 +149,7 @@ inline bool slerp_end_flips(const Quat& q1, const Quat& q2) {
 
 // Exp(a + al) = hi + lo, a + al a double-double rotation vector with |a| <= 2^20: algebra.hpp's
 // exp_pure(v/2) carried on with the low parts, so that the only errors left are those of
-// sin and cos of the (double) half angle, ~0.5 ulp each, and O(u^2).
+// the final roundings and O(2^-58) relative (trig.hpp's sin and cos of the half angle).
 inline void expmap_dd(const Vec3& a_in, const Vec3& al_in, Quat& hi, Quat& lo) {
     const Vec3 a = 0.5 * a_in, al = 0.5 * al_in;
     const double h0 = norm(a);
@@ -184,9 +169,10 @@ inline void expmap_dd(const Vec3& a_in, const Vec3& al_in, Quat& hi, Quat& lo) {
     } else {
         DD h = dd_norm<3>(a.data());
         h = fast_two_sum(h.hi, h.lo + a.dot(al) / h.hi);
-        const double sh = std::sin(h.hi), ch = std::cos(h.hi);
-        w = two_sum(ch, -sh * h.lo);  // (ch may be below sh h.lo near h = pi/2)
-        s = dd_div(fast_two_sum(sh, ch * h.lo), h);
+        // sin and cos of h + hl in double-double (h < 2^19 <= trig::kTrigMax)
+        const trig::SinCos<lanes::Scalar> t = trig::sin_cos<lanes::Scalar>(h);
+        w = fast_two_sum(t.cos.hi, t.cos.lo);  // (sin_cos does not renormalise)
+        s = dd_div(t.sin, h);
     }
     hi.w = w.hi;
     lo.w = w.lo;

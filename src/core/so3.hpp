@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "algebra.hpp"
+#include "atan.hpp"
 #include "numerics.hpp"
 #include "rotation_lanes.hpp"
 #include "types.hpp"
@@ -14,19 +15,10 @@
 namespace quatcalc {
 
 // q with w >= 0; at w == 0 the first non-zero vector component positive. Makes every
-// shortest-branch result independent of the sign of q.
+// shortest-branch result independent of the sign of q. (The rule is atan.hpp's
+// canonical_flip, shared with the logmap batch kernel.)
 inline Quat canonical(const Quat& q) {
-    bool flip;
-    if (q.w != 0.0) {
-        flip = q.w < 0.0;
-    } else if (q.v.x() != 0.0) {
-        flip = q.v.x() < 0.0;
-    } else if (q.v.y() != 0.0) {
-        flip = q.v.y() < 0.0;
-    } else {
-        flip = q.v.z() < 0.0;
-    }
-    return flip ? -q : q;
+    return lanes::canonical_flip<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z()) ? -q : q;
 }
 
 // Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2)/theta v] (eq. 13, 15). Halving is exact
@@ -34,80 +26,25 @@ inline Quat canonical(const Quat& q) {
 // exp_pure's accuracy: see there.
 inline Quat expmap(const Vec3& v) { return exp_pure(0.5 * v); }
 
-// atan(y/x) for 0 <= y <= x, y = yh + yl (yl: the low part of a double-double norm, or 0),
-// as a double-double. atan2's own rounding (half an ulp of the angle: up to 1 u relative at
-// the bottom of a binade) would be the largest error left in logmap, so the angle is split
-// as c + atan((y - x T)/(x + y T)) with T = 2^-j the power of two nearest to y/x and
-// c = atan(T) a double-double constant: y - x T is exact (Sterbenz, y/x within sqrt 2 of T),
-// and the remaining atan is at most ~0.3 of the angle, so its rounding is too.
-inline DD atan_ratio(double yh, double yl, double x) {
-    static constexpr double kAtan[9][2] = {
-        {0.78539816339744828, 3.061616997868383e-17},     // atan(2^-0)
-        {0.46364760900080609, 2.2698777452961687e-17},    // atan(2^-1)
-        {0.24497866312686414, 1.0698755618734451e-17},    // atan(2^-2)
-        {0.12435499454676144, -3.1253241424539383e-18},   // atan(2^-3)
-        {0.06241880999595735, -1.5490756308295046e-18},   // atan(2^-4)
-        {0.031239833430268277, -1.188442711587748e-18},   // atan(2^-5)
-        {0.015623728620476831, -4.9136001365663039e-19},  // atan(2^-6)
-        {0.0078123410601011111, 1.5247608492487475e-19},  // atan(2^-7)
-        {0.0039062301319669718, 7.0238526236396441e-20},  // atan(2^-8)
-    };
-    const double t = yh / x;
-    if (!(t >= 0x1p-8)) {
-        // small angle: atan2's absolute error (< 2^-61) is negligible next to pi/2 or the
-        // caller's other terms; d atan/dy = x/(x^2 + y^2) for the low part
-        return fast_two_sum(std::atan2(yh, x), x * yl / (x * x + yh * yh));
-    }
-    int e = 0;
-    const double m = std::frexp(t, &e);  // t = m 2^e, m in [1/2, 1)
-    int j = m >= 0.70710678118654752 ? -e : 1 - e;
-    j = j < 0 ? 0 : (j > 8 ? 8 : j);
-    const double T = std::ldexp(1.0, -j);
-    const double a = std::atan2((yh - x * T) + yl, x + yh * T);
-    return dd_add(fast_two_sum(kAtan[j][0], a), kAtan[j][1]);
-}
-
 // Log(q): rotation vector, shortest branch (theta in [0, pi]). Scale invariant in q.
-// v = k qv with k = 2 phi/|qv|, phi = atan2(|qv|, w). Accuracy (docs/accuracy.md): k is formed
-// as a double-double and multiplied exactly, so v_i is one rounding from k's value. |qv| is a
-// double-double (its error would pass to phi at weight sin(theta)); phi = atan(|qv|/w) for
-// w > |qv| (theta < pi/2), else pi/2 - atan(w/|qv|), both by atan_ratio. Small angles (|qv| < w/128): k = 2/w (1 - t^2/3 + t^4/5 ...),
-// t = |qv|/w, with 2/w as a double-double: relative accuracy of v down to the smallest angle.
+// v = k qv with k = 2 phi/|qv|, phi = atan2(|qv|, w), in the regimes of atan.hpp (written
+// once over the lanes traits: the batch kernel, src/batch/simd_logmap.hpp, runs the same
+// code). Accuracy (docs/accuracy.md): |qv| is a double-double (dd_norm), phi a double-double
+// from atan_ratio (error O(u^2) plus <= 0.015 u of phi), k = 2 phi/|qv| a double-double
+// multiplied exactly, so v_i is one rounding from k's value (measured: within 0.01 u of |v| of
+// the correctly rounded component, tests/algebra/test_logmap_sweep.c). Small angles
+// (|qv| < w/128): k = 2/w (1 - t^2/3 + ...), relative accuracy of v down to the smallest angle.
 inline Vec3 logmap(const Quat& q_in) {
+    using S = lanes::Scalar;
     const Quat q = canonical(q_in);
-    const double nv0 = norm(q.v);
-    if (nv0 == 0.0) return Vec3::Zero();
-    DD k;
-    const double w = q.w;
-    if (nv0 < w * 0x1p-7) {
-        // |qv|'s rounding only enters through t^2/3: a plain norm does
-        const double t = nv0 / w, t2 = t * t;
-        // t^2/3 - t^4/5 + t^6/7 - t^8/9, truncation t^10/11 < 2^-70
-        const double d = t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0)));
-        const double ih = 2.0 / w;
-        const DD pr = two_prod(ih, w);
-        const double il = ((2.0 - pr.hi) - pr.lo) / w;
-        k = fast_two_sum(ih, il - ih * d);
-    } else {
-        const DD nv = dd_norm<3>(q.v.data());
-        DD phi;
-        if (w > nv.hi) {
-            phi = atan_ratio(nv.hi, nv.lo, w);
-        } else {
-            // phi = pi/2 - atan(w/|qv|); d phi/d|qv| = w/|q|^2 for the low part of |qv|
-            constexpr double kPio2Hi = 1.5707963267948966;     // pi/2 rounded
-            constexpr double kPio2Lo = 6.123233995736766e-17;  // pi/2 - kPio2Hi
-            const DD a = atan_ratio(w, 0.0, nv.hi);
-            const double corr = w * nv.lo / (w * w + nv.hi * nv.hi);
-            phi = dd_add(fast_two_sum(kPio2Hi, -a.hi), kPio2Lo - a.lo + corr);
-        }
-        k = dd_div(DD{2.0 * phi.hi, 2.0 * phi.lo}, nv);
-    }
-    auto comp = [&](double x) {
-        const DD p = two_prod(k.hi, x);
-        return p.hi + (p.lo + k.lo * x);
-    };
-    return Vec3(comp(q.v.x()), comp(q.v.y()), comp(q.v.z()));
+    const DD nv = dd_norm<3>(q.v.data());
+    if (nv.hi == 0.0) return Vec3::Zero();
+    const double w = q.w, rw = 1.0 / w;  // (inf at w = 0: then unused)
+    const DD k = lanes::log_series_regime<S>(w, nv.hi)
+                     ? lanes::log_k_series<S>(w, 0.0, rw, nv.hi)
+                     : lanes::log_k_atan<S>(w, 0.0, rw, nv, 1.0 / nv.hi);
+    return Vec3(lanes::log_component<S>(k, q.v.x()), lanes::log_component<S>(k, q.v.y()),
+                lanes::log_component<S>(k, q.v.z()));
 }
 
 // Eq. 15: rotation by angle about axis (any non-zero length).

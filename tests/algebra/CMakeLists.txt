@@ -4,3 +4,5 @@ qc_add_check_test(test_accuracy test_accuracy.c LIBS quadmath)
 # Every issue-2 function and error path; identities of the notes (quad references inside).
 qc_add_check_test(test_algebra_units test_algebra_units.c LIBS quadmath)
 qc_add_check_test(test_properties test_properties.c LIBS quadmath)
+qc_add_check_test(test_logmap_sweep test_logmap_sweep.c LIBS quadmath)
+qc_add_check_test(test_expmap_sweep test_expmap_sweep.c LIBS quadmath)
