@@ -815,18 +815,21 @@ QC_API qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, doub
  *
  * Per element, the result, the checks and their order are exactly those of the single-element
  * function named in each description (same accuracy limits, same statuses). Precision: every
- * result is bitwise equal to the single-element function's, on every dispatch path:
+ * result is bitwise equal to the single-element function's, on every dispatch path (stronger
+ * than the 1 u per component the batch API promises at least):
  *   - the portable path, and every function without a SIMD kernel on any path, runs the
  *     single-element function's own code per element (bitwise by construction);
  *   - the AVX2 / AVX-512 kernels (compose, between, rotate, rotate_inverse and their broadcast
- *     forms, to_matrix, inverse, normalize) form the core's compensated (double-double) sums
- *     in the same order, with the exact products a b = p + e taken by one FMA instead of
- *     Dekker's split (the same exact e); blocks with an operand where the two could differ (a
- *     non-zero component outside [2^-400, 2^400], a vector or norm outside the core's unscaled
- *     range) go to the scalar core.
+ *     forms, to_matrix, inverse, normalize, expmap, logmap) run the core's own arithmetic,
+ *     written once over scalar or vector lanes: the same compensated (double-double) sums in
+ *     the same order, the library's own sin/cos and atan polynomials (no libm), with the exact
+ *     products a b = p + e taken by one FMA instead of Dekker's split (the same exact e).
+ *     Blocks with an operand where the two could differ (a non-zero component outside
+ *     [2^-400, 2^400], a vector or norm outside the core's unscaled range, an expmap angle
+ *     beyond 2^24 where the core uses libm) or with a bad element go to the scalar core.
  *     tests/batch checks the equality on every path this CPU has.
- * The transcendental functions (expmap, logmap, slerp, boxplus, boxminus) run the scalar core
- * on every path: no vectorised sin/cos/atan2 that keeps their 1.5 u accuracy exists here yet.
+ * The single-element qc_compose, qc_rotate and qc_rotate_inverse likewise take a 4-lane vector
+ * form on the AVX2 / AVX-512 paths, bitwise equal to the portable path's result.
  *
  * Common arguments and error model of every qc_*_n function:
  *   n          number of elements. n = 0 does nothing and returns QC_OK (arrays may then be
