@@ -57,6 +57,12 @@ struct Avx2 {
         const V m = _mm256_set1_pd(0x1.8p52);
         return _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(k, m)), _mm256_castpd_si256(m));
     }
+    // Every x of the eight in {0} or [2^-400, 2^400) (the exact-product range of lanes.hpp).
+    static M product_range8(V a0, V a1, V a2, V a3, V b0, V b1, V b2, V b3) {
+        auto r = [](V x) { return range(x, 0x1p-400, 0x1p400); };
+        return mand(mand(mand(r(a0), r(a1)), mand(r(a2), r(a3))),
+                    mand(mand(r(b0), r(b1)), mand(r(b2), r(b3))));
+    }
     static V exp2i(V k) {
         const __m256i e = _mm256_add_epi64(to_i64(k), _mm256_set1_epi64x(1023));
         return _mm256_castsi256_pd(_mm256_slli_epi64(e, 52));

@@ -55,6 +55,26 @@ struct Avx512 {
         p = a * b;
         e = _mm512_fmsub_pd(a, b, p);
     }
+    // Every x of the eight in {0} or [2^-400, 2^400) (the exact-product range of lanes.hpp),
+    // on the magnitudes' bit patterns (ordered like the magnitudes): the largest below 2^400's,
+    // and the smallest non-zero one at least 2^-400's (|x| - 1 wraps 0 to the top). No mask
+    // logic: cheaper than eight range tests.
+    static M product_range8(V a0, V a1, V a2, V a3, V b0, V b1, V b2, V b3) {
+        const __m512i m = _mm512_set1_epi64(0x7fffffffffffffffLL), one = _mm512_set1_epi64(1);
+        auto mag = [&](V x) { return _mm512_and_si512(_mm512_castpd_si512(x), m); };
+        const __m512i A0 = mag(a0), A1 = mag(a1), A2 = mag(a2), A3 = mag(a3);
+        const __m512i B0 = mag(b0), B1 = mag(b1), B2 = mag(b2), B3 = mag(b3);
+        const __m512i big = _mm512_max_epu64(
+            _mm512_max_epu64(_mm512_max_epu64(A0, A1), _mm512_max_epu64(A2, A3)),
+            _mm512_max_epu64(_mm512_max_epu64(B0, B1), _mm512_max_epu64(B2, B3)));
+        auto dec = [&](__m512i x) { return _mm512_sub_epi64(x, one); };
+        const __m512i small = _mm512_min_epu64(
+            _mm512_min_epu64(_mm512_min_epu64(dec(A0), dec(A1)), _mm512_min_epu64(dec(A2), dec(A3))),
+            _mm512_min_epu64(_mm512_min_epu64(dec(B0), dec(B1)), _mm512_min_epu64(dec(B2), dec(B3))));
+        const __m512i lo = _mm512_set1_epi64(0x26f0000000000000LL - 1);  // bits of 2^-400, - 1
+        const __m512i hi = _mm512_set1_epi64(0x58f0000000000000LL);      // bits of 2^400
+        return _mm512_mask_cmpge_epu64_mask(_mm512_cmplt_epu64_mask(big, hi), small, lo);
+    }
     static V exp2i(V k) {
         const __m512i e = _mm512_add_epi64(_mm512_cvtpd_epi64(k), _mm512_set1_epi64(1023));
         return _mm512_castsi512_pd(_mm512_slli_epi64(e, 52));

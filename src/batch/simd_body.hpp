@@ -109,7 +109,7 @@ std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const 
         if (!BQ) I::load4(q + 4 * i, qw, qx, qy, qz);
         if (!BP) I::load4(p + 4 * i, pw, px, py, pz);
         V ow, ox, oy, oz;
-        typename I::M ok = I::mand(O::in_range4(qw, qx, qy, qz), O::in_range4(pw, px, py, pz));
+        typename I::M ok = I::product_range8(qw, qx, qy, qz, pw, px, py, pz);
         if (BETWEEN) {
             const V a0 = qw, a1 = -qx, a2 = -qy, a3 = -qz;  // conjugate(q1)
             ow = circle_dot4<I>(a0, pw, -a1, px, -a2, py, -a3, pz);
@@ -124,7 +124,7 @@ std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const 
             oy = compose_dot4<I>(qw, py, qy, pw, qz, px, -qx, pz);
             oz = compose_dot4<I>(qw, pz, qz, pw, qx, py, -qy, px);
         }
-        ok = I::mand(ok, I::finite4(ow, ox, oy, oz));
+        // (operands below 2^400 give products below 2^800: the results are finite)
         if (!I::all(ok)) return i;
         I::store4(out + 4 * i, ow, ox, oy, oz);
     }
@@ -158,7 +158,7 @@ std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const d
         ok = I::mand(ok, I::mand(O::in_range(vx), I::mand(O::in_range(vy), O::in_range(vz))));
         V ox, oy, oz;
         quatcalc::lanes::rotate_rodrigues<I>(w, x, y, z, vx, vy, vz, ox, oy, oz);
-        ok = I::mand(ok, I::finite3(ox, oy, oz));
+        // (unit q and |v_i| < 2^399: every intermediate is below 2^404, the results finite)
         if (!I::all(ok)) return i;
         I::store3(out + 3 * i, ox, oy, oz);
     }
@@ -178,10 +178,8 @@ std::size_t to_matrix_kernel(std::size_t i, std::size_t n, const double* q, cons
         I::load4(q + 4 * i, w, x, y, z);
         V R[9];
         quatcalc::lanes::matrix_near_unit<I>(w, x, y, z, R);
-        const typename I::M ok = I::mand(
-            I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z)),
-            I::mand(I::finite3(R[0], R[1], R[2]),
-                    I::mand(I::finite3(R[3], R[4], R[5]), I::finite3(R[6], R[7], R[8]))));
+        // (entries of a unit q's matrix are bounded: no finiteness test needed)
+        const typename I::M ok = I::mand(O::in_range4(w, x, y, z), O::unit_ok(w, x, y, z));
         if (!I::all(ok)) return i;
         alignas(64) double t[9][W];
         for (int k = 0; k < 9; ++k) I::store(t[k], R[k]);
