@@ -13,6 +13,10 @@ void eigen_logmap(const double* q, double* v, std::size_t n);    // Quaternion -
 void eigen_slerp(const double* a, const double* b, const double* eta, double* out,
                  std::size_t n);
 void eigen_to_matrix(const double* q, double* R, std::size_t n);
+// The circle operators (eq. 32-33) as an Eigen user writes them: q * Quaternion(AngleAxis(v))
+// and AngleAxis(p^-1 q) -> angle * axis.
+void eigen_boxplus(const double* q, const double* v, double* out, std::size_t n);
+void eigen_boxminus(const double* q, const double* p, double* out, std::size_t n);
 // The textbook formulas (eq. 3, eq. 17 in Rodrigues' form) in plain loops over w, x, y, z
 // arrays, compiled like the Eigen loops: what the hardware does with no compensation at all
 // (GCC 12 stores Eigen's quaternion product through the stack, which costs it a stalled

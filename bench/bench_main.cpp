@@ -133,7 +133,7 @@ void BM_rotate_qc_single(benchmark::State& st) {
     finish(st, n);
 }
 
-// ---- expmap / logmap / slerp / to_matrix ----
+// ---- expmap / logmap / slerp / boxplus / boxminus / to_matrix ----
 void BM_expmap_eigen(benchmark::State& st) {
     const std::size_t n = st.range(0);
     Data& d = data(n);
@@ -189,6 +189,42 @@ void BM_slerp_qc_n(benchmark::State& st) {
     }
     finish(st, n);
 }
+void BM_boxplus_eigen(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        qcbench::eigen_boxplus(d.q.data(), d.v.data(), d.out.data(), n);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
+void BM_boxplus_qc_n(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        must(qc_boxplus_n(n, d.q.data(), d.v.data(), d.out.data(), nullptr, nullptr), st);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
+void BM_boxminus_eigen(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        qcbench::eigen_boxminus(d.q.data(), d.p.data(), d.out.data(), n);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
+void BM_boxminus_qc_n(benchmark::State& st) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    for (auto _ : st) {
+        must(qc_boxminus_n(n, d.q.data(), d.p.data(), d.out.data(), nullptr, nullptr), st);
+        benchmark::ClobberMemory();
+    }
+    finish(st, n);
+}
 void BM_to_matrix_eigen(benchmark::State& st) {
     const std::size_t n = st.range(0);
     Data& d = data(n);
@@ -238,6 +274,10 @@ BENCHMARK(BM_logmap_eigen) QC_SIZES;
 BENCHMARK(BM_logmap_qc_n) QC_SIZES;
 BENCHMARK(BM_slerp_eigen) QC_SIZES;
 BENCHMARK(BM_slerp_qc_n) QC_SIZES;
+BENCHMARK(BM_boxplus_eigen) QC_SIZES;
+BENCHMARK(BM_boxplus_qc_n) QC_SIZES;
+BENCHMARK(BM_boxminus_eigen) QC_SIZES;
+BENCHMARK(BM_boxminus_qc_n) QC_SIZES;
 BENCHMARK(BM_to_matrix_eigen) QC_SIZES;
 BENCHMARK(BM_to_matrix_qc_n) QC_SIZES;
 

@@ -36,6 +36,20 @@ void eigen_slerp(const double* a, const double* b, const double* eta, double* ou
     for (std::size_t i = 0; i < n; ++i)
         Eigen::Map<Q>(out + 4 * i) = QMap(a + 4 * i).slerp(eta[i], QMap(b + 4 * i));
 }
+void eigen_boxplus(const double* q, const double* v, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const V w = V3Map(v + 3 * i);
+        const double t = w.norm();
+        const Q e = t > 0.0 ? Q(Eigen::AngleAxisd(t, w / t)) : Q::Identity();
+        Eigen::Map<Q>(out + 4 * i) = QMap(q + 4 * i) * e;
+    }
+}
+void eigen_boxminus(const double* q, const double* p, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::AngleAxisd aa(QMap(p + 4 * i).conjugate() * QMap(q + 4 * i));
+        Eigen::Map<V>(out + 3 * i) = aa.angle() * aa.axis();
+    }
+}
 void eigen_to_matrix(const double* q, double* R, std::size_t n) {
     using M = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
     for (std::size_t i = 0; i < n; ++i) Eigen::Map<M>(R + 9 * i) = QMap(q + 4 * i).toRotationMatrix();

@@ -8,7 +8,7 @@ import sys
 
 # bytes read + written per element (doubles of 8 bytes)
 BYTES = {"copy": 64, "compose": 96, "rotate": 80, "rotate_1n": 48, "expmap": 56,
-         "logmap": 56, "slerp": 104, "to_matrix": 104}
+         "logmap": 56, "slerp": 104, "to_matrix": 104, "boxplus": 88, "boxminus": 88}
 
 
 def load(path):
@@ -41,7 +41,7 @@ def main():
     order = ["copy_stream", "compose_eigen", "compose_plain", "compose_qc_n", "compose_qc_single",
              "rotate_eigen", "rotate_plain", "rotate_qc_n", "rotate_qc_1n", "rotate_qc_single", "expmap_eigen", "expmap_qc_n",
              "logmap_eigen", "logmap_qc_n", "slerp_eigen", "slerp_qc_n", "to_matrix_eigen",
-             "to_matrix_qc_n"]
+             "to_matrix_qc_n", "boxplus_eigen", "boxplus_qc_n", "boxminus_eigen", "boxminus_qc_n"]
     for n in (1000, 1000000):
         copy = stat.get(("copy_stream", n))
         for name in order:

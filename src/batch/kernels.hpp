@@ -18,6 +18,11 @@ namespace batch {
 // element for the broadcast forms.
 using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
                                double* out);
+// SLERP (issue 5, batch speed): (i, n, q1, q2, eta, eta1, out), eta an n-array or null (then
+// eta1 for every element) -> first index not stored.
+using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* q1,
+                                    const double* q2, const double* eta, double eta1,
+                                    double* out);
 
 struct Kernels {
     const char* name;
@@ -41,6 +46,11 @@ struct Kernels {
     bool (*compose_one)(const double* a, const double* b, double* out);
     // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
     bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse);
+    // Circle operators (issue 5, batch speed; src/batch/simd_circle.hpp), as qc_slerp,
+    // qc_boxminus and qc_boxplus per element (including their use of q/|q| for near-unit input).
+    SlerpKernel slerp_n;   // out_i = slerp(a_i, b_i, eta_i or eta1)
+    Kernel boxminus_n;     // out_i = a_i (-) b_i (out: n x 3)
+    Kernel boxplus_n;      // out_i = a_i (+) b_i (b: n x 3)
 };
 
 // The active table (never null). Thread-safe; the first call makes the automatic choice.

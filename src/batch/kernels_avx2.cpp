@@ -7,6 +7,7 @@
 
 #include "../core/lanes.hpp"
 #include "../core/atan.hpp"
+#include "../core/circle_lanes.hpp"
 #include "../core/rotation_lanes.hpp"
 #include "../core/trig.hpp"
 #include "kernels.hpp"
@@ -17,6 +18,7 @@ namespace {
 #include "simd_body.hpp"
 #include "simd_expmap.hpp"
 #include "simd_logmap.hpp"
+#include "simd_circle.hpp"
 #include "simd_single.hpp"
 #include "simd_table.hpp"
 

@@ -70,32 +70,8 @@ inline typename I::V compose_dot4(typename I::V a0, typename I::V b0, typename I
     return s.hi + e;
 }
 
-// circle.hpp detail::dot4 (Ogita-Rump-Oishi Dot2 in that order), used by between().
-template <class I>
-inline typename I::V circle_dot4(typename I::V a0, typename I::V b0, typename I::V a1,
-                                 typename I::V b1, typename I::V a2, typename I::V b2,
-                                 typename I::V a3, typename I::V b3) {
-    using O = Ops<I>;
-    using V = typename I::V;
-    typename O::D t = O::two_prod(a0, b0);
-    V s = t.hi, e = t.lo;
-    typename O::D p = O::two_prod(a1, b1);
-    typename O::D r = O::two_sum(s, p.hi);
-    s = r.hi;
-    e = e + (p.lo + r.lo);
-    p = O::two_prod(a2, b2);
-    r = O::two_sum(s, p.hi);
-    s = r.hi;
-    e = e + (p.lo + r.lo);
-    p = O::two_prod(a3, b3);
-    r = O::two_sum(s, p.hi);
-    s = r.hi;
-    e = e + (p.lo + r.lo);
-    return s + e;
-}
-
 // Eq. 3: out = q p (BQ / BP: q / p is one broadcast element). BETWEEN: out = q^* p for unit q,
-// p (eq. 57), with circle.hpp's summation.
+// p (eq. 57: circle.hpp's between() is compose(conjugate(q1), q2), the same sums).
 template <class I, bool BQ, bool BP, bool BETWEEN>
 std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const double* p,
                            double* out) {
@@ -112,10 +88,10 @@ std::size_t compose_kernel(std::size_t i, std::size_t n, const double* q, const 
         typename I::M ok = I::product_range8(qw, qx, qy, qz, pw, px, py, pz);
         if (BETWEEN) {
             const V a0 = qw, a1 = -qx, a2 = -qy, a3 = -qz;  // conjugate(q1)
-            ow = circle_dot4<I>(a0, pw, -a1, px, -a2, py, -a3, pz);
-            ox = circle_dot4<I>(a0, px, pw, a1, a2, pz, -a3, py);
-            oy = circle_dot4<I>(a0, py, pw, a2, a3, px, -a1, pz);
-            oz = circle_dot4<I>(a0, pz, pw, a3, a1, py, -a2, px);
+            ow = compose_dot4<I>(a0, pw, -a1, px, -a2, py, -a3, pz);
+            ox = compose_dot4<I>(a0, px, a1, pw, a2, pz, -a3, py);
+            oy = compose_dot4<I>(a0, py, a2, pw, a3, px, -a1, pz);
+            oz = compose_dot4<I>(a0, pz, a3, pw, a1, py, -a2, px);
             // qc_between uses q as is only when | |q| - 1 | <= 4 DBL_EPSILON (else q/|q|)
             ok = I::mand(ok, I::mand(O::unit_exact(qw, qx, qy, qz), O::unit_exact(pw, px, py, pz)));
         } else {

@@ -1,6 +1,6 @@
 // The kernel table of one ISA, from the bodies in simd_body.hpp, simd_expmap.hpp,
-// simd_logmap.hpp and simd_single.hpp. Included last by kernels_avx2.cpp and kernels_avx512.cpp, inside their
-// anonymous namespace.
+// simd_logmap.hpp, simd_single.hpp and simd_circle.hpp. Included last by kernels_avx2.cpp and
+// kernels_avx512.cpp, inside their anonymous namespace.
 template <class I>
 constexpr quatcalc::batch::Kernels make_table(const char* name) {
     return quatcalc::batch::Kernels{name,
@@ -19,5 +19,8 @@ constexpr quatcalc::batch::Kernels make_table(const char* name) {
                                     expmap_kernel<I>,
                                     logmap_kernel<I>,
                                     compose_one,
-                                    rotate_one};
+                                    rotate_one,
+                                    slerp_kernel<I>,
+                                    boxminus_kernel<I>,
+                                    boxplus_kernel<I>};
 }

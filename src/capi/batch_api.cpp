@@ -63,22 +63,31 @@ bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t
     return true;
 }
 
-// Runs elem(i) -> qc_status for every i in [0, n), letting kernel k (may be null) take whole
-// valid blocks first.
-template <class Elem>
-qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad, Kernel k,
-              std::size_t width, const double* a, const double* b, double* out, Elem&& elem) {
+// Runs elem(i) -> qc_status for every i in [0, n), letting the kernel (if has_kernel: step(i)
+// runs it from i and returns the first index it did not store) take whole valid blocks first;
+// the scalar core then does one block of `width` elements and the kernel resumes.
+template <class Step, class Elem>
+qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                     bool has_kernel, std::size_t width, Step&& step, Elem&& elem) {
     Failures f(fn);
     std::size_t i = 0;
     while (i < n) {
-        if (k != nullptr) i = k(i, n, a, b, out);
-        const std::size_t end = k != nullptr ? std::min(n, i + width) : n;
+        if (has_kernel) i = step(i);
+        const std::size_t end = has_kernel ? std::min(n, i + width) : n;
         for (; i < end; ++i) {
             const qc_status s = elem(i);
             if (s != QC_OK) f.record(i, s);
         }
     }
     return f.finish(n, first_bad, n_bad);
+}
+
+// run_blocks with a Kernel k (may be null) on arrays a, b -> out.
+template <class Elem>
+qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad, Kernel k,
+              std::size_t width, const double* a, const double* b, double* out, Elem&& elem) {
+    return run_blocks(fn, n, first_bad, n_bad, k != nullptr, width,
+                      [&](std::size_t i) { return k(i, n, a, b, out); }, elem);
 }
 
 template <class Elem>
@@ -312,9 +321,10 @@ QC_API qc_status qc_from_matrix_n(size_t n, const double* R, double* q, size_t* 
 
 // ---- circle operators, SLERP, Jacobians: the single-element functions themselves ------------
 // (so3_calculus_api.cpp holds their checks and conventions, e.g. the use of q/|q| for inputs
-// off the unit sphere by more than rounding); each element is one call, results bitwise
-// equal by construction. between_n's SIMD kernel takes only blocks whose inputs are unit to
-// rounding (where that function uses q as is).
+// off the unit sphere by more than rounding); each element the kernel does not take is one
+// call. between_n's SIMD kernel takes only blocks whose inputs are unit to rounding (where
+// that function uses q as is); boxplus_n, boxminus_n and slerp_n's (src/batch/simd_circle.hpp)
+// apply the same checks and the q/|q| rule per lane, bitwise as the single calls.
 
 QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double* out,
                               size_t* first_bad, size_t* n_bad) {
@@ -322,7 +332,8 @@ QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
-        return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
+        const batch::Kernels& K = batch::active();
+        return run(fn, n, first_bad, n_bad, K.boxplus_n, K.width, q, v, out, [&](std::size_t i) {
             return qc_boxplus(q + 4 * i, v + 3 * i, out + 4 * i);
         });
     });
@@ -334,7 +345,8 @@ QC_API qc_status qc_boxminus_n(size_t n, const double* q, const double* p, doubl
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
-        return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
+        const batch::Kernels& K = batch::active();
+        return run(fn, n, first_bad, n_bad, K.boxminus_n, K.width, q, p, out, [&](std::size_t i) {
             return qc_boxminus(q + 4 * i, p + 4 * i, out + 3 * i);
         });
     });
@@ -350,9 +362,14 @@ qc_status slerp_common(const char* fn, size_t n, const double* q1, const double*
         if (precheck(fn, n, first_bad, n_bad,
                      {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}}, &st))
             return st;
-        return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
-            return qc_slerp(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i], out + 4 * i);
-        });
+        const batch::Kernels& K = batch::active();
+        const batch::SlerpKernel k = K.slerp_n;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, K.width,
+            [&](std::size_t i) { return k(i, n, q1, q2, eta, eta1, out); },
+            [&](std::size_t i) {
+                return qc_slerp(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i], out + 4 * i);
+            });
     });
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "circle_lanes.hpp"
 #include "numerics.hpp"
 #include "trig.hpp"
 #include "types.hpp"
@@ -19,39 +20,11 @@ inline Quat compose_plain(const Quat& q, const Quat& p) {
 namespace detail {
 // Components a, b (and an optional low part bl of b): x (y + yl) = h + l by eq. 3, every
 // component's 4 products exact (Dekker, each factor split once) and summed with their errors
-// (Dot2); a_i bl_j enters the error term plainly (it is O(u) of the result); h + l is a
-// fast_two_sum, so h is the once-rounded product. Needs components below 2^995 (the split).
+// (Dot2); h is the once-rounded product. circle_lanes.hpp's generic compose_dd (the batch
+// kernels run the same code). Needs components below 2^995 (the split).
 inline void compose_dd(const double* a, const double* b, const double* bl, double* h,
                        double* l) {
-    DD sa[4], sb[4];
-    for (int i = 0; i < 4; ++i) {
-        sa[i] = split(a[i]);
-        sb[i] = split(b[i]);
-    }
-    // a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3, s_k = +-1 (sign flips are exact)
-    auto dot4 = [&](int r, int i0, int j0, int i1, int j1, double s1, int i2, int j2,
-                    double s2, int i3, int j3, double s3) {
-        const DD t0 = two_prod(a[i0], sa[i0], b[j0], sb[j0]);
-        const DD t1 = two_prod(a[i1], sa[i1], b[j1], sb[j1]);
-        const DD t2 = two_prod(a[i2], sa[i2], b[j2], sb[j2]);
-        const DD t3 = two_prod(a[i3], sa[i3], b[j3], sb[j3]);
-        DD s = two_sum(t0.hi, s1 * t1.hi);
-        double e = s.lo + t0.lo + s1 * t1.lo;
-        s = two_sum(s.hi, s2 * t2.hi);
-        e += s.lo + s2 * t2.lo;
-        s = two_sum(s.hi, s3 * t3.hi);
-        e += s.lo + s3 * t3.lo;
-        if (bl)
-            e += a[i0] * bl[j0] + s1 * a[i1] * bl[j1] + s2 * a[i2] * bl[j2] +
-                 s3 * a[i3] * bl[j3];
-        const DD rr = fast_two_sum(s.hi, e);
-        h[r] = rr.hi;
-        l[r] = rr.lo;
-    };
-    dot4(0, 0, 0, 1, 1, -1.0, 2, 2, -1.0, 3, 3, -1.0);
-    dot4(1, 0, 1, 1, 0, 1.0, 2, 3, 1.0, 3, 2, -1.0);
-    dot4(2, 0, 2, 2, 0, 1.0, 3, 1, 1.0, 1, 3, -1.0);
-    dot4(3, 0, 3, 3, 0, 1.0, 1, 2, 1.0, 2, 1, -1.0);
+    lanes::compose_dd<lanes::Scalar>(a, b, bl, h, l);
 }
 }  // namespace detail
 

@@ -8,11 +8,15 @@
 // relative; and every intermediate rounding of ~1 u normwise would add up to > 2 u). What is
 // left: that final rounding, atan2's (logmap) and sin/cos's (Exp), measured <= 1.2 u in
 // tests/calculus/test_calculus_accuracy.c. boxplus is compose(q, expmap(v)), ~1.6 u.
+// The double-double arithmetic is circle_lanes.hpp's, written once over the lanes traits: the
+// batch kernels (src/batch/simd_circle.hpp) run it in SIMD lanes, taking the branches below by
+// per-lane selects, with the same results bit for bit.
 #pragma once
 
 #include <cmath>
 
 #include "algebra.hpp"
+#include "circle_lanes.hpp"
 #include "numerics.hpp"
 #include "so3.hpp"
 #include "types.hpp"
@@ -69,8 +73,8 @@ inline void to_array(const Quat& q, double* a) {
 }
 }  // namespace detail
 
-// q1^-1 q2 = hi + lo: hi bitwise as between() (same products and term order as algebra.hpp's
-// compose) and lo its remaining error.
+// q1^-1 q2 = hi + lo: hi bitwise as between() (circle_lanes.hpp's compose_dd, which is
+// algebra.hpp's compose) and lo its remaining error.
 inline void between_dd(const Quat& q1, const Quat& q2, Quat& hi, Quat& lo) {
     double a[4], b[4], h[4], l[4];
     detail::to_array(conjugate(q1), a);
@@ -86,38 +90,30 @@ struct Vec3DD {
 };
 
 // Log(hi + lo) as a double-double vector: so3.hpp's logmap carried on with the low parts
-// (the same regimes of atan.hpp, with w's low part), so that boxminus and slerp pay no
-// intermediate rounding: the errors left are atan_ratio's (<= 0.015 u of the angle) and O(u^2).
+// (the same regimes of atan.hpp, with w's low part; circle_lanes.hpp log_dd_k_atan, shared with
+// the batch kernels), so that boxminus and slerp pay no intermediate rounding: the errors left
+// are atan_ratio's (<= 0.015 u of the angle) and O(u^2).
 // Sign: canonical on hi, exactly as logmap(hi) (hi is the rounding of hi + lo, so it has the
 // sign of the exact value). Components of hi in [2^-450, 2^450] keep their low parts; other
 // ranges (never a unit quaternion) take logmap(hi) with no low part.
 inline Vec3DD logmap_dd(const Quat& hi_in, const Quat& lo_in) {
-    const Quat c = canonical(hi_in);
-    const bool flip = c.w != hi_in.w || c.v != hi_in.v;
-    const Quat hi = c, lo = flip ? -lo_in : lo_in;
+    using S = lanes::Scalar;
+    const bool flip = lanes::canonical_flip<S>(hi_in.w, hi_in.v.x(), hi_in.v.y(), hi_in.v.z());
+    const Quat hi = flip ? -hi_in : hi_in, lo = flip ? -lo_in : lo_in;
     const double nv0 = norm(hi.v);
     const double m = max_abs(hi.v.data(), 3);
     if (nv0 == 0.0 || !(m > 0x1p-450 && m < 0x1p450 && std::fabs(hi.w) < 0x1p450))
         return {logmap(hi), Vec3::Zero()};
-    const double w = hi.w, wl = lo.w;
-    using S = lanes::Scalar;
-    DD k;
-    if (nv0 < w * 0x1p-7) {
-        // the series term's own errors are < 2^-14 u
-        k = lanes::log_k_series<S>(w, wl, 1.0 / w, nv0);
-    } else {
-        // |qv + lo.v| = |qv| + qv.lo.v/|qv| to first order
-        DD nv = dd_norm<3>(hi.v.data());
-        nv = fast_two_sum(nv.hi, nv.lo + hi.v.dot(lo.v) / nv.hi);
-        k = lanes::log_k_atan<S>(w, wl, 1.0 / w, nv, 1.0 / nv.hi);
-    }
+    const double w = hi.w, wl = lo.w, rw = 1.0 / w;
+    // (the series term's own errors are < 2^-14 u)
+    const DD k = lanes::log_series_regime<S>(w, nv0)
+                     ? lanes::log_k_series<S>(w, wl, rw, nv0)
+                     : lanes::log_dd_k_atan<S>(w, wl, rw, hi.v.data(), lo.v.data());
     Vec3DD r;
     for (int i = 0; i < 3; ++i) {
-        const double x = hi.v[i];
-        const DD p = two_prod(k.hi, x);
-        const DD s = fast_two_sum(p.hi, p.lo + (k.lo * x + k.hi * lo.v[i]));
-        r.hi[i] = s.hi;
-        r.lo[i] = s.lo;
+        const DD c = lanes::dd_scale<S>(k, hi.v[i], lo.v[i]);
+        r.hi[i] = c.hi;
+        r.lo[i] = c.lo;
     }
     return r;
 }
@@ -143,14 +139,15 @@ inline Quat pow_unit(const Quat& q, double t) { return expmap(t * logmap(q)); }
 // boxminus(q2, q1) describes ends at -q2 (so that eta = 1 must return -q2).
 inline bool slerp_end_flips(const Quat& q1, const Quat& q2) {
     const Quat b = between(q1, q2);
-    const Quat c = canonical(b);
-    return c.w != b.w || c.v != b.v;
+    return lanes::canonical_flip<lanes::Scalar>(b.w, b.v.x(), b.v.y(), b.v.z());
 }
 
 // Exp(a + al) = hi + lo, a + al a double-double rotation vector with |a| <= 2^20: algebra.hpp's
-// exp_pure(v/2) carried on with the low parts, so that the only errors left are those of
-// the final roundings and O(2^-58) relative (trig.hpp's sin and cos of the half angle).
+// exp_pure(v/2) carried on with the low parts (circle_lanes.hpp's exp_dd_series / exp_dd_trig,
+// shared with the batch kernels), so that the only errors left are those of the final
+// roundings and O(2^-58) relative (trig.hpp's sin and cos of the half angle).
 inline void expmap_dd(const Vec3& a_in, const Vec3& al_in, Quat& hi, Quat& lo) {
+    using S = lanes::Scalar;
     const Vec3 a = 0.5 * a_in, al = 0.5 * al_in;
     const double h0 = norm(a);
     if (h0 == 0.0) {
@@ -158,41 +155,23 @@ inline void expmap_dd(const Vec3& a_in, const Vec3& al_in, Quat& hi, Quat& lo) {
         lo = Quat(0.0, al);
         return;
     }
-    DD w;
-    DD s;  // sin(h)/h
-    if (h0 < 0.0625) {
-        // exp_pure's series; the rounding of h^2 (and al's effect on it) weighs h^2/6 < 2^-11
-        const double h2 = h0 * h0;
-        const double c = h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0)));
-        w = fast_two_sum(1.0, -0.5 * h2 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0))));
-        s = fast_two_sum(1.0, -c);
-    } else {
-        DD h = dd_norm<3>(a.data());
-        h = fast_two_sum(h.hi, h.lo + a.dot(al) / h.hi);
-        // sin and cos of h + hl in double-double (h < 2^19 <= trig::kTrigMax)
-        const trig::SinCos<lanes::Scalar> t = trig::sin_cos<lanes::Scalar>(h);
-        w = fast_two_sum(t.cos.hi, t.cos.lo);  // (sin_cos does not renormalise)
-        s = dd_div(t.sin, h);
-    }
-    hi.w = w.hi;
-    lo.w = w.lo;
-    for (int i = 0; i < 3; ++i) {
-        const DD p = two_prod(s.hi, a[i]);
-        const DD r = fast_two_sum(p.hi, p.lo + (s.lo * a[i] + s.hi * al[i]));
-        hi.v[i] = r.hi;
-        lo.v[i] = r.lo;
-    }
+    const lanes::ExpDD<S> e =
+        h0 < 0.0625 ? lanes::exp_dd_series<S>(h0) : lanes::exp_dd_trig<S>(a.data(), al.data());
+    double h[4], l[4];
+    lanes::exp_components<S>(e, a.data(), al.data(), h, l);
+    hi = Quat(h[0], h[1], h[2], h[3]);
+    lo = Quat(l[0], l[1], l[2], l[3]);
 }
 
 // (1 + c) base Exp((s + sl) (d + dl)) rounded once per component (s + sl, d + dl
 // double-doubles, c a small scale correction).
 inline Quat compose_exp_scaled(const Quat& base, double s, double sl, const Vec3DD& d,
                                double c = 0.0) {
+    using S = lanes::Scalar;
     if (!(std::fabs(s) < 0x1p18)) return compose(base, expmap(s * (d.hi + d.lo))) * (1.0 + c);
     Vec3 a, al;
     for (int i = 0; i < 3; ++i) {
-        const DD p = two_prod(s, d.hi[i]);
-        const DD r = fast_two_sum(p.hi, p.lo + (s * d.lo[i] + sl * d.hi[i]));
+        const DD r = lanes::dd_scale<S>(DD{s, sl}, d.hi[i], d.lo[i]);
         a[i] = r.hi;
         al[i] = r.lo;
     }
@@ -202,8 +181,8 @@ inline Quat compose_exp_scaled(const Quat& base, double s, double sl, const Vec3
     detail::to_array(base, x);
     detail::to_array(eh, y);
     detail::to_array(el, yl);
-    detail::compose_dd(x, y, yl, h, l);
-    for (int i = 0; i < 4; ++i) h[i] += l[i] + c * h[i];
+    lanes::compose_dd<S>(x, y, yl, h, l);
+    for (int i = 0; i < 4; ++i) h[i] = lanes::round_scaled<S>(h[i], l[i], c);
     return Quat(h[0], h[1], h[2], h[3]);
 }
 
@@ -214,22 +193,18 @@ inline Quat compose_exp_scaled(const Quat& base, double s, double sl, const Vec3
 // error left is that rounding, sin/cos's and |eta d|/2 times d's relative error (atan2's).
 // eta = 0 gives q1 and eta = 1 gives q2' bit for bit.
 inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3DD& d) {
+    using S = lanes::Scalar;
     if (eta == 0.0) return q1;
     // (for |d| < 1 the first form is as accurate, and it keeps q1's scale for near-unit input)
-    if (eta <= 0.5 || (eta != 1.0 && d.hi.squaredNorm() < 1.0))
+    if (!lanes::slerp_from_end<S>(eta, lanes::dot3<S>(d.hi.data(), d.hi.data())))
         return compose_exp_scaled(q1, eta, 0.0, d);
     const Quat end = slerp_end_flips(q1, q2) ? -q2 : q2;
     if (eta == 1.0) return end;
     const DD e1 = two_sum(eta, -1.0);  // eta - 1 exactly
-    // q1 Exp(eta d) has q1's norm; q2' Exp((eta - 1) d) has q2's: rescale by |q1|/|q2| =
-    // 1 + (|q1|^2 - |q2|^2)/2 + O(u^2) (unit inputs are only unit to ~u, which would
-    // otherwise pass to the result in full)
     double a1[4], a2[4];
     detail::to_array(q1, a1);
     detail::to_array(q2, a2);
-    const DD n1 = dd_sum_squares<4>(a1), n2 = dd_sum_squares<4>(a2);
-    const double c = 0.5 * ((n1.hi - n2.hi) + (n1.lo - n2.lo));
-    return compose_exp_scaled(end, e1.hi, e1.lo, d, std::fabs(c) < 0x1p-20 ? c : 0.0);
+    return compose_exp_scaled(end, e1.hi, e1.lo, d, lanes::slerp_rescale<S>(a1, a2));
 }
 // The same with d as a double (its rounding then weighs as above).
 inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3& d) {

@@ -440,6 +440,112 @@ START_TEST(test_slerp_scalar_eta) {
 }
 END_TEST
 
+/* ---- circle operators on hard pairs, every path ------------------------------------------ */
+
+/* Pairs (q1, q2) of the classes the generators above rarely or never produce, with eta from
+ * a list of awkward values: q2 = q1, q2 = -q1, exactly and nearly 180 degrees apart, very near
+ * each other, near-unit inputs (within the tolerance, and within rounding), eta outside [0, 1]
+ * (up to the plain form of |eta - 1| >= 2^18), 0.5, tiny, next to 0, 1/2 and 1. */
+static const double k_hard_eta[] = {0.0, 1.0, 0.5, 0.25, 0.75, -0.3, 1.7, -3.0, 5.0, 1e3,
+                                    -1e4, 3e5, 1e-200, -1e-310, 0x1p-53, 1.0 - 0x1p-53,
+                                    1.0 + 0x1p-52, 0.5 + 0x1p-53, 0.5 - 0x1p-54};
+#define N_HARD_ETA ((int)(sizeof k_hard_eta / sizeof k_hard_eta[0]))
+
+static void hard_pair(tk_rng *g, unsigned cls, double *q1, double *q2) {
+    static const double near[] = {M_PI - 1e-4, M_PI - 1e-8, M_PI - 1e-12, M_PI, 1e-3, 1e-8,
+                                  1e-14, 1e-300};
+    double v[3], c, s;
+    int i, k;
+    tk_unit_quat(g, q1);
+    switch (cls % 8) {
+        case 0: memcpy(q2, q1, 4 * sizeof(double)); break;
+        case 1: for (i = 0; i < 4; ++i) q2[i] = -q1[i]; break;
+        case 2: /* exactly 180 degrees: q1 . q2 = 0 with exact products */
+            k = 1 + (int)(tk_next(g) % 3);
+            c = cos(tk_range(g, 0.0, 3.0)); s = sqrt(1.0 - c * c);
+            for (i = 0; i < 4; ++i) q1[i] = q2[i] = 0.0;
+            q1[0] = c; q1[k] = s;
+            q2[0] = -s; q2[k] = c;
+            if (tk_next(g) & 1) { double t[4]; memcpy(t, q1, sizeof t); memcpy(q1, q2, sizeof t); memcpy(q2, t, sizeof t); }
+            break;
+        case 3: case 4: /* q1 (+) v with |v| near pi or small */
+            tk_rotvec(g, v, near[tk_next(g) % 8]);
+            if (qc_boxplus(q1, v, q2) != QC_OK) memcpy(q2, q1, 4 * sizeof(double));
+            break;
+        case 5: /* near identity on both sides (tiny differences survive there) */
+            tk_rotvec(g, v, near[4 + tk_next(g) % 4]);
+            q1[0] = 1.0; q1[1] = q1[2] = q1[3] = 0.0;
+            if (qc_expmap(v, q2) != QC_OK) memcpy(q2, q1, 4 * sizeof(double));
+            break;
+        default: tk_unit_quat(g, q2); break;
+    }
+    /* off the sphere: within the tolerance (used as q/|q|), or by a few ulps (used as is) */
+    switch (tk_next(g) % 6) {
+        case 0: for (i = 0; i < 4; ++i) q1[i] *= 1.0 + tk_range(g, -8e-6, 8e-6); break;
+        case 1: for (i = 0; i < 4; ++i) q2[i] *= 1.0 + 3.0 * 0x1p-52; break;
+        case 2: for (i = 0; i < 4; ++i) q2[i] *= 1.0 - 5.0 * 0x1p-53; break;
+        default: break;
+    }
+}
+
+static const op_t *find_op(const char *name) {
+    int k;
+    for (k = 0; k < N_OPS; ++k)
+        if (strcmp(ops[k].name, name) == 0) return &ops[k];
+    ck_abort_msg("no op %s", name);
+    return NULL;
+}
+
+START_TEST(test_circle_hard_pairs) {
+    const char *saved = qc_batch_dispatch_name();
+    const op_t *sl = find_op("slerp_n"), *bm = find_op("boxminus_n");
+    int p, j, n_run = 0;
+    for (p = 0; p < 3; ++p) {
+        int32_t ok = 0;
+        tk_rng g = {31337u};
+        inputs_t in;
+        size_t i;
+        ck_assert_int_eq(qc_batch_dispatch_supported(k_paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
+        in.a = calloc((size_t)N * 9, sizeof(double));
+        in.b = calloc((size_t)N * 9, sizeof(double));
+        in.e = calloc((size_t)N, sizeof(double));
+        /* classes in runs of 16 (whole blocks of one class) and mixed, eta likewise */
+        for (i = 0; i < N; ++i) {
+            unsigned cls = i < 512 ? (unsigned)(i / 16) : (unsigned)tk_next(&g);
+            hard_pair(&g, cls, in.a + 4 * i, in.b + 4 * i);
+            in.e[i] = k_hard_eta[(i < 512 ? i / 128 + 3 * (i / 16) : tk_next(&g)) % N_HARD_ETA];
+        }
+        check_op(sl, &in, 0);
+        check_op(sl, &in, 1);
+        check_op(bm, &in, 0);
+        /* one eta for all: qc_slerp_n_scalar against qc_slerp, bitwise, statuses */
+        for (j = 0; j < N_HARD_ETA; ++j) {
+            static double o1[4 * N], o2[4 * N];
+            size_t fb = 7, nb = 7, bad = 0, first = N;
+            qc_status st, st1 = QC_OK;
+            tk_fill(o2, 4 * N);
+            st = qc_slerp_n_scalar(N, in.a, in.b, k_hard_eta[j], o2, &fb, &nb);
+            for (i = 0; i < N; ++i) {
+                qc_status s1;
+                tk_fill(o1 + 4 * i, 4);
+                s1 = qc_slerp(in.a + 4 * i, in.b + 4 * i, k_hard_eta[j], o1 + 4 * i);
+                if (s1 != QC_OK && bad++ == 0) { first = i; st1 = s1; }
+            }
+            ck_assert_msg(memcmp(o1, o2, sizeof o1) == 0, "slerp_n_scalar [%s] eta %g differs",
+                          k_paths[p], k_hard_eta[j]);
+            ck_assert_int_eq(st, st1);
+            ck_assert(fb == first && nb == bad);
+        }
+        free_inputs(&in);
+        ++n_run;
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    ck_assert_int_ge(n_run, 1);
+}
+END_TEST
+
 START_TEST(test_dispatch_api) {
     int32_t ok = -1;
     const char *before = qc_batch_dispatch_name();
@@ -684,6 +790,7 @@ int main(int argc, char **argv) {
     tcase_add_test(tc, test_null_and_empty);
     tcase_add_test(tc, test_broadcast_bad_fails_all);
     tcase_add_test(tc, test_slerp_scalar_eta);
+    tcase_add_test(tc, test_circle_hard_pairs);
     tcase_add_test(tc, test_dispatch_api);
     tcase_add_test(tc, test_accuracy_goals);
     tcase_add_test(tc, test_jacobians_and_circle_vs_quad);
