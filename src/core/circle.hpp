@@ -6,8 +6,9 @@
 // double-doubles and round once per output component (q (-) p of nearby rotations is the
 // small vector part of p^-1 q, which a plain product would get only to ~u/|q (-) p|
 // relative; and every intermediate rounding of ~1 u normwise would add up to > 2 u). What is
-// left: that final rounding, atan2's (logmap) and sin/cos's (Exp), measured <= 1.2 u in
-// tests/calculus/test_calculus_accuracy.c. boxplus is compose(q, expmap(v)), ~1.6 u.
+// left: that final rounding and the small errors of atan.hpp's arctangent (<= 0.015 u of the
+// angle) and trig.hpp's sin/cos (~2^-58 relative), measured <= 1.0 u in
+// tests/calculus/test_calculus_accuracy.c. boxplus is compose(q, expmap(v)), <= 1.3 u.
 // The double-double arithmetic is circle_lanes.hpp's, written once over the lanes traits: the
 // batch kernels (src/batch/simd_circle.hpp) run it in SIMD lanes, taking the branches below by
 // per-lane selects, with the same results bit for bit.
@@ -121,7 +122,8 @@ inline Vec3DD logmap_dd(const Quat& hi_in, const Quat& lo_in) {
 // Eq. 33: q (-) p = Log(p^-1 q), so that p (+) (q (-) p) = q up to sign. At exactly pi apart
 // (p . q = 0) logmap's sign rule picks one of the two opposite vectors, deterministically.
 // p^-1 q (between_dd) and its Log (logmap_dd) are carried as double-doubles and rounded once
-// at the end: the error is that rounding plus atan2's (table in test_calculus_accuracy).
+// at the end: the error is that rounding plus the arctangent's (table in
+// test_calculus_accuracy).
 inline Vec3DD boxminus_dd(const Quat& q, const Quat& p) {
     Quat hi, lo;
     between_dd(p, q, hi, lo);
@@ -190,7 +192,8 @@ inline Quat compose_exp_scaled(const Quat& base, double s, double sl, const Vec3
 // d), q2' = +-q2 the geodesic's end. The second form is used for eta > 1/2 and |d| >= 1: d's
 // own error then weighs |eta - 1| < 1/2 instead of eta for eta in [0, 1]. eta d, Exp and the
 // product are carried in double-double and rounded once at the end (compose_exp_scaled): the
-// error left is that rounding, sin/cos's and |eta d|/2 times d's relative error (atan2's).
+// error left is that rounding, sin/cos's and |eta d|/2 times d's relative error (the
+// arctangent's).
 // eta = 0 gives q1 and eta = 1 gives q2' bit for bit.
 inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3DD& d) {
     using S = lanes::Scalar;
