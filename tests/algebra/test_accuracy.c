@@ -14,6 +14,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 #define N_SAMPLES 4000
 #define N_REG 15
@@ -228,8 +229,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("accuracy");
     TCase *tc = tcase_create("goals");
-    SRunner *sr;
-    int failed;
     measure();
     print_table();
     tcase_add_test(tc, test_all_calls_ok);
@@ -242,9 +241,5 @@ int main(void) {
     tcase_add_test(tc, test_small_angle_vector_part);
     tcase_add_test(tc, test_huge_inputs_finite);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "testkit.h"
+#include "check_main.h"
 
 START_TEST(test_compose_by_hand) {
     /* i j = k, j i = -k (Hamilton) */
@@ -56,16 +57,10 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("algebra_basic");
     TCase *tc = tcase_create("basic");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, test_compose_by_hand);
     tcase_add_test(tc, test_rotate_quarter_turn_z);
     tcase_add_test(tc, test_errors_leave_output_untouched);
     tcase_add_test(tc, test_version);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

@@ -11,6 +11,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 /* ---- A table of the entry points with a uniform calling shape, for the generic error-path
  * and aliasing tests. Inputs are arrays (a scalar argument is an array of size 1 passed by
@@ -760,8 +761,6 @@ int main(void) {
     Suite *s = suite_create("algebra_units");
     TCase *te = tcase_create("errors");
     TCase *tv = tcase_create("values");
-    SRunner *sr;
-    int failed;
     tcase_add_test(te, test_valid_inputs_succeed);
     tcase_add_test(te, test_null_pointers);
     tcase_add_test(te, test_non_finite_inputs);
@@ -792,9 +791,5 @@ int main(void) {
     tcase_add_test(tv, test_rotation_equal_canonicalize_distance);
     suite_add_tcase(s, te);
     suite_add_tcase(s, tv);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

@@ -15,6 +15,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 #define MAX_IN 200000
 
@@ -162,8 +163,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("expmap_sweep");
     TCase *tc = tcase_create("sweep");
-    SRunner *sr;
-    int failed;
     make_inputs();
     measure();
     printf("expmap sweep over h = |v|/2 in [1/16, 2^24]: %d inputs, max component error %.3f u "
@@ -174,9 +173,5 @@ int main(void) {
     tcase_add_test(tc, test_batch_bitwise_every_path);
     tcase_set_timeout(tc, 120);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

@@ -15,6 +15,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 enum { G_UNIFORM, G_BOUNDARY, G_EXACT_POW, G_PIO2, G_PI, G_SERIES, G_TINY, G_NONUNIT, N_G };
 static const char *const g_name[N_G] = {"uniform [0, pi]", "ratio 2^-j/sqrt2 (j 0..8)",
@@ -196,15 +197,9 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("logmap_sweep");
     TCase *tc = tcase_create("sweep");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_accuracy_sweep);
     tcase_add_test(tc, test_batch_bitwise);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

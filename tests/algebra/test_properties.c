@@ -14,6 +14,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 #define N_PER_FAMILY 1500
 enum { GENERAL, UNIT, NEAR_ID, NEAR_PI, N_FAMILIES };
@@ -288,8 +289,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("properties");
     TCase *tc = tcase_create("identities");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_lemma1);
     tcase_add_test(tc, test_theorem2);
@@ -301,9 +300,5 @@ int main(void) {
     tcase_add_test(tc, test_matrix_properties);
     tcase_add_test(tc, test_expmap_logmap_round_trip);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

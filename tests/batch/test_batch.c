@@ -15,6 +15,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 #define N 1003 /* not a multiple of any block width: tails are exercised */
 
@@ -779,8 +780,6 @@ static int env_only(void) {
 int main(int argc, char **argv) {
     Suite *s;
     TCase *tc;
-    SRunner *sr;
-    int failed;
     if (argc > 1 && strcmp(argv[1], "--env-only") == 0) return env_only();
     s = suite_create("batch");
     tc = tcase_create("batch");
@@ -795,10 +794,5 @@ int main(int argc, char **argv) {
     tcase_add_test(tc, test_accuracy_goals);
     tcase_add_test(tc, test_jacobians_and_circle_vs_quad);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 1);
 }

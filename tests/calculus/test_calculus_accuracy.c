@@ -20,6 +20,7 @@
 
 #include "ref128.h"
 #include "testkit.h"
+#include "check_main.h"
 
 #define NREG 10
 #define PER_REGIME 3000
@@ -133,14 +134,8 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("calculus_accuracy");
     TCase *tc = tcase_create("accuracy");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_accuracy_table);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

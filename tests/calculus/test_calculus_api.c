@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "testkit.h"
+#include "check_main.h"
 
 #define N_POINTS 2000
 #define U TK_U
@@ -455,8 +456,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("calculus_api");
     TCase *tc = tcase_create("api");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_circle_identities);
     tcase_add_test(tc, test_slerp_properties);
@@ -470,9 +469,5 @@ int main(void) {
     tcase_add_test(tc, test_aliasing);
     tcase_add_test(tc, test_near_unit_input);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

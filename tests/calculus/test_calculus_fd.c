@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "testkit.h"
+#include "check_main.h"
 
 #define U TK_U
 #define PER_SET 300 /* points per set and operation: 4 sets x 12 operations x 300 = 14400 */
@@ -284,16 +285,10 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("calculus_fd");
     TCase *tc = tcase_create("fd");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_fd_all);
     tcase_add_test(tc, test_chain_rule_between);
     tcase_add_test(tc, test_chain_rule_slerp);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

@@ -10,6 +10,7 @@
 
 #include "testkit.h"
 #include "timekit.h"
+#include "check_main.h"
 
 /* A motion with closed-form q(t), body omega(t), body alpha(t). */
 typedef void (*motion_fn)(double t, double q[4], double w[3], double a[3]);
@@ -229,8 +230,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("time_differentiation");
     TCase *tc = tcase_create("diff");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_constant_rate_exact);
     tcase_add_test(tc, test_orders_coning);
@@ -240,9 +239,5 @@ int main(void) {
     tcase_add_test(tc, test_in_place);
     tcase_add_test(tc, test_errors);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

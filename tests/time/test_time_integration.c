@@ -10,6 +10,7 @@
 
 #include "testkit.h"
 #include "timekit.h"
+#include "check_main.h"
 
 static const double kBeta = 10.0 * M_PI / 180.0, kOm = 2.0 * M_PI * 1.0, kT = 10.0;
 
@@ -294,8 +295,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("time_integration");
     TCase *tc = tcase_create("integration");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_coning_table_and_orders);
     tcase_add_test(tc, test_step_formulas);
@@ -304,9 +303,5 @@ int main(void) {
     tcase_add_test(tc, test_callback_errors);
     tcase_add_test(tc, test_samples_and_step_errors);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }

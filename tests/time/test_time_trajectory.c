@@ -12,6 +12,7 @@
 
 #include "testkit.h"
 #include "timekit.h"
+#include "check_main.h"
 
 #define NK 9
 static double g_t[NK], g_q[4 * NK];
@@ -543,8 +544,6 @@ END_TEST
 int main(void) {
     Suite *s = suite_create("time_trajectory");
     TCase *tc = tcase_create("trajectory");
-    SRunner *sr;
-    int failed;
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_slerp);
     tcase_add_test(tc, test_squad_reference);
@@ -558,9 +557,5 @@ int main(void) {
     tcase_add_test(tc, test_create_errors);
     tcase_add_test(tc, test_threads);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return tk_run_suite(s, 0);
 }
