@@ -15,6 +15,7 @@
 namespace {
 
 #include "isa_avx2.hpp"
+#include "isa_pair.hpp"
 #include "simd_body.hpp"
 #include "simd_expmap.hpp"
 #include "simd_logmap.hpp"

@@ -22,7 +22,8 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 
-// Loads and stores of one block in K's lanes: K an ISA traits class, or Pair<I> (two blocks).
+// Loads and stores of one block in K's lanes, as arrays: K an ISA traits class, or Pair<I> (two
+// blocks; its V is the two halves in order, so load1's copy fills both).
 template <class K>
 struct CircleIO {
     using V = typename K::V;
@@ -36,37 +37,6 @@ struct CircleIO {
         return v;
     }
 };
-template <class I>
-struct CircleIO<Pair<I>> {
-    using V = typename Pair<I>::V;
-    using B = CircleIO<I>;
-    using IV = typename I::V;
-    static constexpr std::size_t W = I::W;
-    static void load4(const double* p, V* q) {
-        IV a[4], b[4];
-        B::load4(p, a);
-        B::load4(p + 4 * W, b);
-        for (int i = 0; i < 4; ++i) q[i] = V{a[i], b[i]};
-    }
-    static void store4(double* p, const V* q) {
-        const IV a[4] = {q[0].a, q[1].a, q[2].a, q[3].a}, b[4] = {q[0].b, q[1].b, q[2].b, q[3].b};
-        B::store4(p, a);
-        B::store4(p + 4 * W, b);
-    }
-    static void load3(const double* p, V* v) {
-        IV a[3], b[3];
-        B::load3(p, a);
-        B::load3(p + 3 * W, b);
-        for (int i = 0; i < 3; ++i) v[i] = V{a[i], b[i]};
-    }
-    static void store3(double* p, const V* v) {
-        const IV a[3] = {v[0].a, v[1].a, v[2].a}, b[3] = {v[0].b, v[1].b, v[2].b};
-        B::store3(p, a);
-        B::store3(p + 3 * W, b);
-    }
-    static V load1(const double* p) { return V{B::load1(p), B::load1(p + W)}; }
-};
-
 
 template <class K>
 struct Circle {
@@ -284,50 +254,28 @@ struct Circle {
 template <class I>
 std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const double* q2,
                          const double* eta, double eta1, double* out) {
-    constexpr std::size_t W = I::W;
-    auto e = [&](std::size_t j) { return eta != nullptr ? eta + j : nullptr; };
-    while (i + W <= n) {
-        if (W >= 8 && i + 2 * W <= n &&
-            Circle<Pair<I>>::slerp(q1 + 4 * i, q2 + 4 * i, e(i), eta1, out + 4 * i)) {
-            i += 2 * W;
-            continue;
-        }
-        if (!Circle<I>::slerp(q1 + 4 * i, q2 + 4 * i, e(i), eta1, out + 4 * i)) return i;
-        i += W;
-    }
-    return i;
+    return paired_blocks<I, (I::W >= 8)>(i, n, [&](auto k, std::size_t j) {
+        return Circle<typename decltype(k)::type>::slerp(
+            q1 + 4 * j, q2 + 4 * j, eta != nullptr ? eta + j : nullptr, eta1, out + 4 * j);
+    });
 }
 
 template <class I>
 std::size_t boxminus_kernel(std::size_t i, std::size_t n, const double* q, const double* p,
                             double* out) {
-    constexpr std::size_t W = I::W;
-    while (i + W <= n) {
-        if (i + 2 * W <= n &&
-            Circle<Pair<I>>::boxminus_block(q + 4 * i, p + 4 * i, out + 3 * i)) {
-            i += 2 * W;
-            continue;
-        }
-        if (!Circle<I>::boxminus_block(q + 4 * i, p + 4 * i, out + 3 * i)) return i;
-        i += W;
-    }
-    return i;
+    return paired_blocks<I, true>(i, n, [&](auto k, std::size_t j) {
+        return Circle<typename decltype(k)::type>::boxminus_block(q + 4 * j, p + 4 * j,
+                                                                  out + 3 * j);
+    });
 }
 
 template <class I>
 std::size_t boxplus_kernel(std::size_t i, std::size_t n, const double* q, const double* v,
                            double* out) {
-    constexpr std::size_t W = I::W;
-    while (i + W <= n) {
-        if (i + 2 * W <= n &&
-            Circle<Pair<I>>::boxplus_block(q + 4 * i, v + 3 * i, out + 4 * i)) {
-            i += 2 * W;
-            continue;
-        }
-        if (!Circle<I>::boxplus_block(q + 4 * i, v + 3 * i, out + 4 * i)) return i;
-        i += W;
-    }
-    return i;
+    return paired_blocks<I, true>(i, n, [&](auto k, std::size_t j) {
+        return Circle<typename decltype(k)::type>::boxplus_block(q + 4 * j, v + 3 * j,
+                                                                 out + 4 * j);
+    });
 }
 
 #pragma GCC diagnostic pop

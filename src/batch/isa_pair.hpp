@@ -1,0 +1,95 @@
+// Pair<I>: two blocks of I's lanes as one traits class of twice the width, and the loop that
+// takes blocks in pairs. Included by kernels_*.cpp after their ISA traits, inside the
+// anonymous namespace.
+// Two blocks of I side by side as one lanes type (lanes.hpp interface, W = 2 I::W): every
+// operation is I's on each half, so each lane computes exactly what it would in I. It gives
+// the processor two independent chains in alternation: logmap's dependency chain (the
+// double-double norm and its sqrt, the reduction's division, the polynomial, k's product) is
+// long enough that one block alone is latency-bound (AVX-512: ~7.6 ns per element alone,
+// ~5.5 in pairs, measured on the development machine; four blocks spill registers).
+template <class I>
+struct Pair {
+    using IV = typename I::V;
+    using IM = typename I::M;
+    struct V {
+        IV a, b;
+        friend V operator+(const V& x, const V& y) { return {x.a + y.a, x.b + y.b}; }
+        friend V operator-(const V& x, const V& y) { return {x.a - y.a, x.b - y.b}; }
+        friend V operator*(const V& x, const V& y) { return {x.a * y.a, x.b * y.b}; }
+        friend V operator/(const V& x, const V& y) { return {x.a / y.a, x.b / y.b}; }
+        friend V operator-(const V& x) { return {-x.a, -x.b}; }
+    };
+    struct M {
+        IM a, b;
+    };
+    static constexpr std::size_t W = 2 * I::W;
+
+    static V set1(double x) { return {I::set1(x), I::set1(x)}; }
+    static V sqrt(V x) { return {I::sqrt(x.a), I::sqrt(x.b)}; }
+    static V abs(V x) { return {I::abs(x.a), I::abs(x.b)}; }
+    static V vmax(V x, V y) { return {I::vmax(x.a, y.a), I::vmax(x.b, y.b)}; }
+    static V vmin(V x, V y) { return {I::vmin(x.a, y.a), I::vmin(x.b, y.b)}; }
+    static M lt(V x, V y) { return {I::lt(x.a, y.a), I::lt(x.b, y.b)}; }
+    static M le(V x, V y) { return {I::le(x.a, y.a), I::le(x.b, y.b)}; }
+    static M gt(V x, V y) { return {I::gt(x.a, y.a), I::gt(x.b, y.b)}; }
+    static M ge(V x, V y) { return {I::ge(x.a, y.a), I::ge(x.b, y.b)}; }
+    static M eq(V x, V y) { return {I::eq(x.a, y.a), I::eq(x.b, y.b)}; }
+    static M mand(M x, M y) { return {I::mand(x.a, y.a), I::mand(x.b, y.b)}; }
+    static M mor(M x, M y) { return {I::mor(x.a, y.a), I::mor(x.b, y.b)}; }
+    static M mnot(M x) { return {I::mnot(x.a), I::mnot(x.b)}; }
+    static bool any(M m) { return I::any(m.a) || I::any(m.b); }
+    static bool all(M m) { return I::all(m.a) && I::all(m.b); }
+    static V select(M m, V x, V y) { return {I::select(m.a, x.a, y.a), I::select(m.b, x.b, y.b)}; }
+    static void two_prod(V x, V y, V& p, V& e) {
+        I::two_prod(x.a, y.a, p.a, e.a);
+        I::two_prod(x.b, y.b, p.b, e.b);
+    }
+    static V exp2i(V k) { return {I::exp2i(k.a), I::exp2i(k.b)}; }
+    static V exponent(V x) { return {I::exponent(x.a), I::exponent(x.b)}; }
+    static V lookup16(const double* t, V k) { return {I::lookup16(t, k.a), I::lookup16(t, k.b)}; }
+    // the batch-side members the kernel uses
+    static M abs_le(V x, V y) { return {I::abs_le(x.a, y.a), I::abs_le(x.b, y.b)}; }
+    static M range(V x, double lo, double hi) {
+        return {I::range(x.a, lo, hi), I::range(x.b, lo, hi)};
+    }
+    static void load4(const double* p, V& w, V& x, V& y, V& z) {
+        I::load4(p, w.a, x.a, y.a, z.a);
+        I::load4(p + 4 * I::W, w.b, x.b, y.b, z.b);
+    }
+    static void store3(double* p, V x, V y, V z) {
+        I::store3(p, x.a, y.a, z.a);
+        I::store3(p + 3 * I::W, x.b, y.b, z.b);
+    }
+    static void load3(const double* p, V& x, V& y, V& z) {
+        I::load3(p, x.a, y.a, z.a);
+        I::load3(p + 3 * I::W, x.b, y.b, z.b);
+    }
+    static void store4(double* p, V w, V x, V y, V z) {
+        I::store4(p, w.a, x.a, y.a, z.a);
+        I::store4(p + 4 * I::W, w.b, x.b, y.b, z.b);
+    }
+};
+
+template <class K>
+struct LanesTag {
+    using type = K;
+};
+
+// Runs block(LanesTag<K>{}, j) -> bool (stored) over [i, n): two blocks at once as Pair<I>
+// while both are valid (when pairs is set), else one block of I; returns the first index not
+// stored (the caller does that block through the scalar core).
+template <class I, bool pairs, class Block>
+std::size_t paired_blocks(std::size_t i, std::size_t n, Block&& block) {
+    constexpr std::size_t W = I::W;
+    while (i + W <= n) {
+        if constexpr (pairs) {
+            if (i + 2 * W <= n && block(LanesTag<Pair<I>>{}, i)) {
+                i += 2 * W;
+                continue;
+            }
+        }
+        if (!block(LanesTag<I>{}, i)) return i;
+        i += W;
+    }
+    return i;
+}
