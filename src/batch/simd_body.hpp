@@ -24,14 +24,9 @@ template <class I>
 struct Ops {
     using V = typename I::V;
     using M = typename I::M;
-    // lanes.hpp's error-free transformations, in I's lanes (the core's own definitions).
+    // lanes.hpp's exact product in I's lanes (the core's own definition).
     using D = quatcalc::lanes::DDv<I>;
     static D two_prod(V a, V b) { return quatcalc::lanes::two_prod<I>(a, b); }
-    static D two_sum(V a, V b) { return quatcalc::lanes::two_sum<I>(a, b); }
-    static D fast_two_sum(V a, V b) { return quatcalc::lanes::fast_two_sum<I>(a, b); }
-    static D dd_add(D x, D y) { return quatcalc::lanes::dd_add<I>(x, y); }
-    static D neg(D a) { return quatcalc::lanes::neg<I>(a); }
-    static D dd_div(D x, D y) { return quatcalc::lanes::dd_div<I>(x, y); }
     // A component is in the exact-product range: 0, or 2^-400 <= |x| < 2^400.
     static M in_range(V x) { return I::range(x, 0x1p-400, 0x1p400); }
     static M in_range4(V a, V b, V c, V d) {
@@ -52,22 +47,16 @@ struct Ops {
 
 // algebra.hpp compose(): each component a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3
 // accumulated as there (two_sum chain, errors summed in order), rounded once.
+// (always inlined: as a call, four per block, GCC passes the vectors through memory)
 template <class I>
-inline typename I::V compose_dot4(typename I::V a0, typename I::V b0, typename I::V a1,
+[[gnu::always_inline]] inline typename I::V compose_dot4(typename I::V a0, typename I::V b0, typename I::V a1,
                                   typename I::V b1, typename I::V a2, typename I::V b2,
                                   typename I::V a3, typename I::V b3) {
     using O = Ops<I>;
-    using V = typename I::V;
     // a1..a3 carry the sign s1..s3 already (negation is exact, so s * (a b) = (s a) b).
-    const typename O::D t0 = O::two_prod(a0, b0), t1 = O::two_prod(a1, b1);
-    const typename O::D t2 = O::two_prod(a2, b2), t3 = O::two_prod(a3, b3);
-    typename O::D s = O::two_sum(t0.hi, t1.hi);
-    V e = (s.lo + t0.lo) + t1.lo;
-    s = O::two_sum(s.hi, t2.hi);
-    e = e + (s.lo + t2.lo);
-    s = O::two_sum(s.hi, t3.hi);
-    e = e + (s.lo + t3.lo);
-    return s.hi + e;
+    const typename O::D s = quatcalc::lanes::sum4_dd<I>(O::two_prod(a0, b0), O::two_prod(a1, b1),
+                                                        O::two_prod(a2, b2), O::two_prod(a3, b3));
+    return s.hi + s.lo;  // compose_dd's fast_two_sum(s.hi, e).hi
 }
 
 // Eq. 3: out = q p (BQ / BP: q / p is one broadcast element). BETWEEN: out = q^* p for unit q,

@@ -49,13 +49,11 @@ bool logmap_block(const double* q, double* v) {
         ok = K::mand(ok, K::ge(K::vmax(K::vmax(ax, ay), az), bound));
     }
     if (!K::all(ok)) return false;
-    // numerics.hpp dd_norm<3>'s direct branch: dd_sqrt of the exact squares summed in
-    // double-double in x, y, z order, from 0: dd_add(0, x^2) is x^2's two_prod itself (hi + lo
-    // rounds to hi, and lo is never -0 here), so the sum starts there. The squares are those
-    // of canonical()'s -q as well (negation is exact), so they are taken before the flip.
-    D ss = O::two_prod(x, x);
-    ss = O::dd_add(ss, O::two_prod(y, y));
-    ss = O::dd_add(ss, O::two_prod(z, z));
+    // numerics.hpp dd_norm<3>'s direct branch: dd_sqrt of lanes.hpp's dd_sum_squares. The
+    // squares are those of canonical()'s -q as well (negation is exact), so they are taken
+    // before the flip.
+    const V xyz[3] = {x, y, z};
+    D ss = L::dd_sum_squares<K, 3>(xyz);
     // canonical()
     const M flip = L::canonical_flip<K>(w, x, y, z);
     w = K::select(flip, -w, w);

@@ -63,14 +63,13 @@ inline void compose_dd(const typename I::V* a, const typename I::V* b, const typ
     // a_i0 b_j0 + s1 a_i1 b_j1 + s2 a_i2 b_j2 + s3 a_i3 b_j3
     auto dot4 = [&](int r, int i0, int j0, int i1, int j1, int s1, int i2, int j2, int s2, int i3,
                     int j3, int s3) {
-        const DDv<I> t0 = fa.prod(i0, fb, j0), t1 = fa.prod(i1, fb, j1);
-        const DDv<I> t2 = fa.prod(i2, fb, j2), t3 = fa.prod(i3, fb, j3);
-        DDv<I> s = two_sum<I>(t0.hi, sgn(s1, t1.hi));
-        V e = (s.lo + t0.lo) + sgn(s1, t1.lo);
-        s = two_sum<I>(s.hi, sgn(s2, t2.hi));
-        e = e + (s.lo + sgn(s2, t2.lo));
-        s = two_sum<I>(s.hi, sgn(s3, t3.hi));
-        e = e + (s.lo + sgn(s3, t3.lo));
+        auto signed_prod = [&](int i, int j, int sg) {
+            const DDv<I> t = fa.prod(i, fb, j);
+            return DDv<I>{sgn(sg, t.hi), sgn(sg, t.lo)};
+        };
+        const DDv<I> s = sum4_dd<I>(fa.prod(i0, fb, j0), signed_prod(i1, j1, s1),
+                                    signed_prod(i2, j2, s2), signed_prod(i3, j3, s3));
+        V e = s.lo;
         if (bl)
             e = e + (((a[i0] * bl[j0] + sgn(s1, a[i1]) * bl[j1]) + sgn(s2, a[i2]) * bl[j2]) +
                      sgn(s3, a[i3]) * bl[j3]);
@@ -82,21 +81,6 @@ inline void compose_dd(const typename I::V* a, const typename I::V* b, const typ
     dot4(1, 0, 1, 1, 0, 1, 2, 3, 1, 3, 2, -1);
     dot4(2, 0, 2, 2, 0, 1, 3, 1, 1, 1, 3, -1);
     dot4(3, 0, 3, 3, 0, 1, 1, 2, 1, 2, 1, -1);
-}
-
-// sum x_i^2 (N = 3 or 4) as an unnormalised double-double S + Sl (as trig.hpp's exp_pure_dd):
-// exact squares, their high parts summed in order by two_sums (S is the plain sum), every error
-// kept in Sl: relative error O(u^2), |Sl| <~ 2 ulp(S).
-template <class I, int N>
-inline DDv<I> sum_squares(const typename I::V* x) {
-    using V = typename I::V;
-    DDv<I> p[N];
-    for (int i = 0; i < N; ++i) p[i] = two_prod<I>(x[i], x[i]);
-    const DDv<I> s1 = two_sum<I>(p[0].hi, p[1].hi), s2 = two_sum<I>(s1.hi, p[2].hi);
-    if (N == 3) return {s2.hi, (s1.lo + s2.lo) + ((p[0].lo + p[1].lo) + p[2].lo)};
-    const DDv<I> s3 = two_sum<I>(s2.hi, p[N - 1].hi);
-    const V e = ((s1.lo + s2.lo) + s3.lo) + ((p[0].lo + p[1].lo) + (p[2].lo + p[N - 1].lo));
-    return {s3.hi, e};
 }
 
 // numerics.hpp scaled_norm's direct branch (largest |x_i| in (2^-450, 2^450)): the squares

@@ -136,6 +136,42 @@ inline DDv<I> dd_sqrt(const DDv<I>& x) {
     const DDv<I> p = two_prod<I>(r, r);
     return fast_two_sum<I>(r, (((x.hi - p.hi) - p.lo) + x.lo) / (I::set1(2.0) * r));
 }
+// Dot2's sum of four exact products t_k = p_k + e_k (signs already applied): the high parts by a
+// two_sum chain, every error added in order; hi + lo is the sum to O(u^2) (eq. 3's components,
+// circle_lanes.hpp compose_dd). lo is not normalised against hi.
+template <class I>
+inline DDv<I> sum4_dd(const DDv<I>& t0, const DDv<I>& t1, const DDv<I>& t2, const DDv<I>& t3) {
+    DDv<I> s = two_sum<I>(t0.hi, t1.hi);
+    typename I::V e = (s.lo + t0.lo) + t1.lo;
+    s = two_sum<I>(s.hi, t2.hi);
+    e = e + (s.lo + t2.lo);
+    s = two_sum<I>(s.hi, t3.hi);
+    e = e + (s.lo + t3.lo);
+    return {s.hi, e};
+}
+// sum x_i^2 (N = 3 or 4) as an unnormalised double-double S + Sl: exact squares, their high
+// parts summed in order by two_sums (S is the plain sum), every error kept in Sl: relative error
+// O(u^2), |Sl| <~ 2 ulp(S). For |x_i| in [2^-450, 2^450] or 0 (squares exact).
+template <class I, int N>
+inline DDv<I> sum_squares(const typename I::V* x) {
+    using V = typename I::V;
+    DDv<I> p[N];
+    for (int i = 0; i < N; ++i) p[i] = two_prod<I>(x[i], x[i]);
+    const DDv<I> s1 = two_sum<I>(p[0].hi, p[1].hi), s2 = two_sum<I>(s1.hi, p[2].hi);
+    if (N == 3) return {s2.hi, (s1.lo + s2.lo) + ((p[0].lo + p[1].lo) + p[2].lo)};
+    const DDv<I> s3 = two_sum<I>(s2.hi, p[N - 1].hi);
+    const V e = ((s1.lo + s2.lo) + s3.lo) + ((p[0].lo + p[1].lo) + (p[2].lo + p[N - 1].lo));
+    return {s3.hi, e};
+}
+// The same sum normalised step by step: the exact squares accumulated by dd_add in order
+// (numerics.hpp dd_norm's sum). Starting from x0^2's two_prod is dd_add({0, 0}, x0^2) exactly
+// (its low part is never -0: an exact difference of zero rounds to +0).
+template <class I, int N>
+inline DDv<I> dd_sum_squares(const typename I::V* x) {
+    DDv<I> s = two_prod<I>(x[0], x[0]);
+    for (int i = 1; i < N; ++i) s = dd_add<I>(s, two_prod<I>(x[i], x[i]));
+    return s;
+}
 // The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only (the same in
 // every lane type; no libm).
 template <class I>

@@ -114,9 +114,7 @@ inline DD dd_sqrt(const DD& x) { return lanes::dd_sqrt<lanes::Scalar>(x); }
 // sum of x_i^2 as a double-double, for |x_i| in [2^-450, 2^450] or 0 (squares exact).
 template <int N>
 inline DD dd_sum_squares(const double* x) {
-    DD s{0.0, 0.0};
-    for (int i = 0; i < N; ++i) s = dd_add(s, two_prod(x[i], x[i]));
-    return s;
+    return lanes::dd_sum_squares<lanes::Scalar, N>(x);
 }
 // |x| as a double-double (relative error O(u^2)), for N = 3 or 4 components with the largest
 // magnitude m in [2^-450, 2^450]; other ranges are scaled by an exact power of two.

@@ -10,6 +10,10 @@
 namespace quatcalc {
 namespace lanes {
 
+// The near-unit range of this file's forms: | |q|^2 - 1 | below this (every rotation the C layer
+// accepts, | |q| - 1 | <= 1e-5, is inside; the series' truncation is then below 2e-19).
+constexpr double kNearUnitSquaredNorm = 2.5e-5;
+
 // R(q/|q|) v = v + (2/|q|^2) (w c + u x c), c = u x v, for q = [w, u] near unit (| |q| - 1 | <=
 // 1e-5, the C layer checks). Every product is exact (two_prod) and every sum carries its error,
 // so c and d = w c + u x c are double-doubles within O(u^2 |v|); 2/|q|^2 = 2 + s_l with
@@ -42,18 +46,15 @@ inline DDv<I> rodrigues_d(typename I::V w, const DDv<I>& c0, typename I::V a, co
     return {s2.hi, lo};
 }
 // s_l = 2/|q|^2 - 2 = -2 delta (1 - delta (1 - delta)), delta = |q|^2 - 1 from exact squares
-// summed by two_sums (t3.hi - 1 is exact by Sterbenz).
+// summed by two_sums (n2.hi - 1 is exact by Sterbenz).
 template <class I>
 inline typename I::V rodrigues_scale(typename I::V w, typename I::V x, typename I::V y,
                                      typename I::V z) {
     using V = typename I::V;
-    const DDv<I> ww = two_prod<I>(w, w), xx = two_prod<I>(x, x), yy = two_prod<I>(y, y),
-                 zz = two_prod<I>(z, z);
-    const DDv<I> t1 = two_sum<I>(ww.hi, xx.hi);
-    const DDv<I> t2 = two_sum<I>(t1.hi, yy.hi);
-    const DDv<I> t3 = two_sum<I>(t2.hi, zz.hi);
+    const V q[4] = {w, x, y, z};
+    const DDv<I> n2 = sum_squares<I, 4>(q);
     const V one = I::set1(1.0), two = I::set1(2.0);
-    const V delta = (t3.hi - one) + (((t1.lo + t2.lo) + t3.lo) + ((ww.lo + xx.lo) + (yy.lo + zz.lo)));
+    const V delta = (n2.hi - one) + n2.lo;
     return -two * (delta * (one - delta * (one - delta)));
 }
 // v + (2 + s_l) d: 2 d is exact, one two_sum and one rounding.

@@ -100,12 +100,17 @@ inline void to_matrix_dd(const Quat& q, Mat3& hi, Mat3& lo) {
     entry(2, 1, dd_add(yz, wx), inv2);
 }
 
+// Whether rotation_lanes.hpp's near-unit forms apply to q (| |q|^2 - 1 | by a plain sum).
+inline bool near_unit(const Quat& q) {
+    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
+    return std::fabs(n2 - 1.0) < lanes::kNearUnitSquaredNorm;
+}
+
 // Eq. 16 rounded: near-unit q (every rotation the C layer accepts) by rotation_lanes.hpp's
 // matrix_near_unit (shared with the batch kernels), any other q by to_matrix_dd.
 inline Mat3 to_matrix(const Quat& q) {
-    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
     Mat3 hi;
-    if (std::fabs(n2 - 1.0) < 2.5e-5) {
+    if (near_unit(q)) {
         lanes::matrix_near_unit<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), hi.data());
         return hi;
     }
@@ -197,8 +202,7 @@ inline Vec3 rotate(const Quat& q, const Vec3& v) {
         for (double& xi : x) xi = std::ldexp(xi, -e);
     }
     Vec3 r;
-    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
-    if (std::fabs(n2 - 1.0) < 2.5e-5) {
+    if (near_unit(q)) {
         lanes::rotate_rodrigues<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), x[0], x[1], x[2],
                                                r[0], r[1], r[2]);
     } else {
