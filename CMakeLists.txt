@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.16)
 project(quatcalc VERSION 1.0.0 LANGUAGES C CXX)
 

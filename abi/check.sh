@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # ABI gate: compares a built libquatcalc.so with the committed baseline abi/quatcalc.abi
 #   abi/check.sh [LIB]      LIB: a library built with debug info (RelWithDebInfo or Debug);
 #                           without it, builds one in build-abi/ (BUILD_DIR overrides)

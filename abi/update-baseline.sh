@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Renews the ABI baseline abi/quatcalc.abi: the ONE command for it (docs/abi.md).
 #   abi/update-baseline.sh [--pre-release] [LIB]
 # A released ABI never changes, so the baseline may only be renewed together with a SONAME

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Baselines compiled -O3 -march=native in eigen_baseline.cpp: Eigen::Quaterniond loops (the
 // loops are inside that file, so Eigen's code is inlined in them) and a STREAM-like copy.
 #pragma once

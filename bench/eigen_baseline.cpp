@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Eigen baselines (compiled -O3 -march=native): what a C++ user writes with Eigen::Quaterniond.
 #include <Eigen/Geometry>
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Turns qc_bench's JSON (--benchmark_out) into a Markdown table: ns per element (min, median,
 max over the repetitions), speed-up against the Eigen loop, and time against the STREAM-like
 copy's bandwidth for the bytes each operation moves. Usage: make_table.py bench.json"""

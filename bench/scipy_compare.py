@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """SciPy Rotation against quatcalc's batch calls on one million rotations (issue 5).
 
     /usr/bin/python3 bench/scipy_compare.py [path/to/libquatcalc.so] [--repeat N] [--out FILE]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Bindings: the Fortran module (when a Fortran compiler was found) and the documentation target.
 # The Python package (bindings/python) is pure Python: nothing to build; its tests are in
 # tests/python. bindings/tools/genbindings.py regenerates the thin layers from the header.

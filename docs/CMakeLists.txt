@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Doxygen HTML of the C API from the header's comments (docs/doxygen_filter.py turns the
 # header's plain /* */ comments into doc comments). Undocumented API fails the build
 # (FAIL_ON_WARNINGS). Target: cmake --build <dir> --target docs -> <dir>/docs/html/index.html

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Doxygen input filter for include/quatcalc.h: the header documents every declaration with a
 plain C comment just before it (C89 style, no Doxygen markup); this turns those comments into
 Doxygen comments so that the HTML shows them and undocumented API is reported:

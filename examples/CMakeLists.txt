@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One program per area; each is also shown in Fortran and Python under bindings/.
 file(GLOB QC_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 foreach(src IN LISTS QC_EXAMPLES)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Calculus with Jacobians: one Gauss-Newton step of an attitude fit, the SO(3) way.
  * Given body-frame reference directions r_k and their measurements m_k = R(q_true) r_k, find q
  * by minimising sum |R(q) r_k - m_k|^2 over the right perturbation q (+) d (eq. 32):

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* quatcalc demo: compose two rotations, rotate a vector, go to the tangent space and back.
  * Build: see README.md. Run: build/examples/demo */
 #include <stdio.h>

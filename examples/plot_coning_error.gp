@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Attitude error per integration method on the coning benchmark (CSV of examples/time_integration).
 #   gnuplot -e "csv='coning.csv'; png='docs/coning_error.png'" examples/plot_coning_error.gp
 if (!exists("csv")) csv = 'coning.csv'

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Calculus over time with quatcalc: integrate the body rates of a coning motion (the classic
  * strapdown benchmark: half-angle 10 degrees, 1 Hz, 10 s, sampled at 100 Hz) with every
  * integration method, differentiate the attitude back into angular velocity, and write a CSV:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * quatcalc.h -- quaternion and SO(3) calculus behind a stable C ABI.
  *

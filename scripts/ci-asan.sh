@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI stage: the whole CTest suite under AddressSanitizer + UndefinedBehaviorSanitizer (gcc),
 # any finding fatal (-fno-sanitize-recover=all, halt_on_error). Build: build-ci-asan/
 # (BUILD_DIR overrides). Local use: scripts/ci-asan.sh

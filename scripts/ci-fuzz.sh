@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI stage: the libFuzzer harnesses of tests/fuzz (clang, -fsanitize=fuzzer,address,undefined)
 # for FUZZ_SECONDS each (default 60), all at once. Fails on any finding (a crash, a sanitizer
 # report or a violated invariant: libFuzzer saves the input as <build>/fuzz/<harness>-crash-*).

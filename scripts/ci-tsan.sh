@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI stage: the concurrency test (tests/concurrency) under ThreadSanitizer: threads hammering
 # every function and shared read-only trajectory handles, per-thread error messages. Any
 # report fails. Build: build-ci-tsan/ (BUILD_DIR overrides). Local use: scripts/ci-tsan.sh

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # CI stage: every C test (CTest label "c") under valgrind memcheck, --error-exitcode=1,
 # --leak-check=full, Check in no-fork mode (CK_FORK=no) so that the tests run in the process
 # valgrind watches. Uses the normal build (build-test/, from scripts/test.sh; BUILD_DIR

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the library (Release) and runs the demo program. Installs missing Debian packages.
 set -euo pipefail
 cd "$(dirname "$0")/.."

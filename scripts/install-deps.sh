@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages a profile needs, only those missing. Needs root (or sudo).
 #   scripts/install-deps.sh build   compiler, CMake, Eigen: enough to build the library and demo
 #   scripts/install-deps.sh test    + Check, Fortran, Python/numpy/pytest/scipy, reference math

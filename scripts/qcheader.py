@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Reads the public declarations of include/quatcalc.h.
 
 The single source of truth for tools that must follow the API as it grows: the exported-name

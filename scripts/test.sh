@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds everything and runs every test (C, Fortran, Python, ABI, consumers) through CTest.
 # Installs missing Debian packages. The build goes to build-test/ (BUILD_DIR overrides).
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests are written against the C header only (include/quatcalc.h) and linked to the shared
 # library exactly as a user would link it.
 find_package(PkgConfig REQUIRED)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Generates the thin layers of the bindings from include/quatcalc.h:
 
     bindings/fortran/quatcalc.f90         module quatcalc (bind(c) interfaces + wrappers)
@@ -296,7 +297,7 @@ def fortran_callback(api, c):
 
 
 def gen_fortran(api):
-    L = ["! " + BANNER,
+    L = ["! SPDX-License-Identifier: MIT", "! " + BANNER,
          "! Module quatcalc: every function of the C API twice,",
          "!   <name>_c  the bind(c) interface (C argument order, pointers as optional dummies),",
          "!   <name>    a wrapper: q(4), v(3), matrices M(3,3) in math order, batches q(4,n),",
@@ -596,7 +597,7 @@ def py_function(api, f, arena, variants):
 
 
 def gen_python(api):
-    L = ['"""' + BANNER, "",
+    L = ["# SPDX-License-Identifier: MIT", '"""' + BANNER, "",
          "Every C function of include/quatcalc.h: FUNCTIONS holds its restype and argtypes (bound",
          "explicitly in _runtime.load) and a function of the same name without the qc_ prefix",
          "converts numpy arrays and calls it. Pointers travel as integer addresses (c_void_p),",

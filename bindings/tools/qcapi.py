@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Reads include/quatcalc.h for the binding generator: functions, constants, handle and callback
 typedefs, with each declaration's doc comment. The reading of declarations and doc comments is
 scripts/qcheader.py's (one parser for all tools); this module adds what the bindings need:

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Calculus with Jacobians in Fortran (as examples/calculus_jacobians.c): Gauss-Newton fit of an
 ! attitude to direction measurements with the right perturbation q (+) d (eq. 32), the
 ! residual Jacobians from qc_rotate_j (matrices in math order), and the chain rule (eq. 83-85).

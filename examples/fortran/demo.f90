@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! quatcalc demo in Fortran (as examples/demo.c): compose two rotations, rotate a vector, go to
 ! the tangent space and back, and show an error with stat=/errmsg=.
 ! Build: part of the CMake build (build/examples/fortran/demo), or against an installed library:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Calculus with Jacobians in Python (as examples/calculus_jacobians.c): Gauss-Newton fit of
 an attitude to direction measurements with the right perturbation q (+) d (eq. 32) and the
 residual Jacobians of qc_rotate_j, then the chain rule (eq. 83-85)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """quatcalc demo in Python (as examples/demo.c): compose two rotations, rotate a vector, go to
 the tangent space and back, batches, SciPy interop, and an error.
 Run: QUATCALC_LIBRARY=build/libquatcalc.so.1 PYTHONPATH=bindings/python \

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Calculus over time in Python (as examples/time_integration.c): integrate the body rates of a
 coning motion (half-angle 10 degrees, 1 Hz, 10 s, 100 Hz) with every method, differentiate the
 attitude back, integrate the same rate given as a Python callback, and interpolate with a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Run-time choice of the batch kernels: CPU detection once (thread-safe static init), the
 // QUATCALC_DISPATCH environment variable at that first use, and explicit selection later.
 #include <atomic>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AVX2 + FMA lanes traits (lanes.hpp interface) and the AoS <-> SoA transposes of the batch
 // kernels. Included only by *_avx2.cpp files (compiled with -mavx2 -mfma), inside their
 // anonymous namespace: everything here has internal linkage.

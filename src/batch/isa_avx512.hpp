@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AVX-512 (F, DQ, VL) lanes traits (lanes.hpp interface) and the AoS <-> SoA transposes of
 // the batch kernels. Included only by *_avx512.cpp files, inside their anonymous namespace:
 // everything here has internal linkage.

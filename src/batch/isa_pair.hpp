@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Pair<I>: two blocks of I's lanes as one traits class of twice the width, and the loop that
 // takes blocks in pairs. Included by kernels_*.cpp after their ISA traits, inside the
 // anonymous namespace.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The batch kernel table: one per code path (portable, AVX2, AVX-512), chosen at run time by
 // dispatch.cpp. A kernel handles whole blocks of `width` elements starting at element i while
 // every element of the block is valid, and returns the index of the first element it did not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AVX2 batch kernels (this file is compiled with -mavx2 -mfma; the library is built with
 // -ffp-contract=off, so no FMA is formed and results stay bitwise those of the scalar core).
 // Blocks of 4 elements; array-of-structures data is transposed in registers.

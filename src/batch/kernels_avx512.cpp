@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // AVX-512 batch kernels (compiled with -mavx512f -mavx512dq -mavx512vl; -ffp-contract=off
 // keeps FMA out, so results stay bitwise those of the scalar core). Blocks of 8 elements;
 // array-of-structures data is transposed in registers with two-source permutes.

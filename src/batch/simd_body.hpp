@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SIMD bodies of the batch kernels, written once over an ISA traits class I (I::V a vector of
 // I::W doubles with GCC vector-extension arithmetic, I::M a lane mask). Included only by
 // kernels_avx2.cpp and kernels_avx512.cpp, inside an anonymous namespace, so every function

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SIMD bodies of slerp_n, boxminus_n and boxplus_n (issue 5, batch speed): what qc_slerp,
 // qc_boxminus and qc_boxplus do per element (so3_calculus_api.cpp: the unit test, q/|q| for
 // inputs off the sphere by more than rounding, then the core), bitwise. The arithmetic is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SIMD body of expmap_n: Exp(v) = exp_pure(v / 2) (eq. 13; algebra.hpp), its series and
 // double-double regimes evaluated by the core's own generic functions (trig.hpp:
 // exp_pure_series, exp_pure_dd, sin_cos) in I's lanes and selected per lane by h0 < 1/16 as the

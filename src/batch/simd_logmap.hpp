@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SIMD body of logmap_n: Log, the rotation vector (so3.hpp logmap), as the scalar core computes
 // it. Included by kernels_avx2.cpp and kernels_avx512.cpp inside their anonymous namespace.
 //

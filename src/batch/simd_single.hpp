@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Single-element compose (qc_compose) in one 4-lane AVX2 vector: lane r computes component r of
 // eq. 3 by compose_dot4 (simd_body.hpp) with that component's operands, so the result is
 // bitwise the core's (the same exact products summed in the same order). Included by

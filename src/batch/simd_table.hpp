@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The kernel table of one ISA, from the bodies in simd_body.hpp, simd_expmap.hpp,
 // simd_logmap.hpp, simd_single.hpp and simd_circle.hpp. Included last by kernels_avx2.cpp and
 // kernels_avx512.cpp, inside their anonymous namespace.

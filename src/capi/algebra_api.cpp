@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" entry points of the general quaternion algebra (eq. 3-7): check, convert, call.
 #include "../batch/kernels.hpp"
 #include "../core/algebra.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" batch entry points (qc_*_n): per element the checks and the core call of the
 // single-element function; whole valid blocks go through the SIMD kernel of the active
 // dispatch path (src/batch), the rest through the scalar core. See the header's BATCH section.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The C boundary's machinery: the per-thread error message, the guard that keeps C++
 // exceptions from crossing into C, and argument checks that fail with a status and a sentence.
 // The entry points (*_api.cpp) only check, convert and call into the core; no math here.

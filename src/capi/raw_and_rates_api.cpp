@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" entry points of the raw-coordinate Jacobians (bridges to the four components) and
 // of the derivative rules over time (eq. 39-65): check, convert, call.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" entry points of rotations (eq. 15-17): check, convert, call.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" entry points of the SO(3) calculus (circle operators, SLERP, power, hat/vee,
 // Jacobians of every operation): check, convert, call src/core/{circle,jacobians}.hpp.
 // Every result is computed into locals and checked finite before any output is written, so a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extern "C" entry points of calculus over time: differentiation of sampled rotations,
 // integration of angular velocity, trajectory handles. Check, convert, call into src/core.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // General quaternion algebra, eq. 3-7 of the notes: valid for any quaternion, unit or not.
 // Domain conditions (q != 0 for inverse and log) are the caller's to check.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The arctangent of Log (so3.hpp logmap, circle.hpp logmap_dd) and logmap's regimes, written
 // once over a lanes traits class I (lanes.hpp): the scalar core instantiates them with
 // lanes::Scalar, the batch kernel (src/batch/simd_logmap.hpp) with its SIMD traits, so every

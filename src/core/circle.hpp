@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The circle operators of section 3 (eq. 32-33) and what is built from them: the difference
 // q1^-1 q2 (eq. 57), SLERP as linear interpolation in SO(3) (eq. 35-37) and the power of a
 // rotation (eq. 14). Unit quaternions in, shortest branch throughout.

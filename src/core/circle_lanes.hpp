@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // circle.hpp's double-double pipeline (q1^-1 q2, its Log, Exp of a double-double vector, the
 // compensated product with a low part, SLERP's scaling: eq. 32-35, 57) written once over the
 // lanes traits (lanes.hpp), on trig.hpp's sin_cos and atan.hpp's Log regimes. The scalar core

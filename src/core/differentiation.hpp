@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Differentiation of sampled rotations (eq. 39-41). At each sample i the neighbours are mapped
 // to the tangent space of q_i, x_j = q_j (-) q_i = Log(q_i^-1 q_j) (eq. 33), a curve with
 // x(t_i) = 0. As q(t) = q_i (+) x(t) and J_r(0) = I, the body rate is omega_i = x'(t_i)

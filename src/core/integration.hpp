@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Integration of body angular velocity (eq. 42-45). Every step composes with Exp of a rotation
 // vector, q_{k+1} = q_k (+) Phi_k (eq. 42-43 with MATH.md's erratum), so |q| is kept by
 // construction (Exp is unit to rounding) and nothing is renormalised: drift stays visible.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Jacobians on SO(3) in the convention of eq. 67: f(q (+) d) (-) f(q) = J d + O(|d|^2), plain
 // differences for vector-valued f. The right Jacobian of Exp and its inverse carry the series;
 // everything else is built from them and R(q) with the plain chain rule (eq. 83-85). Formulas:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The value type the core's numerics are written over. A "lanes" traits class I supplies
 // I::V (one double, or a SIMD vector of I::W doubles), I::M (a lane mask) and a few
 // primitives; generic code uses +, -, *, / on I::V and the I:: functions below, and nothing else.

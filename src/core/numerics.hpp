@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Floating-point helpers shared by the whole core: finiteness, norms without overflow or
 // underflow, and the threshold logic of small-angle series.
 #pragma once

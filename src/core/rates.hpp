@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Derivative rules over time (section 4.1, eq. 39-65): how body-frame angular velocities
 // (omega = d/dt q, eq. 41) map through composition, inversion, difference and (-), and the
 // conversions between a body rate, the raw quaternion derivative qdot and the world-frame rate.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bridges between the tangent-space calculus and the four raw components of a quaternion:
 // the 4x3 / 3x4 Jacobians of (+) and (-) at the origin of the chart (what Ceres-style
 // manifolds call PlusJacobian / MinusJacobian), and the ordinary 4x4 derivatives of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rotations of near-unit quaternions in compensated arithmetic, written once over the lanes
 // traits (lanes.hpp) for the scalar core (so3.hpp) and the batch kernels: eq. 16 (the matrix)
 // and eq. 17 in Rodrigues' form. Near unit means | |q|^2 - 1 | < 2.5e-5, which every rotation

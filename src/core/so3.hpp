@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rotations as unit quaternions, eq. 8-17 of the notes, and the maps between the group and its
 // tangent space (rotation vectors). Functions here take unit quaternions; where a formula is
 // invariant to the scale of q it is written that way, so that a slightly non-unit input gives

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Memory of the time-series functions (differentiation, integration, trajectories). Every
 // allocation goes through allocate_bytes(), so a test-only hook can make it fail; failure is a
 // std::bad_alloc, which the C layer's guard turns into QC_ERR_NOMEM. Containers own their memory

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The library's acceptance bounds for rotations, in one place: the C layer checks arguments
 // with them and the SIMD batch kernels (which include no Eigen header) repeat the check in
 // vector form. Their values are published by qc_unit_tolerance() and

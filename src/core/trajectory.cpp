@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Trajectory construction and evaluation. Formulas: trajectory.hpp and docs/time.md.
 #include "trajectory.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rotation trajectories through timestamped keyframes: piecewise SLERP (section 3.1, eq. 35),
 // SQUAD, a C2 interpolating cubic rotation spline and a cumulative cubic B-spline. Built once
 // (arrays copied, signs aligned so that consecutive keyframes have q_i . q_{i+1} >= 0), then

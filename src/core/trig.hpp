@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sin and cos together of a double-double argument x = hi + lo, |hi| <= kTrigMax, and the two
 // regimes of algebra.hpp's exp_pure built on them (at the end). Generic over the lanes traits
 // (lanes.hpp), so that the scalar core and the SIMD batch kernels evaluate them with the same

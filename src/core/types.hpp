@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Value types of the core: a quaternion is a scalar and an Eigen 3-vector; matrices are
 // row-major so that the C ABI's double[9] maps onto them without a transpose.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Packaging and ABI tests: exported names, header rules, C89/C++ compile, installed consumers.
 find_program(QC_PYTHON3 NAMES python3 REQUIRED)
 

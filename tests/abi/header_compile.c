@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The public header must compile as C89 (-pedantic -Werror) and as C++98/C++17: this file is
  * compiled with those flags by tests/abi/CMakeLists.txt. Nothing else may be needed before it. */
 #include "quatcalc.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 qc_add_check_test(test_algebra_basic test_algebra_basic.c)
 # Accuracy against a __float128 reference (libquadmath).
 qc_add_check_test(test_accuracy test_accuracy.c LIBS quadmath)

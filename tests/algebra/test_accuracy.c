@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Accuracy of the rotation core against a __float128 reference (ref128.h) computed from the
  * exact double inputs, over the angle regimes of issue 2. Error measures, in u = 2^-53:
  *   normwise relative |x - ref| / |ref| (matrices: Frobenius norm), up to sign for quaternions

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Smoke tests of the algebra and rotation entry points: values worked out by hand and the
  * error contract (status, message, untouched output). */
 #include <check.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qc_expmap over the double-double regime of exp_pure (half angle h = |v|/2 in [1/16, 2^24],
  * where sin and cos come from src/core/trig.hpp), against a __float128 reference (ref128.h)
  * from the exact double input: every component within 1.5 u of the exact Exp(v) (relative

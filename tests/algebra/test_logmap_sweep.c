@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sweep of qc_logmap over the angle range [0, pi], dense where its arctangent changes regime
  * (src/core/atan.hpp): near the reduction boundaries of atan_ratio (ratios y/x = 2^-j / sqrt 2,
  * where T = 2^-j switches, j = 0..8, and the exact powers 2^-j, where the reduced argument is

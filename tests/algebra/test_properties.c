@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Property tests of the algebra and rotations (fixed seeds, thousands of quaternions per
  * property): the identities of the notes (Lemma 1 eq. 18, Theorem 2 eq. 23, Corollary 3
  * eq. 27, the homomorphism eq. 17, the collinear rule eq. 30) and the round trips. Four

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Batch API (issue 5): every qc_*_n against the single-element functions, bad elements,
 # in-place use, every dispatch path; then the same binary with the path forced through the
 # QUATCALC_DISPATCH environment variable (a path the CPU lacks is reported as skipped).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Batch API (issue 5): every qc_*_n is compared element by element with its single-element
  * function on random and hard inputs (near identity, near pi, exactly pi, tiny and huge
  * vectors, slightly non-unit, overflowing): bitwise equal results (the header's claim), equal

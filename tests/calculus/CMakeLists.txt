@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # SO(3) calculus (issue 3): circle operators, SLERP, power, Jacobians of every operation.
 qc_add_check_test(test_calculus_api test_calculus_api.c)
 qc_add_check_test(test_calculus_fd test_calculus_fd.c)

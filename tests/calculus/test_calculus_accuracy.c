@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Accuracy of J_r, J_r^-1, boxplus, boxminus and slerp against a 113-bit (__float128)
  * reference computed from the exact double inputs, in every angle regime from 1e-300 to pi:
  * maximum normwise relative error ||x - ref||_2 / ||ref||_2 (Frobenius for matrices), in

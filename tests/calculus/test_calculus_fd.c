@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Every Jacobian of the SO(3) calculus against central finite differences taken through the
  * circle operators (eq. 67): column k of J_x is (g(h) - g(-h)) / (2h) with
  *   g(s) = f(x (+) s e_k) (-) f(x)     for a quaternion argument and a rotation result,

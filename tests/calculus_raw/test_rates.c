@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Derivative rules over time (eq. 39-65): qc_rate_compose (eq. 52), qc_rate_inverse (eq. 56),
  * qc_rate_between (eq. 58), qc_rate_boxminus (d/dt of the tangent vector q (-) p),
  * qc_rate_boxminus_group (eq. 60-65), and the conversions body rate <-> qdot <-> world rate.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Raw-coordinate Jacobians (qc_plus_jacobian_raw, qc_minus_jacobian_raw, qc_jacobian_*_raw)
  * against central finite differences taken on the raw components (the right reference here:
  * these are ordinary derivatives with respect to w, x, y, z), at random general quaternions,

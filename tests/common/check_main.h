@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The runner every Check suite ends its main() with. */
 #ifndef QC_TESTS_CHECK_MAIN_H
 #define QC_TESTS_CHECK_MAIN_H

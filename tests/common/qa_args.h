@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Argument sets for the generated API table (qa_table_types.h): storage, valid inputs, canary
  * outputs, invariant checks. Shared by the bad-input sweep, the fuzz harnesses and the
  * concurrency test. Header-only, C99, public header only. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Types of the generated API table (scripts/gen_api_table.py): one entry per function of
  * include/quatcalc.h with the role of each parameter. Used by the bad-input sweep, the fuzz
  * harnesses and the concurrency test, so that they cover new functions automatically. */

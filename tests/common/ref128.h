@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Quad-precision (__float128, 113-bit significand) reference quaternion operations for the
  * accuracy tests, computed from the exact double inputs. Independent of the library: plain
  * textbook formulas (eq. 3-17 of the notes), which are accurate enough in 113 bits to judge a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared helpers of the C test suites: a seeded generator, random quaternions and vectors, and
  * error measures in units of u = 2^-53. Header-only, C99. */
 #ifndef QC_TESTKIT_H

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Many threads on every function and on shared trajectory handles (ThreadSanitizer in CI).
 find_package(Threads REQUIRED)
 qc_api_table(_tbl)

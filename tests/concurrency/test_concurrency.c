@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Concurrency: QC_THREADS threads (default 4) call every function of the header (from the
  * generated API table) over and over on the SAME read-only inputs and the SAME trajectory
  * handles, each into its own outputs, and compare every result bitwise with the one computed

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Allocation-failure injection in every function documenting QC_ERR_NOMEM. The test replaces
 # the process's malloc, which AddressSanitizer and ThreadSanitizer own: not built under them
 # (their builds check the same calls for leaks and races instead).

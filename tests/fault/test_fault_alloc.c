@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fault injection: every function that documents QC_ERR_NOMEM (from the generated API table) is
  * called with valid inputs while the k-th heap allocation fails, for k = 0, 1, ... until a call
  * completes without reaching k. Each injected failure must give QC_ERR_NOMEM, leave every

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fortran binding tests: one program per area (values derived by hand or from identities, error
 # statuses) and a sweep generated from the header (every wrapper's error path). Each prints
 # "<area>: N passed, N failed".

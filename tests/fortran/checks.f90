@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Minimal assertion helpers of the Fortran tests: each check counts, a failure prints its label,
 ! check_summary prints "<name>: N passed, N failed" and stops with status 1 on any failure.
 module checks

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Quaternion algebra, rotations and batches through module quatcalc: values derived by hand
 ! (eq. 3-17), matrices in math order M(i, j), error statuses and messages, stat=/errmsg=.
 program test_algebra

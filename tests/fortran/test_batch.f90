@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Batch wrappers of module quatcalc: columns q(4, n), v(3, n), matrices M(3, 3, n); every
 ! qc_*_n result equals the single-element call on that column bit for bit (the header's
 ! promise), the broadcast forms (_1n, _n1, slerp with one eta) included.

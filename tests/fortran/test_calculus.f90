@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! SO(3) calculus through module quatcalc: circle operators, SLERP, hat/vee, the Jacobians
 ! (closed forms of MATH.md evaluated by hand at 90 degrees about z), optional Jacobian
 ! arguments, raw-coordinate Jacobians and rate rules, error statuses.

@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! Calculus over time through module quatcalc: trajectories (the handle in a derived type),
 ! integration of sampled and callback rates (a bind(c) procedure), differentiation of
 ! samples; values of constant-rate motions (closed form q(t) = Exp(omega t)), error statuses.

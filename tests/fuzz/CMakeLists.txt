@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz harnesses (fuzz_scalar, fuzz_batch, fuzz_trajectory) over the generated API table.
 #  - every build: replay executables run the committed corpus plus fixed-seed random inputs as
 #    CTest tests (fuzz_replay_*), so the normal, ASan and valgrind suites cover them too;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz harness: the batch calls (every entry with an element count) with random lengths and
  * arbitrary elements. Besides fuzz_common.h's invariants, an element-wise qc_*_n call is
  * compared with its single-element counterpart on every element: the same result bit for bit

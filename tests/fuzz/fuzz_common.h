@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared machinery of the libFuzzer harnesses: turns fuzz bytes into arguments for any entry
  * of the generated API table, calls it, and checks the header's invariants, aborting on a
  * violation (libFuzzer then saves the input):

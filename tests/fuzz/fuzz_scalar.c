@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz harness: every single-element entry point of the header (from the generated table)
  * with arbitrary doubles (NaN, infinities, subnormals, huge, tiny, non-unit and zero
  * quaternions), arbitrary integer arguments, optional outputs dropped, aliased outputs.

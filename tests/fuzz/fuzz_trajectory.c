@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Fuzz harness: trajectory creation from arbitrary arrays (times, keyframes, length, kind,
  * policy: every entry that returns a handle), then evaluations at arbitrary times through every
  * entry that takes one (eval, eval_many, range, info, control Jacobians, ...), with the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Replays a corpus through a fuzz harness without libFuzzer (gcc builds, valgrind, ASan):
  * every file of every directory given, then a fixed-seed stream of random inputs.
  *   replay <dir>... [--random N] */

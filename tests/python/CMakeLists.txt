@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Python binding tests (pytest on Debian's /usr/bin/python3 with numpy; SciPy comparisons run
 # when SciPy is present), the generated-bindings check and the Doxygen build (warnings fail).
 if(NOT QC_BUILD_PYTHON_TESTS)

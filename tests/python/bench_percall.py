@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Per-call cost of single-element calls from Python (not a test: run it by hand).
     QUATCALC_LIBRARY=build/libquatcalc.so.1 PYTHONPATH=bindings/python \
         /usr/bin/python3 tests/python/bench_percall.py

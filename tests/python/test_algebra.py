@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Quaternion algebra and rotations through the Python binding: values derived by hand or from
 identities of the notes (eq. 3-17), errors, out= and in-place use."""
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """(n, 4) / (n, 3) / (n, 3, 3) arrays dispatch to the qc_*_n batch calls: results equal the
 single-element calls (the header promises bitwise equality), C-contiguous float64 input is not
 copied, out= is filled in place, bad elements raise with their index and leave their rows

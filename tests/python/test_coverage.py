@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Binding coverage of both languages: every function declared in include/quatcalc.h must have
   - Python: an entry with restype/argtypes in quatcalc.FUNCTIONS, set on the loaded library
     (which must export it), and a quatcalc.<name> wrapper;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The error model through the binding, for every C function of the header:
   - NaN in the first floating-point input -> NotFiniteError (status QC_ERR_NOT_FINITE), the
     message names the C function, outputs passed with out= stay untouched;

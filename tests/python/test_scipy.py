@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """quatcalc against SciPy's Rotation on random data, for every conversion and operation both
 offer (SciPy is the independent reference; skipped without SciPy). SciPy stores quaternions
 scalar-last (x, y, z, w); quatcalc.to_scipy / from_scipy reorder, nothing else: both are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Calculus over time through the binding: the Trajectory class (context manager, finalizer,
 close), integration of sampled rates and of a Python callback, differentiation of samples.
 Constant-rate motions have the closed form q(t) = q0 Exp(omega t) (eq. 42 exact for a fixed

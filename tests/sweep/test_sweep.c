@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Bad-input sweep: every function of include/quatcalc.h (from the table generated at build time
  * by scripts/gen_api_table.py) called with every bad-input class, asserting the documented
  * status, untouched outputs and a message naming the function (header: error model):

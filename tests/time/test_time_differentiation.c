@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Differentiation of sampled rotations (qc_angular_velocity, qc_angular_acceleration):
  * exactness on constant rate, fitted convergence orders on analytic motions (coning, tumbling
  * body) with non-uniform sampling, frames, sign flips, and every error path. The truth is the

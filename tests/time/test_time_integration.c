@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Integration of body angular velocity (qc_integrate_samples, qc_integrate_step,
  * qc_integrate_rate_fn). The classic strapdown coning benchmark (half-angle 10 degrees, 1 Hz,
  * 10 s) against its closed-form attitude q(t) = Exp(beta [cos Wt, sin Wt, 0]): the error after

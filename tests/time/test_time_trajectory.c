@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Trajectory handles: SLERP, SQUAD (against an independent Shoemake implementation written
  * here with quaternion log/exp/pow), the C2 cubic rotation spline (interpolation, omega and
  * alpha continuous at the knots by one-sided evaluation), the cumulative B-spline (derivatives

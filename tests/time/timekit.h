@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Independent quaternion helpers for the time tests: written from the notes' formulas (eq. 3,
  * 13, 15, 32-33) in plain C, not from the library, so that tests compare the library against
  * a separate implementation. Also a least-squares slope for convergence orders. */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """quatcalc: quaternion and SO(3) calculus (Persson's notes) over the C library libquatcalc.
 
 Conventions are the C API's: quaternions w, x, y, z (scalar first), Hamilton product, active

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The hand-written part of the binding: finding and checking the library, the errors, the
 generic caller the generated wrappers fall back to (any argument form, batches), handles and
 callbacks. No math here: the C library does it."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Conversions to the conventions people come from. Only reordering, no math: quatcalc stores
 w, x, y, z (scalar first); SciPy, Eigen's coeffs(), ROS and JPL-style code store x, y, z, w.
 Both describe the same active Hamilton rotation, so reordering is all SciPy needs (a JPL

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Consumer test: installs the built library into a temporary prefix (cmake --install), checks
 # what was installed, then builds and runs the three ways a C programmer uses it:
 #   (1) plain Makefile + pkg-config, (2) CMake find_package(quatcalc), (3) dlopen + dlsym.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Consumer (2): a CMake project using the installed package.
 cmake_minimum_required(VERSION 3.16)
 project(quatcalc_consumer LANGUAGES C)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Consumer (2): built by CMake with find_package(quatcalc) and quatcalc::quatcalc. */
 #include <math.h>
 #include <stdio.h>

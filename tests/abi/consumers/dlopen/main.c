@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Consumer (3): loads the library at run time by its SONAME and calls through dlsym, the way
  * plugin hosts and foreign-function interfaces use it. argv[1] is the SONAME. */
 #include <dlfcn.h>

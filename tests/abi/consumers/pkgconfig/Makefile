@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Consumer (1): plain make + pkg-config, as a user would build against an installed quatcalc.
 CC ?= cc
 QC_CFLAGS := $(shell pkg-config --cflags quatcalc)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Consumer (1): a plain C program built by a Makefile through pkg-config. */
 #include <math.h>
 #include <stdio.h>
