@@ -176,3 +176,46 @@ def test_status_classes():
     assert issubclass(qc.NoMemoryError, MemoryError)
     assert issubclass(qc.NotUnitError, ValueError)
     assert qc.status_string(12345) == "unknown status code"
+
+
+def _fields(e):
+    return (type(e), e.status, e.name, e.function, e.message, e.index, e.count, e.args, str(e))
+
+
+def test_every_error_pickles():
+    import pickle
+    for code, cls in sorted(_runtime.ERRORS.items()):
+        for index, count in ((None, None), (7, 2), (0, 1)):
+            e = cls(code, "qc_compose_n", "qc_compose_n: element %s failed" % index, index, count)
+            e.note = "user attribute"
+            for proto in range(pickle.HIGHEST_PROTOCOL + 1):
+                f = pickle.loads(pickle.dumps(e, protocol=proto))
+                assert _fields(f) == _fields(e), (cls, proto)
+                assert f.note == "user attribute"
+    # the base class too, and a real error raised by the library
+    base = qc.QuatcalcError(qc.QC_ERR_DOMAIN, "qc_x", "text")
+    assert _fields(pickle.loads(pickle.dumps(base))) == _fields(base)
+    q = np.tile([1.0, 0, 0, 0], (4, 1))
+    q[2] = [2.0, 0, 0, 0]
+    with pytest.raises(qc.NotUnitError) as info:
+        qc.logmap(q)
+    e = info.value
+    assert e.index == 2 and e.count == 1
+    assert _fields(pickle.loads(pickle.dumps(e))) == _fields(e)
+
+
+def _worker(i):
+    # module level: the pool pickles the function by name
+    return qc.logmap(np.array([2.0 if i == 1 else 1.0, 0, 0, 0]))
+
+
+def test_pool_worker_error_reaches_the_parent():
+    import multiprocessing
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        good = pool.apply_async(_worker, (0,))
+        bad = pool.apply_async(_worker, (1,))
+        assert np.array_equal(good.get(timeout=30), np.zeros(3))
+        with pytest.raises(qc.NotUnitError) as info:
+            bad.get(timeout=30)             # before: the result thread died, get() timed out
+        assert info.value.status == qc.QC_ERR_NOT_UNIT
+        assert info.value.function == "qc_logmap" and "qc_logmap" in info.value.message

@@ -23,7 +23,9 @@ class QuatcalcError(Exception):
     """A quatcalc call failed. status: the C status code (negative); name: its QC_ERR_* name;
     message: the library's sentence (function, argument, value); function: the C function;
     index / count: for batch calls, the first failing element and the number of failures
-    (None otherwise). The outputs of the failing element(s) were left untouched."""
+    (None otherwise). The outputs of the failing element(s) were left untouched.
+    Every error class pickles with these fields (and any attribute set on the instance), so it
+    crosses process boundaries: multiprocessing, concurrent.futures."""
 
     status = None
 
@@ -35,6 +37,11 @@ class QuatcalcError(Exception):
         if index is not None:
             text += " (first failing element %d, %d failed)" % (index, count or 0)
         super().__init__(text)
+
+    def __reduce__(self):
+        # the default rebuilds from args (the text alone), which __init__ cannot take
+        return (type(self), (self.status, self.function, self.message, self.index, self.count),
+                self.__dict__)
 
 
 ERRORS = {}  # status code -> subclass
