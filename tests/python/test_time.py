@@ -126,3 +126,47 @@ def test_angular_velocity_and_acceleration():
     assert np.allclose(al, 0, atol=1e-8)
     with pytest.raises(qc.UnsortedError):
         qc.angular_velocity(T[::-1].copy(), Q, qc.QC_DIFF_CENTRAL, qc.QC_FRAME_BODY)
+
+
+def test_callback_results_that_are_not_a_status_fail():
+    # a rate callback fills omega (returns None or 0), returns the rate (3 numbers), or returns
+    # a non-zero int32 status to stop; anything else is an error raised to the caller, never
+    # a success (2**32 and 0.5 used to become 0 on the way to C)
+    q0 = np.array([1.0, 0, 0, 0])
+
+    def filled(result):
+        def fn(t, omega):
+            omega[:] = W
+            return result
+        return fn
+
+    bad = {"2**32": filled(2**32), "-2**31-1": filled(-2**31 - 1), "0.5": filled(0.5),
+           "0.0": filled(0.0), "string": filled("0"), "True": filled(True),
+           "object": filled(object()), "short rate": lambda t, om: [1.0, 2.0],
+           "one number": lambda t, om: np.array([1.0]), "rate of strings": lambda t, om: ["1", "0", "0"],
+           "None, omega not written": lambda t, om: None}
+    wrong = []
+    for what, fn in bad.items():
+        for steps, tol in ((4, 0.0), (0, 1e-9)):
+            try:
+                qc.integrate_rate_fn(fn, q0, 0.0, 1.0, steps, tol)
+                wrong.append((what, steps, "succeeded"))
+            except (TypeError, ValueError) as e:
+                if isinstance(e, qc.QuatcalcError) or "callback" not in str(e):
+                    wrong.append((what, steps, repr(e)))
+    assert not wrong
+    # a valid non-zero status stops the integration: the library's documented failure
+    for status in (1, -1, 2**31 - 1, -2**31, np.int32(5)):
+        with pytest.raises(qc.QuatcalcError) as info:
+            qc.integrate_rate_fn(filled(status), q0, 0.0, 1.0, 4, 0.0)
+        assert info.value.function == "qc_integrate_rate_fn"
+    # the valid forms succeed: 0, None after filling omega, numpy integers, the rate itself
+    ref = qc.expmap(W)
+    for fn in (filled(0), filled(None), filled(np.int64(0)), lambda t, om: W,
+               lambda t, om: tuple(W), lambda t, om: W.astype(np.float32).astype(float)):
+        q1, steps = qc.integrate_rate_fn(fn, q0, 0.0, 1.0, 4, 0.0)
+        assert steps == 4 and np.allclose(q1, ref, atol=1e-14)
+    # an exception raised by the callback propagates as it is, from either mode
+    for steps, tol in ((4, 0.0), (0, 1e-9)):
+        with pytest.raises(KeyError, match="from the callback"):
+            qc.integrate_rate_fn(lambda t, om: {}["from the callback"], q0, 0.0, 1.0, steps, tol)

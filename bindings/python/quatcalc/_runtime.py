@@ -330,9 +330,18 @@ def _call(spec, args, outs):
 # ----------------------------------------------------------------------------------------------
 
 def _callback(cbname, pyfunc, errbox):
-    """A C function pointer of type cbname calling pyfunc with numpy views of its arrays. If
-    pyfunc returns an array it is copied into the callback's (only) output array; an exception
-    is re-raised after the C call returns (the callback reports QC_ERR_INVALID_ARGUMENT)."""
+    """A C function pointer of type cbname calling pyfunc with numpy views of its arrays.
+    pyfunc reports through its return value:
+      None          it wrote the (only) output array, which is NaN until written;
+      an int        a status: 0 success, any other int32 stops the C function, which then
+                    fails with its documented status (qc_integrate_rate_fn: the header's);
+      array-like    the output itself, copied into the callback's only output array (exactly
+                    its shape, real numbers).
+    Anything else (a float, a bool, a string, an int beyond int32, a wrong shape, None with the
+    output unwritten) and any exception pyfunc raises are not a success: the trampoline
+    returns a non-zero status so the C function stops and fails, and the caller re-raises the
+    Python exception (TypeError / ValueError naming the callback for a bad result) after the C
+    call returns. Nothing unwinds through C."""
     ftype, info = CALLBACKS[cbname]
 
     def tramp(*cargs):
@@ -347,19 +356,44 @@ def _callback(cbname, pyfunc, errbox):
                     arr = np.ctypeslib.as_array(a, shape=(size or 1,))
                     pyargs.append(arr)
                     if not const:
-                        outs.append(arr)
+                        if ptype == "double":
+                            arr[...] = np.nan  # a None result must have written it
+                        outs.append((pname, arr))
             r = pyfunc(*pyargs)
-            if r is None:
-                return 0
-            if np.ndim(r) >= 1 and len(outs) == 1:
-                outs[0][...] = r
-                return 0
-            return int(r)
+            return _callback_status(cbname, r, outs)
         except BaseException as e:  # never unwind through C
             errbox.append(e)
             return -8
 
     return ftype(tramp)
+
+
+def _callback_status(cbname, r, outs):
+    what = "%s callback" % cbname
+    if r is None:
+        if any(np.isnan(o).any() for _, o in outs):
+            raise ValueError("%s returned None but left %s unwritten (return the value or "
+                             "fill the array)" % (what, ", ".join(n for n, _ in outs)))
+        return 0
+    if isinstance(r, (int, np.integer)) and not isinstance(r, bool):
+        r = int(r)
+        if not -2**31 <= r < 2**31:
+            raise ValueError("%s returned %d, which is not an int32 status" % (what, r))
+        return r
+    if len(outs) == 1 and not isinstance(r, (float, bool, str, bytes, np.generic)):
+        name, o = outs[0]
+        try:
+            a = np.asarray(r)
+        except Exception:
+            a = None
+        if a is None or a.dtype.kind not in "fiu":
+            raise TypeError("%s returned %r: %s must be real numbers" % (what, r, name))
+        if a.shape != o.shape:
+            raise ValueError("%s returned %r: %s must have shape %s" % (what, r, name, o.shape))
+        o[...] = a
+        return 0
+    raise TypeError("%s returned %r (%s): expected None (output written), an int status (0: "
+                    "success) or the output values" % (what, r, type(r).__name__))
 
 
 class Handle:
