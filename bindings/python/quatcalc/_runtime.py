@@ -5,6 +5,7 @@ callbacks. No math here: the C library does it."""
 import builtins
 import ctypes
 import os
+import threading
 import weakref
 
 import numpy as np
@@ -240,6 +241,15 @@ def _call(spec, args, outs):
             if kind.endswith(("n", "*")) and outs.get(name) is not None:
                 n = np.shape(outs[name])[0]
                 break
+    held = []  # the handles this call holds (counted in flight) until it returns
+    try:
+        return _call_c(spec, fn, n, given, outs, held)
+    finally:
+        for h in held:  # a close() meanwhile frees the object on the last _exit()
+            h._exit()
+
+
+def _call_c(spec, fn, n, given, outs, held):
     cargs, keep, results, extras, errbox = [], [], [], {}, []
     for name, kind, shape in spec.params:
         if kind == "n":
@@ -261,10 +271,12 @@ def _call(spec, args, outs):
             cargs.append(ctypes.cast(cb, ctypes.c_void_p).value)
         elif kind == "hin":
             h = given[name]
-            if not isinstance(h, Handle) or h._h is None:
-                raise TypeError("%s: %s must be an open %s" % (fn, name, shape))
-            keep.append(h)
-            cargs.append(h._h)
+            if not isinstance(h, Handle):
+                raise TypeError("%s: %s must be an open %s, not %s"
+                                % (fn, name, shape, type(h).__name__))
+            ptr = h._enter(fn, name)
+            held.append(h)
+            cargs.append(ptr)
         elif kind == "hout":
             box = ctypes.c_void_p()
             keep.append(box)
@@ -398,7 +410,12 @@ def _callback_status(cbname, r, outs):
 
 class Handle:
     """Base of the handle classes: owns one C object, freed by close(), by the context
-    manager, or by a finalizer when garbage-collected."""
+    manager, or by a finalizer when garbage-collected. Safe to share between threads, close()
+    included: every call holds the handle while it runs (a count of calls in flight under a
+    lock); close() marks the handle closed at once, so that later calls raise TypeError
+    ("... is closed"), and the C object is freed by close() when no call is in flight, else by
+    the last call in flight when it returns. close() never blocks and never frees under a
+    running call."""
     _destroy = None
     _ctype = None
 
@@ -406,13 +423,36 @@ class Handle:
         if not ptr:
             raise ValueError("null handle")
         self._h = ptr
+        self._lock = threading.Lock()
+        self._calls = 0
         self._finalizer = weakref.finalize(self, type(self)._destroy, ptr)
 
-    def close(self):
-        """Frees the C object now (idempotent)."""
-        if self._h is not None:
+    def _enter(self, fn, name="handle"):
+        """A call starts: its C pointer, counted in flight until _exit()."""
+        with self._lock:
+            if self._h is None:
+                raise TypeError("%s: %s is a closed %s (close() was called)"
+                                % (fn, name, type(self).__name__))
+            self._calls += 1
+            return self._h
+
+    def _exit(self):
+        with self._lock:
+            self._calls -= 1
+            last = self._calls == 0 and self._h is None
+        if last:
             self._finalizer()
+
+    def close(self):
+        """Frees the C object: now, or when the last call in flight on another thread
+        returns. Idempotent; calls after close() raise TypeError."""
+        with self._lock:
+            if self._h is None:
+                return
             self._h = None
+            idle = self._calls == 0
+        if idle:
+            self._finalizer()
 
     @property
     def closed(self):
@@ -426,5 +466,5 @@ class Handle:
         return False
 
     def __repr__(self):
-        return "<quatcalc.%s %s>" % (type(self).__name__,
-                                     "closed" if self._h is None else hex(self._h))
+        h = self._h
+        return "<quatcalc.%s %s>" % (type(self).__name__, "closed" if h is None else hex(h))
