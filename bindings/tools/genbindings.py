@@ -556,6 +556,12 @@ def py_function(api, f, arena, variants):
         L.append("    except AttributeError:")
         L.append("        fast = False")
         L.append("    if fast:")
+        outs = [s for s in spec if s[1] in ("outd", "outi")]
+        # out= rules (_runtime's, as on the other paths) before the call; no overlap with the
+        # inputs is possible here (their bytes are copies)
+        L.append("        if %s:" % " or ".join("%s is not None" % s[0] for s in outs))
+        L.append("            _rt.check_outs(%r, (%s,))" % (f.name, ", ".join(
+            "(%s, %r, %r, %r)" % (s[0], s[0], tuple(s[2]), s[1][3]) for s in outs)))
         # outputs: a fresh ctypes array per call (no shared buffer, so nothing to guard between
         # threads), viewed by numpy without a copy
         cargs, k, rets = [], 0, []
@@ -578,13 +584,15 @@ def py_function(api, f, arena, variants):
         rv = []
         for name, v, shape in rets:
             if shape == ():
+                L.append("        if %s is not None:" % name)
+                L.append("            %s[...] = %s[0]" % (name, v))
                 rv.append("%s[0]" % v)
             else:
                 view = "_frombuffer(%s)" % v + (".reshape(%r)" % (shape,) if len(shape) > 1 else "")
                 L.append("        if %s is None:" % name)
                 L.append("            %s = %s" % (name, view))
-                L.append("        else:")
-                L.append("            %s[...] = %s" % (name, view))
+                L.append("        else:  # a view of the checked C-contiguous out= (also flat)")
+                L.append("            %s.reshape(-1)[...] = _frombuffer(%s)" % (name, v))
                 rv.append(name)
         L.append("        return %s" % ", ".join(rv))
     args = ", ".join(s[0] for s in ins if s[1] != "user")

@@ -570,14 +570,16 @@ def compose(q, p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_compose', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_compose(q.tobytes(), p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_compose')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_compose, (q, p), {'out': out})
 
@@ -593,14 +595,16 @@ def inverse(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_inverse', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_inverse(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_inverse')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_inverse, (q,), {'out': out})
 
@@ -614,14 +618,16 @@ def conjugate(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_conjugate', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_conjugate(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_conjugate')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_conjugate, (q,), {'out': out})
 
@@ -637,10 +643,14 @@ def norm(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_norm', ((out, 'out', (), 'd'),))
         r0 = _D1()
         s = _p_qc_norm(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_norm')
+        if out is not None:
+            out[...] = r0[0]
         return r0[0]
     return _rt.call(_S_qc_norm, (q,), {'out': out})
 
@@ -655,14 +665,16 @@ def normalize(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_normalize', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_normalize(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_normalize')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_normalize, (q,), {'out': out})
 
@@ -683,14 +695,16 @@ def log(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_log', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_log(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_log')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_log, (q,), {'out': out})
 
@@ -707,14 +721,16 @@ def exp(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_exp', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_exp(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_exp')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_exp, (q,), {'out': out})
 
@@ -731,14 +747,16 @@ def pow(q, t, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_pow', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_pow(q.tobytes(), t, r0)
         if s:
             _rt.fail(s, 'qc_pow')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_pow, (q, t), {'out': out})
 
@@ -754,10 +772,14 @@ def dot(q, p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_dot', ((out, 'out', (), 'd'),))
         r0 = _D1()
         s = _p_qc_dot(q.tobytes(), p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_dot')
+        if out is not None:
+            out[...] = r0[0]
         return r0[0]
     return _rt.call(_S_qc_dot, (q, p), {'out': out})
 
@@ -777,14 +799,16 @@ def expmap(v, *, q=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if q is not None:
+            _rt.check_outs('qc_expmap', ((q, 'q', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_expmap(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_expmap')
         if q is None:
             q = _frombuffer(r0)
-        else:
-            q[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            q.reshape(-1)[...] = _frombuffer(r0)
         return q
     return _rt.call(_S_qc_expmap, (v,), {'q': q})
 
@@ -804,14 +828,16 @@ def logmap(q, *, v=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if v is not None:
+            _rt.check_outs('qc_logmap', ((v, 'v', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_logmap(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_logmap')
         if v is None:
             v = _frombuffer(r0)
-        else:
-            v[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            v.reshape(-1)[...] = _frombuffer(r0)
         return v
     return _rt.call(_S_qc_logmap, (q,), {'v': v})
 
@@ -829,14 +855,16 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if q is not None:
+            _rt.check_outs('qc_from_axis_angle', ((q, 'q', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_from_axis_angle(axis.tobytes(), angle, r0)
         if s:
             _rt.fail(s, 'qc_from_axis_angle')
         if q is None:
             q = _frombuffer(r0)
-        else:
-            q[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            q.reshape(-1)[...] = _frombuffer(r0)
         return q
     return _rt.call(_S_qc_from_axis_angle, (axis, angle), {'q': q})
 
@@ -853,6 +881,8 @@ def to_axis_angle(q, *, axis=None, angle=None):
     except AttributeError:
         fast = False
     if fast:
+        if axis is not None or angle is not None:
+            _rt.check_outs('qc_to_axis_angle', ((axis, 'axis', (3,), 'd'), (angle, 'angle', (), 'd'),))
         r0 = _D3()
         r1 = _D1()
         s = _p_qc_to_axis_angle(q.tobytes(), r0, r1)
@@ -860,8 +890,10 @@ def to_axis_angle(q, *, axis=None, angle=None):
             _rt.fail(s, 'qc_to_axis_angle')
         if axis is None:
             axis = _frombuffer(r0)
-        else:
-            axis[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            axis.reshape(-1)[...] = _frombuffer(r0)
+        if angle is not None:
+            angle[...] = r1[0]
         return axis, r1[0]
     return _rt.call(_S_qc_to_axis_angle, (q,), {'axis': axis, 'angle': angle})
 
@@ -878,14 +910,16 @@ def to_matrix(q, *, R=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if R is not None:
+            _rt.check_outs('qc_to_matrix', ((R, 'R', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_to_matrix(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_to_matrix')
         if R is None:
             R = _frombuffer(r0).reshape((3, 3))
-        else:
-            R[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            R.reshape(-1)[...] = _frombuffer(r0)
         return R
     return _rt.call(_S_qc_to_matrix, (q,), {'R': R})
 
@@ -909,14 +943,16 @@ def from_matrix(R, *, q=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if q is not None:
+            _rt.check_outs('qc_from_matrix', ((q, 'q', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_from_matrix(R.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_from_matrix')
         if q is None:
             q = _frombuffer(r0)
-        else:
-            q[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            q.reshape(-1)[...] = _frombuffer(r0)
         return q
     return _rt.call(_S_qc_from_matrix, (R,), {'q': q})
 
@@ -931,14 +967,16 @@ def rotate(q, v, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rotate', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rotate(q.tobytes(), v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rotate')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rotate, (q, v), {'out': out})
 
@@ -953,14 +991,16 @@ def rotate_inverse(q, v, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rotate_inverse', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rotate_inverse(q.tobytes(), v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rotate_inverse')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rotate_inverse, (q, v), {'out': out})
 
@@ -976,10 +1016,14 @@ def angular_distance(q, p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_angular_distance', ((out, 'out', (), 'd'),))
         r0 = _D1()
         s = _p_qc_angular_distance(q.tobytes(), p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_angular_distance')
+        if out is not None:
+            out[...] = r0[0]
         return r0[0]
     return _rt.call(_S_qc_angular_distance, (q, p), {'out': out})
 
@@ -996,10 +1040,14 @@ def rotation_equal(q, p, tolerance, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rotation_equal', ((out, 'out', (), 'i'),))
         r0 = _I1()
         s = _p_qc_rotation_equal(q.tobytes(), p.tobytes(), tolerance, r0)
         if s:
             _rt.fail(s, 'qc_rotation_equal')
+        if out is not None:
+            out[...] = r0[0]
         return r0[0]
     return _rt.call(_S_qc_rotation_equal, (q, p, tolerance), {'out': out})
 
@@ -1015,14 +1063,16 @@ def canonicalize(q, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_canonicalize', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_canonicalize(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_canonicalize')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_canonicalize, (q,), {'out': out})
 
@@ -1038,14 +1088,16 @@ def boxplus(q, v, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_boxplus', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_boxplus(q.tobytes(), v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_boxplus')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_boxplus, (q, v), {'out': out})
 
@@ -1064,14 +1116,16 @@ def boxminus(q, p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_boxminus', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_boxminus(q.tobytes(), p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_boxminus')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_boxminus, (q, p), {'out': out})
 
@@ -1086,14 +1140,16 @@ def between(q1, q2, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_between', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_between(q1.tobytes(), q2.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_between')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_between, (q1, q2), {'out': out})
 
@@ -1113,14 +1169,16 @@ def slerp(q1, q2, eta, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_slerp', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_slerp(q1.tobytes(), q2.tobytes(), eta, r0)
         if s:
             _rt.fail(s, 'qc_slerp')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_slerp, (q1, q2, eta), {'out': out})
 
@@ -1137,14 +1195,16 @@ def pow_unit(q, t, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_pow_unit', ((out, 'out', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_pow_unit(q.tobytes(), t, r0)
         if s:
             _rt.fail(s, 'qc_pow_unit')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_pow_unit, (q, t), {'out': out})
 
@@ -1161,14 +1221,16 @@ def hat(v, *, M=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if M is not None:
+            _rt.check_outs('qc_hat', ((M, 'M', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_hat(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_hat')
         if M is None:
             M = _frombuffer(r0).reshape((3, 3))
-        else:
-            M[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            M.reshape(-1)[...] = _frombuffer(r0)
         return M
     return _rt.call(_S_qc_hat, (v,), {'M': M})
 
@@ -1187,14 +1249,16 @@ def vee(M, *, v=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if v is not None:
+            _rt.check_outs('qc_vee', ((v, 'v', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_vee(M.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_vee')
         if v is None:
             v = _frombuffer(r0)
-        else:
-            v[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            v.reshape(-1)[...] = _frombuffer(r0)
         return v
     return _rt.call(_S_qc_vee, (M,), {'v': v})
 
@@ -1212,14 +1276,16 @@ def adjoint(q, *, Ad=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if Ad is not None:
+            _rt.check_outs('qc_adjoint', ((Ad, 'Ad', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_adjoint(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_adjoint')
         if Ad is None:
             Ad = _frombuffer(r0).reshape((3, 3))
-        else:
-            Ad[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            Ad.reshape(-1)[...] = _frombuffer(r0)
         return Ad
     return _rt.call(_S_qc_adjoint, (q,), {'Ad': Ad})
 
@@ -1236,14 +1302,16 @@ def right_jacobian(v, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_right_jacobian', ((J, 'J', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_right_jacobian(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_right_jacobian')
         if J is None:
             J = _frombuffer(r0).reshape((3, 3))
-        else:
-            J[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_right_jacobian, (v,), {'J': J})
 
@@ -1264,14 +1332,16 @@ def right_jacobian_inverse(v, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_right_jacobian_inverse', ((J, 'J', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_right_jacobian_inverse(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_right_jacobian_inverse')
         if J is None:
             J = _frombuffer(r0).reshape((3, 3))
-        else:
-            J[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_right_jacobian_inverse, (v,), {'J': J})
 
@@ -1287,14 +1357,16 @@ def left_jacobian(v, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_left_jacobian', ((J, 'J', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_left_jacobian(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_left_jacobian')
         if J is None:
             J = _frombuffer(r0).reshape((3, 3))
-        else:
-            J[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_left_jacobian, (v,), {'J': J})
 
@@ -1310,14 +1382,16 @@ def left_jacobian_inverse(v, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_left_jacobian_inverse', ((J, 'J', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_left_jacobian_inverse(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_left_jacobian_inverse')
         if J is None:
             J = _frombuffer(r0).reshape((3, 3))
-        else:
-            J[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_left_jacobian_inverse, (v,), {'J': J})
 
@@ -1331,6 +1405,8 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q1 is not None or J_q2 is not None:
+            _rt.check_outs('qc_jacobian_compose', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_compose(q1.tobytes(), q2.tobytes(), r0, r1)
@@ -1338,12 +1414,12 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
             _rt.fail(s, 'qc_jacobian_compose')
         if J_q1 is None:
             J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r0)
         if J_q2 is None:
             J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r1)
         return J_q1, J_q2
     return _rt.call(_S_qc_jacobian_compose, (q1, q2), {'J_q1': J_q1, 'J_q2': J_q2})
 
@@ -1357,6 +1433,8 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q1 is not None or J_q2 is not None:
+            _rt.check_outs('qc_compose_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D9()
@@ -1365,16 +1443,16 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
             _rt.fail(s, 'qc_compose_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q1 is None:
             J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r1)
         if J_q2 is None:
             J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q1, J_q2
     return _rt.call(_S_qc_compose_j, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
 
@@ -1390,14 +1468,16 @@ def jacobian_inverse(q, *, J_q=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None:
+            _rt.check_outs('qc_jacobian_inverse', ((J_q, 'J_q', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_jacobian_inverse(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_jacobian_inverse')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         return J_q
     return _rt.call(_S_qc_jacobian_inverse, (q,), {'J_q': J_q})
 
@@ -1411,6 +1491,8 @@ def inverse_j(q, *, out=None, J_q=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None:
+            _rt.check_outs('qc_inverse_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         s = _p_qc_inverse_j(q.tobytes(), r0, r1)
@@ -1418,12 +1500,12 @@ def inverse_j(q, *, out=None, J_q=None):
             _rt.fail(s, 'qc_inverse_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         return out, J_q
     return _rt.call(_S_qc_inverse_j, (q,), {'out': out, 'J_q': J_q})
 
@@ -1437,6 +1519,8 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q1 is not None or J_q2 is not None:
+            _rt.check_outs('qc_jacobian_between', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_between(q1.tobytes(), q2.tobytes(), r0, r1)
@@ -1444,12 +1528,12 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
             _rt.fail(s, 'qc_jacobian_between')
         if J_q1 is None:
             J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r0)
         if J_q2 is None:
             J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r1)
         return J_q1, J_q2
     return _rt.call(_S_qc_jacobian_between, (q1, q2), {'J_q1': J_q1, 'J_q2': J_q2})
 
@@ -1463,6 +1547,8 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q1 is not None or J_q2 is not None:
+            _rt.check_outs('qc_between_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D9()
@@ -1471,16 +1557,16 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
             _rt.fail(s, 'qc_between_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q1 is None:
             J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r1)
         if J_q2 is None:
             J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q1, J_q2
     return _rt.call(_S_qc_between_j, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
 
@@ -1494,6 +1580,8 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or J_v is not None:
+            _rt.check_outs('qc_jacobian_rotate', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_rotate(q.tobytes(), v.tobytes(), r0, r1)
@@ -1501,12 +1589,12 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
             _rt.fail(s, 'qc_jacobian_rotate')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if J_v is None:
             J_v = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r1)
         return J_q, J_v
     return _rt.call(_S_qc_jacobian_rotate, (q, v), {'J_q': J_q, 'J_v': J_v})
 
@@ -1520,6 +1608,8 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None or J_v is not None:
+            _rt.check_outs('qc_rotate_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D3()
         r1 = _D9()
         r2 = _D9()
@@ -1528,16 +1618,16 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
             _rt.fail(s, 'qc_rotate_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         if J_v is None:
             J_v = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q, J_v
     return _rt.call(_S_qc_rotate_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
 
@@ -1551,6 +1641,8 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or J_v is not None:
+            _rt.check_outs('qc_jacobian_rotate_inverse', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_rotate_inverse(q.tobytes(), v.tobytes(), r0, r1)
@@ -1558,12 +1650,12 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
             _rt.fail(s, 'qc_jacobian_rotate_inverse')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if J_v is None:
             J_v = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r1)
         return J_q, J_v
     return _rt.call(_S_qc_jacobian_rotate_inverse, (q, v), {'J_q': J_q, 'J_v': J_v})
 
@@ -1577,6 +1669,8 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None or J_v is not None:
+            _rt.check_outs('qc_rotate_inverse_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D3()
         r1 = _D9()
         r2 = _D9()
@@ -1585,16 +1679,16 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
             _rt.fail(s, 'qc_rotate_inverse_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         if J_v is None:
             J_v = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q, J_v
     return _rt.call(_S_qc_rotate_inverse_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
 
@@ -1610,14 +1704,16 @@ def jacobian_expmap(v, *, J_v=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_v is not None:
+            _rt.check_outs('qc_jacobian_expmap', ((J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_jacobian_expmap(v.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_jacobian_expmap')
         if J_v is None:
             J_v = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r0)
         return J_v
     return _rt.call(_S_qc_jacobian_expmap, (v,), {'J_v': J_v})
 
@@ -1631,6 +1727,8 @@ def expmap_j(v, *, q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if q is not None or J_v is not None:
+            _rt.check_outs('qc_expmap_j', ((q, 'q', (4,), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         s = _p_qc_expmap_j(v.tobytes(), r0, r1)
@@ -1638,12 +1736,12 @@ def expmap_j(v, *, q=None, J_v=None):
             _rt.fail(s, 'qc_expmap_j')
         if q is None:
             q = _frombuffer(r0)
-        else:
-            q[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            q.reshape(-1)[...] = _frombuffer(r0)
         if J_v is None:
             J_v = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r1)
         return q, J_v
     return _rt.call(_S_qc_expmap_j, (v,), {'q': q, 'J_v': J_v})
 
@@ -1659,14 +1757,16 @@ def jacobian_logmap(q, *, J_q=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None:
+            _rt.check_outs('qc_jacobian_logmap', ((J_q, 'J_q', (3, 3), 'd'),))
         r0 = _D9()
         s = _p_qc_jacobian_logmap(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_jacobian_logmap')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         return J_q
     return _rt.call(_S_qc_jacobian_logmap, (q,), {'J_q': J_q})
 
@@ -1680,6 +1780,8 @@ def logmap_j(q, *, v=None, J_q=None):
     except AttributeError:
         fast = False
     if fast:
+        if v is not None or J_q is not None:
+            _rt.check_outs('qc_logmap_j', ((v, 'v', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'),))
         r0 = _D3()
         r1 = _D9()
         s = _p_qc_logmap_j(q.tobytes(), r0, r1)
@@ -1687,12 +1789,12 @@ def logmap_j(q, *, v=None, J_q=None):
             _rt.fail(s, 'qc_logmap_j')
         if v is None:
             v = _frombuffer(r0)
-        else:
-            v[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            v.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         return v, J_q
     return _rt.call(_S_qc_logmap_j, (q,), {'v': v, 'J_q': J_q})
 
@@ -1706,6 +1808,8 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or J_v is not None:
+            _rt.check_outs('qc_jacobian_boxplus', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_boxplus(q.tobytes(), v.tobytes(), r0, r1)
@@ -1713,12 +1817,12 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
             _rt.fail(s, 'qc_jacobian_boxplus')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if J_v is None:
             J_v = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r1)
         return J_q, J_v
     return _rt.call(_S_qc_jacobian_boxplus, (q, v), {'J_q': J_q, 'J_v': J_v})
 
@@ -1732,6 +1836,8 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None or J_v is not None:
+            _rt.check_outs('qc_boxplus_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D9()
@@ -1740,16 +1846,16 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
             _rt.fail(s, 'qc_boxplus_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         if J_v is None:
             J_v = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_v[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_v.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q, J_v
     return _rt.call(_S_qc_boxplus_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
 
@@ -1763,6 +1869,8 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or J_p is not None:
+            _rt.check_outs('qc_jacobian_boxminus', ((J_q, 'J_q', (3, 3), 'd'), (J_p, 'J_p', (3, 3), 'd'),))
         r0 = _D9()
         r1 = _D9()
         s = _p_qc_jacobian_boxminus(q.tobytes(), p.tobytes(), r0, r1)
@@ -1770,12 +1878,12 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
             _rt.fail(s, 'qc_jacobian_boxminus')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if J_p is None:
             J_p = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_p[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_p.reshape(-1)[...] = _frombuffer(r1)
         return J_q, J_p
     return _rt.call(_S_qc_jacobian_boxminus, (q, p), {'J_q': J_q, 'J_p': J_p})
 
@@ -1789,6 +1897,8 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None or J_p is not None:
+            _rt.check_outs('qc_boxminus_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_p, 'J_p', (3, 3), 'd'),))
         r0 = _D3()
         r1 = _D9()
         r2 = _D9()
@@ -1797,16 +1907,16 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
             _rt.fail(s, 'qc_boxminus_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         if J_p is None:
             J_p = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_p[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_p.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q, J_p
     return _rt.call(_S_qc_boxminus_j, (q, p), {'out': out, 'J_q': J_q, 'J_p': J_p})
 
@@ -1822,6 +1932,8 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q1 is not None or J_q2 is not None or d_eta is not None:
+            _rt.check_outs('qc_jacobian_slerp', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'), (d_eta, 'd_eta', (3,), 'd'),))
         r0 = _D9()
         r1 = _D9()
         r2 = _D3()
@@ -1830,16 +1942,16 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
             _rt.fail(s, 'qc_jacobian_slerp')
         if J_q1 is None:
             J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r0)
         if J_q2 is None:
             J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r1)
         if d_eta is None:
             d_eta = _frombuffer(r2)
-        else:
-            d_eta[...] = _frombuffer(r2)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            d_eta.reshape(-1)[...] = _frombuffer(r2)
         return J_q1, J_q2, d_eta
     return _rt.call(_S_qc_jacobian_slerp, (q1, q2, eta), {'J_q1': J_q1, 'J_q2': J_q2, 'd_eta': d_eta})
 
@@ -1855,6 +1967,8 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q1 is not None or J_q2 is not None or d_eta is not None:
+            _rt.check_outs('qc_slerp_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'), (d_eta, 'd_eta', (3,), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D9()
@@ -1864,20 +1978,20 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
             _rt.fail(s, 'qc_slerp_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q1 is None:
             J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q1[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q1.reshape(-1)[...] = _frombuffer(r1)
         if J_q2 is None:
             J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_q2[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q2.reshape(-1)[...] = _frombuffer(r2)
         if d_eta is None:
             d_eta = _frombuffer(r3)
-        else:
-            d_eta[...] = _frombuffer(r3)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            d_eta.reshape(-1)[...] = _frombuffer(r3)
         return out, J_q1, J_q2, d_eta
     return _rt.call(_S_qc_slerp_j, (q1, q2, eta), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2, 'd_eta': d_eta})
 
@@ -1891,6 +2005,8 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or d_t is not None:
+            _rt.check_outs('qc_jacobian_pow_unit', ((J_q, 'J_q', (3, 3), 'd'), (d_t, 'd_t', (3,), 'd'),))
         r0 = _D9()
         r1 = _D3()
         s = _p_qc_jacobian_pow_unit(q.tobytes(), t, r0, r1)
@@ -1898,12 +2014,12 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
             _rt.fail(s, 'qc_jacobian_pow_unit')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if d_t is None:
             d_t = _frombuffer(r1)
-        else:
-            d_t[...] = _frombuffer(r1)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            d_t.reshape(-1)[...] = _frombuffer(r1)
         return J_q, d_t
     return _rt.call(_S_qc_jacobian_pow_unit, (q, t), {'J_q': J_q, 'd_t': d_t})
 
@@ -1917,6 +2033,8 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None or J_q is not None or d_t is not None:
+            _rt.check_outs('qc_pow_unit_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (d_t, 'd_t', (3,), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D3()
@@ -1925,16 +2043,16 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
             _rt.fail(s, 'qc_pow_unit_j')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         if J_q is None:
             J_q = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r1)
         if d_t is None:
             d_t = _frombuffer(r2)
-        else:
-            d_t[...] = _frombuffer(r2)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            d_t.reshape(-1)[...] = _frombuffer(r2)
         return out, J_q, d_t
     return _rt.call(_S_qc_pow_unit_j, (q, t), {'out': out, 'J_q': J_q, 'd_t': d_t})
 
@@ -1956,14 +2074,16 @@ def plus_jacobian_raw(q, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_plus_jacobian_raw', ((J, 'J', (4, 3), 'd'),))
         r0 = _D12()
         s = _p_qc_plus_jacobian_raw(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_plus_jacobian_raw')
         if J is None:
             J = _frombuffer(r0).reshape((4, 3))
-        else:
-            J[...] = _frombuffer(r0).reshape((4, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_plus_jacobian_raw, (q,), {'J': J})
 
@@ -1985,14 +2105,16 @@ def minus_jacobian_raw(q, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_minus_jacobian_raw', ((J, 'J', (3, 4), 'd'),))
         r0 = _D12()
         s = _p_qc_minus_jacobian_raw(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_minus_jacobian_raw')
         if J is None:
             J = _frombuffer(r0).reshape((3, 4))
-        else:
-            J[...] = _frombuffer(r0).reshape((3, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_minus_jacobian_raw, (q,), {'J': J})
 
@@ -2012,6 +2134,8 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or J_p is not None:
+            _rt.check_outs('qc_jacobian_compose_raw', ((J_q, 'J_q', (4, 4), 'd'), (J_p, 'J_p', (4, 4), 'd'),))
         r0 = _D16()
         r1 = _D16()
         s = _p_qc_jacobian_compose_raw(q.tobytes(), p.tobytes(), r0, r1)
@@ -2019,12 +2143,12 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
             _rt.fail(s, 'qc_jacobian_compose_raw')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((4, 4))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((4, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if J_p is None:
             J_p = _frombuffer(r1).reshape((4, 4))
-        else:
-            J_p[...] = _frombuffer(r1).reshape((4, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_p.reshape(-1)[...] = _frombuffer(r1)
         return J_q, J_p
     return _rt.call(_S_qc_jacobian_compose_raw, (q, p), {'J_q': J_q, 'J_p': J_p})
 
@@ -2050,14 +2174,16 @@ def jacobian_log_raw(q, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_jacobian_log_raw', ((J, 'J', (4, 4), 'd'),))
         r0 = _D16()
         s = _p_qc_jacobian_log_raw(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_jacobian_log_raw')
         if J is None:
             J = _frombuffer(r0).reshape((4, 4))
-        else:
-            J[...] = _frombuffer(r0).reshape((4, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_jacobian_log_raw, (q,), {'J': J})
 
@@ -2078,14 +2204,16 @@ def jacobian_exp_raw(q, *, J=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if J is not None:
+            _rt.check_outs('qc_jacobian_exp_raw', ((J, 'J', (4, 4), 'd'),))
         r0 = _D16()
         s = _p_qc_jacobian_exp_raw(q.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_jacobian_exp_raw')
         if J is None:
             J = _frombuffer(r0).reshape((4, 4))
-        else:
-            J[...] = _frombuffer(r0).reshape((4, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J.reshape(-1)[...] = _frombuffer(r0)
         return J
     return _rt.call(_S_qc_jacobian_exp_raw, (q,), {'J': J})
 
@@ -2106,6 +2234,8 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     except AttributeError:
         fast = False
     if fast:
+        if J_q is not None or d_t is not None:
+            _rt.check_outs('qc_jacobian_pow_raw', ((J_q, 'J_q', (4, 4), 'd'), (d_t, 'd_t', (4,), 'd'),))
         r0 = _D16()
         r1 = _D4()
         s = _p_qc_jacobian_pow_raw(q.tobytes(), t, r0, r1)
@@ -2113,12 +2243,12 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
             _rt.fail(s, 'qc_jacobian_pow_raw')
         if J_q is None:
             J_q = _frombuffer(r0).reshape((4, 4))
-        else:
-            J_q[...] = _frombuffer(r0).reshape((4, 4))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q.reshape(-1)[...] = _frombuffer(r0)
         if d_t is None:
             d_t = _frombuffer(r1)
-        else:
-            d_t[...] = _frombuffer(r1)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            d_t.reshape(-1)[...] = _frombuffer(r1)
         return J_q, d_t
     return _rt.call(_S_qc_jacobian_pow_raw, (q, t), {'J_q': J_q, 'd_t': d_t})
 
@@ -2135,14 +2265,16 @@ def rate_compose(q2, omega1, omega2, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rate_compose', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rate_compose(q2.tobytes(), omega1.tobytes(), omega2.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rate_compose')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rate_compose, (q2, omega1, omega2), {'out': out})
 
@@ -2158,14 +2290,16 @@ def rate_inverse(q, omega, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rate_inverse', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rate_inverse(q.tobytes(), omega.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rate_inverse')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rate_inverse, (q, omega), {'out': out})
 
@@ -2181,14 +2315,16 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rate_between', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rate_between(q1.tobytes(), q2.tobytes(), omega1.tobytes(), omega2.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rate_between')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rate_between, (q1, q2, omega1, omega2), {'out': out})
 
@@ -2212,14 +2348,16 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rate_boxminus', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rate_boxminus(q.tobytes(), p.tobytes(), omega_q.tobytes(), omega_p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rate_boxminus')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rate_boxminus, (q, p, omega_q, omega_p), {'out': out})
 
@@ -2238,14 +2376,16 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if out is not None:
+            _rt.check_outs('qc_rate_boxminus_group', ((out, 'out', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_rate_boxminus_group(q.tobytes(), p.tobytes(), omega_q.tobytes(), omega_p.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_rate_boxminus_group')
         if out is None:
             out = _frombuffer(r0)
-        else:
-            out[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
         return out
     return _rt.call(_S_qc_rate_boxminus_group, (q, p, omega_q, omega_p), {'out': out})
 
@@ -2263,14 +2403,16 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if qdot is not None:
+            _rt.check_outs('qc_qdot_from_body_rate', ((qdot, 'qdot', (4,), 'd'),))
         r0 = _D4()
         s = _p_qc_qdot_from_body_rate(q.tobytes(), omega.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_qdot_from_body_rate')
         if qdot is None:
             qdot = _frombuffer(r0)
-        else:
-            qdot[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            qdot.reshape(-1)[...] = _frombuffer(r0)
         return qdot
     return _rt.call(_S_qc_qdot_from_body_rate, (q, omega), {'qdot': qdot})
 
@@ -2291,14 +2433,16 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if omega is not None:
+            _rt.check_outs('qc_body_rate_from_qdot', ((omega, 'omega', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_body_rate_from_qdot(q.tobytes(), qdot.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_body_rate_from_qdot')
         if omega is None:
             omega = _frombuffer(r0)
-        else:
-            omega[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            omega.reshape(-1)[...] = _frombuffer(r0)
         return omega
     return _rt.call(_S_qc_body_rate_from_qdot, (q, qdot), {'omega': omega})
 
@@ -2316,14 +2460,16 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if omega_world is not None:
+            _rt.check_outs('qc_world_rate_from_body', ((omega_world, 'omega_world', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_world_rate_from_body(q.tobytes(), omega.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_world_rate_from_body')
         if omega_world is None:
             omega_world = _frombuffer(r0)
-        else:
-            omega_world[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            omega_world.reshape(-1)[...] = _frombuffer(r0)
         return omega_world
     return _rt.call(_S_qc_world_rate_from_body, (q, omega), {'omega_world': omega_world})
 
@@ -2341,14 +2487,16 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     except AttributeError:
         fast = False
     if fast:
+        if omega is not None:
+            _rt.check_outs('qc_body_rate_from_world', ((omega, 'omega', (3,), 'd'),))
         r0 = _D3()
         s = _p_qc_body_rate_from_world(q.tobytes(), omega_world.tobytes(), r0)
         if s:
             _rt.fail(s, 'qc_body_rate_from_world')
         if omega is None:
             omega = _frombuffer(r0)
-        else:
-            omega[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            omega.reshape(-1)[...] = _frombuffer(r0)
         return omega
     return _rt.call(_S_qc_body_rate_from_world, (q, omega_world), {'omega': omega})
 
@@ -2409,6 +2557,8 @@ def integrate_step(q0, w0, w1, dt, method, *, q1=None, J_q0=None, J_w0=None, J_w
     except AttributeError:
         fast = False
     if fast:
+        if q1 is not None or J_q0 is not None or J_w0 is not None or J_w1 is not None:
+            _rt.check_outs('qc_integrate_step', ((q1, 'q1', (4,), 'd'), (J_q0, 'J_q0', (3, 3), 'd'), (J_w0, 'J_w0', (3, 3), 'd'), (J_w1, 'J_w1', (3, 3), 'd'),))
         r0 = _D4()
         r1 = _D9()
         r2 = _D9()
@@ -2418,20 +2568,20 @@ def integrate_step(q0, w0, w1, dt, method, *, q1=None, J_q0=None, J_w0=None, J_w
             _rt.fail(s, 'qc_integrate_step')
         if q1 is None:
             q1 = _frombuffer(r0)
-        else:
-            q1[...] = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            q1.reshape(-1)[...] = _frombuffer(r0)
         if J_q0 is None:
             J_q0 = _frombuffer(r1).reshape((3, 3))
-        else:
-            J_q0[...] = _frombuffer(r1).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_q0.reshape(-1)[...] = _frombuffer(r1)
         if J_w0 is None:
             J_w0 = _frombuffer(r2).reshape((3, 3))
-        else:
-            J_w0[...] = _frombuffer(r2).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_w0.reshape(-1)[...] = _frombuffer(r2)
         if J_w1 is None:
             J_w1 = _frombuffer(r3).reshape((3, 3))
-        else:
-            J_w1[...] = _frombuffer(r3).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            J_w1.reshape(-1)[...] = _frombuffer(r3)
         return q1, J_q0, J_w0, J_w1
     return _rt.call(_S_qc_integrate_step, (q0, w0, w1, dt, method), {'q1': q1, 'J_q0': J_q0, 'J_w0': J_w0, 'J_w1': J_w1})
 

@@ -169,6 +169,7 @@ def _array(x, dtype, name, fn):
 
 
 def _check_shape(a, shape, name, fn, n=None):
+    """a in the shape (n,) + shape (n None: shape); name says what a is ("argument q", "out=")."""
     want = ((n,) if n is not None else ()) + tuple(shape)
     if a.shape == want:
         return a
@@ -176,7 +177,7 @@ def _check_shape(a, shape, name, fn, n=None):
     flat = ((n,) if n is not None else ()) + ((int(np.prod(shape)),) if len(shape) > 1 else ())
     if len(shape) > 1 and a.shape == flat:
         return a.reshape(want)
-    raise ValueError("%s: argument %s has shape %s, expected %s" % (fn, name, a.shape, want))
+    raise ValueError("%s: %s has shape %s, expected %s" % (fn, name, a.shape, want))
 
 
 def _is_batched(value, kind, shape):
@@ -215,15 +216,16 @@ def _call_variant(spec, pattern, args, outs):
                 break
         args = [a if b else np.broadcast_to(np.asarray(a, dtype=_f8), (n,) + np.shape(a))
                 for a, b in zip(args, pattern)]
-    bouts = None
+    bouts = labels = None
     if outs:
         names = [p[0] for p in spec.outputs]
         bnames = [p[0] for p in chosen.outputs]
         bouts = {bn: outs.get(sn) for sn, bn in zip(names, bnames)}
-    return _call(chosen, args, bouts)
+        labels = dict(zip(bnames, names))  # errors name the keyword the caller used
+    return _call(chosen, args, bouts, labels)
 
 
-def _call(spec, args, outs):
+def _call(spec, args, outs, labels=None):
     fn = spec.name
     args = list(args)
     outs = outs or {}
@@ -243,13 +245,35 @@ def _call(spec, args, outs):
                 break
     held = []  # the handles this call holds (counted in flight) until it returns
     try:
-        return _call_c(spec, fn, n, given, outs, held)
+        return _call_c(spec, fn, n, given, outs, labels or {}, held)
     finally:
         for h in held:  # a close() meanwhile frees the object on the last _exit()
             h._exit()
 
 
-def _call_c(spec, fn, n, given, outs, held):
+def _check_out(o, dt, name, fn):
+    """The out= rules, the same for every path (single, batch, broadcast forms)."""
+    if not isinstance(o, np.ndarray):
+        raise TypeError("%s: %s= must be a numpy array, not %s" % (fn, name, type(o).__name__))
+    if o.dtype != dt:
+        raise ValueError("%s: %s= has dtype %s, expected %s (no conversion: the result is "
+                         "written in place)" % (fn, name, o.dtype, np.dtype(dt).name))
+    if not o.flags.c_contiguous:
+        raise ValueError("%s: %s= must be C-contiguous" % (fn, name))
+    if not o.flags.writeable:
+        raise ValueError("%s: %s= is read-only" % (fn, name))
+
+
+def check_outs(fn, outs):
+    """The out= rules on the single-element fast paths: outs holds (array or None, name, shape,
+    dtype code) per output."""
+    for o, name, shape, code in outs:
+        if o is not None:
+            _check_out(o, _DT[code], name, fn)
+            _check_shape(o, shape, name + "=", fn)
+
+
+def _call_c(spec, fn, n, given, outs, labels, held):
     cargs, keep, results, extras, errbox = [], [], [], {}, []
     for name, kind, shape in spec.params:
         if kind == "n":
@@ -289,9 +313,9 @@ def _call_c(spec, fn, n, given, outs, held):
         elif kind.startswith("in"):
             a = _array(given[name], _DT[kind[2]], name, fn)
             if kind.endswith("n"):
-                a = _check_shape(a, shape, name, fn, n)
+                a = _check_shape(a, shape, "argument " + name, fn, n)
             elif not kind.endswith("*"):
-                a = _check_shape(a, shape, name, fn)
+                a = _check_shape(a, shape, "argument " + name, fn)
             keep.append(a)
             cargs.append(a.ctypes.data)
         else:  # outputs
@@ -302,14 +326,12 @@ def _call_c(spec, fn, n, given, outs, held):
                     raise TypeError("%s: pass the output array %s=" % (fn, name))
                 o = np.empty(((n,) if kind.endswith("n") else ()) + tuple(shape), dtype=dt)
             else:
-                if not (isinstance(o, np.ndarray) and o.dtype == dt and o.flags.c_contiguous
-                        and o.flags.writeable):
-                    raise ValueError("%s: %s= must be a writeable C-contiguous %s array"
-                                     % (fn, name, np.dtype(dt).name))
+                label = labels.get(name, name)
+                _check_out(o, dt, label, fn)
                 if kind.endswith("n"):
-                    _check_shape(o, shape, name, fn, n)
+                    _check_shape(o, shape, label + "=", fn, n)
                 elif not kind.endswith("*"):
-                    _check_shape(o, shape, name, fn)
+                    _check_shape(o, shape, label + "=", fn)
             keep.append(o)
             cargs.append(o.ctypes.data)
             results.append(("a", o, shape))

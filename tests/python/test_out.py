@@ -1,0 +1,117 @@
+# SPDX-License-Identifier: MIT
+"""The out= rules, the same on every path (single-element fast path, generic caller, batch
+forms), for every generated function with an output argument: out= must be a writeable
+C-contiguous numpy array of the result's dtype (float64; int32 / size_t for integer outputs)
+and shape, else TypeError (not an array) or ValueError naming the argument, raised before
+anything is computed or written. The argument lists are built from the generated call
+descriptions (quatcalc._runtime.SPECS), so a new function is swept too."""
+import numpy as np
+import pytest
+
+import quatcalc as qc
+from quatcalc import _runtime
+
+N = 3
+_DT = {"d": np.float64, "i": np.int32, "z": np.uintp}
+_keep = []
+
+
+def trajectory():
+    # uniform times, 6 keyframes: valid for every kind (B-spline range [1, 4])
+    t = np.arange(6, dtype=float)
+    tr = qc.trajectory_create(t, qc.expmap(np.outer(t, [0.0, 0.0, 0.3])), qc.QC_TRAJ_BSPLINE)
+    _keep.append(tr)
+    return tr
+
+
+def value(kind, shape, lead, handle):
+    if kind == "f":
+        return 2.5 if handle else 0.25
+    if kind == "i":
+        return 0
+    if kind == "str":
+        return "portable"
+    if kind == "cb":
+        return lambda t, omega: [0.0, 0.0, 1.0]
+    if kind == "hin":
+        return trajectory()
+    elem = tuple(shape or ())
+    lead = (N,) if kind.endswith("n") else lead
+    if elem == () and lead:
+        return np.linspace(1.0, 4.0, N)            # times, eta: sorted, in a B-spline's range
+    if elem == (4,):
+        return np.tile(qc.expmap([0.1, 0.2, 0.3]), lead + (1,))
+    if elem in ((3, 3), (4, 4)):
+        return np.broadcast_to(np.eye(elem[0]), lead + elem).copy()
+    return np.full(lead + elem, 0.125)
+
+
+def cases():
+    """(public function, spec the call goes to, positional args, output names/kinds/shapes)."""
+    out = []
+    for name, spec in sorted(_runtime.SPECS.items()):
+        outs = [o for o in spec.outputs if o[1].startswith("out") and not o[1].endswith("*")]
+        if not spec.status or not outs or name in _runtime.MISSING:
+            continue
+        fn = getattr(qc, name[3:])
+        handle = any(k == "hin" for _, k, _ in spec.inputs)
+        args = [value(k, s, (), handle) for _, k, s in spec.inputs]
+        out.append(pytest.param(fn, spec, args, (), id=name[3:] + "-single"))
+        full = [v for pat, v in spec.variants if all(pat)]
+        if full and full[0] not in _runtime.MISSING:
+            bargs = [value(k, s, (N,), handle) if k.startswith("in") else value(k, s, (), handle)
+                     for _, k, s in spec.inputs]
+            out.append(pytest.param(fn, spec, bargs, (N,), id=name[3:] + "-batch"))
+    return out
+
+
+def shapes(spec, lead):
+    res = []
+    for oname, kind, shape in spec.outputs:
+        if kind.startswith("out") and not kind.endswith("*"):
+            sh = ((N,) if kind.endswith("n") else lead) + tuple(shape)
+            res.append((oname, _DT[kind[3]], sh))
+    return res
+
+
+def bad_outs(dt, sh):
+    """Each kind of unusable out= for a result of dtype dt and shape sh."""
+    other = np.int64 if dt != np.int64 else np.float64
+    yield "dtype " + np.dtype(other).name, np.full(sh, 7, dtype=other)
+    if dt == np.float64:
+        yield "float32", np.full(sh, 7, dtype=np.float32)
+    yield "wrong shape", np.full((2,) + sh, 7, dtype=dt)
+    if sh:
+        yield "non-contiguous", np.full(sh[:-1] + (2 * sh[-1],), 7, dtype=dt)[..., ::2]
+    ro = np.full(sh, 7, dtype=dt)
+    ro.flags.writeable = False
+    yield "read-only", ro
+    yield "a list", [7] * (sh[0] if sh else 1)
+
+
+@pytest.mark.parametrize("fn, spec, args, lead", cases())
+def test_bad_out_is_refused(fn, spec, args, lead):
+    outs = shapes(spec, lead)
+    # a good out= of each output works (so that a refusal below is about the out= alone)
+    good = {o: np.full(sh, 7, dtype=dt) for o, dt, sh in outs}
+    fn(*args, **good)
+    for o, dt, sh in outs:
+        for what, bad in bad_outs(dt, sh):
+            kw = {o: bad}
+            before = np.array(bad, copy=True)
+            with pytest.raises((TypeError, ValueError)) as info:
+                fn(*args, **kw)
+            e = info.value
+            assert not isinstance(e, qc.QuatcalcError), (o, what, e)
+            assert o + "=" in str(e), (o, what, str(e))
+            assert np.array_equal(np.asarray(bad), before), (o, what)   # nothing written
+
+
+def test_scalar_out_is_filled():
+    # a scalar result with out=: the 0-d array is filled on every path, as documented
+    q, p = qc.expmap([0.1, 0.2, 0.3]), qc.expmap([0.3, 0.2, 0.1])
+    o = np.zeros(())
+    r = qc.angular_distance(q, p, out=o)
+    assert r == o[()] and r > 0
+    o = np.zeros(())
+    assert qc.norm(q, out=o) == o[()] and abs(o[()] - 1) < 1e-15
