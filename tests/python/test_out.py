@@ -3,8 +3,10 @@
 forms), for every generated function with an output argument: out= must be a writeable
 C-contiguous numpy array of the result's dtype (float64; int32 / size_t for integer outputs)
 and shape, else TypeError (not an array) or ValueError naming the argument, raised before
-anything is computed or written. The argument lists are built from the generated call
-descriptions (quatcalc._runtime.SPECS), so a new function is swept too."""
+anything is computed or written. Partially overlapping out= and inputs give the result of the
+non-overlapping call (the input is copied first); exactly the same memory (in place) is used as
+it is; outputs overlapping each other are refused. The argument lists are built from the
+generated call descriptions (quatcalc._runtime.SPECS), so a new function is swept too."""
 import numpy as np
 import pytest
 
@@ -115,3 +117,76 @@ def test_scalar_out_is_filled():
     assert r == o[()] and r > 0
     o = np.zeros(())
     assert qc.norm(q, out=o) == o[()] and abs(o[()] - 1) < 1e-15
+
+
+OVERLAPPING = [  # operand widths
+    ("compose", (4, 4)), ("between", (4, 4)), ("boxminus", (4, 4)), ("rotate", (4, 3)),
+    ("boxplus", (4, 3)), ("rotate_inverse", (4, 3))]
+
+
+@pytest.mark.parametrize("name, widths", OVERLAPPING)
+def test_partial_overlap_gives_the_non_overlapping_result(name, widths, rng):
+    fn = getattr(qc, name)
+    if not any(s.name.startswith("qc_" + name + "_n") for s in _runtime.SPECS.values()):
+        pytest.skip("no batch form")
+    wo = {"boxminus": 3, "rotate": 3, "rotate_inverse": 3}.get(name, 4)
+    checked = [0, 0]
+    for trial in range(80):
+        k = trial % 2                                    # the operand that overlaps out=
+        M = int(rng.integers(4, 40))
+        L = int(rng.integers(1, M))
+        ops = []
+        for w in widths:
+            x = rng.normal(size=(M, w))
+            ops.append(x / np.linalg.norm(x, axis=1, keepdims=True) if w == 4 else x)
+        w = widths[k]
+        flat = ops[k].reshape(-1)
+        if flat.size < wo * L:
+            continue
+        a = int(rng.integers(0, M - L + 1))
+        b = int(rng.integers(0, (flat.size - wo * L) // w + 1))
+        inp = flat[w * a:w * (a + L)].reshape(L, w)
+        dst = flat[w * b:w * b + wo * L].reshape(L, wo)
+        if not np.shares_memory(inp, dst) or (a == b and w == wo):
+            continue                                     # disjoint, or in place
+        args = [inp if i == k else ops[i][:L] for i in range(2)]
+        expect = fn(*[x.copy() for x in args])
+        keep = flat.copy()
+        got = fn(*args, out=dst)
+        assert got is dst and np.array_equal(dst, expect), (k, M, L, a, b)
+        # everything outside dst is untouched
+        mask = np.ones(flat.size, bool)
+        mask[w * b:w * b + wo * L] = False
+        assert np.array_equal(flat[mask], keep[mask])
+        checked[k] += 1
+    assert min(checked) >= 10, checked
+
+
+def test_the_issue_example_and_in_place(rng):
+    C = qc.normalize(rng.normal(size=(50, 4)))
+    P = qc.normalize(rng.normal(size=(49, 4)))
+    expect = qc.compose(C[:-1].copy(), P)
+    qc.compose(C[:-1], P, out=C[1:])
+    assert np.array_equal(C[1:], expect)
+    # in place (exactly the same memory) stays allowed, batch and single
+    D = qc.normalize(rng.normal(size=(50, 4)))
+    expect = qc.compose(D.copy(), P[:1].repeat(50, 0))
+    assert qc.compose(D, P[:1].repeat(50, 0), out=D) is D and np.array_equal(D, expect)
+    q = qc.normalize(rng.normal(size=4))
+    expect = qc.compose(q.copy(), P[0])
+    assert qc.compose(q, P[0], out=q) is q and np.array_equal(q, expect)
+    # a single element whose out= straddles its input
+    buf = np.zeros(8)
+    buf[:4] = qc.normalize(rng.normal(size=4))
+    expect = qc.compose(buf[:4].copy(), P[0])
+    qc.compose(buf[:4], P[0], out=buf[2:6])
+    assert np.array_equal(buf[2:6], expect)
+
+
+def test_outputs_overlapping_each_other_are_refused(rng):
+    q, p = qc.normalize(rng.normal(size=(5, 4))), qc.normalize(rng.normal(size=(5, 4)))
+    J = np.zeros((5, 3, 3))
+    with pytest.raises(ValueError, match="overlap"):
+        qc.jacobian_compose(q, p, J_q1=J, J_q2=J)
+    with pytest.raises(ValueError, match="overlap"):
+        qc.compose_j(q[0], p[0], J_q1=J[0], J_q2=J[0])

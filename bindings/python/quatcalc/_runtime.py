@@ -258,23 +258,55 @@ def _check_out(o, dt, name, fn):
     if o.dtype != dt:
         raise ValueError("%s: %s= has dtype %s, expected %s (no conversion: the result is "
                          "written in place)" % (fn, name, o.dtype, np.dtype(dt).name))
-    if not o.flags.c_contiguous:
+    flags = o.flags
+    if not flags.c_contiguous:
         raise ValueError("%s: %s= must be C-contiguous" % (fn, name))
-    if not o.flags.writeable:
+    if not flags.writeable:
         raise ValueError("%s: %s= is read-only" % (fn, name))
 
 
 def check_outs(fn, outs):
     """The out= rules on the single-element fast paths: outs holds (array or None, name, shape,
-    dtype code) per output."""
+    dtype code) per output; the inputs there are copies, so only outputs can overlap."""
+    given = []
     for o, name, shape, code in outs:
         if o is not None:
             _check_out(o, _DT[code], name, fn)
             _check_shape(o, shape, name + "=", fn)
+            given.append((name, o, None))
+    if len(given) > 1:
+        _outputs_apart(fn, given)
+
+
+def _outputs_apart(fn, arrays_out):
+    """Outputs overlapping each other cannot all be honoured: refused."""
+    for i, (oname, o, _) in enumerate(arrays_out):
+        for oname2, o2, _ in arrays_out[i + 1:]:
+            if np.may_share_memory(o, o2):
+                raise ValueError("%s: outputs %s= and %s= overlap" % (fn, oname, oname2))
+
+
+def _separate(fn, cargs, keep, arrays_in, arrays_out):
+    """Partial overlap of an out= with an input: the input is copied first, so the result is the
+    non-overlapping call's; exactly the same memory (same start, same size) is in-place use,
+    which the C functions support, and stays as it is. Every array here is C-contiguous, so
+    the bounds test on [address, address + nbytes) is exact (what np.shares_memory finds)."""
+    _outputs_apart(fn, arrays_out)
+    spans = [(cargs[opos], cargs[opos] + o.nbytes) for _, o, opos in arrays_out]
+    for k, (iname, a, pos) in enumerate(arrays_in):
+        lo, hi = cargs[pos], cargs[pos] + a.nbytes
+        for olo, ohi in spans:
+            if lo < ohi and olo < hi and (lo, hi) != (olo, ohi):
+                a = a.copy()
+                keep.append(a)
+                cargs[pos] = a.ctypes.data
+                arrays_in[k] = (iname, a, pos)
+                break
 
 
 def _call_c(spec, fn, n, given, outs, labels, held):
     cargs, keep, results, extras, errbox = [], [], [], {}, []
+    arrays_in, arrays_out = [], []  # (name, array, position in cargs): for the overlap rule
     for name, kind, shape in spec.params:
         if kind == "n":
             if n is None:
@@ -317,6 +349,7 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             elif not kind.endswith("*"):
                 a = _check_shape(a, shape, "argument " + name, fn)
             keep.append(a)
+            arrays_in.append((name, a, len(cargs)))
             cargs.append(a.ctypes.data)
         else:  # outputs
             dt = _DT[kind[3]]
@@ -332,9 +365,12 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                     _check_shape(o, shape, label + "=", fn, n)
                 elif not kind.endswith("*"):
                     _check_shape(o, shape, label + "=", fn)
+                arrays_out.append((label, o, len(cargs)))
             keep.append(o)
             cargs.append(o.ctypes.data)
             results.append(("a", o, shape))
+    if arrays_out:
+        _separate(fn, cargs, keep, arrays_in, arrays_out)
     r = spec.cfunc(*cargs)
     if errbox:
         raise errbox[0]
