@@ -121,6 +121,12 @@ install(FILES ${PROJECT_BINARY_DIR}/quatcalcConfig.cmake
 # ---------------------------------------------------------------------------------------------
 # Consumers of the library: examples, bindings, tests, benchmarks
 # ---------------------------------------------------------------------------------------------
+# The project's generators and checkers (tools/qctools): ${QC_TOOL} qctools.<tool> <args>
+find_program(QC_PYTHON3 NAMES python3)
+if(QC_PYTHON3)
+  set(QC_TOOL ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/tools ${QC_PYTHON3} -m)
+endif()
+
 if(QC_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -6,7 +6,7 @@
 # Fails on ANY nonzero abidiff status: a struct or signature change can set only the "change"
 # bit, not the "incompatible" one. Added functions are not reported (--no-added-syms); they go
 # into a new version-script node (docs/abi.md). Also checks that header, version script and
-# library export the same names (abi/names.py).
+# library export the same names (qctools.names).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -31,6 +31,6 @@ rm -f "${TMPDIR:-/tmp}/qc-abidiff.$$"
 base=$(grep -c "<elf-symbol name='qc_" abi/quatcalc.abi || true)
 now=$(nm -D --defined-only "$lib" | grep -c " T qc_" || true)
 names=0
-/usr/bin/python3 abi/names.py check "$lib" || names=1
+PYTHONPATH=tools /usr/bin/python3 -m qctools.names check "$lib" || names=1
 echo "abi gate: baseline $base functions, library $now; abidiff status $rc; names $([ $names -eq 0 ] && echo OK || echo MISMATCH)"
 [ $rc -eq 0 ] && [ $names -eq 0 ]

@@ -29,7 +29,8 @@ if [ -f abi/quatcalc.abi ]; then
     exit 1
   fi
 fi
-/usr/bin/python3 abi/names.py check "$lib" >/dev/null || { /usr/bin/python3 abi/names.py check "$lib"; exit 1; }
+names() { PYTHONPATH=tools /usr/bin/python3 -m qctools.names check "$lib"; }
+names >/dev/null || { names; exit 1; }
 abidw --headers-dir include --drop-private-types --exported-interfaces-only --drop-undefined-syms \
   --no-corpus-path --no-comp-dir-path --no-show-locs \
   --out-file abi/quatcalc.abi.tmp "$lib"

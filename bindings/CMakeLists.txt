@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Bindings: the Fortran module (when a Fortran compiler was found) and the documentation target.
 # The Python package (bindings/python) is pure Python: nothing to build; its tests are in
-# tests/python. bindings/tools/genbindings.py regenerates the thin layers from the header.
+# tests/python. qctools.genbindings (tools/) regenerates the thin layers from the header.
 
 if(QC_HAVE_FORTRAN)
   # libquatcalc_fortran: module quatcalc (bind(c) interfaces + idiomatic wrappers) over libquatcalc

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: MIT
-# Doxygen HTML of the C API from the header's comments (docs/doxygen_filter.py turns the
+# Doxygen HTML of the C API from the header's comments (qctools.doxyfilter turns the
 # header's plain /* */ comments into doc comments). Undocumented API fails the build
 # (FAIL_ON_WARNINGS). Target: cmake --build <dir> --target docs -> <dir>/docs/html/index.html
 find_package(Doxygen QUIET)
-find_program(QC_DOCS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(DOXYGEN_FOUND AND QC_DOCS_PYTHON)
-  set(QC_DOXY_FILTER "${QC_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doxygen_filter.py")
+if(DOXYGEN_FOUND AND QC_TOOL)
+  list(JOIN QC_TOOL " " QC_DOXY_FILTER)
+  set(QC_DOXY_FILTER "${QC_DOXY_FILTER} qctools.doxyfilter")
   configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(docs
     COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile

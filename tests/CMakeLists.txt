@@ -18,17 +18,20 @@ function(qc_add_check_test name)
   endif()
 endfunction()
 
-# qc_api_table(<var>): the table of every header function (scripts/gen_api_table.py), generated
+# qc_api_table(<var>): the table of every header function (qctools.api_table), generated
 # at build time into the calling folder's build directory; <var> receives its path. The sweep,
 # fault-injection, concurrency and fuzz programs all run over it.
-find_program(QC_PYTHON3 NAMES python3 REQUIRED)
+if(NOT QC_TOOL)
+  message(FATAL_ERROR "quatcalc: the tests need python3 (tools/qctools)")
+endif()
+file(GLOB QC_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/qctools/*.py)
 function(qc_api_table var)
   set(tbl ${CMAKE_CURRENT_BINARY_DIR}/qa_table.c)
   add_custom_command(OUTPUT ${tbl}
-    COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/gen_api_table.py
+    COMMAND ${QC_TOOL} qctools.api_table
             ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt ${tbl}
     DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt
-            ${PROJECT_SOURCE_DIR}/scripts/gen_api_table.py ${PROJECT_SOURCE_DIR}/scripts/qcheader.py
+            ${QC_TOOL_SOURCES}
     COMMENT "Generating the API table from quatcalc.h" VERBATIM)
   set(${var} ${tbl} PARENT_SCOPE)
 endfunction()

@@ -1,13 +1,11 @@
 # SPDX-License-Identifier: MIT
 # Packaging and ABI tests: exported names, header rules, C89/C++ compile, installed consumers.
-find_program(QC_PYTHON3 NAMES python3 REQUIRED)
-
 # nm -D of the library = the header's functions = the version script's names.
 add_test(NAME abi_exported_names
-  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/abi/names.py check $<TARGET_FILE:quatcalc>)
+  COMMAND ${QC_TOOL} qctools.names check $<TARGET_FILE:quatcalc>)
 # Rules of the header a compiler does not check (no function-like macros, allowed types, ...).
 add_test(NAME abi_header_lint
-  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/qcheader.py lint ${PROJECT_SOURCE_DIR}/include/quatcalc.h)
+  COMMAND ${QC_TOOL} qctools.header lint ${PROJECT_SOURCE_DIR}/include/quatcalc.h)
 
 # The header compiles as strict C89 and as C++98 / C++17, warnings as errors.
 set(_hdr ${CMAKE_CURRENT_SOURCE_DIR}/header_compile.c)

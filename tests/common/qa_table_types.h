@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* Types of the generated API table (scripts/gen_api_table.py): one entry per function of
+/* Types of the generated API table (qctools.api_table): one entry per function of
  * include/quatcalc.h with the role of each parameter. Used by the bad-input sweep, the fuzz
  * harnesses and the concurrency test, so that they cover new functions automatically. */
 #ifndef QC_QA_TABLE_TYPES_H

@@ -5,7 +5,6 @@
 if(NOT QC_HAVE_FORTRAN OR NOT TARGET quatcalc_fortran)
   return()
 endif()
-find_program(QC_FSWEEP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_library(qc_fortran_checks STATIC checks.f90)
 set_target_properties(qc_fortran_checks PROPERTIES
   Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod)
@@ -14,13 +13,10 @@ target_include_directories(qc_fortran_checks PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/
 set(QC_F_TESTS)
 file(GLOB QC_F_AREA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.f90)
 list(APPEND QC_F_TESTS ${QC_F_AREA_TESTS})
-if(QC_FSWEEP_PYTHON)
+if(QC_TOOL)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
-    COMMAND ${QC_FSWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gen_sweep.py
-            ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_sweep.py ${PROJECT_SOURCE_DIR}/include/quatcalc.h
-            ${PROJECT_SOURCE_DIR}/bindings/tools/genbindings.py
-            ${PROJECT_SOURCE_DIR}/bindings/tools/qcapi.py ${PROJECT_SOURCE_DIR}/scripts/qcheader.py
+    COMMAND ${QC_TOOL} qctools.fortran_sweep ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90
+    DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${QC_TOOL_SOURCES}
     COMMENT "Fortran NaN sweep over every wrapper")
   list(APPEND QC_F_TESTS ${CMAKE_CURRENT_BINARY_DIR}/test_sweep.f90)
 endif()

@@ -15,14 +15,14 @@ if(NOT QC_PY_OK EQUAL 0)
   return()
 endif()
 
-# The bindings in bindings/ must be what bindings/tools/genbindings.py makes of the header: a
+# The bindings in bindings/ must be what qctools.genbindings makes of the header: a
 # function added to include/quatcalc.h without regenerating fails here.
 add_test(NAME bindings_generated
-  COMMAND ${QC_PYBIND_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/tools/genbindings.py --check)
+  COMMAND ${QC_TOOL} qctools.genbindings --check)
 set_tests_properties(bindings_generated PROPERTIES LABELS "python;fortran")
 
 set(QC_PY_ENV "QUATCALC_LIBRARY=$<TARGET_FILE:quatcalc>"
-  "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python"
+  "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python:${PROJECT_SOURCE_DIR}/tools"
   "QC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
 file(GLOB QC_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(t IN LISTS QC_PY_TESTS)

@@ -1,14 +1,11 @@
 # SPDX-License-Identifier: MIT
 import os
-import sys
 
 import numpy as np
 import pytest
 
 ROOT = os.environ.get("QC_SOURCE_DIR") or os.path.normpath(
     os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bindings", "tools"))
-sys.path.insert(0, os.path.join(ROOT, "tests", "fortran"))
 
 
 @pytest.fixture

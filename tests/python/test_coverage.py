@@ -5,7 +5,7 @@
   - Fortran: a bind(c, name="qc_x") interface qc_x_c and a wrapper qc_x in module quatcalc;
   - a test in each language: named in a hand-written test (tests/python/test_*.py,
     tests/fortran/*.f90), or reached by the generated sweeps (tests/python/test_errors.py's NaN
-    sweep, tests/fortran/gen_sweep.py), which call every function that has a floating-point
+    sweep, qctools.fortran_sweep), which call every function that has a floating-point
     input and check its error path.
 Prints the coverage table (python3 -m pytest -s shows it)."""
 import ctypes
@@ -15,7 +15,8 @@ import re
 
 import quatcalc as qc
 from quatcalc import _runtime
-import qcapi
+from qctools import bindings_api as qcapi
+from qctools import fortran_sweep
 from conftest import ROOT
 
 HEADER = os.path.join(ROOT, "include", "quatcalc.h")
@@ -72,7 +73,7 @@ def test_every_function_tested_in_both_languages():
     py = read_all("tests/python/test_*.py", exclude=("test_coverage.py", "test_errors.py"))
     f90 = read_all("tests/fortran/*.f90")
     py_sweep = set(__import__("test_errors").SWEEP) | set(__import__("test_errors").NULLABLE)
-    f_sweep = set(__import__("gen_sweep").swept())
+    f_sweep = set(fortran_sweep.swept())
     rows, missing = [], []
     for name in NAMES:
         p, f = py_named(name, py), named(name, f90)

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* Bad-input sweep: every function of include/quatcalc.h (from the table generated at build time
- * by scripts/gen_api_table.py) called with every bad-input class, asserting the documented
+ * by qctools.api_table) called with every bad-input class, asserting the documented
  * status, untouched outputs and a message naming the function (header: error model):
  *   NULL in each pointer position -> QC_ERR_NULL_POINTER (optional outputs: accepted alone,
  *   all of them NULL -> QC_ERR_INVALID_ARGUMENT); NaN, +inf, -inf in each double position ->

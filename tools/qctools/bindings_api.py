@@ -1,14 +1,11 @@
 # SPDX-License-Identifier: MIT
 """Reads include/quatcalc.h for the binding generator: functions, constants, handle and callback
 typedefs, with each declaration's doc comment. The reading of declarations and doc comments is
-scripts/qcheader.py's (one parser for all tools); this module adds what the bindings need:
+qctools.header's (one parser for all tools); this module adds what the bindings need:
 output/batch views of parameters and functions, constants, handles, callbacks, batch shapes."""
-import os
 import re
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
-import qcheader  # noqa: E402
+from qctools import header as qcheader
 
 
 class Param(qcheader.Param):

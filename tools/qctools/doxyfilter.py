@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Doxygen input filter for include/quatcalc.h: the header documents every declaration with a
 plain C comment just before it (C89 style, no Doxygen markup); this turns those comments into
@@ -8,7 +7,7 @@ Doxygen comments so that the HTML shows them and undocumented API is reported:
   - a comment after a #define on the same line becomes /**< */;
   - < and > in converted comments are escaped (qc_<op>_n is not an HTML tag), and so are
     Doxygen's command characters \\ and @.
-Usage: doxygen_filter.py <file>  (prints the filtered text)."""
+Usage: python3 -m qctools.doxyfilter <file>  (prints the filtered text)."""
 import re
 import sys
 

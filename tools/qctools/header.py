@@ -1,22 +1,19 @@
-#!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Reads the public declarations of include/quatcalc.h.
 
 The single source of truth for tools that must follow the API as it grows: the exported-name
-check (abi/names.py), the bad-input sweep generator (tests/sweep/gen_sweep.py), the fuzz
-dispatch generator (tests/fuzz/gen_dispatch.py), the concurrency test and the binding generator
-(bindings/tools/qcapi.py builds on read_all with its own Param/Function subclasses).
+check (qctools.names), the API table of the generic reliability tests (qctools.api_table) and
+the binding generator (qctools.bindings_api builds on read_all with its own Param/Function
+subclasses).
 
-    python3 scripts/qcheader.py names [include/quatcalc.h]   one exported name per line
-    python3 scripts/qcheader.py dump  [include/quatcalc.h]   name, section, errors, parameters
-    python3 scripts/qcheader.py lint  [include/quatcalc.h]   C-ABI rules of the header (exit 1)
+    python3 -m qctools.header names [include/quatcalc.h]   one exported name per line
+    python3 -m qctools.header dump  [include/quatcalc.h]   name, section, errors, parameters
+    python3 -m qctools.header lint  [include/quatcalc.h]   C-ABI rules of the header (exit 1)
 """
-import os
 import re
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_HEADER = os.path.join(HERE, "..", "include", "quatcalc.h")
+from qctools import HEADER as DEFAULT_HEADER
 
 # Types a signature may use (the header's rule: double, fixed-width integers, size_t, pointers
 # to them, and pointers to opaque handle types declared in the header).
