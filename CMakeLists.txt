@@ -58,11 +58,18 @@ else()
   list(FILTER QC_SOURCES EXCLUDE REGEX "_avx(2|512)\\.cpp$")
 endif()
 
+# The one version number is project(VERSION) above: the header's QC_VERSION_* macros come from it
+# (quatcalc_version.h, included by quatcalc.h), as do the .pc and the CMake package version.
+math(EXPR QC_VERSION_NUMBER
+  "${PROJECT_VERSION_MAJOR} * 10000 + ${PROJECT_VERSION_MINOR} * 100 + ${PROJECT_VERSION_PATCH}")
+configure_file(include/quatcalc_version.h.in ${PROJECT_BINARY_DIR}/include/quatcalc_version.h @ONLY)
+
 add_library(quatcalc SHARED ${QC_SOURCES})
 add_library(quatcalc::quatcalc ALIAS quatcalc)
 set(QC_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/src/quatcalc.map)
 target_include_directories(quatcalc PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(quatcalc PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_compile_definitions(quatcalc PRIVATE QC_BUILDING_LIBRARY EIGEN_NO_DEBUG EIGEN_MPL2_ONLY)
@@ -87,6 +94,8 @@ install(TARGETS quatcalc EXPORT quatcalcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/quatcalc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/quatcalc_version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
   set(QC_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")

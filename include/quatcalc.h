@@ -56,6 +56,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "quatcalc_version.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -78,12 +80,8 @@ extern "C" {
  * Version
  * ========================================================================================== */
 
-#define QC_VERSION_MAJOR 1
-#define QC_VERSION_MINOR 0
-#define QC_VERSION_PATCH 0
-/* MAJOR * 10000 + MINOR * 100 + PATCH. The ABI major version is also the SONAME's number. */
-#define QC_VERSION_NUMBER 10000
-#define QC_VERSION_STRING "1.0.0"
+/* QC_VERSION_MAJOR, _MINOR, _PATCH, _NUMBER and _STRING: quatcalc_version.h, which the build
+ * writes from the project's version. */
 
 /* The version of the library loaded at run time, in QC_VERSION_NUMBER's encoding. Compare it
  * with QC_VERSION_NUMBER to detect a header/library mismatch. Never fails. */

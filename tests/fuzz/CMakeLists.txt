@@ -24,7 +24,7 @@ if(QC_FUZZ)
   # the library's sources again, as a static instrumented library (a shared one would need
   # clang's shared sanitizer runtime); same definitions, options and per-file ISA flags
   add_library(quatcalc_fuzzlib STATIC ${QC_SOURCES})
-  target_include_directories(quatcalc_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(quatcalc_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
   target_link_libraries(quatcalc_fuzzlib PRIVATE Eigen3::Eigen)
   target_compile_definitions(quatcalc_fuzzlib PRIVATE QC_BUILDING_LIBRARY EIGEN_NO_DEBUG EIGEN_MPL2_ONLY)
   target_compile_options(quatcalc_fuzzlib PRIVATE -fno-math-errno -ffp-contract=off ${_san})

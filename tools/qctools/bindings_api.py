@@ -6,6 +6,7 @@ output/batch views of parameters and functions, constants, handles, callbacks, b
 import re
 
 from qctools import header as qcheader
+from qctools import version
 
 
 class Param(qcheader.Param):
@@ -80,7 +81,7 @@ def clean_doc(comment):
 
 def read(path):
     h = qcheader.read_all(path, Param, Function)
-    constants, handles, callbacks = [], [], []
+    constants, handles, callbacks = list(version.macros()), [], []
     for s in h.directives:
         d = re.match(r"#\s*define\s+(QC_[A-Z0-9_]+)\s+\(?\s*(-?\d+)\s*\)?\s*(/\*.*)?$", s)
         if d and d.group(1) != "QC_API":
