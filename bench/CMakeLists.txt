@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Benchmarks (issue 5): one Google Benchmark binary with every baseline side by side.
+# Benchmarks: one Google Benchmark binary with every baseline side by side.
 # Built with -DQC_BUILD_BENCH=ON (CI builds it, does not run it); bench/run.sh runs it.
 find_package(benchmark REQUIRED)
 

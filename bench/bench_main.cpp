@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Side-by-side benchmarks of issue 5 (one binary, one run): Eigen loops (-O3 -march=native),
+// Side-by-side benchmarks (one binary, one run): Eigen loops (-O3 -march=native),
 // the batch calls qc_*_n on the active dispatch path, single-element qc_* calls in a loop,
 // and a STREAM-like copy for the memory bandwidth. Every benchmark reports items = elements;
 // bench/run.sh turns the JSON into ns per element and ratios.

@@ -83,7 +83,7 @@ def main():
         ("single qc_compose calls vs Eigen loop, n = 1000 (Eigen/this >= 1/1.5)", ratio(("compose_qc_single", 1000), ("compose_eigen", 1000)), lambda r: r >= 1 / 1.5),
         ("single qc_rotate calls vs Eigen loop, n = 1000 (Eigen/this >= 1/1.5)", ratio(("rotate_qc_single", 1000), ("rotate_eigen", 1000)), lambda r: r >= 1 / 1.5),
     ]
-    print("\n## Goals of issue 5\n")
+    print("\n## Goals\n")
     print("| goal | measured | met |")
     print("| --- | ---: | :---: |")
     for text, r, ok in goals:

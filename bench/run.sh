@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: MIT
-# Builds and runs the issue-5 benchmarks, writes bench/results/bench.json (Google Benchmark)
+# Builds and runs the benchmarks, writes bench/results/bench.json (Google Benchmark)
 # and bench/results/bench.md (ns per element, min/median/max over repetitions, ratios).
 #   bench/run.sh [build-dir] [repetitions]        (defaults: build-bench, 5)
 # Environment: QC_BENCH_CPU (core to pin with taskset, default 1), QUATCALC_DISPATCH (force a

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""SciPy Rotation against quatcalc's batch calls on one million rotations (issue 5).
+"""SciPy Rotation against quatcalc's batch calls on one million rotations.
 
     /usr/bin/python3 bench/scipy_compare.py [path/to/libquatcalc.so] [--repeat N] [--out FILE]
 

@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: MIT */
 /* Accuracy of the rotation core against a __float128 reference (ref128.h) computed from the
- * exact double inputs, over the angle regimes of issue 2. Error measures, in u = 2^-53:
+ * exact double inputs, over the angle regimes below. Error measures, in u = 2^-53:
  *   normwise relative |x - ref| / |ref| (matrices: Frobenius norm), up to sign for quaternions
  *   that are rotations; rotate: |r - ref| / |v|; "vec" columns: relative error of the vector
  *   part alone, for the small-angle regimes (where it is ~ theta and a normwise measure would
  *   hide a total loss of its digits).
  * Inputs near the unit sphere are the quad rotation rounded to double (so not exactly unit);
  * the reference is that of q/|q| computed in quad. Half the quaternions have their sign
- * flipped. Prints one table (max error per regime) and asserts the goals of issue 2. */
+ * flipped. Prints one table (max error per regime) and asserts the accuracy goals. */
 #include <check.h>
 #include <float.h>
 #include <stdio.h>
@@ -172,7 +172,7 @@ static double worst(int f) {
     return m;
 }
 
-/* Goals of issue 2: 1.5 u normwise for expmap, logmap, compose, to_matrix, from_matrix; 2 u
+/* The accuracy goals (docs/accuracy.md): 1.5 u normwise for expmap, logmap, compose, to_matrix, from_matrix; 2 u
  * for rotate; 2 u for the vector part of small-angle results. */
 START_TEST(test_all_calls_ok) { ck_assert_int_eq(n_call_failures, 0); }
 END_TEST

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* Unit tests of the issue-2 API (algebra, rotations, helpers): values worked out by hand or
+/* Unit tests of the algebra and rotation API (and the helpers): values worked out by hand or
  * from the quad reference (ref128.h), the limits of eq. 5-7 at qv = 0, the sign rules, and
  * every error path of the error model (status, message naming function and argument, outputs
  * untouched, output aliasing input). */

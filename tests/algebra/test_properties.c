@@ -96,7 +96,7 @@ START_TEST(test_theorem2) {
 END_TEST
 
 /* Corollary 3 (eq. 27): exp(q p q^-1) = q exp(p) q^-1, on the principal branch |pv| < pi
- * (MATH.md errata: the proof goes through log(exp p) = p). exp's relative sensitivity to an
+ * (docs/math.md, errata: the proof goes through log(exp p) = p). exp's relative sensitivity to an
  * absolute error d of its argument is |d|: Lemma 1's ~4 u |p|, plus exp's own few u and the
  * conjugation's ~4 u. Bound 32 u (1 + |p|) relative to |exp p|. */
 START_TEST(test_corollary3) {

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Batch API (issue 5): every qc_*_n against the single-element functions, bad elements,
+# Batch API: every qc_*_n against the single-element functions, bad elements,
 # in-place use, every dispatch path; then the same binary with the path forced through the
 # QUATCALC_DISPATCH environment variable (a path the CPU lacks is reported as skipped).
 qc_add_check_test(test_batch test_batch.c LIBS quadmath)

@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: MIT */
-/* Batch API (issue 5): every qc_*_n is compared element by element with its single-element
+/* Batch API: every qc_*_n is compared element by element with its single-element
  * function on random and hard inputs (near identity, near pi, exactly pi, tiny and huge
  * vectors, slightly non-unit, overflowing): bitwise equal results (the header's claim), equal
  * statuses, failing elements untouched, inputs untouched, first_bad / n_bad, in-place use;
  * on every dispatch path the CPU supports (the others are printed as skipped). The Jacobian
  * and circle-operator forms are also checked against a __float128 reference (ref128.h), and
- * the accuracy goals of issue 2 are checked on the batch results of the harness regimes.
+ * the accuracy goals of docs/accuracy.md are checked on the batch results of the harness regimes.
  * With --env-only the binary checks that QUATCALC_DISPATCH chose the path (CTest runs it so
  * for every path). */
 #include <check.h>
@@ -584,7 +584,7 @@ static r128 regime(int r) {
 #define N_REG 15
 #define M_ACC 400
 
-/* The accuracy harness regimes of issue 2, through the batch calls: 1.5 u normwise for
+/* The accuracy harness regimes of tests/algebra/test_accuracy.c, through the batch calls: 1.5 u normwise for
  * expmap, logmap, compose, to_matrix; 2 u for rotate (relative to |v|). */
 START_TEST(test_accuracy_goals) {
     tk_rng g = {4242};
@@ -649,7 +649,7 @@ START_TEST(test_accuracy_goals) {
 }
 END_TEST
 
-/* Jacobians and circle operators against quad formulas (MATH.md's table). */
+/* Jacobians and circle operators against quad formulas (the table of docs/math.md). */
 static void hat128(const r128 *v, r128 *H) {
     H[0] = 0; H[1] = -v[2]; H[2] = v[1];
     H[3] = v[2]; H[4] = 0; H[5] = -v[0];

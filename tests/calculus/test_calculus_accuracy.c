@@ -2,7 +2,7 @@
 /* Accuracy of J_r, J_r^-1, boxplus, boxminus and slerp against a 113-bit (__float128)
  * reference computed from the exact double inputs, in every angle regime from 1e-300 to pi:
  * maximum normwise relative error ||x - ref||_2 / ||ref||_2 (Frobenius for matrices), in
- * units of u = 2^-53. The issue's bound: 2 u everywhere. Prints one table.
+ * units of u = 2^-53. The bound: 2 u everywhere (docs/so3_calculus.md). Prints one table.
  *
  * The reference: J_r = I - a [v x] + b [v x]^2, J_r^-1 = I + [v x]/2 + c [v x]^2 with the
  * coefficients from their closed forms in quad above t = 1e-3 (cancellation there costs at most
@@ -25,7 +25,7 @@
 
 #define NREG 10
 #define PER_REGIME 3000
-#define BOUND 2.0 /* units of u: the bound, for every column */
+#define BOUND 2.0 /* units of u: the bound of every column */
 
 static const double LO[NREG] = {1e-300, 1e-100, 1e-20, 1e-9, 1e-5, 1e-2, 0.5, 2.0, 0, 0};
 static const double HI[NREG] = {1e-100, 1e-20, 1e-9, 1e-5, 1e-2, 0.5, 2.0, 0, 0, 0};

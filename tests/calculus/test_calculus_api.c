@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* SO(3) calculus, identities and contracts (issue 3): circle-operator identities, SLERP's end
+/* SO(3) calculus, identities and contracts: circle-operator identities, SLERP's end
  * points, extrapolation and 180-degree rule, pow, J_r J_r^-1 = I, J_l = R(Exp v) J_r, combined
  * forms = separate calls, hat/vee/adjoint, and the error contract (status, message, outputs
  * untouched). Identities are checked with tolerances of a few u times the size of the terms

@@ -1,6 +1,6 @@
 ! SPDX-License-Identifier: MIT
 ! SO(3) calculus through module quatcalc: circle operators, SLERP, hat/vee, the Jacobians
-! (closed forms of MATH.md evaluated by hand at 90 degrees about z), optional Jacobian
+! (closed forms of docs/math.md evaluated by hand at 90 degrees about z), optional Jacobian
 ! arguments, raw-coordinate Jacobians and rate rules, error statuses.
 program test_calculus
   use quatcalc
@@ -45,7 +45,7 @@ program test_calculus
   call qc_adjoint(qz, M)
   call check_close(M, Rz, 1d-15, 'adjoint = R(q)')
 
-  ! J_r([0,0,theta]) at theta = pi/2 (MATH.md): I - (1 - cos)/theta^2 [v x] +
+  ! J_r([0,0,theta]) at theta = pi/2 (docs/math.md): I - (1 - cos)/theta^2 [v x] +
   ! (theta - sin)/theta^3 [v x]^2 = [[2/pi, 2/pi, 0], [-2/pi, 2/pi, 0], [0, 0, 1]]
   call qc_right_jacobian(vz, Jr)
   call check_close(Jr, reshape([2 / pi, -2 / pi, 0d0, 2 / pi, 2 / pi, 0d0, 0d0, 0d0, 1d0], &
@@ -59,7 +59,7 @@ program test_calculus
   call qc_right_jacobian([0d0, 0d0, 0d0], Jr)
   call check(all(Jr == eye), 'J_r(0) = I')
 
-  ! Jacobians of the operations (MATH.md table) and their combined forms
+  ! Jacobians of the operations (docs/math.md's table) and their combined forms
   call qc_jacobian_compose(e1, qz, J1, J2)
   call check_close(J1, transpose(Rz), 1d-15, 'compose: J_q1 = R(q2)^T (eq. 74)')
   call check_close(J2, eye, 0d0, 'compose: J_q2 = I (eq. 75)')

@@ -3,7 +3,7 @@
  * arbitrary elements. Besides fuzz_common.h's invariants, an element-wise qc_*_n call is
  * compared with its single-element counterpart on every element: the same result bit for bit
  * where that succeeds, untouched outputs where it fails, the first failure's status returned,
- * *first_bad / *n_bad right (header, batch section). */
+ * *first_bad / *n_bad right (header: the batch forms' error model). */
 #include "fuzz_common.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 """SO(3) calculus through the binding, against an independent numpy reference written here
-(Hamilton product, Exp, Log of MATH.md) and central finite differences through (+)/(-):
+(Hamilton product, Exp, Log of docs/math.md) and central finite differences through (+)/(-):
 circle operators, slerp, hat/vee, every Jacobian and its combined _j form, raw-coordinate
 Jacobians and the rate rules."""
 import numpy as np
