@@ -36,5 +36,5 @@ if(QC_HAVE_FORTRAN)
   endif()
 endif()
 
-# Doxygen HTML from the header comments: cmake --build <dir> --target docs
+# The manual and the man pages (when doxygen is found): target docs
 add_subdirectory(${PROJECT_SOURCE_DIR}/docs ${PROJECT_BINARY_DIR}/docs)

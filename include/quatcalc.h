@@ -1,54 +1,72 @@
 /* SPDX-License-Identifier: MIT */
-/*
- * quatcalc.h -- quaternion and SO(3) calculus behind a stable C ABI.
+/**
+ * \file quatcalc.h
+ * \brief Quaternion and SO(3) calculus behind a stable C ABI: every function of the library.
  *
- * The mathematics is that of S. M. Persson, "Quaternion Calculus Notes" (2013); equation
- * numbers below ("eq. N") are that document's. docs/conventions.md repeats the conventions
- * with conversion tables to other libraries.
+ * The mathematics is that of S. M. Persson, *Quaternion Calculus Notes* (2013); "eq. N" in
+ * this header is that publication's equation N. The conventions, the formulas the notes leave
+ * out and the notes' errata are written out in \ref math "The mathematics of quatcalc"; the
+ * conversions to other libraries' conventions in \ref conventions "Conventions".
  *
- * ------------------------------------------------------------------------------------------
- * Conventions (part of the ABI; they never change)
- * ------------------------------------------------------------------------------------------
- *   quaternion   double[4] in the order w, x, y, z (scalar first, eq. 1), no padding.
- *   vector       double[3]; a rotation vector is v = theta u (angle in radians times unit axis).
- *   matrix       3x3 as double[9], row-major: R[3*i + j] is row i, column j.
- *   product      Hamilton (eq. 3).
- *   rotation     active, right-handed: R(q) v = q v q^-1 (eq. 16-17).
- *   Exp / Log    Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) u]; Log is its inverse on the
- *                shortest branch (theta in [0, pi]).
- *   (+) and (-)  q (+) v = q Exp(v) (body / right perturbation, eq. 32);
- *                q (-) p = Log(p^-1 q) (eq. 33).
- *   Jacobians    eq. 67: f(q (+) d) (-) f(q) = J d + O(|d|^2); plain differences for
- *                vector-valued f. 3x3 Jacobians are row-major double[9].
+ * The functions are grouped by area (each group is also a section-3 manual page, e.g.
+ * `man quatcalc_circle`, and `man qc_boxplus` opens the page of its group):
+ *   - \ref quatcalc_basics
+ *   - \ref quatcalc_algebra
+ *   - \ref quatcalc_calculus
+ *   - \ref quatcalc_calculus_raw
+ *   - \ref quatcalc_time
+ *   - \ref quatcalc_batch
  *
+ * \section qc_conventions Conventions
+ * Part of the ABI: they never change.
+ * \verbatim
+   quaternion   double[4] in the order w, x, y, z (scalar first, eq. 1), no padding
+   vector       double[3]; a rotation vector is v = theta u (angle in radians times unit axis)
+   matrix       3x3 as double[9], row-major: R[3*i + j] is row i, column j
+   product      Hamilton (eq. 3)
+   rotation     active, right-handed: R(q) v = q v q^-1 (eq. 16-17)
+   Exp / Log    Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) u]; Log is its inverse on the
+                shortest branch (theta in [0, pi])
+   (+) and (-)  q (+) v = q Exp(v) (body / right perturbation, eq. 32)
+                q (-) p = Log(p^-1 q) (eq. 33)
+   Jacobians    f(q (+) d) (-) f(q) = J d + O(|d|^2) (eq. 67); plain differences for
+                vector-valued f; 3x3 Jacobians are row-major double[9]
+   \endverbatim
  * Unit quaternions are the double cover of SO(3): q and -q are the same rotation, and every
  * function whose result is a rotation or a rotation difference gives the same answer for both
  * (up to the sign of a quaternion result).
  *
- * ------------------------------------------------------------------------------------------
- * Error model
- * ------------------------------------------------------------------------------------------
- * Every computing function returns a qc_status: QC_OK (0) on success, a negative QC_ERR_* code
- * otherwise. On failure no output is written (outputs keep their previous contents), the
- * calling thread's qc_last_error_message() names the argument and the value at fault, and
- * nothing is printed. No C++ exception crosses this interface and nothing aborts.
- * A successful call leaves qc_last_error_message() as it was.
+ * \section qc_error_model Error model
+ * Every computing function returns a ::qc_status: ::QC_OK (0) on success, a negative
+ * `QC_ERR_*` code otherwise (\ref quatcalc_status). On failure no output is written (outputs
+ * keep their previous contents), the calling thread's qc_last_error_message() names the
+ * argument and the value at fault, and nothing is printed. No C++ exception crosses this
+ * interface and nothing aborts. A successful call leaves qc_last_error_message() as it was.
  *
- * Checks every function makes, in this order:
- *   - a NULL pointer argument                         -> QC_ERR_NULL_POINTER
- *   - a NaN or infinite input component               -> QC_ERR_NOT_FINITE
- *   - then the function's own domain checks (zero quaternion, non-unit, ...), listed at it.
- * A result that is not representable (overflow) gives QC_ERR_OVERFLOW: a success status
- * always comes with finite outputs.
+ * Every function checks, in this order:
+ *   1. a NULL pointer argument: ::QC_ERR_NULL_POINTER;
+ *   2. a NaN or infinite input component: ::QC_ERR_NOT_FINITE;
+ *   3. its own domain (zero quaternion, non-unit, ...), listed at the function.
  *
- * Unit quaternions: functions that need a rotation accept q with | |q| - 1 | <=
- * qc_unit_tolerance() and return exactly what they return for q/|q| (up to rounding);
- * anything further from the unit sphere is QC_ERR_NOT_UNIT.
+ * A result that is not representable (overflow) gives ::QC_ERR_OVERFLOW: a success status
+ * always comes with finite outputs. Each function lists the statuses it returns.
  *
- * Aliasing: for every function an output array may be the same memory as an input array
- * (in-place use), e.g. qc_compose(q, p, q).
+ * \section qc_unit_quaternions Unit quaternions
+ * Functions that need a rotation accept q with | |q| - 1 | <= qc_unit_tolerance() and return
+ * exactly what they return for q/|q| (up to rounding); anything further from the unit sphere
+ * is ::QC_ERR_NOT_UNIT.
  *
- * Thread safety: every function is reentrant and thread-safe; error messages are per thread.
+ * \section qc_aliasing Aliasing and threads
+ * An output array may be the same memory as an input array of the same shape (in-place use),
+ * e.g. `qc_compose(q, p, q)`. Every function is reentrant and thread-safe; error messages are
+ * per thread.
+ *
+ * \section qc_parameter_notes Parameter notes
+ * Each parameter's description starts with a note in brackets: its shape (`4`: double[4],
+ * `3x3 row-major`: double[9], `n x 4`: n elements of 4 doubles, one after the other) and its
+ * role (a unit quaternion, a rotation matrix, strictly increasing times, an element count,
+ * one of a set of constants, optional). The notes come from the header's machine-readable
+ * tags, which the bindings and the tests read too (\ref header_tags "Header tags").
  */
 #ifndef QUATCALC_H
 #define QUATCALC_H
@@ -62,6 +80,7 @@
 extern "C" {
 #endif
 
+/** \cond INTERNAL */
 /* Symbol visibility: the library is built with hidden visibility; only what is marked here is
  * exported. QC_API is an object-like macro (no function-like macros in this header). */
 #if defined(_WIN32)
@@ -75,917 +94,2323 @@ extern "C" {
 #else
 #  define QC_API
 #endif
+/** \endcond */
 
-/* ==========================================================================================
- * Version
- * ========================================================================================== */
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_basics Version, status codes and tolerances
+ * \brief What the library is, what its statuses mean, and how close to unit is unit.
+ * @{
+ */
 
-/* QC_VERSION_MAJOR, _MINOR, _PATCH, _NUMBER and _STRING: quatcalc_version.h, which the build
- * writes from the project's version. */
+/**
+ * \defgroup quatcalc_version Version
+ * \brief The version of the header and of the library loaded at run time.
+ *
+ * The compile-time macros `QC_VERSION_*` are in `quatcalc_version.h`, which quatcalc.h
+ * includes; the build writes it from the project's version. The ABI major version is also
+ * the number of the SONAME, `libquatcalc.so.1`.
+ * @{
+ */
 
-/* The version of the library loaded at run time, in QC_VERSION_NUMBER's encoding. Compare it
- * with QC_VERSION_NUMBER to detect a header/library mismatch. Never fails. */
+/**
+ * \brief The version of the library loaded at run time, in #QC_VERSION_NUMBER's encoding.
+ *
+ * Compare it with #QC_VERSION_NUMBER to detect a header/library mismatch: the library is
+ * compatible when the majors agree and its minor is not smaller. Never fails.
+ * \return MAJOR * 10000 + MINOR * 100 + PATCH
+ */
 QC_API uint32_t qc_version_number(void);
 
-/* The version of the library loaded at run time as "MAJOR.MINOR.PATCH" (static storage). */
+/**
+ * \brief The version of the library loaded at run time as `"MAJOR.MINOR.PATCH"`.
+ * \return a string in static storage; never NULL. Never fails.
+ */
 QC_API const char *qc_version_string(void);
 
-/* ==========================================================================================
- * Status codes
- * ========================================================================================== */
+/** @} */
 
+/**
+ * \defgroup quatcalc_status Status codes and error messages
+ * \brief The return values of every computing function and the per-thread error message.
+ *
+ * A failure never writes an output; see \ref qc_error_model "the error model".
+ * @{
+ */
+
+/** \brief The return type of every computing function: ::QC_OK or a negative `QC_ERR_*`. */
 typedef int32_t qc_status;
 
-#define QC_OK                   0   /* success                                               */
-#define QC_ERR_NULL_POINTER    (-1) /* a required pointer argument is NULL                   */
-#define QC_ERR_NOT_FINITE      (-2) /* an input component is NaN or infinite                 */
-#define QC_ERR_ZERO_QUATERNION (-3) /* the zero quaternion where it has no inverse/log/norm  */
-#define QC_ERR_NOT_UNIT        (-4) /* | |q| - 1 | > qc_unit_tolerance() where a rotation is needed */
-#define QC_ERR_ZERO_AXIS       (-5) /* an axis of zero length                                */
-#define QC_ERR_NOT_ROTATION    (-6) /* a matrix that is not a rotation (see qc_from_matrix)  */
-#define QC_ERR_OVERFLOW        (-7) /* the result is not representable as finite doubles     */
-#define QC_ERR_INVALID_ARGUMENT (-8) /* an argument outside its documented set (an unknown
-                                        kind or method, no output requested, ...)           */
-#define QC_ERR_DOMAIN          (-9) /* the input is outside the function's mathematical domain
-                                        (a singular point of a Jacobian, ...)               */
-#define QC_ERR_TOO_FEW_SAMPLES (-10) /* an empty series, or fewer samples than needed        */
-#define QC_ERR_UNSORTED        (-11) /* sample times not strictly increasing                 */
-#define QC_ERR_OUT_OF_RANGE    (-12) /* an evaluation time outside the series, when the chosen
-                                        policy is to refuse it                               */
-#define QC_ERR_NOMEM           (-13) /* memory allocation failed                             */
-#define QC_ERR_NOT_CONVERGED   (-14) /* an iterative method did not reach its tolerance      */
-#define QC_ERR_INTERNAL        (-15) /* an unexpected internal failure (a bug: please report) */
+#define QC_OK 0 /**< Success. */
+#define QC_ERR_NULL_POINTER (-1) /**< A required pointer argument is NULL. */
+#define QC_ERR_NOT_FINITE (-2) /**< An input component is NaN or infinite. */
+/** The zero quaternion where it has no inverse, logarithm or direction. */
+#define QC_ERR_ZERO_QUATERNION (-3)
+/** | |q| - 1 | > qc_unit_tolerance() where a rotation is needed. */
+#define QC_ERR_NOT_UNIT (-4)
+#define QC_ERR_ZERO_AXIS (-5) /**< An axis of zero length. */
+/** A matrix that is not a rotation within qc_rotation_matrix_tolerance() (qc_from_matrix()). */
+#define QC_ERR_NOT_ROTATION (-6)
+#define QC_ERR_OVERFLOW (-7) /**< The result is not representable as finite doubles. */
+/** An argument outside its documented set: an unknown kind, method or name, no output
+ *  requested, a callback that asked to stop. */
+#define QC_ERR_INVALID_ARGUMENT (-8)
+/** The input is outside the function's mathematical domain (a singular point of a Jacobian,
+ *  a branch cut). */
+#define QC_ERR_DOMAIN (-9)
+#define QC_ERR_TOO_FEW_SAMPLES (-10) /**< An empty series, or fewer samples than needed. */
+#define QC_ERR_UNSORTED (-11) /**< Sample times not strictly increasing. */
+/** An evaluation time outside a trajectory's range under #QC_RANGE_ERROR. */
+#define QC_ERR_OUT_OF_RANGE (-12)
+#define QC_ERR_NOMEM (-13) /**< Memory allocation failed. */
+#define QC_ERR_NOT_CONVERGED (-14) /**< An iterative method did not reach its tolerance. */
+#define QC_ERR_INTERNAL (-15) /**< An unexpected internal failure (a bug: please report it). */
 
-/* A constant English name of a status code, e.g. "QC_ERR_NOT_UNIT: quaternion is not unit";
- * an unknown code gives "unknown status code". Never NULL, never fails. */
+/**
+ * \brief A constant English name of a status code.
+ *
+ * For example `"QC_ERR_NOT_UNIT: quaternion is not unit"`; an unknown code gives
+ * `"unknown status code"`. Never fails.
+ * \param[in] code \qc{enum:QC_OK|QC_ERR_*,open} the status
+ * \return a string in static storage; never NULL
+ */
 QC_API const char *qc_status_string(qc_status code);
 
-/* A sentence about the last failure on the calling thread (which function, which argument,
- * which value), or "" if no call on this thread has failed yet. The pointer stays valid until
- * the next quatcalc call on the same thread. Never NULL, never fails. */
+/**
+ * \brief A sentence about the last failure on the calling thread.
+ *
+ * It names the function, the argument and the value at fault, e.g.
+ * `qc_logmap: argument 'q' = [0.5, 0, 0, 0] has norm 0.5, not within 1e-05 of 1`, or is
+ * `""` when no call on this thread has failed yet. Never fails.
+ * \return a string that stays valid until the next quatcalc call on the same thread; never
+ *         NULL
+ */
 QC_API const char *qc_last_error_message(void);
 
-/* ==========================================================================================
- * Tolerances
- * ========================================================================================== */
+/** @} */
 
-/* Accepted distance of a rotation quaternion's norm from 1: a q with | |q| - 1 | <= this value
- * is treated as q/|q|; one further away is QC_ERR_NOT_UNIT. The value is 1e-5, loose enough
- * for data normalised in single precision, tight enough to catch a general quaternion passed
- * by mistake. Never fails. */
+/**
+ * \defgroup quatcalc_tolerances Tolerances
+ * \brief How far from a rotation an input may be and still be taken as one.
+ * @{
+ */
+
+/**
+ * \brief The accepted distance of a rotation quaternion's norm from 1: 1e-5.
+ *
+ * A q with | |q| - 1 | <= this value is treated as q/|q|; one further away is
+ * ::QC_ERR_NOT_UNIT. Loose enough for data normalised in single precision, tight enough to
+ * catch a general quaternion passed by mistake. Never fails.
+ * \return 1e-5
+ */
 QC_API double qc_unit_tolerance(void);
 
-/* Accepted departure of a matrix from a rotation in qc_from_matrix: every entry of R^T R - I
- * within this value (1e-5) and det R > 0. Never fails. */
+/**
+ * \brief The accepted departure of a matrix from a rotation in qc_from_matrix(): 1e-5.
+ *
+ * Every entry of R^T R - I must be within this value and det R > 0. Never fails.
+ * \return 1e-5
+ */
 QC_API double qc_rotation_matrix_tolerance(void);
 
-/* ==========================================================================================
- * Quaternion algebra (eq. 3-7): general quaternions, not only unit ones
- * ========================================================================================== */
+/** @} */
+/** @} */
 
-/* out = q p, the Hamilton product (eq. 3):
- *   [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv].
- * As rotations, q p applies p first, then q (R(q p) = R(q) R(p), eq. 17).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW. */
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_algebra Quaternion algebra and rotations
+ * \brief General quaternions (eq. 3-7) and rotations (eq. 13-17).
+ *
+ * Accuracy, measured against a 113-bit reference from the exact double inputs over rotation
+ * angles from 1e-300 to pi, in u = 2^-53 (\ref accuracy "Accuracy"): qc_expmap(),
+ * qc_logmap(), qc_compose(), qc_to_matrix() and qc_from_matrix() are within 1.5 u normwise in
+ * every regime, qc_rotate() and qc_rotate_inverse() within 2 u |v|, and the vector part of
+ * small-angle results keeps its relative accuracy (2 u) down to 1e-300.
+ * @{
+ */
+
+/**
+ * \defgroup quatcalc_quaternion Quaternion algebra
+ * \brief The algebra of general quaternions, not only unit ones (eq. 3-7).
+ * @{
+ */
+
+/**
+ * \brief The Hamilton product out = q p (eq. 3).
+ *
+ * \verbatim
+   q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv]
+   \endverbatim
+ * As rotations, q p applies p first, then q: R(q p) = R(q) R(p) (eq. 17).
+ * \param[in]  q   \qc{4} left factor
+ * \param[in]  p   \qc{4} right factor
+ * \param[out] out \qc{4} the product
+ * \retval ::QC_OK                success
+ * \retval ::QC_ERR_NULL_POINTER  a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE    a component of q or p is not finite
+ * \retval ::QC_ERR_OVERFLOW      a component of the product overflows
+ */
 QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4]);
 
-/* out = q^-1 = [q0, -qv] / |q|^2 (eq. 4). For a unit q this is the conjugate (eq. 11).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION, QC_ERR_OVERFLOW
- * (|q| so small that 1/|q| overflows). */
+/**
+ * \brief The inverse out = q^-1 = [q0, -qv] / |q|^2 (eq. 4).
+ *
+ * For a unit q this is the conjugate (eq. 11).
+ * \param[in]  q   \qc{4} a non-zero quaternion
+ * \param[out] out \qc{4} its inverse
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      a component of q is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0
+ * \retval ::QC_ERR_OVERFLOW        |q| so small that 1/|q| overflows
+ */
 QC_API qc_status qc_inverse(const double q[4], double out[4]);
 
-/* out = q* = [q0, -qv]. Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+/**
+ * \brief The conjugate out = [q0, -qv].
+ * \param[in]  q   \qc{4} any quaternion
+ * \param[out] out \qc{4} its conjugate
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ */
 QC_API qc_status qc_conjugate(const double q[4], double out[4]);
 
-/* *out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2), without overflow or underflow in the squares
- * (|q| is exact to about 1 ulp for any finite q whose norm is representable).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (|q| > DBL_MAX). */
+/**
+ * \brief The norm *out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2).
+ *
+ * Without overflow or underflow in the squares: |q| is exact to about 1 ulp for any finite q
+ * whose norm is representable.
+ * \param[in]  q   \qc{4} any quaternion
+ * \param[out] out \qc{1} its norm
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_OVERFLOW     |q| > DBL_MAX
+ */
 QC_API qc_status qc_norm(const double q[4], double *out);
 
-/* out = q / |q|, a unit quaternion (same sign as q).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION. */
+/**
+ * \brief The unit quaternion out = q / |q|, of the same sign as q.
+ * \param[in]  q   \qc{4} a non-zero quaternion
+ * \param[out] out \qc{4,unit} q scaled to unit norm
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      a component of q is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0
+ */
 QC_API qc_status qc_normalize(const double q[4], double out[4]);
 
-/* out = log q (eq. 5) for a general quaternion:
- *   [log |q|, qv/|qv| * theta],   theta = atan2(|qv|, q0) in [0, pi]
- * (eq. 5's acos(q0/|q|), computed through atan2 for accuracy). Limits at qv = 0 (eq. 5
- * divides by |qv|): for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0 the logarithm is
- * not unique (any axis works) and the library returns [log |q0|, pi, 0, 0], the x axis.
- * Unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the rotation.
- * No sign flip: log(-q) differs from log(q) (use qc_logmap for rotations).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION. */
+/**
+ * \brief The logarithm out = log q of a general quaternion (eq. 5).
+ *
+ * \verbatim
+   log q = [log |q|, qv/|qv| theta],   theta = atan2(|qv|, q0) in [0, pi]
+   \endverbatim
+ * eq. 5's acos(q0/|q|), computed through atan2 for accuracy. Eq. 5 divides by |qv|; at
+ * qv = 0 the library takes the limit: for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0
+ * the logarithm is not unique (any axis works) and the library returns [log |q0|, pi, 0, 0],
+ * the x axis. A unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the
+ * rotation. No sign flip: log(-q) differs from log(q) (use qc_logmap() for rotations).
+ * \param[in]  q   \qc{4} a non-zero quaternion
+ * \param[out] out \qc{4} its logarithm
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      a component of q is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0 (log 0 does not exist)
+ */
 QC_API qc_status qc_log(const double q[4], double out[4]);
 
-/* out = exp q (eq. 6) for a general quaternion:
- *   exp(q0) [cos |qv|, sin |qv| qv/|qv|]   (limit [exp q0, 0, 0, 0] at qv = 0).
+/**
+ * \brief The exponential out = exp q of a general quaternion (eq. 6).
+ *
+ * \verbatim
+   exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|]      (limit [exp q0, 0, 0, 0] at qv = 0)
+   \endverbatim
  * exp(log q) = q for every non-zero q; log(exp q) = q while |qv| < pi.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (q0 too large). */
+ * \param[in]  q   \qc{4} any quaternion
+ * \param[out] out \qc{4} its exponential
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_OVERFLOW     q0 too large (exp(q0) overflows)
+ */
 QC_API qc_status qc_exp(const double q[4], double out[4]);
 
-/* out = q^t = exp(t log q) (eq. 7) for a general quaternion and any real t, with the branch of
- * qc_log (for negative real q, the x axis).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION (q = 0: log 0 does not
- * exist), QC_ERR_OVERFLOW. */
+/**
+ * \brief The power out = q^t = exp(t log q) of a general quaternion, any real t (eq. 7).
+ *
+ * On the branch of qc_log() (for a negative real q, the x axis). qc_pow_unit() is the
+ * rotation power on the shortest branch.
+ * \param[in]  q   \qc{4} a non-zero quaternion
+ * \param[in]  t   the exponent
+ * \param[out] out \qc{4} q^t
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      q or t is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0 (log 0 does not exist)
+ * \retval ::QC_ERR_OVERFLOW        a component of the result overflows
+ */
 QC_API qc_status qc_pow(const double q[4], double t, double out[4]);
 
-/* *out = q . p = q0 p0 + q1 p1 + q2 p2 + q3 p3, the 4-vector dot product (for unit quaternions,
- * cos of half the angle between the rotations, up to sign).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW. */
+/**
+ * \brief The 4-vector dot product *out = q . p = q0 p0 + q1 p1 + q2 p2 + q3 p3.
+ *
+ * For unit quaternions, the cosine of half the angle between the rotations, up to sign.
+ * \param[in]  q   \qc{4} first quaternion
+ * \param[in]  p   \qc{4} second quaternion
+ * \param[out] out \qc{1} q . p
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_OVERFLOW     the sum overflows
+ */
 QC_API qc_status qc_dot(const double q[4], const double p[4], double *out);
 
-/* ==========================================================================================
- * Rotations (eq. 15-17): unit quaternions, rotation vectors, axis-angle, matrices
- * ========================================================================================== */
+/** @} */
 
-/* Accuracy, measured against a 113-bit reference from the exact double inputs over rotation
- * angles from 1e-300 to pi (tests/algebra/test_accuracy.c, docs/accuracy.md), in u = 2^-53:
- * qc_expmap, qc_logmap, qc_compose, qc_to_matrix and qc_from_matrix are within 1.5 u
- * normwise in every regime, qc_rotate and qc_rotate_inverse within 2 u |v|, and the vector
- * part of small-angle results keeps its relative accuracy (2 u) down to 1e-300. */
+/**
+ * \defgroup quatcalc_rotation Rotations
+ * \brief Unit quaternions, rotation vectors, axis-angle and matrices (eq. 13-17).
+ *
+ * Quaternion inputs are rotations: each must be within qc_unit_tolerance() of the unit
+ * sphere and is used as q/|q| (\ref qc_unit_quaternions).
+ * @{
+ */
 
-/* q = Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta], theta = |v| (eq. 13, 15), the
- * unit quaternion of the rotation by |v| radians about v/|v|. Any finite v is accepted (no
- * overflow for |v| up to DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps
- * full relative accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+/**
+ * \brief The unit quaternion of a rotation vector, q = Exp(v) (eq. 13, 15).
+ *
+ * \verbatim
+   Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta],   theta = |v|
+   \endverbatim
+ * The rotation by |v| radians about v/|v|. Any finite v is accepted (no overflow for |v| up
+ * to DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps full relative
+ * accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] q \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ */
 QC_API qc_status qc_expmap(const double v[3], double q[4]);
 
-/* v = Log(q), the rotation vector of the unit quaternion q on the shortest branch: theta = |v| =
- * 2 atan2(|qv|, |q0|) in [0, pi]. q and -q give the same v. At exactly theta = pi (q0 = 0) both
- * v and -v are valid; the library returns the one whose first non-zero component is positive,
- * so the result does not depend on the sign of q.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The rotation vector of a rotation, v = Log(q), on the shortest branch.
+ *
+ * theta = |v| = 2 atan2(|qv|, |q0|) in [0, pi]; q and -q give the same v. At exactly
+ * theta = pi (q0 = 0) both v and -v are valid; the library returns the one whose first
+ * non-zero component is positive, so the result does not depend on the sign of q.
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] v \qc{3} its rotation vector, radians, |v| in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_logmap(const double q[4], double v[3]);
 
-/* q = [cos(angle/2), sin(angle/2) axis/|axis|] (eq. 15): rotation by `angle` radians
- * (right-handed) about `axis`, which need not have unit length.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_AXIS. */
+/**
+ * \brief The rotation by `angle` radians (right-handed) about `axis` (eq. 15).
+ *
+ * q = [cos(angle/2), sin(angle/2) axis/|axis|]; the axis need not have unit length.
+ * \param[in]  axis  \qc{3} rotation axis, any non-zero length
+ * \param[in]  angle rotation angle, radians
+ * \param[out] q     \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   axis or angle is not finite
+ * \retval ::QC_ERR_ZERO_AXIS    |axis| = 0
+ */
 QC_API qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4]);
 
-/* The axis (unit vector) and angle (radians, in [0, pi]) of the rotation q, shortest branch, as
- * in qc_logmap. For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows
- * qc_logmap's sign rule.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The axis and angle of a rotation, on the shortest branch as in qc_logmap().
+ *
+ * For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows
+ * qc_logmap()'s sign rule.
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[out] axis  \qc{3} unit rotation axis
+ * \param[out] angle \qc{1} rotation angle, radians, in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double *angle);
 
-/* R = R(q), the rotation matrix of eq. 16 (row-major), R(q) v = q v q^-1. R(q) = R(-q).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The rotation matrix R = R(q) of eq. 16, row-major: R(q) v = q v q^-1.
+ *
+ * R(q) = R(-q).
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] R \qc{3x3,rot} its matrix
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_to_matrix(const double q[4], double R[9]);
 
-/* q with R(q) = R, for a rotation matrix R (row-major): Shepperd's method (accurate and finite
- * for every rotation, 180 degrees included) refined by one power-iteration step of the 4x4
- * symmetric matrix whose dominant eigenvector is the quaternion of the rotation nearest to R
- * in the Frobenius norm (Bar-Itzhack). The result is unit and canonical: q0 >= 0
- * (qc_canonicalize's rule). R must be orthonormal within qc_rotation_matrix_tolerance() and
- * have det R > 0; the result is then the quaternion of the rotation nearest to R (within
- * ~1 u, docs/accuracy.md).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_ROTATION (not orthonormal, or a
- * reflection). */
+/**
+ * \brief The quaternion q with R(q) = R of a rotation matrix.
+ *
+ * Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined
+ * by one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
+ * quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
+ * orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then
+ * the quaternion of the rotation nearest to R (within ~1 u, \ref accuracy "Accuracy").
+ * \param[in]  R \qc{3x3,rot} the rotation matrix
+ * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
+ * \retval ::QC_OK                success
+ * \retval ::QC_ERR_NULL_POINTER  a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE    an entry of R is not finite
+ * \retval ::QC_ERR_NOT_ROTATION  R is not orthonormal within the tolerance, or a reflection
+ */
 QC_API qc_status qc_from_matrix(const double R[9], double q[4]);
 
-/* out = R(q) v = q v q^-1 (eq. 17), v rotated by q.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The vector v rotated by q: out = R(q) v = q v q^-1 (eq. 17).
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} the rotated vector
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]);
 
-/* out = R(q)^T v = q^-1 v q, v rotated by the inverse of q.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The vector v rotated by the inverse of q: out = R(q)^T v = q^-1 v q.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} the rotated vector
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3]);
 
-/* *out = the angle in radians, in [0, pi], of the rotation that takes q to p:
- * |Log(q^-1 p)|, computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|). Same for q and -q, p and -p.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The angle of the rotation that takes q to p: |Log(q^-1 p)|.
+ *
+ * Computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|); the same for q and -q, p and -p.
+ * \param[in]  q   \qc{4,unit} first rotation
+ * \param[in]  p   \qc{4,unit} second rotation
+ * \param[out] out \qc{1} the angle, radians, in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_angular_distance(const double q[4], const double p[4], double *out);
 
-/* *out = 1 if q and p are the same rotation within `tolerance` radians (the angular distance is
- * <= tolerance), whatever their signs, else 0. tolerance must be finite and >= 0.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
- * (negative tolerance). */
+/**
+ * \brief Whether q and p are the same rotation within `tolerance` radians.
+ *
+ * *out = 1 when qc_angular_distance(q, p) <= tolerance, whatever the signs of q and p, else 0.
+ * \param[in]  q         \qc{4,unit} first rotation
+ * \param[in]  p         \qc{4,unit} second rotation
+ * \param[in]  tolerance \qc{range:0:inf} radians
+ * \param[out] out       \qc{1} 1 or 0
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       q, p or tolerance is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q or p is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT tolerance < 0
+ */
 QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance,
                                    int32_t *out);
 
-/* out = the representative of the rotation q with q0 > 0; when q0 = 0, the one whose first
- * non-zero vector component is positive. The same rotation, sign fixed, not renormalised.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The canonical representative of the rotation q: the sign with q0 > 0.
+ *
+ * When q0 = 0, the one whose first non-zero vector component is positive. The same
+ * rotation, sign fixed, not renormalised.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] out \qc{4,unit} +q or -q
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_canonicalize(const double q[4], double out[4]);
 
-/* @@SECTION:SO3_CALCULUS@@ (issue: circle operators, SLERP, Jacobians, derivative rules) */
+/** @} */
+/** @} */
 
-/* ------------------------------------------------------------------------------------------
- * Circle operators (section 3 of the notes). Unit quaternions in (see "Unit quaternions"
- * above: inputs within qc_unit_tolerance() are used as q/|q|), shortest branch throughout.
- * Accuracy (tests/calculus, against a 113-bit reference, every angle from 1e-300 to pi; max
- * normwise relative error in units of 2^-53): qc_right_jacobian(_inverse) <= 1.4,
- * qc_boxplus <= 1.7, qc_boxminus and qc_slerp <= 2.3; docs/so3_calculus.md has the table.
- * ------------------------------------------------------------------------------------------ */
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_calculus SO(3) calculus
+ * \brief The circle operators, SLERP, the maps of the Lie algebra and the Jacobian of every
+ *        operation (section 3 and 4.2 of the notes).
+ *
+ * Unit quaternions in (inputs within qc_unit_tolerance() are used as q/|q|), shortest branch
+ * throughout. Accuracy against a 113-bit reference, every angle from 1e-300 to pi, maximum
+ * normwise relative error in units of 2^-53 (\ref so3_calculus "SO(3) calculus" has the
+ * table): qc_right_jacobian() and qc_right_jacobian_inverse() <= 1.4, qc_boxplus() <= 1.7,
+ * qc_boxminus() and qc_slerp() <= 2.3.
+ * @{
+ */
 
-/* out = q (+) v = q Exp(v) (eq. 32): q perturbed by the rotation vector v (radians) in its
- * body (local, right) frame. Any finite v (|v| > pi wraps around).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \defgroup quatcalc_circle Circle operators, SLERP and powers
+ * \brief (+), (-), the rotation between two attitudes, SLERP and the rotation power.
+ * @{
+ */
+
+/**
+ * \brief q perturbed in its body frame: out = q (+) v = q Exp(v) (eq. 32).
+ *
+ * Any finite v (|v| > pi wraps around).
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the perturbation, a rotation vector in q's body (local, right) frame,
+ *                 radians
+ * \param[out] out \qc{4,unit} q Exp(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4]);
 
-/* out = q (-) p = Log(p^-1 q) (eq. 33): the rotation vector, in p's body frame, that takes p
- * to q on the shortest path (|out| in [0, pi]); p (+) (q (-) p) = +-q. Same result for either
- * sign of q and p. At exactly pi apart (q . p = 0) both out and -out are valid; the one of
- * qc_logmap's sign rule is returned (first non-zero component of the vector part of p^-1 q,
- * sign-fixed, positive), deterministically.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The rotation vector from p to q: out = q (-) p = Log(p^-1 q) (eq. 33).
+ *
+ * The rotation vector, in p's body frame, that takes p to q on the shortest path
+ * (|out| in [0, pi]); p (+) (q (-) p) = +-q. Same result for either sign of q and p. At
+ * exactly pi apart (q . p = 0) both out and -out are valid; the one of qc_logmap()'s sign
+ * rule is returned (the first non-zero component of the vector part of the sign-fixed
+ * p^-1 q positive), deterministically.
+ * \param[in]  q   \qc{4,unit} the end rotation
+ * \param[in]  p   \qc{4,unit} the start rotation
+ * \param[out] out \qc{3} q (-) p, radians, |out| in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]);
 
-/* out = q1^-1 q2 (eq. 57), the rotation from q1 to q2 in q1's body frame (q1^-1 is the
- * conjugate for unit q1). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The rotation from q1 to q2 in q1's body frame: out = q1^-1 q2 (eq. 57).
+ *
+ * q1^-1 is the conjugate for a unit q1.
+ * \param[in]  q1  \qc{4,unit} the start rotation
+ * \param[in]  q2  \qc{4,unit} the end rotation
+ * \param[out] out \qc{4,unit} q1^-1 q2
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4]);
 
-/* out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta (SLERP, eq. 35-37) on the SHORTEST geodesic
- * (eq. 37 alone does not take it; see MATH.md errata). Any finite eta: outside [0, 1] the
- * same geodesic is extrapolated (constant body rate q2 (-) q1). eta = 0 returns q1 and
- * eta = 1 returns the geodesic's end, which is q2 or -q2 (the one nearer q1), bit for bit.
- * At exactly 180 degrees apart (q1 . q2 = 0) two geodesics exist: the one of qc_boxminus's
- * sign rule is taken, deterministically (and eta = 1 then returns the matching sign of q2).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief SLERP on the shortest geodesic (eq. 35-37).
+ *
+ * \verbatim
+   out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta
+   \endverbatim
+ * Eq. 37 alone does not take the shortest geodesic (\ref math_errata "erratum"); this
+ * function does. Any finite eta: outside [0, 1] the same geodesic is extrapolated (constant
+ * body rate q2 (-) q1). eta = 0 returns q1 and eta = 1 returns the geodesic's end, which is q2
+ * or -q2 (the one nearer q1), bit for bit. At exactly 180 degrees apart (q1 . q2 = 0) two
+ * geodesics exist: the one of qc_boxminus()'s sign rule is taken, deterministically (and
+ * eta = 1 then returns the matching sign of q2).
+ * \param[in]  q1  \qc{4,unit} the rotation at eta = 0
+ * \param[in]  q2  \qc{4,unit} the rotation at eta = 1
+ * \param[in]  eta the interpolation parameter, any finite value
+ * \param[out] out \qc{4,unit} the interpolated rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   q1, q2 or eta is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_slerp(const double q1[4], const double q2[4], double eta, double out[4]);
 
-/* out = q^t = Exp(t Log(q)) (eq. 14) on the shortest branch: the rotation about q's axis by
- * t times its angle in [0, pi]. Same result for q and -q. Any finite t. (qc_pow is the
- * general-quaternion power, eq. 7, without the sign rule.)
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The rotation power out = q^t = Exp(t Log(q)) on the shortest branch (eq. 14).
+ *
+ * The rotation about q's axis by t times its angle in [0, pi]. Same result for q and -q. Any
+ * finite t. (qc_pow() is the general-quaternion power, eq. 7, without the sign rule.)
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  t   the exponent
+ * \param[out] out \qc{4,unit} q^t
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   q or t is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_pow_unit(const double q[4], double t, double out[4]);
 
-/* ------------------------------------------------------------------------------------------
- * Maps of the Lie algebra: hat, vee, adjoint.
- * ------------------------------------------------------------------------------------------ */
+/** @} */
 
-/* M = [v x], the skew (cross-product) matrix, row-major: M u = v x u.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+/**
+ * \defgroup quatcalc_lie Hat, vee and adjoint
+ * \brief The maps between rotation vectors and skew matrices, and the adjoint of SO(3).
+ * @{
+ */
+
+/**
+ * \brief The skew (cross-product) matrix M = [v x], row-major: M u = v x u.
+ * \param[in]  v \qc{3} the vector
+ * \param[out] M \qc{3x3} [v x]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ */
 QC_API qc_status qc_hat(const double v[3], double M[9]);
 
-/* v = vee(M) = (M21, M02, M10) of the SKEW PART (M - M^T)/2 of M, i.e.
- * v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2): the exact inverse of qc_hat on skew
- * matrices and, for any other M, the vector of the nearest skew matrix (no error for a
- * non-skew M, by design). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+/**
+ * \brief The vector v = vee(M) of the skew part (M - M^T)/2 of M.
+ *
+ * \verbatim
+   v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2)
+   \endverbatim
+ * The exact inverse of qc_hat() on skew matrices and, for any other M, the vector of the
+ * nearest skew matrix (no error for a non-skew M, by design).
+ * \param[in]  M \qc{3x3} any matrix
+ * \param[out] v \qc{3} vee of its skew part
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an entry of M is not finite
+ */
 QC_API qc_status qc_vee(const double M[9], double v[3]);
 
-/* Ad = Ad(q) = R(q), the adjoint of SO(3): q Exp(v) q^-1 = Exp(Ad v), i.e. it takes body-frame
- * vectors to the world frame (R(q) of eq. 16, as qc_to_matrix).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \brief The adjoint of SO(3), Ad(q) = R(q): q Exp(v) q^-1 = Exp(Ad v).
+ *
+ * It takes body-frame vectors to the world frame (R(q) of eq. 16, as qc_to_matrix()).
+ * \param[in]  q  \qc{4,unit} the rotation
+ * \param[out] Ad \qc{3x3,rot} Ad(q)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_adjoint(const double q[4], double Ad[9]);
 
-/* ------------------------------------------------------------------------------------------
- * Right and left Jacobians of Exp (theta = |v|, [v x] = qc_hat(v)):
- *   J_r(v)    = I - (1 - cos theta)/theta^2 [v x] + (theta - sin theta)/theta^3 [v x]^2
- *   J_r^-1(v) = I + 1/2 [v x] + (1/theta^2 - (1 + cos theta)/(2 theta sin theta)) [v x]^2
- *   J_l(v) = J_r(-v) = J_r(v)^T = R(Exp v) J_r(v),  J_l^-1(v) = J_r^-1(-v).
- * Exp(v + d) = Exp(v) Exp(J_r(v) d) + O(|d|^2) = Exp(J_l(v) d) Exp(v) + O(|d|^2).
- * Series near 0 and a cancellation-free form near pi keep them within ~2 units of 2^-53
- * normwise for every |v| in [0, pi] (tests/calculus). 3x3 row-major.
- * ------------------------------------------------------------------------------------------ */
+/** @} */
 
-/* J = J_r(v). Any finite v (entries stay bounded by ~1 for any |v|). Errors:
- * QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (|v| itself overflows, > DBL_MAX). */
+/**
+ * \defgroup quatcalc_exp_jacobians Right and left Jacobians of Exp
+ * \brief J_r, J_l and their inverses (theta = |v|, [v x] = qc_hat(v)).
+ *
+ * \verbatim
+   J_r(v)    = I - (1 - cos theta)/theta^2 [v x] + (theta - sin theta)/theta^3 [v x]^2
+   J_r^-1(v) = I + 1/2 [v x] + (1/theta^2 - (1 + cos theta)/(2 theta sin theta)) [v x]^2
+   J_l(v) = J_r(-v) = J_r(v)^T = R(Exp v) J_r(v),   J_l^-1(v) = J_r^-1(-v)
+   Exp(v + d) = Exp(v) Exp(J_r(v) d) + O(|d|^2) = Exp(J_l(v) d) Exp(v) + O(|d|^2)
+   \endverbatim
+ * Series near 0 and a cancellation-free form near pi keep them within ~2 units of 2^-53
+ * normwise for every |v| in [0, pi] (\ref math_numerics "numerics"). 3x3 row-major.
+ * @{
+ */
+
+/**
+ * \brief The right Jacobian of Exp, J = J_r(v).
+ *
+ * Any finite v (the entries stay bounded by ~1 for any |v|).
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] J \qc{3x3} J_r(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_right_jacobian(const double v[3], double J[9]);
 
-/* J = J_r(v)^-1. Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there):
- * |v| within a relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed
- * ~1e12 and carry no meaningful digits). So does every |v| > ~3e12, where the multiples of
- * 2 pi lie closer together than that.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN, QC_ERR_OVERFLOW (|v| itself
- * overflows, > DBL_MAX). */
+/**
+ * \brief The inverse of the right Jacobian, J = J_r(v)^-1.
+ *
+ * Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there): |v| within a
+ * relative 1e-12 of such a point gives ::QC_ERR_DOMAIN (the inverse would exceed ~1e12 and
+ * carry no meaningful digits). So does every |v| > ~3e12, where the multiples of 2 pi lie
+ * closer together than that.
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] J \qc{3x3} J_r^-1(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ * \retval ::QC_ERR_DOMAIN       |v| at (or too near) a singular point
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_right_jacobian_inverse(const double v[3], double J[9]);
 
-/* J = J_l(v) = J_r(-v). Errors as qc_right_jacobian. */
+/**
+ * \brief The left Jacobian of Exp, J = J_l(v) = J_r(-v).
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] J \qc{3x3} J_l(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_left_jacobian(const double v[3], double J[9]);
 
-/* J = J_l(v)^-1 = J_r^-1(-v). Errors as qc_right_jacobian_inverse. */
+/**
+ * \brief The inverse of the left Jacobian, J = J_l(v)^-1 = J_r^-1(-v).
+ *
+ * Singular at the points of qc_right_jacobian_inverse().
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] J \qc{3x3} J_l^-1(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ * \retval ::QC_ERR_DOMAIN       |v| at (or too near) a singular point
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_left_jacobian_inverse(const double v[3], double J[9]);
 
-/* ------------------------------------------------------------------------------------------
- * Jacobians of the operations, eq. 67: f(q (+) d) (-) f(q) = J d + O(|d|^2) for a rotation
- * result, f(q (+) d) - f(q) = J d + O(|d|^2) for a vector result; a vector argument v is
- * perturbed as v + d. One 3x3 row-major matrix per differentiable argument, named J_<arg>;
- * a scalar argument s gets a 3-vector d_<s> (f(s + e) (-) f(s) = d_s e + O(e^2)). A NULL
- * Jacobian pointer means "not wanted", but at least one must be given, else
- * QC_ERR_INVALID_ARGUMENT. The chain rule is the plain matrix product (eq. 83-85).
- * Quaternion arguments must be unit (QC_ERR_NOT_UNIT otherwise).
- * Every function also has a combined form qc_<operation>_j that returns the value (output
- * required, the same as the plain operation's) and any of the Jacobians (all may be NULL),
- * computing shared intermediate results once.
- * Errors of all of them: QC_ERR_NULL_POINTER (a required pointer), QC_ERR_NOT_FINITE,
- * QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT (qc_jacobian_*: every Jacobian pointer NULL),
- * QC_ERR_OVERFLOW (a non-finite result, for huge vector arguments).
- * At a cut of the shortest branch (an angle of exactly pi in Log, (-), SLERP, pow) the
- * result is discontinuous; the Jacobians are those of the branch the value takes.
- * ------------------------------------------------------------------------------------------ */
+/** @} */
 
-/* f = q1 q2 (rotations; value as qc_compose): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75). */
+/**
+ * \defgroup quatcalc_op_jacobians Jacobians of the operations
+ * \brief The Jacobian of every operation in the convention of eq. 67, alone (`qc_jacobian_*`)
+ *        or with the value (`qc_*_j`).
+ *
+ * \verbatim
+   f(q (+) d) (-) f(q) = J d + O(|d|^2)      for a rotation result
+   f(q (+) d)  -  f(q) = J d + O(|d|^2)      for a vector result
+   \endverbatim
+ * A vector argument v is perturbed as v + d. One 3x3 row-major matrix per differentiable
+ * argument, named `J_<arg>`; a scalar argument s gets a 3-vector `d_<s>`:
+ * f(s + e) (-) f(s) = d_s e + O(e^2). The chain rule is the plain matrix product
+ * (eq. 83-85). Quaternion arguments are rotations (::QC_ERR_NOT_UNIT otherwise).
+ *
+ * Each `qc_jacobian_<op>` computes the Jacobians it is asked for (a NULL pointer means "not
+ * wanted", but at least one must be given, else ::QC_ERR_INVALID_ARGUMENT); each combined
+ * form `qc_<op>_j` returns the value (required: the same as the plain operation's) and any of
+ * the Jacobians (all may be NULL), computing shared intermediate results once.
+ *
+ * At a cut of the shortest branch (an angle of exactly pi in Log, (-), SLERP, pow) the result
+ * is discontinuous; the Jacobians are those of the branch the value takes.
+ * @{
+ */
+
+/**
+ * \brief Jacobians of f = q1 q2 (rotations): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75).
+ * \param[in]  q1   \qc{4,unit} left factor
+ * \param[in]  q2   \qc{4,unit} right factor
+ * \param[out] J_q1 \qc{3x3,opt} df/dq1
+ * \param[out] J_q2 \qc{3x3,opt} df/dq2
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q1 or q2 is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q1 or q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q1 and J_q2 are both NULL
+ */
 QC_API qc_status qc_jacobian_compose(const double q1[4], const double q2[4], double J_q1[9],
                                      double J_q2[9]);
+
+/**
+ * \brief out = q1 q2 (qc_compose()) and the Jacobians of qc_jacobian_compose().
+ * \param[in]  q1   \qc{4,unit} left factor
+ * \param[in]  q2   \qc{4,unit} right factor
+ * \param[out] out  \qc{4,unit} q1 q2
+ * \param[out] J_q1 \qc{3x3,opt} R(q2)^T
+ * \param[out] J_q2 \qc{3x3,opt} I
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q1, q2 or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_compose_j(const double q1[4], const double q2[4], double out[4],
                               double J_q1[9], double J_q2[9]);
 
-/* f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80). */
+/**
+ * \brief Jacobian of f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80).
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] J_q \qc{3x3,opt} -R(q)
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q is NULL
+ */
 QC_API qc_status qc_jacobian_inverse(const double q[4], double J_q[9]);
+
+/**
+ * \brief out = q^-1 (qc_inverse()) and the Jacobian of qc_jacobian_inverse().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] out \qc{4,unit} q^-1
+ * \param[out] J_q \qc{3x3,opt} -R(q)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_inverse_j(const double q[4], double out[4], double J_q[9]);
 
-/* f = q1^-1 q2 (qc_between): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I. */
+/**
+ * \brief Jacobians of f = q1^-1 q2 (qc_between()): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85),
+ *        J_q2 = I.
+ * \param[in]  q1   \qc{4,unit} the start rotation
+ * \param[in]  q2   \qc{4,unit} the end rotation
+ * \param[out] J_q1 \qc{3x3,opt} df/dq1
+ * \param[out] J_q2 \qc{3x3,opt} df/dq2
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q1 or q2 is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q1 or q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q1 and J_q2 are both NULL
+ */
 QC_API qc_status qc_jacobian_between(const double q1[4], const double q2[4], double J_q1[9],
                                      double J_q2[9]);
+
+/**
+ * \brief out = q1^-1 q2 (qc_between()) and the Jacobians of qc_jacobian_between().
+ * \param[in]  q1   \qc{4,unit} the start rotation
+ * \param[in]  q2   \qc{4,unit} the end rotation
+ * \param[out] out  \qc{4,unit} q1^-1 q2
+ * \param[out] J_q1 \qc{3x3,opt} -R(q1^-1 q2)^T
+ * \param[out] J_q2 \qc{3x3,opt} I
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q1, q2 or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_between_j(const double q1[4], const double q2[4], double out[4],
                               double J_q1[9], double J_q2[9]);
 
-/* f = R(q) v (qc_rotate): J_q = -R(q) [v x], J_v = R(q). */
+/**
+ * \brief Jacobians of f = R(q) v (qc_rotate()): J_q = -R(q) [v x], J_v = R(q).
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] J_q \qc{3x3,opt} df/dq
+ * \param[out] J_v \qc{3x3,opt} df/dv
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or v is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and J_v are both NULL
+ * \retval ::QC_ERR_OVERFLOW         an entry of the result overflows (huge v)
+ */
 QC_API qc_status qc_jacobian_rotate(const double q[4], const double v[3], double J_q[9],
                                     double J_v[9]);
+
+/**
+ * \brief out = R(q) v (qc_rotate()) and the Jacobians of qc_jacobian_rotate().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} R(q) v
+ * \param[out] J_q \qc{3x3,opt} -R(q) [v x]
+ * \param[out] J_v \qc{3x3,opt} R(q)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, v or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     an entry of the result overflows (huge v)
+ */
 QC_API qc_status qc_rotate_j(const double q[4], const double v[3], double out[3],
                              double J_q[9], double J_v[9]);
 
-/* f = R(q)^T v (qc_rotate_inverse): J_q = [(R(q)^T v) x], J_v = R(q)^T. */
+/**
+ * \brief Jacobians of f = R(q)^T v (qc_rotate_inverse()): J_q = [(R(q)^T v) x],
+ *        J_v = R(q)^T.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] J_q \qc{3x3,opt} df/dq
+ * \param[out] J_v \qc{3x3,opt} df/dv
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or v is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and J_v are both NULL
+ * \retval ::QC_ERR_OVERFLOW         an entry of the result overflows (huge v)
+ */
 QC_API qc_status qc_jacobian_rotate_inverse(const double q[4], const double v[3],
                                             double J_q[9], double J_v[9]);
+
+/**
+ * \brief out = R(q)^T v (qc_rotate_inverse()) and the Jacobians of
+ *        qc_jacobian_rotate_inverse().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} R(q)^T v
+ * \param[out] J_q \qc{3x3,opt} [(R(q)^T v) x]
+ * \param[out] J_v \qc{3x3,opt} R(q)^T
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, v or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     an entry of the result overflows (huge v)
+ */
 QC_API qc_status qc_rotate_inverse_j(const double q[4], const double v[3], double out[3],
                                      double J_q[9], double J_v[9]);
 
-/* f = Exp(v) (qc_expmap): J_v = J_r(v). */
+/**
+ * \brief Jacobian of f = Exp(v) (qc_expmap()): J_v = J_r(v).
+ * \param[in]  v   \qc{3} rotation vector, radians
+ * \param[out] J_v \qc{3x3,opt} J_r(v)
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     v is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of v is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_v is NULL
+ * \retval ::QC_ERR_OVERFLOW         |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_jacobian_expmap(const double v[3], double J_v[9]);
+
+/**
+ * \brief q = Exp(v) (qc_expmap()) and the Jacobian of qc_jacobian_expmap().
+ * \param[in]  v   \qc{3} rotation vector, radians
+ * \param[out] q   \qc{4,unit} Exp(v)
+ * \param[out] J_v \qc{3x3,opt} J_r(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER v or q is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9]);
 
-/* f = Log(q) (qc_logmap): J_q = J_r^-1(Log q) (|Log q| <= pi: never singular). */
+/**
+ * \brief Jacobian of f = Log(q) (qc_logmap()): J_q = J_r^-1(Log q).
+ *
+ * |Log q| <= pi: never singular.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] J_q \qc{3x3,opt} J_r^-1(Log q)
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q is NULL
+ */
 QC_API qc_status qc_jacobian_logmap(const double q[4], double J_q[9]);
+
+/**
+ * \brief v = Log(q) (qc_logmap()) and the Jacobian of qc_jacobian_logmap().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] v   \qc{3} Log(q), radians
+ * \param[out] J_q \qc{3x3,opt} J_r^-1(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q or v is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_logmap_j(const double q[4], double v[3], double J_q[9]);
 
-/* f = q (+) v (qc_boxplus): J_q = R(Exp v)^T, J_v = J_r(v). */
+/**
+ * \brief Jacobians of f = q (+) v (qc_boxplus()): J_q = R(Exp v)^T, J_v = J_r(v).
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the perturbation, radians
+ * \param[out] J_q \qc{3x3,opt} df/dq
+ * \param[out] J_v \qc{3x3,opt} df/dv
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or v is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and J_v are both NULL
+ * \retval ::QC_ERR_OVERFLOW         |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_jacobian_boxplus(const double q[4], const double v[3], double J_q[9],
                                      double J_v[9]);
+
+/**
+ * \brief out = q (+) v (qc_boxplus()) and the Jacobians of qc_jacobian_boxplus().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the perturbation, radians
+ * \param[out] out \qc{4,unit} q Exp(v)
+ * \param[out] J_q \qc{3x3,opt} R(Exp v)^T
+ * \param[out] J_v \qc{3x3,opt} J_r(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, v or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
 QC_API qc_status qc_boxplus_j(const double q[4], const double v[3], double out[4],
                               double J_q[9], double J_v[9]);
 
-/* f = d = q (-) p (qc_boxminus): J_q = J_r^-1(d), J_p = -J_l^-1(d). */
+/**
+ * \brief Jacobians of f = d = q (-) p (qc_boxminus()): J_q = J_r^-1(d), J_p = -J_l^-1(d).
+ * \param[in]  q   \qc{4,unit} the end rotation
+ * \param[in]  p   \qc{4,unit} the start rotation
+ * \param[out] J_q \qc{3x3,opt} df/dq
+ * \param[out] J_p \qc{3x3,opt} df/dp
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or p is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q or p is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and J_p are both NULL
+ */
 QC_API qc_status qc_jacobian_boxminus(const double q[4], const double p[4], double J_q[9],
                                       double J_p[9]);
+
+/**
+ * \brief out = q (-) p (qc_boxminus()) and the Jacobians of qc_jacobian_boxminus().
+ * \param[in]  q   \qc{4,unit} the end rotation
+ * \param[in]  p   \qc{4,unit} the start rotation
+ * \param[out] out \qc{3} d = q (-) p, radians
+ * \param[out] J_q \qc{3x3,opt} J_r^-1(d)
+ * \param[out] J_p \qc{3x3,opt} -J_l^-1(d)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, p or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_boxminus_j(const double q[4], const double p[4], double out[3],
                                double J_q[9], double J_p[9]);
 
-/* f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp):
- *   J_q1 = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d),  J_q2 = eta J_r(eta d) J_r^-1(d),
- *   d_eta = d (the geodesic's constant body rate). */
+/**
+ * \brief Jacobians of SLERP, f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1
+ *        (qc_slerp()).
+ *
+ * \verbatim
+   J_q1  = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d)
+   J_q2  = eta J_r(eta d) J_r^-1(d)
+   d_eta = d                          (the geodesic's constant body rate)
+   \endverbatim
+ * \param[in]  q1    \qc{4,unit} the rotation at eta = 0
+ * \param[in]  q2    \qc{4,unit} the rotation at eta = 1
+ * \param[in]  eta   the interpolation parameter
+ * \param[out] J_q1  \qc{3x3,opt} df/dq1
+ * \param[out] J_q2  \qc{3x3,opt} df/dq2
+ * \param[out] d_eta \qc{3,opt} df/deta
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q1 or q2 is NULL
+ * \retval ::QC_ERR_NOT_FINITE       q1, q2 or eta is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q1 or q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q1, J_q2 and d_eta are all NULL
+ * \retval ::QC_ERR_OVERFLOW         an entry overflows (huge eta)
+ */
 QC_API qc_status qc_jacobian_slerp(const double q1[4], const double q2[4], double eta,
                                    double J_q1[9], double J_q2[9], double d_eta[3]);
+
+/**
+ * \brief out = slerp(q1, q2, eta) (qc_slerp()) and the Jacobians of qc_jacobian_slerp().
+ * \param[in]  q1    \qc{4,unit} the rotation at eta = 0
+ * \param[in]  q2    \qc{4,unit} the rotation at eta = 1
+ * \param[in]  eta   the interpolation parameter
+ * \param[out] out   \qc{4,unit} the interpolated rotation
+ * \param[out] J_q1  \qc{3x3,opt} df/dq1
+ * \param[out] J_q2  \qc{3x3,opt} df/dq2
+ * \param[out] d_eta \qc{3,opt} df/deta = q2 (-) q1
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q1, q2 or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   q1, q2 or eta is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     an entry overflows (huge eta)
+ */
 QC_API qc_status qc_slerp_j(const double q1[4], const double q2[4], double eta, double out[4],
                             double J_q1[9], double J_q2[9], double d_eta[3]);
 
-/* f = q^t = Exp(t v), v = Log q (qc_pow_unit): J_q = t J_r(t v) J_r^-1(v), d_t = v. */
+/**
+ * \brief Jacobians of the rotation power f = q^t = Exp(t v), v = Log q (qc_pow_unit()):
+ *        J_q = t J_r(t v) J_r^-1(v), d_t = v.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  t   the exponent
+ * \param[out] J_q \qc{3x3,opt} df/dq
+ * \param[out] d_t \qc{3,opt} df/dt = Log q
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q is NULL
+ * \retval ::QC_ERR_NOT_FINITE       q or t is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and d_t are both NULL
+ * \retval ::QC_ERR_OVERFLOW         an entry overflows (huge t)
+ */
 QC_API qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9],
                                       double d_t[3]);
+
+/**
+ * \brief out = q^t (qc_pow_unit()) and the Jacobians of qc_jacobian_pow_unit().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  t   the exponent
+ * \param[out] out \qc{4,unit} q^t
+ * \param[out] J_q \qc{3x3,opt} t J_r(t v) J_r^-1(v)
+ * \param[out] d_t \qc{3,opt} Log q
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   q or t is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     an entry overflows (huge t)
+ */
 QC_API qc_status qc_pow_unit_j(const double q[4], double t, double out[4], double J_q[9],
                                double d_t[3]);
 
-/* @@SECTION:SO3_RAW_AND_RATES@@ (issue 3: bridges to raw coordinates, derivative rules) */
+/** @} */
+/** @} */
 
-/* ------------------------------------------------------------------------------------------
- * Bridges to raw coordinates. For optimisers and autodiff tools that work on the four
- * components of a quaternion (Ceres-style manifolds). Ordinary derivatives with respect to the
- * raw components w, x, y, z (not eq. 67's tangent-space convention). Row-major: a 4x3 matrix
- * is double[12] with J[3*i + j] = row i, column j; a 3x4 matrix is double[12] with
- * J[4*i + j]; a 4x4 matrix is double[16] with J[4*i + j]. Row i of a 4x4 (or 4x3) Jacobian is
- * output component i in the order w, x, y, z; column j of a 4x4 (or 3x4) Jacobian is input
- * component j. Derivations and limits: docs/raw_jacobians_and_rates.md.
- * ------------------------------------------------------------------------------------------ */
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_calculus_raw Raw-coordinate Jacobians and derivative rules
+ * \brief Bridges from the tangent-space calculus to the four raw components of a quaternion,
+ *        and the derivative rules over time of section 4.1 of the notes.
+ *
+ * Derivations and limits: \ref raw_jacobians_and_rates "Raw Jacobians and rates".
+ * @{
+ */
 
-/* J (4x3) = d/dd (q (+) d) at d = 0 (eq. 32), the derivative of the four components of
- * q Exp(d) with respect to the rotation vector d (radians), for a unit q:
- *   q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
- * This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (note that
- * Ceres' own QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the
- * angle, so its matrix differs). q is taken as q/|q|.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+/**
+ * \defgroup quatcalc_raw_jacobians Raw-coordinate Jacobians
+ * \brief Ordinary derivatives with respect to the raw components w, x, y, z, for optimisers
+ *        and autodiff tools that work on the four numbers (Ceres-style manifolds).
+ *
+ * These are not eq. 67's tangent-space Jacobians. Row-major: a 4x3 matrix is double[12] with
+ * J[3*i + j] = row i, column j; a 3x4 matrix is double[12] with J[4*i + j]; a 4x4 matrix is
+ * double[16] with J[4*i + j]. Row i of a 4x4 (or 4x3) Jacobian is output component i in the
+ * order w, x, y, z; column j of a 4x4 (or 3x4) Jacobian is input component j.
+ * @{
+ */
+
+/**
+ * \brief J = d/dd (q (+) d) at d = 0 (eq. 32): the derivative of the four components of
+ *        q Exp(d) with respect to the rotation vector d, for a unit q.
+ *
+ * \verbatim
+   q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
+   \endverbatim
+ * This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (Ceres'
+ * own QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the angle,
+ * so its matrix differs).
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] J \qc{4x3} dq/dd, per radian
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_plus_jacobian_raw(const double q[4], double J[12]);
 
-/* J (3x4) = d/dx (x (-) q) = d/dx Log(q^-1 x) at x = q (eq. 33), the derivative of the
- * rotation vector with respect to the four raw components of x, for a unit q:
- *   J = 2 [-qv | q0 I - [qv x]]
- * (a Manifold::MinusJacobian for quatcalc's (-)). Log is scale invariant, so J q = 0 (the
- * radial direction is ignored), and J is a left inverse of qc_plus_jacobian_raw:
+/**
+ * \brief J = d/dx (x (-) q) = d/dx Log(q^-1 x) at x = q (eq. 33): the derivative of the
+ *        rotation vector with respect to the four raw components of x, for a unit q.
+ *
+ * \verbatim
+   J = 2 [-qv | q0 I - [qv x]]
+   \endverbatim
+ * A Manifold::MinusJacobian for quatcalc's (-). Log is scale invariant, so J q = 0 (the
+ * radial direction is ignored), and J is a left inverse of qc_plus_jacobian_raw():
  * J_minus J_plus = I (3x3).
- * q is taken as q/|q|. Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT. */
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] J \qc{3x4} d(x (-) q)/dx at x = q
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
 QC_API qc_status qc_minus_jacobian_raw(const double q[4], double J[12]);
 
-/* J_q, J_p (4x4) = d(q p)/dq and d(q p)/dp for general quaternions (eq. 3): the product is
- * bilinear, q p = L(q) p = Rm(p) q, so
- *   J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]],
- *   J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]].
- * Either Jacobian pointer may be NULL (not wanted), not both.
- * Errors: QC_ERR_NULL_POINTER (q or p), QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (J_q and
- * J_p both NULL). (The entries are the inputs' components: no overflow.) */
+/**
+ * \brief J_q = d(q p)/dq and J_p = d(q p)/dp for general quaternions (eq. 3).
+ *
+ * The product is bilinear, q p = L(q) p = Rm(p) q, so
+ * \verbatim
+   J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]]
+   J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]]
+   \endverbatim
+ * The entries are the inputs' components: no overflow.
+ * \param[in]  q   \qc{4} left factor
+ * \param[in]  p   \qc{4} right factor
+ * \param[out] J_q \qc{4x4,opt} d(q p)/dq
+ * \param[out] J_p \qc{4x4,opt} d(q p)/dp
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or p is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q or p is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and J_p are both NULL
+ */
 QC_API qc_status qc_jacobian_compose_raw(const double q[4], const double p[4], double J_q[16],
                                          double J_p[16]);
 
-/* J (4x4) = d(log q)/dq for a general non-zero quaternion, the branch of qc_log (eq. 5).
+/**
+ * \brief J = d(log q)/dq for a general non-zero quaternion, on the branch of qc_log()
+ *        (eq. 5).
+ *
  * With n = |q|, s = |qv|, u = qv/s, theta = atan2(s, q0) and g = theta/s:
- *   row 0      = q^T / n^2                                 (d log|q| / dq)
- *   rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
+ * \verbatim
+   row 0      = q^T / n^2                                 (d log|q| / dq)
+   rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
+   \endverbatim
  * (the vector part grows by q0/n^2 along qv and by g across it). At qv = 0 with q0 > 0 the
  * limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0,
- * q0 < 0) log is discontinuous (eq. 5's branch cut: qc_log's x-axis choice) and has no
- * derivative: QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too large
- * to represent is QC_ERR_OVERFLOW.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION, QC_ERR_DOMAIN,
- * QC_ERR_OVERFLOW. */
+ * q0 < 0) log is discontinuous (eq. 5's branch cut: qc_log()'s x-axis choice) and has no
+ * derivative: ::QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too
+ * large to represent is ::QC_ERR_OVERFLOW.
+ * \param[in]  q \qc{4} a non-zero quaternion off the negative real axis
+ * \param[out] J \qc{4x4} d(log q)/dq
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      a component of q is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0
+ * \retval ::QC_ERR_DOMAIN          q on the negative real axis
+ * \retval ::QC_ERR_OVERFLOW        an entry overflows (q near the negative real axis)
+ */
 QC_API qc_status qc_jacobian_log_raw(const double q[4], double J[16]);
 
-/* J (4x4) = d(exp q)/dq for a general quaternion (eq. 6). With s = |qv|, u = qv/s and
- * sinc(s) = sin(s)/s:
- *   column 0 = exp q;   row 0, columns 1..3 = -e^q0 sinc(s) qv^T;
- *   rows 1..3, columns 1..3 = e^q0 (sinc(s) I + (cos s - sinc s) u u^T).
+/**
+ * \brief J = d(exp q)/dq for a general quaternion (eq. 6).
+ *
+ * With s = |qv|, u = qv/s and sinc(s) = sin(s)/s:
+ * \verbatim
+   column 0                  = exp q
+   row 0, columns 1..3       = -e^q0 sinc(s) qv^T
+   rows 1..3, columns 1..3   = e^q0 (sinc(s) I + (cos s - sinc s) u u^T)
+   \endverbatim
  * exp is entire: at qv = 0 the limit is J = e^q0 I (small s by series, full accuracy).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (q0 > ~709). */
+ * \param[in]  q \qc{4} any quaternion
+ * \param[out] J \qc{4x4} d(exp q)/dq
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_OVERFLOW     q0 > ~709 (e^q0 overflows)
+ */
 QC_API qc_status qc_jacobian_exp_raw(const double q[4], double J[16]);
 
-/* J_q (4x4) = d(q^t)/dq and d_t (4-vector) = d(q^t)/dt for a general non-zero quaternion and
- * real t, q^t = exp(t log q) (eq. 7) on qc_pow's branch. By the chain rule, with l = log q:
- *   J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
- * (J_exp, J_log: qc_jacobian_exp_raw, qc_jacobian_log_raw). Either output may be NULL, not
- * both. Same domain as qc_jacobian_log_raw (the negative real axis is QC_ERR_DOMAIN, even for
- * integer t).
- * Errors: QC_ERR_NULL_POINTER (q), QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (J_q and d_t
- * both NULL), QC_ERR_ZERO_QUATERNION, QC_ERR_DOMAIN, QC_ERR_OVERFLOW. */
+/**
+ * \brief J_q = d(q^t)/dq and d_t = d(q^t)/dt for a general non-zero quaternion and real t,
+ *        q^t = exp(t log q) (eq. 7), on qc_pow()'s branch.
+ *
+ * By the chain rule, with l = log q:
+ * \verbatim
+   J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
+   \endverbatim
+ * (J_exp, J_log: qc_jacobian_exp_raw(), qc_jacobian_log_raw()). Same domain as
+ * qc_jacobian_log_raw(): the negative real axis is ::QC_ERR_DOMAIN, even for integer t.
+ * \param[in]  q   \qc{4} a non-zero quaternion off the negative real axis
+ * \param[in]  t   the exponent
+ * \param[out] J_q \qc{4x4,opt} d(q^t)/dq
+ * \param[out] d_t \qc{4,opt} d(q^t)/dt
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q is NULL
+ * \retval ::QC_ERR_NOT_FINITE       q or t is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT J_q and d_t are both NULL
+ * \retval ::QC_ERR_ZERO_QUATERNION  q = 0
+ * \retval ::QC_ERR_DOMAIN           q on the negative real axis
+ * \retval ::QC_ERR_OVERFLOW         an entry overflows
+ */
 QC_API qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16], double d_t[4]);
 
-/* ------------------------------------------------------------------------------------------
- * Derivative rules over time (section 4.1, eq. 39-65). omega denotes a body-frame angular
- * velocity in rad/s (any consistent time unit), omega = d/dt q of eq. 41:
- * q(t + dt) = q(t) (+) omega dt + O(dt^2). All quaternions are unit (rotations): each must be
- * within qc_unit_tolerance() of the unit sphere and is taken as q/|q|.
- * ------------------------------------------------------------------------------------------ */
+/** @} */
 
-/* out = the body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of
- * q2 (eq. 52):  d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2.
- * (q1 does not enter the rule and is not an argument.)
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT (q2), QC_ERR_OVERFLOW. */
+/**
+ * \defgroup quatcalc_rates Derivative rules over time
+ * \brief Body rates of products, inverses and differences, and the conversions between body
+ *        rates, world rates and raw derivatives (section 4.1, eq. 39-65).
+ *
+ * omega denotes a body-frame angular velocity in rad/s (any consistent time unit),
+ * omega = d/dt q of eq. 41: q(t + dt) = q(t) (+) omega dt + O(dt^2). All quaternions are
+ * rotations: each must be within qc_unit_tolerance() of the unit sphere and is taken as
+ * q/|q|.
+ * @{
+ */
+
+/**
+ * \brief The body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of
+ *        q2 (eq. 52).
+ *
+ * \verbatim
+   d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2
+   \endverbatim
+ * q1 does not enter the rule and is not an argument.
+ * \param[in]  q2     \qc{4,unit} the right factor
+ * \param[in]  omega1 \qc{3} body rate of q1
+ * \param[in]  omega2 \qc{3} body rate of q2
+ * \param[out] out    \qc{3} body rate of q1 q2
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rate_compose(const double q2[4], const double omega1[3],
                                  const double omega2[3], double out[3]);
 
-/* out = the body rate of q(t)^-1, given q and its body rate omega (eq. 56):
- *   d/dt (q^-1) = -q omega q^-1 = -R(q) omega.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The body rate of q(t)^-1, given q and its body rate omega (eq. 56).
+ *
+ * \verbatim
+   d/dt (q^-1) = -q omega q^-1 = -R(q) omega
+   \endverbatim
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[in]  omega \qc{3} body rate of q
+ * \param[out] out   \qc{3} body rate of q^-1
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rate_inverse(const double q[4], const double omega[3], double out[3]);
 
-/* out = the body rate of q1(t)^-1 q2(t) (qc_between's quaternion), given q1, q2 and their body
- * rates omega1, omega2 (eq. 58):  omega2 - R(q1^-1 q2)^T omega1.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The body rate of q1(t)^-1 q2(t) (qc_between()'s quaternion), given q1, q2 and
+ *        their body rates (eq. 58).
+ *
+ * \verbatim
+   d/dt (q1^-1 q2) = omega2 - R(q1^-1 q2)^T omega1
+   \endverbatim
+ * \param[in]  q1     \qc{4,unit} the start rotation
+ * \param[in]  q2     \qc{4,unit} the end rotation
+ * \param[in]  omega1 \qc{3} body rate of q1
+ * \param[in]  omega2 \qc{3} body rate of q2
+ * \param[out] out    \qc{3} body rate of q1^-1 q2
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rate_between(const double q1[4], const double q2[4], const double omega1[3],
                                  const double omega2[3], double out[3]);
 
-/* out = d/dt (q (-) p), the plain time derivative (a 3-vector in rad/s) of the rotation vector
- * d(t) = q(t) (-) p(t) = Log(p^-1 q) (eq. 59), given q, p and their body rates omega_q,
- * omega_p. Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is
+/**
+ * \brief The plain time derivative of the rotation vector d(t) = q(t) (-) p(t) = Log(p^-1 q)
+ *        (eq. 59), given q, p and their body rates.
+ *
+ * Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is
  * J_r(d) d/dt d (eq. 67) and Exp(d) = +-p^-1 q,
- *   d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
- * (omega_rel: eq. 58 with q1 = p, q2 = q). This is NOT the quantity of eq. 65, omega_rel
- * itself (qc_rate_boxminus_group): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
- * only at d = 0. J_r^-1 is finite on the whole branch |d| <= pi; at exactly |d| = pi (two
- * shortest branches) d itself jumps, and the result is the derivative of the branch
- * qc_boxminus returns.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+ * \verbatim
+   d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
+   \endverbatim
+ * (omega_rel: eq. 58 with q1 = p, q2 = q). This is not the quantity of eq. 65, omega_rel
+ * itself (qc_rate_boxminus_group()): the two differ by 1/2 d x omega_rel + O(|d|^2) and
+ * agree only at d = 0. J_r^-1 is finite on the whole branch |d| <= pi; at exactly |d| = pi
+ * (two shortest branches) d itself jumps, and the result is the derivative of the branch
+ * qc_boxminus() returns.
+ * \param[in]  q       \qc{4,unit} the end rotation
+ * \param[in]  p       \qc{4,unit} the start rotation
+ * \param[in]  omega_q \qc{3} body rate of q
+ * \param[in]  omega_p \qc{3} body rate of p
+ * \param[out] out     \qc{3} d/dt (q (-) p), rad/s
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rate_boxminus(const double q[4], const double p[4], const double omega_q[3],
                                   const double omega_p[3], double out[3]);
 
-/* out = the body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes
- * differentiate in eq. 60-65, given q, p and their body rates omega_q, omega_p. It is
- * +-p^-1 q, so the rate equals eq. 58's / eq. 64's (qc_rate_between(p, q, omega_p, omega_q)):
- *   omega_q - R(p^-1 q)^T omega_p.
- * Use qc_rate_boxminus for the derivative of the tangent vector itself.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes
+ *        differentiate in eq. 60-65, given q, p and their body rates.
+ *
+ * It is +-p^-1 q, so the rate equals eq. 58's / eq. 64's
+ * (qc_rate_between(p, q, omega_p, omega_q)):
+ * \verbatim
+   omega_q - R(p^-1 q)^T omega_p
+   \endverbatim
+ * Use qc_rate_boxminus() for the derivative of the tangent vector itself.
+ * \param[in]  q       \qc{4,unit} the end rotation
+ * \param[in]  p       \qc{4,unit} the start rotation
+ * \param[in]  omega_q \qc{3} body rate of q
+ * \param[in]  omega_p \qc{3} body rate of p
+ * \param[out] out     \qc{3} body rate of Exp(q (-) p)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_rate_boxminus_group(const double q[4], const double p[4],
                                         const double omega_q[3], const double omega_p[3],
                                         double out[3]);
 
-/* qdot = 1/2 q [0, omega], the derivative of the four raw components of q(t) (per unit time)
- * for the body rate omega (eq. 39-41, with q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2)).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The raw derivative qdot = 1/2 q [0, omega] of the four components of q(t), per unit
+ *        time, for the body rate omega (eq. 39-41).
+ *
+ * From q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2).
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[in]  omega \qc{3} body rate
+ * \param[out] qdot  \qc{4} dq/dt
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_qdot_from_body_rate(const double q[4], const double omega[3], double qdot[4]);
 
-/* omega = 2 vec(q^-1 qdot), the body rate of a trajectory through q with raw derivative qdot.
+/**
+ * \brief The body rate omega = 2 vec(q^-1 qdot) of a trajectory through q with raw
+ *        derivative qdot.
+ *
  * The dropped scalar part of q^-1 qdot is q . qdot, the norm-changing part of qdot (zero for
  * an exact unit trajectory): qdot is projected on the tangent space of the unit sphere at q,
  * so qc_body_rate_from_qdot(q, qc_qdot_from_body_rate(q, omega)) = omega, and adding any
- * multiple of q to qdot does not change the result. qdot may be any finite 4-vector.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+ * multiple of q to qdot does not change the result.
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[in]  qdot  \qc{4} dq/dt, any finite 4-vector
+ * \param[out] omega \qc{3} body rate
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_body_rate_from_qdot(const double q[4], const double qdot[4], double omega[3]);
 
-/* omega_world = R(q) omega, the world-frame (spatial) angular velocity of q(t) with body rate
- * omega: q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The world-frame (spatial) angular velocity omega_world = R(q) omega of q(t) with
+ *        body rate omega.
+ *
+ * q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
+ * \param[in]  q           \qc{4,unit} the rotation
+ * \param[in]  omega       \qc{3} body rate
+ * \param[out] omega_world \qc{3} world rate
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_world_rate_from_body(const double q[4], const double omega[3],
                                          double omega_world[3]);
 
-/* omega = R(q)^T omega_world, the body rate from the world-frame rate (inverse of
- * qc_world_rate_from_body).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW. */
+/**
+ * \brief The body rate omega = R(q)^T omega_world from the world-frame rate (the inverse of
+ *        qc_world_rate_from_body()).
+ * \param[in]  q           \qc{4,unit} the rotation
+ * \param[in]  omega_world \qc{3} world rate
+ * \param[out] omega       \qc{3} body rate
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
 QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_world[3],
                                          double omega[3]);
 
-/* @@SECTION:TIME@@ (issue: differentiation, integration, trajectories) */
+/** @} */
+/** @} */
 
-/* ------------------------------------------------------------------------------------------
- * Differentiation of sampled rotations (eq. 39-41)
- * ------------------------------------------------------------------------------------------
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_time Calculus over time
+ * \brief Angular velocity and acceleration from samples, integration of body rates, and
+ *        trajectory handles (eq. 39-45).
+ *
+ * omega is the body-frame angular velocity d/dt q of eq. 41, alpha = d/dt omega, both per unit
+ * of the caller's time t. \ref time "Calculus over time" has the measured orders and the
+ * accuracy of each method.
+ * @{
+ */
+
+/**
+ * \defgroup quatcalc_differentiation Differentiation of sampled rotations
+ * \brief omega and alpha at every sample of a series (t_i, q_i) (eq. 39-41).
+ *
  * From samples (t_i, q_i), i < n, with strictly increasing times (any spacing), the angular
  * velocity omega = d/dt q (eq. 41) and acceleration alpha = d/dt omega at every sample, by
  * finite differences on the manifold: the neighbours are mapped to the tangent space of q_i,
- * x_j = q_j (-) q_i (eq. 33), and x'(t_i), x''(t_i) are taken with exact weights for the actual
- * (non-uniform) spacing (Fornberg). omega_i = x'(t_i) and alpha_i = x''(t_i) exactly, as
- * q = q_i (+) x(t) with x(t_i) = 0 (eq. 40). The sign of each q_i does not matter (q_i and -q_i
- * give the same result). Neighbouring samples must be less than pi radians apart (sampling fast
- * enough for the motion); larger steps alias. Orders of accuracy in the sample spacing h:
- *   method            omega (samples used)                       alpha
- *   QC_DIFF_FORWARD   1 (i, i+1; backward at the last sample)    1 (i..i+2)
- *   QC_DIFF_BACKWARD  1 (i-1, i; forward at the first sample)    1 (i-2..i)
- *   QC_DIFF_CENTRAL   2 (i-1..i+1; one-sided 3 at the ends)      2 (i-1..i+1; 4 at the ends)
- *   QC_DIFF_FOURTH    4 (i-2..i+2; shifted at the ends)          4 (i-2..i+2; 6 at the ends)
- * (alpha's interior orders 2 and 4 hold for uniform or smoothly varying spacing; an abrupt
- * change of spacing costs one order there.) Minimum n: omega 2, 2, 3, 5; alpha 3, 3, 4, 6. */
-#define QC_DIFF_FORWARD  0
-#define QC_DIFF_BACKWARD 1
-#define QC_DIFF_CENTRAL  2
-#define QC_DIFF_FOURTH   3
+ * x_j = q_j (-) q_i (eq. 33), and x'(t_i), x''(t_i) are taken with exact weights for the
+ * actual (non-uniform) spacing (Fornberg). omega_i = x'(t_i) and alpha_i = x''(t_i) exactly,
+ * as q = q_i (+) x(t) with x(t_i) = 0 (eq. 40). The sign of each q_i does not matter (q_i and
+ * -q_i give the same result). Neighbouring samples must be less than pi radians apart
+ * (sampling fast enough for the motion); larger steps alias. Orders of accuracy in the sample
+ * spacing h:
+ * \verbatim
+   method            omega (samples used)                       alpha
+   QC_DIFF_FORWARD   1 (i, i+1; backward at the last sample)    1 (i..i+2)
+   QC_DIFF_BACKWARD  1 (i-1, i; forward at the first sample)    1 (i-2..i)
+   QC_DIFF_CENTRAL   2 (i-1..i+1; one-sided 3 at the ends)      2 (i-1..i+1; 4 at the ends)
+   QC_DIFF_FOURTH    4 (i-2..i+2; shifted at the ends)          4 (i-2..i+2; 6 at the ends)
+   \endverbatim
+ * alpha's interior orders 2 and 4 hold for uniform or smoothly varying spacing; an abrupt
+ * change of spacing costs one order there. Minimum n: omega 2, 2, 3, 5; alpha 3, 3, 4, 6.
+ * @{
+ */
 
-/* Frames of angular velocity and acceleration: the body frame (eq. 41, the frame of q (+) v) or
- * the world frame (R(q_i) times the body vector, for alpha too). */
-#define QC_FRAME_BODY  0
+#define QC_DIFF_FORWARD 0  /**< Forward differences (order 1). */
+#define QC_DIFF_BACKWARD 1 /**< Backward differences (order 1). */
+#define QC_DIFF_CENTRAL 2  /**< Central differences (order 2). */
+#define QC_DIFF_FOURTH 3   /**< Five-point central differences (order 4). */
+
+/** The body frame: omega of eq. 41, the frame of q (+) v. */
+#define QC_FRAME_BODY 0
+/** The world frame: R(q_i) times the body vector (for alpha too). */
 #define QC_FRAME_WORLD 1
 
-/* omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, for
- * t[n] and q[4*n] (quaternion i at q + 4*i), in the frame `frame`, by `method` (table above).
- * The output may overlap the inputs.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE (t or q), QC_ERR_INVALID_ARGUMENT (unknown
- * method or frame), QC_ERR_TOO_FEW_SAMPLES (n below the method's minimum), QC_ERR_UNSORTED
- * (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_NOMEM, QC_ERR_OVERFLOW. */
+/**
+ * \brief The angular velocity at every sample of (t_i, q_i).
+ *
+ * omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, in the
+ * frame `frame`, by `method` (the table of \ref quatcalc_differentiation). The output
+ * may overlap the inputs.
+ * \param[in]  t      \qc{n*1,times} sample times
+ * \param[in]  q      \qc{n*4,unit} sample rotations, quaternion i at q + 4*i
+ * \param[in]  n      \qc{count} number of samples
+ * \param[in]  method \qc{enum:QC_DIFF_*} the difference scheme
+ * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of the result
+ * \param[out] omega  \qc{n*3} angular velocity at each sample
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of t or q is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown method or frame
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the method's minimum
+ * \retval ::QC_ERR_UNSORTED         t not strictly increasing
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_NOMEM            allocation failed
+ * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
+ */
 QC_API qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method,
                                      int32_t frame, double *omega);
 
-/* alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
- * sample i: as qc_angular_velocity, second derivative. Same arguments and errors. */
+/**
+ * \brief The angular acceleration at every sample of (t_i, q_i): as qc_angular_velocity(),
+ *        second derivative.
+ *
+ * alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
+ * sample i.
+ * \param[in]  t      \qc{n*1,times} sample times
+ * \param[in]  q      \qc{n*4,unit} sample rotations, quaternion i at q + 4*i
+ * \param[in]  n      \qc{count} number of samples
+ * \param[in]  method \qc{enum:QC_DIFF_*} the difference scheme
+ * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of the result
+ * \param[out] alpha  \qc{n*3} angular acceleration at each sample
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of t or q is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown method or frame
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the method's minimum
+ * \retval ::QC_ERR_UNSORTED         t not strictly increasing
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_NOMEM            allocation failed
+ * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
+ */
 QC_API qc_status qc_angular_acceleration(const double *t, const double *q, size_t n,
                                          int32_t method, int32_t frame, double *alpha);
 
-/* ------------------------------------------------------------------------------------------
- * Integration of body angular velocity (eq. 42-45)
- * ------------------------------------------------------------------------------------------
- * q(t + dt) = q(t) (+) Phi, Phi the rotation vector of the step (eq. 42-43, MATH.md erratum).
- * Each step composes with Exp(Phi), so |q| stays 1 to rounding by construction; nothing is
- * renormalised (drift is not hidden). w0, w1 are the body rates at the step's ends:
- *   QC_INTEGRATE_ZOH        Phi = dt w0 (zeroth-order hold, eq. 45)                  order 1
- *   QC_INTEGRATE_TRAPEZOID  Phi = dt (w0 + w1)/2                                     order 2
- *   QC_INTEGRATE_CONING     Phi = dt (w0 + w1)/2 + dt^2/12 (w0 x w1)  (Magnus with the
- *                           commutator of a linearly varying rate, MATH.md)          order 2
- *   QC_INTEGRATE_MAGNUS4    Phi = h/2 (wa + wb) + sqrt(3)/12 h^2 (wa x wb), wa, wb the rates at
- *                           the Gauss points t + (1/2 -+ sqrt(3)/6) h; from samples, the rates
- *                           there come from the cubic through the 4 samples around the
- *                           step (window shifted at the ends)                        order 4 */
-#define QC_INTEGRATE_ZOH       0
-#define QC_INTEGRATE_TRAPEZOID 1
-#define QC_INTEGRATE_CONING    2
-#define QC_INTEGRATE_MAGNUS4   3
+/** @} */
 
-/* q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
- * of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (table above).
+/**
+ * \defgroup quatcalc_integration Integration of body angular velocity
+ * \brief Attitudes from body rates, one step with its filter Jacobians, and an integrator
+ *        of a rate callback (eq. 42-45).
+ *
+ * q(t + dt) = q(t) (+) Phi, Phi the rotation vector of the step (eq. 42-43; eq. 43 lacks its
+ * left side, \ref math_errata "erratum"). Each step composes with Exp(Phi), so |q| stays 1 to
+ * rounding by construction; nothing is renormalised (drift is not hidden). w0, w1 are the
+ * body rates at the step's ends:
+ * \verbatim
+   QC_INTEGRATE_ZOH        Phi = dt w0 (zeroth-order hold, eq. 45)                  order 1
+   QC_INTEGRATE_TRAPEZOID  Phi = dt (w0 + w1)/2                                     order 2
+   QC_INTEGRATE_CONING     Phi = dt (w0 + w1)/2 + dt^2/12 (w0 x w1)                 order 2
+   QC_INTEGRATE_MAGNUS4    Phi = h/2 (wa + wb) + sqrt(3)/12 h^2 (wa x wb)           order 4
+   \endverbatim
+ * CONING is the Magnus expansion with the commutator of a linearly varying rate; MAGNUS4
+ * takes wa, wb, the rates at the Gauss points t + (1/2 -+ sqrt(3)/6) h; from samples, the
+ * rates there come from the cubic through the 4 samples around the step (window shifted at
+ * the ends). \ref math_integration "Integration" derives them.
+ * @{
+ */
+
+#define QC_INTEGRATE_ZOH 0       /**< Zeroth-order hold (order 1). */
+#define QC_INTEGRATE_TRAPEZOID 1 /**< Trapezoid rule (order 2). */
+#define QC_INTEGRATE_CONING 2    /**< Trapezoid with the coning (commutator) term (order 2). */
+#define QC_INTEGRATE_MAGNUS4 3   /**< Fourth-order Magnus with Gauss points (order 4). */
+
+/**
+ * \brief The attitudes at t[i] from body rates sampled at t[i] and a start attitude.
+ *
+ * q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
+ * of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (the table of
+ * \ref quatcalc_integration).
  * t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID, CONING to do anything;
  * MAGNUS4 needs n >= 4). The output may overlap the inputs.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown method),
- * QC_ERR_TOO_FEW_SAMPLES (n = 0, or n < 4 for MAGNUS4), QC_ERR_UNSORTED, QC_ERR_NOT_UNIT
- * (q0), QC_ERR_NOMEM, QC_ERR_OVERFLOW (a step's rotation vector is not finite). */
+ * \param[in]  t      \qc{n*1,times} sample times
+ * \param[in]  omega  \qc{n*3} body rates at the samples
+ * \param[in]  n      \qc{count} number of samples
+ * \param[in]  q0     \qc{4,unit} attitude at t[0]
+ * \param[in]  method \qc{enum:QC_INTEGRATE_*} the integration rule
+ * \param[out] q      \qc{n*4,unit} attitudes at the samples
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an input component is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown method
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n = 0, or n < 4 for MAGNUS4
+ * \retval ::QC_ERR_UNSORTED         t not strictly increasing
+ * \retval ::QC_ERR_NOT_UNIT         q0 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_NOMEM            allocation failed
+ * \retval ::QC_ERR_OVERFLOW         a step's rotation vector is not finite
+ */
 QC_API qc_status qc_integrate_samples(const double *t, const double *omega, size_t n,
                                       const double q0[4], int32_t method, double *q);
 
-/* One step q1 = q0 (+) Phi(w0, w1, dt) of QC_INTEGRATE_ZOH, _TRAPEZOID or _CONING, and the
- * Jacobians an error-state Kalman filter propagates (eq. 67 convention: q1(q0 (+) d) (-) q1 =
- * J_q0 d; plain derivatives for the rates):
- *   J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1,
- * with dPhi/dw0 = dt I (ZOH), dt/2 I (TRAPEZOID), dt/2 I - dt^2/12 [w1 x] (CONING) and
- * dPhi/dw1 = 0, dt/2 I, dt/2 I + dt^2/12 [w0 x]. J_r: MATH.md. Any of q1, J_q0, J_w0, J_w1 may
- * be NULL (not computed), not all. dt may be negative (backward step).
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
- * (unknown method, QC_INTEGRATE_MAGNUS4, or no output), QC_ERR_OVERFLOW (Phi not finite). */
+/**
+ * \brief One step q1 = q0 (+) Phi(w0, w1, dt) of ZOH, TRAPEZOID or CONING, and the Jacobians
+ *        an error-state Kalman filter propagates.
+ *
+ * In the eq. 67 convention, q1(q0 (+) d) (-) q1 = J_q0 d; plain derivatives for the rates:
+ * \verbatim
+   J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1
+   dPhi/dw0 = dt I (ZOH),  dt/2 I (TRAPEZOID),  dt/2 I - dt^2/12 [w1 x] (CONING)
+   dPhi/dw1 = 0,           dt/2 I,              dt/2 I + dt^2/12 [w0 x]
+   \endverbatim
+ * J_r is qc_right_jacobian(). Any of q1, J_q0, J_w0, J_w1 may be NULL (not computed), not
+ * all. dt may be negative (a backward step).
+ * \param[in]  q0     \qc{4,unit} attitude at the start of the step
+ * \param[in]  w0     \qc{3} body rate at the start
+ * \param[in]  w1     \qc{3} body rate at the end
+ * \param[in]  dt     the step, in units of t
+ * \param[in]  method \qc{enum:QC_INTEGRATE_ZOH|QC_INTEGRATE_TRAPEZOID|QC_INTEGRATE_CONING}
+ *                    the integration rule
+ * \param[out] q1     \qc{4,unit,opt} attitude at the end
+ * \param[out] J_q0   \qc{3x3,opt} dq1/dq0
+ * \param[out] J_w0   \qc{3x3,opt} dq1/dw0
+ * \param[out] J_w1   \qc{3x3,opt} dq1/dw1
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q0, w0 or w1 is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an input is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q0 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown method, #QC_INTEGRATE_MAGNUS4, or no output
+ * \retval ::QC_ERR_OVERFLOW         Phi is not finite
+ */
 QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const double w1[3],
                                    double dt, int32_t method, double q1[4], double J_q0[9],
                                    double J_w0[9], double J_w1[9]);
 
-/* A body angular velocity given as a function of time: writes omega(t) (rad per unit of t) to
- * omega and returns 0, or returns non-zero to stop the integration (the caller then gets
- * QC_ERR_INVALID_ARGUMENT and a message with the returned value and t). `user` is passed
- * through unchanged. Usable from ctypes (CFUNCTYPE(c_int32, c_double, c_void_p,
- * POINTER(c_double))) and Fortran (a bind(c) function with value arguments t and user). */
+/**
+ * \brief A body angular velocity given as a function of time.
+ *
+ * Writes omega(t) (rad per unit of t) to omega and returns 0, or returns non-zero to stop the
+ * integration (the caller then gets ::QC_ERR_INVALID_ARGUMENT and a message with the returned
+ * value and t). `user` is passed through unchanged. Usable from ctypes
+ * (`CFUNCTYPE(c_int32, c_double, c_void_p, POINTER(c_double))`) and Fortran (a bind(c)
+ * function with value arguments t and user).
+ */
 typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 
-/* q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
- * Gauss points (table above; fn is called twice per step, never at t0 or t1 themselves):
- *   steps > 0, tolerance = 0: `steps` equal steps (order 4);
- *   steps = 0, tolerance > 0: adaptive steps by step doubling. A step of length h is accepted
- *     when |(two half steps) (-) (one step)|/15 <= tolerance |h|/|t1 - t0|, so the attitude
- *     error at t1 is of the order of `tolerance` radians; the two half steps are kept (no
- *     extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
+/**
+ * \brief q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by
+ *        Magnus-4 with Gauss points.
+ *
+ * fn is called twice per step, never at t0 or t1 themselves:
+ *   - steps > 0, tolerance = 0: `steps` equal steps (order 4);
+ *   - steps = 0, tolerance > 0: adaptive steps by step doubling. A step of length h is
+ *     accepted when |(two half steps) (-) (one step)|/15 <= tolerance |h|/|t1 - t0|, so the
+ *     attitude error at t1 is of the order of `tolerance` radians; the two half steps are kept
+ *     (no extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
  *     factor 1/5 to 4. At most 10^7 accepted steps.
- * t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. *steps_taken (may be NULL) receives
- * the number of accepted steps, also on failure. fn must be reentrant if this is called from
- * several threads.
- * Errors: QC_ERR_NULL_POINTER (fn, q0, q1), QC_ERR_NOT_FINITE (q0, t0, t1, tolerance, or an
- * omega returned by fn), QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT (both or neither of steps and
- * tolerance given, negative tolerance, fn returned non-zero), QC_ERR_NOT_CONVERGED (more than
- * 10^7 steps, the step underflows, or the error estimate is not finite), QC_ERR_OVERFLOW (a
- * step's rotation vector is not finite: rates times step overflow). On failure q1 is
- * untouched. */
+ *
+ * t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
+ * called from several threads. On failure q1 is untouched.
+ * \param[in]  fn          \qc{callback} the body rate
+ * \param[in]  user        \qc{user} passed to fn
+ * \param[in]  q0          \qc{4,unit} attitude at t0
+ * \param[in]  t0          start time
+ * \param[in]  t1          end time
+ * \param[in]  steps       number of equal steps, or 0 for adaptive steps
+ * \param[in]  tolerance   \qc{range:0:inf} attitude error at t1 in radians (adaptive), or 0
+ * \param[out] q1          \qc{4,unit} attitude at t1
+ * \param[out] steps_taken \qc{1,opt} the number of accepted steps, also on failure
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     fn, q0 or q1 is NULL
+ * \retval ::QC_ERR_NOT_FINITE       q0, t0, t1, tolerance, or an omega returned by fn is not
+ *                                   finite
+ * \retval ::QC_ERR_NOT_UNIT         q0 is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT both or neither of steps and tolerance given, negative
+ *                                   tolerance, fn returned non-zero
+ * \retval ::QC_ERR_NOT_CONVERGED    more than 10^7 steps, the step underflows, or the error
+ *                                   estimate is not finite
+ * \retval ::QC_ERR_OVERFLOW         a step's rotation vector is not finite (rates times step
+ *                                   overflow)
+ */
 QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0[4], double t0,
                                       double t1, size_t steps, double tolerance, double q1[4],
                                       size_t *steps_taken);
 
-/* ------------------------------------------------------------------------------------------
- * Trajectories: opaque, immutable handles
- * ------------------------------------------------------------------------------------------
+/** @} */
+
+/**
+ * \defgroup quatcalc_trajectory Trajectories
+ * \brief Immutable handles interpolating keyframes (t_i, q_i): SLERP, SQUAD, a C2 cubic spline
+ *        and a cumulative B-spline, with omega, alpha and control Jacobians.
+ *
  * A trajectory is built once from keyframes (t_i, q_i), i < n (t strictly increasing, any
  * spacing unless stated, q unit, either sign); the arrays are copied, so the caller may free
  * them after creation. The handle is immutable: every function below only reads it, so
- * concurrent qc_trajectory_eval / _eval_many / ... calls on one handle from several threads are
- * safe (no locks, no hidden state). Destroying a handle while another thread uses it is not.
- * Keyframe signs are aligned on creation (q_i . q_i+1 >= 0), so q(t) is continuous in R^4.
- * omega and alpha are body-frame angular velocity and acceleration (eq. 41), per unit of t.
- * Kinds (eta = (t - t_i)/(t_i+1 - t_i) on [t_i, t_i+1]):
- *   QC_TRAJ_SLERP     q_i (+) eta (q_i+1 (-) q_i) (eq. 35, section 3.1); omega constant on each
- *                     interval, alpha = 0 inside (C0). n >= 2. Range [t_0, t_n-1].
- *   QC_TRAJ_SQUAD     Shoemake's SQUAD: slerp(slerp(q_i, q_i+1, eta), slerp(s_i, s_i+1, eta),
- *                     2 eta (1 - eta)), inner points s_i = q_i (+) -((q_i+1 (-) q_i) +
- *                     (q_i-1 (-) q_i))/4, s_0 = q_0, s_n-1 = q_n-1 (every slerp on the shortest
- *                     path); omega, alpha analytic (chain rule). C1 on uniform spacing. n >= 2.
- *   QC_TRAJ_CUBIC_C2  interpolating cubic rotation spline: on [t_i, t_i+1], q_i (+) r_i(t),
- *                     r_i cubic with r_i(t_i) = 0, r_i(t_i+1) = q_i+1 (-) q_i; the angular
- *                     velocities at the keyframes are solved for so that omega and alpha are
- *                     continuous at every keyframe (C2), alpha = 0 at both ends (natural).
- *                     omega, alpha analytic. n >= 2. Range [t_0, t_n-1].
- *   QC_TRAJ_BSPLINE   cumulative cubic B-spline (smoothing: the q_i are control rotations, not
- *                     passed through): on [t_i, t_i+1], q = q_i-1 Exp(l1 d1) Exp(l2 d2)
- *                     Exp(l3 d3), d_j = q_i-1+j (-) q_i-2+j, l1 = (5 + 3u - 3u^2 + u^3)/6,
- *                     l2 = (1 + 3u + 3u^2 - 2u^3)/6, l3 = u^3/6, u = eta. C2; omega, alpha
- *                     analytic; Jacobians w.r.t. the controls (qc_trajectory_control_jacobians).
- *                     Uniform spacing required (each t_i within 1e-9 spacings of the uniform
- *                     grid). n >= 4. Range [t_1, t_n-2]. */
+ * concurrent qc_trajectory_eval() / qc_trajectory_eval_many() / ... calls on one handle from
+ * several threads are safe (no locks, no hidden state). Destroying a handle while another
+ * thread uses it is not. Keyframe signs are aligned on creation (q_i . q_i+1 >= 0), so q(t) is
+ * continuous in R^4. omega and alpha are body-frame angular velocity and acceleration
+ * (eq. 41), per unit of t. On [t_i, t_i+1], eta = (t - t_i)/(t_i+1 - t_i).
+ * @{
+ */
+
+/** \brief An immutable trajectory: create with qc_trajectory_create(), free with
+ *         qc_trajectory_destroy(). */
 typedef struct qc_trajectory qc_trajectory;
 
-#define QC_TRAJ_SLERP    0
-#define QC_TRAJ_SQUAD    1
+/**
+ * SLERP between neighbouring keyframes: q_i (+) eta (q_i+1 (-) q_i) (eq. 35). omega is
+ * constant on each interval and alpha = 0 inside (C0). n >= 2; range [t_0, t_n-1].
+ */
+#define QC_TRAJ_SLERP 0
+/**
+ * Shoemake's SQUAD: slerp(slerp(q_i, q_i+1, eta), slerp(s_i, s_i+1, eta), 2 eta (1 - eta)),
+ * inner points s_i = q_i (+) -((q_i+1 (-) q_i) + (q_i-1 (-) q_i))/4, s_0 = q_0,
+ * s_n-1 = q_n-1 (every slerp on the shortest path); omega, alpha analytic (chain rule). C1 on
+ * uniform spacing. n >= 2; range [t_0, t_n-1].
+ */
+#define QC_TRAJ_SQUAD 1
+/**
+ * Interpolating cubic rotation spline: on [t_i, t_i+1], q_i (+) r_i(t), r_i cubic with
+ * r_i(t_i) = 0, r_i(t_i+1) = q_i+1 (-) q_i; the angular velocities at the keyframes are solved
+ * for so that omega and alpha are continuous at every keyframe (C2), alpha = 0 at both ends
+ * (natural). omega, alpha analytic. n >= 2; range [t_0, t_n-1].
+ */
 #define QC_TRAJ_CUBIC_C2 2
-#define QC_TRAJ_BSPLINE  3
+/**
+ * Cumulative cubic B-spline, smoothing: the q_i are control rotations, not passed through. On
+ * [t_i, t_i+1], q = q_i-1 Exp(l1 d1) Exp(l2 d2) Exp(l3 d3), d_j = q_i-1+j (-) q_i-2+j,
+ * l1 = (5 + 3u - 3u^2 + u^3)/6, l2 = (1 + 3u + 3u^2 - 2u^3)/6, l3 = u^3/6, u = eta. C2; omega,
+ * alpha analytic; Jacobians with respect to the controls (qc_trajectory_control_jacobians()).
+ * Uniform spacing required (each t_i within 1e-9 spacings of the uniform grid). n >= 4;
+ * range [t_1, t_n-2].
+ */
+#define QC_TRAJ_BSPLINE 3
 
-/* What evaluation outside the range [t_begin, t_end] does, fixed at creation:
- *   QC_RANGE_ERROR        QC_ERR_OUT_OF_RANGE (the default of qc_trajectory_create);
- *   QC_RANGE_CLAMP        the end's attitude, omega = alpha = 0 (at rest);
- *   QC_RANGE_EXTRAPOLATE  constant angular velocity from the end: q_e (+) (t - t_e) omega_e,
- *                         omega = omega_e, alpha = 0. */
-#define QC_RANGE_ERROR       0
-#define QC_RANGE_CLAMP       1
+/** Evaluation outside [t_begin, t_end] is ::QC_ERR_OUT_OF_RANGE (qc_trajectory_create()'s
+ *  policy). */
+#define QC_RANGE_ERROR 0
+/** Outside the range: the end's attitude, omega = alpha = 0 (at rest). */
+#define QC_RANGE_CLAMP 1
+/** Outside the range: constant angular velocity from the end, q_e (+) (t - t_e) omega_e,
+ *  omega = omega_e, alpha = 0. */
 #define QC_RANGE_EXTRAPOLATE 2
 
-/* *out = a new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
- * QC_RANGE_ERROR. Free it with qc_trajectory_destroy. On failure *out is untouched, nothing is
- * allocated.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown kind; BSPLINE times not
- * uniform), QC_ERR_TOO_FEW_SAMPLES (n below the kind's minimum, n = 0), QC_ERR_NOT_FINITE,
- * QC_ERR_UNSORTED, QC_ERR_NOT_UNIT, QC_ERR_NOMEM (allocation failed, e.g. a huge n: checked
- * before the arrays are read), QC_ERR_NOT_CONVERGED (CUBIC_C2: its fixed-point solve did not
- * converge; a safeguard, not seen in tests with up to 3 rad between keyframes),
- * QC_ERR_OVERFLOW (derivatives not representable, e.g. intervals of 1e-310). */
+/**
+ * \brief A new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
+ *        #QC_RANGE_ERROR.
+ *
+ * Free it with qc_trajectory_destroy(). On failure *out is untouched and nothing is allocated.
+ * \qcfn{huge_n}
+ * \param[in]  t    \qc{n*1,times} keyframe times
+ * \param[in]  q    \qc{n*4,unit} keyframe rotations
+ * \param[in]  n    \qc{count} number of keyframes
+ * \param[in]  kind \qc{enum:QC_TRAJ_*} the interpolation
+ * \param[out] out  \qc{handle} receives the new trajectory
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown kind; BSPLINE times not uniform
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the kind's minimum, n = 0
+ * \retval ::QC_ERR_NOT_FINITE       a component of t or q is not finite
+ * \retval ::QC_ERR_UNSORTED         t not strictly increasing
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_NOMEM            allocation failed (e.g. a huge n: checked before the
+ *                                   arrays are read)
+ * \retval ::QC_ERR_NOT_CONVERGED    CUBIC_C2: its fixed-point solve did not converge (a
+ *                                   safeguard, not seen in tests with up to 3 rad between
+ *                                   keyframes)
+ * \retval ::QC_ERR_OVERFLOW         derivatives not representable (e.g. intervals of 1e-310)
+ */
 QC_API qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind,
                                       qc_trajectory **out);
 
-/* As qc_trajectory_create with an out-of-range policy QC_RANGE_*. Also QC_ERR_INVALID_ARGUMENT
- * for an unknown policy. */
+/**
+ * \brief As qc_trajectory_create(), with an out-of-range policy.
+ * \qcfn{huge_n}
+ * \param[in]  t      \qc{n*1,times} keyframe times
+ * \param[in]  q      \qc{n*4,unit} keyframe rotations
+ * \param[in]  n      \qc{count} number of keyframes
+ * \param[in]  kind   \qc{enum:QC_TRAJ_*} the interpolation
+ * \param[in]  policy \qc{enum:QC_RANGE_*} what evaluation outside the range does
+ * \param[out] out    \qc{handle} receives the new trajectory
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown kind or policy; BSPLINE times not uniform
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the kind's minimum, n = 0
+ * \retval ::QC_ERR_NOT_FINITE       a component of t or q is not finite
+ * \retval ::QC_ERR_UNSORTED         t not strictly increasing
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_NOMEM            allocation failed
+ * \retval ::QC_ERR_NOT_CONVERGED    CUBIC_C2: its fixed-point solve did not converge
+ * \retval ::QC_ERR_OVERFLOW         derivatives not representable
+ */
 QC_API qc_status qc_trajectory_create_ex(const double *t, const double *q, size_t n,
                                          int32_t kind, int32_t policy, qc_trajectory **out);
 
-/* Frees a trajectory. NULL is a no-op. */
+/**
+ * \brief Frees a trajectory. NULL is a no-op.
+ * \param[in] traj \qc{handle} the trajectory, or NULL
+ */
 QC_API void qc_trajectory_destroy(qc_trajectory *traj);
 
-/* The attitude q(t), body angular velocity omega(t) and acceleration alpha(t); any of q, omega,
- * alpha may be NULL (not computed), not all three. On a keyframe t_i the interval starting at
- * t_i is used (the last one at t_end).
- * Errors: QC_ERR_NULL_POINTER (traj), QC_ERR_NOT_FINITE (t), QC_ERR_INVALID_ARGUMENT (no
- * output), QC_ERR_OUT_OF_RANGE (t outside the range under QC_RANGE_ERROR), QC_ERR_OVERFLOW
- * (e.g. extrapolating so far that (t - t_e) omega_e overflows). */
+/**
+ * \brief The attitude q(t), body angular velocity omega(t) and acceleration alpha(t).
+ *
+ * Any of q, omega, alpha may be NULL (not computed), not all three. On a keyframe t_i the
+ * interval starting at t_i is used (the last one at t_end).
+ * \param[in]  traj  \qc{handle} the trajectory
+ * \param[in]  t     \qc{traj_time} the time
+ * \param[out] q     \qc{4,unit,opt} q(t)
+ * \param[out] omega \qc{3,opt} omega(t)
+ * \param[out] alpha \qc{3,opt} alpha(t)
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     traj is NULL
+ * \retval ::QC_ERR_NOT_FINITE       t is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT q, omega and alpha are all NULL
+ * \retval ::QC_ERR_OUT_OF_RANGE     t outside the range under #QC_RANGE_ERROR
+ * \retval ::QC_ERR_OVERFLOW         e.g. extrapolating so far that (t - t_e) omega_e overflows
+ */
 QC_API qc_status qc_trajectory_eval(const qc_trajectory *traj, double t, double q[4],
                                     double omega[3], double alpha[3]);
 
-/* qc_trajectory_eval at t[j], j < m, into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may
- * be NULL, not all). All times are checked first: on failure nothing is written. m = 0 is a
- * no-op. Errors: as qc_trajectory_eval, and QC_ERR_NULL_POINTER for t, QC_ERR_NOMEM. */
+/**
+ * \brief qc_trajectory_eval() at t[j], j < m.
+ *
+ * Into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may be NULL, not all). All times are
+ * checked first: on failure nothing is written. m = 0 is a no-op.
+ * \param[in]  traj  \qc{handle} the trajectory
+ * \param[in]  t     \qc{m*1,traj_time} the times
+ * \param[in]  m     \qc{count} number of times
+ * \param[out] q     \qc{m*4,unit,opt} q(t_j)
+ * \param[out] omega \qc{m*3,opt} omega(t_j)
+ * \param[out] alpha \qc{m*3,opt} alpha(t_j)
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     traj or t is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a t_j is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT q, omega and alpha are all NULL
+ * \retval ::QC_ERR_OUT_OF_RANGE     a t_j outside the range under #QC_RANGE_ERROR
+ * \retval ::QC_ERR_NOMEM            allocation failed
+ * \retval ::QC_ERR_OVERFLOW         a result overflows
+ */
 QC_API qc_status qc_trajectory_eval_many(const qc_trajectory *traj, const double *t, size_t m,
                                          double *q, double *omega, double *alpha);
 
-/* *t_begin, *t_end = the range of the trajectory: [t_0, t_n-1], or [t_1, t_n-2] for
- * QC_TRAJ_BSPLINE. Errors: QC_ERR_NULL_POINTER. */
+/**
+ * \brief The range [t_begin, t_end] of the trajectory: [t_0, t_n-1], or [t_1, t_n-2] for
+ *        #QC_TRAJ_BSPLINE.
+ * \param[in]  traj    \qc{handle} the trajectory
+ * \param[out] t_begin \qc{1} start of the range
+ * \param[out] t_end   \qc{1} end of the range
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ */
 QC_API qc_status qc_trajectory_range(const qc_trajectory *traj, double *t_begin, double *t_end);
 
-/* *n = the number of keyframes (control rotations for QC_TRAJ_BSPLINE) it was created with.
- * Errors: QC_ERR_NULL_POINTER. */
+/**
+ * \brief The number of keyframes (control rotations for #QC_TRAJ_BSPLINE) the trajectory was
+ *        created with.
+ * \param[in]  traj \qc{handle} the trajectory
+ * \param[out] n    \qc{1} number of keyframes
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ */
 QC_API qc_status qc_trajectory_sample_count(const qc_trajectory *traj, size_t *n);
 
-/* *kind = its QC_TRAJ_* kind, *policy = its QC_RANGE_* policy (either pointer may be NULL, not
- * both). Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (both NULL). */
+/**
+ * \brief The kind and the out-of-range policy of a trajectory.
+ *
+ * Either pointer may be NULL, not both.
+ * \param[in]  traj   \qc{handle} the trajectory
+ * \param[out] kind   \qc{1,opt} its `QC_TRAJ_*` kind
+ * \param[out] policy \qc{1,opt} its `QC_RANGE_*` policy
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     traj is NULL
+ * \retval ::QC_ERR_INVALID_ARGUMENT kind and policy are both NULL
+ */
 QC_API qc_status qc_trajectory_info(const qc_trajectory *traj, int32_t *kind, int32_t *policy);
 
-/* For QC_TRAJ_BSPLINE: q(t) depends on the 4 control rotations first .. first + 3 (*first =
- * i - 1 on [t_i, t_i+1]); J[9*k ..] (row-major) is the Jacobian of q(t) w.r.t. control
- * first + k in the eq. 67 convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With
- * p_j = q_first+j, A_j = Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
- *   J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
- *         - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
- * (MATH.md's rules for (+), (-) and the chain rule, eq. 83-85). Outside the range: the end's
- * Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (not a B-spline),
- * QC_ERR_OUT_OF_RANGE, QC_ERR_OVERFLOW. */
+/**
+ * \brief For #QC_TRAJ_BSPLINE: the Jacobians of q(t) with respect to the 4 control rotations
+ *        it depends on.
+ *
+ * q(t) depends on the controls first .. first + 3 (*first = i - 1 on [t_i, t_i+1]);
+ * J[9*k ..] (row-major) is the Jacobian of q(t) with respect to control first + k in the
+ * eq. 67 convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With p_j = q_first+j,
+ * A_j = Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
+ * \verbatim
+   J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
+         - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
+   \endverbatim
+ * by the rules for (+) and (-) and the chain rule (eq. 83-85, \ref math "The mathematics").
+ * Outside the range: the end's Jacobians under #QC_RANGE_CLAMP, ::QC_ERR_OUT_OF_RANGE
+ * otherwise.
+ * \param[in]  traj  \qc{handle} a #QC_TRAJ_BSPLINE trajectory
+ * \param[in]  t     \qc{traj_time} the time
+ * \param[out] first \qc{1} index of the first control q(t) depends on
+ * \param[out] J     \qc{4x3x3} J_0 .. J_3, each 3x3 row-major
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       t is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT not a B-spline
+ * \retval ::QC_ERR_OUT_OF_RANGE     t outside the range, except under #QC_RANGE_CLAMP
+ * \retval ::QC_ERR_OVERFLOW         a result overflows
+ */
 QC_API qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, double t,
                                                  size_t *first, double J[36]);
 
-/* @@SECTION:BATCH@@ (issue: batch API) */
+/** @} */
+/** @} */
 
-/* ------------------------------------------------------------------------------------------
- * Batch forms: one call for n elements (docs/batch.md)
- * ------------------------------------------------------------------------------------------
- * qc_<op>_n applies qc_<op> to n elements stored contiguously, element after element: n x 4
- * doubles for quaternions, n x 3 for vectors, n x 9 for matrices (a C-ordered numpy (n, 4)
- * array or a Fortran (4, n) array passes as is). Element i of every array is used only for
- * element i of the outputs. The _1n / _n1 forms broadcast one operand (a single element,
- * double[4]) against n elements of the other.
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_batch Batch API
+ * \brief One call for n elements: the element-wise forms `qc_<op>_n` and the choice of their
+ *        SIMD kernels.
  *
- * Per element, the result, the checks and their order are exactly those of the single-element
- * function named in each description (same accuracy limits, same statuses). Precision: every
- * result is bitwise equal to the single-element function's, on every dispatch path (stronger
- * than the 1 u per component the batch API promises at least):
- *   - the portable path, and every function without a SIMD kernel on any path, runs the
- *     single-element function's own code per element (bitwise by construction);
- *   - the AVX2 / AVX-512 kernels (compose, between, rotate, rotate_inverse and their broadcast
- *     forms, to_matrix, inverse, normalize, expmap, logmap, boxplus, boxminus, slerp) run the
- *     core's own arithmetic, written once over scalar or vector lanes: the same compensated
- *     (double-double) sums in the same order, the library's own sin/cos and atan polynomials
- *     (no libm), with the exact products a b = p + e taken by one FMA instead of Dekker's
- *     split (the same exact e).
- *     Blocks with an operand where the two could differ (a non-zero component outside
- *     [2^-400, 2^400], a vector or norm outside the core's unscaled range, an expmap angle
- *     beyond 2^24 where the core uses libm) or with a bad element go to the scalar core.
- *     tests/batch checks the equality on every path this CPU has.
- * The single-element qc_compose, qc_rotate and qc_rotate_inverse likewise take a 4-lane vector
- * form on the AVX2 / AVX-512 paths, bitwise equal to the portable path's result.
- *
- * Common arguments and error model of every qc_*_n function:
- *   n          number of elements. n = 0 does nothing and returns QC_OK (arrays may then be
- *              NULL).
- *   first_bad  optional (may be NULL): receives the index of the first element that failed,
- *              or n when none failed.
- *   n_bad      optional (may be NULL): receives the number of elements that failed (0 on
- *              QC_OK).
- * A NULL data array with n > 0 returns QC_ERR_NULL_POINTER before any element is computed
- * (*first_bad = 0, *n_bad = n, no output written). Otherwise every element is computed on its
- * own: valid elements get their results; an element that fails (for the reasons its
- * single-element function lists) keeps its outputs untouched; the return value is the status of
- * the first failing element (QC_OK if none), and qc_last_error_message() names the function,
- * that element's index, the failure count and the argument at fault.
- * Inputs are never modified, except through an output that is the same array (in-place use: an
- * output may be exactly the same memory as an input of the same shape, e.g.
- * qc_compose_n(n, q, p, q, NULL, NULL); partially overlapping arrays are not allowed).
- * Thread-safe and reentrant, like every function of this header.
+ * \ref batch "Batch API and performance" has the measured throughput.
+ * @{
  */
 
-/* out_i = q_i p_i (qc_compose, eq. 3), q, p, out: n x 4. */
+/**
+ * \defgroup quatcalc_batch_forms Batch forms
+ * \brief `qc_<op>_n` applies `qc_<op>` to n elements stored contiguously.
+ *
+ * Element after element: n x 4 doubles for quaternions, n x 3 for vectors, n x 9 for
+ * matrices (a C-ordered numpy (n, 4) array or a Fortran (4, n) array passes as is). Element i
+ * of every array is used only for element i of the outputs. The `_1n` / `_n1` forms broadcast
+ * one operand (a single element, double[4]) against n elements of the other.
+ *
+ * Per element, the result, the checks and their order are exactly those of the
+ * single-element function named in each description (same accuracy limits, same statuses).
+ * Precision: every result is bitwise equal to the single-element function's, on every
+ * dispatch path (stronger than the 1 u per component the batch API promises at least):
+ *   - the portable path, and every function without a SIMD kernel on any path, runs the
+ *     single-element function's own code per element (bitwise by construction);
+ *   - the AVX2 / AVX-512 kernels (compose, between, rotate, rotate_inverse and their
+ *     broadcast forms, to_matrix, inverse, normalize, expmap, logmap, boxplus, boxminus,
+ *     slerp) run the core's own arithmetic, written once over scalar or vector lanes: the same
+ *     compensated (double-double) sums in the same order, the library's own sin/cos and atan
+ *     polynomials (no libm), with the exact products a b = p + e taken by one FMA instead of
+ *     Dekker's split (the same exact e). Blocks with an operand where the two could differ (a
+ *     non-zero component outside [2^-400, 2^400], a vector or norm outside the core's
+ *     unscaled range, an expmap angle beyond 2^24 where the core uses libm) or with a bad
+ *     element go to the scalar core. The batch tests check the equality on every path the
+ *     CPU has.
+ *
+ * The single-element qc_compose(), qc_rotate() and qc_rotate_inverse() likewise take a 4-lane
+ * vector form on the AVX2 / AVX-512 paths, bitwise equal to the portable path's result.
+ *
+ * Common arguments of every `qc_*_n` function:
+ *   - `n`: the number of elements. n = 0 does nothing and returns ::QC_OK (the arrays may
+ *     then be NULL).
+ *   - `first_bad`: optional (may be NULL): receives the index of the first element that
+ *     failed, or n when none failed.
+ *   - `n_bad`: optional (may be NULL): receives the number of elements that failed (0 on
+ *     ::QC_OK).
+ *
+ * Error model of every `qc_*_n` function: a NULL data array with n > 0 returns
+ * ::QC_ERR_NULL_POINTER before any element is computed (*first_bad = 0, *n_bad = n, no output
+ * written). Otherwise every element is computed on its own: valid elements get their
+ * results; an element that fails (for the reasons its single-element function lists) keeps
+ * its outputs untouched; the return value is the status of the first failing element
+ * (::QC_OK if none), and qc_last_error_message() names the function, that element's index,
+ * the failure count and the argument at fault. Inputs are never modified, except through an
+ * output that is the same array (in-place use: an output may be exactly the same memory as an
+ * input of the same shape, e.g. `qc_compose_n(n, q, p, q, NULL, NULL)`; partially overlapping
+ * arrays are not allowed). Thread-safe and reentrant, like every function of this header.
+ * @{
+ */
+
+/**
+ * \brief out_i = q_i p_i (qc_compose(), eq. 3).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} left factors
+ * \param[in]  p         \qc{n*4} right factors
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_compose())
+ */
 QC_API qc_status qc_compose_n(size_t n, const double *q, const double *p, double *out,
                               size_t *first_bad, size_t *n_bad);
 
-/* out_i = q p_i (qc_compose, eq. 3) for one q (double[4]): one rotation applied after many
- * (with unit quaternions, R(out_i) = R(q) R(p_i)). p, out: n x 4. */
+/**
+ * \brief out_i = q p_i (qc_compose(), eq. 3) for one q: one rotation applied after many.
+ *
+ * With unit quaternions, R(out_i) = R(q) R(p_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4} the left factor of every product
+ * \param[in]  p         \qc{n*4} right factors
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_compose())
+ */
 QC_API qc_status qc_compose_1n(size_t n, const double q[4], const double *p, double *out,
                                size_t *first_bad, size_t *n_bad);
 
-/* out_i = q_i p (qc_compose, eq. 3) for one p (double[4]): many rotations composed with one
- * applied first. q, out: n x 4. */
+/**
+ * \brief out_i = q_i p (qc_compose(), eq. 3) for one p: many rotations composed with one
+ *        applied first.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} left factors
+ * \param[in]  p         \qc{4} the right factor of every product
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_compose())
+ */
 QC_API qc_status qc_compose_n1(size_t n, const double *q, const double p[4], double *out,
                                size_t *first_bad, size_t *n_bad);
 
-/* out_i = q_i^-1 (qc_inverse, eq. 4), q, out: n x 4. */
+/**
+ * \brief out_i = q_i^-1 (qc_inverse(), eq. 4).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} quaternions
+ * \param[out] out       \qc{n*4} inverses
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_inverse())
+ */
 QC_API qc_status qc_inverse_n(size_t n, const double *q, double *out, size_t *first_bad,
                               size_t *n_bad);
 
-/* out_i = q_i / |q_i| (qc_normalize), q, out: n x 4. */
+/**
+ * \brief out_i = q_i / |q_i| (qc_normalize()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} quaternions
+ * \param[out] out       \qc{n*4,unit} unit quaternions
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_normalize())
+ */
 QC_API qc_status qc_normalize_n(size_t n, const double *q, double *out, size_t *first_bad,
                                 size_t *n_bad);
 
-/* out_i = R(q_i) v_i (qc_rotate, eq. 17). q: n x 4 (unit), v, out: n x 3. */
+/**
+ * \brief out_i = R(q_i) v_i (qc_rotate(), eq. 17).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate())
+ */
 QC_API qc_status qc_rotate_n(size_t n, const double *q, const double *v, double *out,
                              size_t *first_bad, size_t *n_bad);
 
-/* out_i = R(q) v_i (qc_rotate, eq. 17): one rotation q (double[4], unit) applied to n vectors.
- * v, out: n x 3. */
+/**
+ * \brief out_i = R(q) v_i (qc_rotate(), eq. 17): one rotation applied to n vectors.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4,unit} the rotation
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate())
+ */
 QC_API qc_status qc_rotate_1n(size_t n, const double q[4], const double *v, double *out,
                               size_t *first_bad, size_t *n_bad);
 
-/* out_i = R(q_i)^T v_i (qc_rotate_inverse). q: n x 4 (unit), v, out: n x 3. */
+/**
+ * \brief out_i = R(q_i)^T v_i (qc_rotate_inverse()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate_inverse())
+ */
 QC_API qc_status qc_rotate_inverse_n(size_t n, const double *q, const double *v, double *out,
                                      size_t *first_bad, size_t *n_bad);
 
-/* out_i = R(q)^T v_i (qc_rotate_inverse) for one q (double[4], unit). v, out: n x 3. */
+/**
+ * \brief out_i = R(q)^T v_i (qc_rotate_inverse()) for one q.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4,unit} the rotation
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate_inverse())
+ */
 QC_API qc_status qc_rotate_inverse_1n(size_t n, const double q[4], const double *v,
                                       double *out, size_t *first_bad, size_t *n_bad);
 
-/* q_i = Exp(v_i) (qc_expmap, eq. 13, 15). v: n x 3 (radians), q: n x 4. */
+/**
+ * \brief q_i = Exp(v_i) (qc_expmap(), eq. 13, 15).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  v         \qc{n*3} rotation vectors, radians
+ * \param[out] q         \qc{n*4,unit} rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_expmap())
+ */
 QC_API qc_status qc_expmap_n(size_t n, const double *v, double *q, size_t *first_bad,
                              size_t *n_bad);
 
-/* v_i = Log(q_i) (qc_logmap), shortest branch. q: n x 4 (unit), v: n x 3 (radians). */
+/**
+ * \brief v_i = Log(q_i) (qc_logmap()), shortest branch.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] v         \qc{n*3} rotation vectors, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_logmap())
+ */
 QC_API qc_status qc_logmap_n(size_t n, const double *q, double *v, size_t *first_bad,
                              size_t *n_bad);
 
-/* R_i = R(q_i) (qc_to_matrix, eq. 16), row-major. q: n x 4 (unit), R: n x 9. */
+/**
+ * \brief R_i = R(q_i) (qc_to_matrix(), eq. 16), row-major.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] R         \qc{n*3x3,rot} their matrices
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_to_matrix())
+ */
 QC_API qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad,
                                 size_t *n_bad);
 
-/* q_i with R(q_i) = R_i (qc_from_matrix: Shepperd's method, canonical q0 >= 0, same
- * orthonormality test). R: n x 9 (row-major), q: n x 4. */
+/**
+ * \brief q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the
+ *        same orthonormality test).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  R         \qc{n*3x3,rot} rotation matrices
+ * \param[out] q         \qc{n*4,unit} their quaternions
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_from_matrix())
+ */
 QC_API qc_status qc_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad,
                                   size_t *n_bad);
 
-/* out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus, eq. 32). q: n x 4 (unit), v: n x 3
- * (radians), out: n x 4. Per element: qc_boxplus's checks and errors. */
+/**
+ * \brief out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus(), eq. 32).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} perturbations, radians
+ * \param[out] out       \qc{n*4,unit} perturbed rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_boxplus())
+ */
 QC_API qc_status qc_boxplus_n(size_t n, const double *q, const double *v, double *out,
                               size_t *first_bad, size_t *n_bad);
 
-/* out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus, eq. 33), shortest branch.
- * q, p: n x 4 (unit), out: n x 3 (radians). Per element: qc_boxminus's checks and errors. */
+/**
+ * \brief out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus(), eq. 33), shortest branch.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} end rotations
+ * \param[in]  p         \qc{n*4,unit} start rotations
+ * \param[out] out       \qc{n*3} differences, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_boxminus())
+ */
 QC_API qc_status qc_boxminus_n(size_t n, const double *q, const double *p, double *out,
                                size_t *first_bad, size_t *n_bad);
 
-/* out_i = q1_i^-1 q2_i (qc_between, eq. 57). q1, q2: n x 4 (unit), out: n x 4.
- * Per element: qc_between's checks and errors. */
+/**
+ * \brief out_i = q1_i^-1 q2_i (qc_between(), eq. 57).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} start rotations
+ * \param[in]  q2        \qc{n*4,unit} end rotations
+ * \param[out] out       \qc{n*4,unit} q1_i^-1 q2_i
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_between())
+ */
 QC_API qc_status qc_between_n(size_t n, const double *q1, const double *q2, double *out,
                               size_t *first_bad, size_t *n_bad);
 
-/* out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp, eq. 35,
- * shortest path; any finite eta_i). q1, q2, out: n x 4 (q1, q2 unit), eta: n doubles (NULL
- * with n > 0: QC_ERR_NULL_POINTER). Per element: qc_slerp's checks and errors. */
+/**
+ * \brief out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp(),
+ *        eq. 35), shortest path, any finite eta_i.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} rotations at eta = 0
+ * \param[in]  q2        \qc{n*4,unit} rotations at eta = 1
+ * \param[in]  eta       \qc{n*1} interpolation parameters
+ * \param[out] out       \qc{n*4,unit} interpolated rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_slerp())
+ */
 QC_API qc_status qc_slerp_n(size_t n, const double *q1, const double *q2, const double *eta,
                             double *out, size_t *first_bad, size_t *n_bad);
 
-/* As qc_slerp_n with the same eta for every element. A non-finite eta fails every element
- * (QC_ERR_NOT_FINITE, *n_bad = n). */
+/**
+ * \brief As qc_slerp_n() with the same eta for every element.
+ *
+ * A non-finite eta fails every element (::QC_ERR_NOT_FINITE, *n_bad = n).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} rotations at eta = 0
+ * \param[in]  q2        \qc{n*4,unit} rotations at eta = 1
+ * \param[in]  eta       the interpolation parameter of every element
+ * \param[out] out       \qc{n*4,unit} interpolated rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_slerp())
+ */
 QC_API qc_status qc_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta,
                                    double *out, size_t *first_bad, size_t *n_bad);
 
-/* Jacobians of q1_i q2_i, element by element qc_jacobian_compose(q1_i, q2_i, J1_i, J2_i)
- * (eq. 74-75, convention eq. 67): J1_i = R(q2_i)^T, J2_i = I, row-major 3 x 3.
- * q1, q2: n x 4 (unit); J1, J2: n x 9, either may be NULL (not computed) but not both
- * (QC_ERR_INVALID_ARGUMENT before any element, *first_bad = 0, *n_bad = n).
- * Per element: qc_jacobian_compose's checks and errors. */
+/**
+ * \brief Jacobians of q1_i q2_i, element by element qc_jacobian_compose() (eq. 74-75):
+ *        J1_i = R(q2_i)^T, J2_i = I.
+ *
+ * Either Jacobian may be NULL (not computed) but not both (::QC_ERR_INVALID_ARGUMENT before
+ * any element, *first_bad = 0, *n_bad = n).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} left factors
+ * \param[in]  q2        \qc{n*4,unit} right factors
+ * \param[out] J1        \qc{n*3x3,opt} d(q1 q2)/dq1
+ * \param[out] J2        \qc{n*3x3,opt} d(q1 q2)/dq2
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK                   every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER     an input array is NULL with n > 0
+ * \retval ::QC_ERR_INVALID_ARGUMENT J1 and J2 are both NULL
+ * \retval other                     the status of the first failing element
+ *                                   (qc_jacobian_compose())
+ */
 QC_API qc_status qc_jacobian_compose_n(size_t n, const double *q1, const double *q2,
                                        double *J1, double *J2, size_t *first_bad,
                                        size_t *n_bad);
 
-/* Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(q_i, v_i, Jq_i, Jv_i):
- * Jq_i = -R(q_i) [v_i x], Jv_i = R(q_i), row-major 3 x 3. q: n x 4 (unit), v: n x 3;
- * Jq, Jv: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
- * Per element: qc_jacobian_rotate's checks and errors. */
+/**
+ * \brief Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate():
+ *        Jq_i = -R(q_i) [v_i x], Jv_i = R(q_i).
+ *
+ * Either Jacobian may be NULL but not both (::QC_ERR_INVALID_ARGUMENT, as
+ * qc_jacobian_compose_n()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] Jq        \qc{n*3x3,opt} d(R(q) v)/dq
+ * \param[out] Jv        \qc{n*3x3,opt} d(R(q) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK                   every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER     an input array is NULL with n > 0
+ * \retval ::QC_ERR_INVALID_ARGUMENT Jq and Jv are both NULL
+ * \retval other                     the status of the first failing element
+ *                                   (qc_jacobian_rotate())
+ */
 QC_API qc_status qc_jacobian_rotate_n(size_t n, const double *q, const double *v, double *Jq,
                                       double *Jv, size_t *first_bad, size_t *n_bad);
 
-/* Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(q_i, v_i, Jq_i, Jv_i):
- * Jq_i = R(Exp(v_i))^T, Jv_i = J_r(v_i), row-major 3 x 3. q: n x 4 (unit), v: n x 3;
- * Jq, Jv: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
- * Per element: qc_jacobian_boxplus's checks and errors. */
+/**
+ * \brief Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus():
+ *        Jq_i = R(Exp(v_i))^T, Jv_i = J_r(v_i).
+ *
+ * Either Jacobian may be NULL but not both (::QC_ERR_INVALID_ARGUMENT, as
+ * qc_jacobian_compose_n()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} perturbations, radians
+ * \param[out] Jq        \qc{n*3x3,opt} d(q (+) v)/dq
+ * \param[out] Jv        \qc{n*3x3,opt} d(q (+) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK                   every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER     an input array is NULL with n > 0
+ * \retval ::QC_ERR_INVALID_ARGUMENT Jq and Jv are both NULL
+ * \retval other                     the status of the first failing element
+ *                                   (qc_jacobian_boxplus())
+ */
 QC_API qc_status qc_jacobian_boxplus_n(size_t n, const double *q, const double *v, double *Jq,
                                        double *Jv, size_t *first_bad, size_t *n_bad);
 
-/* Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(q_i, p_i, Jq_i,
- * Jp_i): Jq_i = J_r^-1(d_i), Jp_i = -J_l^-1(d_i), row-major 3 x 3. q, p: n x 4 (unit);
- * Jq, Jp: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
- * Per element: qc_jacobian_boxminus's checks and errors. */
+/**
+ * \brief Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus():
+ *        Jq_i = J_r^-1(d_i), Jp_i = -J_l^-1(d_i).
+ *
+ * Either Jacobian may be NULL but not both (::QC_ERR_INVALID_ARGUMENT, as
+ * qc_jacobian_compose_n()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} end rotations
+ * \param[in]  p         \qc{n*4,unit} start rotations
+ * \param[out] Jq        \qc{n*3x3,opt} d(q (-) p)/dq
+ * \param[out] Jp        \qc{n*3x3,opt} d(q (-) p)/dp
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK                   every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER     an input array is NULL with n > 0
+ * \retval ::QC_ERR_INVALID_ARGUMENT Jq and Jp are both NULL
+ * \retval other                     the status of the first failing element
+ *                                   (qc_jacobian_boxminus())
+ */
 QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double *q, const double *p, double *Jq,
                                         double *Jp, size_t *first_bad, size_t *n_bad);
 
-/* ------------------------------------------------------------------------------------------
- * Dispatch of the batch kernels
- * ------------------------------------------------------------------------------------------
+/** @} */
+
+/**
+ * \defgroup quatcalc_dispatch Dispatch of the batch kernels
+ * \brief Which of the three code paths the batch functions run.
+ *
  * The batch functions run one of three code paths: "portable" (baseline x86-64 or any other
  * architecture), "avx2" (AVX2 + FMA CPUs) and "avx512" (AVX-512 F/DQ/VL CPUs). By default the
  * best path the CPU supports is chosen once, at the first batch call (thread-safe). The
- * environment variable QUATCALC_DISPATCH = portable | avx2 | avx512 | auto, read at that first
- * call, forces a path; a value that is unknown or names a path the CPU lacks is ignored (the
- * automatic choice is used; qc_batch_dispatch_name() tells what runs). */
+ * environment variable `QUATCALC_DISPATCH` = portable | avx2 | avx512 | auto, read at that
+ * first call, forces a path; a value that is unknown or names a path the CPU lacks is ignored
+ * (the automatic choice is used; qc_batch_dispatch_name() tells what runs).
+ * @{
+ */
 
-/* Forces the path `name` ("portable", "avx2", "avx512") for all threads from now on, or
- * "auto" to return to the automatic choice (CPU detection; the environment variable is not
- * re-read). Calls running concurrently finish on the path they started with.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown name, or a path that this CPU
- * or this build does not support: the active path is then unchanged). */
+/**
+ * \brief Forces a code path for all threads from now on, or returns to the automatic choice.
+ *
+ * "auto" returns to CPU detection (the environment variable is not re-read). Calls running
+ * concurrently finish on the path they started with.
+ * \qcfn{state}
+ * \param[in] name \qc{string} "portable", "avx2", "avx512" or "auto"
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     name is NULL
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown name, or a path that this CPU or this build does
+ *                                   not support: the active path is then unchanged
+ */
 QC_API qc_status qc_batch_set_dispatch(const char *name);
 
-/* The name of the active path: "portable", "avx2" or "avx512" (static storage). Never fails. */
+/**
+ * \brief The name of the active path: "portable", "avx2" or "avx512".
+ * \qcfn{state}
+ * \return a string in static storage; never NULL. Never fails.
+ */
 QC_API const char *qc_batch_dispatch_name(void);
 
-/* *out = 1 if the path `name` ("portable", "avx2", "avx512") can run on this CPU and build,
- * else 0.
- * Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown name). */
+/**
+ * \brief Whether a code path can run on this CPU and build.
+ * \param[in]  name \qc{string} "portable", "avx2" or "avx512"
+ * \param[out] out  \qc{1} 1 if it can, else 0
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown name
+ */
 QC_API qc_status qc_batch_dispatch_supported(const char *name, int32_t *out);
+
+/** @} */
+/** @} */
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -10,9 +10,9 @@ profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
 case "$profile" in
   build) ;;
-  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen) ;;
+  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen man-db) ;;
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
-             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen) ;;
+             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac

@@ -28,9 +28,8 @@ file(GLOB QC_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/qctools/
 function(qc_api_table var)
   set(tbl ${CMAKE_CURRENT_BINARY_DIR}/qa_table.c)
   add_custom_command(OUTPUT ${tbl}
-    COMMAND ${QC_TOOL} qctools.api_table
-            ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt ${tbl}
-    DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_SOURCE_DIR}/tests/common/api_roles.txt
+    COMMAND ${QC_TOOL} qctools.api_table ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${tbl}
+    DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h
             ${QC_TOOL_SOURCES}
     COMMENT "Generating the API table from quatcalc.h" VERBATIM)
   set(${var} ${tbl} PARENT_SCOPE)

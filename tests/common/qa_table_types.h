@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /* Types of the generated API table (qctools.api_table): one entry per function of
- * include/quatcalc.h with the role of each parameter. Used by the bad-input sweep, the fuzz
- * harnesses and the concurrency test, so that they cover new functions automatically. */
+ * include/quatcalc.h with the role of each parameter, read from the header's tags
+ * (docs/header_tags.md). Used by the bad-input sweep, the fuzz harnesses, fault injection and
+ * the concurrency test, so that they cover new functions automatically. */
 #ifndef QC_QA_TABLE_TYPES_H
 #define QC_QA_TABLE_TYPES_H
 
@@ -24,11 +25,16 @@ typedef enum {
 } qa_role;
 
 #define QA_MAXP 16
-#define QA_MAXINTS 8
+#define QA_MAXINTS 24
+/* Valid times of a \qc{traj_time} parameter: inside the range [0.1, 0.6] of the trajectory
+ * qa_setup (qa_args.h) builds for every handle parameter (8 keyframes 0.1 apart, a B-spline). */
+#define QA_TRAJ_TIME_LO 0.2
+#define QA_TRAJ_TIME_HI 0.5
 
 typedef struct {
     const char *name;
     int role, k, per_n, optional, unit, rot, nints; /* QA_SIZE_OUT: k = 1 first_bad, 2 n_bad */
+    /* unit, rot: a rotation (for inputs: required, for outputs: returned) */
     int32_t ints[QA_MAXINTS];
     int has_range;
     double range[2];
@@ -56,6 +62,6 @@ extern const qa_traj_api qa_traj;
 extern const qa_func qa_funcs[];
 extern const size_t qa_nfuncs;
 extern const char *const qa_unclassified[]; /* "name: reason", NULL-terminated */
-extern const char *const qa_skipped[];      /* skipped in api_roles.txt, with the reason */
+extern const char *const qa_skipped[];      /* not called by the table, with the reason */
 
 #endif

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Python binding tests (pytest on Debian's /usr/bin/python3 with numpy; SciPy comparisons run
-# when SciPy is present), the generated-bindings check and the Doxygen build (warnings fail).
+# when SciPy is present) and the generated-bindings check.
 if(NOT QC_BUILD_PYTHON_TESTS)
   return()
 endif()
@@ -32,13 +32,6 @@ foreach(t IN LISTS QC_PY_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${QC_PY_ENV}" LABELS python TIMEOUT 120)
 endforeach()
-
-find_package(Doxygen QUIET)
-if(DOXYGEN_FOUND AND EXISTS ${PROJECT_BINARY_DIR}/docs/Doxyfile)
-  add_test(NAME docs_doxygen COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/docs/Doxyfile
-    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
-  set_tests_properties(docs_doxygen PROPERTIES LABELS docs)
-endif()
 
 # The Python versions of the examples run (smoke tests: they print, the test checks exit 0)
 file(GLOB QC_PY_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)

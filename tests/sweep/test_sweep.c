@@ -137,7 +137,7 @@ static void sweep(const qa_func *f, tk_rng *r) {
     s = qa_invoke(c);
     ++g_cases;
     if (s != QC_OK) {
-        failf(f, "valid inputs refused (classify it in tests/common/api_roles.txt?)", s, QC_OK);
+        failf(f, "valid inputs refused (are its header tags right? docs/header_tags.md)", s, QC_OK);
         qa_release(c);
         free_fixture(x);
         return;
@@ -313,8 +313,8 @@ START_TEST(test_classification) {
     int i, n = 0;
     for (i = 0; qa_unclassified[i]; ++i, ++n) printf("  unclassified: %s\n", qa_unclassified[i]);
     fflush(stdout);
-    ck_assert_msg(n == 0, "%d functions of quatcalc.h have parameters whose roles cannot be inferred: "
-                  "add them to tests/common/api_roles.txt", n);
+    ck_assert_msg(n == 0, "%d functions of quatcalc.h have parameters without a role: tag them "
+                  "(docs/header_tags.md)", n);
 }
 END_TEST
 

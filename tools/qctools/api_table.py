@@ -1,31 +1,32 @@
 # SPDX-License-Identifier: MIT
 """Generates a C table describing every function of include/quatcalc.h, for the generic
-reliability tests (bad-input sweep, fuzz harnesses, concurrency test). Run at build time, so a
-function added to the header is covered without anyone remembering to list it.
+reliability tests (bad-input sweep, fuzz harnesses, fault injection, concurrency test). Run at
+build time, so a function added to the header is covered without anyone remembering to list it.
 
-    python3 -m qctools.api_table HEADER ROLES OUT.c
+    python3 -m qctools.api_table HEADER OUT.c
 
-Each parameter gets a role inferred from its declaration:
-    const double x[K]  input of K doubles          double x[K]  output of K doubles
-    double x           scalar input                double *x    output of 1 double
-    int32_t *x         output of 1 int32           size_t n     element count (batch)
-    size_t *first_bad / size_t *n_bad              optional batch reports
-    const double *x / double *x in a batch function (one with size_t n): K doubles per element,
-        K taken from the same-named parameter of the single-element counterpart
-        (qc_rotate_n -> qc_rotate, also _1n, _n1, _n_scalar).
-    outputs named in a doc sentence saying "may be NULL" are optional.
-A quaternion input (K = 4) is a rotation (unit required) when the function, or its counterpart,
-documents QC_ERR_NOT_UNIT; a 3x3 input (K = 9) is a rotation matrix when QC_ERR_NOT_ROTATION is
-documented. Anything else (int32_t inputs, handles, unsized inputs without a counterpart, inputs
-with a restricted domain) needs a line in ROLES (tests/common/api_roles.txt); a function that can
-be neither inferred nor found there is listed in qa_unclassified[] and the sweep's
-classification test fails, naming it, until its author adds the line.
+Each parameter's role comes from its declaration and its \\qc{...} tag (docs/header_tags.md),
+never from the prose:
+    \\qc{K...} on a const double pointer   input of K doubles (per element with COUNT*K)
+    \\qc{K...} on a double pointer         output of K doubles; opt: may be NULL
+    unit / rot                            a rotation is required (unit quaternion, rotation matrix)
+    times                                 strictly increasing sample times
+    traj_time                             a time inside the harness trajectory's range
+    count                                 the element count; first_bad / n_bad: batch reports
+    enum:SET                              an integer from the set of macros SET
+    handle                                a trajectory handle (const *: valid; **: receives one)
+    range:LO:HI                           valid scalars are drawn from [LO, HI] when finite
+The statuses a function may return are its \\retval lines, and for a batch form qc_<op>_n
+(_1n, _n1, _n_scalar) also those of qc_<op>. A function with an untagged pointer is listed in
+qa_unclassified[] and the sweep's classification test fails, naming it (the header lint fails
+too). Functions tagged \\qcfn{state}, functions taking a callback or a string, and functions
+returning nothing are listed in qa_skipped[] with the reason.
 """
 import os
-import re
 import sys
 
 from qctools import header as qcheader
+from qctools import tags as qctags
 
 # C role names (must match qa_role in the emitted header)
 ROLES = ["QA_IN", "QA_OUT", "QA_SCALAR", "QA_COUNT", "QA_SIZE_OUT", "QA_INT_IN", "QA_INT_OUT",
@@ -35,6 +36,10 @@ STATUS = {"QC_ERR_NULL_POINTER": 1, "QC_ERR_NOT_FINITE": 2, "QC_ERR_ZERO_QUATERN
           "QC_ERR_OVERFLOW": 7, "QC_ERR_INVALID_ARGUMENT": 8, "QC_ERR_DOMAIN": 9,
           "QC_ERR_TOO_FEW_SAMPLES": 10, "QC_ERR_UNSORTED": 11, "QC_ERR_OUT_OF_RANGE": 12,
           "QC_ERR_NOMEM": 13, "QC_ERR_NOT_CONVERGED": 14, "QC_ERR_INTERNAL": 15}
+# the range of valid traj_time values: C macros of qa_table_types.h (they depend on the
+# trajectory the harness builds, qa_setup in qa_args.h)
+TRAJ_TIME = ("QA_TRAJ_TIME_LO", "QA_TRAJ_TIME_HI")
+MAXINTS = 24  # QA_MAXINTS of qa_table_types.h
 
 
 class Role:
@@ -52,149 +57,94 @@ class Skipped(Exception):
     pass
 
 
-def read_roles(path):
-    """ROLES file: `qc_name param=spec ...` or `qc_name skip reason`."""
-    ann = {}
-    if not path or not os.path.exists(path):
-        return ann
-    for line in open(path):
-        line = line.split("#", 1)[0].strip()
-        if not line:
-            continue
-        w = line.split()
-        ann[w[0]] = w[1:]
-    return ann
+def int_set(tag, constants):
+    """The valid values of an enum tag; an open set adds one value outside it, which must be
+    accepted too."""
+    vals = []
+    for _, v in qctags.enum_values(tag, constants):
+        if v not in vals:
+            vals.append(v)
+    if tag.open:
+        vals.append(max(vals) + 1)
+    if len(vals) > MAXINTS:
+        raise Unclassified("enum set of %d values (the table holds %d)" % (len(vals), MAXINTS))
+    return vals
 
 
-def counterpart_name(name, names):
-    for suf in ("_n_scalar", "_1n", "_n1", "_n"):
-        if name.endswith(suf) and name[: -len(suf)] in names:
-            return name[: -len(suf)]
-    return None
+def role_of(f, p, constants, handles):
+    t = p.tag
+    if p.pointer and t is None:
+        raise Unclassified("parameter '%s' has no \\qc{...} tag" % p.text)
+    fl = t.flags if t else set()
+    output = p.pointer and not p.const
+    if p.type == "size_t" and p.pointer == 0:
+        if "count" in fl:
+            return Role("QA_COUNT")
+        raise Unclassified("parameter '%s': a size_t value that is not the element count" % p.text)
+    if p.type == "size_t" and output:
+        rep = 1 if "first_bad" in fl else 2 if "n_bad" in fl else 0
+        return Role("QA_SIZE_OUT", rep, optional="opt" in fl)
+    if p.type in handles:
+        if p.pointer == 1 and p.const:
+            return Role("QA_TRAJ_IN")
+        if p.pointer == 2 and not p.const:
+            return Role("QA_TRAJ_OUT")
+        raise Unclassified("parameter '%s': a handle the table cannot pass" % p.text)
+    if p.type == "double" and p.pointer == 0:
+        if "traj_time" in fl:
+            return Role("QA_SCALAR", lo=TRAJ_TIME[0], hi=TRAJ_TIME[1])
+        if t and t.range and all(abs(x) != float("inf") for x in t.range):
+            return Role("QA_SCALAR", lo=t.range[0], hi=t.range[1])
+        return Role("QA_SCALAR")
+    if p.type == "double" and p.pointer == 1:
+        if not t.has_shape:
+            raise Unclassified("parameter '%s': a tag without a shape" % p.text)
+        per_n = t.count is not None
+        if "times" in fl:
+            return Role("QA_TIMES", 1, True)
+        r = Role("QA_OUT" if output else "QA_IN", t.size, per_n, optional="opt" in fl,
+                 unit="unit" in fl, rot="rot" in fl)
+        if "traj_time" in fl:
+            r.lo, r.hi = TRAJ_TIME
+        return r
+    if p.type in ("int32_t", "qc_status") and p.pointer == 0:
+        if not (t and t.enum):
+            raise Unclassified("parameter '%s': an integer without \\qc{enum:...}" % p.text)
+        return Role("QA_INT_IN", ints=int_set(t, constants))
+    if p.type == "int32_t" and output:
+        return Role("QA_INT_OUT", optional="opt" in fl)
+    raise Unclassified("parameter '%s': no role for this type" % p.text)
 
 
-def optional_names(f):
-    """Outputs a doc sentence says "may be NULL"; a sentence naming none of them ("Either
-    Jacobian pointer may be NULL") makes every output optional."""
-    opt = set()
-    outs = {p.name for p in f.params if p.pointer and not p.const}
-    jac = {n for n in outs if n.startswith("J") or n.startswith("d_")}
-    for text, is_group in ((f.doc, False), (f.group, True)):
-        for sent in re.split(r"(?<=[.;])\s", " ".join(text.replace("*", " ").split())):
-            if "Jacobian" in sent and "NULL" in sent and ("not wanted" in sent or "may be NULL" in sent):
-                opt |= jac  # "a NULL Jacobian pointer means not wanted"
-            elif "may be NULL" in sent:
-                named = set(re.findall(r"[A-Za-z_]\w*", sent)) & outs
-                opt |= named if named or is_group else outs
-    return opt
-
-
-def documented_errors(f, by_name, seen=()):
-    """QC_ERR_* of the declaration, plus those of functions it refers to ("as qc_x",
-    "Same ... as qc_x"), recursively."""
-    doc = " ".join(f.doc.replace("*", " ").split())
-    errs = set(f.errors) if "Errors:" in doc else set(re.findall(r"QC_ERR_[A-Z_]+", doc))
-    if "Errors:" in doc:
-        errs |= set(re.findall(r"QC_ERR_[A-Z_]+", doc.split("Errors:", 1)[1]))
-        errs |= set(re.findall(r"Also (QC_ERR_[A-Z_]+)", doc))
-    group = " ".join(f.group.replace("*", " ").split())
-    if "Errors" in group:
-        errs |= set(re.findall(r"QC_ERR_[A-Z_]+", group.split("Errors", 1)[1]))
-    for ref in re.findall(r"\b[Aa]s (qc_\w+)", doc):
-        g = by_name.get(ref)
-        if g is not None and ref not in seen and ref != f.name:
-            errs |= documented_errors(g, by_name, seen + (f.name,))
-    return errs
-
-
-def parse_spec(spec):
-    """in:K, out:K, opt:K (optional output), in_n:K, out_n:K, opt_n:K, scalar[:lo:hi],
-    count, size_out, int:V|V|..., int_out, unit (modifier: in:4,unit), rot."""
-    parts = spec.split(",")
-    head = parts[0].split(":")
-    kind = head[0]
-    mods = set(parts[1:])
-    if kind in ("in", "out", "opt", "in_n", "out_n", "opt_n"):
-        k = int(head[1])
-        per_n = kind.endswith("_n")
-        base = kind.replace("_n", "")
-        return Role("QA_IN" if base == "in" else "QA_OUT", k, per_n, optional=base == "opt",
-                    unit="unit" in mods, rot="rot" in mods)
-    if kind == "scalar":
-        lo = float(head[1]) if len(head) > 1 else None
-        hi = float(head[2]) if len(head) > 2 else None
-        return Role("QA_SCALAR", lo=lo, hi=hi)
-    if kind == "count":
-        return Role("QA_COUNT")
-    if kind == "times_n":  # n strictly increasing sample times
-        return Role("QA_TIMES", 1, True)
-    if kind == "range_n":  # n doubles drawn from [lo, hi]
-        return Role("QA_IN", 1, True, lo=float(head[1]), hi=float(head[2]))
-    if kind == "size_out":
-        return Role("QA_SIZE_OUT", optional=True)
-    if kind == "int":
-        return Role("QA_INT_IN", ints=[int(v) for v in head[1].split("|")])
-    if kind == "int_out":
-        return Role("QA_INT_OUT")
-    raise ValueError("unknown role spec %r" % spec)
-
-
-def classify(f, by_name, ann):
-    """[Role] for f's parameters, or raise Unclassified(reason)."""
-    a = ann.get(f.name, [])
-    if a and a[0] == "skip":
-        raise Skipped(" ".join(a[1:]))
-    given = dict(x.split("=", 1) for x in a if "=" in x)
-    has_n = any(p.type == "size_t" and p.pointer == 0 for p in f.params)
-    cp = by_name.get(counterpart_name(f.name, by_name)) if has_n else None
-    errors = documented_errors(f, by_name) | (documented_errors(cp, by_name) if cp else set())
-    opt = optional_names(f)
-    roles = []
-    for i, p in enumerate(f.params):
-        if p.name in given:
-            r = parse_spec(given[p.name])
-        elif p.type == "size_t" and p.pointer == 0 and p.name == "n":
-            r = Role("QA_COUNT")
-        elif p.type == "size_t" and p.pointer == 1 and not p.const:
-            rep = {"first_bad": 1, "n_bad": 2}.get(p.name, 0)
-            r = Role("QA_SIZE_OUT", rep, optional=rep > 0 or p.name in opt)
-        elif p.type == "qc_trajectory" and p.pointer == 1 and p.const:
-            r = Role("QA_TRAJ_IN")
-        elif p.type == "qc_trajectory" and p.pointer == 2 and not p.const:
-            r = Role("QA_TRAJ_OUT")
-        elif p.type == "double" and p.pointer == 0:
-            r = Role("QA_SCALAR")
-        elif p.type == "double" and p.pointer == 1 and p.size and not has_n:
-            r = Role("QA_IN" if p.const else "QA_OUT", p.size)
-        elif p.type == "double" and p.pointer == 1 and p.size and has_n:
-            r = Role("QA_IN" if p.const else "QA_OUT", p.size)  # broadcast operand
-        elif p.type == "double" and p.pointer == 1 and not p.const and not has_n:
-            r = Role("QA_OUT", 1)
-        elif p.type == "int32_t" and p.pointer == 1 and not p.const and not has_n:
-            r = Role("QA_INT_OUT")
-        elif p.type == "double" and p.pointer == 1 and has_n and cp:
-            q = next((x for x in cp.params if x.name == p.name), None)
-            own = [x for x in f.params if x.type != "size_t"]
-            if q is None and len(own) == len(cp.params):  # same order, other names
-                q = cp.params[own.index(p)]
-            if q is None or q.type != "double":
-                raise Unclassified("parameter %s: no double parameter %s in %s" % (p.name, p.name, cp.name))
-            r = Role("QA_IN" if p.const else "QA_OUT", q.size or 1, per_n=True)
-        elif p.type == "double" and p.pointer == 1 and has_n and counterpart_name(f.name + "_n", {}) is None:
-            raise Unclassified("parameter '%s': per-element size unknown (no single-element "
-                               "counterpart of %s declared, and no roles line)" % (p.text, f.name))
-        else:
-            raise Unclassified("parameter '%s' cannot be inferred" % p.text)
-        if r.role in ("QA_OUT", "QA_INT_OUT", "QA_SIZE_OUT") and p.name in opt:
-            r.optional = True
-        if r.role == "QA_IN" and r.k == 4 and "QC_ERR_NOT_UNIT" in errors and p.name not in given:
-            r.unit = True
-        if r.role == "QA_IN" and r.k == 9 and "QC_ERR_NOT_ROTATION" in errors and p.name not in given:
-            r.rot = True
-        roles.append(r)
+def classify(f, by_name, constants, handles, callbacks):
+    """([Role] for f's parameters, statuses, single-element function), or raise Unclassified
+    or Skipped (reason)."""
+    if "state" in f.fn:
+        raise Skipped("reads or changes process-wide state (function tag state)")
+    for p in f.params:
+        if p.type in callbacks:
+            raise Skipped("takes a callback (%s)" % p.type)
+        if p.type == "char":
+            raise Skipped("takes a string")
+    if f.ret == "void":
+        raise Skipped("returns nothing: no status to check")
+    has_n = any(p.tag is not None and "count" in p.tag.flags for p in f.params)
+    cp = qcheader.counterpart(f, by_name) if has_n else None
+    errors = set(f.errors) | (set(cp.errors) if cp else set())
+    roles = [role_of(f, p, constants, handles) for p in f.params]
     if f.ret != "qc_status" and f.params and not all(r.role in ("QA_SCALAR", "QA_INT_IN") for r in roles):
         raise Unclassified("returns %s but takes pointers" % f.ret)
     return roles, errors, cp
+
+
+def c_text(s):
+    """s inside a C string literal."""
+    return s.replace("\\", "\\\\").replace('"', "'")
+
+
+def num(x):
+    """A C double literal, or the name of a macro."""
+    return x if isinstance(x, str) else repr(float(x))
 
 
 def c_arg(p, r, i):
@@ -216,17 +166,18 @@ def c_arg(p, r, i):
 
 
 def main(argv):
-    header, roles_path, out = argv[1], argv[2], argv[3]
-    funcs = qcheader.read(header)
+    header, out = argv[1], argv[2]
+    h = qcheader.read_all(header)
+    funcs = h.functions
     by_name = {f.name: f for f in funcs}
-    ann = read_roles(roles_path)
-    unknown_ann = sorted(set(ann) - set(by_name))
+    text = open(header, encoding="utf-8").read()
+    handles, callbacks = qcheader.opaque_types(header), qcheader.callback_types(text)
     lines = ["/* SPDX-License-Identifier: MIT */", "/* Generated by qctools.api_table from include/quatcalc.h: do not edit. */",
              "#include \"qa_table_types.h\"", ""]
     entries, unclassified, skipped = [], [], []
     for f in funcs:
         try:
-            roles, errors, cp = classify(f, by_name, ann)
+            roles, errors, cp = classify(f, by_name, h.constants, handles, callbacks)
         except Unclassified as e:
             unclassified.append((f.name, str(e)))
             continue
@@ -256,12 +207,11 @@ def main(argv):
         ps = []
         for p, r in zip(f.params, roles):
             ints = "{%s}" % ", ".join(str(v) for v in (r.ints or [0]))
+            rng = "{%s, %s}" % (num(r.lo), num(r.hi)) if r.lo is not None else "{0.0, 0.0}"
             ps.append('{"%s", %s, %d, %d, %d, %d, %d, %d, %s, %s, %s}' % (
                 p.name, r.role, r.k, int(r.per_n), int(r.optional), int(r.unit), int(r.rot),
-                len(r.ints), ints, "1" if r.lo is not None else "0",
-                "{%r, %r}" % (r.lo if r.lo is not None else 0.0, r.hi if r.hi is not None else 0.0)))
-        docs = [f.doc + f.group] + [by_name[x].doc for x in re.findall(r"\b[Aa]s (qc_\w+)", f.doc) if x in by_name]
-        huge = int(any(re.search(r"huge\s+n\b", " ".join(d.replace("*", " ").split())) for d in docs))
+                len(r.ints), ints, "1" if r.lo is not None else "0", rng))
+        huge = int("huge_n" in f.fn)
         lines.append('    {"%s", "%s", "%s", %d, %d, 0x%xu, qa_call_%s, (void (*)(void))%s, %d, {%s}},' % (
             f.name, cp.name if cp else "", f.section, int(f.ret == "qc_status"), len(f.params),
             mask, f.name, f.name, huge, ", ".join(ps) if ps else "{0}"))
@@ -270,13 +220,11 @@ def main(argv):
     lines.append("")
     lines.append("const char *const qa_unclassified[] = {")
     for name, why in unclassified:
-        lines.append('    "%s: %s",' % (name, why.replace('"', "'")))
-    for name in unknown_ann:
-        lines.append('    "%s: listed in api_roles.txt but not declared in the header",' % name)
+        lines.append('    "%s: %s",' % (name, c_text(why)))
     lines.append("    NULL};")
     lines.append("const char *const qa_skipped[] = {")
     for name, why in skipped:
-        lines.append('    "%s: %s",' % (name, why.replace('"', "'")))
+        lines.append('    "%s: %s",' % (name, c_text(why)))
     lines.append("    NULL};")
     if "qc_trajectory_create" in by_name and "qc_trajectory_destroy" in by_name:
         lines += ["#pragma weak qc_trajectory_create",
@@ -295,10 +243,11 @@ def main(argv):
     else:
         lines.append("const qa_traj_api qa_traj = {NULL, NULL};")
     text = "\n".join(lines) + "\n"
-    if not os.path.exists(out) or open(out).read() != text:
+    if not os.path.exists(out) or open(out).read() != text:  # unchanged: no rebuild
         open(out, "w").write(text)
     for name, why in unclassified:
-        print("qctools.api_table: UNCLASSIFIED %s: %s (add it to %s)" % (name, why, roles_path), file=sys.stderr)
+        print("qctools.api_table: UNCLASSIFIED %s: %s (tag it: docs/header_tags.md)" % (name, why),
+              file=sys.stderr)
     return 0
 
 

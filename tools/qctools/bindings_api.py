@@ -1,38 +1,45 @@
 # SPDX-License-Identifier: MIT
 """Reads include/quatcalc.h for the binding generator: functions, constants, handle and callback
-typedefs, with each declaration's doc comment. The reading of declarations and doc comments is
-qctools.header's (one parser for all tools); this module adds what the bindings need:
-output/batch views of parameters and functions, constants, handles, callbacks, batch shapes."""
+typedefs, with each declaration's documentation. The reading of declarations, doc comments and
+tags is qctools.header's (one parser for all tools); this module adds what the bindings need:
+output/batch views of parameters and functions, element shapes from the tags, and the doc
+comments as plain text for the Python docstrings."""
 import re
+import textwrap
 
 from qctools import header as qcheader
-from qctools import version
+from qctools import tags as qctags
 
 
 class Param(qcheader.Param):
-    """One C parameter (see qcheader.Param), plus the element shape of a batch array."""
-
-    def __init__(self, text):
-        super().__init__(text)
-        # filled in by the shape pass: element shape of a batch array (None: unknown)
-        self.elem = None
+    """One C parameter (see qcheader.Param), with the views the generators use."""
 
     @property
     def is_output(self):
         return self.pointer == 1 and not self.const and self.type not in ("void", "char")
 
+    @property
+    def is_report(self):
+        """A batch report: *first_bad or *n_bad."""
+        return self.tag is not None and bool(self.tag.flags & {"first_bad", "n_bad"})
 
-# names of a `size_t` parameter that is the element count of the function's unsized arrays
-# (other size_t values, e.g. `steps`, are plain numbers; unsized pointers are then scalars)
-COUNT_NAMES = ("n", "m", "count", "n_samples", "length")
+    @property
+    def dims(self):
+        """The shape of one element from the tag, () without one."""
+        return self.tag.dims if self.tag is not None else ()
+
+    @property
+    def elem(self):
+        """Doubles per element of an array over the count parameter, or None."""
+        return self.tag.size if self.tag is not None and self.tag.count else None
 
 
 class Function(qcheader.Function):
-    """One QC_API function (see qcheader.Function); doc is the comment text without its frame."""
+    """One QC_API function (see qcheader.Function); doc is its documentation as plain text."""
 
     def __init__(self, *args):
         super().__init__(*args)
-        self.doc = clean_doc(self.doc) if self.doc else ""
+        self.doc = ""  # set by read(), which knows the constants the tags refer to
 
     @property
     def returns_status(self):
@@ -40,9 +47,9 @@ class Function(qcheader.Function):
 
     @property
     def count_param(self):
-        """The element count `size_t n` of a function over arrays, or None."""
+        """The element count (the size_t tagged \\qc{count}) of a function over arrays, or None."""
         for p in self.params:
-            if p.name in COUNT_NAMES and p.type == "size_t" and p.pointer == 0:
+            if p.tag is not None and "count" in p.tag.flags:
                 return p
         return None
 
@@ -63,29 +70,74 @@ class Api:
         self.by_name = {f.name: f for f in functions}
 
 
-def clean_doc(comment):
-    """The text of a /* ... */ comment without the frame."""
-    body = comment[2:-2]
+def plain(text):
+    """Doxygen markup of a sentence as plain text: links, references and code spans."""
+    text = re.sub(r'\\ref\s+\w+\s+"([^"]*)"', r"\1", text)
+    text = re.sub(r"\\ref\s+(\w+)", r"\1", text)
+    text = re.sub(r"(?<![\w:])(?:::|#)(?=[A-Za-z_])", "", text)
+    return text.replace("\\note", "Note:")
+
+
+WIDTH = 92
+
+
+def doc_text(f, constants):
+    """f's documentation as the plain text of a Python docstring: the brief, the details
+    (verbatim blocks indented), the parameters with their tag notes and the statuses."""
+    d = f.docs
+    out = [plain(d.brief)] if d.brief else []
+    para = []
+    verbatim = False
+    for line in d.details:
+        s = line.strip()
+        if s.startswith("\\verbatim"):
+            verbatim = True
+            out += ([" ".join(para)] if para else []) + [""]
+            para = []
+            continue
+        if s.startswith("\\endverbatim"):
+            verbatim = False
+            out.append("")
+            continue
+        if verbatim:
+            out.append("    " + line.rstrip())
+        elif not s:
+            if para:
+                out += ["", plain(" ".join(para))]
+            para = []
+        else:
+            para.append(s)
+    if para:
+        out += ["", plain(" ".join(para))]
+    out = [w for l in out for w in (textwrap.wrap(l, WIDTH) if l and not l.startswith("    ") else [l])]
+    for t in f.docs.fntags:
+        out += ["", plain(qctags.render_fn(qctags.FnTag(t)))]
     lines = []
-    for l in body.split("\n"):
-        l = re.sub(r"^\s*\* ?", "", l)
-        lines.append(l.rstrip())
-    if lines:
-        lines[0] = lines[0].lstrip()
-    while lines and not lines[0].strip():
-        lines.pop(0)
-    while lines and not lines[-1].strip():
+    for l in out:  # collapse runs of blank lines
+        if l or (lines and lines[-1]):
+            lines.append(l.rstrip())
+    if f.params:
+        lines += ["", "Parameters (C):"]
+        for p in f.params:
+            note = plain(qctags.render(p.tag, constants, link=False)) if p.tag else ""
+            lines += textwrap.wrap("%s (%s): %s" % (p.name, p.direction, " ".join(
+                x for x in (note, plain(p.doc)) if x)), WIDTH, initial_indent="    ",
+                subsequent_indent="        ")
+    if d.retvals:
+        lines += ["", "Statuses (C):"]
+        for n, t in d.retvals:
+            lines += textwrap.wrap("%s: %s" % (n, plain(t)), WIDTH, initial_indent="    ",
+                                   subsequent_indent="        ")
+    if d.returns:
+        lines += ["", "Returns (C): " + plain(d.returns)]
+    while lines and not lines[-1]:
         lines.pop()
     return "\n".join(lines)
 
 
 def read(path):
     h = qcheader.read_all(path, Param, Function)
-    constants, handles, callbacks = list(version.macros()), [], []
-    for s in h.directives:
-        d = re.match(r"#\s*define\s+(QC_[A-Z0-9_]+)\s+\(?\s*(-?\d+)\s*\)?\s*(/\*.*)?$", s)
-        if d and d.group(1) != "QC_API":
-            constants.append((d.group(1), int(d.group(2))))
+    handles, callbacks = [], []
     for flat, doc in h.typedefs:
         t = re.match(r"typedef struct (\w+) (\w+) ;$", flat.replace(";", " ;"))
         if t:
@@ -94,14 +146,13 @@ def read(path):
         if c:
             callbacks.append(Callback(c.group(2), c.group(1).strip(),
                                       qcheader.params_of(c.group(3), Param),
-                                      clean_doc(doc) if doc else ""))
-    api = Api(h.functions, constants, handles, callbacks)
-    infer_shapes(api)
-    return api
+                                      plain(qcheader.strip_comment(doc)) if doc else ""))
+    for f in h.functions:
+        f.doc = doc_text(f, h.constants)
+    return Api(h.functions, list(h.constants), handles, callbacks)
 
 
 BATCH_SUFFIXES = ("_n_scalar", "_1n", "_n1", "_n")
-BATCH_EXTRA = ("first_bad", "n_bad")
 
 
 def single_of(api, f):
@@ -118,22 +169,4 @@ def single_of(api, f):
 
 def core_params(f):
     """A batch function's per-element parameters (without n, first_bad, n_bad)."""
-    return [p for p in f.params if p is not f.count_param and p.name not in BATCH_EXTRA]
-
-
-def infer_shapes(api):
-    """Element sizes of the unsized arrays of batch forms, position by position from the
-    single-element function (inputs to inputs, outputs to outputs)."""
-    for f in api.functions:
-        s = single_of(api, f)
-        if not s:
-            continue
-        bi = [p for p in core_params(f) if not p.is_output]
-        bo = [p for p in core_params(f) if p.is_output]
-        si = [p for p in s.params if not p.is_output]
-        so = [p for p in s.params if p.is_output]
-        if len(bi) != len(si) or len(bo) != len(so):
-            continue
-        for b, q in list(zip(bi, si)) + list(zip(bo, so)):
-            if b.pointer and b.size is None:
-                b.elem = q.size if q.pointer else 1
+    return [p for p in f.params if p is not f.count_param and not p.is_report]

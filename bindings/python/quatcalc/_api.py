@@ -509,60 +509,99 @@ _I1 = c_int32 * 1
 
 
 def version_number():
-    """The version of the library loaded at run time, in QC_VERSION_NUMBER's encoding. Compare it
-    with QC_VERSION_NUMBER to detect a header/library mismatch. Never fails.
+    """The version of the library loaded at run time, in QC_VERSION_NUMBER's encoding.
+    
+    Compare it with QC_VERSION_NUMBER to detect a header/library mismatch: the library is
+    compatible when the majors agree and its minor is not smaller. Never fails.
+    
+    Returns (C): MAJOR * 10000 + MINOR * 100 + PATCH
 
     C: uint32_t qc_version_number()"""
     return _rt.call(_S_qc_version_number, (), None)
 
 
 def version_string():
-    """The version of the library loaded at run time as "MAJOR.MINOR.PATCH" (static storage).
+    """The version of the library loaded at run time as `"MAJOR.MINOR.PATCH"`.
+    
+    Returns (C): a string in static storage; never NULL. Never fails.
 
     C: const char * qc_version_string()"""
     return _rt.call(_S_qc_version_string, (), None)
 
 
 def status_string(code):
-    """A constant English name of a status code, e.g. "QC_ERR_NOT_UNIT: quaternion is not unit";
-    an unknown code gives "unknown status code". Never NULL, never fails.
+    """A constant English name of a status code.
+    
+    For example `"QC_ERR_NOT_UNIT: quaternion is not unit"`; an unknown code gives `"unknown
+    status code"`. Never fails.
+    
+    Parameters (C):
+        code (in): [one of QC_OK, QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE,
+            QC_ERR_ZERO_QUATERNION, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS, QC_ERR_NOT_ROTATION,
+            QC_ERR_OVERFLOW, QC_ERR_INVALID_ARGUMENT, QC_ERR_DOMAIN, QC_ERR_TOO_FEW_SAMPLES,
+            QC_ERR_UNSORTED, QC_ERR_OUT_OF_RANGE, QC_ERR_NOMEM, QC_ERR_NOT_CONVERGED,
+            QC_ERR_INTERNAL (other values accepted)] the status
+    
+    Returns (C): a string in static storage; never NULL
 
     C: const char * qc_status_string(qc_status code)"""
     return _rt.call(_S_qc_status_string, (code,), None)
 
 
 def last_error_message():
-    """A sentence about the last failure on the calling thread (which function, which argument,
-    which value), or "" if no call on this thread has failed yet. The pointer stays valid until
-    the next quatcalc call on the same thread. Never NULL, never fails.
+    """A sentence about the last failure on the calling thread.
+    
+    It names the function, the argument and the value at fault, e.g. `qc_logmap: argument 'q' =
+    [0.5, 0, 0, 0] has norm 0.5, not within 1e-05 of 1`, or is `""` when no call on this thread
+    has failed yet. Never fails.
+    
+    Returns (C): a string that stays valid until the next quatcalc call on the same thread; never NULL
 
     C: const char * qc_last_error_message()"""
     return _rt.call(_S_qc_last_error_message, (), None)
 
 
 def unit_tolerance():
-    """Accepted distance of a rotation quaternion's norm from 1: a q with | |q| - 1 | <= this value
-    is treated as q/|q|; one further away is QC_ERR_NOT_UNIT. The value is 1e-5, loose enough
-    for data normalised in single precision, tight enough to catch a general quaternion passed
-    by mistake. Never fails.
+    """The accepted distance of a rotation quaternion's norm from 1: 1e-5.
+    
+    A q with | |q| - 1 | <= this value is treated as q/|q|; one further away is QC_ERR_NOT_UNIT.
+    Loose enough for data normalised in single precision, tight enough to catch a general
+    quaternion passed by mistake. Never fails.
+    
+    Returns (C): 1e-5
 
     C: double qc_unit_tolerance()"""
     return _rt.call(_S_qc_unit_tolerance, (), None)
 
 
 def rotation_matrix_tolerance():
-    """Accepted departure of a matrix from a rotation in qc_from_matrix: every entry of R^T R - I
-    within this value (1e-5) and det R > 0. Never fails.
+    """The accepted departure of a matrix from a rotation in qc_from_matrix(): 1e-5.
+    
+    Every entry of R^T R - I must be within this value and det R > 0. Never fails.
+    
+    Returns (C): 1e-5
 
     C: double qc_rotation_matrix_tolerance()"""
     return _rt.call(_S_qc_rotation_matrix_tolerance, (), None)
 
 
 def compose(q, p, *, out=None):
-    """out = q p, the Hamilton product (eq. 3):
-      [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv].
-    As rotations, q p applies p first, then q (R(q p) = R(q) R(p), eq. 17).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW.
+    """The Hamilton product out = q p (eq. 3).
+    
+           q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv]
+    
+    As rotations, q p applies p first, then q: R(q p) = R(q) R(p) (eq. 17).
+    
+    Parameters (C):
+        q (in): [4] left factor
+        p (in): [4] right factor
+        out (out): [4] the product
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_OVERFLOW: a component of the product overflows
 
     C: qc_status qc_compose(const double q[4], const double p[4], double out[4])"""
     try:
@@ -583,9 +622,20 @@ def compose(q, p, *, out=None):
 
 
 def inverse(q, *, out=None):
-    """out = q^-1 = [q0, -qv] / |q|^2 (eq. 4). For a unit q this is the conjugate (eq. 11).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION, QC_ERR_OVERFLOW
-    (|q| so small that 1/|q| overflows).
+    """The inverse out = q^-1 = [q0, -qv] / |q|^2 (eq. 4).
+    
+    For a unit q this is the conjugate (eq. 11).
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion
+        out (out): [4] its inverse
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0
+        QC_ERR_OVERFLOW: |q| so small that 1/|q| overflows
 
     C: qc_status qc_inverse(const double q[4], double out[4])"""
     try:
@@ -606,7 +656,16 @@ def inverse(q, *, out=None):
 
 
 def conjugate(q, *, out=None):
-    """out = q* = [q0, -qv]. Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+    """The conjugate out = [q0, -qv].
+    
+    Parameters (C):
+        q (in): [4] any quaternion
+        out (out): [4] its conjugate
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
 
     C: qc_status qc_conjugate(const double q[4], double out[4])"""
     try:
@@ -627,9 +686,20 @@ def conjugate(q, *, out=None):
 
 
 def norm(q, *, out=None):
-    """out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2), without overflow or underflow in the squares
-    (|q| is exact to about 1 ulp for any finite q whose norm is representable).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (|q| > DBL_MAX).
+    """The norm *out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2).
+    
+    Without overflow or underflow in the squares: |q| is exact to about 1 ulp for any finite q
+    whose norm is representable.
+    
+    Parameters (C):
+        q (in): [4] any quaternion
+        out (out): its norm
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_OVERFLOW: |q| > DBL_MAX
 
     C: qc_status qc_norm(const double q[4], double *out)"""
     try:
@@ -646,8 +716,17 @@ def norm(q, *, out=None):
 
 
 def normalize(q, *, out=None):
-    """out = q / |q|, a unit quaternion (same sign as q).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION.
+    """The unit quaternion out = q / |q|, of the same sign as q.
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion
+        out (out): [4; unit quaternion] q scaled to unit norm
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0
 
     C: qc_status qc_normalize(const double q[4], double out[4])"""
     try:
@@ -668,14 +747,25 @@ def normalize(q, *, out=None):
 
 
 def log(q, *, out=None):
-    """out = log q (eq. 5) for a general quaternion:
-      [log |q|, qv/|qv| * theta],   theta = atan2(|qv|, q0) in [0, pi]
-    (eq. 5's acos(q0/|q|), computed through atan2 for accuracy). Limits at qv = 0 (eq. 5
-    divides by |qv|): for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0 the logarithm is
-    not unique (any axis works) and the library returns [log |q0|, pi, 0, 0], the x axis.
-    Unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the rotation.
-    No sign flip: log(-q) differs from log(q) (use qc_logmap for rotations).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION.
+    """The logarithm out = log q of a general quaternion (eq. 5).
+    
+           log q = [log |q|, qv/|qv| theta],   theta = atan2(|qv|, q0) in [0, pi]
+    
+    eq. 5's acos(q0/|q|), computed through atan2 for accuracy. Eq. 5 divides by |qv|; at qv = 0
+    the library takes the limit: for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0 the
+    logarithm is not unique (any axis works) and the library returns [log |q0|, pi, 0, 0], the x
+    axis. A unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the
+    rotation. No sign flip: log(-q) differs from log(q) (use qc_logmap() for rotations).
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion
+        out (out): [4] its logarithm
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0 (log 0 does not exist)
 
     C: qc_status qc_log(const double q[4], double out[4])"""
     try:
@@ -696,10 +786,21 @@ def log(q, *, out=None):
 
 
 def exp(q, *, out=None):
-    """out = exp q (eq. 6) for a general quaternion:
-      exp(q0) [cos |qv|, sin |qv| qv/|qv|]   (limit [exp q0, 0, 0, 0] at qv = 0).
+    """The exponential out = exp q of a general quaternion (eq. 6).
+    
+           exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|]      (limit [exp q0, 0, 0, 0] at qv = 0)
+    
     exp(log q) = q for every non-zero q; log(exp q) = q while |qv| < pi.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (q0 too large).
+    
+    Parameters (C):
+        q (in): [4] any quaternion
+        out (out): [4] its exponential
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_OVERFLOW: q0 too large (exp(q0) overflows)
 
     C: qc_status qc_exp(const double q[4], double out[4])"""
     try:
@@ -720,10 +821,22 @@ def exp(q, *, out=None):
 
 
 def pow(q, t, *, out=None):
-    """out = q^t = exp(t log q) (eq. 7) for a general quaternion and any real t, with the branch of
-    qc_log (for negative real q, the x axis).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION (q = 0: log 0 does not
-    exist), QC_ERR_OVERFLOW.
+    """The power out = q^t = exp(t log q) of a general quaternion, any real t (eq. 7).
+    
+    On the branch of qc_log() (for a negative real q, the x axis). qc_pow_unit() is the rotation
+    power on the shortest branch.
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion
+        t (in): the exponent
+        out (out): [4] q^t
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: q or t is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0 (log 0 does not exist)
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_pow(const double q[4], double t, double out[4])"""
     try:
@@ -744,9 +857,20 @@ def pow(q, t, *, out=None):
 
 
 def dot(q, p, *, out=None):
-    """out = q . p = q0 p0 + q1 p1 + q2 p2 + q3 p3, the 4-vector dot product (for unit quaternions,
-    cos of half the angle between the rotations, up to sign).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW.
+    """The 4-vector dot product *out = q . p = q0 p0 + q1 p1 + q2 p2 + q3 p3.
+    
+    For unit quaternions, the cosine of half the angle between the rotations, up to sign.
+    
+    Parameters (C):
+        q (in): [4] first quaternion
+        p (in): [4] second quaternion
+        out (out): q . p
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_OVERFLOW: the sum overflows
 
     C: qc_status qc_dot(const double q[4], const double p[4], double *out)"""
     try:
@@ -763,11 +887,22 @@ def dot(q, p, *, out=None):
 
 
 def expmap(v, *, q=None, out=None):
-    """q = Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta], theta = |v| (eq. 13, 15), the
-    unit quaternion of the rotation by |v| radians about v/|v|. Any finite v is accepted (no
-    overflow for |v| up to DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps
-    full relative accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+    """The unit quaternion of a rotation vector, q = Exp(v) (eq. 13, 15).
+    
+           Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta],   theta = |v|
+    
+    The rotation by |v| radians about v/|v|. Any finite v is accepted (no overflow for |v| up to
+    DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps full relative
+    accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        q (out): [4; unit quaternion] the rotation
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
 
     C: qc_status qc_expmap(const double v[3], double q[4])"""
     if out is not None:
@@ -790,11 +925,21 @@ def expmap(v, *, q=None, out=None):
 
 
 def logmap(q, *, v=None, out=None):
-    """v = Log(q), the rotation vector of the unit quaternion q on the shortest branch: theta = |v| =
-    2 atan2(|qv|, |q0|) in [0, pi]. q and -q give the same v. At exactly theta = pi (q0 = 0) both
-    v and -v are valid; the library returns the one whose first non-zero component is positive,
-    so the result does not depend on the sign of q.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The rotation vector of a rotation, v = Log(q), on the shortest branch.
+    
+    theta = |v| = 2 atan2(|qv|, |q0|) in [0, pi]; q and -q give the same v. At exactly theta =
+    pi (q0 = 0) both v and -v are valid; the library returns the one whose first non-zero
+    component is positive, so the result does not depend on the sign of q.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (out): [3] its rotation vector, radians, |v| in [0, pi]
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_logmap(const double q[4], double v[3])"""
     if out is not None:
@@ -817,9 +962,20 @@ def logmap(q, *, v=None, out=None):
 
 
 def from_axis_angle(axis, angle, *, q=None, out=None):
-    """q = [cos(angle/2), sin(angle/2) axis/|axis|] (eq. 15): rotation by `angle` radians
-    (right-handed) about `axis`, which need not have unit length.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_AXIS.
+    """The rotation by `angle` radians (right-handed) about `axis` (eq. 15).
+    
+    q = [cos(angle/2), sin(angle/2) axis/|axis|]; the axis need not have unit length.
+    
+    Parameters (C):
+        axis (in): [3] rotation axis, any non-zero length
+        angle (in): rotation angle, radians
+        q (out): [4; unit quaternion] the rotation
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: axis or angle is not finite
+        QC_ERR_ZERO_AXIS: |axis| = 0
 
     C: qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4])"""
     if out is not None:
@@ -842,10 +998,21 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
 
 
 def to_axis_angle(q, *, axis=None, angle=None):
-    """The axis (unit vector) and angle (radians, in [0, pi]) of the rotation q, shortest branch, as
-    in qc_logmap. For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows
-    qc_logmap's sign rule.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The axis and angle of a rotation, on the shortest branch as in qc_logmap().
+    
+    For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows qc_logmap()'s
+    sign rule.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        axis (out): [3] unit rotation axis
+        angle (out): rotation angle, radians, in [0, pi]
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_to_axis_angle(const double q[4], double axis[3], double *angle)"""
     try:
@@ -867,8 +1034,19 @@ def to_axis_angle(q, *, axis=None, angle=None):
 
 
 def to_matrix(q, *, R=None, out=None):
-    """R = R(q), the rotation matrix of eq. 16 (row-major), R(q) v = q v q^-1. R(q) = R(-q).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The rotation matrix R = R(q) of eq. 16, row-major: R(q) v = q v q^-1.
+    
+    R(q) = R(-q).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        R (out): [3x3 row-major; rotation matrix] its matrix
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_to_matrix(const double q[4], double R[9])"""
     if out is not None:
@@ -891,15 +1069,24 @@ def to_matrix(q, *, R=None, out=None):
 
 
 def from_matrix(R, *, q=None, out=None):
-    """q with R(q) = R, for a rotation matrix R (row-major): Shepperd's method (accurate and finite
-    for every rotation, 180 degrees included) refined by one power-iteration step of the 4x4
-    symmetric matrix whose dominant eigenvector is the quaternion of the rotation nearest to R
-    in the Frobenius norm (Bar-Itzhack). The result is unit and canonical: q0 >= 0
-    (qc_canonicalize's rule). R must be orthonormal within qc_rotation_matrix_tolerance() and
-    have det R > 0; the result is then the quaternion of the rotation nearest to R (within
-    ~1 u, docs/accuracy.md).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_ROTATION (not orthonormal, or a
-    reflection).
+    """The quaternion q with R(q) = R of a rotation matrix.
+    
+    Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined by
+    one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
+    quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
+    orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then the
+    quaternion of the rotation nearest to R (within ~1 u, Accuracy).
+    
+    Parameters (C):
+        R (in): [3x3 row-major; rotation matrix] the rotation matrix
+        q (out): [4; unit quaternion] its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s
+            rule)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an entry of R is not finite
+        QC_ERR_NOT_ROTATION: R is not orthonormal within the tolerance, or a reflection
 
     C: qc_status qc_from_matrix(const double R[9], double q[4])"""
     if out is not None:
@@ -922,8 +1109,19 @@ def from_matrix(R, *, q=None, out=None):
 
 
 def rotate(q, v, *, out=None):
-    """out = R(q) v = q v q^-1 (eq. 17), v rotated by q.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The vector v rotated by q: out = R(q) v = q v q^-1 (eq. 17).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] the rotated vector
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rotate(const double q[4], const double v[3], double out[3])"""
     try:
@@ -944,8 +1142,19 @@ def rotate(q, v, *, out=None):
 
 
 def rotate_inverse(q, v, *, out=None):
-    """out = R(q)^T v = q^-1 v q, v rotated by the inverse of q.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The vector v rotated by the inverse of q: out = R(q)^T v = q^-1 v q.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] the rotated vector
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3])"""
     try:
@@ -966,9 +1175,20 @@ def rotate_inverse(q, v, *, out=None):
 
 
 def angular_distance(q, p, *, out=None):
-    """out = the angle in radians, in [0, pi], of the rotation that takes q to p:
-    |Log(q^-1 p)|, computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|). Same for q and -q, p and -p.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The angle of the rotation that takes q to p: |Log(q^-1 p)|.
+    
+    Computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|); the same for q and -q, p and -p.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] first rotation
+        p (in): [4; unit quaternion] second rotation
+        out (out): the angle, radians, in [0, pi]
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_angular_distance(const double q[4], const double p[4], double *out)"""
     try:
@@ -985,10 +1205,22 @@ def angular_distance(q, p, *, out=None):
 
 
 def rotation_equal(q, p, tolerance, *, out=None):
-    """out = 1 if q and p are the same rotation within `tolerance` radians (the angular distance is
-    <= tolerance), whatever their signs, else 0. tolerance must be finite and >= 0.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
-    (negative tolerance).
+    """Whether q and p are the same rotation within `tolerance` radians.
+    
+    *out = 1 when qc_angular_distance(q, p) <= tolerance, whatever the signs of q and p, else 0.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] first rotation
+        p (in): [4; unit quaternion] second rotation
+        tolerance (in): [in [0, inf]] radians
+        out (out): 1 or 0
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: q, p or tolerance is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: tolerance < 0
 
     C: qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance, int32_t *out)"""
     try:
@@ -1005,9 +1237,20 @@ def rotation_equal(q, p, tolerance, *, out=None):
 
 
 def canonicalize(q, *, out=None):
-    """out = the representative of the rotation q with q0 > 0; when q0 = 0, the one whose first
-    non-zero vector component is positive. The same rotation, sign fixed, not renormalised.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The canonical representative of the rotation q: the sign with q0 > 0.
+    
+    When q0 = 0, the one whose first non-zero vector component is positive. The same rotation,
+    sign fixed, not renormalised.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        out (out): [4; unit quaternion] +q or -q
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_canonicalize(const double q[4], double out[4])"""
     try:
@@ -1028,9 +1271,21 @@ def canonicalize(q, *, out=None):
 
 
 def boxplus(q, v, *, out=None):
-    """out = q (+) v = q Exp(v) (eq. 32): q perturbed by the rotation vector v (radians) in its
-    body (local, right) frame. Any finite v (|v| > pi wraps around).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """q perturbed in its body frame: out = q (+) v = q Exp(v) (eq. 32).
+    
+    Any finite v (|v| > pi wraps around).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the perturbation, a rotation vector in q's body (local, right) frame,
+            radians
+        out (out): [4; unit quaternion] q Exp(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_boxplus(const double q[4], const double v[3], double out[4])"""
     try:
@@ -1051,12 +1306,24 @@ def boxplus(q, v, *, out=None):
 
 
 def boxminus(q, p, *, out=None):
-    """out = q (-) p = Log(p^-1 q) (eq. 33): the rotation vector, in p's body frame, that takes p
-    to q on the shortest path (|out| in [0, pi]); p (+) (q (-) p) = +-q. Same result for either
-    sign of q and p. At exactly pi apart (q . p = 0) both out and -out are valid; the one of
-    qc_logmap's sign rule is returned (first non-zero component of the vector part of p^-1 q,
-    sign-fixed, positive), deterministically.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The rotation vector from p to q: out = q (-) p = Log(p^-1 q) (eq. 33).
+    
+    The rotation vector, in p's body frame, that takes p to q on the shortest path (|out| in [0,
+    pi]); p (+) (q (-) p) = +-q. Same result for either sign of q and p. At exactly pi apart (q
+    . p = 0) both out and -out are valid; the one of qc_logmap()'s sign rule is returned (the
+    first non-zero component of the vector part of the sign-fixed p^-1 q positive),
+    deterministically.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the end rotation
+        p (in): [4; unit quaternion] the start rotation
+        out (out): [3] q (-) p, radians, |out| in [0, pi]
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_boxminus(const double q[4], const double p[4], double out[3])"""
     try:
@@ -1077,8 +1344,20 @@ def boxminus(q, p, *, out=None):
 
 
 def between(q1, q2, *, out=None):
-    """out = q1^-1 q2 (eq. 57), the rotation from q1 to q2 in q1's body frame (q1^-1 is the
-    conjugate for unit q1). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The rotation from q1 to q2 in q1's body frame: out = q1^-1 q2 (eq. 57).
+    
+    q1^-1 is the conjugate for a unit q1.
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the start rotation
+        q2 (in): [4; unit quaternion] the end rotation
+        out (out): [4; unit quaternion] q1^-1 q2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_between(const double q1[4], const double q2[4], double out[4])"""
     try:
@@ -1099,13 +1378,28 @@ def between(q1, q2, *, out=None):
 
 
 def slerp(q1, q2, eta, *, out=None):
-    """out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta (SLERP, eq. 35-37) on the SHORTEST geodesic
-    (eq. 37 alone does not take it; see MATH.md errata). Any finite eta: outside [0, 1] the
-    same geodesic is extrapolated (constant body rate q2 (-) q1). eta = 0 returns q1 and
-    eta = 1 returns the geodesic's end, which is q2 or -q2 (the one nearer q1), bit for bit.
-    At exactly 180 degrees apart (q1 . q2 = 0) two geodesics exist: the one of qc_boxminus's
-    sign rule is taken, deterministically (and eta = 1 then returns the matching sign of q2).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """SLERP on the shortest geodesic (eq. 35-37).
+    
+           out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta
+    
+    Eq. 37 alone does not take the shortest geodesic (erratum); this function does. Any finite
+    eta: outside [0, 1] the same geodesic is extrapolated (constant body rate q2 (-) q1). eta =
+    0 returns q1 and eta = 1 returns the geodesic's end, which is q2 or -q2 (the one nearer q1),
+    bit for bit. At exactly 180 degrees apart (q1 . q2 = 0) two geodesics exist: the one of
+    qc_boxminus()'s sign rule is taken, deterministically (and eta = 1 then returns the matching
+    sign of q2).
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the rotation at eta = 0
+        q2 (in): [4; unit quaternion] the rotation at eta = 1
+        eta (in): the interpolation parameter, any finite value
+        out (out): [4; unit quaternion] the interpolated rotation
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_slerp(const double q1[4], const double q2[4], double eta, double out[4])"""
     try:
@@ -1126,10 +1420,21 @@ def slerp(q1, q2, eta, *, out=None):
 
 
 def pow_unit(q, t, *, out=None):
-    """out = q^t = Exp(t Log(q)) (eq. 14) on the shortest branch: the rotation about q's axis by
-    t times its angle in [0, pi]. Same result for q and -q. Any finite t. (qc_pow is the
-    general-quaternion power, eq. 7, without the sign rule.)
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The rotation power out = q^t = Exp(t Log(q)) on the shortest branch (eq. 14).
+    
+    The rotation about q's axis by t times its angle in [0, pi]. Same result for q and -q. Any
+    finite t. (qc_pow() is the general-quaternion power, eq. 7, without the sign rule.)
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        t (in): the exponent
+        out (out): [4; unit quaternion] q^t
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: q or t is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_pow_unit(const double q[4], double t, double out[4])"""
     try:
@@ -1150,8 +1455,16 @@ def pow_unit(q, t, *, out=None):
 
 
 def hat(v, *, M=None, out=None):
-    """M = [v x], the skew (cross-product) matrix, row-major: M u = v x u.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+    """The skew (cross-product) matrix M = [v x], row-major: M u = v x u.
+    
+    Parameters (C):
+        v (in): [3] the vector
+        M (out): [3x3 row-major] [v x]
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
 
     C: qc_status qc_hat(const double v[3], double M[9])"""
     if out is not None:
@@ -1174,10 +1487,21 @@ def hat(v, *, M=None, out=None):
 
 
 def vee(M, *, v=None, out=None):
-    """v = vee(M) = (M21, M02, M10) of the SKEW PART (M - M^T)/2 of M, i.e.
-    v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2): the exact inverse of qc_hat on skew
-    matrices and, for any other M, the vector of the nearest skew matrix (no error for a
-    non-skew M, by design). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+    """The vector v = vee(M) of the skew part (M - M^T)/2 of M.
+    
+           v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2)
+    
+    The exact inverse of qc_hat() on skew matrices and, for any other M, the vector of the
+    nearest skew matrix (no error for a non-skew M, by design).
+    
+    Parameters (C):
+        M (in): [3x3 row-major] any matrix
+        v (out): [3] vee of its skew part
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an entry of M is not finite
 
     C: qc_status qc_vee(const double M[9], double v[3])"""
     if out is not None:
@@ -1200,9 +1524,19 @@ def vee(M, *, v=None, out=None):
 
 
 def adjoint(q, *, Ad=None, out=None):
-    """Ad = Ad(q) = R(q), the adjoint of SO(3): q Exp(v) q^-1 = Exp(Ad v), i.e. it takes body-frame
-    vectors to the world frame (R(q) of eq. 16, as qc_to_matrix).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """The adjoint of SO(3), Ad(q) = R(q): q Exp(v) q^-1 = Exp(Ad v).
+    
+    It takes body-frame vectors to the world frame (R(q) of eq. 16, as qc_to_matrix()).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        Ad (out): [3x3 row-major; rotation matrix] Ad(q)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_adjoint(const double q[4], double Ad[9])"""
     if out is not None:
@@ -1225,8 +1559,19 @@ def adjoint(q, *, Ad=None, out=None):
 
 
 def right_jacobian(v, *, J=None, out=None):
-    """J = J_r(v). Any finite v (entries stay bounded by ~1 for any |v|). Errors:
-    QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (|v| itself overflows, > DBL_MAX).
+    """The right Jacobian of Exp, J = J_r(v).
+    
+    Any finite v (the entries stay bounded by ~1 for any |v|).
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        J (out): [3x3 row-major] J_r(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_right_jacobian(const double v[3], double J[9])"""
     if out is not None:
@@ -1249,12 +1594,23 @@ def right_jacobian(v, *, J=None, out=None):
 
 
 def right_jacobian_inverse(v, *, J=None, out=None):
-    """J = J_r(v)^-1. Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there):
-    |v| within a relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed
-    ~1e12 and carry no meaningful digits). So does every |v| > ~3e12, where the multiples of
-    2 pi lie closer together than that.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN, QC_ERR_OVERFLOW (|v| itself
-    overflows, > DBL_MAX).
+    """The inverse of the right Jacobian, J = J_r(v)^-1.
+    
+    Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there): |v| within a
+    relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed ~1e12 and carry
+    no meaningful digits). So does every |v| > ~3e12, where the multiples of 2 pi lie closer
+    together than that.
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        J (out): [3x3 row-major] J_r^-1(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_DOMAIN: |v| at (or too near) a singular point
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_right_jacobian_inverse(const double v[3], double J[9])"""
     if out is not None:
@@ -1277,7 +1633,17 @@ def right_jacobian_inverse(v, *, J=None, out=None):
 
 
 def left_jacobian(v, *, J=None, out=None):
-    """J = J_l(v) = J_r(-v). Errors as qc_right_jacobian.
+    """The left Jacobian of Exp, J = J_l(v) = J_r(-v).
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        J (out): [3x3 row-major] J_l(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_left_jacobian(const double v[3], double J[9])"""
     if out is not None:
@@ -1300,7 +1666,20 @@ def left_jacobian(v, *, J=None, out=None):
 
 
 def left_jacobian_inverse(v, *, J=None, out=None):
-    """J = J_l(v)^-1 = J_r^-1(-v). Errors as qc_right_jacobian_inverse.
+    """The inverse of the left Jacobian, J = J_l(v)^-1 = J_r^-1(-v).
+    
+    Singular at the points of qc_right_jacobian_inverse().
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        J (out): [3x3 row-major] J_l^-1(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_DOMAIN: |v| at (or too near) a singular point
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_left_jacobian_inverse(const double v[3], double J[9])"""
     if out is not None:
@@ -1323,7 +1702,20 @@ def left_jacobian_inverse(v, *, J=None, out=None):
 
 
 def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
-    """f = q1 q2 (rotations; value as qc_compose): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75).
+    """Jacobians of f = q1 q2 (rotations): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75).
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] left factor
+        q2 (in): [4; unit quaternion] right factor
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1 or q2 is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q1 and J_q2 are both NULL
 
     C: qc_status qc_jacobian_compose(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
     try:
@@ -1349,7 +1741,20 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
 
 
 def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """f = q1 q2 (rotations; value as qc_compose): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75).
+    """out = q1 q2 (qc_compose()) and the Jacobians of qc_jacobian_compose().
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] left factor
+        q2 (in): [4; unit quaternion] right factor
+        out (out): [4; unit quaternion] q1 q2
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] R(q2)^T
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] I
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_compose_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
     try:
@@ -1380,7 +1785,18 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
 
 
 def jacobian_inverse(q, *, J_q=None, out=None):
-    """f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80).
+    """Jacobian of f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q is NULL
 
     C: qc_status qc_jacobian_inverse(const double q[4], double J_q[9])"""
     if out is not None:
@@ -1403,7 +1819,18 @@ def jacobian_inverse(q, *, J_q=None, out=None):
 
 
 def inverse_j(q, *, out=None, J_q=None):
-    """f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80).
+    """out = q^-1 (qc_inverse()) and the Jacobian of qc_jacobian_inverse().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        out (out): [4; unit quaternion] q^-1
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or out is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_inverse_j(const double q[4], double out[4], double J_q[9])"""
     try:
@@ -1429,7 +1856,20 @@ def inverse_j(q, *, out=None, J_q=None):
 
 
 def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
-    """f = q1^-1 q2 (qc_between): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
+    """Jacobians of f = q1^-1 q2 (qc_between()): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the start rotation
+        q2 (in): [4; unit quaternion] the end rotation
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1 or q2 is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q1 and J_q2 are both NULL
 
     C: qc_status qc_jacobian_between(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
     try:
@@ -1455,7 +1895,20 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
 
 
 def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """f = q1^-1 q2 (qc_between): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
+    """out = q1^-1 q2 (qc_between()) and the Jacobians of qc_jacobian_between().
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the start rotation
+        q2 (in): [4; unit quaternion] the end rotation
+        out (out): [4; unit quaternion] q1^-1 q2
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] -R(q1^-1 q2)^T
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] I
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_between_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
     try:
@@ -1486,7 +1939,21 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
 
 
 def jacobian_rotate(q, v, *, J_q=None, J_v=None):
-    """f = R(q) v (qc_rotate): J_q = -R(q) [v x], J_v = R(q).
+    """Jacobians of f = R(q) v (qc_rotate()): J_q = -R(q) [v x], J_v = R(q).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or v is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
+        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
     C: qc_status qc_jacobian_rotate(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
     try:
@@ -1512,7 +1979,21 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
 
 
 def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
-    """f = R(q) v (qc_rotate): J_q = -R(q) [v x], J_v = R(q).
+    """out = R(q) v (qc_rotate()) and the Jacobians of qc_jacobian_rotate().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] R(q) v
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q) [v x]
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] R(q)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q, v or out is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
     C: qc_status qc_rotate_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
     try:
@@ -1543,7 +2024,21 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
-    """f = R(q)^T v (qc_rotate_inverse): J_q = [(R(q)^T v) x], J_v = R(q)^T.
+    """Jacobians of f = R(q)^T v (qc_rotate_inverse()): J_q = [(R(q)^T v) x], J_v = R(q)^T.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or v is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
+        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
     C: qc_status qc_jacobian_rotate_inverse(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
     try:
@@ -1569,7 +2064,21 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
 
 
 def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
-    """f = R(q)^T v (qc_rotate_inverse): J_q = [(R(q)^T v) x], J_v = R(q)^T.
+    """out = R(q)^T v (qc_rotate_inverse()) and the Jacobians of qc_jacobian_rotate_inverse().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] R(q)^T v
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] [(R(q)^T v) x]
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] R(q)^T
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q, v or out is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
     C: qc_status qc_rotate_inverse_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
     try:
@@ -1600,7 +2109,18 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_expmap(v, *, J_v=None, out=None):
-    """f = Exp(v) (qc_expmap): J_v = J_r(v).
+    """Jacobian of f = Exp(v) (qc_expmap()): J_v = J_r(v).
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: v is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_INVALID_ARGUMENT: J_v is NULL
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_jacobian_expmap(const double v[3], double J_v[9])"""
     if out is not None:
@@ -1623,7 +2143,18 @@ def jacobian_expmap(v, *, J_v=None, out=None):
 
 
 def expmap_j(v, *, q=None, J_v=None):
-    """f = Exp(v) (qc_expmap): J_v = J_r(v).
+    """q = Exp(v) (qc_expmap()) and the Jacobian of qc_jacobian_expmap().
+    
+    Parameters (C):
+        v (in): [3] rotation vector, radians
+        q (out): [4; unit quaternion] Exp(v)
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: v or q is NULL
+        QC_ERR_NOT_FINITE: a component of v is not finite
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9])"""
     try:
@@ -1649,7 +2180,20 @@ def expmap_j(v, *, q=None, J_v=None):
 
 
 def jacobian_logmap(q, *, J_q=None, out=None):
-    """f = Log(q) (qc_logmap): J_q = J_r^-1(Log q) (|Log q| <= pi: never singular).
+    """Jacobian of f = Log(q) (qc_logmap()): J_q = J_r^-1(Log q).
+    
+    |Log q| <= pi: never singular.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(Log q)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q is NULL
 
     C: qc_status qc_jacobian_logmap(const double q[4], double J_q[9])"""
     if out is not None:
@@ -1672,7 +2216,18 @@ def jacobian_logmap(q, *, J_q=None, out=None):
 
 
 def logmap_j(q, *, v=None, J_q=None):
-    """f = Log(q) (qc_logmap): J_q = J_r^-1(Log q) (|Log q| <= pi: never singular).
+    """v = Log(q) (qc_logmap()) and the Jacobian of qc_jacobian_logmap().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (out): [3] Log(q), radians
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or v is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_logmap_j(const double q[4], double v[3], double J_q[9])"""
     try:
@@ -1698,7 +2253,21 @@ def logmap_j(q, *, v=None, J_q=None):
 
 
 def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
-    """f = q (+) v (qc_boxplus): J_q = R(Exp v)^T, J_v = J_r(v).
+    """Jacobians of f = q (+) v (qc_boxplus()): J_q = R(Exp v)^T, J_v = J_r(v).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the perturbation, radians
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or v is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_jacobian_boxplus(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
     try:
@@ -1724,7 +2293,21 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
 
 
 def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
-    """f = q (+) v (qc_boxplus): J_q = R(Exp v)^T, J_v = J_r(v).
+    """out = q (+) v (qc_boxplus()) and the Jacobians of qc_jacobian_boxplus().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the perturbation, radians
+        out (out): [4; unit quaternion] q Exp(v)
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] R(Exp v)^T
+        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q, v or out is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
     C: qc_status qc_boxplus_j(const double q[4], const double v[3], double out[4], double J_q[9], double J_v[9])"""
     try:
@@ -1755,7 +2338,20 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
-    """f = d = q (-) p (qc_boxminus): J_q = J_r^-1(d), J_p = -J_l^-1(d).
+    """Jacobians of f = d = q (-) p (qc_boxminus()): J_q = J_r^-1(d), J_p = -J_l^-1(d).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the end rotation
+        p (in): [4; unit quaternion] the start rotation
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
+        J_p (out): [3x3 row-major; optional: NULL when not wanted] df/dp
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or p is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q and J_p are both NULL
 
     C: qc_status qc_jacobian_boxminus(const double q[4], const double p[4], double J_q[9], double J_p[9])"""
     try:
@@ -1781,7 +2377,20 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
 
 
 def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
-    """f = d = q (-) p (qc_boxminus): J_q = J_r^-1(d), J_p = -J_l^-1(d).
+    """out = q (-) p (qc_boxminus()) and the Jacobians of qc_jacobian_boxminus().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the end rotation
+        p (in): [4; unit quaternion] the start rotation
+        out (out): [3] d = q (-) p, radians
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(d)
+        J_p (out): [3x3 row-major; optional: NULL when not wanted] -J_l^-1(d)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q, p or out is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_boxminus_j(const double q[4], const double p[4], double out[3], double J_q[9], double J_p[9])"""
     try:
@@ -1812,9 +2421,28 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
 
 
 def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
-    """f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp):
-      J_q1 = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d),  J_q2 = eta J_r(eta d) J_r^-1(d),
-      d_eta = d (the geodesic's constant body rate).
+    """Jacobians of SLERP, f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp()).
+    
+           J_q1  = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d)
+           J_q2  = eta J_r(eta d) J_r^-1(d)
+           d_eta = d                          (the geodesic's constant body rate)
+    
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the rotation at eta = 0
+        q2 (in): [4; unit quaternion] the rotation at eta = 1
+        eta (in): the interpolation parameter
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
+        d_eta (out): [3; optional: NULL when not wanted] df/deta
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1 or q2 is NULL
+        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q1, J_q2 and d_eta are all NULL
+        QC_ERR_OVERFLOW: an entry overflows (huge eta)
 
     C: qc_status qc_jacobian_slerp(const double q1[4], const double q2[4], double eta, double J_q1[9], double J_q2[9], double d_eta[3])"""
     try:
@@ -1845,9 +2473,23 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
 
 
 def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
-    """f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp):
-      J_q1 = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d),  J_q2 = eta J_r(eta d) J_r^-1(d),
-      d_eta = d (the geodesic's constant body rate).
+    """out = slerp(q1, q2, eta) (qc_slerp()) and the Jacobians of qc_jacobian_slerp().
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the rotation at eta = 0
+        q2 (in): [4; unit quaternion] the rotation at eta = 1
+        eta (in): the interpolation parameter
+        out (out): [4; unit quaternion] the interpolated rotation
+        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
+        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
+        d_eta (out): [3; optional: NULL when not wanted] df/deta = q2 (-) q1
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
+        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: an entry overflows (huge eta)
 
     C: qc_status qc_slerp_j(const double q1[4], const double q2[4], double eta, double out[4], double J_q1[9], double J_q2[9], double d_eta[3])"""
     try:
@@ -1883,7 +2525,22 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
 
 
 def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
-    """f = q^t = Exp(t v), v = Log q (qc_pow_unit): J_q = t J_r(t v) J_r^-1(v), d_t = v.
+    """Jacobians of the rotation power f = q^t = Exp(t v), v = Log q (qc_pow_unit()): J_q = t J_r(t
+    v) J_r^-1(v), d_t = v.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        t (in): the exponent
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
+        d_t (out): [3; optional: NULL when not wanted] df/dt = Log q
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q is NULL
+        QC_ERR_NOT_FINITE: q or t is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: J_q and d_t are both NULL
+        QC_ERR_OVERFLOW: an entry overflows (huge t)
 
     C: qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9], double d_t[3])"""
     try:
@@ -1909,7 +2566,21 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
 
 
 def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
-    """f = q^t = Exp(t v), v = Log q (qc_pow_unit): J_q = t J_r(t v) J_r^-1(v), d_t = v.
+    """out = q^t (qc_pow_unit()) and the Jacobians of qc_jacobian_pow_unit().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        t (in): the exponent
+        out (out): [4; unit quaternion] q^t
+        J_q (out): [3x3 row-major; optional: NULL when not wanted] t J_r(t v) J_r^-1(v)
+        d_t (out): [3; optional: NULL when not wanted] Log q
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or out is NULL
+        QC_ERR_NOT_FINITE: q or t is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: an entry overflows (huge t)
 
     C: qc_status qc_pow_unit_j(const double q[4], double t, double out[4], double J_q[9], double d_t[3])"""
     try:
@@ -1940,13 +2611,24 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
 
 
 def plus_jacobian_raw(q, *, J=None, out=None):
-    """J (4x3) = d/dd (q (+) d) at d = 0 (eq. 32), the derivative of the four components of
-    q Exp(d) with respect to the rotation vector d (radians), for a unit q:
-      q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
-    This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (note that
-    Ceres' own QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the
-    angle, so its matrix differs). q is taken as q/|q|.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """J = d/dd (q (+) d) at d = 0 (eq. 32): the derivative of the four components of q Exp(d) with
+    respect to the rotation vector d, for a unit q.
+    
+           q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
+    
+    This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (Ceres' own
+    QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the angle, so its
+    matrix differs).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        J (out): [4x3 row-major] dq/dd, per radian
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_plus_jacobian_raw(const double q[4], double J[12])"""
     if out is not None:
@@ -1969,13 +2651,24 @@ def plus_jacobian_raw(q, *, J=None, out=None):
 
 
 def minus_jacobian_raw(q, *, J=None, out=None):
-    """J (3x4) = d/dx (x (-) q) = d/dx Log(q^-1 x) at x = q (eq. 33), the derivative of the
-    rotation vector with respect to the four raw components of x, for a unit q:
-      J = 2 [-qv | q0 I - [qv x]]
-    (a Manifold::MinusJacobian for quatcalc's (-)). Log is scale invariant, so J q = 0 (the
-    radial direction is ignored), and J is a left inverse of qc_plus_jacobian_raw:
-    J_minus J_plus = I (3x3).
-    q is taken as q/|q|. Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT.
+    """J = d/dx (x (-) q) = d/dx Log(q^-1 x) at x = q (eq. 33): the derivative of the rotation
+    vector with respect to the four raw components of x, for a unit q.
+    
+           J = 2 [-qv | q0 I - [qv x]]
+    
+    A Manifold::MinusJacobian for quatcalc's (-). Log is scale invariant, so J q = 0 (the radial
+    direction is ignored), and J is a left inverse of qc_plus_jacobian_raw(): J_minus J_plus = I
+    (3x3).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        J (out): [3x4 row-major] d(x (-) q)/dx at x = q
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
     C: qc_status qc_minus_jacobian_raw(const double q[4], double J[12])"""
     if out is not None:
@@ -1998,13 +2691,25 @@ def minus_jacobian_raw(q, *, J=None, out=None):
 
 
 def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
-    """J_q, J_p (4x4) = d(q p)/dq and d(q p)/dp for general quaternions (eq. 3): the product is
-    bilinear, q p = L(q) p = Rm(p) q, so
-      J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]],
-      J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]].
-    Either Jacobian pointer may be NULL (not wanted), not both.
-    Errors: QC_ERR_NULL_POINTER (q or p), QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (J_q and
-    J_p both NULL). (The entries are the inputs' components: no overflow.)
+    """J_q = d(q p)/dq and J_p = d(q p)/dp for general quaternions (eq. 3).
+    The product is bilinear, q p = L(q) p = Rm(p) q, so
+    
+           J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]]
+           J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]]
+    
+    The entries are the inputs' components: no overflow.
+    
+    Parameters (C):
+        q (in): [4] left factor
+        p (in): [4] right factor
+        J_q (out): [4x4 row-major; optional: NULL when not wanted] d(q p)/dq
+        J_p (out): [4x4 row-major; optional: NULL when not wanted] d(q p)/dp
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q or p is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_INVALID_ARGUMENT: J_q and J_p are both NULL
 
     C: qc_status qc_jacobian_compose_raw(const double q[4], const double p[4], double J_q[16], double J_p[16])"""
     try:
@@ -2030,17 +2735,29 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
 
 
 def jacobian_log_raw(q, *, J=None, out=None):
-    """J (4x4) = d(log q)/dq for a general non-zero quaternion, the branch of qc_log (eq. 5).
+    """J = d(log q)/dq for a general non-zero quaternion, on the branch of qc_log() (eq. 5).
     With n = |q|, s = |qv|, u = qv/s, theta = atan2(s, q0) and g = theta/s:
-      row 0      = q^T / n^2                                 (d log|q| / dq)
-      rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
+    
+           row 0      = q^T / n^2                                 (d log|q| / dq)
+           rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
+    
     (the vector part grows by q0/n^2 along qv and by g across it). At qv = 0 with q0 > 0 the
-    limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0,
-    q0 < 0) log is discontinuous (eq. 5's branch cut: qc_log's x-axis choice) and has no
+    limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0, q0
+    < 0) log is discontinuous (eq. 5's branch cut: qc_log()'s x-axis choice) and has no
     derivative: QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too large
     to represent is QC_ERR_OVERFLOW.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_QUATERNION, QC_ERR_DOMAIN,
-    QC_ERR_OVERFLOW.
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion off the negative real axis
+        J (out): [4x4 row-major] d(log q)/dq
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0
+        QC_ERR_DOMAIN: q on the negative real axis
+        QC_ERR_OVERFLOW: an entry overflows (q near the negative real axis)
 
     C: qc_status qc_jacobian_log_raw(const double q[4], double J[16])"""
     if out is not None:
@@ -2063,12 +2780,24 @@ def jacobian_log_raw(q, *, J=None, out=None):
 
 
 def jacobian_exp_raw(q, *, J=None, out=None):
-    """J (4x4) = d(exp q)/dq for a general quaternion (eq. 6). With s = |qv|, u = qv/s and
-    sinc(s) = sin(s)/s:
-      column 0 = exp q;   row 0, columns 1..3 = -e^q0 sinc(s) qv^T;
-      rows 1..3, columns 1..3 = e^q0 (sinc(s) I + (cos s - sinc s) u u^T).
+    """J = d(exp q)/dq for a general quaternion (eq. 6).
+    With s = |qv|, u = qv/s and sinc(s) = sin(s)/s:
+    
+           column 0                  = exp q
+           row 0, columns 1..3       = -e^q0 sinc(s) qv^T
+           rows 1..3, columns 1..3   = e^q0 (sinc(s) I + (cos s - sinc s) u u^T)
+    
     exp is entire: at qv = 0 the limit is J = e^q0 I (small s by series, full accuracy).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW (q0 > ~709).
+    
+    Parameters (C):
+        q (in): [4] any quaternion
+        J (out): [4x4 row-major] d(exp q)/dq
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_OVERFLOW: q0 > ~709 (e^q0 overflows)
 
     C: qc_status qc_jacobian_exp_raw(const double q[4], double J[16])"""
     if out is not None:
@@ -2091,14 +2820,29 @@ def jacobian_exp_raw(q, *, J=None, out=None):
 
 
 def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
-    """J_q (4x4) = d(q^t)/dq and d_t (4-vector) = d(q^t)/dt for a general non-zero quaternion and
-    real t, q^t = exp(t log q) (eq. 7) on qc_pow's branch. By the chain rule, with l = log q:
-      J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
-    (J_exp, J_log: qc_jacobian_exp_raw, qc_jacobian_log_raw). Either output may be NULL, not
-    both. Same domain as qc_jacobian_log_raw (the negative real axis is QC_ERR_DOMAIN, even for
-    integer t).
-    Errors: QC_ERR_NULL_POINTER (q), QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (J_q and d_t
-    both NULL), QC_ERR_ZERO_QUATERNION, QC_ERR_DOMAIN, QC_ERR_OVERFLOW.
+    """J_q = d(q^t)/dq and d_t = d(q^t)/dt for a general non-zero quaternion and real t, q^t =
+    exp(t log q) (eq. 7), on qc_pow()'s branch.
+    By the chain rule, with l = log q:
+    
+           J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
+    
+    (J_exp, J_log: qc_jacobian_exp_raw(), qc_jacobian_log_raw()). Same domain as
+    qc_jacobian_log_raw(): the negative real axis is QC_ERR_DOMAIN, even for integer t.
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion off the negative real axis
+        t (in): the exponent
+        J_q (out): [4x4 row-major; optional: NULL when not wanted] d(q^t)/dq
+        d_t (out): [4; optional: NULL when not wanted] d(q^t)/dt
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q is NULL
+        QC_ERR_NOT_FINITE: q or t is not finite
+        QC_ERR_INVALID_ARGUMENT: J_q and d_t are both NULL
+        QC_ERR_ZERO_QUATERNION: q = 0
+        QC_ERR_DOMAIN: q on the negative real axis
+        QC_ERR_OVERFLOW: an entry overflows
 
     C: qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16], double d_t[4])"""
     try:
@@ -2124,10 +2868,25 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
 
 
 def rate_compose(q2, omega1, omega2, *, out=None):
-    """out = the body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of
-    q2 (eq. 52):  d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2.
-    (q1 does not enter the rule and is not an argument.)
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT (q2), QC_ERR_OVERFLOW.
+    """The body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of q2 (eq.
+    52).
+    
+           d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2
+    
+    q1 does not enter the rule and is not an argument.
+    
+    Parameters (C):
+        q2 (in): [4; unit quaternion] the right factor
+        omega1 (in): [3] body rate of q1
+        omega2 (in): [3] body rate of q2
+        out (out): [3] body rate of q1 q2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rate_compose(const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
     try:
@@ -2148,9 +2907,22 @@ def rate_compose(q2, omega1, omega2, *, out=None):
 
 
 def rate_inverse(q, omega, *, out=None):
-    """out = the body rate of q(t)^-1, given q and its body rate omega (eq. 56):
-      d/dt (q^-1) = -q omega q^-1 = -R(q) omega.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The body rate of q(t)^-1, given q and its body rate omega (eq. 56).
+    
+           d/dt (q^-1) = -q omega q^-1 = -R(q) omega
+    
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        omega (in): [3] body rate of q
+        out (out): [3] body rate of q^-1
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rate_inverse(const double q[4], const double omega[3], double out[3])"""
     try:
@@ -2171,9 +2943,25 @@ def rate_inverse(q, omega, *, out=None):
 
 
 def rate_between(q1, q2, omega1, omega2, *, out=None):
-    """out = the body rate of q1(t)^-1 q2(t) (qc_between's quaternion), given q1, q2 and their body
-    rates omega1, omega2 (eq. 58):  omega2 - R(q1^-1 q2)^T omega1.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The body rate of q1(t)^-1 q2(t) (qc_between()'s quaternion), given q1, q2 and their body
+    rates (eq. 58).
+    
+           d/dt (q1^-1 q2) = omega2 - R(q1^-1 q2)^T omega1
+    
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the start rotation
+        q2 (in): [4; unit quaternion] the end rotation
+        omega1 (in): [3] body rate of q1
+        omega2 (in): [3] body rate of q2
+        out (out): [3] body rate of q1^-1 q2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rate_between(const double q1[4], const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
     try:
@@ -2194,17 +2982,32 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
 
 
 def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
-    """out = d/dt (q (-) p), the plain time derivative (a 3-vector in rad/s) of the rotation vector
-    d(t) = q(t) (-) p(t) = Log(p^-1 q) (eq. 59), given q, p and their body rates omega_q,
-    omega_p. Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is
-    J_r(d) d/dt d (eq. 67) and Exp(d) = +-p^-1 q,
-      d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
-    (omega_rel: eq. 58 with q1 = p, q2 = q). This is NOT the quantity of eq. 65, omega_rel
-    itself (qc_rate_boxminus_group): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
+    """The plain time derivative of the rotation vector d(t) = q(t) (-) p(t) = Log(p^-1 q) (eq.
+    59), given q, p and their body rates.
+    Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is J_r(d) d/dt d
+    (eq. 67) and Exp(d) = +-p^-1 q,
+    
+           d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
+    
+    (omega_rel: eq. 58 with q1 = p, q2 = q). This is not the quantity of eq. 65, omega_rel
+    itself (qc_rate_boxminus_group()): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
     only at d = 0. J_r^-1 is finite on the whole branch |d| <= pi; at exactly |d| = pi (two
     shortest branches) d itself jumps, and the result is the derivative of the branch
-    qc_boxminus returns.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    qc_boxminus() returns.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the end rotation
+        p (in): [4; unit quaternion] the start rotation
+        omega_q (in): [3] body rate of q
+        omega_p (in): [3] body rate of p
+        out (out): [3] d/dt (q (-) p), rad/s
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rate_boxminus(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
     try:
@@ -2225,12 +3028,28 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
 
 
 def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
-    """out = the body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes
-    differentiate in eq. 60-65, given q, p and their body rates omega_q, omega_p. It is
-    +-p^-1 q, so the rate equals eq. 58's / eq. 64's (qc_rate_between(p, q, omega_p, omega_q)):
-      omega_q - R(p^-1 q)^T omega_p.
-    Use qc_rate_boxminus for the derivative of the tangent vector itself.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes differentiate
+    in eq. 60-65, given q, p and their body rates.
+    It is +-p^-1 q, so the rate equals eq. 58's / eq. 64's (qc_rate_between(p, q, omega_p,
+    omega_q)):
+    
+           omega_q - R(p^-1 q)^T omega_p
+    
+    Use qc_rate_boxminus() for the derivative of the tangent vector itself.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the end rotation
+        p (in): [4; unit quaternion] the start rotation
+        omega_q (in): [3] body rate of q
+        omega_p (in): [3] body rate of p
+        out (out): [3] body rate of Exp(q (-) p)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_rate_boxminus_group(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
     try:
@@ -2251,9 +3070,22 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
 
 
 def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
-    """qdot = 1/2 q [0, omega], the derivative of the four raw components of q(t) (per unit time)
-    for the body rate omega (eq. 39-41, with q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2)).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The raw derivative qdot = 1/2 q [0, omega] of the four components of q(t), per unit time,
+    for the body rate omega (eq. 39-41).
+    
+    From q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        omega (in): [3] body rate
+        qdot (out): [4] dq/dt
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_qdot_from_body_rate(const double q[4], const double omega[3], double qdot[4])"""
     if out is not None:
@@ -2276,12 +3108,24 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
 
 
 def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
-    """omega = 2 vec(q^-1 qdot), the body rate of a trajectory through q with raw derivative qdot.
+    """The body rate omega = 2 vec(q^-1 qdot) of a trajectory through q with raw derivative qdot.
+    
     The dropped scalar part of q^-1 qdot is q . qdot, the norm-changing part of qdot (zero for
     an exact unit trajectory): qdot is projected on the tangent space of the unit sphere at q,
     so qc_body_rate_from_qdot(q, qc_qdot_from_body_rate(q, omega)) = omega, and adding any
-    multiple of q to qdot does not change the result. qdot may be any finite 4-vector.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    multiple of q to qdot does not change the result.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        qdot (in): [4] dq/dt, any finite 4-vector
+        omega (out): [3] body rate
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_body_rate_from_qdot(const double q[4], const double qdot[4], double omega[3])"""
     if out is not None:
@@ -2304,9 +3148,22 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
 
 
 def world_rate_from_body(q, omega, *, omega_world=None, out=None):
-    """omega_world = R(q) omega, the world-frame (spatial) angular velocity of q(t) with body rate
-    omega: q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The world-frame (spatial) angular velocity omega_world = R(q) omega of q(t) with body rate
+    omega.
+    
+    q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        omega (in): [3] body rate
+        omega_world (out): [3] world rate
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_world_rate_from_body(const double q[4], const double omega[3], double omega_world[3])"""
     if out is not None:
@@ -2329,9 +3186,20 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
 
 
 def body_rate_from_world(q, omega_world, *, omega=None, out=None):
-    """omega = R(q)^T omega_world, the body rate from the world-frame rate (inverse of
-    qc_world_rate_from_body).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_OVERFLOW.
+    """The body rate omega = R(q)^T omega_world from the world-frame rate (the inverse of
+    qc_world_rate_from_body()).
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        omega_world (in): [3] world rate
+        omega (out): [3] body rate
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_body_rate_from_world(const double q[4], const double omega_world[3], double omega[3])"""
     if out is not None:
@@ -2354,12 +3222,31 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
 
 
 def angular_velocity(t, q, method, frame, *, omega=None, out=None):
-    """omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, for
-    t[n] and q[4*n] (quaternion i at q + 4*i), in the frame `frame`, by `method` (table above).
-    The output may overlap the inputs.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE (t or q), QC_ERR_INVALID_ARGUMENT (unknown
-    method or frame), QC_ERR_TOO_FEW_SAMPLES (n below the method's minimum), QC_ERR_UNSORTED
-    (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_NOMEM, QC_ERR_OVERFLOW.
+    """The angular velocity at every sample of (t_i, q_i).
+    
+    omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, in the
+    frame `frame`, by `method` (the table of quatcalc_differentiation). The output may overlap
+    the inputs.
+    
+    Parameters (C):
+        t (in): [n values; strictly increasing] sample times
+        q (in): [n x 4; unit quaternions] sample rotations, quaternion i at q + 4*i
+        n (in): [element count] number of samples
+        method (in): [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL, QC_DIFF_FOURTH]
+            the difference scheme
+        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of the result
+        omega (out): [n x 3] angular velocity at each sample
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of t or q is not finite
+        QC_ERR_INVALID_ARGUMENT: unknown method or frame
+        QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
+        QC_ERR_UNSORTED: t not strictly increasing
+        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_NOMEM: allocation failed
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *omega)"""
     if out is not None:
@@ -2368,8 +3255,31 @@ def angular_velocity(t, q, method, frame, *, omega=None, out=None):
 
 
 def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
-    """alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
-    sample i: as qc_angular_velocity, second derivative. Same arguments and errors.
+    """The angular acceleration at every sample of (t_i, q_i): as qc_angular_velocity(), second
+    derivative.
+    
+    alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
+    sample i.
+    
+    Parameters (C):
+        t (in): [n values; strictly increasing] sample times
+        q (in): [n x 4; unit quaternions] sample rotations, quaternion i at q + 4*i
+        n (in): [element count] number of samples
+        method (in): [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL, QC_DIFF_FOURTH]
+            the difference scheme
+        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of the result
+        alpha (out): [n x 3] angular acceleration at each sample
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of t or q is not finite
+        QC_ERR_INVALID_ARGUMENT: unknown method or frame
+        QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
+        QC_ERR_UNSORTED: t not strictly increasing
+        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_NOMEM: allocation failed
+        QC_ERR_OVERFLOW: a component of the result overflows
 
     C: qc_status qc_angular_acceleration(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *alpha)"""
     if out is not None:
@@ -2378,13 +3288,32 @@ def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
 
 
 def integrate_samples(t, omega, q0, method, *, q=None, out=None):
-    """q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
-    of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (table above).
-    t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID, CONING to do anything;
-    MAGNUS4 needs n >= 4). The output may overlap the inputs.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown method),
-    QC_ERR_TOO_FEW_SAMPLES (n = 0, or n < 4 for MAGNUS4), QC_ERR_UNSORTED, QC_ERR_NOT_UNIT
-    (q0), QC_ERR_NOMEM, QC_ERR_OVERFLOW (a step's rotation vector is not finite).
+    """The attitudes at t[i] from body rates sampled at t[i] and a start attitude.
+    
+    q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
+    of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (the table of
+    quatcalc_integration). t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID,
+    CONING to do anything; MAGNUS4 needs n >= 4). The output may overlap the inputs.
+    
+    Parameters (C):
+        t (in): [n values; strictly increasing] sample times
+        omega (in): [n x 3] body rates at the samples
+        n (in): [element count] number of samples
+        q0 (in): [4; unit quaternion] attitude at t[0]
+        method (in): [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID, QC_INTEGRATE_CONING,
+            QC_INTEGRATE_MAGNUS4] the integration rule
+        q (out): [n x 4; unit quaternions] attitudes at the samples
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: an input component is not finite
+        QC_ERR_INVALID_ARGUMENT: unknown method
+        QC_ERR_TOO_FEW_SAMPLES: n = 0, or n < 4 for MAGNUS4
+        QC_ERR_UNSORTED: t not strictly increasing
+        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_NOMEM: allocation failed
+        QC_ERR_OVERFLOW: a step's rotation vector is not finite
 
     C: qc_status qc_integrate_samples(const double *t, const double *omega, size_t n, const double q0[4], int32_t method, double *q)"""
     if out is not None:
@@ -2393,15 +3322,36 @@ def integrate_samples(t, omega, q0, method, *, q=None, out=None):
 
 
 def integrate_step(q0, w0, w1, dt, method, *, q1=None, J_q0=None, J_w0=None, J_w1=None):
-    """One step q1 = q0 (+) Phi(w0, w1, dt) of QC_INTEGRATE_ZOH, _TRAPEZOID or _CONING, and the
-    Jacobians an error-state Kalman filter propagates (eq. 67 convention: q1(q0 (+) d) (-) q1 =
-    J_q0 d; plain derivatives for the rates):
-      J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1,
-    with dPhi/dw0 = dt I (ZOH), dt/2 I (TRAPEZOID), dt/2 I - dt^2/12 [w1 x] (CONING) and
-    dPhi/dw1 = 0, dt/2 I, dt/2 I + dt^2/12 [w0 x]. J_r: MATH.md. Any of q1, J_q0, J_w0, J_w1 may
-    be NULL (not computed), not all. dt may be negative (backward step).
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
-    (unknown method, QC_INTEGRATE_MAGNUS4, or no output), QC_ERR_OVERFLOW (Phi not finite).
+    """One step q1 = q0 (+) Phi(w0, w1, dt) of ZOH, TRAPEZOID or CONING, and the Jacobians an
+    error-state Kalman filter propagates.
+    In the eq. 67 convention, q1(q0 (+) d) (-) q1 = J_q0 d; plain derivatives for the rates:
+    
+           J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1
+           dPhi/dw0 = dt I (ZOH),  dt/2 I (TRAPEZOID),  dt/2 I - dt^2/12 [w1 x] (CONING)
+           dPhi/dw1 = 0,           dt/2 I,              dt/2 I + dt^2/12 [w0 x]
+    
+    J_r is qc_right_jacobian(). Any of q1, J_q0, J_w0, J_w1 may be NULL (not computed), not all.
+    dt may be negative (a backward step).
+    
+    Parameters (C):
+        q0 (in): [4; unit quaternion] attitude at the start of the step
+        w0 (in): [3] body rate at the start
+        w1 (in): [3] body rate at the end
+        dt (in): the step, in units of t
+        method (in): [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID, QC_INTEGRATE_CONING] the
+            integration rule
+        q1 (out): [4; unit quaternion; optional: NULL when not wanted] attitude at the end
+        J_q0 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dq0
+        J_w0 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dw0
+        J_w1 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dw1
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: q0, w0 or w1 is NULL
+        QC_ERR_NOT_FINITE: an input is not finite
+        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: unknown method, QC_INTEGRATE_MAGNUS4, or no output
+        QC_ERR_OVERFLOW: Phi is not finite
 
     C: qc_status qc_integrate_step(const double q0[4], const double w0[3], const double w1[3], double dt, int32_t method, double q1[4], double J_q0[9], double J_w0[9], double J_w1[9])"""
     try:
@@ -2438,45 +3388,104 @@ def integrate_step(q0, w0, w1, dt, method, *, q1=None, J_q0=None, J_w0=None, J_w
 
 def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=None):
     """q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
-    Gauss points (table above; fn is called twice per step, never at t0 or t1 themselves):
-      steps > 0, tolerance = 0: `steps` equal steps (order 4);
-      steps = 0, tolerance > 0: adaptive steps by step doubling. A step of length h is accepted
-        when |(two half steps) (-) (one step)|/15 <= tolerance |h|/|t1 - t0|, so the attitude
-        error at t1 is of the order of `tolerance` radians; the two half steps are kept (no
-        extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
-        factor 1/5 to 4. At most 10^7 accepted steps.
-    t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. *steps_taken (may be NULL) receives
-    the number of accepted steps, also on failure. fn must be reentrant if this is called from
-    several threads.
-    Errors: QC_ERR_NULL_POINTER (fn, q0, q1), QC_ERR_NOT_FINITE (q0, t0, t1, tolerance, or an
-    omega returned by fn), QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT (both or neither of steps and
-    tolerance given, negative tolerance, fn returned non-zero), QC_ERR_NOT_CONVERGED (more than
-    10^7 steps, the step underflows, or the error estimate is not finite), QC_ERR_OVERFLOW (a
-    step's rotation vector is not finite: rates times step overflow). On failure q1 is
-    untouched.
+    Gauss points.
+    
+    fn is called twice per step, never at t0 or t1 themselves: - steps > 0, tolerance = 0:
+    `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps by step doubling.
+    A step of length h is accepted when |(two half steps) (-) (one step)|/15 <= tolerance
+    |h|/|t1 - t0|, so the attitude error at t1 is of the order of `tolerance` radians; the two
+    half steps are kept (no extrapolation, no renormalisation); h changes by 0.9
+    (allowed/error)^(1/5), within a factor 1/5 to 4. At most 10^7 accepted steps.
+    
+    t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
+    called from several threads. On failure q1 is untouched.
+    
+    Parameters (C):
+        fn (in): [callback] the body rate
+        user (in): [passed to the callback unchanged; may be NULL] passed to fn
+        q0 (in): [4; unit quaternion] attitude at t0
+        t0 (in): start time
+        t1 (in): end time
+        steps (in): number of equal steps, or 0 for adaptive steps
+        tolerance (in): [in [0, inf]] attitude error at t1 in radians (adaptive), or 0
+        q1 (out): [4; unit quaternion] attitude at t1
+        steps_taken (out): [optional: NULL when not wanted] the number of accepted steps, also
+            on failure
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: fn, q0 or q1 is NULL
+        QC_ERR_NOT_FINITE: q0, t0, t1, tolerance, or an omega returned by fn is not finite
+        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
+        QC_ERR_INVALID_ARGUMENT: both or neither of steps and tolerance given, negative
+            tolerance, fn returned non-zero
+        QC_ERR_NOT_CONVERGED: more than 10^7 steps, the step underflows, or the error estimate
+            is not finite
+        QC_ERR_OVERFLOW: a step's rotation vector is not finite (rates times step overflow)
 
     C: qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0[4], double t0, double t1, size_t steps, double tolerance, double q1[4], size_t *steps_taken)"""
     return _rt.call(_S_qc_integrate_rate_fn, (fn, q0, t0, t1, steps, tolerance), {'q1': q1, 'steps_taken': steps_taken})
 
 
 def trajectory_create(t, q, kind):
-    """out = a new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
-    QC_RANGE_ERROR. Free it with qc_trajectory_destroy. On failure *out is untouched, nothing is
-    allocated.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown kind; BSPLINE times not
-    uniform), QC_ERR_TOO_FEW_SAMPLES (n below the kind's minimum, n = 0), QC_ERR_NOT_FINITE,
-    QC_ERR_UNSORTED, QC_ERR_NOT_UNIT, QC_ERR_NOMEM (allocation failed, e.g. a huge n: checked
-    before the arrays are read), QC_ERR_NOT_CONVERGED (CUBIC_C2: its fixed-point solve did not
-    converge; a safeguard, not seen in tests with up to 3 rad between keyframes),
-    QC_ERR_OVERFLOW (derivatives not representable, e.g. intervals of 1e-310).
+    """A new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
+    QC_RANGE_ERROR.
+    
+    Free it with qc_trajectory_destroy(). On failure *out is untouched and nothing is allocated.
+    
+    A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
+    
+    Parameters (C):
+        t (in): [n values; strictly increasing] keyframe times
+        q (in): [n x 4; unit quaternions] keyframe rotations
+        n (in): [element count] number of keyframes
+        kind (in): [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2, QC_TRAJ_BSPLINE] the
+            interpolation
+        out (out): [handle] receives the new trajectory
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_INVALID_ARGUMENT: unknown kind; BSPLINE times not uniform
+        QC_ERR_TOO_FEW_SAMPLES: n below the kind's minimum, n = 0
+        QC_ERR_NOT_FINITE: a component of t or q is not finite
+        QC_ERR_UNSORTED: t not strictly increasing
+        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_NOMEM: allocation failed (e.g. a huge n: checked before the arrays are read)
+        QC_ERR_NOT_CONVERGED: CUBIC_C2: its fixed-point solve did not converge (a safeguard, not
+            seen in tests with up to 3 rad between keyframes)
+        QC_ERR_OVERFLOW: derivatives not representable (e.g. intervals of 1e-310)
 
     C: qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind, qc_trajectory **out)"""
     return _rt.call(_S_qc_trajectory_create, (t, q, kind), None)
 
 
 def trajectory_create_ex(t, q, kind, policy):
-    """As qc_trajectory_create with an out-of-range policy QC_RANGE_*. Also QC_ERR_INVALID_ARGUMENT
-    for an unknown policy.
+    """As qc_trajectory_create(), with an out-of-range policy.
+    
+    A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
+    
+    Parameters (C):
+        t (in): [n values; strictly increasing] keyframe times
+        q (in): [n x 4; unit quaternions] keyframe rotations
+        n (in): [element count] number of keyframes
+        kind (in): [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2, QC_TRAJ_BSPLINE] the
+            interpolation
+        policy (in): [one of QC_RANGE_ERROR, QC_RANGE_CLAMP, QC_RANGE_EXTRAPOLATE] what
+            evaluation outside the range does
+        out (out): [handle] receives the new trajectory
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_INVALID_ARGUMENT: unknown kind or policy; BSPLINE times not uniform
+        QC_ERR_TOO_FEW_SAMPLES: n below the kind's minimum, n = 0
+        QC_ERR_NOT_FINITE: a component of t or q is not finite
+        QC_ERR_UNSORTED: t not strictly increasing
+        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_NOMEM: allocation failed
+        QC_ERR_NOT_CONVERGED: CUBIC_C2: its fixed-point solve did not converge
+        QC_ERR_OVERFLOW: derivatives not representable
 
     C: qc_status qc_trajectory_create_ex(const double *t, const double *q, size_t n, int32_t kind, int32_t policy, qc_trajectory **out)"""
     return _rt.call(_S_qc_trajectory_create_ex, (t, q, kind, policy), None)
@@ -2484,6 +3493,9 @@ def trajectory_create_ex(t, q, kind, policy):
 
 def trajectory_destroy(traj):
     """Frees a trajectory. NULL is a no-op.
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory, or NULL
 
     Python: closes the handle object (same as traj.close()); None is a no-op.
     C: void qc_trajectory_destroy(qc_trajectory *traj)"""
@@ -2492,37 +3504,85 @@ def trajectory_destroy(traj):
 
 
 def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
-    """The attitude q(t), body angular velocity omega(t) and acceleration alpha(t); any of q, omega,
-    alpha may be NULL (not computed), not all three. On a keyframe t_i the interval starting at
-    t_i is used (the last one at t_end).
-    Errors: QC_ERR_NULL_POINTER (traj), QC_ERR_NOT_FINITE (t), QC_ERR_INVALID_ARGUMENT (no
-    output), QC_ERR_OUT_OF_RANGE (t outside the range under QC_RANGE_ERROR), QC_ERR_OVERFLOW
-    (e.g. extrapolating so far that (t - t_e) omega_e overflows).
+    """The attitude q(t), body angular velocity omega(t) and acceleration alpha(t).
+    
+    Any of q, omega, alpha may be NULL (not computed), not all three. On a keyframe t_i the
+    interval starting at t_i is used (the last one at t_end).
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory
+        t (in): [a time in the trajectory's range] the time
+        q (out): [4; unit quaternion; optional: NULL when not wanted] q(t)
+        omega (out): [3; optional: NULL when not wanted] omega(t)
+        alpha (out): [3; optional: NULL when not wanted] alpha(t)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: traj is NULL
+        QC_ERR_NOT_FINITE: t is not finite
+        QC_ERR_INVALID_ARGUMENT: q, omega and alpha are all NULL
+        QC_ERR_OUT_OF_RANGE: t outside the range under QC_RANGE_ERROR
+        QC_ERR_OVERFLOW: e.g. extrapolating so far that (t - t_e) omega_e overflows
 
     C: qc_status qc_trajectory_eval(const qc_trajectory *traj, double t, double q[4], double omega[3], double alpha[3])"""
     return _rt.call(_S_qc_trajectory_eval, (traj, t), {'q': q, 'omega': omega, 'alpha': alpha})
 
 
 def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
-    """qc_trajectory_eval at t[j], j < m, into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may
-    be NULL, not all). All times are checked first: on failure nothing is written. m = 0 is a
-    no-op. Errors: as qc_trajectory_eval, and QC_ERR_NULL_POINTER for t, QC_ERR_NOMEM.
+    """qc_trajectory_eval() at t[j], j < m.
+    
+    Into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may be NULL, not all). All times are
+    checked first: on failure nothing is written. m = 0 is a no-op.
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory
+        t (in): [m values; a time in the trajectory's range] the times
+        m (in): [element count] number of times
+        q (out): [m x 4; unit quaternions; optional: NULL when not wanted] q(t_j)
+        omega (out): [m x 3; optional: NULL when not wanted] omega(t_j)
+        alpha (out): [m x 3; optional: NULL when not wanted] alpha(t_j)
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: traj or t is NULL
+        QC_ERR_NOT_FINITE: a t_j is not finite
+        QC_ERR_INVALID_ARGUMENT: q, omega and alpha are all NULL
+        QC_ERR_OUT_OF_RANGE: a t_j outside the range under QC_RANGE_ERROR
+        QC_ERR_NOMEM: allocation failed
+        QC_ERR_OVERFLOW: a result overflows
 
     C: qc_status qc_trajectory_eval_many(const qc_trajectory *traj, const double *t, size_t m, double *q, double *omega, double *alpha)"""
     return _rt.call(_S_qc_trajectory_eval_many, (traj, t), {'q': q, 'omega': omega, 'alpha': alpha})
 
 
 def trajectory_range(traj, *, t_begin=None, t_end=None):
-    """t_begin, *t_end = the range of the trajectory: [t_0, t_n-1], or [t_1, t_n-2] for
-    QC_TRAJ_BSPLINE. Errors: QC_ERR_NULL_POINTER.
+    """The range [t_begin, t_end] of the trajectory: [t_0, t_n-1], or [t_1, t_n-2] for
+    QC_TRAJ_BSPLINE.
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory
+        t_begin (out): start of the range
+        t_end (out): end of the range
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
 
     C: qc_status qc_trajectory_range(const qc_trajectory *traj, double *t_begin, double *t_end)"""
     return _rt.call(_S_qc_trajectory_range, (traj,), {'t_begin': t_begin, 't_end': t_end})
 
 
 def trajectory_sample_count(traj, *, n=None, out=None):
-    """n = the number of keyframes (control rotations for QC_TRAJ_BSPLINE) it was created with.
-    Errors: QC_ERR_NULL_POINTER.
+    """The number of keyframes (control rotations for QC_TRAJ_BSPLINE) the trajectory was created
+    with.
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory
+        n (out): number of keyframes
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
 
     C: qc_status qc_trajectory_sample_count(const qc_trajectory *traj, size_t *n)"""
     if out is not None:
@@ -2531,97 +3591,271 @@ def trajectory_sample_count(traj, *, n=None, out=None):
 
 
 def trajectory_info(traj, *, kind=None, policy=None):
-    """kind = its QC_TRAJ_* kind, *policy = its QC_RANGE_* policy (either pointer may be NULL, not
-    both). Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (both NULL).
+    """The kind and the out-of-range policy of a trajectory.
+    
+    Either pointer may be NULL, not both.
+    
+    Parameters (C):
+        traj (in): [handle] the trajectory
+        kind (out): [optional: NULL when not wanted] its `QC_TRAJ_*` kind
+        policy (out): [optional: NULL when not wanted] its `QC_RANGE_*` policy
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: traj is NULL
+        QC_ERR_INVALID_ARGUMENT: kind and policy are both NULL
 
     C: qc_status qc_trajectory_info(const qc_trajectory *traj, int32_t *kind, int32_t *policy)"""
     return _rt.call(_S_qc_trajectory_info, (traj,), {'kind': kind, 'policy': policy})
 
 
 def trajectory_control_jacobians(traj, t, *, first=None, J=None):
-    """For QC_TRAJ_BSPLINE: q(t) depends on the 4 control rotations first .. first + 3 (*first =
-    i - 1 on [t_i, t_i+1]); J[9*k ..] (row-major) is the Jacobian of q(t) w.r.t. control
-    first + k in the eq. 67 convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With
-    p_j = q_first+j, A_j = Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
-      J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
-            - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
-    (MATH.md's rules for (+), (-) and the chain rule, eq. 83-85). Outside the range: the end's
-    Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (not a B-spline),
-    QC_ERR_OUT_OF_RANGE, QC_ERR_OVERFLOW.
+    """For QC_TRAJ_BSPLINE: the Jacobians of q(t) with respect to the 4 control rotations it
+    depends on.
+    q(t) depends on the controls first .. first + 3 (*first = i - 1 on [t_i, t_i+1]); J[9*k ..]
+    (row-major) is the Jacobian of q(t) with respect to control first + k in the eq. 67
+    convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With p_j = q_first+j, A_j =
+    Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
+    
+           J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
+                 - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
+    
+    by the rules for (+) and (-) and the chain rule (eq. 83-85, The mathematics). Outside the
+    range: the end's Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
+    
+    Parameters (C):
+        traj (in): [handle] a QC_TRAJ_BSPLINE trajectory
+        t (in): [a time in the trajectory's range] the time
+        first (out): index of the first control q(t) depends on
+        J (out): [4 x 3x3 row-major] J_0 .. J_3, each 3x3 row-major
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: t is not finite
+        QC_ERR_INVALID_ARGUMENT: not a B-spline
+        QC_ERR_OUT_OF_RANGE: t outside the range, except under QC_RANGE_CLAMP
+        QC_ERR_OVERFLOW: a result overflows
 
     C: qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, double t, size_t *first, double J[36])"""
     return _rt.call(_S_qc_trajectory_control_jacobians, (traj, t), {'first': first, 'J': J})
 
 
 def compose_n(q, p, *, out=None):
-    """out_i = q_i p_i (qc_compose, eq. 3), q, p, out: n x 4.
+    """out_i = q_i p_i (qc_compose(), eq. 3).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] left factors
+        p (in): [n x 4] right factors
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_compose())
 
     C: qc_status qc_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_compose_n, (q, p), {'out': out})
 
 
 def compose_1n(q, p, *, out=None):
-    """out_i = q p_i (qc_compose, eq. 3) for one q (double[4]): one rotation applied after many
-    (with unit quaternions, R(out_i) = R(q) R(p_i)). p, out: n x 4.
+    """out_i = q p_i (qc_compose(), eq. 3) for one q: one rotation applied after many.
+    
+    With unit quaternions, R(out_i) = R(q) R(p_i).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4] the left factor of every product
+        p (in): [n x 4] right factors
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_compose())
 
     C: qc_status qc_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_compose_1n, (q, p), {'out': out})
 
 
 def compose_n1(q, p, *, out=None):
-    """out_i = q_i p (qc_compose, eq. 3) for one p (double[4]): many rotations composed with one
-    applied first. q, out: n x 4.
+    """out_i = q_i p (qc_compose(), eq. 3) for one p: many rotations composed with one applied
+    first.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] left factors
+        p (in): [4] the right factor of every product
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_compose())
 
     C: qc_status qc_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_compose_n1, (q, p), {'out': out})
 
 
 def inverse_n(q, *, out=None):
-    """out_i = q_i^-1 (qc_inverse, eq. 4), q, out: n x 4.
+    """out_i = q_i^-1 (qc_inverse(), eq. 4).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] quaternions
+        out (out): [n x 4] inverses
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_inverse())
 
     C: qc_status qc_inverse_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_inverse_n, (q,), {'out': out})
 
 
 def normalize_n(q, *, out=None):
-    """out_i = q_i / |q_i| (qc_normalize), q, out: n x 4.
+    """out_i = q_i / |q_i| (qc_normalize()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] quaternions
+        out (out): [n x 4; unit quaternions] unit quaternions
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_normalize())
 
     C: qc_status qc_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_normalize_n, (q,), {'out': out})
 
 
 def rotate_n(q, v, *, out=None):
-    """out_i = R(q_i) v_i (qc_rotate, eq. 17). q: n x 4 (unit), v, out: n x 3.
+    """out_i = R(q_i) v_i (qc_rotate(), eq. 17).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_rotate())
 
     C: qc_status qc_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_rotate_n, (q, v), {'out': out})
 
 
 def rotate_1n(q, v, *, out=None):
-    """out_i = R(q) v_i (qc_rotate, eq. 17): one rotation q (double[4], unit) applied to n vectors.
-    v, out: n x 3.
+    """out_i = R(q) v_i (qc_rotate(), eq. 17): one rotation applied to n vectors.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4; unit quaternion] the rotation
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_rotate())
 
     C: qc_status qc_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_rotate_1n, (q, v), {'out': out})
 
 
 def rotate_inverse_n(q, v, *, out=None):
-    """out_i = R(q_i)^T v_i (qc_rotate_inverse). q: n x 4 (unit), v, out: n x 3.
+    """out_i = R(q_i)^T v_i (qc_rotate_inverse()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_rotate_inverse())
 
     C: qc_status qc_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_rotate_inverse_n, (q, v), {'out': out})
 
 
 def rotate_inverse_1n(q, v, *, out=None):
-    """out_i = R(q)^T v_i (qc_rotate_inverse) for one q (double[4], unit). v, out: n x 3.
+    """out_i = R(q)^T v_i (qc_rotate_inverse()) for one q.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4; unit quaternion] the rotation
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_rotate_inverse())
 
     C: qc_status qc_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_rotate_inverse_1n, (q, v), {'out': out})
 
 
 def expmap_n(v, *, q=None, out=None):
-    """q_i = Exp(v_i) (qc_expmap, eq. 13, 15). v: n x 3 (radians), q: n x 4.
+    """q_i = Exp(v_i) (qc_expmap(), eq. 13, 15).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        v (in): [n x 3] rotation vectors, radians
+        q (out): [n x 4; unit quaternions] rotations
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_expmap())
 
     C: qc_status qc_expmap_n(size_t n, const double *v, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
@@ -2630,7 +3864,21 @@ def expmap_n(v, *, q=None, out=None):
 
 
 def logmap_n(q, *, v=None, out=None):
-    """v_i = Log(q_i) (qc_logmap), shortest branch. q: n x 4 (unit), v: n x 3 (radians).
+    """v_i = Log(q_i) (qc_logmap()), shortest branch.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (out): [n x 3] rotation vectors, radians
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_logmap())
 
     C: qc_status qc_logmap_n(size_t n, const double *q, double *v, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
@@ -2639,7 +3887,21 @@ def logmap_n(q, *, v=None, out=None):
 
 
 def to_matrix_n(q, *, R=None, out=None):
-    """R_i = R(q_i) (qc_to_matrix, eq. 16), row-major. q: n x 4 (unit), R: n x 9.
+    """R_i = R(q_i) (qc_to_matrix(), eq. 16), row-major.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        R (out): [n x 3x3 row-major; rotation matrixs] their matrices
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_to_matrix())
 
     C: qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
@@ -2648,8 +3910,22 @@ def to_matrix_n(q, *, R=None, out=None):
 
 
 def from_matrix_n(R, *, q=None, out=None):
-    """q_i with R(q_i) = R_i (qc_from_matrix: Shepperd's method, canonical q0 >= 0, same
-    orthonormality test). R: n x 9 (row-major), q: n x 4.
+    """q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the same
+    orthonormality test).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        R (in): [n x 3x3 row-major; rotation matrixs] rotation matrices
+        q (out): [n x 4; unit quaternions] their quaternions
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_from_matrix())
 
     C: qc_status qc_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
@@ -2658,109 +3934,275 @@ def from_matrix_n(R, *, q=None, out=None):
 
 
 def boxplus_n(q, v, *, out=None):
-    """out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus, eq. 32). q: n x 4 (unit), v: n x 3
-    (radians), out: n x 4. Per element: qc_boxplus's checks and errors.
+    """out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus(), eq. 32).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] perturbations, radians
+        out (out): [n x 4; unit quaternions] perturbed rotations
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_boxplus())
 
     C: qc_status qc_boxplus_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_boxplus_n, (q, v), {'out': out})
 
 
 def boxminus_n(q, p, *, out=None):
-    """out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus, eq. 33), shortest branch.
-    q, p: n x 4 (unit), out: n x 3 (radians). Per element: qc_boxminus's checks and errors.
+    """out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus(), eq. 33), shortest branch.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] end rotations
+        p (in): [n x 4; unit quaternions] start rotations
+        out (out): [n x 3] differences, radians
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_boxminus())
 
     C: qc_status qc_boxminus_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_boxminus_n, (q, p), {'out': out})
 
 
 def between_n(q1, q2, *, out=None):
-    """out_i = q1_i^-1 q2_i (qc_between, eq. 57). q1, q2: n x 4 (unit), out: n x 4.
-    Per element: qc_between's checks and errors.
+    """out_i = q1_i^-1 q2_i (qc_between(), eq. 57).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] start rotations
+        q2 (in): [n x 4; unit quaternions] end rotations
+        out (out): [n x 4; unit quaternions] q1_i^-1 q2_i
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_between())
 
     C: qc_status qc_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_between_n, (q1, q2), {'out': out})
 
 
 def slerp_n(q1, q2, eta, *, out=None):
-    """out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp, eq. 35,
-    shortest path; any finite eta_i). q1, q2, out: n x 4 (q1, q2 unit), eta: n doubles (NULL
-    with n > 0: QC_ERR_NULL_POINTER). Per element: qc_slerp's checks and errors.
+    """out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp(), eq. 35),
+    shortest path, any finite eta_i.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] rotations at eta = 0
+        q2 (in): [n x 4; unit quaternions] rotations at eta = 1
+        eta (in): [n values] interpolation parameters
+        out (out): [n x 4; unit quaternions] interpolated rotations
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_slerp())
 
     C: qc_status qc_slerp_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_slerp_n, (q1, q2, eta), {'out': out})
 
 
 def slerp_n_scalar(q1, q2, eta, *, out=None):
-    """As qc_slerp_n with the same eta for every element. A non-finite eta fails every element
-    (QC_ERR_NOT_FINITE, *n_bad = n).
+    """As qc_slerp_n() with the same eta for every element.
+    
+    A non-finite eta fails every element (QC_ERR_NOT_FINITE, *n_bad = n).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] rotations at eta = 0
+        q2 (in): [n x 4; unit quaternions] rotations at eta = 1
+        eta (in): the interpolation parameter of every element
+        out (out): [n x 4; unit quaternions] interpolated rotations
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_slerp())
 
     C: qc_status qc_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta, double *out, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_slerp_n_scalar, (q1, q2, eta), {'out': out})
 
 
 def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
-    """Jacobians of q1_i q2_i, element by element qc_jacobian_compose(q1_i, q2_i, J1_i, J2_i)
-    (eq. 74-75, convention eq. 67): J1_i = R(q2_i)^T, J2_i = I, row-major 3 x 3.
-    q1, q2: n x 4 (unit); J1, J2: n x 9, either may be NULL (not computed) but not both
-    (QC_ERR_INVALID_ARGUMENT before any element, *first_bad = 0, *n_bad = n).
-    Per element: qc_jacobian_compose's checks and errors.
+    """Jacobians of q1_i q2_i, element by element qc_jacobian_compose() (eq. 74-75): J1_i =
+    R(q2_i)^T, J2_i = I.
+    
+    Either Jacobian may be NULL (not computed) but not both (QC_ERR_INVALID_ARGUMENT before any
+    element, *first_bad = 0, *n_bad = n).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] left factors
+        q2 (in): [n x 4; unit quaternions] right factors
+        J1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq1
+        J2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq2
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
+        QC_ERR_INVALID_ARGUMENT: J1 and J2 are both NULL
+        other: the status of the first failing element (qc_jacobian_compose())
 
     C: qc_status qc_jacobian_compose_n(size_t n, const double *q1, const double *q2, double *J1, double *J2, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_jacobian_compose_n, (q1, q2), {'J1': J1, 'J2': J2})
 
 
 def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
-    """Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(q_i, v_i, Jq_i, Jv_i):
-    Jq_i = -R(q_i) [v_i x], Jv_i = R(q_i), row-major 3 x 3. q: n x 4 (unit), v: n x 3;
-    Jq, Jv: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
-    Per element: qc_jacobian_rotate's checks and errors.
+    """Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(): Jq_i = -R(q_i) [v_i x],
+    Jv_i = R(q_i).
+    
+    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
+    qc_jacobian_compose_n()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dq
+        Jv (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
+        QC_ERR_INVALID_ARGUMENT: Jq and Jv are both NULL
+        other: the status of the first failing element (qc_jacobian_rotate())
 
     C: qc_status qc_jacobian_rotate_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_jacobian_rotate_n, (q, v), {'Jq': Jq, 'Jv': Jv})
 
 
 def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
-    """Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(q_i, v_i, Jq_i, Jv_i):
-    Jq_i = R(Exp(v_i))^T, Jv_i = J_r(v_i), row-major 3 x 3. q: n x 4 (unit), v: n x 3;
-    Jq, Jv: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
-    Per element: qc_jacobian_boxplus's checks and errors.
+    """Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(): Jq_i = R(Exp(v_i))^T,
+    Jv_i = J_r(v_i).
+    
+    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
+    qc_jacobian_compose_n()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] perturbations, radians
+        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dq
+        Jv (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
+        QC_ERR_INVALID_ARGUMENT: Jq and Jv are both NULL
+        other: the status of the first failing element (qc_jacobian_boxplus())
 
     C: qc_status qc_jacobian_boxplus_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_jacobian_boxplus_n, (q, v), {'Jq': Jq, 'Jv': Jv})
 
 
 def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
-    """Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(q_i, p_i, Jq_i,
-    Jp_i): Jq_i = J_r^-1(d_i), Jp_i = -J_l^-1(d_i), row-major 3 x 3. q, p: n x 4 (unit);
-    Jq, Jp: n x 9, either may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as above).
-    Per element: qc_jacobian_boxminus's checks and errors.
+    """Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(): Jq_i =
+    J_r^-1(d_i), Jp_i = -J_l^-1(d_i).
+    
+    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
+    qc_jacobian_compose_n()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] end rotations
+        p (in): [n x 4; unit quaternions] start rotations
+        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dq
+        Jp (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dp
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
+        QC_ERR_INVALID_ARGUMENT: Jq and Jp are both NULL
+        other: the status of the first failing element (qc_jacobian_boxminus())
 
     C: qc_status qc_jacobian_boxminus_n(size_t n, const double *q, const double *p, double *Jq, double *Jp, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_jacobian_boxminus_n, (q, p), {'Jq': Jq, 'Jp': Jp})
 
 
 def batch_set_dispatch(name):
-    """Forces the path `name` ("portable", "avx2", "avx512") for all threads from now on, or
-    "auto" to return to the automatic choice (CPU detection; the environment variable is not
-    re-read). Calls running concurrently finish on the path they started with.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown name, or a path that this CPU
-    or this build does not support: the active path is then unchanged).
+    """Forces a code path for all threads from now on, or returns to the automatic choice.
+    
+    "auto" returns to CPU detection (the environment variable is not re-read). Calls running
+    concurrently finish on the path they started with.
+    
+    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+    
+    Parameters (C):
+        name (in): [NUL-terminated string] "portable", "avx2", "avx512" or "auto"
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: name is NULL
+        QC_ERR_INVALID_ARGUMENT: unknown name, or a path that this CPU or this build does not
+            support: the active path is then unchanged
 
     C: qc_status qc_batch_set_dispatch(const char *name)"""
     return _rt.call(_S_qc_batch_set_dispatch, (name,), None)
 
 
 def batch_dispatch_name():
-    """The name of the active path: "portable", "avx2" or "avx512" (static storage). Never fails.
+    """The name of the active path: "portable", "avx2" or "avx512".
+    
+    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+    
+    Returns (C): a string in static storage; never NULL. Never fails.
 
     C: const char * qc_batch_dispatch_name()"""
     return _rt.call(_S_qc_batch_dispatch_name, (), None)
 
 
 def batch_dispatch_supported(name, *, out=None):
-    """out = 1 if the path `name` ("portable", "avx2", "avx512") can run on this CPU and build,
-    else 0.
-    Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown name).
+    """Whether a code path can run on this CPU and build.
+    
+    Parameters (C):
+        name (in): [NUL-terminated string] "portable", "avx2" or "avx512"
+        out (out): 1 if it can, else 0
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_INVALID_ARGUMENT: unknown name
 
     C: qc_status qc_batch_dispatch_supported(const char *name, int32_t *out)"""
     return _rt.call(_S_qc_batch_dispatch_supported, (name,), {'out': out})
