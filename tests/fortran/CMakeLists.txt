@@ -31,6 +31,22 @@ foreach(src IN LISTS QC_F_TESTS)
   set_tests_properties(${tname} PROPERTIES LABELS fortran TIMEOUT 60)
 endforeach()
 
+# The errmsg= example of docs/fortran.md, compiled against the module and run
+if(QC_TOOL)
+  set(_snip ${CMAKE_CURRENT_BINARY_DIR}/doc_errmsg.f90)
+  add_custom_command(OUTPUT ${_snip}
+    COMMAND ${QC_TOOL} qctools.snippets ${PROJECT_SOURCE_DIR}/docs/fortran.md errmsg ${_snip}
+    DEPENDS ${PROJECT_SOURCE_DIR}/docs/fortran.md ${PROJECT_SOURCE_DIR}/tools/qctools/snippets.py
+    COMMENT "The errmsg= example of docs/fortran.md")
+  add_executable(fortran_doc_errmsg ${_snip})
+  set_target_properties(fortran_doc_errmsg PROPERTIES
+    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_fortran_doc_errmsg)
+  target_link_libraries(fortran_doc_errmsg PRIVATE quatcalc_fortran)
+  add_test(NAME fortran_doc_errmsg COMMAND fortran_doc_errmsg)
+  set_tests_properties(fortran_doc_errmsg PROPERTIES LABELS "fortran;docs" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "qc_logmap: argument 'q'")
+endif()
+
 # The Fortran versions of the examples run (smoke tests)
 foreach(ex demo calculus_jacobians time_integration)
   if(TARGET ${ex}_f)
