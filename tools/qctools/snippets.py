@@ -9,6 +9,7 @@ true. A block is marked by an HTML comment on the line before its fence:
 
     python3 -m qctools.snippets PAGE NAME OUT    writes the block to OUT (exit 1: no such block)
 """
+import os
 import re
 import sys
 
@@ -26,7 +27,7 @@ def main(argv):
     if code is None:
         print("qctools.snippets: no block '%s' in %s" % (argv[2], argv[1]))
         return 1
-    old = open(argv[3], encoding="utf-8").read() if __import__("os").path.exists(argv[3]) else None
+    old = open(argv[3], encoding="utf-8").read() if os.path.exists(argv[3]) else None
     if old != code:
         with open(argv[3], "w", encoding="utf-8") as fh:
             fh.write(code)
