@@ -225,16 +225,12 @@ static inline int qa_untouched(const qa_call *c, size_t e) {
 }
 
 /* Every written double output is finite (skip canaries of untouched batch elements when
- * skip_canary), and quaternion outputs of rotation functions have unit norm. Returns the index
- * of the first bad parameter, or -1. */
+ * skip_canary), and the outputs the header tags as unit quaternions have unit norm. Returns
+ * the index of the first bad parameter, or -1. */
 static inline int qa_outputs_ok(const qa_call *c, int skip_canary) {
     const qa_func *f = c->f;
-    int i, rotation = 0;
+    int i;
     size_t j;
-    for (i = 0; i < f->np; ++i) if (f->p[i].role == QA_IN && f->p[i].unit) rotation = 1;
-    if (strstr(f->name, "jacobian") || strstr(f->name, "rate") || strstr(f->name, "raw")) rotation = 0;
-    if (strstr(f->name, "expmap") || strstr(f->name, "from_axis_angle") || strstr(f->name, "from_matrix") ||
-        strstr(f->name, "normalize")) rotation = 1;
     for (i = 0; i < f->np; ++i) {
         const qa_param *p = &f->p[i];
         if (p->role != QA_OUT || !c->a[i]) continue;
@@ -242,7 +238,7 @@ static inline int qa_outputs_ok(const qa_call *c, int skip_canary) {
             if (skip_canary && tk_untouched(c->buf[i] + j, 1)) continue;
             if (!isfinite(c->buf[i][j])) return i;
         }
-        if (rotation && p->k == 4) {
+        if (p->unit && p->k == 4) {
             for (j = 0; j + 4 <= c->len[i]; j += 4) {
                 const double *q = c->buf[i] + j;
                 if (skip_canary && tk_untouched(q, 4)) continue;
