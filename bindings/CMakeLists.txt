@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Bindings: the Fortran module (when a Fortran compiler was found) and the documentation target.
 # The Python package (bindings/python) is pure Python: nothing to build; its tests are in
-# tests/python. bindings/tools/genbindings.py regenerates the thin layers from the header.
+# tests/python. qctools.genbindings (tools/) regenerates the thin layers from the header.
 
 if(QC_HAVE_FORTRAN)
   # libquatcalc_fortran: module quatcalc (bind(c) interfaces + idiomatic wrappers) over libquatcalc
@@ -36,5 +36,5 @@ if(QC_HAVE_FORTRAN)
   endif()
 endif()
 
-# Doxygen HTML from the header comments: cmake --build <dir> --target docs
+# The manual and the man pages (when doxygen is found): target docs
 add_subdirectory(${PROJECT_SOURCE_DIR}/docs ${PROJECT_BINARY_DIR}/docs)
