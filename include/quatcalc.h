@@ -595,8 +595,12 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  * x_j = q_j (-) q_i (eq. 33), and x'(t_i), x''(t_i) are taken with exact weights for the actual
  * (non-uniform) spacing (Fornberg). omega_i = x'(t_i) and alpha_i = x''(t_i) exactly, as
  * q = q_i (+) x(t) with x(t_i) = 0 (eq. 40). The sign of each q_i does not matter (q_i and -q_i
- * give the same result). Neighbouring samples must be less than pi radians apart (sampling fast
- * enough for the motion); larger steps alias. Orders of accuracy in the sample spacing h:
+ * give the same result). Sampling limit: consecutive samples less than pi radians apart. The
+ * x_j of a stencil (up to 5 steps wide) are unwrapped, each the logarithm of q_i^-1 q_j nearest
+ * the extrapolation of the previous two, so every method is exact for a constant rate of up to
+ * pi per sample (to rounding) and sees no wrap-around below it. A step within 2^-40 rad of pi
+ * has no determined direction: QC_ERR_DOMAIN. A step beyond pi cannot be detected (the samples
+ * are those of 2 pi minus it the other way) and is taken as that. Orders in the spacing h:
  *   method            omega (samples used)                       alpha
  *   QC_DIFF_FORWARD   1 (i, i+1; backward at the last sample)    1 (i..i+2)
  *   QC_DIFF_BACKWARD  1 (i-1, i; forward at the first sample)    1 (i-2..i)
@@ -619,7 +623,8 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  * The output may overlap the inputs.
  * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE (t or q), QC_ERR_INVALID_ARGUMENT (unknown
  * method or frame), QC_ERR_TOO_FEW_SAMPLES (n below the method's minimum), QC_ERR_UNSORTED
- * (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_NOMEM, QC_ERR_OVERFLOW. */
+ * (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_DOMAIN (consecutive samples pi apart),
+ * QC_ERR_NOMEM, QC_ERR_OVERFLOW. */
 QC_API qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method,
                                      int32_t frame, double *omega);
 

@@ -104,6 +104,12 @@ qc_status differentiate_api(const char* fn, const double* t, const double* q, st
         TimeVector<Quat> qs;
         check_series(a, t, q, n, "q", qs);
         if (!a) return a.status;
+        const std::size_t j = first_step_at_pi(qs.data(), n);
+        if (j < n)
+            return a.fail_with(QC_ERR_DOMAIN,
+                               "argument 'q' has samples %zu and %zu pi radians apart (within %g): the direction "
+                               "of the step is undetermined (sample faster)",
+                               j, j + 1, kStepAtPiGap).status;
         TimeVector<double> r(3 * n);
         differentiate(t, qs.data(), n, m, order, frame == QC_FRAME_WORLD, [&](std::size_t i, const Vec3& v) {
             r[3 * i] = v.x();

@@ -4,11 +4,24 @@
 // x(t_i) = 0. As q(t) = q_i (+) x(t) and J_r(0) = I, the body rate is omega_i = x'(t_i)
 // (eq. 40-41); the acceleration is alpha_i = x''(t_i), because the term (d/dt J_r(x)) x' of
 // d/dt (J_r(x) x') is -1/2 x' x x' = 0 at x = 0. x' and x'' come from finite-difference weights
-// for arbitrary (non-uniform) abscissae. (-) takes the shortest branch, so the sign of each q_j
-// does not matter. World-frame values are R(q_i) times the body ones (for alpha too:
-// d/dt (R omega) = R (omega x omega + omega') = R omega').
+// for arbitrary (non-uniform) abscissae. The sign of each q_j does not matter. World-frame
+// values are R(q_i) times the body ones (for alpha too: d/dt (R omega) = R (omega x omega +
+// omega') = R omega').
+//
+// Unwrapping: a stencil spans up to 5 steps, so x(t) leaves the ball |x| <= pi where Log's
+// shortest branch lives as soon as the rate exceeds pi/5 per sample. The x_j are therefore the
+// branch of Log(q_i^-1 q_j) continuous along the samples: walking outward from i, each is the
+// logarithm nearest the linear extrapolation of the two before it (x_i+-1 is the shortest
+// one: a single step below pi). Every logarithm of a rotation lies on the line of its shortest
+// one, y + 2 pi m y/|y|; when y is collinear with the prediction p to rounding (a constant rate,
+// the motion for which a stencil spanning more than a full turn means anything) the line is
+// taken along p, whose direction stays exact where y's does not (|y| -> 0 at whole turns).
+// This is exact for any constant rate below pi per step; beyond pi a step is indistinguishable
+// from 2 pi minus it the other way. A step within kStepAtPiGap of pi has no determined
+// direction (the sign of w of q_j^-1 q_j+1 is below its rounding): first_step_at_pi finds it.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include "circle.hpp"
@@ -80,19 +93,73 @@ inline void diff_stencil(DiffMethod m, int order, std::size_t i, std::size_t n, 
     first = static_cast<std::size_t>(lo);
 }
 
+// How close to pi a step between consecutive samples may come: closer, w of q_j^-1 q_j+1
+// (about half the gap) is within 2^11 u of 0, where rounding of the inputs decides its sign and
+// so the direction of the step.
+constexpr double kStepAtPiGap = 0x1p-40;
+// Collinearity of a logarithm with its prediction, relative to 1 + |prediction|: 64 u.
+constexpr double kLiftCollinear = 0x1p-46;
+
+// The first j with q_j, q_j+1 within kStepAtPiGap of pi apart, or n if there is none.
+inline std::size_t first_step_at_pi(const Quat* q, std::size_t n) {
+    for (std::size_t j = 0; j + 1 < n; ++j)
+        if (norm(boxminus(q[j + 1], q[j])) >= kPi - kStepAtPiGap) return j;
+    return n;
+}
+
+// The logarithm y + 2 pi m y/|y| (m integer) of the rotation whose shortest one is y, nearest
+// to the prediction p (see the top of the file).
+inline Vec3 lift_log(const Vec3& y, const Vec3& p) {
+    const double rho = norm(p);
+    if (rho == 0.0) return y;
+    const Vec3 pu = p / rho;
+    const double twopi = 2.0 * kPi;
+    if (norm(y.cross(pu)) <= kLiftCollinear * (1.0 + rho)) {
+        const double s = y.dot(pu);  // +-|y|: y along the line of p
+        const double m = std::round((rho - s) / twopi);
+        return m == 0.0 ? y : (s + twopi * m) * pu;
+    }
+    const double th = norm(y);
+    const Vec3 yu = y / th;
+    const double m = std::round((p.dot(yu) - th) / twopi);
+    return m == 0.0 ? y : (th + twopi * m) * yu;
+}
+
+// x_k = the unwrapped q_first+k (-) q_i for k < size (x at i is 0): outward from i on both
+// sides, each the logarithm nearest the extrapolation of the previous two.
+inline void unwrapped_logs(const double* t, const Quat* q, std::size_t i, std::size_t first,
+                           std::size_t size, Vec3* x) {
+    const std::size_t c = i - first;
+    x[c] = Vec3::Zero();
+    for (int dir = -1; dir <= 1; dir += 2) {
+        for (std::size_t s = 1;; ++s) {
+            const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(c) + dir * static_cast<std::ptrdiff_t>(s);
+            if (k < 0 || k >= static_cast<std::ptrdiff_t>(size)) break;
+            const Vec3 y = boxminus(q[first + k], q[i]);
+            if (s == 1) {
+                x[k] = y;
+                continue;
+            }
+            const std::ptrdiff_t k1 = k - dir, k2 = k - 2 * dir;
+            const double r = (t[first + k] - t[first + k1]) / (t[first + k1] - t[first + k2]);
+            x[k] = lift_log(y, x[k1] + r * (x[k1] - x[k2]));
+        }
+    }
+}
+
 // d^order/dt^order of q at sample i (order 1: body omega, order 2: body alpha).
 inline Vec3 diff_at(const double* t, const Quat* q, std::size_t n, std::size_t i, DiffMethod m,
                     int order) {
     std::size_t first = 0, size = 0;
     diff_stencil(m, order, i, n, first, size);
-    double x[8] = {0.0}, w[3][8];
-    for (std::size_t k = 0; k < size; ++k) x[k] = t[first + k];
-    fd_weights(t[i], x, static_cast<int>(size), w);
+    double z[8] = {0.0}, w[3][8];
+    Vec3 x[8];
+    for (std::size_t k = 0; k < size; ++k) z[k] = t[first + k];
+    fd_weights(t[i], z, static_cast<int>(size), w);
+    unwrapped_logs(t, q, i, first, size, x);
     Vec3 r = Vec3::Zero();
-    for (std::size_t k = 0; k < size; ++k) {
-        const std::size_t j = first + k;
-        if (j != i) r += w[order][k] * boxminus(q[j], q[i]);  // x_i = 0 contributes nothing
-    }
+    for (std::size_t k = 0; k < size; ++k)
+        if (first + k != i) r += w[order][k] * x[k];  // x_i = 0 contributes nothing
     return r;
 }
 

@@ -125,6 +125,91 @@ START_TEST(test_constant_rate_exact) {
 }
 END_TEST
 
+/* Constant rates up to just below pi per sample: a spin about a random axis u at rate w,
+ * sampled at random spacings whose largest step is up to pi (1 - 2^-30). x(t) = (t - t_i) w u
+ * in the tangent space of every sample, so every stencil is exact: omega = w u (body;
+ * R(q_i) w u world), alpha = 0, at the ends and inside, for every method and frame, once the
+ * stencil unwraps the samples (a stencil spans up to 5 steps, i.e. up to 5 pi). The error
+ * allowed is rounding: 2^-30 of the rate, and of w / h_min for alpha. */
+START_TEST(test_fast_rates_unwrapped) {
+    tk_rng r = {41};
+    int trial, worst_method = -1;
+    double worst = 0.0;
+    for (trial = 0; trial < 400; ++trial) {
+        const int n = 6 + (int)(tk_uniform(&r) * 9);
+        /* every 4th trial the largest step just below pi; trials 1..4 even spacing of a whole
+         * turn in 3, 4, 5, 6 steps (the stencil then meets 2 pi exactly, where Log(q_i^-1 q_j)
+         * has no direction) */
+        const int whole = trial >= 1 && trial <= 4 ? trial + 2 : 0;
+        const double top = whole ? 2.0 * M_PI / whole
+                                 : (trial % 4 == 0 ? M_PI * (1.0 - 0x1p-30) : tk_range(&r, 0.5, M_PI * (1.0 - 0x1p-30)));
+        const double rate = tk_range(&r, 0.1, 50.0), hmax = top / rate;
+        double t[16], q[64], u[3], q0[4], om[48], h_min = INFINITY;
+        int i, m, frame, order;
+        tk_unit_vector(&r, u);
+        tk_unit_quat(&r, q0);
+        t[0] = tk_range(&r, -3.0, 3.0);
+        for (i = 1; i < n; ++i) {
+            const double h = whole || i == 1 + trial % (n - 1) ? hmax : hmax * tk_range(&r, 0.25, 1.0);
+            t[i] = t[i - 1] + h;
+            h_min = fmin(h_min, t[i] - t[i - 1]);
+        }
+        for (i = 0; i < n; ++i) {
+            const double s = rate * (t[i] - t[0]), v[3] = {s * u[0], s * u[1], s * u[2]};
+            tq_plus(q0, v, q + 4 * i);
+        }
+        for (m = 0; m < 4; ++m)
+            for (frame = 0; frame < 2; ++frame)
+                for (order = 1; order <= 2; ++order) {
+                    const int s = order == 1 ? qc_angular_velocity(t, q, n, m, frame, om)
+                                             : qc_angular_acceleration(t, q, n, m, frame, om);
+                    ck_assert_int_eq(s, QC_OK);
+                    for (i = 0; i < n; ++i) {
+                        double body[3] = {rate * u[0], rate * u[1], rate * u[2]}, truth[3], e;
+                        if (order == 2) body[0] = body[1] = body[2] = 0.0;
+                        if (frame == QC_FRAME_WORLD) tq_rotate(q + 4 * i, body, truth);
+                        else memcpy(truth, body, sizeof truth);
+                        e = tq_dist3(om + 3 * i, truth) / (order == 1 ? rate : rate / h_min);
+                        if (e > worst) { worst = e; worst_method = m; }
+                        if (e > 0x1p-30)
+                            ck_abort_msg("trial %d, method %d, frame %d, order %d, sample %d of %d: error %g "
+                                         "(relative), largest step %.17g rad", trial, m, frame, order, i, n, e, top);
+                    }
+                }
+    }
+    printf("fast rates up to pi (1 - 2^-30) per sample: largest relative error %.3g (method %d)\n", worst,
+           worst_method);
+}
+END_TEST
+
+START_TEST(test_step_at_pi_is_domain) {
+    /* consecutive samples pi apart: the direction of the step is undetermined; refused. One
+     * 2^-39 short of pi is still a step with a direction. */
+    const double t[6] = {0, 1, 2, 3, 4, 5}, ax[3] = {0.48, -0.6, 0.64};
+    double q[24], out[18];
+    int i, m, pass;
+    for (pass = 0; pass < 3; ++pass) {
+        const double step = pass == 0 ? M_PI : (pass == 1 ? M_PI - 0x1p-41 : M_PI - 0x1p-39);
+        for (i = 0; i < 6; ++i) {
+            const double s = step * i, v[3] = {s * ax[0], s * ax[1], s * ax[2]}, q0[4] = {1, 0, 0, 0};
+            tq_plus(q0, v, q + 4 * i);
+        }
+        for (m = 0; m < 4; ++m) {
+            const int expect = pass < 2 ? QC_ERR_DOMAIN : QC_OK;
+            tk_fill(out, 18);
+            ck_assert_int_eq(qc_angular_velocity(t, q, 6, m, QC_FRAME_BODY, out), expect);
+            if (expect != QC_OK) {
+                ck_assert(tk_untouched(out, 18));
+                ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "samples 0 and 1"));
+            } else {
+                for (i = 0; i < 6; ++i) ck_assert_double_le(fabs(tq_norm3(out + 3 * i) - step), 1e-9);
+            }
+            ck_assert_int_eq(qc_angular_acceleration(t, q, 6, m, QC_FRAME_WORLD, out), expect);
+        }
+    }
+}
+END_TEST
+
 START_TEST(test_orders_coning) {
     printf("fitted orders (non-uniform spacing) %8s %8s %8s %8s\n", kMethodName[0], kMethodName[1], kMethodName[2],
            kMethodName[3]);
@@ -233,6 +318,8 @@ int main(void) {
     TCase *tc = tcase_create("diff");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_constant_rate_exact);
+    tcase_add_test(tc, test_fast_rates_unwrapped);
+    tcase_add_test(tc, test_step_at_pi_is_domain);
     tcase_add_test(tc, test_orders_coning);
     tcase_add_test(tc, test_orders_tumbling);
     tcase_add_test(tc, test_orders_world_frame);

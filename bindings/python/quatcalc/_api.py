@@ -2359,7 +2359,8 @@ def angular_velocity(t, q, method, frame, *, omega=None, out=None):
     The output may overlap the inputs.
     Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE (t or q), QC_ERR_INVALID_ARGUMENT (unknown
     method or frame), QC_ERR_TOO_FEW_SAMPLES (n below the method's minimum), QC_ERR_UNSORTED
-    (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_NOMEM, QC_ERR_OVERFLOW.
+    (t not strictly increasing), QC_ERR_NOT_UNIT, QC_ERR_DOMAIN (consecutive samples pi apart),
+    QC_ERR_NOMEM, QC_ERR_OVERFLOW.
 
     C: qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *omega)"""
     if out is not None:
