@@ -607,7 +607,18 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  *   QC_DIFF_CENTRAL   2 (i-1..i+1; one-sided 3 at the ends)      2 (i-1..i+1; 4 at the ends)
  *   QC_DIFF_FOURTH    4 (i-2..i+2; shifted at the ends)          4 (i-2..i+2; 6 at the ends)
  * (alpha's interior orders 2 and 4 hold for uniform or smoothly varying spacing; an abrupt
- * change of spacing costs one order there.) Minimum n: omega 2, 2, 3, 5; alpha 3, 3, 4, 6. */
+ * change of spacing costs one order there.) Minimum n: omega 2, 2, 3, 5; alpha 3, 3, 4, 6.
+ * Clustered stamps (e.g. duplicates nudged apart by 1 ns): a FOURTH or CENTRAL stencil whose
+ * weights w_k amplify rounding more than 1024 times, i.e. sum |w_k| > 1024 / l_1 (omega) or
+ * 1024 / (l_1 l_2) (alpha), l_1 <= l_2 the distances from t_i to its nearest stencil samples,
+ * gives way to CENTRAL's stencil and then to the lowest-order one (omega: t_i and its nearer
+ * neighbour; alpha: i-1, i, i+1, shifted inside at the ends), which is used as it is. The
+ * rounding error of a result is then at most about 8 u (1 + X) 1024 / l_1 (omega) or
+ * 8 u (1 + X) max(1024 / (l_1 l_2), S) (alpha), u = 2^-53, X the largest |x_j| of the stencil,
+ * S the sum |w_k| of a one-sided 3-sample second difference at the ends (4/(a b) + ...);
+ * truncation adds that of the formula used (order 1 at least). A second difference over
+ * samples delta apart carries u / delta^2 of rounding whatever the formula: merge duplicate
+ * stamps rather than nudging them for accelerations. */
 #define QC_DIFF_FORWARD  0
 #define QC_DIFF_BACKWARD 1
 #define QC_DIFF_CENTRAL  2

@@ -147,20 +147,75 @@ inline void unwrapped_logs(const double* t, const Quat* q, std::size_t i, std::s
     }
 }
 
+// Fallback stencils when the method's own amplifies rounding too much (clustered stamps):
+// level 1 of FOURTH is CENTRAL's stencil; the last level of FOURTH and CENTRAL is the
+// lowest-order one, for omega {i, nearer neighbour}, for alpha {i-1, i, i+1} shifted inside.
+// Each is a window inside the method's own (level 0), so the unwrapped x of level 0 serve all.
+inline int diff_levels(DiffMethod m) {
+    return m == DiffMethod::Fourth ? 3 : (m == DiffMethod::Central ? 2 : 1);
+}
+inline void diff_fallback_stencil(DiffMethod m, int level, int order, const double* t, std::size_t i,
+                                  std::size_t n, std::size_t& first, std::size_t& size) {
+    if (level == 0 || (level == 1 && m == DiffMethod::Fourth)) {
+        diff_stencil(level == 0 ? m : DiffMethod::Central, order, i, n, first, size);
+        return;
+    }
+    size = static_cast<std::size_t>(order) + 1;
+    if (order == 1) {
+        const bool fwd = i == 0 || (i + 1 < n && t[i + 1] - t[i] <= t[i] - t[i - 1]);
+        first = fwd ? i : i - 1;
+        return;
+    }
+    first = i == 0 ? 0 : (i + 1 >= n ? n - 3 : i - 1);
+}
+
+// Rounding errors e_k of the x_k reach the derivative as sum_k |w_k| max |e_k|. The
+// amplification of a stencil is that sum in units of the lowest-order difference on the
+// nearest samples: sum_k |w_k| l_1 (omega), sum_k |w_k| l_1 l_2 (alpha), l_1 <= l_2 the two
+// smallest |t_k - t_i|. On even spacing it is 1 to 107 (FOURTH's alpha at the ends); over
+// stamps nudged nanoseconds apart among millisecond gaps it reaches 1e5 to 1e40 (docs/time.md
+// has the measurements). A stencil
+// above kMaxAmplification gives way to the next level; the last level is used as it is (its
+// amplification is at most 2 for omega, 4 for alpha inside; only a one-sided second difference
+// {0, a, a + b} can exceed, with 4 + 4 a/b).
+constexpr double kMaxAmplification = 1024.0;
+inline double stencil_amplification(const double* z, std::size_t size, double ti, const double* w, int order) {
+    double sum = 0.0, l1 = INFINITY, l2 = INFINITY;
+    for (std::size_t k = 0; k < size; ++k) {
+        sum += std::fabs(w[k]);
+        const double l = std::fabs(z[k] - ti);
+        if (l == 0.0) continue;
+        if (l < l1) {
+            l2 = l1;
+            l1 = l;
+        } else if (l < l2) {
+            l2 = l;
+        }
+    }
+    return order == 1 ? sum * l1 : sum * l1 * l2;
+}
+
 // d^order/dt^order of q at sample i (order 1: body omega, order 2: body alpha).
 inline Vec3 diff_at(const double* t, const Quat* q, std::size_t n, std::size_t i, DiffMethod m,
                     int order) {
     std::size_t first = 0, size = 0;
     diff_stencil(m, order, i, n, first, size);
-    double z[8] = {0.0}, w[3][8];
     Vec3 x[8];
-    for (std::size_t k = 0; k < size; ++k) z[k] = t[first + k];
-    fd_weights(t[i], z, static_cast<int>(size), w);
     unwrapped_logs(t, q, i, first, size, x);
-    Vec3 r = Vec3::Zero();
-    for (std::size_t k = 0; k < size; ++k)
-        if (first + k != i) r += w[order][k] * x[k];  // x_i = 0 contributes nothing
-    return r;
+    const int levels = diff_levels(m);
+    for (int level = 0;; ++level) {
+        std::size_t f = first, s = size;
+        if (level > 0) diff_fallback_stencil(m, level, order, t, i, n, f, s);
+        double z[8] = {0.0}, w[3][8];
+        for (std::size_t k = 0; k < s; ++k) z[k] = t[f + k];
+        fd_weights(t[i], z, static_cast<int>(s), w);
+        if (level + 1 < levels && stencil_amplification(z, s, t[i], w[order], order) > kMaxAmplification)
+            continue;
+        Vec3 r = Vec3::Zero();
+        for (std::size_t k = 0; k < s; ++k)
+            if (f + k != i) r += w[order][k] * x[f + k - first];  // x_i = 0 contributes nothing
+        return r;
+    }
 }
 
 // out[i] = derivative at every sample, body frame or (world) R(q_i) times it.

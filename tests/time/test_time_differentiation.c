@@ -182,6 +182,108 @@ START_TEST(test_fast_rates_unwrapped) {
 }
 END_TEST
 
+/* Clustered stamps: series at a base spacing h (jittered +-20%) in which a fifth of the samples
+ * start a burst of 2-5 samples 0.3-3 ns apart (duplicate stamps nudged apart). The bound the
+ * header states: rounding reaches a derivative of order d as at most 8 u (1 + X) S, X the
+ * largest |x_k| of the stencil, S = sum |w_k| <= 1024 / (l_1 ... l_d) (l_1 <= l_2 the distances
+ * from t_i to its two nearest samples), except a one-sided second difference on 3 samples,
+ * which is used as it is (S_1 below). The truncation error adds, at most H^p M / p! for the
+ * order p >= 1 of the formula used, H the span of the method's own stencil (order 1: the
+ * lowest-order fallback). Linear motions (truncation 0) test the rounding bound alone; the
+ * tumbling motion both. */
+static double one_sided_second_sum(const double *t, int i, int j, int k) {
+    /* sum |w| of f''(t_i) from t_i, t_j, t_k (3-point Lagrange) */
+    const double a = t[j] - t[i], b = t[k] - t[i], c = t[k] - t[j];
+    return fabs(2.0 / (a * b)) + fabs(2.0 / (a * c)) + fabs(2.0 / (b * c));
+}
+static void clustered_series(tk_rng *r, double *t, int n, double h) {
+    int i = 0;
+    double tt = tk_range(r, 0.0, 10.0);
+    while (i < n) {
+        const int b = tk_uniform(r) < 0.2 ? 2 + (int)(tk_uniform(r) * 4) : 1;
+        int k;
+        for (k = 0; k < b && i < n; ++k, ++i) t[i] = k == 0 ? tt : t[i - 1] + tk_range(r, 0.3e-9, 3e-9);
+        tt = t[i - 1] + h * tk_range(r, 0.8, 1.2);
+    }
+}
+/* the header's bound factor S at sample i for derivative order d */
+static double stencil_sum_bound(const double *t, int n, int i, int d) {
+    double l1 = INFINITY, l2 = INFINITY, s = 0.0;
+    int k;
+    for (k = i - 3; k <= i + 3; ++k) {
+        double l;
+        if (k < 0 || k >= n || k == i) continue;
+        l = fabs(t[k] - t[i]);
+        if (l < l1) { l2 = l1; l1 = l; } else if (l < l2) l2 = l;
+    }
+    if (d == 1) return 1024.0 / l1;
+    if (i + 2 < n) s = fmax(s, one_sided_second_sum(t, i, i + 1, i + 2));
+    if (i >= 2) s = fmax(s, one_sided_second_sum(t, i, i - 1, i - 2));
+    return fmax(1024.0 / (l1 * l2), s);
+}
+static double stencil_span(const double *t, int n, int i) {
+    const int lo = i - 5 < 0 ? 0 : i - 5, hi = i + 5 >= n ? n - 1 : i + 5;
+    return t[hi] - t[lo];
+}
+
+START_TEST(test_clustered_stamps) {
+    static const double hs[3] = {1e-3, 1e-2, 0.1};
+    tk_rng r = {43};
+    int trial;
+    double worst[2] = {0.0, 0.0}, largest[2] = {0.0, 0.0};
+    for (trial = 0; trial < 120; ++trial) {
+        const int n = 40, smooth = trial % 2;
+        const double h = hs[trial % 3];
+        double t[40], q[160], out[120], w[3], q0[4];
+        int i, m, frame, order;
+        clustered_series(&r, t, n, h);
+        tk_unit_quat(&r, q0);
+        tk_rotvec(&r, w, tk_range(&r, 0.1, 5.0));
+        for (i = 0; i < n; ++i) {
+            double wt[3], at[3];
+            if (smooth) tumbling(t[i] - t[0], q + 4 * i, wt, at);
+            else {
+                const double s = t[i] - t[0], v[3] = {s * w[0], s * w[1], s * w[2]};
+                tq_plus(q0, v, q + 4 * i);
+            }
+        }
+        for (m = 0; m < 4; ++m)
+            for (frame = 0; frame < 2; ++frame)
+                for (order = 1; order <= 2; ++order) {
+                    ck_assert_int_eq(order == 1 ? qc_angular_velocity(t, q, n, m, frame, out)
+                                                : qc_angular_acceleration(t, q, n, m, frame, out), QC_OK);
+                    for (i = 0; i < n; ++i) {
+                        double qq[4], wt[3], at[3], body[3], truth[3], e, bound, rate;
+                        if (smooth) {
+                            tumbling(t[i] - t[0], qq, wt, at);
+                            memcpy(body, order == 1 ? wt : at, sizeof body);
+                            rate = tq_norm3(kA) + tq_norm3(kB);
+                        } else {
+                            memcpy(body, w, sizeof body);
+                            if (order == 2) body[0] = body[1] = body[2] = 0.0;
+                            rate = tq_norm3(w);
+                        }
+                        if (frame == QC_FRAME_WORLD) tq_rotate(q + 4 * i, body, truth);
+                        else memcpy(truth, body, sizeof truth);
+                        e = tq_dist3(out + 3 * i, truth);
+                        {
+                            const double H = stencil_span(t, n, i), X = rate * H;
+                            const double trunc = smooth ? H * pow(rate, order + 1) : 0.0;
+                            bound = 8.0 * 0x1p-53 * (1.0 + X) * stencil_sum_bound(t, n, i, order) + trunc;
+                        }
+                        if (e / bound > worst[smooth]) worst[smooth] = e / bound;
+                        if (e > largest[smooth] && order == 1) largest[smooth] = e;
+                        if (e > bound)
+                            ck_abort_msg("trial %d (%s), method %d, frame %d, order %d, sample %d: error %g > bound "
+                                         "%g", trial, smooth ? "smooth" : "linear", m, frame, order, i, e, bound);
+                    }
+                }
+    }
+    printf("clustered stamps: error / bound at most %.3g (linear), %.3g (smooth); largest omega error %.3g "
+           "(linear), %.3g (smooth)\n", worst[0], worst[1], largest[0], largest[1]);
+}
+END_TEST
+
 START_TEST(test_step_at_pi_is_domain) {
     /* consecutive samples pi apart: the direction of the step is undetermined; refused. One
      * 2^-39 short of pi is still a step with a direction. */
@@ -320,6 +422,7 @@ int main(void) {
     tcase_add_test(tc, test_constant_rate_exact);
     tcase_add_test(tc, test_fast_rates_unwrapped);
     tcase_add_test(tc, test_step_at_pi_is_domain);
+    tcase_add_test(tc, test_clustered_stamps);
     tcase_add_test(tc, test_orders_coning);
     tcase_add_test(tc, test_orders_tumbling);
     tcase_add_test(tc, test_orders_world_frame);
