@@ -765,9 +765,11 @@ typedef struct qc_trajectory qc_trajectory;
  * Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown kind; BSPLINE times not
  * uniform), QC_ERR_TOO_FEW_SAMPLES (n below the kind's minimum, n = 0), QC_ERR_NOT_FINITE,
  * QC_ERR_UNSORTED, QC_ERR_NOT_UNIT, QC_ERR_NOMEM (allocation failed, e.g. a huge n: checked
- * before the arrays are read), QC_ERR_NOT_CONVERGED (CUBIC_C2: its fixed-point solve did not
- * converge; a safeguard, not seen in tests with up to 3 rad between keyframes),
- * QC_ERR_OVERFLOW (derivatives not representable, e.g. intervals of 1e-310). */
+ * before the arrays are read), QC_ERR_NOT_CONVERGED (CUBIC_C2: Newton's method on the
+ * continuity conditions found no solution; the natural spline need not exist when rotations of
+ * radians lie between keyframes close in time: none of 2100 random sets on even spacing with
+ * steps up to pi, 3 of 2100 on random spacing, 5-22 % where keyframes nanoseconds apart differ
+ * by radians), QC_ERR_OVERFLOW (derivatives not representable, e.g. intervals of 1e-310). */
 QC_API qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind,
                                       qc_trajectory **out);
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <utility>
 
 #include "../core/differentiation.hpp"
 #include "../core/integration.hpp"
@@ -302,7 +303,7 @@ QC_API qc_status qc_trajectory_create_ex(const double* t, const double* q, size_
         TimeVector<Quat> qs;
         check_series(a, t, q, n, "q", qs);
         if (!a) return a.status;
-        switch (h.p->impl.build(t, qs.data(), n, k, static_cast<RangePolicy>(policy))) {
+        switch (h.p->impl.build(t, std::move(qs), k, static_cast<RangePolicy>(policy))) {
             case BuildStatus::Ok: break;
             case BuildStatus::TooFew: return a.fail_with(QC_ERR_TOO_FEW_SAMPLES, "too few samples").status;
             case BuildStatus::NotUniform:

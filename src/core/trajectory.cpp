@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "circle.hpp"
 #include "jacobians.hpp"
@@ -68,15 +69,15 @@ Motion boxplus_motion(const Motion& p, const Vec3& x, const Vec3& dx, const Vec3
     return m;
 }
 
-BuildStatus Trajectory::build(const double* t, const Quat* q, std::size_t n, TrajectoryKind kind,
-                              RangePolicy policy) {
+BuildStatus Trajectory::build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind, RangePolicy policy) {
     kind_ = kind;
     policy_ = policy;
+    const std::size_t n = q.size();
     if (n < min_samples(kind)) return BuildStatus::TooFew;
     t_.assign(t, t + n);
-    q_.resize(n);
-    q_[0] = normalized(q[0]);
-    for (std::size_t i = 1; i < n; ++i) q_[i] = normalized(q[i]) * dot_sign(q_[i - 1], q[i]);
+    q_ = std::move(q);
+    q_[0] = normalized(q_[0]);
+    for (std::size_t i = 1; i < n; ++i) q_[i] = normalized(q_[i]) * dot_sign(q_[i - 1], q_[i]);
     d_.resize(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) d_[i] = boxminus(q_[i + 1], q_[i]);
 
@@ -118,71 +119,119 @@ BuildStatus Trajectory::build(const double* t, const Quat* q, std::size_t n, Tra
 //   alpha_start(i) = r_i''(0) = 6 d_i/h_i^2 - (4 w_i + 2 M_i w_i+1)/h_i,           M_i = J_r^-1(d_i)
 //   alpha_end(i) = J_r(d_i) r_i''(h_i) + (d/dt J_r) r_i'(h_i)
 //                = (2 G_i w_i + 4 w_i+1)/h_i - 6 d_i/h_i^2 + Q_i,                   G_i = J_r(d_i)
-// (G_i M_i = I, G_i d_i = d_i), Q_i = right_jacobian_derivative(d_i, v_i) v_i, v_i = M_i w_i+1.
-// Linear in w but for Q: a fixed point over Q, each pass a block-tridiagonal solve (Thomas).
+// (G_i M_i = I, G_i d_i = d_i), Q_i = P_i(v_i) = right_jacobian_derivative(d_i, v_i) v_i,
+// v_i = M_i w_i+1. Row k of F(w) = 0:
+//   (2/h_k-1) G_k-1 w_k-1 + (4/h_k-1 + 4/h_k) w_k + (2/h_k) M_k w_k+1 + Q_k-1
+//     - 6 d_k-1/h_k-1^2 - 6 d_k/h_k^2 = 0            (terms of a missing interval omitted),
+// block tridiagonal, and Q_k-1 depends on w_k alone: Newton's method keeps that structure
+// (dQ_k-1/dw_k = P'_k-1 M_k-1 joins the diagonal block). From w = 0 the first step solves the
+// linear part (P is quadratic); each step is one block-Thomas sweep that keeps only the
+// eliminated upper blocks (72 bytes a row) and the right side (24), so time and memory are
+// linear in n; it converges quadratically (about 5 steps at 3 rad between keyframes, where the
+// former fixed point over Q needed up to 200 and sometimes did not converge).
+namespace {
+
+// An interval's matrices from its scalar coefficients (computed once, 40 bytes): G = J_r(x) =
+// (1 - b t^2) I + b x x^T - a [x], M = J_r^-1(x) = (1 - c t^2) I + c x x^T + 1/2 [x] (t = |x|;
+// rounded plainly: the solve needs no last-bit accuracy, and the entries that cancel near pi
+// carry absolute errors of a few u), and P(v) = right_jacobian_derivative(x, v) v with its
+// derivative P'(v) (da, db of exp_coefficient_slopes):
+//   P(v)  = s (-da p + db x x p) + b v x p,   s = x.v, p = x x v
+//   P'(v) = (-da p + db x x p) x^T + s (-da [x] + db [x]^2) + b (-[p] + [v][x])
+struct C2Coefficients {
+    double a, b, c, da, db;
+};
+C2Coefficients c2_coefficients(const Vec3& x) {
+    const double t = norm(x);
+    const ExpCoefficients k = exp_coefficients(t);
+    C2Coefficients r{k.a, k.b, log_coefficient(t), 0.0, 0.0};
+    exp_coefficient_slopes(t, r.da, r.db);
+    return r;
+}
+struct C2Interval {
+    Vec3 x;
+    C2Coefficients k;
+    Mat3 X, G, M;
+    C2Interval(const Vec3& d, const C2Coefficients& c) : x(d), k(c), X(hat(d)) {
+        const Mat3 xx = x * x.transpose();
+        const double t2 = x.squaredNorm();
+        G = (1.0 - k.b * t2) * Mat3::Identity() + k.b * xx - k.a * X;
+        M = (1.0 - k.c * t2) * Mat3::Identity() + k.c * xx + 0.5 * X;
+    }
+    Vec3 P(const Vec3& v) const {
+        const Vec3 p = x.cross(v);
+        return x.dot(v) * (-k.da * p + k.db * x.cross(p)) + k.b * v.cross(p);
+    }
+    Mat3 dP(const Vec3& v) const {
+        const Vec3 p = x.cross(v);
+        return (-k.da * p + k.db * x.cross(p)) * x.transpose() + x.dot(v) * (-k.da * X + k.db * (X * X)) +
+               k.b * (hat(v) * X - hat(p));
+    }
+};
+
+}  // namespace
+
 bool Trajectory::solve_c2() {
     const std::size_t n = t_.size();
-    TimeVector<Mat3> G(n - 1), M(n - 1), L(n), C(n), U(n);  // L, C, U: blocks of row k
-    TimeVector<Vec3> Q(n - 1, Vec3::Zero()), rhs(n), w(n, Vec3::Zero()), prev(n);
-    TimeVector<double> h(n - 1);
+    TimeVector<C2Coefficients> coef(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) coef[i] = c2_coefficients(d_[i]);
+    TimeVector<Mat3> Up(n);  // eliminated upper blocks Cp_k^-1 U_k
+    TimeVector<Vec3> y(n);   // right side, then the Newton step
+    TimeVector<Vec3> w(n, Vec3::Zero());
     double scale = 0.0;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        h[i] = t_[i + 1] - t_[i];
-        G[i] = right_jacobian(d_[i]);
-        M[i] = right_jacobian_inverse(d_[i]);
-        scale = std::max(scale, norm(d_[i]) / h[i]);
-    }
+    for (std::size_t i = 0; i + 1 < n; ++i) scale = std::max(scale, norm(d_[i]) / (t_[i + 1] - t_[i]));
     const Mat3 I = Mat3::Identity();
-    for (std::size_t k = 0; k < n; ++k) {
-        L[k].setZero();
-        C[k].setZero();
-        U[k].setZero();
-        if (k > 0) {
-            L[k] = (2.0 / h[k - 1]) * G[k - 1];
-            C[k] += (4.0 / h[k - 1]) * I;
-        }
-        if (k + 1 < n) {
-            C[k] += (4.0 / h[k]) * I;
-            U[k] = (2.0 / h[k]) * M[k];
-        }
-    }
-    TimeVector<Mat3> Cp(n);
-    TimeVector<Vec3> rp(n);
-    for (int it = 0; it < 200; ++it) {
+    double last = INFINITY, best = INFINITY;
+    for (int it = 0; it < 60; ++it) {
+        // Forward sweep: row k's blocks and residual, eliminated against row k-1.
+        C2Interval left(d_[0], coef[0]);  // interval k-1 at row k >= 1 (interval 0 at row 0)
         for (std::size_t k = 0; k < n; ++k) {
-            rhs[k].setZero();
-            if (k > 0) rhs[k] += 6.0 * d_[k - 1] / (h[k - 1] * h[k - 1]) - Q[k - 1];
-            if (k + 1 < n) rhs[k] += 6.0 * d_[k] / (h[k] * h[k]);
+            Mat3 C = Mat3::Zero(), L = Mat3::Zero(), U = Mat3::Zero();
+            Vec3 F = Vec3::Zero();
+            if (k > 0) {
+                const double h = t_[k] - t_[k - 1];
+                const Vec3 v = left.M * w[k];
+                L = (2.0 / h) * left.G;
+                C += (4.0 / h) * I + left.dP(v) * left.M;
+                F += L * w[k - 1] + (4.0 / h) * w[k] + left.P(v) - (6.0 / (h * h)) * d_[k - 1];
+            }
+            if (k + 1 < n) {
+                if (k > 0) left = C2Interval(d_[k], coef[k]);
+                const double h = t_[k + 1] - t_[k];
+                U = (2.0 / h) * left.M;
+                C += (4.0 / h) * I;
+                F += (4.0 / h) * w[k] + U * w[k + 1] - (6.0 / (h * h)) * d_[k];
+            }
+            Vec3 r = -F;
+            if (k > 0) {
+                C -= L * Up[k - 1];
+                r -= L * y[k - 1];
+            }
+            const Mat3 Ci = C.inverse();
+            Up[k] = Ci * U;
+            y[k] = Ci * r;
         }
-        // Block Thomas: forward elimination, back substitution.
-        Cp[0] = C[0];
-        rp[0] = rhs[0];
-        for (std::size_t k = 1; k < n; ++k) {
-            const Mat3 f = L[k] * Cp[k - 1].inverse();
-            Cp[k] = C[k] - f * U[k - 1];
-            rp[k] = rhs[k] - f * rp[k - 1];
+        // Back substitution and the update.
+        double change = norm(y[n - 1]);
+        w[n - 1] += y[n - 1];
+        for (std::size_t k = n - 1; k-- > 0;) {
+            y[k] -= Up[k] * y[k + 1];
+            change = std::max(change, norm(y[k]));
+            w[k] += y[k];
         }
-        prev = w;
-        w[n - 1] = Cp[n - 1].inverse() * rp[n - 1];
-        for (std::size_t k = n - 1; k-- > 0;) w[k] = Cp[k].inverse() * (rp[k] - U[k] * w[k + 1]);
-        double change = 0.0;
-        for (std::size_t k = 0; k < n; ++k) change = std::max(change, norm(w[k] - prev[k]));
-        for (std::size_t i = 0; i + 1 < n; ++i) {
-            const Vec3 v = M[i] * w[i + 1];
-            Q[i] = right_jacobian_derivative(d_[i], v) * v;
-        }
-        if (!all_finite(w[0])) return false;
-        if (it > 0 && change <= 4e-16 * scale) {
-            w_ = w;
+        if (!std::isfinite(change)) return false;
+        // Done when the step is at rounding level: below 4e-16 scale; below 1e-13 scale and a
+        // thousandth of the previous one (quadratic convergence: the next would be far below
+        // rounding); or below 1e-12 scale and no smaller than half the smallest before (the
+        // steps are rounding noise, which keyframes nanoseconds apart among seconds amplify
+        // to ~1e-13 scale).
+        if (it > 0 && (change <= 4e-16 * scale || (change <= 1e-13 * scale && change <= 1e-3 * last) ||
+                       (change <= 1e-12 * scale && change >= 0.5 * best))) {
+            w_.swap(w);
             return true;
         }
-    }
-    // Rounding may keep the last change a few ulps above the target: accept near convergence.
-    double change = 0.0;
-    for (std::size_t k = 0; k < n; ++k) change = std::max(change, norm(w[k] - prev[k]));
-    if (change <= 1e-13 * scale) {
-        w_ = w;
-        return true;
+        last = change;
+        best = std::min(best, change);
     }
     return false;
 }

@@ -36,9 +36,9 @@ enum class BuildStatus { Ok, TooFew, NotUniform, NotConverged };
 
 class Trajectory {
    public:
-    // t strictly increasing and q unit (checked by the caller); n >= min_samples(kind).
-    BuildStatus build(const double* t, const Quat* q, std::size_t n, TrajectoryKind kind,
-                      RangePolicy policy);
+    // t[0..q.size()) strictly increasing and q unit (checked by the caller), at least
+    // min_samples(kind) of them. Takes q over (normalised and sign-aligned in place).
+    BuildStatus build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind, RangePolicy policy);
 
     static std::size_t min_samples(TrajectoryKind k) { return k == TrajectoryKind::BSpline ? 4 : 2; }
 

@@ -212,9 +212,10 @@ START_TEST(test_c2_spline_reproduces_constant_rate) {
 END_TEST
 
 START_TEST(test_c2_spline_large_steps) {
-    /* 2.5 rad between keyframes: still interpolating and C2 (relative to |alpha|) */
-    int trial, i;
-    for (trial = 0; trial < 10; ++trial) {
+    /* 2.3 rad to pi (1 - 2^-20) between keyframes: still interpolating and C2 (relative to
+     * |alpha|); none of these 40 is refused (test_c2_solvable counts refusals) */
+    int trial, i, refused = 0;
+    for (trial = 0; trial < 40; ++trial) {
         tk_rng r = {200 + trial};
         double t[10], q[40], cur[4];
         qc_trajectory *tr = NULL;
@@ -222,10 +223,14 @@ START_TEST(test_c2_spline_large_steps) {
         for (i = 0; i < 10; ++i) {
             double v[3];
             t[i] = i == 0 ? 0 : t[i - 1] + tk_range(&r, 0.2, 1.0);
-            if (i) { tk_rotvec(&r, v, tk_range(&r, 2.3, 2.6)); tq_plus(cur, v, cur); }
+            if (i) { tk_rotvec(&r, v, tk_range(&r, 2.3, M_PI * (1.0 - 0x1p-20))); tq_plus(cur, v, cur); }
             memcpy(q + 4 * i, cur, sizeof cur);
         }
-        ck_assert_int_eq(qc_trajectory_create(t, q, 10, QC_TRAJ_CUBIC_C2, &tr), QC_OK);
+        {
+            const int s = qc_trajectory_create(t, q, 10, QC_TRAJ_CUBIC_C2, &tr);
+            if (s == QC_ERR_NOT_CONVERGED) { ++refused; continue; }
+            ck_assert_int_eq(s, QC_OK);
+        }
         for (i = 1; i < 9; ++i) {
             double wl[3], al[3], wr[3], ar[3], qq[4];
             ck_assert_int_eq(qc_trajectory_eval(tr, nextafter(t[i], -INFINITY), NULL, wl, al), QC_OK);
@@ -236,6 +241,52 @@ START_TEST(test_c2_spline_large_steps) {
         }
         qc_trajectory_destroy(tr);
     }
+    ck_assert_int_eq(refused, 0);
+}
+END_TEST
+
+
+/* How often CUBIC_C2 finds its spline (QC_ERR_NOT_CONVERGED otherwise): 300 random sets of 7
+ * keyframes per band of step angles and spacing pattern (even 0.7; random 0.05-2; clustered:
+ * 40 % of the gaps 0.3-3 ns, the others 0.2-1). Printed as a table; asserted: every set on
+ * even spacing, all but 1 % on random spacing. */
+START_TEST(test_c2_solvable) {
+    static const double lo[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 0.05, 2.5};
+    static const double hi[7] = {0.5, 1.0, 1.5, 2.0, 2.5, M_PI * (1 - 0x1p-20), M_PI * (1 - 0x1p-20)};
+    tk_rng r = {5};
+    int sp, band, fails[3] = {0, 0, 0};
+    printf("CUBIC_C2 not converged, of 300 sets: steps  0-0.5 0.5-1  1-1.5 1.5-2  2-2.5 0.05-pi 2.5-pi\n");
+    for (sp = 0; sp < 3; ++sp) {
+        printf("  %-40s", sp == 0 ? "even spacing" : (sp == 1 ? "random spacing" : "clustered (ns pairs)"));
+        for (band = 0; band < 7; ++band) {
+            int trial, fail = 0;
+            for (trial = 0; trial < 300; ++trial) {
+                double t[7], q[28], cur[4];
+                qc_trajectory *tr = NULL;
+                int i, s;
+                tk_unit_quat(&r, cur);
+                for (i = 0; i < 7; ++i) {
+                    double v[3];
+                    if (i == 0) t[0] = 0;
+                    else if (sp == 0) t[i] = 0.7 * i;
+                    else if (sp == 1) t[i] = t[i - 1] + tk_range(&r, 0.05, 2.0);
+                    else t[i] = t[i - 1] + (tk_uniform(&r) < 0.4 ? tk_range(&r, 0.3e-9, 3e-9) : tk_range(&r, 0.2, 1.0));
+                    if (i) { tk_rotvec(&r, v, tk_range(&r, lo[band], hi[band])); tq_plus(cur, v, cur); }
+                    memcpy(q + 4 * i, cur, sizeof cur);
+                }
+                s = qc_trajectory_create(t, q, 7, QC_TRAJ_CUBIC_C2, &tr);
+                if (s == QC_ERR_NOT_CONVERGED) ++fail;
+                else ck_assert_int_eq(s, QC_OK);
+                qc_trajectory_destroy(tr);
+            }
+            printf(" %5d", fail);
+            fflush(stdout);
+            fails[sp] += fail;
+        }
+        printf("\n");
+    }
+    ck_assert_int_eq(fails[0], 0);
+    ck_assert_int_le(fails[1], 21);
 }
 END_TEST
 
@@ -551,6 +602,7 @@ int main(void) {
     tcase_add_test(tc, test_c2_spline);
     tcase_add_test(tc, test_c2_spline_reproduces_constant_rate);
     tcase_add_test(tc, test_c2_spline_large_steps);
+    tcase_add_test(tc, test_c2_solvable);
     tcase_add_test(tc, test_bspline);
     tcase_add_test(tc, test_sign_of_keyframes_irrelevant);
     tcase_add_test(tc, test_policies_and_queries);
