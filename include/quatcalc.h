@@ -722,15 +722,19 @@ QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0
  * them after creation. The handle is immutable: every function below only reads it, so
  * concurrent qc_trajectory_eval / _eval_many / ... calls on one handle from several threads are
  * safe (no locks, no hidden state). Destroying a handle while another thread uses it is not.
- * Keyframe signs are aligned on creation (q_i . q_i+1 >= 0), so q(t) is continuous in R^4.
+ * Keyframe signs are aligned on creation (q_i . q_i+1 >= 0), so q(t) is continuous in R^4, for
+ * every kind, while neighbouring keyframes are less than pi apart.
  * omega and alpha are body-frame angular velocity and acceleration (eq. 41), per unit of t.
  * Kinds (eta = (t - t_i)/(t_i+1 - t_i) on [t_i, t_i+1]):
  *   QC_TRAJ_SLERP     q_i (+) eta (q_i+1 (-) q_i) (eq. 35, section 3.1); omega constant on each
  *                     interval, alpha = 0 inside (C0). n >= 2. Range [t_0, t_n-1].
  *   QC_TRAJ_SQUAD     Shoemake's SQUAD: slerp(slerp(q_i, q_i+1, eta), slerp(s_i, s_i+1, eta),
  *                     2 eta (1 - eta)), inner points s_i = q_i (+) -((q_i+1 (-) q_i) +
- *                     (q_i-1 (-) q_i))/4, s_0 = q_0, s_n-1 = q_n-1 (every slerp on the shortest
- *                     path); omega, alpha analytic (chain rule). C1 on uniform spacing. n >= 2.
+ *                     (q_i-1 (-) q_i))/4 with s_i . q_i >= 0, s_0 = q_0, s_n-1 = q_n-1. The
+ *                     outer slerp and the inner one follow the quaternions (a (a^-1 b)^e, the
+ *                     quaternion power, not the shortest rotation, which would switch branch
+ *                     inside an interval once keyframes are ~1.8 rad apart); omega, alpha
+ *                     analytic (chain rule). C1 on uniform spacing. n >= 2.
  *   QC_TRAJ_CUBIC_C2  interpolating cubic rotation spline: on [t_i, t_i+1], q_i (+) r_i(t),
  *                     r_i cubic with r_i(t_i) = 0, r_i(t_i+1) = q_i+1 (-) q_i; the angular
  *                     velocities at the keyframes are solved for so that omega and alpha are

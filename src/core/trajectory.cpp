@@ -297,20 +297,31 @@ Motion Trajectory::eval_inside(double t) const {
 }
 
 // SQUAD(q_i, q_i+1, s_i, s_i+1; u) = slerp(a, b, e), a = slerp(q_i, q_i+1, u),
-// b = slerp(s_i, s_i+1, u), e = 2 u (1 - u), u = (t - t_i)/h. Derivatives by the chain rule:
-// a, b have constant body rates d/h; g = a^-1 b has rate w_g = w_b - R(g)^T w_a (eq. 58) and
-// acceleration w_g x R(g)^T w_a; c = Log g has c' = J_r^-1(c) w_g,
-// c'' = J_r^-1(c) (alpha_g - (d/dt J_r(c)) c'); then q = a (+) e c.
+// b = slerp(s_i, s_i+1, u), e = 2 u (1 - u), u = (t - t_i)/h. The slerps follow the quaternions
+// as stored, not the shortest rotation: b ends at s_i+1 itself (ds = 2 log(s_i^-1 s_i+1),
+// |ds| < 2 pi) and c = 2 log(a^-1 b) is the quaternion logarithm, so q = a Exp(e c) is
+// continuous in u. (Shortest-path slerps switch branch where the rotation from a to b crosses
+// pi, which keyframes 1.8 rad apart already reach: q jumped by ~pi inside an interval.) The
+// quaternion angle between a(u) and b(u) stays below pi while neighbouring keyframes are less
+// than pi apart: the keyframes are aligned (q_i . q_i+1 >= 0) and s_i is within pi/4 of q_i, so
+// a(u) is within u pi/2 + pi/4 + u D of b(u) through q_i, s_i and within
+// (1 - u) (pi/2 + D) + pi/4 through q_i+1, s_i+1, D < pi the angle from s_i to s_i+1: the
+// smaller of the two is below pi. At the knots c is the shortest logarithm (a = q_i, b = s_i
+// with s_i . q_i >= 0), so omega there is Shoemake's (C1 on uniform spacing).
+// Derivatives by the chain rule: a, b have constant body rates d/h; g = a^-1 b has rate
+// w_g = w_b - R(g)^T w_a (eq. 58) and acceleration w_g x R(g)^T w_a; c' = J_r^-1(c) w_g,
+// c'' = J_r^-1(c) (alpha_g - (d/dt J_r(c)) c') (J_r^-1 is finite for |c| < 2 pi); then
+// q = a (+) e c.
 Motion Trajectory::eval_squad(std::size_t i, double t) const {
     const double h = t_[i + 1] - t_[i], u = (t - t_[i]) / h;
-    const Vec3 ds = boxminus(s_[i + 1], s_[i]);
+    const Vec3 ds = 2.0 * log(between(s_[i], s_[i + 1])).v;
     Motion a;
     a.q = boxplus(q_[i], u * d_[i]);
     a.w = d_[i] / h;
     const Quat b = boxplus(s_[i], u * ds);
     const Vec3 wb = ds / h;
     const Quat g = between(a.q, b);
-    const Vec3 c = logmap(g);
+    const Vec3 c = 2.0 * log(g).v;
     const Vec3 wa_g = rotate_inverse(g, a.w);
     const Vec3 wg = wb - wa_g;
     const Vec3 ag = wg.cross(wa_g);
@@ -318,10 +329,7 @@ Motion Trajectory::eval_squad(std::size_t i, double t) const {
     const Vec3 dc = Ji * wg;
     const Vec3 ddc = Ji * (ag - right_jacobian_derivative(c, dc) * dc);
     const double e = 2.0 * u * (1.0 - u), de = (2.0 - 4.0 * u) / h, dde = -4.0 / (h * h);
-    Motion m = boxplus_motion(a, e * c, de * c + e * dc, dde * c + 2.0 * de * dc + e * ddc);
-    // logmap's branch may flip g's sign: keep q continuous with the keyframes' signs.
-    if (dot(m.q, a.q) < 0.0) m.q = -m.q;
-    return m;
+    return boxplus_motion(a, e * c, de * c + e * dc, dde * c + 2.0 * de * dc + e * ddc);
 }
 
 // Cumulative cubic B-spline (uniform knots, spacing dt): on [t_i, t_i+1], u = (t - t_i)/dt and

@@ -246,6 +246,131 @@ START_TEST(test_c2_spline_large_steps) {
 END_TEST
 
 
+/* Continuity for keyframes up to pi apart: random keyframe sets whose neighbours are 0.05 rad
+ * to pi (1 - 2^-20) apart (a quarter of the steps above 3 rad), on uniform, random and clustered
+ * spacing (BSPLINE: uniform only), every kind. Each interval is sampled densely (2000 steps,
+ * and the left limit at each knot); between consecutive samples the attitude may move at most
+ * 1.5 max |omega| dt + 1e-12 + e (omega as reported at both samples), so a jump of the attitude
+ * (SQUAD's inner slerp switching branch) or an omega that does not describe the motion fails;
+ * e = 32 u (|omega(t_i)| + |omega(t_i+1)|) h_i is the rounding of a chart value that a cubic
+ * with those end rates reaches (CUBIC_C2 next to keyframes nanoseconds apart starts intervals
+ * of a second at 1e8 rad/s: its terms cancel from 1e8 rad down to the step).
+ * CUBIC_C2 may refuse with QC_ERR_NOT_CONVERGED (its natural spline need not exist when
+ * rotations of radians lie between keyframes nanoseconds apart), never on uniform spacing. */
+static void make_wide_keyframes(tk_rng *r, int n, int spacing, double *t, double *q) {
+    double cur[4];
+    int i, k;
+    tk_unit_quat(r, cur);
+    for (i = 0; i < n; ++i) {
+        double v[3], s;
+        if (i == 0) t[0] = tk_range(r, -2.0, 2.0);
+        else if (spacing == 0) t[i] = t[0] + 0.7 * i;
+        else if (spacing == 1) t[i] = t[i - 1] + tk_range(r, 0.05, 2.0);
+        else t[i] = t[i - 1] + (tk_uniform(r) < 0.4 ? tk_range(r, 0.3e-9, 3e-9) : tk_range(r, 0.2, 1.0));
+        if (i > 0) {
+            const double a = tk_uniform(r) < 0.25 ? tk_range(r, 3.0, M_PI * (1.0 - 0x1p-20))
+                                                  : tk_range(r, 0.05, M_PI * (1.0 - 0x1p-20));
+            tk_rotvec(r, v, a);
+            tq_plus(cur, v, cur);
+        }
+        s = tk_uniform(r) < 0.3 ? -1.0 : 1.0;
+        for (k = 0; k < 4; ++k) q[4 * i + k] = s * cur[k];
+    }
+}
+
+START_TEST(test_continuity_wide_keyframes) {
+    tk_rng r = {31};
+    int kind, spacing, trial, created = 0, refused[3] = {0, 0, 0};
+    double worst = 0.0;
+    for (kind = 0; kind < 4; ++kind)
+        for (spacing = 0; spacing < 3; ++spacing) {
+            if (kind == QC_TRAJ_BSPLINE && spacing > 0) continue;
+            for (trial = 0; trial < 12; ++trial) {
+                const int n = 7;
+                double t[7], q[28], tb, te;
+                qc_trajectory *tr = NULL;
+                int i, j;
+                make_wide_keyframes(&r, n, spacing, t, q);
+                {
+                    const int s = qc_trajectory_create(t, q, n, kind, &tr);
+                    if (s == QC_ERR_NOT_CONVERGED && kind == QC_TRAJ_CUBIC_C2 && spacing > 0) {
+                        ck_assert_ptr_null(tr);
+                        ++refused[spacing];
+                        continue;
+                    }
+                    ck_assert_int_eq(s, QC_OK);
+                }
+                ++created;
+                ck_assert_int_eq(qc_trajectory_range(tr, &tb, &te), QC_OK);
+                for (i = 0; i + 1 < n; ++i) {
+                    const double a = fmax(t[i], tb), b = fmin(t[i + 1], te);
+                    double qp[4], wp[3], tp = a, wa[3], wb[3], e, e_left = 0.0;
+                    if (!(a < b)) continue;
+                    ck_assert_int_eq(qc_trajectory_eval(tr, a, qp, wa, NULL), QC_OK);
+                    ck_assert_int_eq(qc_trajectory_eval(tr, nextafter(b, -INFINITY), NULL, wb, NULL), QC_OK);
+                    memcpy(wp, wa, sizeof wa);
+                    e = 32.0 * 0x1p-53 * (tq_norm3(wa) + tq_norm3(wb)) * (b - a);
+                    if (i > 0 && a > tb) {
+                        /* the left limit at the knot, with the rounding of the interval before */
+                        double ql[4], wl[3], tl = nextafter(a, -INFINITY), w0[3], d, allowed;
+                        ck_assert_int_eq(qc_trajectory_eval(tr, fmax(t[i - 1], tb), NULL, w0, NULL), QC_OK);
+                        ck_assert_int_eq(qc_trajectory_eval(tr, tl, ql, wl, NULL), QC_OK);
+                        e_left = 32.0 * 0x1p-53 * (tq_norm3(w0) + tq_norm3(wl)) * (a - fmax(t[i - 1], tb));
+                        d = tq_angle(ql, qp);
+                        allowed = 1.5 * fmax(tq_norm3(wl), tq_norm3(wp)) * (a - tl) + 1e-12 + e + e_left;
+                        if (d / allowed > worst) worst = d / allowed;
+                        if (d > allowed)
+                            ck_abort_msg("kind %d, spacing %d, trial %d: jump of %g rad at knot %d (allowed %g)", kind,
+                                         spacing, trial, d, i, allowed);
+                    }
+                    for (j = 1; j <= 2000; ++j) {
+                        const double tt = j == 2000 ? nextafter(b, -INFINITY) : a + (b - a) * j / 2000.0;
+                        double qq[4], ww[3], d, allowed;
+                        if (!(tt > tp)) continue;
+                        ck_assert_int_eq(qc_trajectory_eval(tr, tt, qq, ww, NULL), QC_OK);
+                        d = tq_angle(qq, qp);
+                        allowed = 1.5 * fmax(tq_norm3(ww), tq_norm3(wp)) * (tt - tp) + 1e-12 + e;
+                        if (d / allowed > worst) worst = d / allowed;
+                        if (d > allowed)
+                            ck_abort_msg("kind %d, spacing %d, trial %d: the attitude moves %g rad in %g at t = %.17g "
+                                         "(interval %d, eta %.4f); omega allows %g", kind, spacing, trial, d,
+                                         tt - tp, tt, i, (tt - t[i]) / (t[i + 1] - t[i]), allowed);
+                        memcpy(qp, qq, sizeof qq);
+                        memcpy(wp, ww, sizeof ww);
+                        tp = tt;
+                    }
+                }
+                qc_trajectory_destroy(tr);
+            }
+        }
+    printf("continuity, keyframes up to pi apart: %d trajectories, largest step / allowed %.3g; CUBIC_C2 "
+           "refused %d of 12 (random spacing), %d of 12 (clustered)\n", created, worst, refused[1], refused[2]);
+    ck_assert_int_le(refused[1], 1);
+}
+END_TEST
+
+START_TEST(test_squad_c1_wide_keyframes) {
+    /* on uniform spacing SQUAD is C1 at the knots, also with keyframes up to pi apart (the
+     * inner slerps follow the stored quaternions, and at the knots their logarithm is the
+     * shortest one) */
+    tk_rng r = {37};
+    int trial, i;
+    for (trial = 0; trial < 30; ++trial) {
+        double t[8], q[32], qp[4], wl[3], wr[3], ql[4];
+        qc_trajectory *tr = NULL;
+        make_wide_keyframes(&r, 8, 0, t, q);
+        ck_assert_int_eq(qc_trajectory_create(t, q, 8, QC_TRAJ_SQUAD, &tr), QC_OK);
+        for (i = 1; i < 7; ++i) {
+            ck_assert_int_eq(qc_trajectory_eval(tr, nextafter(t[i], -INFINITY), ql, wl, NULL), QC_OK);
+            ck_assert_int_eq(qc_trajectory_eval(tr, t[i], qp, wr, NULL), QC_OK);
+            ck_assert_double_le(tq_angle(qp, q + 4 * i), 1e-14);
+            ck_assert_double_le(tq_dist3(wl, wr), 1e-12 * (1 + tq_norm3(wr)));
+        }
+        qc_trajectory_destroy(tr);
+    }
+}
+END_TEST
+
 /* How often CUBIC_C2 finds its spline (QC_ERR_NOT_CONVERGED otherwise): 300 random sets of 7
  * keyframes per band of step angles and spacing pattern (even 0.7; random 0.05-2; clustered:
  * 40 % of the gaps 0.3-3 ns, the others 0.2-1). Printed as a table; asserted: every set on
@@ -603,6 +728,8 @@ int main(void) {
     tcase_add_test(tc, test_c2_spline_reproduces_constant_rate);
     tcase_add_test(tc, test_c2_spline_large_steps);
     tcase_add_test(tc, test_c2_solvable);
+    tcase_add_test(tc, test_continuity_wide_keyframes);
+    tcase_add_test(tc, test_squad_c1_wide_keyframes);
     tcase_add_test(tc, test_bspline);
     tcase_add_test(tc, test_sign_of_keyframes_irrelevant);
     tcase_add_test(tc, test_policies_and_queries);
