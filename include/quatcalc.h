@@ -1502,9 +1502,14 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  * x_j = q_j (-) q_i (eq. 33), and x'(t_i), x''(t_i) are taken with exact weights for the
  * actual (non-uniform) spacing (Fornberg). omega_i = x'(t_i) and alpha_i = x''(t_i) exactly,
  * as q = q_i (+) x(t) with x(t_i) = 0 (eq. 40). The sign of each q_i does not matter (q_i and
- * -q_i give the same result). Neighbouring samples must be less than pi radians apart
- * (sampling fast enough for the motion); larger steps alias. Orders of accuracy in the sample
- * spacing h:
+ * -q_i give the same result).
+ *
+ * Sampling limit: consecutive samples less than pi radians apart. The x_j of a stencil (up to
+ * 5 steps wide) are unwrapped, each the logarithm of q_i^-1 q_j nearest the extrapolation of
+ * the previous two, so every method is exact for a constant rate of up to pi per sample (to
+ * rounding) and sees no wrap-around below it. A step within 2^-40 rad of pi has no determined
+ * direction: ::QC_ERR_DOMAIN. A step beyond pi cannot be detected (the samples are those of
+ * 2 pi minus it the other way) and is taken as that. Orders of accuracy in the spacing h:
  * \verbatim
    method            omega (samples used)                       alpha
    QC_DIFF_FORWARD   1 (i, i+1; backward at the last sample)    1 (i..i+2)
@@ -1514,6 +1519,18 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
    \endverbatim
  * alpha's interior orders 2 and 4 hold for uniform or smoothly varying spacing; an abrupt
  * change of spacing costs one order there. Minimum n: omega 2, 2, 3, 5; alpha 3, 3, 4, 6.
+ *
+ * Clustered stamps (e.g. duplicates nudged apart by 1 ns): a FOURTH or CENTRAL stencil whose
+ * weights w_k amplify rounding more than 1024 times, i.e. sum |w_k| > 1024 / l_1 (omega) or
+ * 1024 / (l_1 l_2) (alpha), l_1 <= l_2 the distances from t_i to its nearest stencil samples,
+ * gives way to CENTRAL's stencil and then to the lowest-order one (omega: t_i and its nearer
+ * neighbour; alpha: i-1, i, i+1, shifted inside at the ends), which is used as it is. The
+ * rounding error of a result is then at most about 8 u (1 + X) 1024 / l_1 (omega) or
+ * 8 u (1 + X) max(1024 / (l_1 l_2), S) (alpha), u = 2^-53, X the largest |x_j| of the stencil,
+ * S the sum |w_k| of a one-sided 3-sample second difference at the ends; truncation adds that
+ * of the formula used (order 1 at least). A second difference over samples delta apart
+ * carries u / delta^2 of rounding whatever the formula: merge duplicate stamps rather than
+ * nudging them for accelerations.
  * @{
  */
 
@@ -1546,6 +1563,7 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the method's minimum
  * \retval ::QC_ERR_UNSORTED         t not strictly increasing
  * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_DOMAIN           consecutive samples pi apart (within 2^-40 rad)
  * \retval ::QC_ERR_NOMEM            allocation failed
  * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
  */
@@ -1729,7 +1747,8 @@ QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0
  * concurrent qc_trajectory_eval() / qc_trajectory_eval_many() / ... calls on one handle from
  * several threads are safe (no locks, no hidden state). Destroying a handle while another
  * thread uses it is not. Keyframe signs are aligned on creation (q_i . q_i+1 >= 0), so q(t) is
- * continuous in R^4. omega and alpha are body-frame angular velocity and acceleration
+ * continuous in R^4. for every kind, while neighbouring keyframes are less than pi
+ * apart. omega and alpha are body-frame angular velocity and acceleration
  * (eq. 41), per unit of t. On [t_i, t_i+1], eta = (t - t_i)/(t_i+1 - t_i).
  * @{
  */
@@ -1745,9 +1764,11 @@ typedef struct qc_trajectory qc_trajectory;
 #define QC_TRAJ_SLERP 0
 /**
  * Shoemake's SQUAD: slerp(slerp(q_i, q_i+1, eta), slerp(s_i, s_i+1, eta), 2 eta (1 - eta)),
- * inner points s_i = q_i (+) -((q_i+1 (-) q_i) + (q_i-1 (-) q_i))/4, s_0 = q_0,
- * s_n-1 = q_n-1 (every slerp on the shortest path); omega, alpha analytic (chain rule). C1 on
- * uniform spacing. n >= 2; range [t_0, t_n-1].
+ * inner points s_i = q_i (+) -((q_i+1 (-) q_i) + (q_i-1 (-) q_i))/4 with s_i . q_i >= 0,
+ * s_0 = q_0, s_n-1 = q_n-1. The outer slerp and the inner one follow the quaternions
+ * (a (a^-1 b)^e, the quaternion power, not the shortest rotation, which would switch branch
+ * inside an interval once keyframes are about 1.8 rad apart); omega, alpha analytic (chain
+ * rule). C1 on uniform spacing. n >= 2; range [t_0, t_n-1].
  */
 #define QC_TRAJ_SQUAD 1
 /**
@@ -1796,9 +1817,10 @@ typedef struct qc_trajectory qc_trajectory;
  * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
  * \retval ::QC_ERR_NOMEM            allocation failed (e.g. a huge n: checked before the
  *                                   arrays are read)
- * \retval ::QC_ERR_NOT_CONVERGED    CUBIC_C2: its fixed-point solve did not converge (a
- *                                   safeguard, not seen in tests with up to 3 rad between
- *                                   keyframes)
+ * \retval ::QC_ERR_NOT_CONVERGED    CUBIC_C2: Newton's method on the continuity conditions
+ *                                   found no solution (the natural spline need not exist
+ *                                   when rotations of radians lie between keyframes close in
+ *                                   time; docs/time.md gives the measured rates)
  * \retval ::QC_ERR_OVERFLOW         derivatives not representable (e.g. intervals of 1e-310)
  */
 QC_API qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind,

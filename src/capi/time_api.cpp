@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <utility>
 
 #include "../core/differentiation.hpp"
 #include "../core/integration.hpp"
@@ -104,6 +105,12 @@ qc_status differentiate_api(const char* fn, const double* t, const double* q, st
         TimeVector<Quat> qs;
         check_series(a, t, q, n, "q", qs);
         if (!a) return a.status;
+        const std::size_t j = first_step_at_pi(qs.data(), n);
+        if (j < n)
+            return a.fail_with(QC_ERR_DOMAIN,
+                               "argument 'q' has samples %zu and %zu pi radians apart (within %g): the direction "
+                               "of the step is undetermined (sample faster)",
+                               j, j + 1, kStepAtPiGap).status;
         TimeVector<double> r(3 * n);
         differentiate(t, qs.data(), n, m, order, frame == QC_FRAME_WORLD, [&](std::size_t i, const Vec3& v) {
             r[3 * i] = v.x();
@@ -296,7 +303,7 @@ QC_API qc_status qc_trajectory_create_ex(const double* t, const double* q, size_
         TimeVector<Quat> qs;
         check_series(a, t, q, n, "q", qs);
         if (!a) return a.status;
-        switch (h.p->impl.build(t, qs.data(), n, k, static_cast<RangePolicy>(policy))) {
+        switch (h.p->impl.build(t, std::move(qs), k, static_cast<RangePolicy>(policy))) {
             case BuildStatus::Ok: break;
             case BuildStatus::TooFew: return a.fail_with(QC_ERR_TOO_FEW_SAMPLES, "too few samples").status;
             case BuildStatus::NotUniform:

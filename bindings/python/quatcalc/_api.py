@@ -3393,6 +3393,7 @@ def angular_velocity(t, q, method, frame, *, omega=None, out=None):
         QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
         QC_ERR_UNSORTED: t not strictly increasing
         QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
         QC_ERR_NOMEM: allocation failed
         QC_ERR_OVERFLOW: a component of the result overflows
 
@@ -3602,8 +3603,9 @@ def trajectory_create(t, q, kind):
         QC_ERR_UNSORTED: t not strictly increasing
         QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
         QC_ERR_NOMEM: allocation failed (e.g. a huge n: checked before the arrays are read)
-        QC_ERR_NOT_CONVERGED: CUBIC_C2: its fixed-point solve did not converge (a safeguard, not
-            seen in tests with up to 3 rad between keyframes)
+        QC_ERR_NOT_CONVERGED: CUBIC_C2: Newton's method on the continuity conditions found no
+            solution (the natural spline need not exist when rotations of radians lie between
+            keyframes close in time; docs/time.md gives the measured rates)
         QC_ERR_OVERFLOW: derivatives not representable (e.g. intervals of 1e-310)
 
     C: qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind, qc_trajectory **out)"""
