@@ -48,6 +48,13 @@
  * Aliasing: for every function an output array may be the same memory as an input array
  * (in-place use), e.g. qc_compose(q, p, q).
  *
+ * Floating-point environment: every function computes in the default environment (round to
+ * nearest, no flush-to-zero or denormals-are-zero, every exception masked) whatever the caller
+ * set, so results are bitwise the same in every rounding mode and with FTZ/DAZ on. A caller in
+ * another environment gets it back exactly on return, sticky flags as they were at entry; in
+ * the default environment a call costs one read of the control register more. A rate callback
+ * (qc_rate_fn) is called in the caller's own environment.
+ *
  * Thread safety: every function is reentrant and thread-safe; error messages are per thread.
  */
 #ifndef QUATCALC_H
@@ -674,7 +681,9 @@ QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const
  * omega and returns 0, or returns non-zero to stop the integration (the caller then gets
  * QC_ERR_INVALID_ARGUMENT and a message with the returned value and t). `user` is passed
  * through unchanged. Usable from ctypes (CFUNCTYPE(c_int32, c_double, c_void_p,
- * POINTER(c_double))) and Fortran (a bind(c) function with value arguments t and user). */
+ * POINTER(c_double))) and Fortran (a bind(c) function with value arguments t and user).
+ * It runs in the caller's floating-point environment (rounding mode, FTZ/DAZ, traps), not in
+ * the one the library computes in. */
 typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 
 /* q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with

@@ -11,6 +11,7 @@
 #include "../core/numerics.hpp"
 #include "../core/tolerances.hpp"
 #include "../core/types.hpp"
+#include "fpenv.hpp"
 #include "quatcalc.h"
 
 namespace quatcalc {
@@ -67,7 +68,7 @@ struct Args {
 
 // Runs body (a callable returning qc_status) and turns any escaping exception into a status.
 template <class F>
-inline qc_status guard(const char* fn, F&& body) noexcept {
+inline qc_status guard_body(const char* fn, F& body) noexcept {
     try {
         return body();
     } catch (const std::bad_alloc&) {
@@ -75,6 +76,27 @@ inline qc_status guard(const char* fn, F&& body) noexcept {
     } catch (...) {
         return fail(fn, QC_ERR_INTERNAL, "internal error (unexpected exception)");
     }
+}
+// The body in a function of its own, so that none of its arithmetic is scheduled across the
+// environment switch around the call.
+template <class F>
+[[gnu::noinline]] qc_status guard_body_outlined(const char* fn, F& body) noexcept {
+    return guard_body(fn, body);
+}
+template <class F>
+[[gnu::noinline, gnu::cold]] qc_status guard_switched(const char* fn, F& body,
+                                                      const fpenv::State& caller) noexcept {
+    const fpenv::Switched env(caller);
+    return guard_body_outlined(fn, body);
+}
+
+// Every entry point runs through this: body in the default floating-point environment
+// (fpenv.hpp), no exception escaping.
+template <class F>
+inline qc_status guard(const char* fn, F&& body) noexcept {
+    const fpenv::State caller = fpenv::current();
+    if (__builtin_expect(fpenv::is_default(caller), 1)) return guard_body(fn, body);
+    return guard_switched(fn, body, caller);
 }
 
 }  // namespace capi

@@ -225,6 +225,21 @@ QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const
     });
 }
 
+}  // extern "C"
+namespace {
+// The user's rate function, called in the caller's floating-point environment (fpenv.hpp).
+struct CallerRate {
+    qc_rate_fn fn;
+    void* user;
+};
+int32_t call_in_caller_env(double t, void* cr, double omega[3]) {
+    const fpenv::CallerEnv env;
+    const CallerRate* c = static_cast<const CallerRate*>(cr);
+    return c->fn(t, c->user, omega);
+}
+}  // namespace
+extern "C" {
+
 QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void* user, const double q0[4], double t0, double t1,
                                       size_t steps, double tolerance, double q1[4], size_t* steps_taken) {
     RateResult res;
@@ -241,7 +256,8 @@ QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void* user, const double q0
                         "give exactly one of 'steps' (= %zu) and 'tolerance' (= %.17g): fixed or adaptive steps",
                         steps, tolerance);
         if (!a) return a.status;
-        const Quat r = integrate_callback(fn, user, normalized(x), t0, t1, steps, tolerance, kMaxAdaptiveSteps, res);
+        CallerRate cr{fn, user};
+        const Quat r = integrate_callback(call_in_caller_env, &cr, normalized(x), t0, t1, steps, tolerance, kMaxAdaptiveSteps, res);
         switch (res.status) {
             case RateStatus::Ok: break;
             case RateStatus::CallbackFailed:
