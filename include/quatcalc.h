@@ -857,7 +857,10 @@ QC_API qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, doub
  * that element's index, the failure count and the argument at fault.
  * Inputs are never modified, except through an output that is the same array (in-place use: an
  * output may be exactly the same memory as an input of the same shape, e.g.
- * qc_compose_n(n, q, p, q, NULL, NULL); partially overlapping arrays are not allowed).
+ * qc_compose_n(n, q, p, q, NULL, NULL)). Any other overlap of an output's bytes with another
+ * array (e.g. out = q + 4, or v (n x 3) at the start of q (n x 4)) returns
+ * QC_ERR_INVALID_ARGUMENT before any element is computed (*first_bad = 0, *n_bad = n, no
+ * output written), the message naming the two arguments.
  * Thread-safe and reentrant, like every function of this header.
  */
 

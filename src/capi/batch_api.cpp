@@ -3,6 +3,7 @@
 // single-element function; whole valid blocks go through the SIMD kernel of the active
 // dispatch path (src/batch), the rest through the scalar core. See the header's BATCH section.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 
@@ -64,6 +65,48 @@ bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t
     return true;
 }
 
+// An array argument for the overlap test: k doubles, per element (n k in all) when per_n.
+struct Span {
+    const void* p;
+    const char* name;
+    std::size_t k;
+    bool per_n, out;
+};
+
+// Partially overlapping arrays (header: BATCH) fail before any element is computed: an output
+// and another array whose byte ranges intersect, unless both are exactly the same memory of
+// the same shape (in-place use). Returns true when the call is over (*st says how).
+Span in_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, false}; }
+Span in_1(const void* p, const char* name, std::size_t k) { return {p, name, k, false, false}; }
+Span out_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, true}; }
+
+bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                 std::initializer_list<Span> arrays, qc_status* st) {
+    const auto end = [n](const Span& s) {
+        const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(s.p);
+        const std::size_t m = s.per_n ? n : 1, most = (UINTPTR_MAX - b) / (sizeof(double) * s.k);
+        return m >= most ? UINTPTR_MAX : b + m * sizeof(double) * s.k;
+    };
+    for (const Span* x = arrays.begin(); x != arrays.end(); ++x) {
+        for (const Span* y = x + 1; y != arrays.end(); ++y) {
+            if ((!x->out && !y->out) || x->p == nullptr || y->p == nullptr) continue;
+            const std::uintptr_t xb = reinterpret_cast<std::uintptr_t>(x->p),
+                                 yb = reinterpret_cast<std::uintptr_t>(y->p);
+            if (xb == yb && x->k == y->k && x->per_n == y->per_n) continue;
+            if (xb < end(*y) && yb < end(*x)) {
+                if (first_bad != nullptr) *first_bad = 0;
+                if (n_bad != nullptr) *n_bad = n;
+                *st = fail(fn, QC_ERR_INVALID_ARGUMENT,
+                           "arguments '%s' and '%s' overlap partially (an output may only be "
+                           "exactly the same memory as an input of the same shape)",
+                           x->name, y->name);
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 // Runs elem(i) -> qc_status for every i in [0, n), letting the kernel (if has_kernel: step(i)
 // runs it from i and returns the first index it did not store) take whole valid blocks first;
 // the scalar core then does one block of `width` elements and the kernel resumes.
@@ -123,6 +166,7 @@ QC_API qc_status qc_compose_n(size_t n, const double* q, const double* p, double
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.compose_nn, K.width, q, p, out, [&](std::size_t i) {
             Args a(fn);
@@ -139,6 +183,7 @@ QC_API qc_status qc_compose_1n(size_t n, const double q[4], const double* p, dou
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_1(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.compose_1n, K.width, q, p, out, [&](std::size_t i) {
             Args a(fn);
@@ -155,6 +200,7 @@ QC_API qc_status qc_compose_n1(size_t n, const double* q, const double p[4], dou
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), in_1(p, "p", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.compose_n1, K.width, q, p, out, [&](std::size_t i) {
             Args a(fn);
@@ -171,6 +217,7 @@ QC_API qc_status qc_between_n(size_t n, const double* q1, const double* q2, doub
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q1, "q1", 4), in_n(q2, "q2", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.between_nn, K.width, q1, q2, out, [&](std::size_t i) {
             return qc_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i);
@@ -184,6 +231,7 @@ QC_API qc_status qc_inverse_n(size_t n, const double* q, double* out, size_t* fi
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.inverse_n, K.width, q, nullptr, out, [&](std::size_t i) {
             Args a(fn);
@@ -201,6 +249,7 @@ QC_API qc_status qc_normalize_n(size_t n, const double* q, double* out, size_t* 
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.normalize_n, K.width, q, nullptr, out, [&](std::size_t i) {
             Args a(fn);
@@ -222,6 +271,7 @@ qc_status rotate_common(const char* fn, size_t n, const double* q, const double*
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {BQ ? in_1(q, "q", 4) : in_n(q, "q", 4), in_n(v, "v", 3), out_n(out, "out", 3)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         const Kernel k = INV ? (BQ ? K.rotinv_1n : K.rotinv_nn) : (BQ ? K.rotate_1n : K.rotate_nn);
         return run(fn, n, first_bad, n_bad, k, K.width, q, v, out, [&](std::size_t i) {
@@ -263,6 +313,7 @@ QC_API qc_status qc_expmap_n(size_t n, const double* v, double* q, size_t* first
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{v, "v"}, {q, "q"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(v, "v", 3), out_n(q, "q", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.expmap_n, K.width, v, nullptr, q, [&](std::size_t i) {
             Args a(fn);
@@ -279,6 +330,7 @@ QC_API qc_status qc_logmap_n(size_t n, const double* q, double* v, size_t* first
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(v, "v", 3)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.logmap_n, K.width, q, nullptr, v, [&](std::size_t i) {
             Args a(fn);
@@ -296,6 +348,7 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double* q, double* R, size_t* fi
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {R, "R"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(R, "R", 9)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.to_matrix_n, K.width, q, nullptr, R, [&](std::size_t i) {
             Args a(fn);
@@ -313,6 +366,7 @@ QC_API qc_status qc_from_matrix_n(size_t n, const double* R, double* q, size_t* 
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{R, "R"}, {q, "q"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(R, "R", 9), out_n(q, "q", 4)}, &st)) return st;
         // The element is qc_from_matrix itself (its rotation test lives there); its message
         // becomes this element's.
         return run_scalar(fn, n, first_bad, n_bad,
@@ -333,6 +387,7 @@ QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(v, "v", 3), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.boxplus_n, K.width, q, v, out, [&](std::size_t i) {
             return qc_boxplus(q + 4 * i, v + 3 * i, out + 4 * i);
@@ -346,6 +401,7 @@ QC_API qc_status qc_boxminus_n(size_t n, const double* q, const double* p, doubl
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 3)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         return run(fn, n, first_bad, n_bad, K.boxminus_n, K.width, q, p, out, [&](std::size_t i) {
             return qc_boxminus(q + 4 * i, p + 4 * i, out + 3 * i);
@@ -363,6 +419,7 @@ qc_status slerp_common(const char* fn, size_t n, const double* q1, const double*
         if (precheck(fn, n, first_bad, n_bad,
                      {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}}, &st))
             return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q1, "q1", 4), in_n(q2, "q2", 4), in_n(eta, "eta", 1), out_n(out, "out", 4)}, &st)) return st;
         const batch::Kernels& K = batch::active();
         const batch::SlerpKernel k = K.slerp_n;
         return run_blocks(
@@ -378,10 +435,12 @@ qc_status slerp_common(const char* fn, size_t n, const double* q1, const double*
 template <class F>
 qc_status jacobian_common(const char* fn, size_t n, const double* a, const char* na, int wa,
                           const double* b, const char* nb, int wb, double* J1, double* J2,
-                          const char* names, size_t* first_bad, size_t* n_bad, F f) {
+                          const char* nJ1, const char* nJ2, const char* names, size_t* first_bad,
+                          size_t* n_bad, F f) {
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{a, na}, {b, nb}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(a, na, wa), in_n(b, nb, wb), out_n(J1, nJ1, 9), out_n(J2, nJ2, 9)}, &st)) return st;
         if (no_output(fn, J1, J2, names, &st, n, first_bad, n_bad)) return st;
         return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
             return f(a + wa * i, b + wb * i, J1 ? J1 + 9 * i : nullptr, J2 ? J2 + 9 * i : nullptr);
@@ -414,25 +473,25 @@ QC_API qc_status qc_slerp_n_scalar(size_t n, const double* q1, const double* q2,
 
 QC_API qc_status qc_jacobian_compose_n(size_t n, const double* q1, const double* q2, double* J1,
                                        double* J2, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_compose_n", n, q1, "q1", 4, q2, "q2", 4, J1, J2, "'J1', 'J2'",
+    return jacobian_common("qc_jacobian_compose_n", n, q1, "q1", 4, q2, "q2", 4, J1, J2, "J1", "J2", "'J1', 'J2'",
                            first_bad, n_bad, qc_jacobian_compose);
 }
 
 QC_API qc_status qc_jacobian_rotate_n(size_t n, const double* q, const double* v, double* Jq,
                                       double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_rotate_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
+    return jacobian_common("qc_jacobian_rotate_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "Jq", "Jv", "'Jq', 'Jv'",
                            first_bad, n_bad, qc_jacobian_rotate);
 }
 
 QC_API qc_status qc_jacobian_boxplus_n(size_t n, const double* q, const double* v, double* Jq,
                                        double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_boxplus_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
+    return jacobian_common("qc_jacobian_boxplus_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "Jq", "Jv", "'Jq', 'Jv'",
                            first_bad, n_bad, qc_jacobian_boxplus);
 }
 
 QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double* q, const double* p, double* Jq,
                                         double* Jp, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_boxminus_n", n, q, "q", 4, p, "p", 4, Jq, Jp, "'Jq', 'Jp'",
+    return jacobian_common("qc_jacobian_boxminus_n", n, q, "q", 4, p, "p", 4, Jq, Jp, "Jq", "Jp", "'Jq', 'Jp'",
                            first_bad, n_bad, qc_jacobian_boxminus);
 }
 

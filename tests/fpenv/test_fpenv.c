@@ -465,9 +465,86 @@ START_TEST(test_traps_bad_status) {
 }
 END_TEST
 
+/* ---- overlapping batch arrays ------------------------------------------------------------------ */
+
+START_TEST(test_overlap) {
+    size_t fi;
+    int i, j, pairs = 0;
+    g_fail = 0;
+    for (fi = 0; fi < qa_nfuncs; ++fi) {
+        const qa_func *f = &qa_funcs[fi];
+        if (!qa_present(f) || !qa_is_elementwise(f)) continue;
+        for (i = 0; i < f->np; ++i) {
+            for (j = 0; j < f->np; ++j) {
+                const qa_param *a = &f->p[i], *b = &f->p[j];
+                long offs[4];
+                int o, no = 0;
+                if (i == j || (a->role != QA_IN && a->role != QA_OUT) || b->role != QA_OUT) continue;
+                if (a->role == QA_OUT && j < i) continue; /* each output pair once */
+                {
+                    qa_call c;
+                    tk_rng r = {4000 + fi};
+                    long la, lb;
+                    qa_setup(&c, f, 8, &r);
+                    la = (long)c.len[i];
+                    lb = (long)c.len[j];
+                    /* b starts inside a, a starts inside b, same start with another shape */
+                    offs[no++] = 1;
+                    if (la > 1) offs[no++] = la - 1;
+                    offs[no++] = -(lb - 1);
+                    if (la != lb) offs[no++] = 0;
+                    for (o = 0; o < no; ++o) {
+                        long lo = offs[o] < 0 ? offs[o] : 0, hi = offs[o] + lb > la ? offs[o] + lb : la;
+                        size_t span = (size_t)(hi - lo), n_bytes = sizeof(double) * span;
+                        double *big = malloc(n_bytes), *copy = malloc(n_bytes);
+                        char want_a[64], want_b[64];
+                        qc_status st;
+                        size_t k;
+                        for (k = 0; k < span; ++k) big[k] = 0.5 / (double)(k + 1);
+                        memcpy(big - lo, c.buf[i], sizeof(double) * (size_t)la);
+                        memcpy(copy, big, n_bytes);
+                        qa_fill_canary(&c);
+                        qa_point(&c);
+                        c.a[i] = big - lo;
+                        c.a[j] = big - lo + offs[o];
+                        st = qa_invoke(&c);
+                        snprintf(want_a, sizeof want_a, "'%s'", a->name);
+                        snprintf(want_b, sizeof want_b, "'%s'", b->name);
+                        ++pairs;
+                        if (st != QC_ERR_INVALID_ARGUMENT || !strstr(qc_last_error_message(), want_a) ||
+                            !strstr(qc_last_error_message(), want_b))
+                            report("%s: '%s' and '%s' %ld apart: status %d (%s)", f->name, a->name, b->name,
+                                   offs[o], (int)st, qc_last_error_message());
+                        else if (memcmp(big, copy, n_bytes) != 0 || !qa_untouched(&c, (size_t)-1))
+                            report("%s: '%s' and '%s' %ld apart: memory written", f->name, a->name, b->name,
+                                   offs[o]);
+                        free(big);
+                        free(copy);
+                    }
+                    /* exactly the same memory of the same shape: allowed (in place) */
+                    if (la == lb && a->k == b->k && a->per_n == b->per_n && a->role == QA_IN) {
+                        qc_status st;
+                        qa_fill_canary(&c);
+                        qa_point(&c);
+                        c.a[j] = c.a[i];
+                        st = qa_invoke(&c);
+                        if (st == QC_ERR_INVALID_ARGUMENT && strstr(qc_last_error_message(), "overlap"))
+                            report("%s: in-place '%s' = '%s' refused", f->name, b->name, a->name);
+                    }
+                    qa_free(&c);
+                }
+            }
+        }
+    }
+    printf("overlap: %d overlapping pairs, %d failures\n", pairs, g_fail);
+    ck_assert_int_gt(pairs, 50);
+    ck_assert_msg(g_fail == 0, "%d overlapping calls were not refused", g_fail);
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("fpenv");
-    TCase *m = tcase_create("modes"), *x = tcase_create("exceptions");
+    TCase *m = tcase_create("modes"), *x = tcase_create("exceptions"), *o = tcase_create("overlap");
     tcase_set_timeout(m, 600);
     tcase_set_timeout(x, 600);
     tcase_add_test(m, test_modes_table);
@@ -477,5 +554,7 @@ int main(void) {
     tcase_add_test(x, test_traps_bad_status);
     suite_add_tcase(s, m);
     suite_add_tcase(s, x);
+    tcase_add_test(o, test_overlap);
+    suite_add_tcase(s, o);
     return tk_run_suite(s, 0);
 }
