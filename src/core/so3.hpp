@@ -40,7 +40,9 @@ inline Vec3 logmap(const Quat& q_in) {
     const Quat q = canonical(q_in);
     const DD nv = dd_norm<3>(q.v.data());
     if (nv.hi == 0.0) return Vec3::Zero();
-    const double w = q.w, rw = 1.0 / w;  // (inf at w = 0: then unused)
+    // (rw is used only where w > |qv|; w at or below 2^-1000 is then impossible, and 1/w there
+    // would raise FE_DIVBYZERO at w = 0 or FE_OVERFLOW for subnormal w)
+    const double w = q.w, rw = 1.0 / (w > 0x1p-1000 ? w : 1.0);
     const DD k = lanes::log_series_regime<S>(w, nv.hi)
                      ? lanes::log_k_series<S>(w, 0.0, rw, nv.hi)
                      : lanes::log_k_atan<S>(w, 0.0, rw, nv, 1.0 / nv.hi);
