@@ -106,7 +106,8 @@ inline Vec3DD logmap_dd(const Quat& hi_in, const Quat& lo_in) {
     const double m = max_abs(hi.v.data(), 3);
     if (nv0 == 0.0 || !(m > 0x1p-450 && m < 0x1p450 && std::fabs(hi.w) < 0x1p450))
         return {logmap(hi), Vec3::Zero()};
-    const double w = hi.w, wl = lo.w, rw = 1.0 / w;
+    // (rw is used only where w > |qv| >= 2^-450: no 1/0 or overflow at w = 0 or subnormal w)
+    const double w = hi.w, wl = lo.w, rw = 1.0 / (w > 0x1p-1000 ? w : 1.0);
     // (the series term's own errors are < 2^-14 u)
     const DD k = lanes::log_series_regime<S>(w, nv0)
                      ? lanes::log_k_series<S>(w, wl, rw, nv0)
