@@ -61,7 +61,8 @@ bool logmap_block(const double* q, double* v) {
     x = K::select(flip, -x, x);
     y = K::select(flip, -y, y);
     z = K::select(flip, -z, z);
-    const V rw = K::set1(1.0) / w;
+    // (the core's rw: no 1/0 in a lane with w = 0, where it is unused)
+    const V rw = K::set1(1.0) / K::select(K::gt(w, K::set1(0x1p-1000)), w, K::set1(1.0));
     const D nv = L::dd_sqrt<K>(ss);
     const M ser = L::log_series_regime<K>(w, nv.hi);
     D k;
