@@ -105,11 +105,23 @@ struct Circle {
         const V zero = c(0.0);
         // logmap_dd's nv0 == 0: logmap(hi) of a zero vector part, d = +0
         const M zv = K::eq(K::vmax(K::vmax(K::abs(hi[1]), K::abs(hi[2])), K::abs(hi[3])), zero);
-        const V w = hi[0], wl = lo[0], rw = c(1.0) / w;
+        // (the core's rw: no 1/0 in a lane with w = 0, where it is unused)
+        const V w = hi[0], wl = lo[0];
+        const V rw = c(1.0) / K::select(K::gt(w, c(0x1p-1000)), w, c(1.0));
         const V nv0 = L::plain_norm<K, 3>(hi + 1);
         const M ser = K::mand(L::log_series_regime<K>(w, nv0), K::mnot(zv));
         D k{};
-        if (!K::all(K::mor(ser, zv))) k = L::log_dd_k_atan<K>(w, wl, rw, hi + 1, lo + 1);
+        if (!K::all(K::mor(ser, zv))) {
+            // lanes whose result is discarded (zero vector part, or redone by the core) get the
+            // vector [1, 0, 0]: no 1/|qv| = 1/0 or overflow there
+            const M use = K::mand(ok, K::mnot(zv));
+            const V one = c(1.0);
+            const V vh[3] = {K::select(use, hi[1], one), K::select(use, hi[2], zero),
+                             K::select(use, hi[3], zero)};
+            const V vl[3] = {K::select(use, lo[1], zero), K::select(use, lo[2], zero),
+                             K::select(use, lo[3], zero)};
+            k = L::log_dd_k_atan<K>(w, wl, rw, vh, vl);
+        }
         if (K::any(ser)) k = sel(ser, L::log_k_series<K>(w, wl, rw, nv0), k);
         for (int i = 0; i < 3; ++i)  // (the core's d.hi + d.lo)
             d[i] = K::select(zv, zero, L::dd_scale_round<K>(k, hi[i + 1], lo[i + 1]));
