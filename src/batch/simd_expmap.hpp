@@ -29,8 +29,12 @@ std::size_t expmap_kernel(std::size_t i, std::size_t n, const double* v, const d
         V vx, vy, vz;
         I::load3(v + 3 * i, vx, vy, vz);
         const V ax = half * vx, ay = half * vy, az = half * vz;
-        // numerics.hpp scaled_norm<3>'s direct branch before the sqrt (0 + ax^2 = ax^2 exactly)
-        const V s = (ax * ax + ay * ay) + az * az;
+        // numerics.hpp scaled_norm<3>'s direct branch before the sqrt (0 + ax^2 = ax^2 exactly);
+        // |a_i| clamped at 2^25 (such lanes fail s <= 2^48 anyway) so that no square overflows
+        const V big = I::set1(0x1p25);
+        const V cx = I::vmin(I::abs(ax), big), cy = I::vmin(I::abs(ay), big);
+        const V cz = I::vmin(I::abs(az), big);
+        const V s = (cx * cx + cy * cy) + cz * cz;
         M ok = I::mand(I::le(s, I::set1(0x1p48)), exact_square(ax));
         ok = I::mand(ok, I::mand(exact_square(ay), exact_square(az)));
         if (!I::all(ok)) return i;
@@ -43,7 +47,10 @@ std::size_t expmap_kernel(std::size_t i, std::size_t n, const double* v, const d
         }
         // each regime only when a lane needs it (the other's lanes are discarded by the select)
         Q4 r{};
-        if (!I::all(series)) r = quatcalc::trig::exp_pure_dd<I>(ax, ay, az);
+        // (series lanes, a = 0 among them, take a = [1, 0, 0] there: no 1/|a| = 1/0)
+        if (!I::all(series))
+            r = quatcalc::trig::exp_pure_dd<I>(I::select(series, I::set1(1.0), ax),
+                                               I::select(series, zero, ay), I::select(series, zero, az));
         if (I::any(series)) {
             const Q4 e = quatcalc::trig::exp_pure_series<I>(ax, ay, az, h0);
             r = {I::select(series, e.w, r.w), I::select(series, e.x, r.x),
