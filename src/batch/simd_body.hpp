@@ -122,10 +122,11 @@ std::size_t rotate_kernel(std::size_t i, std::size_t n, const double* q, const d
         ok = I::mand(ok, I::range(m, 0x1p-399, 0x1p399));
         ok = I::mand(ok, I::nonzero(m));
         ok = I::mand(ok, I::mand(O::in_range(vx), I::mand(O::in_range(vy), O::in_range(vz))));
+        // (before the arithmetic: a huge v would raise FE_OVERFLOW / FE_INVALID in the block)
+        if (!I::all(ok)) return i;
         V ox, oy, oz;
         quatcalc::lanes::rotate_rodrigues<I>(w, x, y, z, vx, vy, vz, ox, oy, oz);
         // (unit q and |v_i| < 2^399: every intermediate is below 2^404, the results finite)
-        if (!I::all(ok)) return i;
         I::store3(out + 3 * i, ox, oy, oz);
     }
     return i;
