@@ -174,7 +174,17 @@ struct Circle {
         const M za = K::eq(h0, zero);
         const M ser = K::mand(K::lt(h0, c(0.0625)), K::mnot(za));
         L::ExpDD<K> e{};
-        if (!K::all(K::mor(K::mor(ser, za), trivial))) e = L::exp_dd_trig<K>(ah, al);
+        const M skip = K::mor(K::mor(ser, za), trivial);
+        if (!K::all(skip)) {
+            // lanes whose trig result is discarded (or whose block the core redoes) take
+            // a = [1, 0, 0]: no 1/|a| = 1/0 or overflow there
+            const M use = K::mand(K::mnot(skip), good);
+            const V th[3] = {K::select(use, ah[0], one), K::select(use, ah[1], zero),
+                             K::select(use, ah[2], zero)};
+            const V tl[3] = {K::select(use, al[0], zero), K::select(use, al[1], zero),
+                             K::select(use, al[2], zero)};
+            e = L::exp_dd_trig<K>(th, tl);
+        }
         if (K::any(K::mand(ser, K::mnot(trivial)))) {
             const L::ExpDD<K> es = L::exp_dd_series<K>(h0);
             e = L::ExpDD<K>{sel(ser, es.w, e.w), sel(ser, es.s, e.s)};
@@ -229,7 +239,10 @@ struct Circle {
         M ok = K::mand(as_rotation(q), not_tiny<4>(q));
         const V a[3] = {c(0.5) * v[0], c(0.5) * v[1], c(0.5) * v[2]};
         // (scaled_norm<3>'s direct branch before the sqrt; s <= 2^48: h0 <= kTrigMax, finite v)
-        const V s = (a[0] * a[0] + a[1] * a[1]) + a[2] * a[2];
+        // (|a_i| clamped at 2^25, where s > 2^48 anyway: no square overflows)
+        V ca[3];
+        for (int i = 0; i < 3; ++i) ca[i] = K::vmin(K::abs(a[i]), c(0x1p25));
+        const V s = (ca[0] * ca[0] + ca[1] * ca[1]) + ca[2] * ca[2];
         ok = K::mand(ok, K::mand(K::le(s, c(0x1p48)), not_tiny<3>(a)));
         if (!K::all(ok)) return false;
         M series = K::lt(s, c(0x1p-8));
@@ -239,7 +252,10 @@ struct Circle {
             series = K::lt(h0, c(0.0625));
         }
         T::Quat4<K> r{};
-        if (!K::all(series)) r = T::exp_pure_dd<K>(a[0], a[1], a[2]);
+        // (series lanes, a = 0 among them, take a = [1, 0, 0] there: no 1/|a| = 1/0)
+        if (!K::all(series))
+            r = T::exp_pure_dd<K>(K::select(series, c(1.0), a[0]), K::select(series, c(0.0), a[1]),
+                                  K::select(series, c(0.0), a[2]));
         if (K::any(series)) {
             const T::Quat4<K> e = T::exp_pure_series<K>(a[0], a[1], a[2], h0);
             r = {K::select(series, e.w, r.w), K::select(series, e.x, r.x),
