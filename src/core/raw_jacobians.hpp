@@ -76,7 +76,8 @@ inline Mat4 raw_jacobian_log(const Quat& q) {
     } else {
         // g = atan2(s, q0)/s; for q0 > 0 and x = s/q0 < 1e-4 by atan(x)/x = 1 - x^2/3 + x^4/5
         // (next term x^6/7 < 2^-80), so that a subnormal s does not spoil atan2's quotient.
-        const double x = q.w > 0.0 ? s / q.w : 1.0;
+        // (x only where q0 > s: s/q0 for a subnormal q0 would overflow)
+        const double x = q.w > s ? s / q.w : 1.0;
         const double g = x < 1e-4 ? (1.0 + x * x * (-1.0 / 3 + x * x * (1.0 / 5))) / q.w
                                   : std::atan2(s, q.w) / s;
         const Vec3 u = q.v / s;
