@@ -55,6 +55,12 @@
  * the default environment a call costs one read of the control register more. A rate callback
  * (qc_rate_fn) is called in the caller's own environment.
  *
+ * Exceptions: a successful call raises no FE_DIVBYZERO, FE_INVALID or FE_OVERFLOW (FE_INEXACT
+ * and FE_UNDERFLOW may be raised). A failing call may raise any flag; e.g. rejecting a NaN
+ * argument may raise FE_INVALID. A caller with exceptions trapping (feenableexcept, gfortran
+ * -ffpe-trap) gets no SIGFPE from the library: the traps are masked while a function runs (see
+ * above), so a NaN argument still returns QC_ERR_NOT_FINITE.
+ *
  * Thread safety: every function is reentrant and thread-safe; error messages are per thread.
  */
 #ifndef QUATCALC_H

@@ -188,11 +188,12 @@ static int set_path(const char *path) {
     return qc_batch_set_dispatch(path) == QC_OK;
 }
 
+/* (QC_TEST_ALL=1 prints every failure, not only the first 30) */
 static int g_fail;
 static void report(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void report(const char *fmt, ...) {
     va_list ap;
-    if (++g_fail > 30) return;
+    if (++g_fail > 30 && !getenv("QC_TEST_ALL")) return;
     va_start(ap, fmt);
     vprintf(fmt, ap);
     va_end(ap);
@@ -396,6 +397,46 @@ END_TEST
 
 /* ---- exceptions on valid input ---------------------------------------------------------------- */
 
+START_TEST(test_flags) {
+    size_t fi, pi, v;
+    int g;
+    long checked = 0;
+    g_fail = 0;
+    for (pi = 0; pi < 3; ++pi) {
+        if (!set_path(k_paths[pi])) continue;
+        for (fi = 0; fi < qa_nfuncs; ++fi) {
+            const qa_func *f = &qa_funcs[fi];
+            if (!qa_present(f)) continue;
+            for (g = G_VALID; g <= G_HUGE; ++g) {
+                size_t nv = qa_is_batch(f) ? 1 : hard_variants(g);
+                for (v = 0; v < nv; ++v) {
+                    qa_call c;
+                    qc_status st;
+                    int fl;
+                    if (!setup(&c, f, 2000 + fi, g, v)) { qa_free(&c); continue; }
+                    reset_env();
+                    st = qa_invoke(&c);
+                    fl = fetestexcept(TRAPS);
+                    if (st == QC_OK) {
+                        ++checked;
+                        if (fl)
+                            report("%s (%s, %s input %zu): QC_OK but raised%s%s%s", f->name, k_paths[pi],
+                                   k_gen[g], v, fl & FE_DIVBYZERO ? " FE_DIVBYZERO" : "",
+                                   fl & FE_INVALID ? " FE_INVALID" : "", fl & FE_OVERFLOW ? " FE_OVERFLOW" : "");
+                    }
+                    qa_release(&c);
+                    qa_free(&c);
+                }
+            }
+        }
+    }
+    reset_env();
+    qc_batch_set_dispatch("auto");
+    printf("flags: %ld successful calls checked, %d raised an exception\n", checked, g_fail);
+    ck_assert_msg(g_fail == 0, "%d successful calls raised FE_DIVBYZERO, FE_INVALID or FE_OVERFLOW", g_fail);
+}
+END_TEST
+
 /* A forked child with the exceptions trapping runs every case; a shared page says which case
  * was running if it dies. */
 START_TEST(test_traps) {
@@ -550,6 +591,7 @@ int main(void) {
     tcase_add_test(m, test_modes_table);
     tcase_add_test(m, test_modes_named);
     tcase_add_test(m, test_modes_callback);
+    tcase_add_test(x, test_flags);
     tcase_add_test(x, test_traps);
     tcase_add_test(x, test_traps_bad_status);
     suite_add_tcase(s, m);
