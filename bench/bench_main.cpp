@@ -5,6 +5,7 @@
 // bench/run.sh turns the JSON into ns per element and ratios.
 #include <benchmark/benchmark.h>
 
+#include <cfenv>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -258,6 +259,30 @@ void BM_copy_stream(benchmark::State& st) {
 
 }  // namespace
 
+// Single calls in the caller's environment: the entry guard reads MXCSR (default
+// environment), or switches to it and back (mode = FE_UPWARD: results then differ only on a
+// library without the guard). n = 1000 (in cache).
+void single_calls(benchmark::State& st, int mode, int fn) {
+    const std::size_t n = st.range(0);
+    Data& d = data(n);
+    std::fesetround(mode);
+    for (auto _ : st) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (fn == 0) qc_expmap(&d.v[3 * i], &d.out[4 * i]);
+            if (fn == 1) qc_logmap(&d.q[4 * i], &d.out[3 * i]);
+            if (fn == 2) qc_compose(&d.q[4 * i], &d.p[4 * i], &d.out[4 * i]);
+        }
+        benchmark::ClobberMemory();
+    }
+    std::fesetround(FE_TONEAREST);
+    finish(st, n);
+}
+void BM_expmap_qc_single(benchmark::State& st) { single_calls(st, FE_TONEAREST, 0); }
+void BM_expmap_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 0); }
+void BM_logmap_qc_single(benchmark::State& st) { single_calls(st, FE_TONEAREST, 1); }
+void BM_logmap_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 1); }
+void BM_compose_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 2); }
+
 #define QC_SIZES ->Arg(1000)->Arg(1000000)->UseRealTime()
 BENCHMARK(BM_copy_stream) QC_SIZES;
 BENCHMARK(BM_compose_eigen) QC_SIZES;
@@ -281,6 +306,11 @@ BENCHMARK(BM_boxminus_eigen) QC_SIZES;
 BENCHMARK(BM_boxminus_qc_n) QC_SIZES;
 BENCHMARK(BM_to_matrix_eigen) QC_SIZES;
 BENCHMARK(BM_to_matrix_qc_n) QC_SIZES;
+BENCHMARK(BM_expmap_qc_single)->Arg(1000)->UseRealTime();
+BENCHMARK(BM_expmap_qc_single_upward)->Arg(1000)->UseRealTime();
+BENCHMARK(BM_logmap_qc_single)->Arg(1000)->UseRealTime();
+BENCHMARK(BM_logmap_qc_single_upward)->Arg(1000)->UseRealTime();
+BENCHMARK(BM_compose_qc_single_upward)->Arg(1000)->UseRealTime();
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
