@@ -67,6 +67,20 @@
  * role (a unit quaternion, a rotation matrix, strictly increasing times, an element count,
  * one of a set of constants, optional). The notes come from the header's machine-readable
  * tags, which the bindings and the tests read too (\ref header_tags "Header tags").
+ *
+ * \section qc_fp_environment Floating-point environment
+ * Every function computes in the default environment (round to nearest, no flush-to-zero or
+ * denormals-are-zero, every exception masked) whatever the caller set, so results are bitwise
+ * the same in every rounding mode and with FTZ/DAZ on. A caller in another environment gets it
+ * back exactly on return, sticky flags as they were at entry; in the default environment a call
+ * costs one read of the control register more. A rate callback (::qc_rate_fn) is called in the
+ * caller's own environment.
+ *
+ * Exceptions: a successful call raises no FE_DIVBYZERO, FE_INVALID or FE_OVERFLOW (FE_INEXACT
+ * and FE_UNDERFLOW may be raised). A failing call may raise any flag; e.g. rejecting a NaN
+ * argument may raise FE_INVALID. A caller with exceptions trapping (feenableexcept, gfortran
+ * -ffpe-trap) gets no SIGFPE from the library: the traps are masked while a function runs (see
+ * above), so a NaN argument still returns ::QC_ERR_NOT_FINITE.
  */
 #ifndef QUATCALC_H
 #define QUATCALC_H
@@ -1691,7 +1705,8 @@ QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const
  * integration (the caller then gets ::QC_ERR_INVALID_ARGUMENT and a message with the returned
  * value and t). `user` is passed through unchanged. Usable from ctypes
  * (`CFUNCTYPE(c_int32, c_double, c_void_p, POINTER(c_double))`) and Fortran (a bind(c)
- * function with value arguments t and user).
+ * function with value arguments t and user). It runs in the caller's floating-point
+ * environment (rounding mode, FTZ/DAZ, traps), not in the one the library computes in.
  */
 typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 
@@ -2018,8 +2033,11 @@ QC_API qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, doub
  * (::QC_OK if none), and qc_last_error_message() names the function, that element's index,
  * the failure count and the argument at fault. Inputs are never modified, except through an
  * output that is the same array (in-place use: an output may be exactly the same memory as an
- * input of the same shape, e.g. `qc_compose_n(n, q, p, q, NULL, NULL)`; partially overlapping
- * arrays are not allowed). Thread-safe and reentrant, like every function of this header.
+ * input of the same shape, e.g. `qc_compose_n(n, q, p, q, NULL, NULL)`). Any other overlap of
+ * an output's bytes with another array (e.g. out = q + 4, or v (n x 3) at the start of q
+ * (n x 4)) returns ::QC_ERR_INVALID_ARGUMENT before any element is computed (*first_bad = 0,
+ * *n_bad = n, no output written), the message naming the two arguments. Thread-safe and
+ * reentrant, like every function of this header.
  * @{
  */
 

@@ -105,11 +105,23 @@ struct Circle {
         const V zero = c(0.0);
         // logmap_dd's nv0 == 0: logmap(hi) of a zero vector part, d = +0
         const M zv = K::eq(K::vmax(K::vmax(K::abs(hi[1]), K::abs(hi[2])), K::abs(hi[3])), zero);
-        const V w = hi[0], wl = lo[0], rw = c(1.0) / w;
+        // (the core's rw: no 1/0 in a lane with w = 0, where it is unused)
+        const V w = hi[0], wl = lo[0];
+        const V rw = c(1.0) / K::select(K::gt(w, c(0x1p-1000)), w, c(1.0));
         const V nv0 = L::plain_norm<K, 3>(hi + 1);
         const M ser = K::mand(L::log_series_regime<K>(w, nv0), K::mnot(zv));
         D k{};
-        if (!K::all(K::mor(ser, zv))) k = L::log_dd_k_atan<K>(w, wl, rw, hi + 1, lo + 1);
+        if (!K::all(K::mor(ser, zv))) {
+            // lanes whose result is discarded (zero vector part, or redone by the core) get the
+            // vector [1, 0, 0]: no 1/|qv| = 1/0 or overflow there
+            const M use = K::mand(ok, K::mnot(zv));
+            const V one = c(1.0);
+            const V vh[3] = {K::select(use, hi[1], one), K::select(use, hi[2], zero),
+                             K::select(use, hi[3], zero)};
+            const V vl[3] = {K::select(use, lo[1], zero), K::select(use, lo[2], zero),
+                             K::select(use, lo[3], zero)};
+            k = L::log_dd_k_atan<K>(w, wl, rw, vh, vl);
+        }
         if (K::any(ser)) k = sel(ser, L::log_k_series<K>(w, wl, rw, nv0), k);
         for (int i = 0; i < 3; ++i)  // (the core's d.hi + d.lo)
             d[i] = K::select(zv, zero, L::dd_scale_round<K>(k, hi[i + 1], lo[i + 1]));
@@ -162,7 +174,17 @@ struct Circle {
         const M za = K::eq(h0, zero);
         const M ser = K::mand(K::lt(h0, c(0.0625)), K::mnot(za));
         L::ExpDD<K> e{};
-        if (!K::all(K::mor(K::mor(ser, za), trivial))) e = L::exp_dd_trig<K>(ah, al);
+        const M skip = K::mor(K::mor(ser, za), trivial);
+        if (!K::all(skip)) {
+            // lanes whose trig result is discarded (or whose block the core redoes) take
+            // a = [1, 0, 0]: no 1/|a| = 1/0 or overflow there
+            const M use = K::mand(K::mnot(skip), good);
+            const V th[3] = {K::select(use, ah[0], one), K::select(use, ah[1], zero),
+                             K::select(use, ah[2], zero)};
+            const V tl[3] = {K::select(use, al[0], zero), K::select(use, al[1], zero),
+                             K::select(use, al[2], zero)};
+            e = L::exp_dd_trig<K>(th, tl);
+        }
         if (K::any(K::mand(ser, K::mnot(trivial)))) {
             const L::ExpDD<K> es = L::exp_dd_series<K>(h0);
             e = L::ExpDD<K>{sel(ser, es.w, e.w), sel(ser, es.s, e.s)};
@@ -217,7 +239,10 @@ struct Circle {
         M ok = K::mand(as_rotation(q), not_tiny<4>(q));
         const V a[3] = {c(0.5) * v[0], c(0.5) * v[1], c(0.5) * v[2]};
         // (scaled_norm<3>'s direct branch before the sqrt; s <= 2^48: h0 <= kTrigMax, finite v)
-        const V s = (a[0] * a[0] + a[1] * a[1]) + a[2] * a[2];
+        // (|a_i| clamped at 2^25, where s > 2^48 anyway: no square overflows)
+        V ca[3];
+        for (int i = 0; i < 3; ++i) ca[i] = K::vmin(K::abs(a[i]), c(0x1p25));
+        const V s = (ca[0] * ca[0] + ca[1] * ca[1]) + ca[2] * ca[2];
         ok = K::mand(ok, K::mand(K::le(s, c(0x1p48)), not_tiny<3>(a)));
         if (!K::all(ok)) return false;
         M series = K::lt(s, c(0x1p-8));
@@ -227,7 +252,10 @@ struct Circle {
             series = K::lt(h0, c(0.0625));
         }
         T::Quat4<K> r{};
-        if (!K::all(series)) r = T::exp_pure_dd<K>(a[0], a[1], a[2]);
+        // (series lanes, a = 0 among them, take a = [1, 0, 0] there: no 1/|a| = 1/0)
+        if (!K::all(series))
+            r = T::exp_pure_dd<K>(K::select(series, c(1.0), a[0]), K::select(series, c(0.0), a[1]),
+                                  K::select(series, c(0.0), a[2]));
         if (K::any(series)) {
             const T::Quat4<K> e = T::exp_pure_series<K>(a[0], a[1], a[2], h0);
             r = {K::select(series, e.w, r.w), K::select(series, e.x, r.x),
