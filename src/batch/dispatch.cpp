@@ -5,17 +5,14 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "kernels.hpp"
+#include "table.hpp"
 
 namespace quatcalc {
 namespace batch {
 namespace {
 
 // Portable path: no kernels, every element through the scalar core.
-const Kernels kPortable{"portable", 1,       nullptr, nullptr, nullptr, nullptr, nullptr,
-                        nullptr,    nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-                        nullptr,    nullptr, nullptr,
-                        nullptr,    nullptr, nullptr};  // slerp_n, boxminus_n, boxplus_n
+const Kernels kPortable{"portable", 1};
 
 #if defined(__x86_64__) || defined(_M_X64)
 // __builtin_cpu_supports also checks that the OS saves the wider registers (XCR0).

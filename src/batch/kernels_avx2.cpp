@@ -5,24 +5,18 @@
 #include <immintrin.h>
 
 #include <cstddef>
+#include <cstring>
 
-#include "../core/lanes.hpp"
-#include "../core/atan.hpp"
-#include "../core/circle_lanes.hpp"
-#include "../core/rotation_lanes.hpp"
-#include "../core/trig.hpp"
-#include "kernels.hpp"
+#include "../lanes/circle.hpp"
+#include "../lanes/rotation.hpp"
+#include "table.hpp"
 
 namespace {
 
-#include "isa_avx2.hpp"
-#include "isa_pair.hpp"
-#include "simd_body.hpp"
-#include "simd_expmap.hpp"
-#include "simd_logmap.hpp"
-#include "simd_circle.hpp"
-#include "simd_single.hpp"
-#include "simd_table.hpp"
+#include "traits_avx2.hpp"
+#include "pair.hpp"
+#include "single.hpp"
+#include "blocks.hpp"
 
 }  // namespace
 

@@ -4,28 +4,23 @@
 // array-of-structures data is transposed in registers with two-source permutes.
 // GCC 12 warns falsely about _mm512_undefined_pd() inside its own intrinsics.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 
 #include <cstddef>
+#include <cstring>
 
-#include "../core/lanes.hpp"
-#include "../core/atan.hpp"
-#include "../core/circle_lanes.hpp"
-#include "../core/rotation_lanes.hpp"
-#include "../core/trig.hpp"
-#include "kernels.hpp"
+#include "../lanes/circle.hpp"
+#include "../lanes/rotation.hpp"
+#include "table.hpp"
 
 namespace {
 
-#include "isa_avx2.hpp"
-#include "isa_avx512.hpp"
-#include "isa_pair.hpp"
-#include "simd_body.hpp"
-#include "simd_expmap.hpp"
-#include "simd_logmap.hpp"
-#include "simd_circle.hpp"
-#include "simd_single.hpp"
-#include "simd_table.hpp"
+#include "traits_avx2.hpp"
+#include "traits_avx512.hpp"
+#include "pair.hpp"
+#include "single.hpp"
+#include "blocks.hpp"
 
 }  // namespace
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of the general quaternion algebra (eq. 3-7): check, convert, call.
-#include "../batch/kernels.hpp"
+#include "../batch/table.hpp"
 #include "../core/algebra.hpp"
-#include "guard.hpp"
+#include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
@@ -10,8 +10,7 @@ using namespace quatcalc::capi;
 extern "C" {
 
 QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4]) {
-    return guard("qc_compose", [&] {
-        Args a("qc_compose");
+    return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
         if (!a) return a.status;
         // the dispatch path's vector form when it has one: bitwise the core's result; it
@@ -20,83 +19,75 @@ QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4])
         if (one != nullptr && one(q, p, out)) return QC_OK;
         a.finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
-        return a.store(compose(Quat::load(q), Quat::load(p)), out);
+        return a.commit({{out, compose(Quat::load(q), Quat::load(p))}});
     });
 }
 
 QC_API qc_status qc_inverse(const double q[4], double out[4]) {
-    return guard("qc_inverse", [&] {
-        Args a("qc_inverse");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.store(inverse(x), out);
+        return a.commit({{out, inverse(x)}});
     });
 }
 
 QC_API qc_status qc_conjugate(const double q[4], double out[4]) {
-    return guard("qc_conjugate", [&] {
-        Args a("qc_conjugate");
+    return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.store(conjugate(Quat::load(q)), out);
+        return a.commit({{out, conjugate(Quat::load(q))}});
     });
 }
 
 QC_API qc_status qc_norm(const double q[4], double* out) {
-    return guard("qc_norm", [&] {
-        Args a("qc_norm");
+    return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.store(norm(Quat::load(q)), out);
+        return a.commit({{out, norm(Quat::load(q))}});
     });
 }
 
 QC_API qc_status qc_normalize(const double q[4], double out[4]) {
-    return guard("qc_normalize", [&] {
-        Args a("qc_normalize");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.store(normalized(x), out);
+        return a.commit({{out, normalized(x)}});
     });
 }
 
 QC_API qc_status qc_log(const double q[4], double out[4]) {
-    return guard("qc_log", [&] {
-        Args a("qc_log");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.store(quatcalc::log(x), out);
+        return a.commit({{out, quatcalc::log(x)}});
     });
 }
 
 QC_API qc_status qc_exp(const double q[4], double out[4]) {
-    return guard("qc_exp", [&] {
-        Args a("qc_exp");
+    return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.store(quatcalc::exp(Quat::load(q)), out);
+        return a.commit({{out, quatcalc::exp(Quat::load(q))}});
     });
 }
 
 QC_API qc_status qc_pow(const double q[4], double t, double out[4]) {
-    return guard("qc_pow", [&] {
-        Args a("qc_pow");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").finite(t, "t").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.store(quatcalc::pow(x, t), out);
+        return a.commit({{out, quatcalc::pow(x, t)}});
     });
 }
 
 QC_API qc_status qc_dot(const double q[4], const double p[4], double* out) {
-    return guard("qc_dot", [&] {
-        Args a("qc_dot");
+    return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
-        return a.store(dot(Quat::load(q), Quat::load(p)), out);
+        return a.commit({{out, dot(Quat::load(q), Quat::load(p))}});
     });
 }
 

@@ -4,17 +4,14 @@
 // dispatch path (src/batch), the rest through the scalar core. See the header's BATCH section.
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 
-#include "../batch/kernels.hpp"
-#include "../core/so3.hpp"
-#include "guard.hpp"
+#include "../batch/table.hpp"
+#include "../core/rotation.hpp"
+#include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
 using quatcalc::batch::Kernel;
-
-extern "C" const char* qc_last_error_message(void);
 
 namespace {
 
@@ -30,12 +27,8 @@ struct Failures {
         if (count++ != 0) return;
         first = i;
         status = st;
-        // The element's message reads "qc_<fn>: ..." (the batch's or the single-element
-        // function's name); keep what follows that prefix.
-        const char* m = qc_last_error_message();
-        const char* c = std::strstr(m, ": ");
-        if (std::strncmp(m, "qc_", 3) == 0 && c != nullptr) m = c + 2;
-        std::snprintf(msg, sizeof msg, "%s", m);
+        // the element's message without its function's name
+        std::snprintf(msg, sizeof msg, "%s", last_message_body());
     }
     qc_status finish(std::size_t n, std::size_t* first_bad, std::size_t* n_bad) const {
         if (first_bad != nullptr) *first_bad = count != 0 ? first : n;
@@ -97,8 +90,6 @@ qc_status run_scalar(const char* fn, std::size_t n, std::size_t* first_bad, std:
     return run(fn, n, first_bad, n_bad, nullptr, 1, nullptr, nullptr, nullptr, elem);
 }
 
-inline Vec3 load3(const double* p) { return Vec3(p[0], p[1], p[2]); }
-
 // Jacobian pairs need at least one output; fails with Args' message otherwise.
 bool no_output(const char* fn, const void* a, const void* b, const char* names, qc_status* st,
                std::size_t n, std::size_t* first_bad, std::size_t* n_bad) {
@@ -119,7 +110,7 @@ extern "C" {
 
 QC_API qc_status qc_compose_n(size_t n, const double* q, const double* p, double* out,
                               size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_compose_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
@@ -128,14 +119,14 @@ QC_API qc_status qc_compose_n(size_t n, const double* q, const double* p, double
             Args a(fn);
             a.finite(q + 4 * i, 4, "q").finite(p + 4 * i, 4, "p");
             if (!a) return a.status;
-            return a.store(compose(Quat::load(q + 4 * i), Quat::load(p + 4 * i)), out + 4 * i);
+            return a.commit({{out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p + 4 * i))}});
         });
     });
 }
 
 QC_API qc_status qc_compose_1n(size_t n, const double q[4], const double* p, double* out,
                                size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_compose_1n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
@@ -144,14 +135,14 @@ QC_API qc_status qc_compose_1n(size_t n, const double q[4], const double* p, dou
             Args a(fn);
             a.finite(q, 4, "q").finite(p + 4 * i, 4, "p");
             if (!a) return a.status;
-            return a.store(compose(Quat::load(q), Quat::load(p + 4 * i)), out + 4 * i);
+            return a.commit({{out + 4 * i, compose(Quat::load(q), Quat::load(p + 4 * i))}});
         });
     });
 }
 
 QC_API qc_status qc_compose_n1(size_t n, const double* q, const double p[4], double* out,
                                size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_compose_n1";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
@@ -160,14 +151,14 @@ QC_API qc_status qc_compose_n1(size_t n, const double* q, const double p[4], dou
             Args a(fn);
             a.finite(q + 4 * i, 4, "q").finite(p, 4, "p");
             if (!a) return a.status;
-            return a.store(compose(Quat::load(q + 4 * i), Quat::load(p)), out + 4 * i);
+            return a.commit({{out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p))}});
         });
     });
 }
 
 QC_API qc_status qc_between_n(size_t n, const double* q1, const double* q2, double* out,
                               size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_between_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st)) return st;
@@ -180,7 +171,7 @@ QC_API qc_status qc_between_n(size_t n, const double* q1, const double* q2, doub
 
 QC_API qc_status qc_inverse_n(size_t n, const double* q, double* out, size_t* first_bad,
                               size_t* n_bad) {
-    static const char* const fn = "qc_inverse_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
@@ -190,14 +181,14 @@ QC_API qc_status qc_inverse_n(size_t n, const double* q, double* out, size_t* fi
             Quat x;
             a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
             if (!a) return a.status;
-            return a.store(inverse(x), out + 4 * i);
+            return a.commit({{out + 4 * i, inverse(x)}});
         });
     });
 }
 
 QC_API qc_status qc_normalize_n(size_t n, const double* q, double* out, size_t* first_bad,
                                 size_t* n_bad) {
-    static const char* const fn = "qc_normalize_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
@@ -207,7 +198,7 @@ QC_API qc_status qc_normalize_n(size_t n, const double* q, double* out, size_t* 
             Quat x;
             a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
             if (!a) return a.status;
-            return a.store(normalized(x), out + 4 * i);
+            return a.commit({{out + 4 * i, normalized(x)}});
         });
     });
 }
@@ -231,7 +222,7 @@ qc_status rotate_common(const char* fn, size_t n, const double* q, const double*
             a.finite(qi, 4, "q").finite(v + 3 * i, 3, "v").unit(qi, "q", x);
             if (!a) return a.status;
             const Vec3 u = load3(v + 3 * i);
-            return a.store(INV ? rotate_inverse(x, u) : rotate(x, u), out + 3 * i);
+            return a.commit({{out + 3 * i, INV ? rotate_inverse(x, u) : rotate(x, u)}});
         });
     });
 }
@@ -240,26 +231,26 @@ extern "C" {
 
 QC_API qc_status qc_rotate_n(size_t n, const double* q, const double* v, double* out,
                              size_t* first_bad, size_t* n_bad) {
-    return rotate_common<false, false>("qc_rotate_n", n, q, v, out, first_bad, n_bad);
+    return rotate_common<false, false>(__func__, n, q, v, out, first_bad, n_bad);
 }
 QC_API qc_status qc_rotate_1n(size_t n, const double q[4], const double* v, double* out,
                               size_t* first_bad, size_t* n_bad) {
-    return rotate_common<true, false>("qc_rotate_1n", n, q, v, out, first_bad, n_bad);
+    return rotate_common<true, false>(__func__, n, q, v, out, first_bad, n_bad);
 }
 QC_API qc_status qc_rotate_inverse_n(size_t n, const double* q, const double* v, double* out,
                                      size_t* first_bad, size_t* n_bad) {
-    return rotate_common<false, true>("qc_rotate_inverse_n", n, q, v, out, first_bad, n_bad);
+    return rotate_common<false, true>(__func__, n, q, v, out, first_bad, n_bad);
 }
 QC_API qc_status qc_rotate_inverse_1n(size_t n, const double q[4], const double* v, double* out,
                                       size_t* first_bad, size_t* n_bad) {
-    return rotate_common<true, true>("qc_rotate_inverse_1n", n, q, v, out, first_bad, n_bad);
+    return rotate_common<true, true>(__func__, n, q, v, out, first_bad, n_bad);
 }
 
 // ---- maps between the group, its tangent space and matrices ---------------------------------
 
 QC_API qc_status qc_expmap_n(size_t n, const double* v, double* q, size_t* first_bad,
                              size_t* n_bad) {
-    static const char* const fn = "qc_expmap_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{v, "v"}, {q, "q"}}, &st)) return st;
@@ -268,14 +259,14 @@ QC_API qc_status qc_expmap_n(size_t n, const double* v, double* q, size_t* first
             Args a(fn);
             a.finite(v + 3 * i, 3, "v");
             if (!a) return a.status;
-            return a.store(expmap(load3(v + 3 * i)), q + 4 * i);
+            return a.commit({{q + 4 * i, expmap(load3(v + 3 * i))}});
         });
     });
 }
 
 QC_API qc_status qc_logmap_n(size_t n, const double* q, double* v, size_t* first_bad,
                              size_t* n_bad) {
-    static const char* const fn = "qc_logmap_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}}, &st)) return st;
@@ -285,14 +276,14 @@ QC_API qc_status qc_logmap_n(size_t n, const double* q, double* v, size_t* first
             Quat x;
             a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
             if (!a) return a.status;
-            return a.store(logmap(x), v + 3 * i);
+            return a.commit({{v + 3 * i, logmap(x)}});
         });
     });
 }
 
 QC_API qc_status qc_to_matrix_n(size_t n, const double* q, double* R, size_t* first_bad,
                                 size_t* n_bad) {
-    static const char* const fn = "qc_to_matrix_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {R, "R"}}, &st)) return st;
@@ -302,34 +293,31 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double* q, double* R, size_t* fi
             Quat x;
             a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
             if (!a) return a.status;
-            return a.store(to_matrix(x), R + 9 * i);
+            return a.commit({{R + 9 * i, to_matrix(x)}});
         });
     });
 }
 
 QC_API qc_status qc_from_matrix_n(size_t n, const double* R, double* q, size_t* first_bad,
                                   size_t* n_bad) {
-    static const char* const fn = "qc_from_matrix_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{R, "R"}, {q, "q"}}, &st)) return st;
-        // The element is qc_from_matrix itself (its rotation test lives there); its message
-        // becomes this element's.
+        // The element is qc_from_matrix itself (its rotation test lives there).
         return run_scalar(fn, n, first_bad, n_bad,
                           [&](std::size_t i) { return qc_from_matrix(R + 9 * i, q + 4 * i); });
     });
 }
 
 // ---- circle operators, SLERP, Jacobians: the single-element functions themselves ------------
-// (so3_calculus_api.cpp holds their checks and conventions, e.g. the use of q/|q| for inputs
-// off the unit sphere by more than rounding); each element the kernel does not take is one
-// call. between_n's SIMD kernel takes only blocks whose inputs are unit to rounding (where
-// that function uses q as is); boxplus_n, boxminus_n and slerp_n's (src/batch/simd_circle.hpp)
-// apply the same checks and the q/|q| rule per lane, bitwise as the single calls.
+// Each element the kernel does not take is one call of the single-element entry point (which
+// holds the checks and conventions, e.g. q/|q| for inputs off the unit sphere by more than
+// rounding); the kernels apply the same per lane.
 
 QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double* out,
                               size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_boxplus_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
@@ -342,7 +330,7 @@ QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double
 
 QC_API qc_status qc_boxminus_n(size_t n, const double* q, const double* p, double* out,
                                size_t* first_bad, size_t* n_bad) {
-    static const char* const fn = "qc_boxminus_n";
+    const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
@@ -395,52 +383,51 @@ QC_API qc_status qc_slerp_n(size_t n, const double* q1, const double* q2, const 
                             double* out, size_t* first_bad, size_t* n_bad) {
     if (n > 0 && eta == nullptr) {
         // eta is an array here: NULL is an error, not "use the scalar".
-        return guard("qc_slerp_n", [&] {
-            size_t* fb = first_bad;
+        const char* const fn = __func__;
+        return guard(fn, [&] {
             qc_status st;
-            precheck("qc_slerp_n", n, fb, n_bad, {{nullptr, "eta"}}, &st);
+            precheck(fn, n, first_bad, n_bad, {{nullptr, "eta"}}, &st);
             return st;
         });
     }
-    return slerp_common("qc_slerp_n", n, q1, q2, eta, 0.0, out, first_bad, n_bad);
+    return slerp_common(__func__, n, q1, q2, eta, 0.0, out, first_bad, n_bad);
 }
 
 QC_API qc_status qc_slerp_n_scalar(size_t n, const double* q1, const double* q2, double eta,
                                    double* out, size_t* first_bad, size_t* n_bad) {
-    return slerp_common("qc_slerp_n_scalar", n, q1, q2, nullptr, eta, out, first_bad, n_bad);
+    return slerp_common(__func__, n, q1, q2, nullptr, eta, out, first_bad, n_bad);
 }
 
 // ---- Jacobians (eq. 67): qc_jacobian_* per element ------------------------------------------
 
 QC_API qc_status qc_jacobian_compose_n(size_t n, const double* q1, const double* q2, double* J1,
                                        double* J2, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_compose_n", n, q1, "q1", 4, q2, "q2", 4, J1, J2, "'J1', 'J2'",
+    return jacobian_common(__func__, n, q1, "q1", 4, q2, "q2", 4, J1, J2, "'J1', 'J2'",
                            first_bad, n_bad, qc_jacobian_compose);
 }
 
 QC_API qc_status qc_jacobian_rotate_n(size_t n, const double* q, const double* v, double* Jq,
                                       double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_rotate_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
+    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
                            first_bad, n_bad, qc_jacobian_rotate);
 }
 
 QC_API qc_status qc_jacobian_boxplus_n(size_t n, const double* q, const double* v, double* Jq,
                                        double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_boxplus_n", n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
+    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
                            first_bad, n_bad, qc_jacobian_boxplus);
 }
 
 QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double* q, const double* p, double* Jq,
                                         double* Jp, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common("qc_jacobian_boxminus_n", n, q, "q", 4, p, "p", 4, Jq, Jp, "'Jq', 'Jp'",
+    return jacobian_common(__func__, n, q, "q", 4, p, "p", 4, Jq, Jp, "'Jq', 'Jp'",
                            first_bad, n_bad, qc_jacobian_boxminus);
 }
 
 // ---- dispatch -------------------------------------------------------------------------------
 
 QC_API qc_status qc_batch_set_dispatch(const char* name) {
-    return guard("qc_batch_set_dispatch", [&] {
-        Args a("qc_batch_set_dispatch");
+    return entry(__func__, [&](Args& a) {
         a.ptr(name, "name");
         if (!a) return a.status;
         bool unknown = false;
@@ -457,8 +444,7 @@ QC_API qc_status qc_batch_set_dispatch(const char* name) {
 QC_API const char* qc_batch_dispatch_name(void) { return batch::active().name; }
 
 QC_API qc_status qc_batch_dispatch_supported(const char* name, int32_t* out) {
-    return guard("qc_batch_dispatch_supported", [&] {
-        Args a("qc_batch_dispatch_supported");
+    return entry(__func__, [&](Args& a) {
         a.ptr(name, "name").ptr(out, "out");
         if (!a) return a.status;
         bool unknown = false;

@@ -11,7 +11,7 @@
 #include "../core/integration.hpp"
 #include "../core/time_memory.hpp"
 #include "../core/trajectory.hpp"
-#include "guard.hpp"
+#include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;

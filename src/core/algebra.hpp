@@ -5,9 +5,8 @@
 
 #include <cmath>
 
-#include "circle_lanes.hpp"
+#include "../lanes/algebra.hpp"
 #include "numerics.hpp"
-#include "trig.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -17,17 +16,6 @@ namespace quatcalc {
 inline Quat compose_plain(const Quat& q, const Quat& p) {
     return Quat(q.w * p.w - q.v.dot(p.v), q.w * p.v + p.w * q.v + q.v.cross(p.v));
 }
-
-namespace detail {
-// Components a, b (and an optional low part bl of b): x (y + yl) = h + l by eq. 3, every
-// component's 4 products exact (Dekker, each factor split once) and summed with their errors
-// (Dot2); h is the once-rounded product. circle_lanes.hpp's generic compose_dd (the batch
-// kernels run the same code). Needs components below 2^995 (the split).
-inline void compose_dd(const double* a, const double* b, const double* bl, double* h,
-                       double* l) {
-    lanes::compose_dd<lanes::Scalar>(a, b, bl, h, l);
-}
-}  // namespace detail
 
 // Eq. 3 with every component a sum of 4 exact products (Dekker) accumulated with their
 // errors (Ogita-Rump-Oishi Dot2) and rounded once: error <= u |r_i| + 2 gamma_4^2 sum |terms|,
@@ -39,8 +27,8 @@ inline Quat compose(const Quat& q, const Quat& p) {
     const double a[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     const double b[4] = {p.w, p.v.x(), p.v.y(), p.v.z()};
     if (!(max_abs(a, 4) < 0x1p995 && max_abs(b, 4) < 0x1p995)) return compose_plain(q, p);
-    double h[4], l[4];
-    detail::compose_dd(a, b, nullptr, h, l);
+    double h[4];
+    lanes::compose<Scalar>(a, b, h);
     return Quat(h[0], h[1], h[2], h[3]);
 }
 
@@ -50,9 +38,10 @@ inline double dot(const Quat& q, const Quat& p) { return q.w * p.w + q.v.dot(p.v
 
 // Eq. 4: q^-1 = q* / |q|^2. Divides by |q| twice so that |q|^2 cannot overflow or underflow.
 inline Quat inverse(const Quat& q) {
-    const double n = norm(q);
-    const Quat u = q * (1.0 / n);
-    return conjugate(u) * (1.0 / n);
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    double r[4];
+    lanes::inverse<Scalar>(c, norm(q), r);
+    return Quat(r[0], r[1], r[2], r[3]);
 }
 
 inline Quat normalized(const Quat& q) {
@@ -69,7 +58,10 @@ inline Quat normalized(const Quat& q) {
         n = norm(r);
         return Quat(r.w / n, r.v / n);
     }
-    return Quat(q.w / n, q.v / n);
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    double r[4];
+    lanes::normalize<Scalar>(c, n, r);
+    return Quat(r[0], r[1], r[2], r[3]);
 }
 
 // log |q| with full accuracy near |q| = 1, where log(n) would lose the digits of n - 1:
@@ -79,7 +71,7 @@ inline double log_norm(const Quat& q) {
     const double n = norm(q);
     if (n > 0.5 && n < 2.0) {
         const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
-        const DD s = dd_add(dd_sum_squares<4>(c), -1.0);
+        const DD s = dd_add(lanes::dd_sum_squares<Scalar, 4>(c), -1.0);
         return 0.5 * std::log1p(s.hi + s.lo);
     }
     if (!std::isfinite(n)) return std::log(norm(q * 0x1p-600)) + 600.0 * 0.69314718055994531;
@@ -100,18 +92,14 @@ inline Quat log(const Quat& q) {
 }
 
 // exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion; eq. 13: Exp(v) is
-// exp_pure(v/2)). Three regimes by h (the first two generic over the lanes in trig.hpp, shared
-// with the batch kernel src/batch/simd_expmap.hpp): below 1/16 the series, up to 2^24 the
-// double-double one, above it a plain formula (h mod 2 pi is lost in h's rounding there: no
-// point in a low part, and a's components may be beyond the split's range; still a finite unit
-// quaternion).
+// exp_pure(v/2)): the regimes of lanes::exp_pure up to kTrigMax; above it a plain formula (h mod
+// 2 pi is lost in h's rounding there: no point in a low part, and a's components may be beyond
+// the split's range; still a finite unit quaternion).
 inline Quat exp_pure(const Vec3& a) {
     if (max_abs(a.data(), 3) == 0.0) return Quat::identity();
     const double h0 = norm(a);
-    if (h0 > trig::kTrigMax) return Quat(std::cos(h0), a * (std::sin(h0) / h0));
-    const trig::Quat4<lanes::Scalar> r =
-        h0 < 0.0625 ? trig::exp_pure_series<lanes::Scalar>(a.x(), a.y(), a.z(), h0)
-                    : trig::exp_pure_dd<lanes::Scalar>(a.x(), a.y(), a.z());
+    if (h0 > lanes::kTrigMax) return Quat(std::cos(h0), a * (std::sin(h0) / h0));
+    const lanes::Quat4<Scalar> r = lanes::exp_pure<Scalar>(a.data(), h0);
     return Quat(r.w, r.x, r.y, r.z);
 }
 

@@ -12,7 +12,7 @@
 #include <cstddef>
 
 #include "circle.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 #include "types.hpp"
 
 namespace quatcalc {

@@ -20,7 +20,7 @@
 
 #include "circle.hpp"
 #include "jacobians.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 #include "types.hpp"
 
 namespace quatcalc {

@@ -1,19 +1,18 @@
 // SPDX-License-Identifier: MIT
 // Jacobians on SO(3) in the convention of eq. 67: f(q (+) d) (-) f(q) = J d + O(|d|^2), plain
 // differences for vector-valued f. The right Jacobian of Exp and its inverse carry the series;
-// everything else is built from them and R(q) with the plain chain rule (eq. 83-85). Formulas:
-// MATH.md, "Formulas beyond the notes".
+// everything else is built from them and R(q) with the plain chain rule (eq. 83-85); the
+// formulas beyond the notes are in docs/so3_calculus.md.
 //
 // Every operation X has X_j(inputs, J pointers...) returning the value and writing the
-// Jacobians whose pointer is non-null (shared intermediates computed once), and
-// jacobian_X(inputs) returning all Jacobians in a struct.
+// Jacobians whose pointer is non-null (shared intermediates computed once).
 #pragma once
 
 #include <cmath>
 
 #include "circle.hpp"
 #include "numerics.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -54,8 +53,8 @@ inline ExpCoefficients exp_coefficients(double t, double tl) {
             1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880, 1.0 / 39916800, -1.0 / 6227020800.0,
             1.0 / 1307674368000.0, -1.0 / 355687428096000.0, 1.0 / 121645100408832000.0,
             -1.0 / 5.109094217170944e19, 1.0 / 2.585201673888498e22, -1.0 / 1.5511210043330986e25};
-        double t2, e2;
-        detail::two_prod(t, t, t2, e2);
+        const DD tt = two_prod(t, t);
+        const double t2 = tt.hi, e2 = tt.lo;
         // exact t^2 = t2 + dt2; first-order correction with the series' derivatives (4 terms:
         // the correction is ~u relative, so 1e-3 relative accuracy of the derivative is plenty)
         const double dt2 = e2 + 2.0 * t * tl;
@@ -67,18 +66,16 @@ inline ExpCoefficients exp_coefficients(double t, double tl) {
     }
     // t >= 2: 1 - cos t >= 1.41 and t - sin t >= 1.09, no cancellation left.
     const double sn = std::sin(t), cs = std::cos(t);
-    double t2, e2;
-    detail::two_prod(t, t, t2, e2);
+    const DD tt = two_prod(t, t);
+    const double t2 = tt.hi, e2 = tt.lo;
     // quotients of exact numerators and denominators (as hi + lo, t = t + tl):
     //   a = (1 - cos t)/t^2, b = (t - sin t)/t^3, d = sin(t)/t, with sin, cos of t + tl to
     //   first order (sin t + cos t tl, cos t - sin t tl).
-    double na, nal, nb, nbl, t3, e3;
-    detail::two_sum(1.0, -cs, na, nal);
-    detail::two_sum(t, -sn, nb, nbl);
-    detail::two_prod(t2, t, t3, e3);
-    const double a = detail::div_dd(na, nal + sn * tl, t2, e2 + 2.0 * t * tl);
-    const double b = detail::div_dd(nb, nbl + (1.0 - cs) * tl, t3, e3 + e2 * t + 3.0 * t2 * tl);
-    const double d = detail::div_dd(sn, cs * tl, t, tl);
+    const DD na = two_sum(1.0, -cs), nb = two_sum(t, -sn), t3 = two_prod(t2, t);
+    const double a = div_rounded(na.hi, na.lo + sn * tl, t2, e2 + 2.0 * t * tl);
+    const double b =
+        div_rounded(nb.hi, nb.lo + (1.0 - cs) * tl, t3.hi, t3.lo + e2 * t + 3.0 * t2 * tl);
+    const double d = div_rounded(sn, cs * tl, t, tl);
     return {a, b, d};
 }
 inline ExpCoefficients exp_coefficients(double t) { return exp_coefficients(t, 0.0); }
@@ -106,9 +103,8 @@ inline double log_coefficient(double t, double tl) {
             1.51745488446829032e-35, 3.84375812545418860e-37, 9.73635307264669126e-39,
             2.46624704420068111e-40, 6.24707674182074342e-42, 1.58240302446449140e-43,
             4.00827368594893575e-45};
-        double t2, e2;
-        detail::two_prod(t, t, t2, e2);
-        const double dt2 = e2 + 2.0 * t * tl;
+        const DD tt = two_prod(t, t);
+        const double t2 = tt.hi, dt2 = tt.lo + 2.0 * t * tl;
         // dc/d(t^2) by 12 terms of the differentiated series (term ratio <= 1/4: 1e-7 relative)
         double dc = 12 * kc[12];
         for (int n = 11; n >= 1; --n) dc = n * kc[n] + t2 * dc;
@@ -120,14 +116,12 @@ inline double log_coefficient(double t, double tl) {
     // c' = -2/t^3 + cot(t/2)/(2 t^2) + 1/(4 t sin^2(t/2))
     return c0 + (-2.0 / (t * t * t) + 0.5 * ct / (t * t) + 0.25 / (t * sh * sh)) * tl;
 }
-inline double log_coefficient(double t) { return log_coefficient(t, 0.0); }
 inline double log_diag(double t, double tl) {
     // h cos h / sin h with h = (t + tl)/2: numerator h cos h exact (+ its first-order term),
     // one rounded quotient.
     const double h = 0.5 * t, hl = 0.5 * tl, sh = std::sin(h), ch = std::cos(h);
-    double n, nl;
-    detail::two_prod(h, ch, n, nl);
-    return detail::div_dd(n, nl + (ch - h * sh) * hl, sh, ch * hl);
+    const DD n = two_prod(h, ch);
+    return div_rounded(n.hi, n.lo + (ch - h * sh) * hl, sh, ch * hl);
 }
 
 // J_r^-1 is singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there). True
@@ -145,50 +139,37 @@ inline bool log_coefficient_singular(double t) {
 // and rounded about once: near pi ||J||_F ~ 1.3 while its entries are O(1), so the ~1.5
 // roundings per entry of the plain formula alone would approach 2 u normwise.
 inline Mat3 so3_series_matrix(const Vec3& v, double p, double c, double diag, double diag_lo) {
-    using detail::two_prod;
-    using detail::two_sum;
     const double x[3] = {v.x(), v.y(), v.z()};
     // c x_i x_j as hi + lo
-    auto cxx = [&](int i, int j, double& hi, double& lo) {
-        double P, E, e1;
-        two_prod(x[i], x[j], P, E);
-        two_prod(c, P, hi, e1);
-        lo = e1 + c * E;
+    auto cxx = [&](int i, int j) {
+        const DD P = two_prod(x[i], x[j]), r = two_prod(c, P.hi);
+        return DD{r.hi, r.lo + c * P.lo};
     };
     // hi + lo + s p x_k, rounded once
-    auto add_px = [&](double hi, double lo, double sgn, int k) {
-        double P, E, S, R;
-        two_prod(sgn * p, x[k], P, E);
-        two_sum(hi, P, S, R);
-        return S + (R + lo + E);
+    auto add_px = [&](const DD& h, double sgn, int k) {
+        const DD P = two_prod(sgn * p, x[k]), S = two_sum(h.hi, P.hi);
+        return S.hi + (S.lo + h.lo + P.lo);
     };
     Mat3 J;
     for (int i = 0; i < 3; ++i) {
-        double hi, lo, S, R;
-        cxx(i, i, hi, lo);
-        two_sum(diag, hi, S, R);
-        J(i, i) = S + (R + lo + diag_lo);
+        const DD h = cxx(i, i), S = two_sum(diag, h.hi);
+        J(i, i) = S.hi + (S.lo + h.lo + diag_lo);
     }
-    double hi, lo;
-    cxx(0, 1, hi, lo);
-    J(0, 1) = add_px(hi, lo, -1.0, 2);
-    J(1, 0) = add_px(hi, lo, 1.0, 2);
-    cxx(0, 2, hi, lo);
-    J(0, 2) = add_px(hi, lo, 1.0, 1);
-    J(2, 0) = add_px(hi, lo, -1.0, 1);
-    cxx(1, 2, hi, lo);
-    J(1, 2) = add_px(hi, lo, -1.0, 0);
-    J(2, 1) = add_px(hi, lo, 1.0, 0);
+    const DD c01 = cxx(0, 1), c02 = cxx(0, 2), c12 = cxx(1, 2);
+    J(0, 1) = add_px(c01, -1.0, 2);
+    J(1, 0) = add_px(c01, 1.0, 2);
+    J(0, 2) = add_px(c02, 1.0, 1);
+    J(2, 0) = add_px(c02, -1.0, 1);
+    J(1, 2) = add_px(c12, -1.0, 0);
+    J(2, 1) = add_px(c12, 1.0, 0);
     return J;
 }
 
 // 1 - c t^2 = hi + lo for t = g.t + g.tl (for t < 2, where c t^2 <= 0.55).
 inline void one_minus_ct2(double c, const Angle& g, double& hi, double& lo) {
-    double t2, e2, P, E, R;
-    detail::two_prod(g.t, g.t, t2, e2);
-    detail::two_prod(c, t2, P, E);
-    detail::two_sum(1.0, -P, hi, R);
-    lo = R - E - c * (e2 + 2.0 * g.t * g.tl);
+    const DD t2 = two_prod(g.t, g.t), P = two_prod(c, t2.hi), S = two_sum(1.0, -P.hi);
+    hi = S.hi;
+    lo = S.lo - P.lo - c * (t2.lo + 2.0 * g.t * g.tl);
 }
 
 // Above t = 2 the diagonal uses 1 - b t^2 = sin(t)/t (J_r) and 1 - c t^2 = (t/2) cot(t/2)
@@ -234,18 +215,6 @@ inline Vec3 vee_skew(const Mat3& m) {
 }
 
 // ---- Jacobians of the operations ------------------------------------------------------------
-
-struct Jacobian2 {
-    Mat3 J1, J2;  // with respect to the first and the second argument
-};
-struct SlerpJacobians {
-    Mat3 J_q1, J_q2;
-    Vec3 d_eta;
-};
-struct PowUnitJacobians {
-    Mat3 J_q;
-    Vec3 d_t;
-};
 
 // q1 q2 (eq. 74-75): J_q1 = R(q2)^T, J_q2 = I.
 inline Quat compose_j(const Quat& q1, const Quat& q2, Mat3* J1, Mat3* J2) {
@@ -327,54 +296,6 @@ inline Quat pow_unit_j(const Quat& q, double t, Mat3* Jq, Vec3* dt) {
     if (Jq) *Jq = t * (right_jacobian(tv) * right_jacobian_inverse(v));
     if (dt) *dt = v;
     return expmap(tv);
-}
-
-inline Jacobian2 jacobian_compose(const Quat& q1, const Quat& q2) {
-    Jacobian2 r;
-    compose_j(q1, q2, &r.J1, &r.J2);
-    return r;
-}
-inline Mat3 jacobian_inverse(const Quat& q) {
-    Mat3 J;
-    inverse_j(q, &J);
-    return J;
-}
-inline Jacobian2 jacobian_between(const Quat& q1, const Quat& q2) {
-    Jacobian2 r;
-    between_j(q1, q2, &r.J1, &r.J2);
-    return r;
-}
-inline Jacobian2 jacobian_rotate(const Quat& q, const Vec3& v) {
-    Jacobian2 r;
-    rotate_j(q, v, &r.J1, &r.J2);
-    return r;
-}
-inline Jacobian2 jacobian_rotate_inverse(const Quat& q, const Vec3& v) {
-    Jacobian2 r;
-    rotate_inverse_j(q, v, &r.J1, &r.J2);
-    return r;
-}
-inline Mat3 jacobian_expmap(const Vec3& v) { return right_jacobian(v); }
-inline Mat3 jacobian_logmap(const Quat& q) { return right_jacobian_inverse(logmap(q)); }
-inline Jacobian2 jacobian_boxplus(const Quat& q, const Vec3& v) {
-    Jacobian2 r;
-    boxplus_j(q, v, &r.J1, &r.J2);
-    return r;
-}
-inline Jacobian2 jacobian_boxminus(const Quat& q, const Quat& p) {
-    Jacobian2 r;
-    boxminus_j(q, p, &r.J1, &r.J2);
-    return r;
-}
-inline SlerpJacobians jacobian_slerp(const Quat& q1, const Quat& q2, double eta) {
-    SlerpJacobians r;
-    slerp_j(q1, q2, eta, &r.J_q1, &r.J_q2, &r.d_eta);
-    return r;
-}
-inline PowUnitJacobians jacobian_pow_unit(const Quat& q, double t) {
-    PowUnitJacobians r;
-    pow_unit_j(q, t, &r.J_q, &r.d_t);
-    return r;
 }
 
 }  // namespace quatcalc

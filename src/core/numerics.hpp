@@ -1,16 +1,23 @@
 // SPDX-License-Identifier: MIT
-// Floating-point helpers shared by the whole core: finiteness, norms without overflow or
-// underflow, and the threshold logic of small-angle series.
+// Floating-point helpers of the core: finiteness, norms without overflow or underflow, the
+// double-double vocabulary of src/lanes at width 1, and hat/vee.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-#include "lanes.hpp"
+#include "../lanes/dd.hpp"
+#include "../lanes/tolerances.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
+
+using lanes::kDirectMax;
+using lanes::kDirectMin;
+using lanes::kRotationMatrixTolerance;
+using lanes::kUnitTolerance;
+using lanes::Scalar;
 
 inline bool is_finite(double x) { return std::isfinite(x); }
 inline bool all_finite(const double* p, int n) {
@@ -35,17 +42,16 @@ inline double max_abs(const double* x, int n) {
     }
     return m;
 }
+// The C layer's acceptance of a rotation quaternion of norm n.
+inline bool within_unit_tolerance(double n) { return lanes::unit_norm_ok<Scalar>(n); }
+inline bool in_direct_range(double m) { return m > kDirectMin && m < kDirectMax; }
 
-// sqrt(sum x_i^2) without spurious overflow or underflow: squares are taken directly while the
-// largest magnitude is in [2^-450, 2^450], otherwise after an exact power-of-two scaling.
+// sqrt(sum x_i^2) without spurious overflow or underflow: the plain norm while the largest
+// magnitude is in the direct range, otherwise after an exact power-of-two scaling.
 template <int N>
 inline double scaled_norm(const double* x) {
     const double m = max_abs(x, N);
-    if (m > 0x1p-450 && m < 0x1p450) {
-        double s = 0.0;
-        for (int i = 0; i < N; ++i) s += x[i] * x[i];
-        return std::sqrt(s);
-    }
+    if (in_direct_range(m)) return lanes::plain_norm<Scalar, N>(x);
     if (m == 0.0 || !std::isfinite(m)) return m;
     int e = 0;
     std::frexp(m, &e);
@@ -78,57 +84,51 @@ inline double norm(const Quat& q) {
     return scaled_norm<4>(c);
 }
 
-// ---- Error-free transformations (double-double arithmetic) ------------------------------
-// The library is built for baseline x86-64, where std::fma is a libm call; Dekker's product
-// (Veltkamp split) is exact without FMA hardware for |a|, |b| <= 2^995 whose product does not
-// underflow (callers keep their operands in that range). They need exact IEEE evaluation:
-// no FP contraction into FMA (the build sets -ffp-contract=off; a fused c - a in split()
-// would break it) and no -ffast-math. Used only where one rounding more
-// would cost the accuracy goals of the rotation maps (docs/accuracy.md).
-using DD = lanes::DDv<lanes::Scalar>;  // value hi + lo, |lo| <= ulp(hi)/2
+// ---- Double-double arithmetic at width 1 ----------------------------------------------------
+// Used only where one rounding more would cost the accuracy goals of the rotation maps
+// (docs/accuracy.md). Exact products need |a|, |b| <= 2^995 and a product that does not
+// underflow; callers keep their operands in that range.
+using DD = lanes::DDv<Scalar>;  // value hi + lo, |lo| <= ulp(hi)/2
 
-// The scalar forms of lanes.hpp's error-free transformations (one definition for the core
-// and the batch kernels).
-inline DD two_sum(double a, double b) { return lanes::two_sum<lanes::Scalar>(a, b); }
+inline DD two_sum(double a, double b) { return lanes::two_sum<Scalar>(a, b); }
 // |a| >= |b| (or a == 0).
-inline DD fast_two_sum(double a, double b) { return lanes::fast_two_sum<lanes::Scalar>(a, b); }
-inline DD split(double a) {
-    DD r;
-    lanes::Scalar::split(a, r.hi, r.lo);
+inline DD fast_two_sum(double a, double b) { return lanes::fast_two_sum<Scalar>(a, b); }
+inline DD two_prod(double a, double b) { return lanes::two_prod<Scalar>(a, b); }
+// A factor with its Veltkamp split, for products that reuse it.
+struct Split {
+    double x, hi, lo;
+};
+inline Split split(double a) {
+    Split r{a, 0.0, 0.0};
+    Scalar::split(a, r.hi, r.lo);
     return r;
 }
-// p + e = a b exactly, with the splits of a and b given (reused across products).
-inline DD two_prod(double a, const DD& sa, double b, const DD& sb) {
+inline DD two_prod(const Split& a, const Split& b) {
     DD r;
-    lanes::Scalar::two_prod_split(a, sa.hi, sa.lo, b, sb.hi, sb.lo, r.hi, r.lo);
+    Scalar::two_prod_split(a.x, a.hi, a.lo, b.x, b.hi, b.lo, r.hi, r.lo);
     return r;
 }
-inline DD two_prod(double a, double b) { return lanes::two_prod<lanes::Scalar>(a, b); }
-
-// Double-double sums, error O(u^2) relative to the sum of the magnitudes.
-inline DD dd_add(const DD& x, const DD& y) { return lanes::dd_add<lanes::Scalar>(x, y); }
-inline DD dd_add(const DD& x, double y) { return lanes::dd_add<lanes::Scalar>(x, y); }
-// x / y for double-doubles, relative error O(u^2).
-inline DD dd_div(const DD& x, const DD& y) { return lanes::dd_div<lanes::Scalar>(x, y); }
-// sqrt of a double-double (x.hi > 0), relative error O(u^2).
-inline DD dd_sqrt(const DD& x) { return lanes::dd_sqrt<lanes::Scalar>(x); }
-// sum of x_i^2 as a double-double, for |x_i| in [2^-450, 2^450] or 0 (squares exact).
-template <int N>
-inline DD dd_sum_squares(const double* x) {
-    return lanes::dd_sum_squares<lanes::Scalar, N>(x);
+inline DD dd_add(const DD& x, const DD& y) { return lanes::dd_add<Scalar>(x, y); }
+inline DD dd_add(const DD& x, double y) { return lanes::dd_add<Scalar>(x, y); }
+inline DD dd_div(const DD& x, const DD& y) { return lanes::dd_div<Scalar>(x, y); }
+// (n + nl) / (d + dl) rounded about once.
+inline double div_rounded(double n, double nl, double d, double dl) {
+    const DD r = dd_div(DD{n, nl}, DD{d, dl});
+    return r.hi + r.lo;
 }
+inline DD dd_sqrt(const DD& x) { return lanes::dd_sqrt<Scalar>(x); }
 // |x| as a double-double (relative error O(u^2)), for N = 3 or 4 components with the largest
-// magnitude m in [2^-450, 2^450]; other ranges are scaled by an exact power of two.
+// magnitude in the direct range; other ranges are scaled by an exact power of two.
 template <int N>
 inline DD dd_norm(const double* x) {
     const double m = max_abs(x, N);
     if (m == 0.0) return {0.0, 0.0};
-    if (m > 0x1p-450 && m < 0x1p450) return dd_sqrt(dd_sum_squares<N>(x));
+    if (in_direct_range(m)) return dd_sqrt(lanes::dd_sum_squares<Scalar, N>(x));
     int e = 0;
     std::frexp(m, &e);
     double y[N];
     for (int i = 0; i < N; ++i) y[i] = std::ldexp(x[i], -e);
-    const DD r = dd_sqrt(dd_sum_squares<N>(y));
+    const DD r = dd_sqrt(lanes::dd_sum_squares<Scalar, N>(y));
     return {std::ldexp(r.hi, e), std::ldexp(r.lo, e)};
 }
 

@@ -8,7 +8,7 @@
 #include "algebra.hpp"
 #include "circle.hpp"
 #include "jacobians.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 #include "types.hpp"
 
 namespace quatcalc {

@@ -7,7 +7,7 @@
 
 #include "circle.hpp"
 #include "jacobians.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 
 namespace quatcalc {
 

@@ -1,13 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Pair<I>: two blocks of I's lanes as one traits class of twice the width, and the loop that
-// takes blocks in pairs. Included by kernels_*.cpp after their ISA traits, inside the
-// anonymous namespace.
-// Two blocks of I side by side as one lanes type (lanes.hpp interface, W = 2 I::W): every
-// operation is I's on each half, so each lane computes exactly what it would in I. It gives
-// the processor two independent chains in alternation: logmap's dependency chain (the
-// double-double norm and its sqrt, the reduction's division, the polynomial, k's product) is
-// long enough that one block alone is latency-bound (AVX-512: ~7.6 ns per element alone,
-// ~5.5 in pairs, measured on the development machine; four blocks spill registers).
+// Pair<I>: two blocks of I's lanes side by side as one traits class of twice the width (the
+// interface of src/lanes/traits.hpp, W = 2 I::W). Every operation is I's on each half, so each
+// lane computes exactly what it would in I; the processor gets two independent dependency
+// chains in alternation, for operations whose chain is long enough that one block alone is
+// latency-bound. Included by the ISA units after their traits, inside the anonymous namespace.
 template <class I>
 struct Pair {
     using IV = typename I::V;
@@ -24,6 +20,7 @@ struct Pair {
         IM a, b;
     };
     static constexpr std::size_t W = 2 * I::W;
+    static constexpr bool kSplitProducts = false;
 
     static V set1(double x) { return {I::set1(x), I::set1(x)}; }
     static V sqrt(V x) { return {I::sqrt(x.a), I::sqrt(x.b)}; }
@@ -45,11 +42,8 @@ struct Pair {
         I::two_prod(x.a, y.a, p.a, e.a);
         I::two_prod(x.b, y.b, p.b, e.b);
     }
-    static V exp2i(V k) { return {I::exp2i(k.a), I::exp2i(k.b)}; }
     static V exponent(V x) { return {I::exponent(x.a), I::exponent(x.b)}; }
     static V lookup16(const double* t, V k) { return {I::lookup16(t, k.a), I::lookup16(t, k.b)}; }
-    // the batch-side members the kernel uses
-    static M abs_le(V x, V y) { return {I::abs_le(x.a, y.a), I::abs_le(x.b, y.b)}; }
     static M range(V x, double lo, double hi) {
         return {I::range(x.a, lo, hi), I::range(x.b, lo, hi)};
     }
@@ -70,27 +64,3 @@ struct Pair {
         I::store4(p + 4 * I::W, w.b, x.b, y.b, z.b);
     }
 };
-
-template <class K>
-struct LanesTag {
-    using type = K;
-};
-
-// Runs block(LanesTag<K>{}, j) -> bool (stored) over [i, n): two blocks at once as Pair<I>
-// while both are valid (when pairs is set), else one block of I; returns the first index not
-// stored (the caller does that block through the scalar core).
-template <class I, bool pairs, class Block>
-std::size_t paired_blocks(std::size_t i, std::size_t n, Block&& block) {
-    constexpr std::size_t W = I::W;
-    while (i + W <= n) {
-        if constexpr (pairs) {
-            if (i + 2 * W <= n && block(LanesTag<Pair<I>>{}, i)) {
-                i += 2 * W;
-                continue;
-            }
-        }
-        if (!block(LanesTag<I>{}, i)) return i;
-        i += W;
-    }
-    return i;
-}

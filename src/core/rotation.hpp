@@ -7,45 +7,32 @@
 
 #include <cmath>
 
+#include "../lanes/rotation.hpp"
 #include "algebra.hpp"
-#include "atan.hpp"
 #include "numerics.hpp"
-#include "rotation_lanes.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
 
 // q with w >= 0; at w == 0 the first non-zero vector component positive. Makes every
-// shortest-branch result independent of the sign of q. (The rule is atan.hpp's
-// canonical_flip, shared with the logmap batch kernel.)
+// shortest-branch result independent of the sign of q.
 inline Quat canonical(const Quat& q) {
-    return lanes::canonical_flip<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z()) ? -q : q;
+    return lanes::canonical_flip<Scalar>(q.w, q.v.x(), q.v.y(), q.v.z()) ? -q : q;
 }
 
 // Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2)/theta v] (eq. 13, 15). Halving is exact
 // (but for subnormal components, where the result rounds the same way), so this is exactly
-// exp_pure's accuracy: see there.
+// exp_pure's accuracy.
 inline Quat expmap(const Vec3& v) { return exp_pure(0.5 * v); }
 
-// Log(q): rotation vector, shortest branch (theta in [0, pi]). Scale invariant in q.
-// v = k qv with k = 2 phi/|qv|, phi = atan2(|qv|, w), in the regimes of atan.hpp (written
-// once over the lanes traits: the batch kernel, src/batch/simd_logmap.hpp, runs the same
-// code). Accuracy (docs/accuracy.md): |qv| is a double-double (dd_norm), phi a double-double
-// from atan_ratio (error O(u^2) plus <= 0.015 u of phi), k = 2 phi/|qv| a double-double
-// multiplied exactly, so v_i is one rounding from k's value (measured: within 0.01 u of |v| of
-// the correctly rounded component, tests/algebra/test_logmap_sweep.c). Small angles
-// (|qv| < w/128): k = 2/w (1 - t^2/3 + ...), relative accuracy of v down to the smallest angle.
-inline Vec3 logmap(const Quat& q_in) {
-    using S = lanes::Scalar;
-    const Quat q = canonical(q_in);
-    const DD nv = dd_norm<3>(q.v.data());
-    if (nv.hi == 0.0) return Vec3::Zero();
-    const double w = q.w, rw = 1.0 / w;  // (inf at w = 0: then unused)
-    const DD k = lanes::log_series_regime<S>(w, nv.hi)
-                     ? lanes::log_k_series<S>(w, 0.0, rw, nv.hi)
-                     : lanes::log_k_atan<S>(w, 0.0, rw, nv, 1.0 / nv.hi);
-    return Vec3(lanes::log_component<S>(k, q.v.x()), lanes::log_component<S>(k, q.v.y()),
-                lanes::log_component<S>(k, q.v.z()));
+// Log(q): rotation vector, shortest branch (theta in [0, pi]), scale invariant in q:
+// lanes::logmap with |qv| from dd_norm (scaled outside the direct range). Measured within 0.01 u
+// of |v| of the correctly rounded component (docs/accuracy.md).
+inline Vec3 logmap(const Quat& q) {
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    double v[3];
+    lanes::logmap<Scalar>(c, dd_norm<3>(c + 1), v);
+    return Vec3(v[0], v[1], v[2]);
 }
 
 // Eq. 15: rotation by angle about axis (any non-zero length).
@@ -71,12 +58,12 @@ inline void to_axis_angle(const Quat& q_in, Vec3& axis, double& angle) {
 // q is near unit (the C layer checks), so every operand is far from split overflow.
 inline void to_matrix_dd(const Quat& q, Mat3& hi, Mat3& lo) {
     const double w = q.w, x = q.v.x(), y = q.v.y(), z = q.v.z();
-    const DD sw = split(w), sx = split(x), sy = split(y), sz = split(z);
-    const DD ww = two_prod(w, sw, w, sw), xx = two_prod(x, sx, x, sx);
-    const DD yy = two_prod(y, sy, y, sy), zz = two_prod(z, sz, z, sz);
-    const DD xy = two_prod(x, sx, y, sy), xz = two_prod(x, sx, z, sz);
-    const DD yz = two_prod(y, sy, z, sz), wx = two_prod(w, sw, x, sx);
-    const DD wy = two_prod(w, sw, y, sy), wz = two_prod(w, sw, z, sz);
+    const Split sw = split(w), sx = split(x), sy = split(y), sz = split(z);
+    const DD ww = two_prod(sw, sw), xx = two_prod(sx, sx);
+    const DD yy = two_prod(sy, sy), zz = two_prod(sz, sz);
+    const DD xy = two_prod(sx, sy), xz = two_prod(sx, sz);
+    const DD yz = two_prod(sy, sz), wx = two_prod(sw, sx);
+    const DD wy = two_prod(sw, sy), wz = two_prod(sw, sz);
     const DD n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
     const DD inv = dd_div(DD{1.0, 0.0}, n2);
     const DD inv2{2.0 * inv.hi, 2.0 * inv.lo};
@@ -101,18 +88,13 @@ inline void to_matrix_dd(const Quat& q, Mat3& hi, Mat3& lo) {
     entry(2, 1, dd_add(yz, wx), inv2);
 }
 
-// Whether rotation_lanes.hpp's near-unit forms apply to q (| |q|^2 - 1 | by a plain sum).
-inline bool near_unit(const Quat& q) {
-    const double n2 = ((q.w * q.w + q.v.x() * q.v.x()) + q.v.y() * q.v.y()) + q.v.z() * q.v.z();
-    return std::fabs(n2 - 1.0) < lanes::kNearUnitSquaredNorm;
-}
-
-// Eq. 16 rounded: near-unit q (every rotation the C layer accepts) by rotation_lanes.hpp's
-// matrix_near_unit (shared with the batch kernels), any other q by to_matrix_dd.
+// Eq. 16 rounded: near-unit q (every rotation the C layer accepts) by lanes::matrix_near_unit,
+// any other q by to_matrix_dd.
 inline Mat3 to_matrix(const Quat& q) {
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     Mat3 hi;
-    if (near_unit(q)) {
-        lanes::matrix_near_unit<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), hi.data());
+    if (lanes::near_unit<Scalar>(c)) {
+        lanes::matrix_near_unit<Scalar>(c[0], c[1], c[2], c[3], hi.data());
         return hi;
     }
     Mat3 lo;
@@ -151,13 +133,14 @@ inline Quat from_matrix(const Mat3& R) {
         if (m[i][i].hi > m[k][k].hi) k = i;
     // one power-iteration step from the unit estimate c: M c / |M c|
     auto step = [&m](const double* c, double* out) {
-        DD sc[4], p[4];
+        Split sc[4];
+        DD p[4];
         double ph[4];
         for (int j = 0; j < 4; ++j) sc[j] = split(c[j]);
         for (int i = 0; i < 4; ++i) {
             DD s{0.0, 0.0};
             for (int j = 0; j < 4; ++j) {
-                const DD t = two_prod(m[i][j].hi, split(m[i][j].hi), c[j], sc[j]);
+                const DD t = two_prod(split(m[i][j].hi), sc[j]);
                 s = dd_add(s, DD{t.hi, t.lo + m[i][j].lo * c[j]});
             }
             p[i] = s;
@@ -189,7 +172,7 @@ inline Quat from_matrix(const Mat3& R) {
 
 // Eq. 17: R(q) v = q v q^-1 for q/|q|, within ~0.5 ulp of |v| per component however v and
 // R(q) v are oriented. Near-unit q (every rotation the C layer accepts): Rodrigues' form in
-// compensated arithmetic (rotation_lanes.hpp, shared with the batch kernels). Any other q: R from
+// compensated arithmetic (lanes::rotate_rodrigues). Any other q: R from
 // to_matrix_dd (entries within ~u^2 of R(q/|q|)) times v, each component a compensated 3-term
 // dot product. v is scaled by a power of two into the exact-product range (exact, rotation is
 // linear).
@@ -198,22 +181,23 @@ inline Vec3 rotate(const Quat& q, const Vec3& v) {
     if (m == 0.0) return Vec3::Zero();
     int e = 0;
     double x[3] = {v.x(), v.y(), v.z()};
-    if (!(m > 0x1p-400 && m < 0x1p400)) {
+    if (!(m > lanes::kProductMin && m < lanes::kProductMax)) {
         std::frexp(m, &e);
         for (double& xi : x) xi = std::ldexp(xi, -e);
     }
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     Vec3 r;
-    if (near_unit(q)) {
-        lanes::rotate_rodrigues<lanes::Scalar>(q.w, q.v.x(), q.v.y(), q.v.z(), x[0], x[1], x[2],
-                                               r[0], r[1], r[2]);
+    if (lanes::near_unit<Scalar>(c)) {
+        lanes::rotate_rodrigues<Scalar>(c[0], c[1], c[2], c[3], x[0], x[1], x[2], r[0], r[1],
+                                        r[2]);
     } else {
         Mat3 hi, lo;
         to_matrix_dd(q, hi, lo);
-        const DD sx[3] = {split(x[0]), split(x[1]), split(x[2])};
+        const Split sx[3] = {split(x[0]), split(x[1]), split(x[2])};
         for (int i = 0; i < 3; ++i) {
-            DD s = two_prod(hi(i, 0), split(hi(i, 0)), x[0], sx[0]);
-            s = dd_add(s, two_prod(hi(i, 1), split(hi(i, 1)), x[1], sx[1]));
-            s = dd_add(s, two_prod(hi(i, 2), split(hi(i, 2)), x[2], sx[2]));
+            DD s = two_prod(split(hi(i, 0)), sx[0]);
+            s = dd_add(s, two_prod(split(hi(i, 1)), sx[1]));
+            s = dd_add(s, two_prod(split(hi(i, 2)), sx[2]));
             r[i] = s.hi + (s.lo + (lo(i, 0) * x[0] + lo(i, 1) * x[1] + lo(i, 2) * x[2]));
         }
     }

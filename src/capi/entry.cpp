@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "guard.hpp"
+#include "entry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -9,10 +10,12 @@
 namespace quatcalc {
 namespace capi {
 thread_local char t_message[640];
+thread_local std::size_t t_body = 0;  // where the part after "fn: " starts
 
 qc_status fail(const char* fn, qc_status code, const char* fmt, ...) {
     int k = std::snprintf(t_message, sizeof t_message, "%s: ", fn);
     if (k < 0) k = 0;
+    t_body = std::min(static_cast<std::size_t>(k), sizeof t_message - 1);
     if (static_cast<std::size_t>(k) < sizeof t_message) {
         va_list ap;
         va_start(ap, fmt);
@@ -21,6 +24,9 @@ qc_status fail(const char* fn, qc_status code, const char* fmt, ...) {
     }
     return code;
 }
+
+const char* last_message() { return t_message; }
+const char* last_message_body() { return t_message + t_body; }
 
 const char* format_values(char* buf, std::size_t size, const double* p, int n) {
     std::size_t k = 0;
@@ -86,46 +92,9 @@ void Args::not_finite(const double* p, int n, const char* name) {
                   format_values(b, sizeof b, p, n));
 }
 
-void Args::overflow() {
+qc_status Args::overflow() {
     status = fail(fn, QC_ERR_OVERFLOW, "the result overflows (is not finite)");
-}
-
-qc_status Args::store(const Quat& r, double* out) {
-    if (!all_finite(r)) {
-        overflow();
-        return status;
-    }
-    r.store(out);
-    return QC_OK;
-}
-
-qc_status Args::store(const Vec3& r, double* out) {
-    if (!all_finite(r)) {
-        overflow();
-        return status;
-    }
-    out[0] = r.x();
-    out[1] = r.y();
-    out[2] = r.z();
-    return QC_OK;
-}
-
-qc_status Args::store(const Mat3& r, double* out) {
-    if (!all_finite(r.data(), 9)) {
-        overflow();
-        return status;
-    }
-    for (int i = 0; i < 9; ++i) out[i] = r.data()[i];
-    return QC_OK;
-}
-
-qc_status Args::store(double r, double* out) {
-    if (!std::isfinite(r)) {
-        overflow();
-        return status;
-    }
-    *out = r;
-    return QC_OK;
+    return status;
 }
 
 }  // namespace capi
@@ -160,9 +129,11 @@ QC_API const char* qc_status_string(qc_status code) {
     }
 }
 
-QC_API const char* qc_last_error_message(void) { return t_message; }
+QC_API const char* qc_last_error_message(void) { return last_message(); }
 
-QC_API double qc_unit_tolerance(void) { return quatcalc::kUnitTolerance; }
-QC_API double qc_rotation_matrix_tolerance(void) { return quatcalc::kRotationMatrixTolerance; }
+QC_API double qc_unit_tolerance(void) { return quatcalc::lanes::kUnitTolerance; }
+QC_API double qc_rotation_matrix_tolerance(void) {
+    return quatcalc::lanes::kRotationMatrixTolerance;
+}
 
 }  // extern "C"

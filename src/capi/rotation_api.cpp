@@ -2,9 +2,9 @@
 // extern "C" entry points of rotations (eq. 15-17): check, convert, call.
 #include <cmath>
 
-#include "../core/so3.hpp"
-#include "../batch/kernels.hpp"
-#include "guard.hpp"
+#include "../batch/table.hpp"
+#include "../core/rotation.hpp"
+#include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
@@ -24,65 +24,55 @@ bool is_rotation(const Mat3& R, double* worst, double* det) {
 extern "C" {
 
 QC_API qc_status qc_expmap(const double v[3], double q[4]) {
-    return guard("qc_expmap", [&] {
-        Args a("qc_expmap");
+    return entry(__func__, [&](Args& a) {
         a.ptr(v, "v").ptr(q, "q").finite(v, 3, "v");
         if (!a) return a.status;
-        return a.store(expmap(Vec3(v[0], v[1], v[2])), q);
+        return a.commit({{q, expmap(load3(v))}});
     });
 }
 
 QC_API qc_status qc_logmap(const double q[4], double v[3]) {
-    return guard("qc_logmap", [&] {
-        Args a("qc_logmap");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.store(logmap(x), v);
+        return a.commit({{v, logmap(x)}});
     });
 }
 
 QC_API qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4]) {
-    return guard("qc_from_axis_angle", [&] {
-        Args a("qc_from_axis_angle");
+    return entry(__func__, [&](Args& a) {
         a.ptr(axis, "axis").ptr(q, "q").finite(axis, 3, "axis").finite(angle, "angle");
         if (!a) return a.status;
-        const Vec3 u(axis[0], axis[1], axis[2]);
+        const Vec3 u = load3(axis);
         if (u.isZero(0.0)) return a.fail_with(QC_ERR_ZERO_AXIS, "argument 'axis' is the zero vector").status;
-        return a.store(from_axis_angle(u, angle), q);
+        return a.commit({{q, from_axis_angle(u, angle)}});
     });
 }
 
 QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* angle) {
-    return guard("qc_to_axis_angle", [&] {
-        Args a("qc_to_axis_angle");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(axis, "axis").ptr(angle, "angle").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         Vec3 u;
         double th = 0.0;
         to_axis_angle(x, u, th);
-        axis[0] = u.x();
-        axis[1] = u.y();
-        axis[2] = u.z();
-        *angle = th;
-        return QC_OK;
+        return a.commit({{axis, u}, {angle, th}});
     });
 }
 
 QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
-    return guard("qc_to_matrix", [&] {
-        Args a("qc_to_matrix");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(R, "R").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.store(to_matrix(x), R);
+        return a.commit({{R, to_matrix(x)}});
     });
 }
 
 QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
-    return guard("qc_from_matrix", [&] {
-        Args a("qc_from_matrix");
+    return entry(__func__, [&](Args& a) {
         a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R");
         if (!a) return a.status;
         const Mat3 M = Eigen::Map<const Mat3>(R);
@@ -92,13 +82,12 @@ QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
                                "argument 'R' is not a rotation: max |R^T R - I| = %.3g "
                                "(tolerance %g), det R = %.17g",
                                worst, kRotationMatrixTolerance, det).status;
-        return a.store(from_matrix(M), q);
+        return a.commit({{q, from_matrix(M)}});
     });
 }
 
 QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) {
-    return guard("qc_rotate", [&] {
-        Args a("qc_rotate");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
@@ -107,13 +96,12 @@ QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) 
         if (one != nullptr && one(q, v, out, false)) return QC_OK;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
-        return a.store(rotate(x, Vec3(v[0], v[1], v[2])), out);
+        return a.commit({{out, rotate(x, load3(v))}});
     });
 }
 
 QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3]) {
-    return guard("qc_rotate_inverse", [&] {
-        Args a("qc_rotate_inverse");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
@@ -122,25 +110,23 @@ QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double 
         if (one != nullptr && one(q, v, out, true)) return QC_OK;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
-        return a.store(rotate_inverse(x, Vec3(v[0], v[1], v[2])), out);
+        return a.commit({{out, rotate_inverse(x, load3(v))}});
     });
 }
 
 QC_API qc_status qc_angular_distance(const double q[4], const double p[4], double* out) {
-    return guard("qc_angular_distance", [&] {
-        Args a("qc_angular_distance");
+    return entry(__func__, [&](Args& a) {
         Quat x, y;
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         a.unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
-        return a.store(angular_distance(x, y), out);
+        return a.commit({{out, angular_distance(x, y)}});
     });
 }
 
 QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance,
                                    int32_t* out) {
-    return guard("qc_rotation_equal", [&] {
-        Args a("qc_rotation_equal");
+    return entry(__func__, [&](Args& a) {
         Quat x, y;
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         a.finite(tolerance, "tolerance");
@@ -154,12 +140,11 @@ QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double 
 }
 
 QC_API qc_status qc_canonicalize(const double q[4], double out[4]) {
-    return guard("qc_canonicalize", [&] {
-        Args a("qc_canonicalize");
+    return entry(__func__, [&](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.store(canonical(x), out);
+        return a.commit({{out, canonical(x)}});
     });
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// AVX-512 (F, DQ, VL) lanes traits (lanes.hpp interface) and the AoS <-> SoA transposes of
-// the batch kernels. Included only by *_avx512.cpp files, inside their anonymous namespace:
-// everything here has internal linkage.
-// (no include guard: included once per translation unit, inside namespace {})
+// AVX-512 (F, DQ, VL) lanes traits (the interface of src/lanes/traits.hpp) and the AoS <-> SoA
+// transposes of the batch kernels. Included by the AVX-512 unit inside its anonymous
+// namespace, so that every instantiation keyed on these traits has internal linkage (no
+// include guard: once per translation unit).
 
 inline __m512i idx(long long a0, long long a1, long long a2, long long a3, long long a4,
                    long long a5, long long a6, long long a7) {
@@ -14,25 +14,14 @@ struct Avx512 {
     using V = __m512d;
     using M = __mmask8;
     static constexpr std::size_t W = 8;
+    static constexpr bool kSplitProducts = false;
 
     static void store(double* p, V x) { _mm512_store_pd(p, x); }
     static V set1(double x) { return _mm512_set1_pd(x); }
     static V sqrt(V x) { return _mm512_sqrt_pd(x); }
-    static M abs_le(V x, V b) { return _mm512_cmp_pd_mask(_mm512_abs_pd(x), b, _CMP_LE_OQ); }
-    // x - x is 0 for finite x and NaN for inf/NaN; the ordered compare rejects NaN.
-    static M finite4(V a, V b, V c, V d) {
-        const V s = ((a - a) + (b - b)) + ((c - c) + (d - d));
-        return _mm512_cmp_pd_mask(s, _mm512_setzero_pd(), _CMP_EQ_OQ);
-    }
-    static M finite3(V a, V b, V c) {
-        const V s = ((a - a) + (b - b)) + (c - c);
-        return _mm512_cmp_pd_mask(s, _mm512_setzero_pd(), _CMP_EQ_OQ);
-    }
     static M mand(M a, M b) { return static_cast<M>(a & b); }
-    static V fms(V a, V b, V c) { return _mm512_fmsub_pd(a, b, c); }  // a b - c, one rounding
     static V abs(V x) { return _mm512_abs_pd(x); }
     static V vmax(V a, V b) { return _mm512_max_pd(a, b); }
-    static M nonzero(V x) { return _mm512_cmp_pd_mask(x, _mm512_setzero_pd(), _CMP_NEQ_OQ); }
     // x == 0 or lo <= |x| < hi (false for NaN)
     static M range(V x, double lo, double hi) {
         const V a = _mm512_abs_pd(x);
@@ -51,20 +40,20 @@ struct Avx512 {
     static M mor(M a, M b) { return static_cast<M>(a | b); }
     static M mnot(M a) { return static_cast<M>(~a); }
     static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m, b, a); }
-    // p + e = a b exactly (lanes.hpp: equal to the core's Dekker product in its range).
+    // p + e = a b exactly (equal to the core's Dekker product in its range).
     static void two_prod(V a, V b, V& p, V& e) {
         p = a * b;
         e = _mm512_fmsub_pd(a, b, p);
     }
-    // Every x of the eight in {0} or [2^-400, 2^400) (the exact-product range of lanes.hpp),
-    // on the magnitudes' bit patterns (ordered like the magnitudes): the largest below 2^400's,
-    // and the smallest non-zero one at least 2^-400's (|x| - 1 wraps 0 to the top). No mask
-    // logic: cheaper than eight range tests.
-    static M product_range8(V a0, V a1, V a2, V a3, V b0, V b1, V b2, V b3) {
+    // Every a_i and b_i in lanes::in_product_range (compose's acceptance), on the magnitudes'
+    // bit patterns (ordered like the magnitudes): the largest below kProductMax's, and the
+    // smallest non-zero one at least kProductMin's (|x| - 1 wraps 0 to the top). No mask logic:
+    // cheaper than eight range tests.
+    static M product_range8(const V* a, const V* b) {
         const __m512i m = _mm512_set1_epi64(0x7fffffffffffffffLL), one = _mm512_set1_epi64(1);
         auto mag = [&](V x) { return _mm512_and_si512(_mm512_castpd_si512(x), m); };
-        const __m512i A0 = mag(a0), A1 = mag(a1), A2 = mag(a2), A3 = mag(a3);
-        const __m512i B0 = mag(b0), B1 = mag(b1), B2 = mag(b2), B3 = mag(b3);
+        const __m512i A0 = mag(a[0]), A1 = mag(a[1]), A2 = mag(a[2]), A3 = mag(a[3]);
+        const __m512i B0 = mag(b[0]), B1 = mag(b[1]), B2 = mag(b[2]), B3 = mag(b[3]);
         const __m512i big = _mm512_max_epu64(
             _mm512_max_epu64(_mm512_max_epu64(A0, A1), _mm512_max_epu64(A2, A3)),
             _mm512_max_epu64(_mm512_max_epu64(B0, B1), _mm512_max_epu64(B2, B3)));
@@ -72,13 +61,11 @@ struct Avx512 {
         const __m512i small = _mm512_min_epu64(
             _mm512_min_epu64(_mm512_min_epu64(dec(A0), dec(A1)), _mm512_min_epu64(dec(A2), dec(A3))),
             _mm512_min_epu64(_mm512_min_epu64(dec(B0), dec(B1)), _mm512_min_epu64(dec(B2), dec(B3))));
-        const __m512i lo = _mm512_set1_epi64(0x26f0000000000000LL - 1);  // bits of 2^-400, - 1
-        const __m512i hi = _mm512_set1_epi64(0x58f0000000000000LL);      // bits of 2^400
+        constexpr long long kMinBits = static_cast<long long>(1023 - quatcalc::lanes::kProductExponent) << 52;
+        constexpr long long kMaxBits = static_cast<long long>(1023 + quatcalc::lanes::kProductExponent) << 52;
+        const __m512i lo = _mm512_set1_epi64(kMinBits - 1);
+        const __m512i hi = _mm512_set1_epi64(kMaxBits);
         return _mm512_mask_cmpge_epu64_mask(_mm512_cmplt_epu64_mask(big, hi), small, lo);
-    }
-    static V exp2i(V k) {
-        const __m512i e = _mm512_add_epi64(_mm512_cvtpd_epi64(k), _mm512_set1_epi64(1023));
-        return _mm512_castsi512_pd(_mm512_slli_epi64(e, 52));
     }
     static V exponent(V x) {
         const __m512i b = _mm512_srli_epi64(_mm512_castpd_si512(x), 52);

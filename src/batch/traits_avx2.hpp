@@ -1,35 +1,21 @@
 // SPDX-License-Identifier: MIT
-// AVX2 + FMA lanes traits (lanes.hpp interface) and the AoS <-> SoA transposes of the batch
-// kernels. Included only by *_avx2.cpp files (compiled with -mavx2 -mfma), inside their
-// anonymous namespace: everything here has internal linkage.
-// (no include guard: included once per translation unit, inside namespace {})
+// AVX2 + FMA lanes traits (the interface of src/lanes/traits.hpp) and the AoS <-> SoA transposes
+// of the batch kernels. Included by the ISA units inside their anonymous namespace, so that
+// every instantiation keyed on these traits has internal linkage (no include guard: once per
+// translation unit).
 
 struct Avx2 {
     using V = __m256d;
     using M = __m256d;  // lane masks as all-ones / all-zeros doubles
     static constexpr std::size_t W = 4;
+    static constexpr bool kSplitProducts = false;
 
     static void store(double* p, V x) { _mm256_store_pd(p, x); }
     static V set1(double x) { return _mm256_set1_pd(x); }
     static V sqrt(V x) { return _mm256_sqrt_pd(x); }
-    static M abs_le(V x, V b) {
-        const V a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
-        return _mm256_cmp_pd(a, b, _CMP_LE_OQ);
-    }
-    // x - x is 0 for finite x and NaN for inf/NaN; the ordered compare rejects NaN.
-    static M finite4(V a, V b, V c, V d) {
-        const V s = ((a - a) + (b - b)) + ((c - c) + (d - d));
-        return _mm256_cmp_pd(s, _mm256_setzero_pd(), _CMP_EQ_OQ);
-    }
-    static M finite3(V a, V b, V c) {
-        const V s = ((a - a) + (b - b)) + (c - c);
-        return _mm256_cmp_pd(s, _mm256_setzero_pd(), _CMP_EQ_OQ);
-    }
     static M mand(M a, M b) { return _mm256_and_pd(a, b); }
-    static V fms(V a, V b, V c) { return _mm256_fmsub_pd(a, b, c); }  // a b - c, one rounding
     static V abs(V x) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x); }
     static V vmax(V a, V b) { return _mm256_max_pd(a, b); }
-    static M nonzero(V x) { return _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_NEQ_OQ); }
     // x == 0 or lo <= |x| < hi (false for NaN)
     static M range(V x, double lo, double hi) {
         const V a = abs(x);
@@ -48,7 +34,7 @@ struct Avx2 {
     static M mor(M a, M b) { return _mm256_or_pd(a, b); }
     static M mnot(M a) { return _mm256_xor_pd(a, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))); }
     static V select(M m, V a, V b) { return _mm256_blendv_pd(b, a, m); }
-    // p + e = a b exactly (lanes.hpp: equal to the core's Dekker product in its range).
+    // p + e = a b exactly (equal to the core's Dekker product in its range).
     static void two_prod(V a, V b, V& p, V& e) {
         p = a * b;
         e = _mm256_fmsub_pd(a, b, p);
@@ -58,15 +44,11 @@ struct Avx2 {
         const V m = _mm256_set1_pd(0x1.8p52);
         return _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(k, m)), _mm256_castpd_si256(m));
     }
-    // Every x of the eight in {0} or [2^-400, 2^400) (the exact-product range of lanes.hpp).
-    static M product_range8(V a0, V a1, V a2, V a3, V b0, V b1, V b2, V b3) {
-        auto r = [](V x) { return range(x, 0x1p-400, 0x1p400); };
-        return mand(mand(mand(r(a0), r(a1)), mand(r(a2), r(a3))),
-                    mand(mand(r(b0), r(b1)), mand(r(b2), r(b3))));
-    }
-    static V exp2i(V k) {
-        const __m256i e = _mm256_add_epi64(to_i64(k), _mm256_set1_epi64x(1023));
-        return _mm256_castsi256_pd(_mm256_slli_epi64(e, 52));
+    // Every a_i and b_i in lanes::in_product_range (compose's acceptance).
+    static M product_range8(const V* a, const V* b) {
+        auto r = [](V x) { return range(x, quatcalc::lanes::kProductMin, quatcalc::lanes::kProductMax); };
+        return mand(mand(mand(r(a[0]), r(a[1])), mand(r(a[2]), r(a[3]))),
+                    mand(mand(r(b[0]), r(b[1])), mand(r(b[2]), r(b[3]))));
     }
     static V exponent(V x) {
         const __m256i b = _mm256_srli_epi64(_mm256_castpd_si256(x), 52);

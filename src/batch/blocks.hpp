@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+// The kernels of one ISA from the lanes functions: one block loop, the loads and stores of the
+// array layouts, and the table filled by name. Included by the ISA units after their traits,
+// inside the anonymous namespace. No arithmetic here: every lane value comes from src/lanes.
+
+// Runs block(Tag<L>{}, j) -> bool (stored) over [i, n): two blocks at once as Pair<T> while
+// both are taken (when pairs is set), else one block of T; returns the first index not stored
+// (the caller does that block through the scalar core).
+template <class L>
+struct Tag {
+    using type = L;
+};
+template <class T, bool pairs, class Block>
+std::size_t blocks(std::size_t i, std::size_t n, Block&& block) {
+    constexpr std::size_t W = T::W;
+    while (i + W <= n) {
+        if constexpr (pairs) {
+            if (i + 2 * W <= n && block(Tag<Pair<T>>{}, i)) {
+                i += 2 * W;
+                continue;
+            }
+        }
+        if (!block(Tag<T>{}, i)) return i;
+        i += W;
+    }
+    return i;
+}
+
+// Array layouts: Rows<N>, an n x N array (element j at N j); One<N>, one element for all;
+// None, no array.
+template <int N>
+struct Rows {
+    static constexpr int width = N;
+};
+template <int N>
+struct One {
+    static constexpr int width = N;
+};
+struct None {
+    static constexpr int width = 1;
+};
+
+template <class L>
+inline void load(Rows<4>, const double* p, std::size_t j, typename L::V* x) {
+    L::load4(p + 4 * j, x[0], x[1], x[2], x[3]);
+}
+template <class L>
+inline void load(Rows<3>, const double* p, std::size_t j, typename L::V* x) {
+    L::load3(p + 3 * j, x[0], x[1], x[2]);
+}
+// (a Pair's V is its two halves in order, so one copy fills both)
+template <class L>
+inline void load(Rows<1>, const double* p, std::size_t j, typename L::V* x) {
+    std::memcpy(x, p + j, sizeof *x);
+}
+template <class L, int N>
+inline void load(One<N>, const double* p, std::size_t, typename L::V* x) {
+    for (int k = 0; k < N; ++k) x[k] = L::set1(p[k]);
+}
+template <class L>
+inline void load(None, const double*, std::size_t, typename L::V*) {}
+
+template <class L>
+inline void store(Rows<4>, double* p, std::size_t j, const typename L::V* x) {
+    L::store4(p + 4 * j, x[0], x[1], x[2], x[3]);
+}
+template <class L>
+inline void store(Rows<3>, double* p, std::size_t j, const typename L::V* x) {
+    L::store3(p + 3 * j, x[0], x[1], x[2]);
+}
+template <class L>
+inline void store(Rows<9>, double* p, std::size_t j, const typename L::V* x) {
+    alignas(64) double t[9][L::W];
+    for (int k = 0; k < 9; ++k) L::store(t[k], x[k]);
+    double* o = p + 9 * j;
+    for (std::size_t l = 0; l < L::W; ++l)
+        for (int k = 0; k < 9; ++k) o[9 * l + k] = t[k][l];
+}
+
+// One block: load, the lanes function Op::run, store when every lane is reproduced.
+template <class L, class A, class B, class Out, class Op>
+inline bool block(const double* a, const double* b, double* out, std::size_t j) {
+    typename L::V x[A::width], y[B::width], o[Out::width];
+    load<L>(A{}, a, j, x);
+    load<L>(B{}, b, j, y);
+    if (!L::all(Op::template run<L>(x, y, o))) return false;
+    store<L>(Out{}, out, j, o);
+    return true;
+}
+// The same with everything it calls inlined into it (faster for the circle operators).
+template <class L, class A, class B, class Out, class Op>
+[[gnu::flatten]] bool block_flat(const double* a, const double* b, double* out, std::size_t j) {
+    return block<L, A, B, Out, Op>(a, b, out, j);
+}
+
+template <class T, class A, class B, class Out, class Op>
+std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* b, double* out) {
+    return blocks<T, Op::pairs>(i, n, [&](auto tag, std::size_t j) {
+        using L = typename decltype(tag)::type;
+        if constexpr (Op::flatten) return block_flat<L, A, B, Out, Op>(a, b, out, j);
+        return block<L, A, B, Out, Op>(a, b, out, j);
+    });
+}
+
+// SLERP: eta an n-array, or eta1 for every element (eta null).
+template <class T>
+std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const double* q2,
+                         const double* eta, double eta1, double* out) {
+    // Pairs where the traits have registers for both blocks (AVX-512's 32, not AVX2's 16).
+    return blocks<T, (T::W >= 8)>(i, n, [&](auto tag, std::size_t j) {
+        using L = typename decltype(tag)::type;
+        typename L::V a[4], b[4], e, o[4];
+        load<L>(Rows<4>{}, q1, j, a);
+        load<L>(Rows<4>{}, q2, j, b);
+        if (eta != nullptr)
+            load<L>(Rows<1>{}, eta, j, &e);
+        else
+            e = L::set1(eta1);
+        if (!L::all(quatcalc::lanes::slerp_checked<L>(a, b, e, o))) return false;
+        store<L>(Rows<4>{}, out, j, o);
+        return true;
+    });
+}
+
+// The operations: which lanes function, whether blocks go in pairs, whether flattened.
+#define QC_BATCH_OP(Name, pairs_, flatten_, call)                                       \
+    struct Name {                                                                       \
+        static constexpr bool pairs = pairs_, flatten = flatten_;                       \
+        template <class L>                                                              \
+        static typename L::M run(const typename L::V* a, const typename L::V* b,        \
+                                 typename L::V* o) {                                    \
+            (void)b;                                                                    \
+            return call;                                                                \
+        }                                                                               \
+    };
+namespace L_ = quatcalc::lanes;
+QC_BATCH_OP(ComposeOp, false, false, L_::compose_checked<L>(a, b, o))
+QC_BATCH_OP(BetweenOp, false, false, L_::between_checked<L>(a, b, o))
+QC_BATCH_OP(RotateOp, false, false, (L_::rotate_checked<L, false>(a, b, o)))
+QC_BATCH_OP(RotateInverseOp, false, false, (L_::rotate_checked<L, true>(a, b, o)))
+QC_BATCH_OP(ToMatrixOp, false, false, L_::to_matrix_checked<L>(a, o))
+QC_BATCH_OP(InverseOp, false, false, (L_::inverse_checked<L, true>(a, o)))
+QC_BATCH_OP(NormalizeOp, false, false, (L_::inverse_checked<L, false>(a, o)))
+QC_BATCH_OP(ExpmapOp, false, false, L_::expmap_checked<L>(a, o))
+QC_BATCH_OP(LogmapOp, true, false, L_::logmap_checked<L>(a, o))
+QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
+QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
+#undef QC_BATCH_OP
+
+template <class T>
+constexpr quatcalc::batch::Kernels make_table(const char* name) {
+    quatcalc::batch::Kernels k{name, T::W};
+    using Q = Rows<4>;
+    using V3 = Rows<3>;
+    k.compose_nn = kernel<T, Q, Q, Q, ComposeOp>;
+    k.compose_1n = kernel<T, One<4>, Q, Q, ComposeOp>;
+    k.compose_n1 = kernel<T, Q, One<4>, Q, ComposeOp>;
+    k.between_nn = kernel<T, Q, Q, Q, BetweenOp>;
+    k.rotate_nn = kernel<T, Q, V3, V3, RotateOp>;
+    k.rotate_1n = kernel<T, One<4>, V3, V3, RotateOp>;
+    k.rotinv_nn = kernel<T, Q, V3, V3, RotateInverseOp>;
+    k.rotinv_1n = kernel<T, One<4>, V3, V3, RotateInverseOp>;
+    k.to_matrix_n = kernel<T, Q, None, Rows<9>, ToMatrixOp>;
+    k.inverse_n = kernel<T, Q, None, Q, InverseOp>;
+    k.normalize_n = kernel<T, Q, None, Q, NormalizeOp>;
+    k.expmap_n = kernel<T, V3, None, Q, ExpmapOp>;
+    k.logmap_n = kernel<T, Q, None, V3, LogmapOp>;
+    k.slerp_n = slerp_kernel<T>;
+    k.boxminus_n = kernel<T, Q, Q, V3, BoxminusOp>;
+    k.boxplus_n = kernel<T, Q, V3, Q, BoxplusOp>;
+    k.compose_one = compose_one;
+    k.rotate_one = rotate_one;
+    return k;
+}

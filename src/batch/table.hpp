@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// The batch kernel table: one per code path (portable, AVX2, AVX-512), chosen at run time by
+// dispatch.cpp. A kernel handles whole blocks of `width` elements starting at element i while
+// every element of the block is one it reproduces, and returns the index of the first element
+// it did not store (a block holding such an element, or the tail shorter than a block); the
+// caller then runs the scalar core on those elements and calls the kernel again. A null kernel
+// means "all scalar". Kernels run the core's own arithmetic (src/lanes), so their results are
+// bitwise those of the single-element functions.
+#pragma once
+
+#include <cstddef>
+
+namespace quatcalc {
+namespace batch {
+
+// (i, n, a, b, out) -> first index not stored. a, b are n x 4 / n x 3 arrays, or a single
+// element for the broadcast forms.
+using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
+                               double* out);
+// (i, n, q1, q2, eta, eta1, out), eta an n-array or null (then eta1 for every element).
+using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* q1,
+                                    const double* q2, const double* eta, double eta1,
+                                    double* out);
+
+// Slots are filled by name (make_table in blocks.hpp); an unfilled slot is null.
+struct Kernels {
+    const char* name;
+    std::size_t width;                // elements per block
+    Kernel compose_nn = nullptr;      // out_i = a_i b_i
+    Kernel compose_1n = nullptr;      // out_i = a b_i
+    Kernel compose_n1 = nullptr;      // out_i = a_i b
+    Kernel between_nn = nullptr;      // out_i = a_i^* b_i, a_i and b_i unit
+    Kernel rotate_nn = nullptr;       // out_i = R(a_i) b_i
+    Kernel rotate_1n = nullptr;       // out_i = R(a) b_i
+    Kernel rotinv_nn = nullptr;       // out_i = R(a_i)^T b_i
+    Kernel rotinv_1n = nullptr;       // out_i = R(a)^T b_i
+    Kernel to_matrix_n = nullptr;     // out_i = R(a_i) (n x 9), b unused
+    Kernel inverse_n = nullptr;       // out_i = a_i^-1, b unused
+    Kernel normalize_n = nullptr;     // out_i = a_i / |a_i|, b unused
+    Kernel expmap_n = nullptr;        // out_i = Exp(a_i) (a: n x 3), b unused
+    Kernel logmap_n = nullptr;        // out_i = Log(a_i) (out: n x 3), b unused
+    SlerpKernel slerp_n = nullptr;    // out_i = slerp(a_i, b_i, eta_i or eta1)
+    Kernel boxminus_n = nullptr;      // out_i = a_i (-) b_i (out: n x 3)
+    Kernel boxplus_n = nullptr;       // out_i = a_i (+) b_i (b: n x 3)
+    // Single-element compose for qc_compose: writes out = a b and returns true, or returns
+    // false without writing (operands outside the exact-product range, or a non-finite result)
+    // for the scalar core to handle.
+    bool (*compose_one)(const double* a, const double* b, double* out) = nullptr;
+    // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
+    bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse) = nullptr;
+};
+
+// The active table (never null). Thread-safe; the first call makes the automatic choice.
+const Kernels& active();
+// Selects by name ("portable", "avx2", "avx512", "auto"); returns false for an unknown name or
+// a path this CPU or build lacks (active table unchanged).
+bool select(const char* name, bool* unknown);
+// Whether a named path can run here; false with *unknown = true for an unknown name.
+bool supported(const char* name, bool* unknown);
+
+#if defined(__x86_64__) || defined(_M_X64)
+extern const Kernels kAvx2;    // kernels_avx2.cpp
+extern const Kernels kAvx512;  // kernels_avx512.cpp
+#endif
+
+}  // namespace batch
+}  // namespace quatcalc

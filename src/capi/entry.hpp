@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+// The C boundary's machinery: the per-thread error message, the entry helper that keeps C++
+// exceptions from crossing into C, argument checks that fail with a status and a sentence, and
+// the one way results reach the caller (commit: all outputs finite, or none written). The entry
+// points (*_api.cpp) only check, convert and call into the core; no math here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <new>
+
+#include "../core/numerics.hpp"
+#include "../core/types.hpp"
+#include "quatcalc.h"
+
+namespace quatcalc {
+namespace capi {
+
+// Records "fn: <message>" as the calling thread's last error and returns code. printf-style.
+[[gnu::cold]] qc_status fail(const char* fn, qc_status code, const char* fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+// The calling thread's last error message and the part of it after "fn: ".
+const char* last_message();
+const char* last_message_body();
+
+// Formats up to n doubles as "[a, b, c]" into buf (for messages).
+const char* format_values(char* buf, std::size_t size, const double* p, int n);
+
+// One output of an entry point: its destination (null: not wanted) and its value, n doubles
+// (row-major for matrices).
+class Out {
+   public:
+    Out(double* dst, double x) : dst_(dst), n_(1) { v_[0] = x; }
+    Out(double* dst, const Quat& q) : dst_(dst), n_(4) {
+        v_[0] = q.w;
+        v_[1] = q.v.x();
+        v_[2] = q.v.y();
+        v_[3] = q.v.z();
+    }
+    template <class M>
+    Out(double* dst, const Eigen::MatrixBase<M>& m) : dst_(dst), n_(static_cast<int>(m.size())) {
+        static_assert(M::SizeAtCompileTime <= 16, "an output has at most 16 doubles");
+        const auto& e = m.derived().eval();
+        for (int i = 0; i < n_; ++i) v_[i] = e.data()[i];
+    }
+
+   private:
+    friend struct Args;
+    double* dst_;
+    int n_;
+    double v_[16];
+};
+
+// Argument checks, chained: the first failure wins and later checks do nothing.
+//   return entry(__func__, [&](Args& a) {
+//       Quat x;
+//       a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v");
+//       a.unit(q, "q", x);
+//       if (!a) return a.status;
+//       return a.commit({{out, rotate(x, load3(v))}});
+//   });
+struct Args {
+    const char* fn;
+    qc_status status = QC_OK;
+
+    explicit Args(const char* f) : fn(f) {}
+    explicit operator bool() const { return status == QC_OK; }
+
+    Args& ptr(const void* p, const char* name) {
+        if (status == QC_OK && p == nullptr) null_pointer(name);
+        return *this;
+    }
+    Args& finite(const double* p, int n, const char* name) {
+        if (status == QC_OK && !all_finite(p, n)) not_finite(p, n, name);
+        return *this;
+    }
+    Args& finite(double x, const char* name) { return finite(&x, 1, name); }
+    // A quaternion usable as a rotation: | |q| - 1 | <= qc_unit_tolerance(). Loads it into out.
+    Args& unit(const double* q, const char* name, Quat& out);
+    // A non-zero quaternion (inverse, log, normalize). Loads it into out.
+    Args& nonzero(const double* q, const char* name, Quat& out);
+    // At least one of the outputs requested (Jacobian pointers that may be NULL).
+    Args& any_output(bool any, const char* names);
+    Args& fail_with(qc_status code, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+
+    // Writes every wanted output if all of them are finite; otherwise QC_ERR_OVERFLOW and
+    // nothing written (so outputs may alias inputs).
+    qc_status commit(std::initializer_list<Out> outs) {
+        for (const Out& o : outs)
+            if (o.dst_ != nullptr && !all_finite(o.v_, o.n_)) return overflow();
+        for (const Out& o : outs)
+            if (o.dst_ != nullptr)
+                for (int i = 0; i < o.n_; ++i) o.dst_[i] = o.v_[i];
+        return QC_OK;
+    }
+    // commit of one output.
+    template <class R>
+    qc_status store(const R& r, double* out) {
+        return commit({Out(out, r)});
+    }
+
+   private:
+    [[gnu::cold]] void null_pointer(const char* name);
+    [[gnu::cold]] void not_finite(const double* p, int n, const char* name);
+    [[gnu::cold]] qc_status overflow();
+};
+
+// Runs body (a callable returning qc_status) and turns any escaping exception into a status.
+template <class F>
+inline qc_status guard(const char* fn, F&& body) noexcept {
+    try {
+        return body();
+    } catch (const std::bad_alloc&) {
+        return fail(fn, QC_ERR_NOMEM, "out of memory");
+    } catch (...) {
+        return fail(fn, QC_ERR_INTERNAL, "internal error (unexpected exception)");
+    }
+}
+
+// An entry point's body: body(Args&) under guard, with fn (the entry point's __func__) named
+// once for both.
+template <class F>
+inline qc_status entry(const char* fn, F&& body) noexcept {
+    return guard(fn, [&] {
+        Args a(fn);
+        return body(a);
+    });
+}
+
+inline Vec3 load3(const double* p) { return Vec3(p[0], p[1], p[2]); }
+
+// The header's contract for rotations: an accepted q that is unit to rounding is used as it
+// is (so that e.g. slerp's eta = 0 returns q1 exactly), any other as q/|q|.
+inline Quat as_rotation(const Quat& q) {
+    double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    lanes::as_rotation<Scalar>(c);
+    return Quat(c[0], c[1], c[2], c[3]);
+}
+
+}  // namespace capi
+}  // namespace quatcalc
