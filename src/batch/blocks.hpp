@@ -123,15 +123,15 @@ std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const d
 }
 
 // The operations: which lanes function, whether blocks go in pairs, whether flattened.
-#define QC_BATCH_OP(Name, pairs_, flatten_, call)                                       \
-    struct Name {                                                                       \
-        static constexpr bool pairs = pairs_, flatten = flatten_;                       \
-        template <class L>                                                              \
-        static typename L::M run(const typename L::V* a, const typename L::V* b,        \
-                                 typename L::V* o) {                                    \
-            (void)b;                                                                    \
-            return call;                                                                \
-        }                                                                               \
+#define QC_BATCH_OP(Name, pairs_, flatten_, call)                                \
+    struct Name {                                                                \
+        static constexpr bool pairs = pairs_, flatten = flatten_;                \
+        template <class L>                                                       \
+        static typename L::M run(const typename L::V* a, const typename L::V* b, \
+                                 typename L::V* o) {                             \
+            (void)b;                                                             \
+            return call;                                                         \
+        }                                                                        \
     };
 namespace L_ = quatcalc::lanes;
 QC_BATCH_OP(ComposeOp, false, false, L_::compose_checked<L>(a, b, o))

@@ -13,10 +13,13 @@
 
 namespace {
 
+// In this order: each uses the ones before it.
+// clang-format off
 #include "traits_avx2.hpp"
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+// clang-format on
 
 }  // namespace
 

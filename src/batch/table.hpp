@@ -19,29 +19,28 @@ using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, co
                                double* out);
 // (i, n, q1, q2, eta, eta1, out), eta an n-array or null (then eta1 for every element).
 using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* q1,
-                                    const double* q2, const double* eta, double eta1,
-                                    double* out);
+                                    const double* q2, const double* eta, double eta1, double* out);
 
 // Slots are filled by name (make_table in blocks.hpp); an unfilled slot is null.
 struct Kernels {
     const char* name;
-    std::size_t width;                // elements per block
-    Kernel compose_nn = nullptr;      // out_i = a_i b_i
-    Kernel compose_1n = nullptr;      // out_i = a b_i
-    Kernel compose_n1 = nullptr;      // out_i = a_i b
-    Kernel between_nn = nullptr;      // out_i = a_i^* b_i, a_i and b_i unit
-    Kernel rotate_nn = nullptr;       // out_i = R(a_i) b_i
-    Kernel rotate_1n = nullptr;       // out_i = R(a) b_i
-    Kernel rotinv_nn = nullptr;       // out_i = R(a_i)^T b_i
-    Kernel rotinv_1n = nullptr;       // out_i = R(a)^T b_i
-    Kernel to_matrix_n = nullptr;     // out_i = R(a_i) (n x 9), b unused
-    Kernel inverse_n = nullptr;       // out_i = a_i^-1, b unused
-    Kernel normalize_n = nullptr;     // out_i = a_i / |a_i|, b unused
-    Kernel expmap_n = nullptr;        // out_i = Exp(a_i) (a: n x 3), b unused
-    Kernel logmap_n = nullptr;        // out_i = Log(a_i) (out: n x 3), b unused
-    SlerpKernel slerp_n = nullptr;    // out_i = slerp(a_i, b_i, eta_i or eta1)
-    Kernel boxminus_n = nullptr;      // out_i = a_i (-) b_i (out: n x 3)
-    Kernel boxplus_n = nullptr;       // out_i = a_i (+) b_i (b: n x 3)
+    std::size_t width;              // elements per block
+    Kernel compose_nn = nullptr;    // out_i = a_i b_i
+    Kernel compose_1n = nullptr;    // out_i = a b_i
+    Kernel compose_n1 = nullptr;    // out_i = a_i b
+    Kernel between_nn = nullptr;    // out_i = a_i^* b_i, a_i and b_i unit
+    Kernel rotate_nn = nullptr;     // out_i = R(a_i) b_i
+    Kernel rotate_1n = nullptr;     // out_i = R(a) b_i
+    Kernel rotinv_nn = nullptr;     // out_i = R(a_i)^T b_i
+    Kernel rotinv_1n = nullptr;     // out_i = R(a)^T b_i
+    Kernel to_matrix_n = nullptr;   // out_i = R(a_i) (n x 9), b unused
+    Kernel inverse_n = nullptr;     // out_i = a_i^-1, b unused
+    Kernel normalize_n = nullptr;   // out_i = a_i / |a_i|, b unused
+    Kernel expmap_n = nullptr;      // out_i = Exp(a_i) (a: n x 3), b unused
+    Kernel logmap_n = nullptr;      // out_i = Log(a_i) (out: n x 3), b unused
+    SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
+    Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
+    Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
     // Single-element compose for qc_compose: writes out = a b and returns true, or returns
     // false without writing (operands outside the exact-product range, or a non-finite result)
     // for the scalar core to handle.

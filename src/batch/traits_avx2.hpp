@@ -46,7 +46,9 @@ struct Avx2 {
     }
     // Every a_i and b_i in lanes::in_product_range (compose's acceptance).
     static M product_range8(const V* a, const V* b) {
-        auto r = [](V x) { return range(x, quatcalc::lanes::kProductMin, quatcalc::lanes::kProductMax); };
+        auto r = [](V x) {
+            return range(x, quatcalc::lanes::kProductMin, quatcalc::lanes::kProductMax);
+        };
         return mand(mand(mand(r(a[0]), r(a[1])), mand(r(a[2]), r(a[3]))),
                     mand(mand(r(b[0]), r(b[1])), mand(r(b[2]), r(b[3]))));
     }
@@ -95,9 +97,9 @@ struct Avx2 {
         const V tx = _mm256_blend_pd(_mm256_blend_pd(a, b, 0x4), c, 0x2);  // x0 x3 x2 x1
         const V ty = _mm256_blend_pd(_mm256_blend_pd(a, b, 0x9), c, 0x4);  // y1 y0 y3 y2
         const V tz = _mm256_blend_pd(_mm256_blend_pd(a, b, 0x2), c, 0x9);  // z2 z1 z0 z3
-        x = _mm256_permute4x64_pd(tx, 0x6c);  // (0, 3, 2, 1)
-        y = _mm256_permute4x64_pd(ty, 0xb1);  // (1, 0, 3, 2)
-        z = _mm256_permute4x64_pd(tz, 0xc6);  // (2, 1, 0, 3)
+        x = _mm256_permute4x64_pd(tx, 0x6c);                               // (0, 3, 2, 1)
+        y = _mm256_permute4x64_pd(ty, 0xb1);                               // (1, 0, 3, 2)
+        z = _mm256_permute4x64_pd(tz, 0xc6);                               // (2, 1, 0, 3)
     }
     static void store3(double* p, V x, V y, V z) {
         const V tx = _mm256_permute4x64_pd(x, 0x6c);  // the permutations are involutions
@@ -108,4 +110,3 @@ struct Avx2 {
         _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(tz, tx, 0x2), ty, 0x4));
     }
 };
-

@@ -54,15 +54,19 @@ struct Avx512 {
         auto mag = [&](V x) { return _mm512_and_si512(_mm512_castpd_si512(x), m); };
         const __m512i A0 = mag(a[0]), A1 = mag(a[1]), A2 = mag(a[2]), A3 = mag(a[3]);
         const __m512i B0 = mag(b[0]), B1 = mag(b[1]), B2 = mag(b[2]), B3 = mag(b[3]);
-        const __m512i big = _mm512_max_epu64(
-            _mm512_max_epu64(_mm512_max_epu64(A0, A1), _mm512_max_epu64(A2, A3)),
-            _mm512_max_epu64(_mm512_max_epu64(B0, B1), _mm512_max_epu64(B2, B3)));
+        const __m512i big =
+            _mm512_max_epu64(_mm512_max_epu64(_mm512_max_epu64(A0, A1), _mm512_max_epu64(A2, A3)),
+                             _mm512_max_epu64(_mm512_max_epu64(B0, B1), _mm512_max_epu64(B2, B3)));
         auto dec = [&](__m512i x) { return _mm512_sub_epi64(x, one); };
-        const __m512i small = _mm512_min_epu64(
-            _mm512_min_epu64(_mm512_min_epu64(dec(A0), dec(A1)), _mm512_min_epu64(dec(A2), dec(A3))),
-            _mm512_min_epu64(_mm512_min_epu64(dec(B0), dec(B1)), _mm512_min_epu64(dec(B2), dec(B3))));
-        constexpr long long kMinBits = static_cast<long long>(1023 - quatcalc::lanes::kProductExponent) << 52;
-        constexpr long long kMaxBits = static_cast<long long>(1023 + quatcalc::lanes::kProductExponent) << 52;
+        const __m512i small =
+            _mm512_min_epu64(_mm512_min_epu64(_mm512_min_epu64(dec(A0), dec(A1)),
+                                              _mm512_min_epu64(dec(A2), dec(A3))),
+                             _mm512_min_epu64(_mm512_min_epu64(dec(B0), dec(B1)),
+                                              _mm512_min_epu64(dec(B2), dec(B3))));
+        constexpr long long kMinBits =
+            static_cast<long long>(1023 - quatcalc::lanes::kProductExponent) << 52;
+        constexpr long long kMaxBits =
+            static_cast<long long>(1023 + quatcalc::lanes::kProductExponent) << 52;
         const __m512i lo = _mm512_set1_epi64(kMinBits - 1);
         const __m512i hi = _mm512_set1_epi64(kMaxBits);
         return _mm512_mask_cmpge_epu64_mask(_mm512_cmplt_epu64_mask(big, hi), small, lo);
@@ -114,12 +118,11 @@ struct Avx512 {
         z = perm(perm(r0, idx(2, 5, 8, 11, 14, 0, 0, 0), r1), idx(0, 1, 2, 3, 4, 9, 12, 15), r2);
     }
     static void store3(double* p, V x, V y, V z) {
-        _mm512_storeu_pd(p, perm(perm(x, idx(0, 8, 0, 1, 9, 0, 2, 10), y),
-                                 idx(0, 1, 8, 3, 4, 9, 6, 7), z));
+        _mm512_storeu_pd(
+            p, perm(perm(x, idx(0, 8, 0, 1, 9, 0, 2, 10), y), idx(0, 1, 8, 3, 4, 9, 6, 7), z));
         _mm512_storeu_pd(p + 8, perm(perm(x, idx(0, 3, 11, 0, 4, 12, 0, 5), y),
                                      idx(10, 1, 2, 11, 4, 5, 12, 7), z));
         _mm512_storeu_pd(p + 16, perm(perm(x, idx(13, 0, 6, 14, 0, 7, 15, 0), y),
                                       idx(0, 13, 2, 3, 14, 5, 6, 15), z));
     }
 };
-

@@ -80,8 +80,9 @@ qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_bad, std:
 template <class Elem>
 qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad, Kernel k,
               std::size_t width, const double* a, const double* b, double* out, Elem&& elem) {
-    return run_blocks(fn, n, first_bad, n_bad, k != nullptr, width,
-                      [&](std::size_t i) { return k(i, n, a, b, out); }, elem);
+    return run_blocks(
+        fn, n, first_bad, n_bad, k != nullptr, width,
+        [&](std::size_t i) { return k(i, n, a, b, out); }, elem);
 }
 
 template <class Elem>
@@ -161,11 +162,11 @@ QC_API qc_status qc_between_n(size_t n, const double* q1, const double* q2, doub
     const char* const fn = __func__;
     return guard(fn, [&] {
         qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st)) return st;
+        if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st))
+            return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.between_nn, K.width, q1, q2, out, [&](std::size_t i) {
-            return qc_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i);
-        });
+        return run(fn, n, first_bad, n_bad, K.between_nn, K.width, q1, q2, out,
+                   [&](std::size_t i) { return qc_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i); });
     });
 }
 
@@ -176,13 +177,14 @@ QC_API qc_status qc_inverse_n(size_t n, const double* q, double* out, size_t* fi
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.inverse_n, K.width, q, nullptr, out, [&](std::size_t i) {
-            Args a(fn);
-            Quat x;
-            a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
-            if (!a) return a.status;
-            return a.commit({{out + 4 * i, inverse(x)}});
-        });
+        return run(fn, n, first_bad, n_bad, K.inverse_n, K.width, q, nullptr, out,
+                   [&](std::size_t i) {
+                       Args a(fn);
+                       Quat x;
+                       a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
+                       if (!a) return a.status;
+                       return a.commit({{out + 4 * i, inverse(x)}});
+                   });
     });
 }
 
@@ -193,13 +195,14 @@ QC_API qc_status qc_normalize_n(size_t n, const double* q, double* out, size_t* 
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.normalize_n, K.width, q, nullptr, out, [&](std::size_t i) {
-            Args a(fn);
-            Quat x;
-            a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
-            if (!a) return a.status;
-            return a.commit({{out + 4 * i, normalized(x)}});
-        });
+        return run(fn, n, first_bad, n_bad, K.normalize_n, K.width, q, nullptr, out,
+                   [&](std::size_t i) {
+                       Args a(fn);
+                       Quat x;
+                       a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
+                       if (!a) return a.status;
+                       return a.commit({{out + 4 * i, normalized(x)}});
+                   });
     });
 }
 
@@ -288,13 +291,14 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double* q, double* R, size_t* fi
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {R, "R"}}, &st)) return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.to_matrix_n, K.width, q, nullptr, R, [&](std::size_t i) {
-            Args a(fn);
-            Quat x;
-            a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
-            if (!a) return a.status;
-            return a.commit({{R + 9 * i, to_matrix(x)}});
-        });
+        return run(fn, n, first_bad, n_bad, K.to_matrix_n, K.width, q, nullptr, R,
+                   [&](std::size_t i) {
+                       Args a(fn);
+                       Quat x;
+                       a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
+                       if (!a) return a.status;
+                       return a.commit({{R + 9 * i, to_matrix(x)}});
+                   });
     });
 }
 
@@ -322,9 +326,8 @@ QC_API qc_status qc_boxplus_n(size_t n, const double* q, const double* v, double
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.boxplus_n, K.width, q, v, out, [&](std::size_t i) {
-            return qc_boxplus(q + 4 * i, v + 3 * i, out + 4 * i);
-        });
+        return run(fn, n, first_bad, n_bad, K.boxplus_n, K.width, q, v, out,
+                   [&](std::size_t i) { return qc_boxplus(q + 4 * i, v + 3 * i, out + 4 * i); });
     });
 }
 
@@ -335,9 +338,8 @@ QC_API qc_status qc_boxminus_n(size_t n, const double* q, const double* p, doubl
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
         const batch::Kernels& K = batch::active();
-        return run(fn, n, first_bad, n_bad, K.boxminus_n, K.width, q, p, out, [&](std::size_t i) {
-            return qc_boxminus(q + 4 * i, p + 4 * i, out + 3 * i);
-        });
+        return run(fn, n, first_bad, n_bad, K.boxminus_n, K.width, q, p, out,
+                   [&](std::size_t i) { return qc_boxminus(q + 4 * i, p + 4 * i, out + 3 * i); });
     });
 }
 
@@ -349,7 +351,8 @@ qc_status slerp_common(const char* fn, size_t n, const double* q1, const double*
     return guard(fn, [&] {
         qc_status st;
         if (precheck(fn, n, first_bad, n_bad,
-                     {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}}, &st))
+                     {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}},
+                     &st))
             return st;
         const batch::Kernels& K = batch::active();
         const batch::SlerpKernel k = K.slerp_n;
@@ -357,7 +360,8 @@ qc_status slerp_common(const char* fn, size_t n, const double* q1, const double*
             fn, n, first_bad, n_bad, k != nullptr, K.width,
             [&](std::size_t i) { return k(i, n, q1, q2, eta, eta1, out); },
             [&](std::size_t i) {
-                return qc_slerp(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i], out + 4 * i);
+                return qc_slerp(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i],
+                                out + 4 * i);
             });
     });
 }
@@ -402,26 +406,26 @@ QC_API qc_status qc_slerp_n_scalar(size_t n, const double* q1, const double* q2,
 
 QC_API qc_status qc_jacobian_compose_n(size_t n, const double* q1, const double* q2, double* J1,
                                        double* J2, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common(__func__, n, q1, "q1", 4, q2, "q2", 4, J1, J2, "'J1', 'J2'",
-                           first_bad, n_bad, qc_jacobian_compose);
+    return jacobian_common(__func__, n, q1, "q1", 4, q2, "q2", 4, J1, J2, "'J1', 'J2'", first_bad,
+                           n_bad, qc_jacobian_compose);
 }
 
 QC_API qc_status qc_jacobian_rotate_n(size_t n, const double* q, const double* v, double* Jq,
                                       double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
-                           first_bad, n_bad, qc_jacobian_rotate);
+    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'", first_bad,
+                           n_bad, qc_jacobian_rotate);
 }
 
 QC_API qc_status qc_jacobian_boxplus_n(size_t n, const double* q, const double* v, double* Jq,
                                        double* Jv, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'",
-                           first_bad, n_bad, qc_jacobian_boxplus);
+    return jacobian_common(__func__, n, q, "q", 4, v, "v", 3, Jq, Jv, "'Jq', 'Jv'", first_bad,
+                           n_bad, qc_jacobian_boxplus);
 }
 
 QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double* q, const double* p, double* Jq,
                                         double* Jp, size_t* first_bad, size_t* n_bad) {
-    return jacobian_common(__func__, n, q, "q", 4, p, "p", 4, Jq, Jp, "'Jq', 'Jp'",
-                           first_bad, n_bad, qc_jacobian_boxminus);
+    return jacobian_common(__func__, n, q, "q", 4, p, "p", 4, Jq, Jp, "'Jq', 'Jp'", first_bad,
+                           n_bad, qc_jacobian_boxminus);
 }
 
 // ---- dispatch -------------------------------------------------------------------------------
@@ -433,11 +437,15 @@ QC_API qc_status qc_batch_set_dispatch(const char* name) {
         bool unknown = false;
         if (batch::select(name, &unknown)) return QC_OK;
         if (unknown)
-            return a.fail_with(QC_ERR_INVALID_ARGUMENT,
-                               "argument 'name' = \"%.40s\" is not portable, avx2, avx512 or auto",
-                               name).status;
-        return a.fail_with(QC_ERR_INVALID_ARGUMENT,
-                           "path \"%s\" is not supported by this CPU or build", name).status;
+            return a
+                .fail_with(QC_ERR_INVALID_ARGUMENT,
+                           "argument 'name' = \"%.40s\" is not portable, avx2, avx512 or auto",
+                           name)
+                .status;
+        return a
+            .fail_with(QC_ERR_INVALID_ARGUMENT, "path \"%s\" is not supported by this CPU or build",
+                       name)
+            .status;
     });
 }
 
@@ -450,9 +458,11 @@ QC_API qc_status qc_batch_dispatch_supported(const char* name, int32_t* out) {
         bool unknown = false;
         const bool ok = batch::supported(name, &unknown);
         if (unknown)
-            return a.fail_with(QC_ERR_INVALID_ARGUMENT,
-                               "argument 'name' = \"%.40s\" is not portable, avx2, avx512 or auto",
-                               name).status;
+            return a
+                .fail_with(QC_ERR_INVALID_ARGUMENT,
+                           "argument 'name' = \"%.40s\" is not portable, avx2, avx512 or auto",
+                           name)
+                .status;
         *out = ok ? 1 : 0;
         return QC_OK;
     });

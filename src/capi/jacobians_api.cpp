@@ -146,42 +146,39 @@ QC_API qc_status qc_adjoint(const double q[4], double Ad[9]) {
 // ---- right / left Jacobians of Exp --------------------------------------------------------
 
 QC_API qc_status qc_right_jacobian(const double v[3], double J[9]) {
-    return v_mat(__func__, v, J, "J", false,
-                 [](const Vec3& w) { return right_jacobian(w); });
+    return v_mat(__func__, v, J, "J", false, [](const Vec3& w) { return right_jacobian(w); });
 }
 QC_API qc_status qc_right_jacobian_inverse(const double v[3], double J[9]) {
     return v_mat(__func__, v, J, "J", true,
                  [](const Vec3& w) { return right_jacobian_inverse(w); });
 }
 QC_API qc_status qc_left_jacobian(const double v[3], double J[9]) {
-    return v_mat(__func__, v, J, "J", false,
-                 [](const Vec3& w) { return left_jacobian(w); });
+    return v_mat(__func__, v, J, "J", false, [](const Vec3& w) { return left_jacobian(w); });
 }
 QC_API qc_status qc_left_jacobian_inverse(const double v[3], double J[9]) {
-    return v_mat(__func__, v, J, "J", true,
-                 [](const Vec3& w) { return left_jacobian_inverse(w); });
+    return v_mat(__func__, v, J, "J", true, [](const Vec3& w) { return left_jacobian_inverse(w); });
 }
 
 // ---- Jacobians of the operations and the combined forms -------------------------------------
 
-#define QC_QQ(fname, core, n1, n2, jn)                                                          \
+#define QC_QQ(fname, core, n1, n2, jn)                                                         \
     QC_API qc_status qc_jacobian_##fname(const double a1[4], const double a2[4], double J1[9], \
-                                         double J2[9]) {                                      \
-        return qq_op(__func__, a1, a2, nullptr, J1, J2, true, n1, n2, jn, core);  \
-    }                                                                                         \
-    QC_API qc_status qc_##fname##_j(const double a1[4], const double a2[4], double out[4],    \
-                                    double J1[9], double J2[9]) {                             \
-        return qq_op(__func__, a1, a2, out, J1, J2, false, n1, n2, jn, core);         \
+                                         double J2[9]) {                                       \
+        return qq_op(__func__, a1, a2, nullptr, J1, J2, true, n1, n2, jn, core);               \
+    }                                                                                          \
+    QC_API qc_status qc_##fname##_j(const double a1[4], const double a2[4], double out[4],     \
+                                    double J1[9], double J2[9]) {                              \
+        return qq_op(__func__, a1, a2, out, J1, J2, false, n1, n2, jn, core);                  \
     }
 
-#define QC_QV(fname, core)                                                                     \
-    QC_API qc_status qc_jacobian_##fname(const double q[4], const double v[3], double Jq[9],   \
-                                         double Jv[9]) {                                       \
-        return qv_op(__func__, q, v, nullptr, Jq, Jv, true, core);                \
-    }                                                                                          \
-    QC_API qc_status qc_##fname##_j(const double q[4], const double v[3], double* out,         \
-                                    double Jq[9], double Jv[9]) {                              \
-        return qv_op(__func__, q, v, out, Jq, Jv, false, core);                       \
+#define QC_QV(fname, core)                                                                   \
+    QC_API qc_status qc_jacobian_##fname(const double q[4], const double v[3], double Jq[9], \
+                                         double Jv[9]) {                                     \
+        return qv_op(__func__, q, v, nullptr, Jq, Jv, true, core);                           \
+    }                                                                                        \
+    QC_API qc_status qc_##fname##_j(const double q[4], const double v[3], double* out,       \
+                                    double Jq[9], double Jv[9]) {                            \
+        return qv_op(__func__, q, v, out, Jq, Jv, false, core);                              \
     }
 
 QC_QQ(compose, compose_j, "q1", "q2", "'J_q1', 'J_q2'")
@@ -234,8 +231,7 @@ QC_API qc_status qc_slerp_j(const double q1[4], const double q2[4], double eta, 
     return slerp_op(__func__, q1, q2, eta, out, J_q1, J_q2, d_eta, false);
 }
 
-QC_API qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9],
-                                      double d_t[3]) {
+QC_API qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9], double d_t[3]) {
     return pow_op(__func__, q, t, nullptr, J_q, d_t, true);
 }
 QC_API qc_status qc_pow_unit_j(const double q[4], double t, double out[4], double J_q[9],

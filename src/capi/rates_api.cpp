@@ -9,8 +9,8 @@ using namespace quatcalc::capi;
 
 extern "C" {
 
-QC_API qc_status qc_rate_compose(const double q2[4], const double omega1[3],
-                                 const double omega2[3], double out[3]) {
+QC_API qc_status qc_rate_compose(const double q2[4], const double omega1[3], const double omega2[3],
+                                 double out[3]) {
     return entry(__func__, [&](Args& a) {
         Quat y;
         a.ptr(q2, "q2").ptr(omega1, "omega1").ptr(omega2, "omega2").ptr(out, "out");

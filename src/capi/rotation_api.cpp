@@ -45,7 +45,8 @@ QC_API qc_status qc_from_axis_angle(const double axis[3], double angle, double q
         a.ptr(axis, "axis").ptr(q, "q").finite(axis, 3, "axis").finite(angle, "angle");
         if (!a) return a.status;
         const Vec3 u = load3(axis);
-        if (u.isZero(0.0)) return a.fail_with(QC_ERR_ZERO_AXIS, "argument 'axis' is the zero vector").status;
+        if (u.isZero(0.0))
+            return a.fail_with(QC_ERR_ZERO_AXIS, "argument 'axis' is the zero vector").status;
         return a.commit({{q, from_axis_angle(u, angle)}});
     });
 }
@@ -78,10 +79,12 @@ QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
         const Mat3 M = Eigen::Map<const Mat3>(R);
         double worst = 0.0, det = 0.0;
         if (!is_rotation(M, &worst, &det))
-            return a.fail_with(QC_ERR_NOT_ROTATION,
-                               "argument 'R' is not a rotation: max |R^T R - I| = %.3g "
-                               "(tolerance %g), det R = %.17g",
-                               worst, kRotationMatrixTolerance, det).status;
+            return a
+                .fail_with(QC_ERR_NOT_ROTATION,
+                           "argument 'R' is not a rotation: max |R^T R - I| = %.3g "
+                           "(tolerance %g), det R = %.17g",
+                           worst, kRotationMatrixTolerance, det)
+                .status;
         return a.commit({{q, from_matrix(M)}});
     });
 }
@@ -131,7 +134,8 @@ QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double 
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         a.finite(tolerance, "tolerance");
         if (a && tolerance < 0.0)
-            a.fail_with(QC_ERR_INVALID_ARGUMENT, "argument 'tolerance' = %.17g is negative", tolerance);
+            a.fail_with(QC_ERR_INVALID_ARGUMENT, "argument 'tolerance' = %.17g is negative",
+                        tolerance);
         a.unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
         *out = angular_distance(x, y) <= tolerance ? 1 : 0;

@@ -94,8 +94,8 @@ inline Quat slerp_given(const Quat& q1, const Quat& q2, double eta, const Vec3DD
     if (!(std::fabs(P.s.hi) < lanes::kSlerpScaleMax))
         return compose(base, expmap(P.s.hi * (d.hi + d.lo))) * (1.0 + P.c);
     double o[4];
-    lanes::compose_exp_scaled<Scalar>(P.base, P.s, dd, P.c,
-                                      [](const double* x) { return scaled_norm<3>(x); }, o);
+    lanes::compose_exp_scaled<Scalar>(
+        P.base, P.s, dd, P.c, [](const double* x) { return scaled_norm<3>(x); }, o);
     return Quat(o[0], o[1], o[2], o[3]);
 }
 // The same with d as a double (its rounding then weighs as above).

@@ -44,15 +44,31 @@ struct ExpCoefficients {
 inline ExpCoefficients exp_coefficients(double t, double tl) {
     if (t < 2.0) {
         // a = sum (-1)^k t^2k / (2k+2)!,  b = sum (-1)^k t^2k / (2k+3)!
-        static constexpr double ka[] = {
-            1.0 / 2, -1.0 / 24, 1.0 / 720, -1.0 / 40320, 1.0 / 3628800, -1.0 / 479001600,
-            1.0 / 87178291200.0, -1.0 / 20922789888000.0, 1.0 / 6402373705728000.0,
-            -1.0 / 2432902008176640000.0, 1.0 / 1.1240007277776077e21, -1.0 / 6.2044840173323941e23,
-            1.0 / 4.0329146112660565e26};
-        static constexpr double kb[] = {
-            1.0 / 6, -1.0 / 120, 1.0 / 5040, -1.0 / 362880, 1.0 / 39916800, -1.0 / 6227020800.0,
-            1.0 / 1307674368000.0, -1.0 / 355687428096000.0, 1.0 / 121645100408832000.0,
-            -1.0 / 5.109094217170944e19, 1.0 / 2.585201673888498e22, -1.0 / 1.5511210043330986e25};
+        static constexpr double ka[] = {1.0 / 2,
+                                        -1.0 / 24,
+                                        1.0 / 720,
+                                        -1.0 / 40320,
+                                        1.0 / 3628800,
+                                        -1.0 / 479001600,
+                                        1.0 / 87178291200.0,
+                                        -1.0 / 20922789888000.0,
+                                        1.0 / 6402373705728000.0,
+                                        -1.0 / 2432902008176640000.0,
+                                        1.0 / 1.1240007277776077e21,
+                                        -1.0 / 6.2044840173323941e23,
+                                        1.0 / 4.0329146112660565e26};
+        static constexpr double kb[] = {1.0 / 6,
+                                        -1.0 / 120,
+                                        1.0 / 5040,
+                                        -1.0 / 362880,
+                                        1.0 / 39916800,
+                                        -1.0 / 6227020800.0,
+                                        1.0 / 1307674368000.0,
+                                        -1.0 / 355687428096000.0,
+                                        1.0 / 121645100408832000.0,
+                                        -1.0 / 5.109094217170944e19,
+                                        1.0 / 2.585201673888498e22,
+                                        -1.0 / 1.5511210043330986e25};
         const DD tt = two_prod(t, t);
         const double t2 = tt.hi, e2 = tt.lo;
         // exact t^2 = t2 + dt2; first-order correction with the series' derivatives (4 terms:
@@ -202,8 +218,10 @@ inline Mat3 right_jacobian_inverse(const Vec3& v) {
     }
     const double c = log_coefficient(g.t, g.tl);
     double d = 0.0, dl = 0.0;
-    if (g.t < kDiagSwitch) one_minus_ct2(c, g, d, dl);
-    else d = log_diag(g.t, g.tl);
+    if (g.t < kDiagSwitch)
+        one_minus_ct2(c, g, d, dl);
+    else
+        d = log_diag(g.t, g.tl);
     return so3_series_matrix(v, 0.5, c, d, dl);
 }
 inline Mat3 left_jacobian_inverse(const Vec3& v) { return right_jacobian_inverse(-v); }

@@ -96,8 +96,13 @@ struct ExpRawCoefficients {
 inline ExpRawCoefficients exp_raw_coefficients(double s) {
     const double s2 = s * s;
     if (s < 0.125) {
-        const double sinc = 1.0 + s2 * (-1.0 / 6 + s2 * (1.0 / 120 + s2 * (-1.0 / 5040 + s2 * (1.0 / 362880 + s2 * (-1.0 / 39916800)))));
-        const double c = -1.0 / 3 + s2 * (1.0 / 30 + s2 * (-1.0 / 840 + s2 * (1.0 / 45360 + s2 * (-1.0 / 3991680))));
+        const double sinc =
+            1.0 + s2 * (-1.0 / 6 +
+                        s2 * (1.0 / 120 +
+                              s2 * (-1.0 / 5040 + s2 * (1.0 / 362880 + s2 * (-1.0 / 39916800)))));
+        const double c =
+            -1.0 / 3 +
+            s2 * (1.0 / 30 + s2 * (-1.0 / 840 + s2 * (1.0 / 45360 + s2 * (-1.0 / 3991680))));
         return {sinc, c, true};
     }
     const double sinc = std::sin(s) / s;

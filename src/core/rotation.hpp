@@ -109,9 +109,9 @@ inline Mat3 to_matrix(const Quat& q) {
 // dominant eigenvector is the quaternion of the rotation nearest to R (Frobenius norm,
 // Bar-Itzhack), and M's other eigenvalues are O(|R^T R - I|) against ~4, so the step removes
 // the first-order error of Shepperd's estimate (of the order of the rounding of R's entries,
-// up to ~2 u; more steps for a matrix further from orthonormal). The step is evaluated in double-double (M's entries are exact sums of R's,
-// products exact) so that its own rounding does not bring back what it removes. Result
-// canonical, unit.
+// up to ~2 u; more steps for a matrix further from orthonormal). The step is evaluated in
+// double-double (M's entries are exact sums of R's, products exact) so that its own rounding does
+// not bring back what it removes. Result canonical, unit.
 inline Quat from_matrix(const Mat3& R) {
     auto sum3 = [](double a, double b, double c, double d) {  // a + b + c + d, double-double
         return dd_add(dd_add(two_sum(a, b), c), d);
@@ -148,8 +148,9 @@ inline Quat from_matrix(const Mat3& R) {
         }
         // |p| with p's low parts: |p_hi + p_lo| = |p_hi| + p_hi.p_lo/|p_hi| + O(u^2)
         DD n = dd_norm<4>(ph);
-        n = fast_two_sum(n.hi, n.lo + (ph[0] * p[0].lo + ph[1] * p[1].lo + ph[2] * p[2].lo +
-                                       ph[3] * p[3].lo) / n.hi);
+        n = fast_two_sum(
+            n.hi,
+            n.lo + (ph[0] * p[0].lo + ph[1] * p[1].lo + ph[2] * p[2].lo + ph[3] * p[3].lo) / n.hi);
         for (int i = 0; i < 4; ++i) out[i] = dd_div(p[i], n).hi;
     };
     double c[4] = {m[0][k].hi, m[1][k].hi, m[2][k].hi, m[3][k].hi};
@@ -161,8 +162,8 @@ inline Quat from_matrix(const Mat3& R) {
     double r[4];
     for (int it = 0; it < 3; ++it) {
         step(c, r);
-        const double d = std::fabs(r[0] - c[0]) + std::fabs(r[1] - c[1]) +
-                         std::fabs(r[2] - c[2]) + std::fabs(r[3] - c[3]);
+        const double d = std::fabs(r[0] - c[0]) + std::fabs(r[1] - c[1]) + std::fabs(r[2] - c[2]) +
+                         std::fabs(r[3] - c[3]);
         for (int i = 0; i < 4; ++i) c[i] = r[i];
         if (d < 0x1p-30) break;
     }
@@ -188,8 +189,7 @@ inline Vec3 rotate(const Quat& q, const Vec3& v) {
     const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     Vec3 r;
     if (lanes::near_unit<Scalar>(c)) {
-        lanes::rotate_rodrigues<Scalar>(c[0], c[1], c[2], c[3], x[0], x[1], x[2], r[0], r[1],
-                                        r[2]);
+        lanes::rotate_rodrigues<Scalar>(c[0], c[1], c[2], c[3], x[0], x[1], x[2], r[0], r[1], r[2]);
     } else {
         Mat3 hi, lo;
         to_matrix_dd(q, hi, lo);

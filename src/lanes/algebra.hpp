@@ -121,7 +121,8 @@ inline typename T::M inverse_checked(const typename T::V* q, typename T::V* out)
         inverse<T>(q, n, out);
     else
         normalize<T>(q, n, out);
-    const typename T::M direct = T::mand(T::gt(m, T::set1(kDirectMin)), T::lt(m, T::set1(kDirectMax)));
+    const typename T::M direct =
+        T::mand(T::gt(m, T::set1(kDirectMin)), T::lt(m, T::set1(kDirectMax)));
     return T::mand(direct, finite<T, 4>(out));
 }
 
@@ -135,8 +136,9 @@ inline Quat4<T> exp_pure_series(const typename T::V* a, typename T::V h0) {
     using V = typename T::V;
     const V one = T::set1(1.0);
     const V h2 = h0 * h0;
-    const V c = h2 / T::set1(6.0) *
-                (one - h2 / T::set1(20.0) * (one - h2 / T::set1(42.0) * (one - h2 / T::set1(72.0))));
+    const V c =
+        h2 / T::set1(6.0) *
+        (one - h2 / T::set1(20.0) * (one - h2 / T::set1(42.0) * (one - h2 / T::set1(72.0))));
     const V w = one - T::set1(0.5) * h2 *
                           (one - h2 / T::set1(12.0) *
                                      (one - h2 / T::set1(30.0) * (one - h2 / T::set1(56.0))));

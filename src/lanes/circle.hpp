@@ -53,8 +53,7 @@ inline void logmap_dd(typename T::V* hi, typename T::V* lo, DDv<T>* d, typename 
         ser, T::mnot(T::mor(ser, zv)), [&] { return log_k_series<T>(w, wl, rw, nv0); },
         [&] { return log_dd_k_atan<T>(w, wl, rw, hi + 1, lo + 1); });
     const DDv<T> z{zero, zero};
-    for (int i = 0; i < 3; ++i)
-        d[i] = DDv<T>::select(zv, z, dd_scale<T>(k, hi[i + 1], lo[i + 1]));
+    for (int i = 0; i < 3; ++i) d[i] = DDv<T>::select(zv, z, dd_scale<T>(k, hi[i + 1], lo[i + 1]));
 }
 
 // q (-) p = Log(p^-1 q) (eq. 33) as a double-double: p^-1 q = h + l by compose_dd (for unit p the
@@ -94,10 +93,12 @@ inline ExpDD<T> exp_dd_series(typename T::V h0) {
     auto c = [](double x) { return T::set1(x); };
     const V one = c(1.0);
     const V h2 = h0 * h0;
-    const V sc = h2 * c(1.0 / 6.0) *
-                 (one - h2 * c(1.0 / 20.0) * (one - h2 * c(1.0 / 42.0) * (one - h2 * c(1.0 / 72.0))));
-    const V wc = c(-0.5) * h2 *
-                 (one - h2 * c(1.0 / 12.0) * (one - h2 * c(1.0 / 30.0) * (one - h2 * c(1.0 / 56.0))));
+    const V sc =
+        h2 * c(1.0 / 6.0) *
+        (one - h2 * c(1.0 / 20.0) * (one - h2 * c(1.0 / 42.0) * (one - h2 * c(1.0 / 72.0))));
+    const V wc =
+        c(-0.5) * h2 *
+        (one - h2 * c(1.0 / 12.0) * (one - h2 * c(1.0 / 30.0) * (one - h2 * c(1.0 / 56.0))));
     return {fast_two_sum<T>(one, wc), fast_two_sum<T>(one, -sc)};
 }
 
@@ -210,9 +211,8 @@ inline SlerpPlan<T> slerp_plan(const typename T::V* q1, const typename T::V* q2,
 // rounding, sin/cos's and |s d|/2 times d's relative error). norm3: the caller's |x| of the
 // halved vector. Returns the lanes whose factors are in the exact-product range.
 template <class T, class Norm>
-inline typename T::M compose_exp_scaled(const typename T::V* base, const DDv<T>& s,
-                                        const DDv<T>* d, typename T::V c, Norm&& norm3,
-                                        typename T::V* out) {
+inline typename T::M compose_exp_scaled(const typename T::V* base, const DDv<T>& s, const DDv<T>* d,
+                                        typename T::V c, Norm&& norm3, typename T::V* out) {
     using V = typename T::V;
     const V half = T::set1(0.5);
     V ah[3], al[3];
@@ -299,8 +299,9 @@ inline typename T::M slerp_checked(const typename T::V* q1_in, const typename T:
     typename T::M good =
         T::mand(T::lt(as, T::set1(kSlerpScaleMax)), T::ge(as, T::set1(kProductMin)));
     V o[4];
-    good = T::mand(good, compose_exp_scaled<T>(P.base, P.s, d, P.c,
-                                               [](const V* x) { return plain_norm<T, 3>(x); }, o));
+    good =
+        T::mand(good, compose_exp_scaled<T>(
+                          P.base, P.s, d, P.c, [](const V* x) { return plain_norm<T, 3>(x); }, o));
     for (int i = 0; i < 4; ++i) out[i] = T::select(P.trivial, P.base[i], o[i]);
     return T::mand(T::mor(good, P.trivial), finite<T, 4>(out));
 }

@@ -17,8 +17,8 @@ namespace lanes {
 
 // v = k qv with k = 2 phi/|qv|, phi = atan2(|qv|, w), for q canonical (w >= 0) and |qv| > 0.
 
-// The canonical sign rule (the core's canonical()): flip q when w < 0, or w == 0 and the first non-zero vector
-// component is negative.
+// The canonical sign rule (the core's canonical()): flip q when w < 0, or w == 0 and the first
+// non-zero vector component is negative.
 template <class T>
 inline typename T::M canonical_flip(typename T::V w, typename T::V x, typename T::V y,
                                     typename T::V z) {
@@ -41,8 +41,7 @@ inline typename T::M log_series_regime(typename T::V w, typename T::V nvh) {
 // relative accuracy of v down to the smallest angle. |qv|'s rounding only enters through
 // t^2/3 (< 2^-14): nvh need not carry its low part. Truncation t^10/11 < 2^-70. rw = 1/w.
 template <class T>
-inline DDv<T> log_k_series(typename T::V w, typename T::V wl, typename T::V rw,
-                           typename T::V nvh) {
+inline DDv<T> log_k_series(typename T::V w, typename T::V wl, typename T::V rw, typename T::V nvh) {
     using V = typename T::V;
     const V t = nvh * rw, t2 = t * t;
     auto c = [](double x) { return T::set1(x); };
@@ -58,10 +57,9 @@ template <class T>
 inline DDv<T> log_k_atan(typename T::V w, typename T::V wl, typename T::V rw, const DDv<T>& nv,
                          typename T::V rn) {
     const typename T::M direct = T::gt(w, nv.hi);
-    const DDv<T> phi =
-        atan_ratio<T>(T::select(direct, nv.hi, w), T::select(direct, nv.lo, wl),
-                      T::select(direct, w, nv.hi), T::select(direct, wl, nv.lo),
-                      T::select(direct, rw, rn), T::mnot(direct));
+    const DDv<T> phi = atan_ratio<T>(T::select(direct, nv.hi, w), T::select(direct, nv.lo, wl),
+                                     T::select(direct, w, nv.hi), T::select(direct, wl, nv.lo),
+                                     T::select(direct, rw, rn), T::mnot(direct));
     const typename T::V two = T::set1(2.0);
     return dd_div_r<T>(DDv<T>{two * phi.hi, two * phi.lo}, nv, rn);
 }
@@ -154,7 +152,8 @@ inline DDv<T> rodrigues_d(typename T::V w, const DDv<T>& c0, typename T::V a, co
                  p2 = two_prod<T>(-b, c2.hi);
     const DDv<T> s1 = two_sum<T>(p0.hi, p1.hi);
     const DDv<T> s2 = two_sum<T>(s1.hi, p2.hi);
-    const V lo = ((s1.lo + s2.lo) + ((p0.lo + p1.lo) + p2.lo)) + ((w * c0.lo + a * c1.lo) - b * c2.lo);
+    const V lo =
+        ((s1.lo + s2.lo) + ((p0.lo + p1.lo) + p2.lo)) + ((w * c0.lo + a * c1.lo) - b * c2.lo);
     return {s2.hi, lo};
 }
 // s_l = 2/|q|^2 - 2 = -2 delta (1 - delta (1 - delta)), delta = |q|^2 - 1 from exact squares

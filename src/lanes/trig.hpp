@@ -49,7 +49,7 @@ inline SinCos<T> sin_cos(const DDv<T>& x) {
     using D = DDv<T>;
     // k = round(hi 2/pi); r = ((hi - k C1) - k C2) + (lo - k C3), pi/2 = C1 + C2 + C3 + d
     const V k = round_int<T>(x.hi * T::set1(0x1.45f306dc9c883p-1));
-    const V t = x.hi - k * T::set1(0x1.921fb54p+0);                 // exact
+    const V t = x.hi - k * T::set1(0x1.921fb54p+0);               // exact
     const D r1 = two_sum<T>(t, -(k * T::set1(0x1.10b4612p-30)));  // exact
     const D r2 = two_sum<T>(r1.hi, x.lo - k * T::set1(-0x1.676733ae8fe48p-60));
     const D r{r2.hi, r2.lo + r1.lo};
