@@ -77,29 +77,58 @@ inline void store(Rows<9>, double* p, std::size_t j, const typename L::V* x) {
         for (int k = 0; k < 9; ++k) o[9 * l + k] = t[k][l];
 }
 
+// An operand of one block in lanes of L: an array of Rows loaded per block, One element
+// broadcast once (before the loop, so that what depends on it alone is computed once).
+template <class L, class Layout>
+struct Operand {
+    const double* p;
+    explicit Operand(const double* q) : p(q) {}
+    void get(std::size_t j, typename L::V* x) const { load<L>(Layout{}, p, j, x); }
+};
+template <class L, int N>
+struct Operand<L, One<N>> {
+    typename L::V x[N];
+    explicit Operand(const double* p) { load<L>(One<N>{}, p, 0, x); }
+    void get(std::size_t, typename L::V* y) const {
+        for (int k = 0; k < N; ++k) y[k] = x[k];
+    }
+};
+
 // One block: load, the lanes function Op::run, store when every lane is reproduced.
 template <class L, class A, class B, class Out, class Op>
-inline bool block(const double* a, const double* b, double* out, std::size_t j) {
+inline bool block(const Operand<L, A>& a, const Operand<L, B>& b, double* out, std::size_t j) {
     typename L::V x[A::width], y[B::width], o[Out::width];
-    load<L>(A{}, a, j, x);
-    load<L>(B{}, b, j, y);
+    a.get(j, x);
+    b.get(j, y);
     if (!L::all(Op::template run<L>(x, y, o))) return false;
     store<L>(Out{}, out, j, o);
     return true;
 }
 // The same with everything it calls inlined into it (faster for the circle operators).
 template <class L, class A, class B, class Out, class Op>
-[[gnu::flatten]] bool block_flat(const double* a, const double* b, double* out, std::size_t j) {
+[[gnu::flatten]] bool block_flat(const Operand<L, A>& a, const Operand<L, B>& b, double* out,
+                                 std::size_t j) {
     return block<L, A, B, Out, Op>(a, b, out, j);
 }
 
 template <class T, class A, class B, class Out, class Op>
 std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* b, double* out) {
-    return blocks<T, Op::pairs>(i, n, [&](auto tag, std::size_t j) {
-        using L = typename decltype(tag)::type;
-        if constexpr (Op::flatten) return block_flat<L, A, B, Out, Op>(a, b, out, j);
-        return block<L, A, B, Out, Op>(a, b, out, j);
-    });
+    if constexpr (Op::pairs) {
+        return blocks<T, true>(i, n, [&](auto tag, std::size_t j) {
+            using L = typename decltype(tag)::type;
+            const Operand<L, A> oa(a);
+            const Operand<L, B> ob(b);
+            if constexpr (Op::flatten) return block_flat<L, A, B, Out, Op>(oa, ob, out, j);
+            return block<L, A, B, Out, Op>(oa, ob, out, j);
+        });
+    } else {
+        const Operand<T, A> oa(a);
+        const Operand<T, B> ob(b);
+        return blocks<T, false>(i, n, [&](auto, std::size_t j) {
+            if constexpr (Op::flatten) return block_flat<T, A, B, Out, Op>(oa, ob, out, j);
+            return block<T, A, B, Out, Op>(oa, ob, out, j);
+        });
+    }
 }
 
 // SLERP: eta an n-array, or eta1 for every element (eta null).
@@ -142,7 +171,7 @@ QC_BATCH_OP(ToMatrixOp, false, false, L_::to_matrix_checked<L>(a, o))
 QC_BATCH_OP(InverseOp, false, false, (L_::inverse_checked<L, true>(a, o)))
 QC_BATCH_OP(NormalizeOp, false, false, (L_::inverse_checked<L, false>(a, o)))
 QC_BATCH_OP(ExpmapOp, false, false, L_::expmap_checked<L>(a, o))
-QC_BATCH_OP(LogmapOp, true, false, L_::logmap_checked<L>(a, o))
+QC_BATCH_OP(LogmapOp, true, true, L_::logmap_checked<L>(a, o))
 QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
 QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
 #undef QC_BATCH_OP

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Single-element compose and rotate in one 4-lane AVX2 vector, one output component per lane,
 // with the operands permuted into place so that each lane performs the core's operations for
-// its component (src/lanes). Included by the ISA units (both compiled with AVX2 and FMA) inside
+// its component. Included by the ISA units (both compiled with AVX2 and FMA) inside
 // their anonymous namespace, after traits_avx2.hpp. Both return false without writing unless
 // the core would take the same path.
 
@@ -13,11 +13,11 @@ using Width1 = quatcalc::lanes::ScalarTraits<Avx2>;
 //   w: q0 p0 - q1 p1 - q2 p2 - q3 p3      x: q0 p1 + q1 p0 + q2 p3 - q3 p2
 //   y: q0 p2 + q2 p0 + q3 p1 - q1 p3      z: q0 p3 + q3 p0 + q1 p2 - q2 p1
 inline bool compose_one(const double* q, const double* p, double* out) {
-    using I = Avx2;
-    using V = I::V;
+    using T = Avx2;
+    using V = T::V;
     namespace L = quatcalc::lanes;
     const V qv = _mm256_loadu_pd(q), pv = _mm256_loadu_pd(p);
-    if (!I::all(I::mand(L::in_product_range<I, 1>(&qv), L::in_product_range<I, 1>(&pv))))
+    if (!T::all(T::mand(L::in_product_range<T, 1>(&qv), L::in_product_range<T, 1>(&pv))))
         return false;
     const V neg0 = _mm256_set_pd(0.0, 0.0, 0.0, -0.0), neg = _mm256_set1_pd(-0.0);
     const V a0 = _mm256_permute4x64_pd(qv, 0x00);
@@ -28,10 +28,10 @@ inline bool compose_one(const double* q, const double* p, double* out) {
     const V b2 = _mm256_permute4x64_pd(pv, 0x9e);                       //  p2 p3 p1 p2
     const V a3 = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0x9f), neg);   // -q3 -q3 -q1 -q2
     const V b3 = _mm256_permute4x64_pd(pv, 0x7b);                       //  p3 p2 p3 p1
-    const L::DDv<I> s = L::sum4_dd<I>(L::two_prod<I>(a0, b0), L::two_prod<I>(a1, b1),
-                                      L::two_prod<I>(a2, b2), L::two_prod<I>(a3, b3));
+    const L::DDv<T> s = L::sum4_dd<T>(L::two_prod<T>(a0, b0), L::two_prod<T>(a1, b1),
+                                      L::two_prod<T>(a2, b2), L::two_prod<T>(a3, b3));
     const V r = s.hi + s.lo;  // compose_dd's fast_two_sum(s.hi, s.lo).hi
-    if (!I::all(L::finite<I, 1>(&r))) return false;
+    if (!T::all(L::finite<T, 1>(&r))) return false;
     _mm256_storeu_pd(out, r);
     return true;
 }
@@ -40,13 +40,13 @@ inline bool compose_one(const double* q, const double* p, double* out) {
 // spare lane. The core takes that path when q and v are in the exact-product range, max |v_i| in
 // (kProductMin, kProductMax), q unit (here: clearly unit) and the result finite.
 inline bool rotate_one(const double* q, const double* v, double* out, bool inverse) {
-    using I = Avx2;
-    using V = I::V;
+    using T = Avx2;
+    using V = T::V;
     namespace L = quatcalc::lanes;
-    using D = L::DDv<I>;
+    using D = L::DDv<T>;
     const V qv = _mm256_loadu_pd(q);
     const V vv = _mm256_set_pd(0.0, v[2], v[1], v[0]);
-    if (!I::all(I::mand(L::in_product_range<I, 1>(&qv), L::in_product_range<I, 1>(&vv))))
+    if (!T::all(T::mand(L::in_product_range<T, 1>(&qv), L::in_product_range<T, 1>(&vv))))
         return false;
     const double m = L::max_abs<Width1, 3>(v);
     if (!(m > L::kProductMin && m < L::kProductMax)) return false;
@@ -57,13 +57,13 @@ inline bool rotate_one(const double* q, const double* v, double* out, bool inver
     const V u = _mm256_set_pd(z, z, y, x);  // x y z (z)
     const V u_yzx = _mm256_permute4x64_pd(u, 0xc9), u_zxy = _mm256_permute4x64_pd(u, 0xd2);
     const V v_yzx = _mm256_permute4x64_pd(vv, 0xc9), v_zxy = _mm256_permute4x64_pd(vv, 0xd2);
-    const D cr = L::rodrigues_cross<I>(u_yzx, v_zxy, u_zxy, v_yzx);
+    const D cr = L::rodrigues_cross<T>(u_yzx, v_zxy, u_zxy, v_yzx);
     const D c_zxy{_mm256_permute4x64_pd(cr.hi, 0xd2), _mm256_permute4x64_pd(cr.lo, 0xd2)};
     const D c_yzx{_mm256_permute4x64_pd(cr.hi, 0xc9), _mm256_permute4x64_pd(cr.lo, 0xc9)};
-    const D d = L::rodrigues_d<I>(I::set1(w), cr, u_yzx, c_zxy, u_zxy, c_yzx);
-    const V sl = L::rodrigues_scale<I>(I::set1(w), I::set1(x), I::set1(y), I::set1(z));
-    const V r = L::rodrigues_out<I>(vv, d, sl);
-    if (!I::all(L::finite<I, 1>(&r))) return false;  // the spare lane is finite too
+    const D d = L::rodrigues_d<T>(T::set1(w), cr, u_yzx, c_zxy, u_zxy, c_yzx);
+    const V sl = L::rodrigues_scale<T>(T::set1(w), T::set1(x), T::set1(y), T::set1(z));
+    const V r = L::rodrigues_out<T>(vv, d, sl);
+    if (!T::all(L::finite<T, 1>(&r))) return false;  // the spare lane is finite too
     alignas(32) double t[4];
     _mm256_store_pd(t, r);
     out[0] = t[0];

@@ -4,7 +4,7 @@
 // every element of the block is one it reproduces, and returns the index of the first element
 // it did not store (a block holding such an element, or the tail shorter than a block); the
 // caller then runs the scalar core on those elements and calls the kernel again. A null kernel
-// means "all scalar". Kernels run the core's own arithmetic (src/lanes), so their results are
+// means "all scalar". Kernels run the core's own arithmetic (lanes), so their results are
 // bitwise those of the single-element functions.
 #pragma once
 
@@ -21,7 +21,7 @@ using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, co
 using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* q1,
                                     const double* q2, const double* eta, double eta1, double* out);
 
-// Slots are filled by name (make_table in blocks.hpp); an unfilled slot is null.
+// Slots are filled by name; an unfilled slot is null.
 struct Kernels {
     const char* name;
     std::size_t width;              // elements per block
@@ -58,8 +58,8 @@ bool select(const char* name, bool* unknown);
 bool supported(const char* name, bool* unknown);
 
 #if defined(__x86_64__) || defined(_M_X64)
-extern const Kernels kAvx2;    // kernels_avx2.cpp
-extern const Kernels kAvx512;  // kernels_avx512.cpp
+extern const Kernels kAvx2;
+extern const Kernels kAvx512;
 #endif
 
 }  // namespace batch

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// AVX2 + FMA lanes traits (the interface of src/lanes/traits.hpp) and the AoS <-> SoA transposes
+// AVX2 + FMA lanes traits and the AoS <-> SoA transposes
 // of the batch kernels. Included by the ISA units inside their anonymous namespace, so that
 // every instantiation keyed on these traits has internal linkage (no include guard: once per
 // translation unit).

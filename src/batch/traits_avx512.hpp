@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// AVX-512 (F, DQ, VL) lanes traits (the interface of src/lanes/traits.hpp) and the AoS <-> SoA
+// AVX-512 (F, DQ, VL) lanes traits and the AoS <-> SoA
 // transposes of the batch kernels. Included by the AVX-512 unit inside its anonymous
 // namespace, so that every instantiation keyed on these traits has internal linkage (no
 // include guard: once per translation unit).

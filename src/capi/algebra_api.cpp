@@ -19,7 +19,7 @@ QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4])
         if (one != nullptr && one(q, p, out)) return QC_OK;
         a.finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
-        return a.commit({{out, compose(Quat::load(q), Quat::load(p))}});
+        return a.commit(Out(out, compose(Quat::load(q), Quat::load(p))));
     });
 }
 
@@ -28,7 +28,7 @@ QC_API qc_status qc_inverse(const double q[4], double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, inverse(x)}});
+        return a.commit(Out(out, inverse(x)));
     });
 }
 
@@ -36,7 +36,7 @@ QC_API qc_status qc_conjugate(const double q[4], double out[4]) {
     return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.commit({{out, conjugate(Quat::load(q))}});
+        return a.commit(Out(out, conjugate(Quat::load(q))));
     });
 }
 
@@ -44,7 +44,7 @@ QC_API qc_status qc_norm(const double q[4], double* out) {
     return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.commit({{out, norm(Quat::load(q))}});
+        return a.commit(Out(out, norm(Quat::load(q))));
     });
 }
 
@@ -53,7 +53,7 @@ QC_API qc_status qc_normalize(const double q[4], double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, normalized(x)}});
+        return a.commit(Out(out, normalized(x)));
     });
 }
 
@@ -62,7 +62,7 @@ QC_API qc_status qc_log(const double q[4], double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, quatcalc::log(x)}});
+        return a.commit(Out(out, quatcalc::log(x)));
     });
 }
 
@@ -70,7 +70,7 @@ QC_API qc_status qc_exp(const double q[4], double out[4]) {
     return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q");
         if (!a) return a.status;
-        return a.commit({{out, quatcalc::exp(Quat::load(q))}});
+        return a.commit(Out(out, quatcalc::exp(Quat::load(q))));
     });
 }
 
@@ -79,7 +79,7 @@ QC_API qc_status qc_pow(const double q[4], double t, double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").finite(t, "t").nonzero(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, quatcalc::pow(x, t)}});
+        return a.commit(Out(out, quatcalc::pow(x, t)));
     });
 }
 
@@ -87,7 +87,7 @@ QC_API qc_status qc_dot(const double q[4], const double p[4], double* out) {
     return entry(__func__, [&](Args& a) {
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
-        return a.commit({{out, dot(Quat::load(q), Quat::load(p))}});
+        return a.commit(Out(out, dot(Quat::load(q), Quat::load(p))));
     });
 }
 

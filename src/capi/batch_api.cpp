@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // extern "C" batch entry points (qc_*_n): per element the checks and the core call of the
 // single-element function; whole valid blocks go through the SIMD kernel of the active
-// dispatch path (src/batch), the rest through the scalar core. See the header's BATCH section.
+// dispatch path, the rest through the scalar core.
 #include <algorithm>
 #include <cstdio>
 
@@ -120,7 +120,8 @@ QC_API qc_status qc_compose_n(size_t n, const double* q, const double* p, double
             Args a(fn);
             a.finite(q + 4 * i, 4, "q").finite(p + 4 * i, 4, "p");
             if (!a) return a.status;
-            return a.commit({{out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p + 4 * i))}});
+            return a.commit(
+                Out(out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p + 4 * i))));
         });
     });
 }
@@ -136,7 +137,7 @@ QC_API qc_status qc_compose_1n(size_t n, const double q[4], const double* p, dou
             Args a(fn);
             a.finite(q, 4, "q").finite(p + 4 * i, 4, "p");
             if (!a) return a.status;
-            return a.commit({{out + 4 * i, compose(Quat::load(q), Quat::load(p + 4 * i))}});
+            return a.commit(Out(out + 4 * i, compose(Quat::load(q), Quat::load(p + 4 * i))));
         });
     });
 }
@@ -152,7 +153,7 @@ QC_API qc_status qc_compose_n1(size_t n, const double* q, const double p[4], dou
             Args a(fn);
             a.finite(q + 4 * i, 4, "q").finite(p, 4, "p");
             if (!a) return a.status;
-            return a.commit({{out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p))}});
+            return a.commit(Out(out + 4 * i, compose(Quat::load(q + 4 * i), Quat::load(p))));
         });
     });
 }
@@ -183,7 +184,7 @@ QC_API qc_status qc_inverse_n(size_t n, const double* q, double* out, size_t* fi
                        Quat x;
                        a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
                        if (!a) return a.status;
-                       return a.commit({{out + 4 * i, inverse(x)}});
+                       return a.commit(Out(out + 4 * i, inverse(x)));
                    });
     });
 }
@@ -201,7 +202,7 @@ QC_API qc_status qc_normalize_n(size_t n, const double* q, double* out, size_t* 
                        Quat x;
                        a.finite(q + 4 * i, 4, "q").nonzero(q + 4 * i, "q", x);
                        if (!a) return a.status;
-                       return a.commit({{out + 4 * i, normalized(x)}});
+                       return a.commit(Out(out + 4 * i, normalized(x)));
                    });
     });
 }
@@ -225,7 +226,7 @@ qc_status rotate_common(const char* fn, size_t n, const double* q, const double*
             a.finite(qi, 4, "q").finite(v + 3 * i, 3, "v").unit(qi, "q", x);
             if (!a) return a.status;
             const Vec3 u = load3(v + 3 * i);
-            return a.commit({{out + 3 * i, INV ? rotate_inverse(x, u) : rotate(x, u)}});
+            return a.commit(Out(out + 3 * i, INV ? rotate_inverse(x, u) : rotate(x, u)));
         });
     });
 }
@@ -262,7 +263,7 @@ QC_API qc_status qc_expmap_n(size_t n, const double* v, double* q, size_t* first
             Args a(fn);
             a.finite(v + 3 * i, 3, "v");
             if (!a) return a.status;
-            return a.commit({{q + 4 * i, expmap(load3(v + 3 * i))}});
+            return a.commit(Out(q + 4 * i, expmap(load3(v + 3 * i))));
         });
     });
 }
@@ -279,7 +280,7 @@ QC_API qc_status qc_logmap_n(size_t n, const double* q, double* v, size_t* first
             Quat x;
             a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
             if (!a) return a.status;
-            return a.commit({{v + 3 * i, logmap(x)}});
+            return a.commit(Out(v + 3 * i, logmap(x)));
         });
     });
 }
@@ -297,7 +298,7 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double* q, double* R, size_t* fi
                        Quat x;
                        a.finite(q + 4 * i, 4, "q").unit(q + 4 * i, "q", x);
                        if (!a) return a.status;
-                       return a.commit({{R + 9 * i, to_matrix(x)}});
+                       return a.commit(Out(R + 9 * i, to_matrix(x)));
                    });
     });
 }

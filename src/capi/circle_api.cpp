@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of the circle operators, SLERP and the power of a rotation (section 3
-// of the notes): check, convert (as_rotation), call src/core/circle.hpp.
+// of the notes): check, convert (as_rotation), call.
 #include "../core/circle.hpp"
 #include "entry.hpp"
 
@@ -15,7 +15,7 @@ QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4])
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v");
         a.unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, boxplus(as_rotation(x), load3(v))}});
+        return a.commit(Out(out, boxplus(as_rotation(x), load3(v))));
     });
 }
 
@@ -25,7 +25,7 @@ QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         a.unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
-        return a.commit({{out, boxminus(as_rotation(x), as_rotation(y))}});
+        return a.commit(Out(out, boxminus(as_rotation(x), as_rotation(y))));
     });
 }
 
@@ -35,7 +35,7 @@ QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out").finite(q1, 4, "q1").finite(q2, 4, "q2");
         a.unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;
-        return a.commit({{out, between(as_rotation(x), as_rotation(y))}});
+        return a.commit(Out(out, between(as_rotation(x), as_rotation(y))));
     });
 }
 
@@ -48,7 +48,7 @@ QC_API qc_status qc_slerp(const double q1[4], const double q2[4], double eta, do
         if (!a) return a.status;
         const Quat r1 = as_rotation(x), r2 = as_rotation(y);
         // d rounded, as the Jacobian form has it
-        return a.commit({{out, slerp_given(r1, r2, eta, boxminus(r2, r1))}});
+        return a.commit(Out(out, slerp_given(r1, r2, eta, boxminus(r2, r1))));
     });
 }
 
@@ -57,7 +57,7 @@ QC_API qc_status qc_pow_unit(const double q[4], double t, double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").finite(t, "t").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, pow_unit(as_rotation(x), t)}});
+        return a.commit(Out(out, pow_unit(as_rotation(x), t)));
     });
 }
 

@@ -7,7 +7,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <initializer_list>
 #include <new>
 
 #include "../core/numerics.hpp"
@@ -28,7 +27,8 @@ const char* last_message_body();
 const char* format_values(char* buf, std::size_t size, const double* p, int n);
 
 // One output of an entry point: its destination (null: not wanted) and its value, n doubles
-// (row-major for matrices).
+// (row-major for matrices): a scalar or a quaternion held here, a matrix or vector by pointer
+// (valid while the full expression that commits it lasts).
 class Out {
    public:
     Out(double* dst, double x) : dst_(dst), n_(1) { v_[0] = x; }
@@ -38,18 +38,23 @@ class Out {
         v_[2] = q.v.y();
         v_[3] = q.v.z();
     }
-    template <class M>
-    Out(double* dst, const Eigen::MatrixBase<M>& m) : dst_(dst), n_(static_cast<int>(m.size())) {
-        static_assert(M::SizeAtCompileTime <= 16, "an output has at most 16 doubles");
-        const auto& e = m.derived().eval();
-        for (int i = 0; i < n_; ++i) v_[i] = e.data()[i];
+    template <int R, int C, int O>
+    Out(double* dst, const Eigen::Matrix<double, R, C, O>& m)
+        : dst_(dst), src_(m.data()), n_(R * C) {}
+
+    // Finite, or not wanted.
+    bool ok() const { return dst_ == nullptr || all_finite(data(), n_); }
+    void write() const {
+        if (dst_ != nullptr)
+            for (int i = 0; i < n_; ++i) dst_[i] = data()[i];
     }
 
    private:
-    friend struct Args;
+    const double* data() const { return src_ != nullptr ? src_ : v_; }
     double* dst_;
+    const double* src_ = nullptr;
     int n_;
-    double v_[16];
+    double v_[4];
 };
 
 // Argument checks, chained: the first failure wins and later checks do nothing.
@@ -58,7 +63,7 @@ class Out {
 //       a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v");
 //       a.unit(q, "q", x);
 //       if (!a) return a.status;
-//       return a.commit({{out, rotate(x, load3(v))}});
+//       return a.commit(Out(out, rotate(x, load3(v))));
 //   });
 struct Args {
     const char* fn;
@@ -86,18 +91,16 @@ struct Args {
 
     // Writes every wanted output if all of them are finite; otherwise QC_ERR_OVERFLOW and
     // nothing written (so outputs may alias inputs).
-    qc_status commit(std::initializer_list<Out> outs) {
-        for (const Out& o : outs)
-            if (o.dst_ != nullptr && !all_finite(o.v_, o.n_)) return overflow();
-        for (const Out& o : outs)
-            if (o.dst_ != nullptr)
-                for (int i = 0; i < o.n_; ++i) o.dst_[i] = o.v_[i];
+    template <class... O>
+    qc_status commit(const O&... outs) {
+        if (!(... && outs.ok())) return overflow();
+        (outs.write(), ...);
         return QC_OK;
     }
     // commit of one output.
     template <class R>
     qc_status store(const R& r, double* out) {
-        return commit({Out(out, r)});
+        return commit(Out(out, r));
     }
 
    private:

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of the maps of the Lie algebra (hat, vee, adjoint), the right and left
 // Jacobians of Exp and the Jacobians of the operations (eq. 67) with their combined value-and-
-// Jacobian forms: check, convert, call src/core/jacobians.hpp.
+// Jacobian forms: check, convert, call.
 #include "../core/jacobians.hpp"
 #include "entry.hpp"
 
@@ -34,7 +34,7 @@ qc_status qq_op(const char* fn, const double* q1, const double* q2, double* out,
         if (!a) return a.status;
         Mat3 A = Mat3::Zero(), B = Mat3::Zero();
         const auto val = f(as_rotation(x), as_rotation(y), J1 ? &A : nullptr, J2 ? &B : nullptr);
-        return a.commit({{need_j ? nullptr : out, val}, {J1, A}, {J2, B}});
+        return a.commit(Out(need_j ? nullptr : out, val), Out(J1, A), Out(J2, B));
     });
 }
 
@@ -50,7 +50,7 @@ qc_status qv_op(const char* fn, const double* q, const double* v, double* out, d
         if (!a) return a.status;
         Mat3 A = Mat3::Zero(), B = Mat3::Zero();
         const auto val = f(as_rotation(x), load3(v), Jq ? &A : nullptr, Jv ? &B : nullptr);
-        return a.commit({{need_j ? nullptr : out, val}, {Jq, A}, {Jv, B}});
+        return a.commit(Out(need_j ? nullptr : out, val), Out(Jq, A), Out(Jv, B));
     });
 }
 
@@ -68,7 +68,7 @@ qc_status slerp_op(const char* fn, const double* q1, const double* q2, double et
         Vec3 d = Vec3::Zero();
         const Quat val = slerp_j(as_rotation(x), as_rotation(y), eta, J1 ? &A : nullptr,
                                  J2 ? &B : nullptr, de ? &d : nullptr);
-        return a.commit({{need_j ? nullptr : out, val}, {J1, A}, {J2, B}, {de, d}});
+        return a.commit(Out(need_j ? nullptr : out, val), Out(J1, A), Out(J2, B), Out(de, d));
     });
 }
 
@@ -84,7 +84,7 @@ qc_status pow_op(const char* fn, const double* q, double t, double* out, double*
         Mat3 A = Mat3::Zero();
         Vec3 d = Vec3::Zero();
         const Quat val = pow_unit_j(as_rotation(x), t, Jq ? &A : nullptr, dt ? &d : nullptr);
-        return a.commit({{need_j ? nullptr : out, val}, {Jq, A}, {dt, d}});
+        return a.commit(Out(need_j ? nullptr : out, val), Out(Jq, A), Out(dt, d));
     });
 }
 
@@ -100,7 +100,7 @@ qc_status q_op(const char* fn, const double* q, double* out, double* Jq, bool ne
         if (!a) return a.status;
         Mat3 A = Mat3::Zero();
         const auto val = f(as_rotation(x), Jq ? &A : nullptr);
-        return a.commit({{need_j ? nullptr : out, val}, {Jq, A}});
+        return a.commit(Out(need_j ? nullptr : out, val), Out(Jq, A));
     });
 }
 
@@ -112,7 +112,7 @@ qc_status v_mat(const char* fn, const double* v, double* M, const char* mname, b
         a.ptr(v, "v").ptr(M, mname).finite(v, 3, "v");
         if (log_domain) check_log_domain(a, v);
         if (!a) return a.status;
-        return a.commit({{M, f(load3(v))}});
+        return a.commit(Out(M, f(load3(v))));
     });
 }
 
@@ -130,7 +130,7 @@ QC_API qc_status qc_vee(const double M[9], double v[3]) {
     return entry(__func__, [&](Args& a) {
         a.ptr(M, "M").ptr(v, "v").finite(M, 9, "M");
         if (!a) return a.status;
-        return a.commit({{v, vee_skew(Eigen::Map<const Mat3>(M))}});
+        return a.commit(Out(v, vee_skew(Eigen::Map<const Mat3>(M))));
     });
 }
 
@@ -139,7 +139,7 @@ QC_API qc_status qc_adjoint(const double q[4], double Ad[9]) {
         Quat x;
         a.ptr(q, "q").ptr(Ad, "Ad").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{Ad, to_matrix(x)}});
+        return a.commit(Out(Ad, to_matrix(x)));
     });
 }
 
@@ -209,7 +209,7 @@ QC_API qc_status qc_jacobian_expmap(const double v[3], double J_v[9]) {
     return entry(__func__, [&](Args& a) {
         a.ptr(v, "v").finite(v, 3, "v").any_output(J_v != nullptr, "'J_v'");
         if (!a) return a.status;
-        return a.commit({{J_v, right_jacobian(load3(v))}});
+        return a.commit(Out(J_v, right_jacobian(load3(v))));
     });
 }
 QC_API qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9]) {
@@ -218,7 +218,7 @@ QC_API qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9]) {
         if (!a) return a.status;
         Mat3 J = Mat3::Zero();
         const Quat val = expmap_j(load3(v), J_v ? &J : nullptr);
-        return a.commit({{q, val}, {J_v, J}});
+        return a.commit(Out(q, val), Out(J_v, J));
     });
 }
 

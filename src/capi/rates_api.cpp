@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
-// extern "C" entry points of the derivative rules over time (eq. 39-65): check, convert, call
-// src/core/rates.hpp.
+// extern "C" entry points of the derivative rules over time (eq. 39-65): check, convert, call.
 #include "../core/rates.hpp"
 #include "entry.hpp"
 
@@ -17,7 +16,7 @@ QC_API qc_status qc_rate_compose(const double q2[4], const double omega1[3], con
         a.finite(q2, 4, "q2").finite(omega1, 3, "omega1").finite(omega2, 3, "omega2");
         a.unit(q2, "q2", y);
         if (!a) return a.status;
-        return a.commit({{out, rate_compose(y, load3(omega1), load3(omega2))}});
+        return a.commit(Out(out, rate_compose(y, load3(omega1), load3(omega2))));
     });
 }
 
@@ -27,7 +26,7 @@ QC_API qc_status qc_rate_inverse(const double q[4], const double omega[3], doubl
         a.ptr(q, "q").ptr(omega, "omega").ptr(out, "out");
         a.finite(q, 4, "q").finite(omega, 3, "omega").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, rate_inverse(x, load3(omega))}});
+        return a.commit(Out(out, rate_inverse(x, load3(omega))));
     });
 }
 
@@ -39,7 +38,7 @@ QC_API qc_status qc_rate_between(const double q1[4], const double q2[4], const d
         a.finite(q1, 4, "q1").finite(q2, 4, "q2").finite(omega1, 3, "omega1");
         a.finite(omega2, 3, "omega2").unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;
-        return a.commit({{out, rate_between(x, y, load3(omega1), load3(omega2))}});
+        return a.commit(Out(out, rate_between(x, y, load3(omega1), load3(omega2))));
     });
 }
 
@@ -51,7 +50,7 @@ QC_API qc_status qc_rate_boxminus(const double q[4], const double p[4], const do
         a.finite(q, 4, "q").finite(p, 4, "p").finite(omega_q, 3, "omega_q");
         a.finite(omega_p, 3, "omega_p").unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
-        return a.commit({{out, rate_boxminus_tangent(x, y, load3(omega_q), load3(omega_p))}});
+        return a.commit(Out(out, rate_boxminus_tangent(x, y, load3(omega_q), load3(omega_p))));
     });
 }
 
@@ -64,7 +63,7 @@ QC_API qc_status qc_rate_boxminus_group(const double q[4], const double p[4],
         a.finite(q, 4, "q").finite(p, 4, "p").finite(omega_q, 3, "omega_q");
         a.finite(omega_p, 3, "omega_p").unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
-        return a.commit({{out, rate_boxminus_group(x, y, load3(omega_q), load3(omega_p))}});
+        return a.commit(Out(out, rate_boxminus_group(x, y, load3(omega_q), load3(omega_p))));
     });
 }
 
@@ -74,7 +73,7 @@ QC_API qc_status qc_qdot_from_body_rate(const double q[4], const double omega[3]
         a.ptr(q, "q").ptr(omega, "omega").ptr(qdot, "qdot");
         a.finite(q, 4, "q").finite(omega, 3, "omega").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{qdot, qdot_from_body_rate(x, load3(omega))}});
+        return a.commit(Out(qdot, qdot_from_body_rate(x, load3(omega))));
     });
 }
 
@@ -84,7 +83,7 @@ QC_API qc_status qc_body_rate_from_qdot(const double q[4], const double qdot[4],
         a.ptr(q, "q").ptr(qdot, "qdot").ptr(omega, "omega");
         a.finite(q, 4, "q").finite(qdot, 4, "qdot").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{omega, body_rate_from_qdot(x, Quat::load(qdot))}});
+        return a.commit(Out(omega, body_rate_from_qdot(x, Quat::load(qdot))));
     });
 }
 
@@ -95,7 +94,7 @@ QC_API qc_status qc_world_rate_from_body(const double q[4], const double omega[3
         a.ptr(q, "q").ptr(omega, "omega").ptr(omega_world, "omega_world");
         a.finite(q, 4, "q").finite(omega, 3, "omega").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{omega_world, world_rate_from_body(x, load3(omega))}});
+        return a.commit(Out(omega_world, world_rate_from_body(x, load3(omega))));
     });
 }
 
@@ -106,7 +105,7 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
         a.ptr(q, "q").ptr(omega_world, "omega_world").ptr(omega, "omega");
         a.finite(q, 4, "q").finite(omega_world, 3, "omega_world").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{omega, body_rate_from_world(x, load3(omega_world))}});
+        return a.commit(Out(omega, body_rate_from_world(x, load3(omega_world))));
     });
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of the raw-coordinate Jacobians (bridges to the four components):
-// check, convert, call src/core/raw.hpp.
+// check, convert, call.
 #include "../core/raw.hpp"
 #include "entry.hpp"
 
@@ -29,7 +29,7 @@ QC_API qc_status qc_plus_jacobian_raw(const double q[4], double J[12]) {
         a.ptr(q, "q").ptr(J, "J").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         const Mat43 r = raw_plus_jacobian(x);
-        return a.commit({{J, r}});
+        return a.commit(Out(J, r));
     });
 }
 
@@ -39,7 +39,7 @@ QC_API qc_status qc_minus_jacobian_raw(const double q[4], double J[12]) {
         a.ptr(q, "q").ptr(J, "J").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         const Mat34 r = raw_minus_jacobian(x);
-        return a.commit({{J, r}});
+        return a.commit(Out(J, r));
     });
 }
 
@@ -51,7 +51,7 @@ QC_API qc_status qc_jacobian_compose_raw(const double q[4], const double p[4], d
         if (!a) return a.status;
         const Mat4 jq = right_product_matrix(Quat::load(p));  // q p = Rm(p) q
         const Mat4 jp = left_product_matrix(Quat::load(q));   // q p = L(q) p
-        return a.commit({{J_q, jq}, {J_p, jp}});
+        return a.commit(Out(J_q, jq), Out(J_p, jp));
     });
 }
 
@@ -62,7 +62,7 @@ QC_API qc_status qc_jacobian_log_raw(const double q[4], double J[16]) {
         differentiable_log(a, x, "q");
         if (!a) return a.status;
         const Mat4 r = raw_jacobian_log(x);
-        return a.commit({{J, r}});
+        return a.commit(Out(J, r));
     });
 }
 
@@ -71,7 +71,7 @@ QC_API qc_status qc_jacobian_exp_raw(const double q[4], double J[16]) {
         a.ptr(q, "q").ptr(J, "J").finite(q, 4, "q");
         if (!a) return a.status;
         const Mat4 r = raw_jacobian_exp(Quat::load(q));
-        return a.commit({{J, r}});
+        return a.commit(Out(J, r));
     });
 }
 
@@ -83,7 +83,7 @@ QC_API qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16]
         differentiable_log(a, x, "q");
         if (!a) return a.status;
         const PowRawJacobians r = raw_jacobian_pow(x, t);
-        return a.commit({{J_q, r.J_q}, {d_t, r.d_t}});
+        return a.commit(Out(J_q, r.J_q), Out(d_t, r.d_t));
     });
 }
 

@@ -27,7 +27,7 @@ QC_API qc_status qc_expmap(const double v[3], double q[4]) {
     return entry(__func__, [&](Args& a) {
         a.ptr(v, "v").ptr(q, "q").finite(v, 3, "v");
         if (!a) return a.status;
-        return a.commit({{q, expmap(load3(v))}});
+        return a.commit(Out(q, expmap(load3(v))));
     });
 }
 
@@ -36,7 +36,7 @@ QC_API qc_status qc_logmap(const double q[4], double v[3]) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{v, logmap(x)}});
+        return a.commit(Out(v, logmap(x)));
     });
 }
 
@@ -47,7 +47,7 @@ QC_API qc_status qc_from_axis_angle(const double axis[3], double angle, double q
         const Vec3 u = load3(axis);
         if (u.isZero(0.0))
             return a.fail_with(QC_ERR_ZERO_AXIS, "argument 'axis' is the zero vector").status;
-        return a.commit({{q, from_axis_angle(u, angle)}});
+        return a.commit(Out(q, from_axis_angle(u, angle)));
     });
 }
 
@@ -59,7 +59,7 @@ QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* ang
         Vec3 u;
         double th = 0.0;
         to_axis_angle(x, u, th);
-        return a.commit({{axis, u}, {angle, th}});
+        return a.commit(Out(axis, u), Out(angle, th));
     });
 }
 
@@ -68,7 +68,7 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
         Quat x;
         a.ptr(q, "q").ptr(R, "R").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{R, to_matrix(x)}});
+        return a.commit(Out(R, to_matrix(x)));
     });
 }
 
@@ -85,7 +85,7 @@ QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
                            "(tolerance %g), det R = %.17g",
                            worst, kRotationMatrixTolerance, det)
                 .status;
-        return a.commit({{q, from_matrix(M)}});
+        return a.commit(Out(q, from_matrix(M)));
     });
 }
 
@@ -99,7 +99,7 @@ QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) 
         if (one != nullptr && one(q, v, out, false)) return QC_OK;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, rotate(x, load3(v))}});
+        return a.commit(Out(out, rotate(x, load3(v))));
     });
 }
 
@@ -113,7 +113,7 @@ QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double 
         if (one != nullptr && one(q, v, out, true)) return QC_OK;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, rotate_inverse(x, load3(v))}});
+        return a.commit(Out(out, rotate_inverse(x, load3(v))));
     });
 }
 
@@ -123,7 +123,7 @@ QC_API qc_status qc_angular_distance(const double q[4], const double p[4], doubl
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         a.unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
-        return a.commit({{out, angular_distance(x, y)}});
+        return a.commit(Out(out, angular_distance(x, y)));
     });
 }
 
@@ -148,7 +148,7 @@ QC_API qc_status qc_canonicalize(const double q[4], double out[4]) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
-        return a.commit({{out, canonical(x)}});
+        return a.commit(Out(out, canonical(x)));
     });
 }
 

@@ -9,8 +9,8 @@
 // relative; and every intermediate rounding of ~1 u normwise would add up to > 2 u). What is
 // left: that final rounding and the small errors of the arctangent (<= 0.015 u of the angle)
 // and of sin/cos (~2^-58 relative), measured <= 1.0 u (docs/accuracy.md). boxplus is
-// compose(q, expmap(v)), <= 1.3 u. The arithmetic is src/lanes/circle.hpp's at width 1; this
-// file adds the ranges it does not cover.
+// compose(q, expmap(v)), <= 1.3 u. The arithmetic is lanes' at width 1; these adaptors add
+// the ranges it does not cover.
 #pragma once
 
 #include <cmath>

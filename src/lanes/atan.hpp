@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The arctangent of Log (rotation.hpp, circle.hpp) in double-double: a table reduction and a
-// short series, with the same IEEE operations in every lane (no libm).
+// The arctangent of Log in double-double: a table reduction and a short series, with the same IEEE
+// operations in every lane (no libm).
 #pragma once
 
 #include "dd.hpp"

@@ -39,7 +39,7 @@ inline DDv<T> fast_two_sum(typename T::V a, typename T::V b) {
     return {s, b - (s - a)};
 }
 template <class T>
-inline DDv<T> two_prod(typename T::V a, typename T::V b) {
+[[gnu::always_inline]] inline DDv<T> two_prod(typename T::V a, typename T::V b) {
     DDv<T> r;
     T::two_prod(a, b, r.hi, r.lo);
     return r;

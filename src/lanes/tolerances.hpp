@@ -16,7 +16,7 @@ constexpr double kUnitTolerance = 1e-5;
 constexpr double kRotationMatrixTolerance = 1e-5;
 // | |q| - 1 | up to this is "unit to rounding": such a q is used as it is, not as q/|q|.
 constexpr double kUnitToRounding = 4.0 * 0x1p-52;
-// Rotations in compensated arithmetic (rotation.hpp) need | |q|^2 - 1 | below this; every
+// Rotations in compensated arithmetic need | |q|^2 - 1 | below this; every
 // rotation within kUnitTolerance is inside.
 constexpr double kNearUnitSquaredNorm = 2.5e-5;
 // Norms take the squares directly while the largest magnitude is in (kDirectMin, kDirectMax)

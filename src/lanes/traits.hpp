@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The lanes traits interface and its width-1 instance. Every function of src/lanes/ is a
+// The lanes traits interface and its width-1 instance. Every function of the lanes room is a
 // template over a traits class T that supplies T::V (one double, or a vector of T::W doubles),
 // T::M (a lane mask) and the primitives below; generic code uses +, -, *, / on T::V and these,
 // nothing else. The scalar core instantiates the templates with Scalar (this file), the batch
-// kernels with their SIMD traits (src/batch/traits_*.hpp), so every lane performs the same IEEE
+// kernels with their SIMD traits, so every lane performs the same IEEE
 // operations in the same order (the library is built with -ffp-contract=off). The one primitive
 // that differs is the exact product: Dekker's split here, one FMA in the SIMD traits; both are
 // exact, hence equal, while the factors are below 2^995 and the product does not underflow.
@@ -61,17 +61,18 @@ struct ScalarTraits {
     }
 
     // Veltkamp split: a = hi + lo with hi of 26 bits (|a| <= 2^995).
-    static void split(V a, V& hi, V& lo) {
+    [[gnu::always_inline]] static void split(V a, V& hi, V& lo) {
         const double c = 134217729.0 * a;  // 2^27 + 1
         hi = c - (c - a);
         lo = a - hi;
     }
     // Dekker's product with the splits of a and b given (reused across products).
-    static void two_prod_split(V a, V ah, V al, V b, V bh, V bl, V& p, V& e) {
+    [[gnu::always_inline]] static void two_prod_split(V a, V ah, V al, V b, V bh, V bl, V& p,
+                                                      V& e) {
         p = a * b;
         e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
     }
-    static void two_prod(V a, V b, V& p, V& e) {
+    [[gnu::always_inline]] static void two_prod(V a, V b, V& p, V& e) {
         double ah, al, bh, bl;
         split(a, ah, al);
         split(b, bh, bl);
@@ -95,10 +96,10 @@ using Scalar = ScalarTraits<CoreUnit>;
 template <class T, class R, class A, class B>
 inline R choose(typename T::M ma, typename T::M mb, A&& a, B&& b) {
     const bool need_a = T::any(ma), need_b = T::any(mb);
-    if (need_a && need_b) return R::select(ma, a(), b());
-    if (need_a) return a();
-    if (need_b) return b();
-    return R{};
+    R r{};
+    if (need_b) r = b();
+    if (need_a) r = R::select(ma, a(), r);
+    return r;
 }
 
 }  // namespace lanes
