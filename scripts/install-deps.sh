@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages a profile needs, only those missing. Needs root (or sudo).
 #   scripts/install-deps.sh build   compiler, CMake, Eigen: enough to build the library and demo
-#   scripts/install-deps.sh test    + Check, Fortran, Python/numpy/pytest/scipy, reference math
+#   scripts/install-deps.sh test    + Check, Fortran, Python/numpy/pytest/scipy, reference math,
+#                                   clang-format (the formatting test)
 #   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer
 #   scripts/install-deps.sh bench   + Google Benchmark
 set -euo pipefail
@@ -10,9 +11,10 @@ profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
 case "$profile" in
   build) ;;
-  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen) ;;
+  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen
+             clang-format) ;;
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
-             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen) ;;
+             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen clang-format) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac
