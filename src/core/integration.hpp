@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Integration of body angular velocity (eq. 42-45). Every step composes with Exp of a rotation
-// vector, q_{k+1} = q_k (+) Phi_k (eq. 42-43 with MATH.md's erratum), so |q| is kept by
+// vector, q_{k+1} = q_k (+) Phi_k (eq. 42-43 with docs/math.md's erratum), so |q| is kept by
 // construction (Exp is unit to rounding) and nothing is renormalised: drift stays visible.
 //   ZOH        Phi = dt w0                                   eq. 45, order 1
 //   trapezoid  Phi = dt (w0 + w1)/2                          order 2
-//   coning     Phi = dt (w0 + w1)/2 + dt^2/12 (w0 x w1)      MATH.md (Magnus with the
+//   coning     Phi = dt (w0 + w1)/2 + dt^2/12 (w0 x w1)      docs/math.md (Magnus with the
 //              commutator of a linearly varying rate), order 2
 //   Magnus-4   Phi = h/2 (wa + wb) + sqrt(3)/12 h^2 (wa x wb), wa, wb the rates at the Gauss
 //              points t0 + (1/2 -+ sqrt(3)/6) h, order 4. For samples, the rates there come from
 //              the cubic through the 4 samples around the step.
 // Sign of the commutator: for qdot = 1/2 q [0, omega] (right multiplication, eq. 41) the Magnus
 // series is Phi = int w + 1/2 int_t0^t1 (int_t0^s w) x w(s) ds + ..., which gives + dt^2/12 w0 x w1
-// for a linear rate, as in MATH.md.
+// for a linear rate, as in docs/math.md.
 #pragma once
 
 #include <cmath>
@@ -20,7 +20,7 @@
 
 #include "circle.hpp"
 #include "jacobians.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 #include "types.hpp"
 
 namespace quatcalc {
@@ -105,7 +105,7 @@ inline bool integrate_samples(const double* t, const Vec3* w, std::size_t n, con
 }
 
 // One step q1 = q0 (+) Phi(w0, w1, dt) and what an error-state filter propagates:
-//   J_q0 = R(Exp Phi)^T (the (+) rule of MATH.md), J_wk = J_r(Phi) dPhi/dwk.
+//   J_q0 = R(Exp Phi)^T (the (+) rule of docs/math.md), J_wk = J_r(Phi) dPhi/dwk.
 inline Quat integrate_step(const Quat& q0, const Vec3& w0, const Vec3& w1, double dt,
                            IntegrationMethod m, Mat3* Jq, Mat3* J0, Mat3* J1) {
     const Vec3 phi = step_increment(m, w0, w1, dt);

@@ -8,7 +8,7 @@
 
 #include "circle.hpp"
 #include "jacobians.hpp"
-#include "so3.hpp"
+#include "rotation.hpp"
 
 namespace quatcalc {
 
@@ -144,7 +144,7 @@ struct C2Coefficients {
 C2Coefficients c2_coefficients(const Vec3& x) {
     const double t = norm(x);
     const ExpCoefficients k = exp_coefficients(t);
-    C2Coefficients r{k.a, k.b, log_coefficient(t), 0.0, 0.0};
+    C2Coefficients r{k.a, k.b, log_coefficient(t, 0.0), 0.0, 0.0};
     exp_coefficient_slopes(t, r.da, r.db);
     return r;
 }
@@ -363,7 +363,7 @@ Motion Trajectory::eval_bspline(std::size_t i, double t) const {
 // Jacobians of the B-spline's q(t) w.r.t. its 4 controls (eq. 67, chain rule eq. 83-85):
 // perturbing A_j on the right moves q by R(P_j)^T, P_j = A_j+1 ... A_3; A_j = Exp(l_j d_j)
 // gives J_r(l_j d_j) l_j; d_j = p_j (-) p_j-1 gives J_r^-1(d_j) for p_j and -J_l^-1(d_j) for
-// p_j-1 (MATH.md); p_0 also enters directly with R(A_1 A_2 A_3)^T.
+// p_j-1 (docs/math.md); p_0 also enters directly with R(A_1 A_2 A_3)^T.
 void Trajectory::control_jacobians(double t, std::size_t& first, Mat3 J[4]) const {
     const std::size_t i = segment(t);
     const double u = (t - t_[i]) / (t_[i + 1] - t_[i]);

@@ -22,7 +22,7 @@ struct Motion {
     Vec3 a = Vec3::Zero();
 };
 
-// d/ds J_r(x + s y) at s = 0 (J_r of MATH.md), the matrix whose product with x' gives the
+// d/ds J_r(x + s y) at s = 0 (J_r of docs/math.md), the matrix whose product with x' gives the
 // second-order term of d/dt (J_r(x) x').
 Mat3 right_jacobian_derivative(const Vec3& x, const Vec3& y);
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* qc_expmap over the double-double regime of exp_pure (half angle h = |v|/2 in [1/16, 2^24],
- * where sin and cos come from src/core/trig.hpp), against a __float128 reference (ref128.h)
+ * where sin and cos come from src/lanes/trig.hpp), against a __float128 reference (ref128.h)
  * from the exact double input: every component within 1.5 u of the exact Exp(v) (relative
  * to |Exp(v)| = 1). The sweep takes |v| log-uniform over the regime and |v| next to multiples
  * of pi/2 (h next to multiples of pi/4: the points where the reduction's quadrant changes and,

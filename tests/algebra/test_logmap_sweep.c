@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* Sweep of qc_logmap over the angle range [0, pi], dense where its arctangent changes regime
- * (src/core/atan.hpp): near the reduction boundaries of atan_ratio (ratios y/x = 2^-j / sqrt 2,
+ * (src/lanes/atan.hpp): near the reduction boundaries of atan_ratio (ratios y/x = 2^-j / sqrt 2,
  * where T = 2^-j switches, j = 0..8, and the exact powers 2^-j, where the reduced argument is
  * 0), for y/x = |qv|/w (theta < pi/2) and w/|qv| (theta > pi/2), near pi/2 (the branch
  * between the two), near pi, at the small-angle series' threshold |qv|/w = 2^-7, and at tiny
