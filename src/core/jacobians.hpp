@@ -135,7 +135,9 @@ inline double log_diag(double t, double tl) {
 // carries no meaningful digits for the caller. Hence also for every |v| > ~3e12, where the
 // multiples of 2 pi are closer together than 2e-12 |v|.
 inline bool log_coefficient_singular(double t) {
-    const double k = std::nearbyint(t / (2.0 * kPi));
+    // (std::round, not nearbyint: independent of the rounding mode; at a tie both neighbours
+    // are pi away, not singular)
+    const double k = std::round(t / (2.0 * kPi));
     return k >= 1.0 && std::fabs(t - 2.0 * kPi * k) <= 1e-12 * t;
 }
 
