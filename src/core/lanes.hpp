@@ -174,7 +174,8 @@ inline DDv<I> dd_sum_squares(const typename I::V* x) {
     return s;
 }
 // The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only (the same in
-// every lane type; no libm).
+// every lane type; no libm). Only in round-to-nearest, which every entry point establishes
+// (src/capi/fpenv.hpp): in a directed mode the two roundings give floor or ceil.
 template <class I>
 inline typename I::V round_int(typename I::V x) {
     const typename I::V m = I::set1(0x1.8p52);
