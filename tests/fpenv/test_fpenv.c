@@ -200,59 +200,75 @@ static void report(const char *fmt, ...) {
     putchar('\n');
 }
 
-/* ---- modes ----------------------------------------------------------------------------------- */
-
-START_TEST(test_modes_table) {
-    size_t fi, pi, ei, v;
+/* visit(f, fi, path, g, v, ctx) for every function of the table in the library, on every
+ * dispatch path the CPU supports, for generators G_VALID .. g_last (every variant of a single
+ * call). Returns the number of paths; leaves the automatic path selected. */
+typedef void (*visit_fn)(const qa_func *f, size_t fi, const char *path, int g, size_t v, void *ctx);
+static int each_case(int g_last, visit_fn visit, void *ctx) {
+    size_t fi, pi, v;
     int g, paths = 0;
-    long calls = 0;
-    snap_t ref = {0}, got = {0};
-    g_fail = 0;
     for (pi = 0; pi < 3; ++pi) {
         if (!set_path(k_paths[pi])) continue;
         ++paths;
         for (fi = 0; fi < qa_nfuncs; ++fi) {
             const qa_func *f = &qa_funcs[fi];
             if (!qa_present(f)) continue;
-            for (g = G_VALID; g <= G_HUGE; ++g) {
+            for (g = G_VALID; g <= g_last; ++g) {
                 size_t nv = qa_is_batch(f) ? 1 : hard_variants(g);
-                for (v = 0; v < nv; ++v) {
-                    qa_call c;
-                    qc_status st;
-                    reset_env();
-                    if (!setup(&c, f, 1000 + fi, g, v)) { qa_free(&c); continue; }
-                    st = qa_invoke(&c);
-                    snapshot(&c, st, &ref);
-                    qa_free(&c);
-                    for (ei = 0; ei < N_ENVS; ++ei) {
-                        unsigned before, after;
-                        int mode;
-                        if (!setup(&c, f, 1000 + fi, g, v)) { qa_free(&c); continue; }
-                        set_env(&k_envs[ei]);
-                        before = _mm_getcsr();
-                        st = qa_invoke(&c);
-                        after = _mm_getcsr();
-                        mode = fegetround();
-                        reset_env();
-                        ++calls;
-                        snapshot(&c, st, &got);
-                        if (after != before || mode != k_envs[ei].round)
-                            report("%s (%s, %s input %zu) under %s: MXCSR %#x -> %#x, mode %d", f->name,
-                                   k_paths[pi], k_gen[g], v, k_envs[ei].name, before, after, mode);
-                        if (got.len != ref.len || memcmp(got.b, ref.b, ref.len) != 0)
-                            report("%s (%s, %s input %zu) under %s: status %d, result differs from "
-                                   "round-to-nearest (status %d)", f->name, k_paths[pi], k_gen[g], v,
-                                   k_envs[ei].name, *(int *)got.b, *(int *)ref.b);
-                        qa_free(&c);
-                    }
-                }
+                for (v = 0; v < nv; ++v) visit(f, fi, k_paths[pi], g, v, ctx);
             }
         }
     }
     qc_batch_set_dispatch("auto");
-    free(ref.b);
-    free(got.b);
-    printf("modes: %ld calls in %zu environments on %d paths, %d failures\n", calls, N_ENVS, paths,
+    return paths;
+}
+
+/* ---- modes ----------------------------------------------------------------------------------- */
+
+typedef struct {
+    snap_t ref, got;
+    long calls;
+} modes_ctx;
+static void modes_case(const qa_func *f, size_t fi, const char *path, int g, size_t v, void *ctx) {
+    modes_ctx *m = (modes_ctx *)ctx;
+    qa_call c;
+    qc_status st;
+    size_t ei;
+    reset_env();
+    if (!setup(&c, f, 1000 + fi, g, v)) { qa_free(&c); return; }
+    st = qa_invoke(&c);
+    snapshot(&c, st, &m->ref);
+    qa_free(&c);
+    for (ei = 0; ei < N_ENVS; ++ei) {
+        unsigned before, after;
+        int mode;
+        if (!setup(&c, f, 1000 + fi, g, v)) { qa_free(&c); continue; }
+        set_env(&k_envs[ei]);
+        before = _mm_getcsr();
+        st = qa_invoke(&c);
+        after = _mm_getcsr();
+        mode = fegetround();
+        reset_env();
+        ++m->calls;
+        snapshot(&c, st, &m->got);
+        if (after != before || mode != k_envs[ei].round)
+            report("%s (%s, %s input %zu) under %s: MXCSR %#x -> %#x, mode %d", f->name, path, k_gen[g], v,
+                   k_envs[ei].name, before, after, mode);
+        if (m->got.len != m->ref.len || memcmp(m->got.b, m->ref.b, m->ref.len) != 0)
+            report("%s (%s, %s input %zu) under %s: status %d, result differs from round-to-nearest "
+                   "(status %d)", f->name, path, k_gen[g], v, k_envs[ei].name, *(int *)m->got.b,
+                   *(int *)m->ref.b);
+        qa_free(&c);
+    }
+}
+START_TEST(test_modes_table) {
+    modes_ctx m = {{0}, {0}, 0};
+    int paths;
+    g_fail = 0;
+    paths = each_case(G_HUGE, modes_case, &m);
+    free(m.ref.b);
+    free(m.got.b);
+    printf("modes: %ld calls in %zu environments on %d paths, %d failures\n", m.calls, N_ENVS, paths,
            g_fail);
     ck_assert_msg(g_fail == 0, "%d calls differ from round-to-nearest or change the environment", g_fail);
 }
@@ -397,45 +413,61 @@ END_TEST
 
 /* ---- exceptions on valid input ---------------------------------------------------------------- */
 
+static void flags_case(const qa_func *f, size_t fi, const char *path, int g, size_t v, void *ctx) {
+    qa_call c;
+    qc_status st;
+    int fl;
+    if (!setup(&c, f, 2000 + fi, g, v)) { qa_free(&c); return; }
+    reset_env();
+    st = qa_invoke(&c);
+    fl = fetestexcept(TRAPS);
+    if (st == QC_OK) {
+        ++*(long *)ctx;
+        if (fl)
+            report("%s (%s, %s input %zu): QC_OK but raised%s%s%s", f->name, path, k_gen[g], v,
+                   fl & FE_DIVBYZERO ? " FE_DIVBYZERO" : "", fl & FE_INVALID ? " FE_INVALID" : "",
+                   fl & FE_OVERFLOW ? " FE_OVERFLOW" : "");
+    }
+    qa_release(&c);
+    qa_free(&c);
+}
 START_TEST(test_flags) {
-    size_t fi, pi, v;
-    int g;
     long checked = 0;
     g_fail = 0;
-    for (pi = 0; pi < 3; ++pi) {
-        if (!set_path(k_paths[pi])) continue;
-        for (fi = 0; fi < qa_nfuncs; ++fi) {
-            const qa_func *f = &qa_funcs[fi];
-            if (!qa_present(f)) continue;
-            for (g = G_VALID; g <= G_HUGE; ++g) {
-                size_t nv = qa_is_batch(f) ? 1 : hard_variants(g);
-                for (v = 0; v < nv; ++v) {
-                    qa_call c;
-                    qc_status st;
-                    int fl;
-                    if (!setup(&c, f, 2000 + fi, g, v)) { qa_free(&c); continue; }
-                    reset_env();
-                    st = qa_invoke(&c);
-                    fl = fetestexcept(TRAPS);
-                    if (st == QC_OK) {
-                        ++checked;
-                        if (fl)
-                            report("%s (%s, %s input %zu): QC_OK but raised%s%s%s", f->name, k_paths[pi],
-                                   k_gen[g], v, fl & FE_DIVBYZERO ? " FE_DIVBYZERO" : "",
-                                   fl & FE_INVALID ? " FE_INVALID" : "", fl & FE_OVERFLOW ? " FE_OVERFLOW" : "");
-                    }
-                    qa_release(&c);
-                    qa_free(&c);
-                }
-            }
-        }
-    }
+    each_case(G_HUGE, flags_case, &checked);
     reset_env();
-    qc_batch_set_dispatch("auto");
     printf("flags: %ld successful calls checked, %d raised an exception\n", checked, g_fail);
     ck_assert_msg(g_fail == 0, "%d successful calls raised FE_DIVBYZERO, FE_INVALID or FE_OVERFLOW", g_fail);
 }
 END_TEST
+
+typedef struct {
+    char *where; /* shared with the parent */
+    int bad;
+} traps_ctx;
+static void traps_case(const qa_func *f, size_t fi, const char *path, int g, size_t v, void *ctx) {
+    traps_ctx *t = (traps_ctx *)ctx;
+    qa_call c;
+    qc_status st;
+    int enabled, changed = setup(&c, f, 3000 + fi, g, v);
+    if (!changed) { qa_free(&c); return; }
+    snprintf(t->where, 4096, "%s (%s, %s input %zu)", f->name, path, k_gen[g], v);
+    reset_env();
+    feenableexcept(TRAPS);
+    st = qa_invoke(&c);
+    enabled = fegetexcept();
+    reset_env();
+    if (enabled != TRAPS) {
+        printf("%s: traps changed to %#x\n", t->where, (unsigned)enabled);
+        ++t->bad;
+    }
+    if (g >= G_BAD_NAN && changed == 2 && f->returns_status && st != QC_ERR_NOT_FINITE) {
+        printf("%s: status %d, not QC_ERR_NOT_FINITE\n", t->where, (int)st);
+        ++t->bad;
+    }
+    qa_release(&c);
+    qa_free(&c);
+}
 
 /* A forked child with the exceptions trapping runs every case; a shared page says which case
  * was running if it dies. */
@@ -449,42 +481,10 @@ START_TEST(test_traps) {
     pid = fork();
     ck_assert(pid >= 0);
     if (pid == 0) {
-        size_t fi, pi, v;
-        int g, bad = 0;
-        for (pi = 0; pi < 3; ++pi) {
-            if (!set_path(k_paths[pi])) continue;
-            for (fi = 0; fi < qa_nfuncs; ++fi) {
-                const qa_func *f = &qa_funcs[fi];
-                if (!qa_present(f)) continue;
-                for (g = G_VALID; g <= G_BAD_INF; ++g) {
-                    size_t nv = qa_is_batch(f) ? 1 : hard_variants(g);
-                    for (v = 0; v < nv; ++v) {
-                        qa_call c;
-                        qc_status st;
-                        int enabled, changed = setup(&c, f, 3000 + fi, g, v);
-                        if (!changed) { qa_free(&c); continue; }
-                        snprintf(where, 4096, "%s (%s, %s input %zu)", f->name, k_paths[pi], k_gen[g], v);
-                        reset_env();
-                        feenableexcept(TRAPS);
-                        st = qa_invoke(&c);
-                        enabled = fegetexcept();
-                        reset_env();
-                        if (enabled != TRAPS) {
-                            printf("%s: traps changed to %#x\n", where, (unsigned)enabled);
-                            ++bad;
-                        }
-                        if (g >= G_BAD_NAN && changed == 2 && f->returns_status && st != QC_ERR_NOT_FINITE) {
-                            printf("%s: status %d, not QC_ERR_NOT_FINITE\n", where, (int)st);
-                            ++bad;
-                        }
-                        qa_release(&c);
-                        qa_free(&c);
-                    }
-                }
-            }
-        }
+        traps_ctx t = {where, 0};
+        each_case(G_BAD_INF, traps_case, &t);
         fflush(stdout);
-        _exit(bad ? 1 : 0);
+        _exit(t.bad ? 1 : 0);
     }
     ck_assert(waitpid(pid, &wst, 0) == pid);
     ck_assert_msg(!WIFSIGNALED(wst), "the child died of signal %d (%s) in %s", WTERMSIG(wst),
