@@ -187,7 +187,9 @@ inline typename T::V max_abs(const typename T::V* x) {
     for (int i = 1; i < N; ++i) m = T::vmax(m, T::abs(x[i]));
     return m;
 }
-// The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only.
+// The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only. Only in
+// round-to-nearest, which every entry point establishes (src/capi/fpenv.hpp): in a directed mode
+// the two roundings give floor or ceil.
 template <class T>
 inline typename T::V round_int(typename T::V x) {
     const typename T::V m = T::set1(0x1.8p52);
