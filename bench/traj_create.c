@@ -5,7 +5,7 @@
  * bytes_per_keyframe = (peak RSS after creation - peak RSS before it) / n: the library's own
  * peak (the caller's t and q arrays, 40 bytes per keyframe, are already resident before).
  *   traj_create KIND N        KIND 0..3 (QC_TRAJ_*), N keyframes
- * Keyframes: a tumbling body, q(t) = Exp(a t) Exp(b t), sampled every 10 ms (0.02-0.04 rad
+ * Keyframes: a tumbling body, q(t) = Exp(a t) Exp(b t), sampled every 0.01 s (0.02-0.04 rad
  * apart, uniform, so that every kind accepts them). bench/traj_create.sh runs it. */
 #include <math.h>
 #include <stdio.h>

@@ -183,7 +183,7 @@ START_TEST(test_fast_rates_unwrapped) {
 END_TEST
 
 /* Clustered stamps: series at a base spacing h (jittered +-20%) in which a fifth of the samples
- * start a burst of 2-5 samples 0.3-3 ns apart (duplicate stamps nudged apart). The bound the
+ * start a burst of 2-5 samples 3e-10 to 3e-9 apart in t (duplicate stamps nudged apart). The bound the
  * header states: rounding reaches a derivative of order d as at most 8 u (1 + X) S, X the
  * largest |x_k| of the stencil, S = sum |w_k| <= 1024 / (l_1 ... l_d) (l_1 <= l_2 the distances
  * from t_i to its two nearest samples), except a one-sided second difference on 3 samples,

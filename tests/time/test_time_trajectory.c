@@ -373,7 +373,7 @@ END_TEST
 
 /* How often CUBIC_C2 finds its spline (QC_ERR_NOT_CONVERGED otherwise): 300 random sets of 7
  * keyframes per band of step angles and spacing pattern (even 0.7; random 0.05-2; clustered:
- * 40 % of the gaps 0.3-3 ns, the others 0.2-1). Printed as a table; asserted: every set on
+ * 40 % of the gaps 3e-10 to 3e-9, the others 0.2-1). Printed as a table; asserted: every set on
  * even spacing, all but 1 % on random spacing. */
 START_TEST(test_c2_solvable) {
     static const double lo[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 0.05, 2.5};
