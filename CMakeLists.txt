@@ -5,8 +5,17 @@ project(quatcalc VERSION 1.0.0 LANGUAGES C CXX)
 # ---------------------------------------------------------------------------------------------
 # Options
 # ---------------------------------------------------------------------------------------------
-option(QC_BUILD_TESTS "Build the test suite (needs Check)" ON)
-option(QC_BUILD_EXAMPLES "Build the example programs" ON)
+# A project that adds quatcalc with add_subdirectory() gets the library only, by default.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(QC_TOP_LEVEL ON)
+else()
+  set(QC_TOP_LEVEL OFF)
+endif()
+# AUTO builds the tests when quatcalc is the top-level project and Check is found, so that a
+# machine with only a compiler, CMake and Eigen builds and installs the library; ON needs Check.
+set(QC_BUILD_TESTS AUTO CACHE STRING "Build the test suite: AUTO, ON (needs Check) or OFF")
+set_property(CACHE QC_BUILD_TESTS PROPERTY STRINGS AUTO ON OFF)
+option(QC_BUILD_EXAMPLES "Build the example programs" ${QC_TOP_LEVEL})
 option(QC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(QC_BUILD_FORTRAN "Build the Fortran module when a Fortran compiler is found" ON)
 option(QC_BUILD_PYTHON_TESTS "Register the Python binding tests (needs python3-numpy)" ON)
@@ -87,6 +96,9 @@ install(TARGETS quatcalc EXPORT quatcalcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/quatcalc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES THIRD_PARTY.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+# a component of its own: the packages carry the licence in their copyright file instead
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT license)
 
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
   set(QC_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
@@ -137,7 +149,25 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/bindings/CMakeLists.txt)
   add_subdirectory(bindings)
 endif()
 
-if(QC_BUILD_TESTS)
+if(QC_BUILD_TESTS STREQUAL "AUTO")
+  set(QC_TESTS OFF)
+  if(QC_TOP_LEVEL)
+    find_package(PkgConfig QUIET)
+    if(PKG_CONFIG_FOUND)
+      pkg_check_modules(QC_CHECK_PROBE QUIET check)
+    endif()
+    if(QC_CHECK_PROBE_FOUND)
+      set(QC_TESTS ON)
+    else()
+      message(STATUS "quatcalc: tests not built (Check not found): install Check (Debian: check) and configure with -DQC_BUILD_TESTS=ON")
+    endif()
+  else()
+    message(STATUS "quatcalc: tests not built (not the top-level project): configure with -DQC_BUILD_TESTS=ON to build them")
+  endif()
+else()
+  set(QC_TESTS ${QC_BUILD_TESTS})
+endif()
+if(QC_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

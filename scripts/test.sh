@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh test
 dir=${BUILD_DIR:-build-test}
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQC_BUILD_TESTS=ON >/dev/null
 cmake --build "$dir" -j"$(nproc)"
 # -V shows each suite's own output (Check's "Checks: N, Failures: 0" lines, accuracy tables);
 # the last line is CTest's "100% tests passed, 0 tests failed out of N".
