@@ -19,6 +19,16 @@ option(QC_BUILD_EXAMPLES "Build the example programs" ${QC_TOP_LEVEL})
 option(QC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(QC_BUILD_FORTRAN "Build the Fortran module when a Fortran compiler is found" ON)
 option(QC_BUILD_PYTHON_TESTS "Register the Python binding tests (needs python3-numpy)" ON)
+# Only as the top-level project: a parent that leaves BUILD_SHARED_LIBS unset keeps its own default.
+if(QC_TOP_LEVEL)
+  option(BUILD_SHARED_LIBS "Build shared libraries (OFF: static libquatcalc.a, libquatcalc_fortran.a)" ON)
+endif()
+if(DEFINED BUILD_SHARED_LIBS AND NOT BUILD_SHARED_LIBS)
+  set(QC_LIBRARY_TYPE STATIC)
+  set(QC_BUILD_PYTHON_TESTS OFF) # the Python package loads the shared library
+else()
+  set(QC_LIBRARY_TYPE SHARED)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -67,7 +77,8 @@ else()
   list(FILTER QC_SOURCES EXCLUDE REGEX "_avx(2|512)\\.cpp$")
 endif()
 
-add_library(quatcalc SHARED ${QC_SOURCES})
+include(cmake/QcPkgConfig.cmake)
+add_library(quatcalc ${QC_LIBRARY_TYPE} ${QC_SOURCES})
 add_library(quatcalc::quatcalc ALIAS quatcalc)
 set(QC_VERSION_SCRIPT ${PROJECT_SOURCE_DIR}/src/quatcalc.map)
 target_include_directories(quatcalc PUBLIC
@@ -77,58 +88,70 @@ target_link_libraries(quatcalc PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_compile_definitions(quatcalc PRIVATE QC_BUILDING_LIBRARY EIGEN_NO_DEBUG EIGEN_MPL2_ONLY)
 target_compile_options(quatcalc PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -fno-math-errno -ffp-contract=off>)
-target_link_options(quatcalc PRIVATE
-  "-Wl,--version-script=${QC_VERSION_SCRIPT}" "-Wl,--no-undefined" "-Wl,-z,relro,-z,now")
 set_target_properties(quatcalc PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden
   CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON
-  LINK_DEPENDS ${QC_VERSION_SCRIPT})
+  VISIBILITY_INLINES_HIDDEN ON)
+if(QC_LIBRARY_TYPE STREQUAL "SHARED")
+  target_link_options(quatcalc PRIVATE
+    "-Wl,--version-script=${QC_VERSION_SCRIPT}" "-Wl,--no-undefined" "-Wl,-z,relro,-z,now")
+  set_target_properties(quatcalc PROPERTIES LINK_DEPENDS ${QC_VERSION_SCRIPT})
+else()
+  # The archive's objects define the C++ internals (and Eigen's and the standard library's
+  # template instances) as global symbols that a consumer's link would see. Merged into one
+  # relocatable object, everything but the qc_ functions becomes local to it.
+  # objcopy cannot localise GCC's STB_GNU_UNIQUE binding (static data of inline functions and
+  # inline variables): have them weak instead, which it can.
+  target_compile_options(quatcalc PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
+  # A consumer linking with the C compiler needs the C++ runtime (exported as LINK_ONLY).
+  qc_runtime_libraries(QC_CXX_RUNTIME_LIBS CXX)
+  target_link_libraries(quatcalc PRIVATE ${QC_CXX_RUNTIME_LIBS})
+  foreach(tool CMAKE_LINKER CMAKE_OBJCOPY CMAKE_AR)
+    if(NOT ${tool})
+      message(FATAL_ERROR "quatcalc: a static build needs ld, objcopy and ar (${tool} not found)")
+    endif()
+  endforeach()
+  add_custom_command(TARGET quatcalc POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:quatcalc> -DLD=${CMAKE_LINKER}
+            -DOBJCOPY=${CMAKE_OBJCOPY} -DAR=${CMAKE_AR} -P ${PROJECT_SOURCE_DIR}/cmake/QcLocalizeArchive.cmake
+    COMMENT "Keeping only the qc_ symbols of libquatcalc.a global" VERBATIM)
+endif()
 
 # ---------------------------------------------------------------------------------------------
-# Install: header, library with SONAME links, pkg-config file, CMake package
+# Install: header, library with SONAME links, pkg-config file, CMake package, licence.
+# Components: runtime (the SONAME library), development (everything to build against it).
 # ---------------------------------------------------------------------------------------------
 install(TARGETS quatcalc EXPORT quatcalcTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT development
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES include/quatcalc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/quatcalc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 install(FILES THIRD_PARTY.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 # a component of its own: the packages carry the licence in their copyright file instead
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT license)
 
-if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
-  set(QC_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
-else()
-  set(QC_PC_LIBDIR "\${exec_prefix}/${CMAKE_INSTALL_LIBDIR}")
-endif()
-if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
-  set(QC_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
-else()
-  set(QC_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
-endif()
-# Relocatable .pc: prefix found from the file's own place, so `cmake --install --prefix X` works.
-if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
-  set(QC_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
-else()
-  file(RELATIVE_PATH QC_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
-  string(REGEX REPLACE "/$" "" QC_PC_UP "${QC_PC_UP}")
-  set(QC_PC_PREFIX "\${pcfiledir}/${QC_PC_UP}")
-endif()
-configure_file(quatcalc.pc.in ${PROJECT_BINARY_DIR}/quatcalc.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/quatcalc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+qc_install_pkgconfig(${PROJECT_SOURCE_DIR}/quatcalc.pc.in LANGUAGE CXX)
 
 set(QC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quatcalc)
-install(EXPORT quatcalcTargets NAMESPACE quatcalc:: DESTINATION ${QC_CMAKE_DIR})
+install(EXPORT quatcalcTargets NAMESPACE quatcalc:: DESTINATION ${QC_CMAKE_DIR} COMPONENT development)
 configure_package_config_file(cmake/quatcalcConfig.cmake.in
   ${PROJECT_BINARY_DIR}/quatcalcConfig.cmake INSTALL_DESTINATION ${QC_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quatcalcConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/quatcalcConfig.cmake
-  ${PROJECT_BINARY_DIR}/quatcalcConfigVersion.cmake DESTINATION ${QC_CMAKE_DIR})
+  ${PROJECT_BINARY_DIR}/quatcalcConfigVersion.cmake DESTINATION ${QC_CMAKE_DIR} COMPONENT development)
+
+# cmake --build <dir> --target uninstall: removes what the last `cmake --install` of this build
+# directory put down (its install_manifest*.txt).
+if(QC_TOP_LEVEL AND NOT TARGET uninstall)
+  add_custom_target(uninstall
+    COMMAND ${CMAKE_COMMAND} -DQC_BUILD_DIR=${PROJECT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/QcUninstall.cmake
+    COMMENT "Removing the files listed in ${PROJECT_BINARY_DIR}/install_manifest*.txt" VERBATIM)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Consumers of the library: examples, bindings, tests, benchmarks

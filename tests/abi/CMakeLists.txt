@@ -2,9 +2,15 @@
 # Packaging and ABI tests: exported names, header rules, C89/C++ compile, installed consumers.
 find_program(QC_PYTHON3 NAMES python3 REQUIRED)
 
-# nm -D of the library = the header's functions = the version script's names.
-add_test(NAME abi_exported_names
-  COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/abi/names.py check $<TARGET_FILE:quatcalc>)
+if(QC_LIBRARY_TYPE STREQUAL "SHARED")
+  # nm -D of the library = the header's functions = the version script's names.
+  add_test(NAME abi_exported_names
+    COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/abi/names.py check $<TARGET_FILE:quatcalc>)
+else()
+  # The static archive defines no global symbol but the version script's functions.
+  add_test(NAME abi_exported_names
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/static_symbols.sh $<TARGET_FILE:quatcalc> ${QC_VERSION_SCRIPT})
+endif()
 # Rules of the header a compiler does not check (no function-like macros, allowed types, ...).
 add_test(NAME abi_header_lint
   COMMAND ${QC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/qcheader.py lint ${PROJECT_SOURCE_DIR}/include/quatcalc.h)
@@ -22,14 +28,18 @@ foreach(std c++98 c++17)
     -fsyntax-only -I${PROJECT_SOURCE_DIR}/include ${_hdr})
 endforeach()
 
-# Install into a temporary prefix, then build and run three consumers against it.
+# Install into a temporary prefix, build and run the C and Fortran consumers against it, uninstall.
 set(_consumer_flags)
 if(QC_SANITIZE)
   set(_consumer_flags -fsanitize=${QC_SANITIZE})
 endif()
+set(_fc none)
+if(TARGET quatcalc_fortran)
+  set(_fc ${CMAKE_Fortran_COMPILER})
+endif()
 add_test(NAME abi_consumers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          $<TARGET_SONAME_FILE_NAME:quatcalc> ${CMAKE_C_COMPILER} ${_consumer_flags})
+          ${CMAKE_C_COMPILER} ${_fc} ${_consumer_flags})
 set_tests_properties(abi_exported_names abi_header_lint abi_header_c89 abi_header_c99
   abi_header_cxx98 abi_header_cxx17 abi_consumers PROPERTIES LABELS "abi")
-set_tests_properties(abi_consumers PROPERTIES TIMEOUT 120)
+set_tests_properties(abi_consumers PROPERTIES TIMEOUT 300)
