@@ -198,3 +198,7 @@ endif()
 if(QC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+if(QC_TOP_LEVEL)
+  include(cmake/QcPackaging.cmake)
+endif()

@@ -3,7 +3,8 @@
 # Installs the Debian 12 packages a profile needs, only those missing. Needs root (or sudo).
 #   scripts/install-deps.sh build   compiler, CMake, Eigen: enough to build the library and demo
 #   scripts/install-deps.sh test    + Check, Fortran, Python/numpy/pytest/scipy, reference math
-#   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer
+#   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer, packaging
+#                                   (dpkg-dev, file, lintian, debootstrap)
 #   scripts/install-deps.sh bench   + Google Benchmark
 set -euo pipefail
 profile=${1:-test}
@@ -12,7 +13,8 @@ case "$profile" in
   build) ;;
   test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen) ;;
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
-             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen) ;;
+             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen
+             dpkg-dev file lintian debootstrap) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac
