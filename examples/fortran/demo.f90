@@ -2,7 +2,7 @@
 ! quatcalc demo in Fortran (as examples/demo.c): compose two rotations, rotate a vector, go to
 ! the tangent space and back, and show an error with stat=/errmsg=.
 ! Build: part of the CMake build (build/examples/fortran/demo), or against an installed library:
-!   gfortran demo.f90 -I/usr/local/include -lquatcalc_fortran -lquatcalc
+!   gfortran demo.f90 $(pkg-config --cflags --libs quatcalc-fortran)
 program demo
   use quatcalc
   implicit none
