@@ -117,6 +117,8 @@ typedef int32_t qc_status;
 #define QC_ERR_NOMEM           (-13) /* memory allocation failed                             */
 #define QC_ERR_NOT_CONVERGED   (-14) /* an iterative method did not reach its tolerance      */
 #define QC_ERR_INTERNAL        (-15) /* an unexpected internal failure (a bug: please report) */
+#define QC_ERR_CALLBACK        (-16) /* a user callback reported failure (returned non-zero,
+                                        or threw a C++ exception)                           */
 
 /* A constant English name of a status code, e.g. "QC_ERR_NOT_UNIT: quaternion is not unit";
  * an unknown code gives "unknown status code". Never NULL, never fails. */
@@ -687,10 +689,14 @@ QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const
                                    double J_w0[9], double J_w1[9]);
 
 /* A body angular velocity given as a function of time: writes omega(t) (rad per unit of t) to
- * omega and returns 0, or returns non-zero to stop the integration (the caller then gets
- * QC_ERR_INVALID_ARGUMENT and a message with the returned value and t). `user` is passed
- * through unchanged. Usable from ctypes (CFUNCTYPE(c_int32, c_double, c_void_p,
- * POINTER(c_double))) and Fortran (a bind(c) function with value arguments t and user). */
+ * omega[0..2] and returns 0. Failure: return any non-zero int32_t; the integration stops at once
+ * (fn is not called again) and the caller gets QC_ERR_CALLBACK, q1 untouched, and a message
+ * with the returned value and t. A C++ exception thrown by fn is caught at the call and is
+ * QC_ERR_CALLBACK too (the message has what() of a std::exception). omega is filled with NaN
+ * before each call, so a component fn leaves unwritten (or any non-finite one) is
+ * QC_ERR_NOT_FINITE. fn must return normally (no longjmp out of the library). `user` is passed through unchanged. Usable from ctypes (CFUNCTYPE(c_int32, c_double,
+ * c_void_p, POINTER(c_double))) and Fortran (a bind(c) function with value arguments t and
+ * user, returning integer(c_int32_t)). */
 typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 
 /* q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
@@ -706,7 +712,8 @@ typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
  * several threads.
  * Errors: QC_ERR_NULL_POINTER (fn, q0, q1), QC_ERR_NOT_FINITE (q0, t0, t1, tolerance, or an
  * omega returned by fn), QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT (both or neither of steps and
- * tolerance given, negative tolerance, fn returned non-zero), QC_ERR_NOT_CONVERGED (more than
+ * tolerance given, negative tolerance), QC_ERR_CALLBACK (fn returned non-zero or threw),
+ * QC_ERR_NOT_CONVERGED (more than
  * 10^7 steps, the step underflows, or the error estimate is not finite), QC_ERR_OVERFLOW (a
  * step's rotation vector is not finite: rates times step overflow). On failure q1 is
  * untouched. */

@@ -33,6 +33,7 @@ module quatcalc
   integer(c_int32_t), parameter, public :: QC_ERR_NOMEM = (-13_c_int32_t)
   integer(c_int32_t), parameter, public :: QC_ERR_NOT_CONVERGED = (-14_c_int32_t)
   integer(c_int32_t), parameter, public :: QC_ERR_INTERNAL = (-15_c_int32_t)
+  integer(c_int32_t), parameter, public :: QC_ERR_CALLBACK = (-16_c_int32_t)
   integer(c_int32_t), parameter, public :: QC_DIFF_FORWARD = 0_c_int32_t
   integer(c_int32_t), parameter, public :: QC_DIFF_BACKWARD = 1_c_int32_t
   integer(c_int32_t), parameter, public :: QC_DIFF_CENTRAL = 2_c_int32_t

@@ -156,6 +156,7 @@ QC_API const char* qc_status_string(qc_status code) {
         case QC_ERR_NOMEM: return "QC_ERR_NOMEM: out of memory";
         case QC_ERR_NOT_CONVERGED: return "QC_ERR_NOT_CONVERGED: tolerance not reached";
         case QC_ERR_INTERNAL: return "QC_ERR_INTERNAL: internal error";
+        case QC_ERR_CALLBACK: return "QC_ERR_CALLBACK: a user callback reported failure";
         default: return "unknown status code";
     }
 }

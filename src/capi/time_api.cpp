@@ -252,8 +252,11 @@ QC_API qc_status qc_integrate_rate_fn(qc_rate_fn fn, void* user, const double q0
         switch (res.status) {
             case RateStatus::Ok: break;
             case RateStatus::CallbackFailed:
-                return a.fail_with(QC_ERR_INVALID_ARGUMENT, "the rate callback returned %d at t = %.17g",
-                                   res.callback_code, res.t_fail).status;
+                return a.fail_with(QC_ERR_CALLBACK, "the rate callback returned %d at t = %.17g", res.callback_code,
+                                   res.t_fail).status;
+            case RateStatus::CallbackThrew:
+                return a.fail_with(QC_ERR_CALLBACK, "the rate callback threw at t = %.17g: %s", res.t_fail, res.what)
+                    .status;
             case RateStatus::NotFinite:
                 return a.fail_with(QC_ERR_NOT_FINITE, "the rate callback returned a non-finite omega at t = %.17g",
                                    res.t_fail).status;

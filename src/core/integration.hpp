@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <exception>
 
 #include "circle.hpp"
 #include "jacobians.hpp"
@@ -124,19 +126,35 @@ inline Quat integrate_step(const Quat& q0, const Vec3& w0, const Vec3& w1, doubl
 // Rate callback: returns 0 on success; anything else stops the integration.
 using RateFn = std::int32_t (*)(double t, void* user, double omega[3]);
 
-enum class RateStatus { Ok, CallbackFailed, NotFinite, NotConverged, Overflow };
+enum class RateStatus { Ok, CallbackFailed, CallbackThrew, NotFinite, NotConverged, Overflow };
 
 struct RateResult {
     RateStatus status = RateStatus::Ok;
     int callback_code = 0;
     double t_fail = 0.0;
     std::size_t steps = 0;
+    char what[96] = {0};  // what() of a std::exception the callback threw
 };
 
-// Evaluates the callback into w; false (with r filled) on failure or non-finite output.
+// Evaluates the callback into w; false (with r filled) on failure, an exception (the cause is
+// the callback's, not the library's: caught here), or non-finite output. omega starts as NaN so
+// that a component the callback does not write is reported, not taken as 0.
 inline bool call_rate(RateFn fn, void* user, double t, Vec3& w, RateResult& r) {
-    double o[3] = {0.0, 0.0, 0.0};
-    const int c = fn(t, user, o);
+    double o[3] = {NAN, NAN, NAN};
+    int c = 0;
+    try {
+        c = fn(t, user, o);
+    } catch (const std::exception& e) {
+        r.status = RateStatus::CallbackThrew;
+        r.t_fail = t;
+        std::snprintf(r.what, sizeof r.what, "%s", e.what());
+        return false;
+    } catch (...) {
+        r.status = RateStatus::CallbackThrew;
+        r.t_fail = t;
+        std::snprintf(r.what, sizeof r.what, "%s", "an exception not derived from std::exception");
+        return false;
+    }
     if (c != 0) {
         r.status = RateStatus::CallbackFailed;
         r.callback_code = c;

@@ -136,8 +136,8 @@ program test_time
   call check_close(q, ref, 1d-9, 'integrate_rate_fn: user data, adaptive')
   r = 3d0
   call qc_integrate_rate_fn(failing_rate, c_null_ptr, e1, 0d0, 1d0, 4_c_size_t, 0d0, r, stat=s)
-  call check(s == QC_ERR_INVALID_ARGUMENT .and. all(r == 3d0), &
-             'callback returning non-zero: QC_ERR_INVALID_ARGUMENT, q1 untouched')
+  call check(s == QC_ERR_CALLBACK .and. all(r == 3d0), &
+             'callback returning non-zero: QC_ERR_CALLBACK, q1 untouched')
 
   ! differentiation of samples: constant rate [0, 0, 1] back from the keyframes
   do i = 1, 11

@@ -196,6 +196,11 @@ static int32_t failing_cb(double t, void *user, double w[3]) {
     w[0] = w[1] = w[2] = 1.0;
     return t > 0.5 ? 42 : 0;
 }
+static int32_t lazy_cb(double t, void *user, double w[3]) {
+    (void)t; (void)user;
+    w[0] = w[2] = 1.0;
+    return 0;
+}
 static int32_t huge_cb(double t, void *user, double w[3]) {
     (void)t; (void)user;
     w[0] = 1e308; w[1] = -1e308; w[2] = 1e308;
@@ -221,10 +226,12 @@ START_TEST(test_callback_errors) {
     ck_assert_int_eq(qc_integrate_rate_fn(coning_cb, NULL, q0, 0, 1, 10, 1e-6, q1, NULL), QC_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(qc_integrate_rate_fn(coning_cb, NULL, q0, 0, 1, 0, 0.0, q1, NULL), QC_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(qc_integrate_rate_fn(coning_cb, NULL, q0, 0, 1, 0, -1.0, q1, NULL), QC_ERR_INVALID_ARGUMENT);
-    ck_assert_int_eq(qc_integrate_rate_fn(failing_cb, NULL, q0, 0, 1, 10, 0, q1, &steps), QC_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(qc_integrate_rate_fn(failing_cb, NULL, q0, 0, 1, 10, 0, q1, &steps), QC_ERR_CALLBACK);
     ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "returned 42"));
     ck_assert_uint_eq(steps, 5); /* steps [0, 0.5] done, the 6th calls at t > 0.5 */
-    ck_assert_int_eq(qc_integrate_rate_fn(failing_cb, NULL, q0, 0, 1, 0, 1e-6, q1, &steps), QC_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(qc_integrate_rate_fn(failing_cb, NULL, q0, 0, 1, 0, 1e-6, q1, &steps), QC_ERR_CALLBACK);
+    /* a callback that leaves a component unwritten: not taken as 0 */
+    ck_assert_int_eq(qc_integrate_rate_fn(lazy_cb, NULL, q0, 0, 1, 10, 0, q1, NULL), QC_ERR_NOT_FINITE);
     ck_assert_int_eq(qc_integrate_rate_fn(nan_cb, NULL, q0, 0, 1, 10, 0, q1, NULL), QC_ERR_NOT_FINITE);
     /* a tolerance no double arithmetic can meet: the step shrinks until it underflows */
     ck_assert_int_eq(qc_integrate_rate_fn(coning_cb, NULL, q0, 0, 1, 0, 1e-300, q1, NULL), QC_ERR_NOT_CONVERGED);

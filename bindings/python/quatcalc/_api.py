@@ -31,6 +31,7 @@ QC_ERR_OUT_OF_RANGE = -12
 QC_ERR_NOMEM = -13
 QC_ERR_NOT_CONVERGED = -14
 QC_ERR_INTERNAL = -15
+QC_ERR_CALLBACK = -16
 QC_DIFF_FORWARD = 0
 QC_DIFF_BACKWARD = 1
 QC_DIFF_CENTRAL = 2
@@ -49,7 +50,7 @@ QC_RANGE_ERROR = 0
 QC_RANGE_CLAMP = 1
 QC_RANGE_EXTRAPOLATE = 2
 
-STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL}
+STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL, 'QC_ERR_CALLBACK': QC_ERR_CALLBACK}
 
 # One QuatcalcError subclass per status code
 _errors = _rt.define_errors(STATUS_CODES)
@@ -68,6 +69,7 @@ OutOfRangeError = _errors['OutOfRangeError']
 NoMemoryError = _errors['NoMemoryError']
 NotConvergedError = _errors['NotConvergedError']
 InternalError = _errors['InternalError']
+CallbackError = _errors['CallbackError']
 QuatcalcError = _rt.QuatcalcError
 
 # Callback types (pass a Python callable to the functions that take one)
@@ -2451,7 +2453,8 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     several threads.
     Errors: QC_ERR_NULL_POINTER (fn, q0, q1), QC_ERR_NOT_FINITE (q0, t0, t1, tolerance, or an
     omega returned by fn), QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT (both or neither of steps and
-    tolerance given, negative tolerance, fn returned non-zero), QC_ERR_NOT_CONVERGED (more than
+    tolerance given, negative tolerance), QC_ERR_CALLBACK (fn returned non-zero or threw),
+    QC_ERR_NOT_CONVERGED (more than
     10^7 steps, the step underflows, or the error estimate is not finite), QC_ERR_OVERFLOW (a
     step's rotation vector is not finite: rates times step overflow). On failure q1 is
     untouched.
