@@ -702,11 +702,17 @@ typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 /* q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
  * Gauss points (table above; fn is called twice per step, never at t0 or t1 themselves):
  *   steps > 0, tolerance = 0: `steps` equal steps (order 4);
- *   steps = 0, tolerance > 0: adaptive steps by step doubling. A step of length h is accepted
- *     when |(two half steps) (-) (one step)|/15 <= tolerance |h|/|t1 - t0|, so the attitude
- *     error at t1 is of the order of `tolerance` radians; the two half steps are kept (no
- *     extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
- *     factor 1/5 to 4. At most 10^7 accepted steps.
+ *   steps = 0, tolerance > 0: adaptive steps, h <= |t1 - t0|/16 (at least 16 steps). A step
+ *     is accepted when its error estimate, the larger of |(two half steps) (-) (one step)|/15
+ *     and |(two half steps) (-) (Magnus-4 on the step's ends and middle, Simpson's nodes)|, is
+ *     at most tolerance |h|/|t1 - t0|, so the attitude error at t1 is of the order of
+ *     `tolerance` radians; the two half steps are kept (no extrapolation, no
+ *     renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a factor 1/5 to 4. At
+ *     most 10^7 accepted steps. A discontinuity of omega (seen at a step's end) cannot meet a
+ *     per-length tolerance: QC_ERR_NOT_CONVERGED; integrate piecewise between discontinuities.
+ *     Features of omega narrower than ~h/10 that fall between all nodes are not seen.
+ * Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a finite t
+ * inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a double).
  * t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. *steps_taken (may be NULL) receives
  * the number of accepted steps, also on failure. fn must be reentrant if this is called from
  * several threads.

@@ -14,6 +14,7 @@
 // for a linear rate, as in MATH.md.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -61,9 +62,18 @@ inline void step_increment_jacobians(IntegrationMethod m, const Vec3& w0, const 
     }
 }
 
-// Magnus-4 increment from the rates at the two Gauss points of a step of length h.
+// Magnus-4 increment from the rates at the two Gauss points of a step of length h = 2 hh,
+// from the half step so that neither h nor h^2 overflows where h w does not.
+inline Vec3 magnus4_increment_half(const Vec3& wa, const Vec3& wb, double hh) {
+    return (hh * wa + hh * wb) + (kSqrt3 / 3.0) * (hh * wa).cross(hh * wb);
+}
 inline Vec3 magnus4_increment(const Vec3& wa, const Vec3& wb, double h) {
-    return (0.5 * h) * (wa + wb) + (kSqrt3 / 12.0 * h * h) * wa.cross(wb);
+    return magnus4_increment_half(wa, wb, 0.5 * h);
+}
+// The same order-4 Magnus increment on Simpson's nodes (rates at the ends and the middle):
+// h/6 (w0 + 4 wm + w1) + h^2/12 w0 x w1, from the half step hh.
+inline Vec3 simpson4_increment_half(const Vec3& w0, const Vec3& wm, const Vec3& w1, double hh) {
+    return (hh / 3.0) * (w0 + 4.0 * wm + w1) + (1.0 / 3.0) * (hh * w0).cross(hh * w1);
 }
 
 // Value at s of the Lagrange polynomial through (x[k], y[k]), k < 4.
@@ -170,80 +180,106 @@ inline bool call_rate(RateFn fn, void* user, double t, Vec3& w, RateResult& r) {
     return true;
 }
 
-// Magnus-4 increment of the step [t, t + h] from the callback.
-inline bool magnus4_callback_step(RateFn fn, void* user, double t, double h, Vec3& phi, RateResult& r) {
+// Time at the half offset sh from t0 (t = t0 + 2 sh), kept inside [t0, t1]: the sum of two
+// halves cannot overflow where t0 + 2 sh would, and is never NaN.
+struct TimeSpan {
+    double t0, t1, half;  // half = (t1 - t0)/2, finite for any finite t0, t1
+    TimeSpan(double a, double b) : t0(a), t1(b), half(0.5 * b - 0.5 * a) {}
+    double at(double sh) const {
+        const double t = (t0 + sh) + sh, lo = t0 < t1 ? t0 : t1, hi = t0 < t1 ? t1 : t0;
+        return t < lo ? lo : (t > hi ? hi : t);
+    }
+};
+
+// Magnus-4 increment of the step at half offset sh, half length hh, from the callback.
+inline bool magnus4_callback_step(RateFn fn, void* user, const TimeSpan& span, double sh, double hh, Vec3& phi,
+                                  RateResult& r) {
     Vec3 wa, wb;
-    if (!call_rate(fn, user, t + kGaussLo * h, wa, r) || !call_rate(fn, user, t + kGaussHi * h, wb, r))
+    if (!call_rate(fn, user, span.at(sh + kGaussLo * hh), wa, r) ||
+        !call_rate(fn, user, span.at(sh + kGaussHi * hh), wb, r))
         return false;
-    phi = magnus4_increment(wa, wb, h);
+    phi = magnus4_increment_half(wa, wb, hh);
     if (!all_finite(phi)) {
         r.status = RateStatus::Overflow;
-        r.t_fail = t;
+        r.t_fail = span.at(sh);
         return false;
     }
     return true;
 }
 
 // q(t1) from q(t0) = q0 and omega(t) from the callback, Magnus-4 with `steps` equal steps, or
-// (steps == 0) adaptive: step doubling, a step of length h is accepted when the estimated
-// error of its two half steps, |(two halves) (-) (one step)| / 15 (order 4), is at most
-// tol |h| / |t1 - t0|, so that the accumulated error stays near tol. The accepted result is the
-// two half steps (no extrapolation). h then changes by 0.9 (allowed/err)^(1/5) within
-// [1/5, 4]. More than max_steps accepted steps (or 4 max_steps attempts), a step too small to
-// advance t, or a non-finite error estimate is NotConverged.
+// (steps == 0) adaptive. Times are offsets from t0 in halves (TimeSpan), so that no span of
+// finite times overflows and a span far below ulp(t0) still has steps (the callback then sees
+// t rounded, as with fixed steps). Adaptive: a step of length h (at most |t1 - t0|/16) is
+// accepted when its error estimate is at most tol |h| / |t1 - t0|. The estimate is the larger
+// of |(two half steps) (-) (one step)| / 15 (step doubling, order 4) and |(two half steps) (-)
+// (Magnus-4 on Simpson's nodes)|: the second samples the step's ends, so a change of omega
+// anywhere inside the step shows (the Gauss points alone can all miss it: a rate step in the
+// last tenth of a step gave an estimate of exactly 0). The two half steps are kept. h then
+// changes by 0.9 (allowed/err)^(1/5) within [1/5, 4]. More than max_steps accepted steps (or
+// 4 max_steps attempts), a step too small to advance, or a non-finite estimate is NotConverged.
 inline Quat integrate_callback(RateFn fn, void* user, const Quat& q0, double t0, double t1,
                                std::size_t steps, double tol, std::size_t max_steps, RateResult& r) {
     Quat q = q0;
     if (t1 == t0) return q;
+    const TimeSpan span(t0, t1);
+    const double S = span.half;  // signed
     if (steps > 0) {
-        const double h = (t1 - t0) / static_cast<double>(steps);
+        const double hh = S / static_cast<double>(steps);
         for (std::size_t k = 0; k < steps; ++k) {
-            const double ta = t0 + (t1 - t0) * (static_cast<double>(k) / static_cast<double>(steps));
+            const double sh = S * (static_cast<double>(k) / static_cast<double>(steps));
             Vec3 phi;
-            if (!magnus4_callback_step(fn, user, ta, h, phi, r)) return q;
+            if (!magnus4_callback_step(fn, user, span, sh, hh, phi, r)) return q;
             q = boxplus(q, phi);
             ++r.steps;
         }
         return q;
     }
-    const double span = t1 - t0;
-    const double dir = span > 0 ? 1.0 : -1.0;
-    double t = t0;
-    double h = span / 16.0;
+    const double dir = S > 0 ? 1.0 : -1.0, hmax = S / 16.0;
+    double sh = 0.0, hh = hmax;
     std::size_t attempts = 0;
-    while (dir * (t1 - t) > 0.0) {
-        if (dir * (t + h - t1) > 0.0) h = t1 - t;
-        if (t + 0.5 * h == t) {
+    while (dir * (S - sh) > 0.0) {
+        if (dir * (sh + hh - S) > 0.0) hh = S - sh;
+        if (sh + 0.5 * hh == sh) {
             r.status = RateStatus::NotConverged;
-            r.t_fail = t;
+            r.t_fail = span.at(sh);
             return q;
         }
-        Vec3 full, a, b;
-        if (!magnus4_callback_step(fn, user, t, h, full, r) ||
-            !magnus4_callback_step(fn, user, t, 0.5 * h, a, r) ||
-            !magnus4_callback_step(fn, user, t + 0.5 * h, 0.5 * h, b, r))
+        Vec3 full, a, b, w0, wm, w1;
+        if (!magnus4_callback_step(fn, user, span, sh, hh, full, r) ||
+            !magnus4_callback_step(fn, user, span, sh, 0.5 * hh, a, r) ||
+            !magnus4_callback_step(fn, user, span, sh + 0.5 * hh, 0.5 * hh, b, r) ||
+            !call_rate(fn, user, span.at(sh), w0, r) || !call_rate(fn, user, span.at(sh + 0.5 * hh), wm, r) ||
+            !call_rate(fn, user, span.at(sh + hh), w1, r))
             return q;
+        const Vec3 simpson = simpson4_increment_half(w0, wm, w1, hh);
+        if (!all_finite(simpson)) {
+            r.status = RateStatus::Overflow;
+            r.t_fail = span.at(sh);
+            return q;
+        }
         const Quat two = compose(expmap(a), expmap(b));
-        const double err = norm(boxminus(two, expmap(full))) / 15.0;
-        const double allowed = tol * std::fabs(h / span);
+        const double err = std::max(norm(boxminus(two, expmap(full))) / 15.0, norm(boxminus(two, expmap(simpson))));
+        const double allowed = tol * std::fabs(hh / S);
         // A non-finite estimate (rates so large that Phi overflows) or endless rejections
         // would never end the loop.
         if (!std::isfinite(err) || ++attempts > 4 * max_steps) {
             r.status = RateStatus::NotConverged;
-            r.t_fail = t;
+            r.t_fail = span.at(sh);
             return q;
         }
         if (err <= allowed) {
             q = compose(q, two);
-            t = (dir * (t1 - (t + h)) <= 0.0) ? t1 : t + h;
+            sh = (dir * (S - (sh + hh)) <= 0.0) ? S : sh + hh;
             if (++r.steps > max_steps) {
                 r.status = RateStatus::NotConverged;
-                r.t_fail = t;
+                r.t_fail = span.at(sh);
                 return q;
             }
         }
         const double f = err == 0.0 ? 4.0 : 0.9 * std::pow(allowed / err, 0.2);
-        h *= f < 0.2 ? 0.2 : (f > 4.0 ? 4.0 : f);
+        hh *= f < 0.2 ? 0.2 : (f > 4.0 ? 4.0 : f);
+        if (dir * (hh - hmax) > 0.0) hh = hmax;
     }
     return q;
 }

@@ -5,6 +5,7 @@
  * 10 s per method at 50..800 Hz is printed as a table and the fitted orders asserted. The body
  * rate is worked out by hand: omega = W [-sin b sin Wt, sin b cos Wt, -(1 - cos b)]. */
 #include <check.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -242,6 +243,84 @@ START_TEST(test_callback_errors) {
 }
 END_TEST
 
+/* Adaptive and fixed steps under hard time arithmetic. (1) Spans far below ulp(t0) (t0 = 1e16,
+ * span 2; t0 = 1.7e9, span 1e-6; and a sweep of t0 = +-10^k against spans down to 4 ulp):
+ * a constant rate integrates exactly, adaptively as with fixed steps. (2) Any finite t0, t1
+ * (up to +-1.7e308): every t passed to the callback is finite and inside [t0, t1]. (3) A rate
+ * step no Gauss point samples (omega = 25 z after t = 0.95 on [0, 1]): the answer is within
+ * 10 tol of Exp(25 (1 - 0.95) z) or the call reports QC_ERR_NOT_CONVERGED, never a wrong
+ * QC_OK; and the class: steps at 200 random places. */
+static const double kConstW[3] = {0.3, -0.2, 0.5};
+static int32_t const_cb(double t, void *user, double w[3]) {
+    (void)t; (void)user;
+    memcpy(w, kConstW, sizeof kConstW);
+    return 0;
+}
+typedef struct { double lo, hi; long bad; } t_box;
+static int32_t boxed_cb(double t, void *user, double w[3]) {
+    t_box *b = (t_box *)user;
+    if (!(t >= b->lo && t <= b->hi)) ++b->bad;
+    w[0] = 1e-300; w[1] = 0; w[2] = 0;
+    return 0;
+}
+static double g_step_at;
+static int32_t step_cb(double t, void *user, double w[3]) {
+    (void)user;
+    w[0] = w[1] = 0; w[2] = t > g_step_at ? 25.0 : 0.0;
+    return 0;
+}
+
+START_TEST(test_adaptive_time_arithmetic) {
+    const double q0[4] = {1, 0, 0, 0};
+    double q1[4], ref[4];
+    size_t steps;
+    int k, j;
+    /* (1) */
+    for (k = 0; k <= 36; ++k) {
+        const double t0 = (k % 2 ? -1.0 : 1.0) * pow(10.0, k / 2), spans[3] = {2.0, 1e-6, 4.0 * (nextafter(fabs(t0), INFINITY) - fabs(t0))};
+        for (j = 0; j < 3; ++j) {
+            const double t1 = t0 + spans[j], d = t1 - t0, v[3] = {kConstW[0] * d, kConstW[1] * d, kConstW[2] * d};
+            if (!(d > 0)) continue;
+            tq_exp(v, ref);
+            ck_assert_int_eq(qc_integrate_rate_fn(const_cb, NULL, q0, t0, t1, 0, 1e-10, q1, &steps), QC_OK);
+            ck_assert_double_le(tq_angle(q1, ref), 1e-15 + 1e-12 * tq_norm3(v));
+            ck_assert_uint_ge(steps, 16);
+        }
+    }
+    ck_assert_int_eq(qc_integrate_rate_fn(const_cb, NULL, q0, 1e16, 1e16 + 2, 0, 1e-10, q1, &steps), QC_OK);
+    ck_assert_int_eq(qc_integrate_rate_fn(const_cb, NULL, q0, 1.7e9, 1.7e9 + 1e-6, 0, 1e-10, q1, &steps), QC_OK);
+    /* (2) */
+    {
+        static const double ends[][2] = {{-1.7e308, 1.7e308}, {1.7e308, -1.7e308}, {-DBL_MAX, DBL_MAX},
+                                         {DBL_MAX, 0x1p1023}, {-5e-324, 5e-324}, {0, 1e308}};
+        for (k = 0; k < 6; ++k)
+            for (j = 0; j < 3; ++j) {
+                const size_t n = j == 0 ? 1 : (j == 1 ? 7 : 0);
+                t_box b;
+                int s;
+                b.lo = fmin(ends[k][0], ends[k][1]); b.hi = fmax(ends[k][0], ends[k][1]); b.bad = 0;
+                s = qc_integrate_rate_fn(boxed_cb, &b, q0, ends[k][0], ends[k][1], n, n ? 0.0 : 1e-6, q1, NULL);
+                ck_assert_int_eq(b.bad, 0);
+                ck_assert(s == QC_OK || s == QC_ERR_OVERFLOW || s == QC_ERR_NOT_CONVERGED);
+            }
+    }
+    /* (3) */
+    for (k = 0; k <= 200; ++k) {
+        tk_rng r = {900 + (uint64_t)k};
+        const double tol = 1e-12;
+        int s;
+        g_step_at = k == 0 ? 0.95 : tk_range(&r, 0.0, 1.0);
+        {
+            const double v[3] = {0, 0, 25.0 * (1.0 - g_step_at)};
+            tq_exp(v, ref);
+        }
+        s = qc_integrate_rate_fn(step_cb, NULL, q0, 0.0, 1.0, 0, tol, q1, &steps);
+        if (s == QC_OK) ck_assert_double_le(tq_angle(q1, ref), 10 * tol + 1e-14);
+        else ck_assert_int_eq(s, QC_ERR_NOT_CONVERGED);
+    }
+}
+END_TEST
+
 START_TEST(test_samples_and_step_errors) {
     double t[5] = {0, 0.1, 0.2, 0.3, 0.4}, w[15] = {0}, q0[4] = {1, 0, 0, 0}, q[20], J[9];
     tk_fill(q, 20);
@@ -309,6 +388,7 @@ int main(void) {
     tcase_add_test(tc, test_step_jacobians_fd);
     tcase_add_test(tc, test_callback_adaptive);
     tcase_add_test(tc, test_callback_errors);
+    tcase_add_test(tc, test_adaptive_time_arithmetic);
     tcase_add_test(tc, test_samples_and_step_errors);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
