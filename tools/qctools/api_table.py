@@ -35,7 +35,8 @@ STATUS = {"QC_ERR_NULL_POINTER": 1, "QC_ERR_NOT_FINITE": 2, "QC_ERR_ZERO_QUATERN
           "QC_ERR_NOT_UNIT": 4, "QC_ERR_ZERO_AXIS": 5, "QC_ERR_NOT_ROTATION": 6,
           "QC_ERR_OVERFLOW": 7, "QC_ERR_INVALID_ARGUMENT": 8, "QC_ERR_DOMAIN": 9,
           "QC_ERR_TOO_FEW_SAMPLES": 10, "QC_ERR_UNSORTED": 11, "QC_ERR_OUT_OF_RANGE": 12,
-          "QC_ERR_NOMEM": 13, "QC_ERR_NOT_CONVERGED": 14, "QC_ERR_INTERNAL": 15}
+          "QC_ERR_NOMEM": 13, "QC_ERR_NOT_CONVERGED": 14, "QC_ERR_INTERNAL": 15,
+          "QC_ERR_CALLBACK": 16}
 # the range of valid traj_time values: C macros of qa_table_types.h (they depend on the
 # trajectory the harness builds, qa_setup in qa_args.h)
 TRAJ_TIME = ("QA_TRAJ_TIME_LO", "QA_TRAJ_TIME_HI")

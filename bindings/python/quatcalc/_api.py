@@ -31,6 +31,7 @@ QC_ERR_OUT_OF_RANGE = -12
 QC_ERR_NOMEM = -13
 QC_ERR_NOT_CONVERGED = -14
 QC_ERR_INTERNAL = -15
+QC_ERR_CALLBACK = -16
 QC_DIFF_FORWARD = 0
 QC_DIFF_BACKWARD = 1
 QC_DIFF_CENTRAL = 2
@@ -49,7 +50,7 @@ QC_RANGE_ERROR = 0
 QC_RANGE_CLAMP = 1
 QC_RANGE_EXTRAPOLATE = 2
 
-STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL}
+STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL, 'QC_ERR_CALLBACK': QC_ERR_CALLBACK}
 
 # One QuatcalcError subclass per status code
 _errors = _rt.define_errors(STATUS_CODES)
@@ -68,6 +69,7 @@ OutOfRangeError = _errors['OutOfRangeError']
 NoMemoryError = _errors['NoMemoryError']
 NotConvergedError = _errors['NotConvergedError']
 InternalError = _errors['InternalError']
+CallbackError = _errors['CallbackError']
 QuatcalcError = _rt.QuatcalcError
 
 # Callback types (pass a Python callable to the functions that take one)
@@ -540,7 +542,7 @@ def status_string(code):
             QC_ERR_ZERO_QUATERNION, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS, QC_ERR_NOT_ROTATION,
             QC_ERR_OVERFLOW, QC_ERR_INVALID_ARGUMENT, QC_ERR_DOMAIN, QC_ERR_TOO_FEW_SAMPLES,
             QC_ERR_UNSORTED, QC_ERR_OUT_OF_RANGE, QC_ERR_NOMEM, QC_ERR_NOT_CONVERGED,
-            QC_ERR_INTERNAL (other values accepted)] the status
+            QC_ERR_INTERNAL, QC_ERR_CALLBACK (other values accepted)] the status
     
     Returns (C): a string in static storage; never NULL
 
@@ -3542,11 +3544,18 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     Gauss points.
     
     fn is called twice per step, never at t0 or t1 themselves: - steps > 0, tolerance = 0:
-    `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps by step doubling.
-    A step of length h is accepted when |(two half steps) (-) (one step)|/15 <= tolerance
-    |h|/|t1 - t0|, so the attitude error at t1 is of the order of `tolerance` radians; the two
-    half steps are kept (no extrapolation, no renormalisation); h changes by 0.9
-    (allowed/error)^(1/5), within a factor 1/5 to 4. At most 10^7 accepted steps.
+    `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps, h <= |t1 - t0|/16
+    (at least 16 steps). A step is accepted when its error estimate, the larger of |(two half
+    steps) (-) (one step)|/15 and |(two half steps) (-) (Magnus-4 on the step's ends and middle,
+    Simpson's nodes)|, is at most tolerance |h|/|t1 - t0|, so the attitude error at t1 is of the
+    order of `tolerance` radians; the two half steps are kept (no extrapolation, no
+    renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a factor 1/5 to 4. At most
+    10^7 accepted steps. A discontinuity of omega (seen at a step's end) cannot meet a per-
+    length tolerance: QC_ERR_NOT_CONVERGED; integrate piecewise between discontinuities.
+    Features of omega narrower than about h/10 that fall between all nodes are not seen.
+    
+    Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a finite t
+    inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a double).
     
     t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
     called from several threads. On failure q1 is untouched.
@@ -3569,7 +3578,8 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
         QC_ERR_NOT_FINITE: q0, t0, t1, tolerance, or an omega returned by fn is not finite
         QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
         QC_ERR_INVALID_ARGUMENT: both or neither of steps and tolerance given, negative
-            tolerance, fn returned non-zero
+            tolerance
+        QC_ERR_CALLBACK: fn returned non-zero or threw a C++ exception
         QC_ERR_NOT_CONVERGED: more than 10^7 steps, the step underflows, or the error estimate
             is not finite
         QC_ERR_OVERFLOW: a step's rotation vector is not finite (rates times step overflow)
