@@ -20,6 +20,7 @@ if(QC_MATHJAX_DIR)
 else()
   set(QC_MATHJAX https://cdn.jsdelivr.net/npm/mathjax@2)
 endif()
+find_program(QC_GZIP gzip REQUIRED)
 configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
 set(QC_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile PARENT_SCOPE)
 
@@ -28,6 +29,8 @@ set(_stamp ${CMAKE_CURRENT_BINARY_DIR}/doxygen.stamp)
 add_custom_command(OUTPUT ${_stamp}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/html ${CMAKE_CURRENT_BINARY_DIR}/man
   COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/man/man3 -DGZIP=${QC_GZIP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/QcGzipManPages.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${_stamp}
   DEPENDS ${PROJECT_SOURCE_DIR}/include/quatcalc.h ${PROJECT_BINARY_DIR}/include/quatcalc_version.h
           ${QC_DOC_PAGE_FILES} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile ${QC_TOOL_FILES}
@@ -37,7 +40,7 @@ add_custom_command(OUTPUT ${_stamp}
 add_custom_target(docs ALL DEPENDS ${_stamp})
 
 # The man pages of the API: the groups (quatcalc_*.3), the header files and the links of every
-# function, macro and type (qc_*.3, QC_*.3); the docs/ pages stay HTML only.
+# function, macro and type (qc_*.3, QC_*.3), compressed; the docs/ pages stay HTML only.
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/man/man3/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man3
   COMPONENT development
-  FILES_MATCHING PATTERN "quatcalc*.3" PATTERN "qc_*.3" PATTERN "QC_*.3")
+  FILES_MATCHING PATTERN "quatcalc*.3.gz" PATTERN "qc_*.3.gz" PATTERN "QC_*.3.gz")

@@ -14,10 +14,12 @@ missing=0 n=0
 for f in $(PYTHONPATH="$src/tools" python3 -m qctools.header names "$src/include/quatcalc.h"); do
   n=$((n + 1))
   # a page of its own, or a link (.so) to its group's page, which must be installed too
-  page=$man3/$f.3
-  [ -f "$page" ] && target=$(sed -n 's/^\.so //p' "$page" | head -1) || target=
-  if [ ! -f "$page" ] || { [ -n "$target" ] && [ ! -f "${man3%/man3}/$target" ]; } ||
-     ! grep -q "$f" "${target:+${man3%/man3}/}${target:-$page}"; then
+  # pages are installed gzip-compressed; a .so link names the uncompressed file
+  page=$man3/$f.3.gz
+  [ -f "$page" ] && target=$(zcat "$page" | sed -n 's/^\.so //p' | head -1) || target=
+  body=$page
+  [ -z "$target" ] || body=${man3%/man3}/$target.gz
+  if [ ! -f "$page" ] || [ ! -f "$body" ] || ! zcat "$body" | grep -q "$f"; then
     echo "man $f: no page"; missing=$((missing + 1))
   fi
 done
