@@ -167,7 +167,7 @@ typedef int32_t qc_status;
 #define QC_ERR_NOT_ROTATION (-6)
 #define QC_ERR_OVERFLOW (-7) /**< The result is not representable as finite doubles. */
 /** An argument outside its documented set: an unknown kind, method or name, no output
- *  requested, a callback that asked to stop. */
+ *  requested. */
 #define QC_ERR_INVALID_ARGUMENT (-8)
 /** The input is outside the function's mathematical domain (a singular point of a Jacobian,
  *  a branch cut). */
@@ -179,6 +179,8 @@ typedef int32_t qc_status;
 #define QC_ERR_NOMEM (-13) /**< Memory allocation failed. */
 #define QC_ERR_NOT_CONVERGED (-14) /**< An iterative method did not reach its tolerance. */
 #define QC_ERR_INTERNAL (-15) /**< An unexpected internal failure (a bug: please report it). */
+/** A user callback reported failure: it returned non-zero or threw a C++ exception. */
+#define QC_ERR_CALLBACK (-16)
 
 /**
  * \brief A constant English name of a status code.
@@ -1701,12 +1703,17 @@ QC_API qc_status qc_integrate_step(const double q0[4], const double w0[3], const
 /**
  * \brief A body angular velocity given as a function of time.
  *
- * Writes omega(t) (rad per unit of t) to omega and returns 0, or returns non-zero to stop the
- * integration (the caller then gets ::QC_ERR_INVALID_ARGUMENT and a message with the returned
- * value and t). `user` is passed through unchanged. Usable from ctypes
+ * Writes omega(t) (rad per unit of t) to omega[0..2] and returns 0. Failure: return any
+ * non-zero int32_t; the integration stops at once (fn is not called again) and the caller gets
+ * ::QC_ERR_CALLBACK, q1 untouched, and a message with the returned value and t. A C++
+ * exception thrown by fn is caught at the call and is ::QC_ERR_CALLBACK too (the message has
+ * what() of a std::exception). omega is filled with NaN before each call, so a component fn
+ * leaves unwritten (or any non-finite one) is ::QC_ERR_NOT_FINITE. fn must return normally
+ * (no longjmp out of the library). `user` is passed through unchanged. Usable from ctypes
  * (`CFUNCTYPE(c_int32, c_double, c_void_p, POINTER(c_double))`) and Fortran (a bind(c)
- * function with value arguments t and user). It runs in the caller's floating-point
- * environment (rounding mode, FTZ/DAZ, traps), not in the one the library computes in.
+ * function with value arguments t and user, returning integer(c_int32_t)). It runs in the
+ * caller's floating-point environment (rounding mode, FTZ/DAZ, traps), not in the one the
+ * library computes in.
  */
 typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
 
@@ -1716,11 +1723,19 @@ typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
  *
  * fn is called twice per step, never at t0 or t1 themselves:
  *   - steps > 0, tolerance = 0: `steps` equal steps (order 4);
- *   - steps = 0, tolerance > 0: adaptive steps by step doubling. A step of length h is
- *     accepted when |(two half steps) (-) (one step)|/15 <= tolerance |h|/|t1 - t0|, so the
- *     attitude error at t1 is of the order of `tolerance` radians; the two half steps are kept
- *     (no extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
- *     factor 1/5 to 4. At most 10^7 accepted steps.
+ *   - steps = 0, tolerance > 0: adaptive steps, h <= |t1 - t0|/16 (at least 16 steps). A
+ *     step is accepted when its error estimate, the larger of |(two half steps) (-) (one
+ *     step)|/15 and |(two half steps) (-) (Magnus-4 on the step's ends and middle, Simpson's
+ *     nodes)|, is at most tolerance |h|/|t1 - t0|, so the attitude error at t1 is of the order
+ *     of `tolerance` radians; the two half steps are kept (no extrapolation, no
+ *     renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a factor 1/5 to 4. At
+ *     most 10^7 accepted steps. A discontinuity of omega (seen at a step's end) cannot meet a
+ *     per-length tolerance: ::QC_ERR_NOT_CONVERGED; integrate piecewise between
+ *     discontinuities. Features of omega narrower than about h/10 that fall between all nodes
+ *     are not seen.
+ *
+ * Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a finite t
+ * inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a double).
  *
  * t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
  * called from several threads. On failure q1 is untouched.
@@ -1739,7 +1754,8 @@ typedef int32_t (*qc_rate_fn)(double t, void *user, double omega[3]);
  *                                   finite
  * \retval ::QC_ERR_NOT_UNIT         q0 is not within qc_unit_tolerance() of unit norm
  * \retval ::QC_ERR_INVALID_ARGUMENT both or neither of steps and tolerance given, negative
- *                                   tolerance, fn returned non-zero
+ *                                   tolerance
+ * \retval ::QC_ERR_CALLBACK         fn returned non-zero or threw a C++ exception
  * \retval ::QC_ERR_NOT_CONVERGED    more than 10^7 steps, the step underflows, or the error
  *                                   estimate is not finite
  * \retval ::QC_ERR_OVERFLOW         a step's rotation vector is not finite (rates times step

@@ -4,7 +4,8 @@
 #   scripts/install-deps.sh build   compiler, CMake, Eigen: enough to build the library and demo
 #   scripts/install-deps.sh test    + Check, Fortran, Python/numpy/pytest/scipy, reference math,
 #                                   clang-format (the formatting test)
-#   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer
+#   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer, packaging
+#                                   (dpkg-dev, file, lintian, debootstrap)
 #   scripts/install-deps.sh bench   + Google Benchmark
 set -euo pipefail
 profile=${1:-test}
@@ -14,7 +15,8 @@ case "$profile" in
   test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen man-db
              clang-format) ;;
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
-             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db clang-format) ;;
+             abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db clang-format
+             dpkg-dev file lintian debootstrap) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac
