@@ -114,15 +114,21 @@ inline typename T::M compose_checked(const typename T::V* a, const typename T::V
 
 // qc_inverse and qc_normalize per lane: |q| by the plain norm where the core's scaled norm takes
 // its direct branch; results finite.
+// Lanes outside the direct range (left to the core) compute on [1, 0, 0, 0] instead, so that no
+// square overflows and no 1/0 or 0 * inf is formed in a lane whose result is discarded.
 template <class T, bool INV>
 inline typename T::M inverse_checked(const typename T::V* q, typename T::V* out) {
-    const typename T::V m = max_abs<T, 4>(q), n = plain_norm<T, 4>(q);
-    if (INV)
-        inverse<T>(q, n, out);
-    else
-        normalize<T>(q, n, out);
+    const typename T::V m = max_abs<T, 4>(q);
     const typename T::M direct =
         T::mand(T::gt(m, T::set1(kDirectMin)), T::lt(m, T::set1(kDirectMax)));
+    typename T::V s[4];
+    s[0] = T::select(direct, q[0], T::set1(1.0));
+    for (int i = 1; i < 4; ++i) s[i] = T::select(direct, q[i], T::set1(0.0));
+    const typename T::V n = plain_norm<T, 4>(s);
+    if (INV)
+        inverse<T>(s, n, out);
+    else
+        normalize<T>(s, n, out);
     return T::mand(direct, finite<T, 4>(out));
 }
 

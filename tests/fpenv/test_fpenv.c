@@ -91,6 +91,11 @@ static const double k_b3[][3] = {
 static const double k_h1[] = {0.0, 1.0, 0.5, 0x1p-1070, 1e-300, 1e-17};
 #define N_H1 (sizeof k_h1 / sizeof k_h1[0])
 
+/* When set (the flags test), a batch call of the hard or huge table also runs once per pair of
+ * rows with every element the same: whole SIMD blocks of one extreme but valid element, which
+ * mixed batches never give a kernel (a block with a bad element goes to the scalar core). */
+static int g_uniform_batches;
+
 /* number of calls of a single-element function that cover the hard table (pairs of rows) */
 static size_t hard_variants(int g) {
     if (g == G_HARD) return N_H4 * N_H4;
@@ -116,7 +121,7 @@ static int fill_gen(qa_call *c, int g, size_t v) {
         }
         if (q->role != QA_IN || q->has_range) continue;
         for (e = 0; e < c->len[i] / (size_t)q->k; ++e) {
-            size_t idx = e + v, m;
+            size_t idx = qa_is_batch(f) && v > 0 ? v - 1 : e + v, m;
             double *d = c->buf[i] + (size_t)q->k * e;
             if (q->k == 4 || q->k == 9) {
                 const double(*t)[4] = g == G_HARD || q->unit || q->k == 9 ? k_h4 : k_b4;
@@ -214,7 +219,9 @@ static int each_case(int g_last, visit_fn visit, void *ctx) {
             const qa_func *f = &qa_funcs[fi];
             if (!qa_present(f)) continue;
             for (g = G_VALID; g <= g_last; ++g) {
-                size_t nv = qa_is_batch(f) ? 1 : hard_variants(g);
+                size_t nv = !qa_is_batch(f) ? hard_variants(g)
+                            : g_uniform_batches && (g == G_HARD || g == G_HUGE) ? 1 + hard_variants(g)
+                                                                                : 1;
                 for (v = 0; v < nv; ++v) visit(f, fi, k_paths[pi], g, v, ctx);
             }
         }
@@ -434,7 +441,9 @@ static void flags_case(const qa_func *f, size_t fi, const char *path, int g, siz
 START_TEST(test_flags) {
     long checked = 0;
     g_fail = 0;
+    g_uniform_batches = 1;
     each_case(G_HUGE, flags_case, &checked);
+    g_uniform_batches = 0;
     reset_env();
     printf("flags: %ld successful calls checked, %d raised an exception\n", checked, g_fail);
     ck_assert_msg(g_fail == 0, "%d successful calls raised FE_DIVBYZERO, FE_INVALID or FE_OVERFLOW", g_fail);
