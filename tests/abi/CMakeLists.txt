@@ -47,4 +47,4 @@ add_test(NAME abi_consumers
           ${CMAKE_C_COMPILER} ${_fc} ${_consumer_flags})
 set_tests_properties(abi_exported_names abi_header_lint abi_version abi_header_c89 abi_header_c99
   abi_header_cxx98 abi_header_cxx17 abi_consumers PROPERTIES LABELS "abi")
-set_tests_properties(abi_consumers PROPERTIES TIMEOUT 300)
+set_tests_properties(abi_consumers PROPERTIES TIMEOUT 300 RESOURCE_LOCK build_tree_install)

@@ -8,5 +8,6 @@ set_tests_properties(docs_references tools_selftest PROPERTIES LABELS docs)
 if(TARGET docs)
   add_test(NAME docs_man_pages
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(docs_man_pages PROPERTIES LABELS docs TIMEOUT 120)
+  # abi_consumers installs from the same build tree (and rewrites its install manifests)
+  set_tests_properties(docs_man_pages PROPERTIES LABELS docs TIMEOUT 120 RESOURCE_LOCK build_tree_install)
 endif()

@@ -81,7 +81,12 @@ def check(build, program):
     found.append(("header QC_VERSION_STRING", fields.get("string"), ws))
     found.append(("library qc_version_number()", fields.get("library_number"), str(wn)))
     found.append(("library qc_version_string()", fields.get("library_string"), ws))
-    pc = open(os.path.join(build, "quatcalc.pc"), encoding="utf-8").read()
+    # the .pc is written at install time from quatcalc.pc.install (cmake/QcPkgConfig.cmake),
+    # which carries the version; an older build tree may still hold a finished quatcalc.pc
+    pc_path = os.path.join(build, "quatcalc.pc.install")
+    if not os.path.exists(pc_path):
+        pc_path = os.path.join(build, "quatcalc.pc")
+    pc = open(pc_path, encoding="utf-8").read()
     m = re.search(r"^Version:\s*(\S+)", pc, re.M)
     found.append(("quatcalc.pc Version", m and m.group(1), ws))
     cv = open(os.path.join(build, "quatcalcConfigVersion.cmake"), encoding="utf-8").read()
