@@ -31,12 +31,6 @@ from qctools import tags as qctags
 # C role names (must match qa_role in the emitted header)
 ROLES = ["QA_IN", "QA_OUT", "QA_SCALAR", "QA_COUNT", "QA_SIZE_OUT", "QA_INT_IN", "QA_INT_OUT",
          "QA_TRAJ_IN", "QA_TRAJ_OUT", "QA_TIMES"]
-STATUS = {"QC_ERR_NULL_POINTER": 1, "QC_ERR_NOT_FINITE": 2, "QC_ERR_ZERO_QUATERNION": 3,
-          "QC_ERR_NOT_UNIT": 4, "QC_ERR_ZERO_AXIS": 5, "QC_ERR_NOT_ROTATION": 6,
-          "QC_ERR_OVERFLOW": 7, "QC_ERR_INVALID_ARGUMENT": 8, "QC_ERR_DOMAIN": 9,
-          "QC_ERR_TOO_FEW_SAMPLES": 10, "QC_ERR_UNSORTED": 11, "QC_ERR_OUT_OF_RANGE": 12,
-          "QC_ERR_NOMEM": 13, "QC_ERR_NOT_CONVERGED": 14, "QC_ERR_INTERNAL": 15,
-          "QC_ERR_CALLBACK": 16}
 # the range of valid traj_time values: C macros of qa_table_types.h (they depend on the
 # trajectory the harness builds, qa_setup in qa_args.h)
 TRAJ_TIME = ("QA_TRAJ_TIME_LO", "QA_TRAJ_TIME_HI")
@@ -170,6 +164,8 @@ def main(argv):
     header, out = argv[1], argv[2]
     h = qcheader.read_all(header)
     funcs = h.functions
+    # bit (-code) of every QC_ERR_* status, from the header's own macros
+    status = {n: -v for n, v in h.constants if n.startswith("QC_ERR_")}
     by_name = {f.name: f for f in funcs}
     text = open(header, encoding="utf-8").read()
     handles, callbacks = qcheader.opaque_types(header), qcheader.callback_types(text)
@@ -204,7 +200,7 @@ def main(argv):
     lines.append("")
     lines.append("const qa_func qa_funcs[] = {")
     for f, roles, errors, cp in entries:
-        mask = sum(1 << STATUS[e] for e in errors if e in STATUS)
+        mask = sum(1 << status[e] for e in errors if e in status)
         ps = []
         for p, r in zip(f.params, roles):
             ints = "{%s}" % ", ".join(str(v) for v in (r.ints or [0]))
