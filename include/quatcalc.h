@@ -1605,6 +1605,7 @@ QC_API qc_status qc_angular_velocity(const double *t, const double *q, size_t n,
  * \retval ::QC_ERR_TOO_FEW_SAMPLES  n below the method's minimum
  * \retval ::QC_ERR_UNSORTED         t not strictly increasing
  * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_DOMAIN           consecutive samples pi apart (within 2^-40 rad)
  * \retval ::QC_ERR_NOMEM            allocation failed
  * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
  */
