@@ -48,7 +48,8 @@ inline void fd_weights(double z, const double* x, int m, double w[3][8]) {
             const double c3 = x[i] - x[j];
             c2 *= c3;
             if (j == i - 1) {
-                for (int k = mn; k >= 1; --k) w[k][i] = c1 * (k * w[k - 1][i - 1] - c5 * w[k][i - 1]) / c2;
+                for (int k = mn; k >= 1; --k)
+                    w[k][i] = c1 * (k * w[k - 1][i - 1] - c5 * w[k][i - 1]) / c2;
                 w[0][i] = -c1 * c5 * w[0][i - 1] / c2;
             }
             for (int k = mn; k >= 1; --k) w[k][j] = (c4 * w[k][j] - k * w[k - 1][j]) / c3;
@@ -79,12 +80,25 @@ inline void diff_stencil(DiffMethod m, int order, std::size_t i, std::size_t n, 
                          std::size_t& size) {
     std::ptrdiff_t lo = 0;
     switch (m) {
-        case DiffMethod::Forward: size = order + 1; lo = static_cast<std::ptrdiff_t>(i); break;
-        case DiffMethod::Backward: size = order + 1; lo = static_cast<std::ptrdiff_t>(i) - order; break;
-        case DiffMethod::Central: size = 3; lo = static_cast<std::ptrdiff_t>(i) - 1; break;
-        case DiffMethod::Fourth: size = 5; lo = static_cast<std::ptrdiff_t>(i) - 2; break;
+        case DiffMethod::Forward:
+            size = order + 1;
+            lo = static_cast<std::ptrdiff_t>(i);
+            break;
+        case DiffMethod::Backward:
+            size = order + 1;
+            lo = static_cast<std::ptrdiff_t>(i) - order;
+            break;
+        case DiffMethod::Central:
+            size = 3;
+            lo = static_cast<std::ptrdiff_t>(i) - 1;
+            break;
+        case DiffMethod::Fourth:
+            size = 5;
+            lo = static_cast<std::ptrdiff_t>(i) - 2;
+            break;
     }
-    const bool edge = lo < 0 || lo + static_cast<std::ptrdiff_t>(size) > static_cast<std::ptrdiff_t>(n);
+    const bool edge =
+        lo < 0 || lo + static_cast<std::ptrdiff_t>(size) > static_cast<std::ptrdiff_t>(n);
     // One-sided second derivatives lose an order; one more point restores it.
     if (edge && order == 2 && (m == DiffMethod::Central || m == DiffMethod::Fourth)) ++size;
     if (lo < 0) lo = 0;
@@ -133,7 +147,8 @@ inline void unwrapped_logs(const double* t, const Quat* q, std::size_t i, std::s
     x[c] = Vec3::Zero();
     for (int dir = -1; dir <= 1; dir += 2) {
         for (std::size_t s = 1;; ++s) {
-            const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(c) + dir * static_cast<std::ptrdiff_t>(s);
+            const std::ptrdiff_t k =
+                static_cast<std::ptrdiff_t>(c) + dir * static_cast<std::ptrdiff_t>(s);
             if (k < 0 || k >= static_cast<std::ptrdiff_t>(size)) break;
             const Vec3 y = boxminus(q[first + k], q[i]);
             if (s == 1) {
@@ -154,8 +169,9 @@ inline void unwrapped_logs(const double* t, const Quat* q, std::size_t i, std::s
 inline int diff_levels(DiffMethod m) {
     return m == DiffMethod::Fourth ? 3 : (m == DiffMethod::Central ? 2 : 1);
 }
-inline void diff_fallback_stencil(DiffMethod m, int level, int order, const double* t, std::size_t i,
-                                  std::size_t n, std::size_t& first, std::size_t& size) {
+inline void diff_fallback_stencil(DiffMethod m, int level, int order, const double* t,
+                                  std::size_t i, std::size_t n, std::size_t& first,
+                                  std::size_t& size) {
     if (level == 0 || (level == 1 && m == DiffMethod::Fourth)) {
         diff_stencil(level == 0 ? m : DiffMethod::Central, order, i, n, first, size);
         return;
@@ -179,7 +195,8 @@ inline void diff_fallback_stencil(DiffMethod m, int level, int order, const doub
 // amplification is at most 2 for omega, 4 for alpha inside; only a one-sided second difference
 // {0, a, a + b} can exceed, with 4 + 4 a/b).
 constexpr double kMaxAmplification = 1024.0;
-inline double stencil_amplification(const double* z, std::size_t size, double ti, const double* w, int order) {
+inline double stencil_amplification(const double* z, std::size_t size, double ti, const double* w,
+                                    int order) {
     double sum = 0.0, l1 = INFINITY, l2 = INFINITY;
     for (std::size_t k = 0; k < size; ++k) {
         sum += std::fabs(w[k]);
@@ -209,7 +226,8 @@ inline Vec3 diff_at(const double* t, const Quat* q, std::size_t n, std::size_t i
         double z[8] = {0.0}, w[3][8];
         for (std::size_t k = 0; k < s; ++k) z[k] = t[f + k];
         fd_weights(t[i], z, static_cast<int>(s), w);
-        if (level + 1 < levels && stencil_amplification(z, s, t[i], w[order], order) > kMaxAmplification)
+        if (level + 1 < levels &&
+            stencil_amplification(z, s, t[i], w[order], order) > kMaxAmplification)
             continue;
         Vec3 r = Vec3::Zero();
         for (std::size_t k = 0; k < s; ++k)

@@ -52,9 +52,7 @@ inline void step_increment_jacobians(IntegrationMethod m, const Vec3& w0, const 
             D0 = dt * I;
             D1.setZero();
             return;
-        case IntegrationMethod::Trapezoid:
-            D0 = D1 = (0.5 * dt) * I;
-            return;
+        case IntegrationMethod::Trapezoid: D0 = D1 = (0.5 * dt) * I; return;
         default:
             // w0 x w1 = -[w1 x] w0 = [w0 x] w1
             D0 = (0.5 * dt) * I - (dt * dt / 12.0) * hat(w1);
@@ -192,8 +190,8 @@ struct TimeSpan {
 };
 
 // Magnus-4 increment of the step at half offset sh, half length hh, from the callback.
-inline bool magnus4_callback_step(RateFn fn, void* user, const TimeSpan& span, double sh, double hh, Vec3& phi,
-                                  RateResult& r) {
+inline bool magnus4_callback_step(RateFn fn, void* user, const TimeSpan& span, double sh, double hh,
+                                  Vec3& phi, RateResult& r) {
     Vec3 wa, wb;
     if (!call_rate(fn, user, span.at(sh + kGaussLo * hh), wa, r) ||
         !call_rate(fn, user, span.at(sh + kGaussHi * hh), wb, r))
@@ -207,6 +205,9 @@ inline bool magnus4_callback_step(RateFn fn, void* user, const TimeSpan& span, d
     return true;
 }
 
+// The accepted steps of an adaptive integration before it reports NotConverged.
+constexpr std::size_t kMaxAdaptiveSteps = 10000000;
+
 // q(t1) from q(t0) = q0 and omega(t) from the callback, Magnus-4 with `steps` equal steps, or
 // (steps == 0) adaptive. Times are offsets from t0 in halves (TimeSpan), so that no span of
 // finite times overflows and a span far below ulp(t0) still has steps (the callback then sees
@@ -219,7 +220,8 @@ inline bool magnus4_callback_step(RateFn fn, void* user, const TimeSpan& span, d
 // changes by 0.9 (allowed/err)^(1/5) within [1/5, 4]. More than max_steps accepted steps (or
 // 4 max_steps attempts), a step too small to advance, or a non-finite estimate is NotConverged.
 inline Quat integrate_callback(RateFn fn, void* user, const Quat& q0, double t0, double t1,
-                               std::size_t steps, double tol, std::size_t max_steps, RateResult& r) {
+                               std::size_t steps, double tol, std::size_t max_steps,
+                               RateResult& r) {
     Quat q = q0;
     if (t1 == t0) return q;
     const TimeSpan span(t0, t1);
@@ -249,7 +251,8 @@ inline Quat integrate_callback(RateFn fn, void* user, const Quat& q0, double t0,
         if (!magnus4_callback_step(fn, user, span, sh, hh, full, r) ||
             !magnus4_callback_step(fn, user, span, sh, 0.5 * hh, a, r) ||
             !magnus4_callback_step(fn, user, span, sh + 0.5 * hh, 0.5 * hh, b, r) ||
-            !call_rate(fn, user, span.at(sh), w0, r) || !call_rate(fn, user, span.at(sh + 0.5 * hh), wm, r) ||
+            !call_rate(fn, user, span.at(sh), w0, r) ||
+            !call_rate(fn, user, span.at(sh + 0.5 * hh), wm, r) ||
             !call_rate(fn, user, span.at(sh + hh), w1, r))
             return q;
         const Vec3 simpson = simpson4_increment_half(w0, wm, w1, hh);
@@ -259,7 +262,8 @@ inline Quat integrate_callback(RateFn fn, void* user, const Quat& q0, double t0,
             return q;
         }
         const Quat two = compose(expmap(a), expmap(b));
-        const double err = std::max(norm(boxminus(two, expmap(full))) / 15.0, norm(boxminus(two, expmap(simpson))));
+        const double err = std::max(norm(boxminus(two, expmap(full))) / 15.0,
+                                    norm(boxminus(two, expmap(simpson))));
         const double allowed = tol * std::fabs(hh / S);
         // A non-finite estimate (rates so large that Phi overflows) or endless rejections
         // would never end the loop.

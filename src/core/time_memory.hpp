@@ -48,9 +48,13 @@ struct TimeAllocator {
     }
     void deallocate(T* p, std::size_t) noexcept { release_bytes(p); }
     template <class U>
-    bool operator==(const TimeAllocator<U>&) const noexcept { return true; }
+    bool operator==(const TimeAllocator<U>&) const noexcept {
+        return true;
+    }
     template <class U>
-    bool operator!=(const TimeAllocator<U>&) const noexcept { return false; }
+    bool operator!=(const TimeAllocator<U>&) const noexcept {
+        return false;
+    }
 };
 
 template <class T>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Trajectory construction and evaluation. Formulas: trajectory.hpp and docs/time.md.
+// Trajectory construction and evaluation.
 #include "trajectory.hpp"
 
 #include <algorithm>
@@ -22,9 +22,9 @@ void exp_coefficient_slopes(double t, double& da, double& db) {
     if (t < 1.0) {
         const double t2 = t * t;
         da = db = 0.0;
-        double p = 1.0;          // t^(2k-2)
-        double fa = 24.0;        // (2k+2)! at k = 1
-        double fb = 120.0;       // (2k+3)! at k = 1
+        double p = 1.0;     // t^(2k-2)
+        double fa = 24.0;   // (2k+2)! at k = 1
+        double fb = 120.0;  // (2k+3)! at k = 1
         double sign = -1.0;
         for (int k = 1; k <= 12; ++k) {
             da += sign * 2.0 * k * p / fa;
@@ -69,7 +69,8 @@ Motion boxplus_motion(const Motion& p, const Vec3& x, const Vec3& dx, const Vec3
     return m;
 }
 
-BuildStatus Trajectory::build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind, RangePolicy policy) {
+BuildStatus Trajectory::build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind,
+                              RangePolicy policy) {
     kind_ = kind;
     policy_ = policy;
     const std::size_t n = q.size();
@@ -116,8 +117,8 @@ BuildStatus Trajectory::build(const double* t, TimeVector<Quat>&& q, TrajectoryK
 // r(0) = 0, r'(0) = w_i, r(h) = d_i, r'(h) = J_r^-1(d_i) w_i+1, so that omega = J_r(r) r' is w_i
 // and w_i+1 at the knots (C1). C2 adds alpha_end(i-1) = alpha_start(i) at interior knots and
 // alpha = 0 at both ends (natural spline), with
-//   alpha_start(i) = r_i''(0) = 6 d_i/h_i^2 - (4 w_i + 2 M_i w_i+1)/h_i,           M_i = J_r^-1(d_i)
-//   alpha_end(i) = J_r(d_i) r_i''(h_i) + (d/dt J_r) r_i'(h_i)
+//   alpha_start(i) = r_i''(0) = 6 d_i/h_i^2 - (4 w_i + 2 M_i w_i+1)/h_i,           M_i =
+//   J_r^-1(d_i) alpha_end(i) = J_r(d_i) r_i''(h_i) + (d/dt J_r) r_i'(h_i)
 //                = (2 G_i w_i + 4 w_i+1)/h_i - 6 d_i/h_i^2 + Q_i,                   G_i = J_r(d_i)
 // (G_i M_i = I, G_i d_i = d_i), Q_i = P_i(v_i) = right_jacobian_derivative(d_i, v_i) v_i,
 // v_i = M_i w_i+1. Row k of F(w) = 0:
@@ -164,8 +165,8 @@ struct C2Interval {
     }
     Mat3 dP(const Vec3& v) const {
         const Vec3 p = x.cross(v);
-        return (-k.da * p + k.db * x.cross(p)) * x.transpose() + x.dot(v) * (-k.da * X + k.db * (X * X)) +
-               k.b * (hat(v) * X - hat(p));
+        return (-k.da * p + k.db * x.cross(p)) * x.transpose() +
+               x.dot(v) * (-k.da * X + k.db * (X * X)) + k.b * (hat(v) * X - hat(p));
     }
 };
 
@@ -179,7 +180,8 @@ bool Trajectory::solve_c2() {
     TimeVector<Vec3> y(n);   // right side, then the Newton step
     TimeVector<Vec3> w(n, Vec3::Zero());
     double scale = 0.0;
-    for (std::size_t i = 0; i + 1 < n; ++i) scale = std::max(scale, norm(d_[i]) / (t_[i + 1] - t_[i]));
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        scale = std::max(scale, norm(d_[i]) / (t_[i + 1] - t_[i]));
     const Mat3 I = Mat3::Identity();
     double last = INFINITY, best = INFINITY;
     for (int it = 0; it < 60; ++it) {
@@ -225,8 +227,9 @@ bool Trajectory::solve_c2() {
         // rounding); or below 1e-12 scale and no smaller than half the smallest before (the
         // steps are rounding noise, which keyframes nanoseconds apart among seconds amplify
         // to ~1e-13 scale).
-        if (it > 0 && (change <= 4e-16 * scale || (change <= 1e-13 * scale && change <= 1e-3 * last) ||
-                       (change <= 1e-12 * scale && change >= 0.5 * best))) {
+        if (it > 0 &&
+            (change <= 4e-16 * scale || (change <= 1e-13 * scale && change <= 1e-3 * last) ||
+             (change <= 1e-12 * scale && change >= 0.5 * best))) {
             w_.swap(w);
             return true;
         }
@@ -345,8 +348,8 @@ Motion Trajectory::eval_bspline(std::size_t i, double t) const {
                          (1.0 + 3.0 * u + 3.0 * u * u - 2.0 * u * u * u) / 6.0, u * u * u / 6.0};
     const double dl[4] = {0.0, (3.0 - 6.0 * u + 3.0 * u * u) / (6.0 * dt),
                           (3.0 + 6.0 * u - 6.0 * u * u) / (6.0 * dt), u * u / (2.0 * dt)};
-    const double ddl[4] = {0.0, (-6.0 + 6.0 * u) / (6.0 * dt * dt), (6.0 - 12.0 * u) / (6.0 * dt * dt),
-                           u / (dt * dt)};
+    const double ddl[4] = {0.0, (-6.0 + 6.0 * u) / (6.0 * dt * dt),
+                           (6.0 - 12.0 * u) / (6.0 * dt * dt), u / (dt * dt)};
     Motion m;
     m.q = q_[i - 1];
     for (int j = 1; j <= 3; ++j) {

@@ -38,16 +38,23 @@ class Trajectory {
    public:
     // t[0..q.size()) strictly increasing and q unit (checked by the caller), at least
     // min_samples(kind) of them. Takes q over (normalised and sign-aligned in place).
-    BuildStatus build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind, RangePolicy policy);
+    BuildStatus build(const double* t, TimeVector<Quat>&& q, TrajectoryKind kind,
+                      RangePolicy policy);
 
-    static std::size_t min_samples(TrajectoryKind k) { return k == TrajectoryKind::BSpline ? 4 : 2; }
+    static std::size_t min_samples(TrajectoryKind k) {
+        return k == TrajectoryKind::BSpline ? 4 : 2;
+    }
 
     TrajectoryKind kind() const { return kind_; }
     RangePolicy policy() const { return policy_; }
     std::size_t size() const { return t_.size(); }
     double t_begin() const { return kind_ == TrajectoryKind::BSpline ? t_[1] : t_.front(); }
-    double t_end() const { return kind_ == TrajectoryKind::BSpline ? t_[t_.size() - 2] : t_.back(); }
+    double t_end() const {
+        return kind_ == TrajectoryKind::BSpline ? t_[t_.size() - 2] : t_.back();
+    }
     bool in_range(double t) const { return t >= t_begin() && t <= t_end(); }
+    // t moved into the range (the Clamp policy's time).
+    double clamp(double t) const { return t < t_begin() ? t_begin() : t > t_end() ? t_end() : t; }
 
     // The motion at t (the policy applied outside the range; Error is the caller's to check).
     Motion eval(double t) const;

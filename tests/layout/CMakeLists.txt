@@ -18,13 +18,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT CMAKE_VERSION VER
   set_tests_properties(isa_weak_symbols PROPERTIES LABELS "layout")
 endif()
 
-# The sources are formatted (.clang-format at the root). The time area is left out until the
-# branch that is changing it lands and formats it.
+# The sources are formatted (.clang-format at the root).
 find_program(QC_CLANG_FORMAT NAMES clang-format-14 clang-format)
 file(GLOB qc_format_files CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/*/*.cpp ${PROJECT_SOURCE_DIR}/src/*/*.hpp)
-list(FILTER qc_format_files EXCLUDE REGEX
-  "/src/core/(differentiation|integration|trajectory|time_memory)\\.|/src/capi/time_api\\.cpp$")
 add_test(NAME clang_format COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${QC_CLANG_FORMAT}
   "-DFILES=${qc_format_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 set_tests_properties(clang_format PROPERTIES LABELS "layout")
