@@ -12,8 +12,11 @@
  * `man quatcalc_circle`, and `man qc_boxplus` opens the page of its group):
  *   - \ref quatcalc_basics
  *   - \ref quatcalc_algebra
- *   - \ref quatcalc_calculus
- *   - \ref quatcalc_calculus_raw
+ *   - \ref quatcalc_rotation
+ *   - \ref quatcalc_circle
+ *   - \ref quatcalc_jacobians
+ *   - \ref quatcalc_raw
+ *   - \ref quatcalc_rates
  *   - \ref quatcalc_time
  *   - \ref quatcalc_batch
  *
@@ -234,20 +237,11 @@ QC_API double qc_rotation_matrix_tolerance(void);
 
 /* ========================================================================================== */
 /**
- * \defgroup quatcalc_algebra Quaternion algebra and rotations
- * \brief General quaternions (eq. 3-7) and rotations (eq. 13-17).
- *
- * Accuracy, measured against a 113-bit reference from the exact double inputs over rotation
- * angles from 1e-300 to pi, in u = 2^-53 (\ref accuracy "Accuracy"): qc_expmap(),
- * qc_logmap(), qc_compose(), qc_to_matrix() and qc_from_matrix() are within 1.5 u normwise in
- * every regime, qc_rotate() and qc_rotate_inverse() within 2 u |v|, and the vector part of
- * small-angle results keeps its relative accuracy (2 u) down to 1e-300.
- * @{
- */
-
-/**
- * \defgroup quatcalc_quaternion Quaternion algebra
+ * \defgroup quatcalc_algebra Quaternion algebra
  * \brief The algebra of general quaternions, not only unit ones (eq. 3-7).
+ *
+ * qc_compose() is within 1.5 u normwise (u = 2^-53) of a 113-bit reference (measured with
+ * the rotation maps: \ref rotation "Rotations").
  * @{
  */
 
@@ -385,12 +379,19 @@ QC_API qc_status qc_dot(const double q[4], const double p[4], double *out);
 
 /** @} */
 
+/* ========================================================================================== */
 /**
  * \defgroup quatcalc_rotation Rotations
  * \brief Unit quaternions, rotation vectors, axis-angle and matrices (eq. 13-17).
  *
  * Quaternion inputs are rotations: each must be within qc_unit_tolerance() of the unit
  * sphere and is used as q/|q| (\ref qc_unit_quaternions).
+ *
+ * Accuracy, measured against a 113-bit reference from the exact double inputs over rotation
+ * angles from 1e-300 to pi, in u = 2^-53 (\ref rotation "Rotations"): qc_expmap(),
+ * qc_logmap(), qc_to_matrix() and qc_from_matrix() are within 1.5 u normwise in every regime,
+ * qc_rotate() and qc_rotate_inverse() within 2 u |v|, and the vector part of small-angle
+ * results keeps its relative accuracy (2 u) down to 1e-300.
  * @{
  */
 
@@ -475,7 +476,7 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]);
  * by one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
  * quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
  * orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then
- * the quaternion of the rotation nearest to R (within ~1 u, \ref accuracy "Accuracy").
+ * the quaternion of the rotation nearest to R (within ~1 u, \ref rotation "Rotations").
  * \param[in]  R \qc{3x3,rot} the rotation matrix
  * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
  * \retval ::QC_OK                success
@@ -557,25 +558,17 @@ QC_API qc_status qc_rotation_equal(const double q[4], const double p[4], double 
 QC_API qc_status qc_canonicalize(const double q[4], double out[4]);
 
 /** @} */
-/** @} */
 
 /* ========================================================================================== */
 /**
- * \defgroup quatcalc_calculus SO(3) calculus
- * \brief The circle operators, SLERP, the maps of the Lie algebra and the Jacobian of every
- *        operation (section 3 and 4.2 of the notes).
+ * \defgroup quatcalc_circle Circle operators, SLERP and powers
+ * \brief (+), (-), the rotation between two attitudes, SLERP and the rotation power
+ *        (section 3 of the notes).
  *
  * Unit quaternions in (inputs within qc_unit_tolerance() are used as q/|q|), shortest branch
  * throughout. Accuracy against a 113-bit reference, every angle from 1e-300 to pi, maximum
- * normwise relative error in units of 2^-53 (\ref so3_calculus "SO(3) calculus" has the
- * table): qc_right_jacobian() and qc_right_jacobian_inverse() <= 1.4, qc_boxplus() <= 1.7,
- * qc_boxminus() and qc_slerp() <= 2.3.
- * @{
- */
-
-/**
- * \defgroup quatcalc_circle Circle operators, SLERP and powers
- * \brief (+), (-), the rotation between two attitudes, SLERP and the rotation power.
+ * normwise relative error in units of 2^-53 (\ref circle "Circle operators" has the table):
+ * qc_boxplus() <= 1.7, qc_boxminus() and qc_slerp() <= 2.3.
  * @{
  */
 
@@ -665,6 +658,19 @@ QC_API qc_status qc_slerp(const double q1[4], const double q2[4], double eta, do
 QC_API qc_status qc_pow_unit(const double q[4], double t, double out[4]);
 
 /** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_jacobians Jacobians
+ * \brief The maps of the Lie algebra, the Jacobians of Exp and the Jacobian of every
+ *        operation (section 4.2 of the notes).
+ *
+ * Unit quaternions in (inputs within qc_unit_tolerance() are used as q/|q|), shortest branch
+ * throughout. Accuracy against a 113-bit reference, every angle from 1e-300 to pi, maximum
+ * normwise relative error in units of 2^-53 (measured with the circle operators, \ref circle
+ * "Circle operators"): qc_right_jacobian() and qc_right_jacobian_inverse() <= 1.4.
+ * @{
+ */
 
 /**
  * \defgroup quatcalc_lie Hat, vee and adjoint
@@ -1153,20 +1159,13 @@ QC_API qc_status qc_pow_unit_j(const double q[4], double t, double out[4], doubl
 
 /* ========================================================================================== */
 /**
- * \defgroup quatcalc_calculus_raw Raw-coordinate Jacobians and derivative rules
- * \brief Bridges from the tangent-space calculus to the four raw components of a quaternion,
- *        and the derivative rules over time of section 4.1 of the notes.
- *
- * Derivations and limits: \ref raw_jacobians_and_rates "Raw Jacobians and rates".
- * @{
- */
-
-/**
- * \defgroup quatcalc_raw_jacobians Raw-coordinate Jacobians
+ * \defgroup quatcalc_raw Raw-coordinate Jacobians
  * \brief Ordinary derivatives with respect to the raw components w, x, y, z, for optimisers
- *        and autodiff tools that work on the four numbers (Ceres-style manifolds).
+ *        and autodiff tools that work on the four numbers (Ceres-style manifolds): bridges from
+ *        the tangent-space calculus to the four components of a quaternion.
  *
- * These are not eq. 67's tangent-space Jacobians. Row-major: a 4x3 matrix is double[12] with
+ * These are not eq. 67's tangent-space Jacobians (derivations and limits: \ref raw
+ * "Raw-coordinate Jacobians"). Row-major: a 4x3 matrix is double[12] with
  * J[3*i + j] = row i, column j; a 3x4 matrix is double[12] with J[4*i + j]; a 4x4 matrix is
  * double[16] with J[4*i + j]. Row i of a 4x4 (or 4x3) Jacobian is output component i in the
  * order w, x, y, z; column j of a 4x4 (or 3x4) Jacobian is input component j.
@@ -1302,10 +1301,13 @@ QC_API qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16]
 
 /** @} */
 
+/* ========================================================================================== */
 /**
  * \defgroup quatcalc_rates Derivative rules over time
  * \brief Body rates of products, inverses and differences, and the conversions between body
  *        rates, world rates and raw derivatives (section 4.1, eq. 39-65).
+ *
+ * Derivations and limits: \ref rates "Derivative rules over time".
  *
  * omega denotes a body-frame angular velocity in rad/s (any consistent time unit),
  * omega = d/dt q of eq. 41: q(t + dt) = q(t) (+) omega dt + O(dt^2). All quaternions are
@@ -1493,7 +1495,6 @@ QC_API qc_status qc_world_rate_from_body(const double q[4], const double omega[3
 QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_world[3],
                                          double omega[3]);
 
-/** @} */
 /** @} */
 
 /* ========================================================================================== */

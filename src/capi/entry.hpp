@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The C boundary's machinery: the per-thread error message, the entry helper that keeps C++
 // exceptions from crossing into C, argument checks that fail with a status and a sentence, and
-// the one way results reach the caller (commit: all outputs finite, or none written). The entry
-// points (*_api.cpp) only check, convert and call into the core; no math here.
+// the one way results reach the caller (commit: all outputs finite, or none written).
 #pragma once
 
 #include <cstddef>

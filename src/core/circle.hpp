@@ -8,7 +8,7 @@
 // small vector part of p^-1 q, which a plain product would get only to ~u/|q (-) p|
 // relative; and every intermediate rounding of ~1 u normwise would add up to > 2 u). What is
 // left: that final rounding and the small errors of the arctangent (<= 0.015 u of the angle)
-// and of sin/cos (~2^-58 relative), measured <= 1.0 u (docs/accuracy.md). boxplus is
+// and of sin/cos (~2^-58 relative), measured <= 1.0 u (docs/rotation.md). boxplus is
 // compose(q, expmap(v)), <= 1.3 u. The arithmetic is lanes' at width 1; these adaptors add
 // the ranges it does not cover.
 #pragma once

@@ -2,7 +2,7 @@
 // Jacobians on SO(3) in the convention of eq. 67: f(q (+) d) (-) f(q) = J d + O(|d|^2), plain
 // differences for vector-valued f. The right Jacobian of Exp and its inverse carry the series;
 // everything else is built from them and R(q) with the plain chain rule (eq. 83-85); the
-// formulas beyond the notes are in docs/so3_calculus.md.
+// formulas beyond the notes are in docs/jacobians.md.
 //
 // Every operation X has X_j(inputs, J pointers...) returning the value and writing the
 // Jacobians whose pointer is non-null (shared intermediates computed once).

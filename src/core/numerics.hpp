@@ -86,7 +86,7 @@ inline double norm(const Quat& q) {
 
 // ---- Double-double arithmetic at width 1 ----------------------------------------------------
 // Used only where one rounding more would cost the accuracy goals of the rotation maps
-// (docs/accuracy.md). Exact products need |a|, |b| <= 2^995 and a product that does not
+// (docs/rotation.md). Exact products need |a|, |b| <= 2^995 and a product that does not
 // underflow; callers keep their operands in that range.
 using DD = lanes::DDv<Scalar>;  // value hi + lo, |lo| <= ulp(hi)/2
 

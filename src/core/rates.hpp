@@ -2,7 +2,7 @@
 // Derivative rules over time (section 4.1, eq. 39-65): how body-frame angular velocities
 // (omega = d/dt q, eq. 41) map through composition, inversion, difference and (-), and the
 // conversions between a body rate, the raw quaternion derivative qdot and the world-frame rate.
-// All quaternions are unit (rotations). Derivations: docs/raw_jacobians_and_rates.md.
+// All quaternions are unit (rotations). Derivations: docs/rates.md.
 #pragma once
 
 #include "algebra.hpp"

@@ -3,7 +3,7 @@
 // the 4x3 / 3x4 Jacobians of (+) and (-) at the origin of the chart (what Ceres-style
 // manifolds call PlusJacobian / MinusJacobian), and the ordinary 4x4 derivatives of the
 // general-quaternion functions of eq. 3-7 (compose, log, exp, pow) with respect to their raw
-// components. All matrices row-major. Derivations: docs/raw_jacobians_and_rates.md.
+// components. All matrices row-major. Derivations: docs/raw.md.
 #pragma once
 
 #include <cmath>

@@ -27,7 +27,7 @@ inline Quat expmap(const Vec3& v) { return exp_pure(0.5 * v); }
 
 // Log(q): rotation vector, shortest branch (theta in [0, pi]), scale invariant in q:
 // lanes::logmap with |qv| from dd_norm (scaled outside the direct range). Measured within 0.01 u
-// of |v| of the correctly rounded component (docs/accuracy.md).
+// of |v| of the correctly rounded component (docs/rotation.md).
 inline Vec3 logmap(const Quat& q) {
     const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     double v[3];

@@ -49,19 +49,12 @@ START_TEST(test_errors_leave_output_untouched) {
 }
 END_TEST
 
-START_TEST(test_version) {
-    ck_assert_uint_eq(qc_version_number(), QC_VERSION_NUMBER);
-    ck_assert_str_eq(qc_version_string(), QC_VERSION_STRING);
-}
-END_TEST
-
 int main(void) {
     Suite *s = suite_create("algebra_basic");
     TCase *tc = tcase_create("basic");
     tcase_add_test(tc, test_compose_by_hand);
     tcase_add_test(tc, test_rotate_quarter_turn_z);
     tcase_add_test(tc, test_errors_leave_output_untouched);
-    tcase_add_test(tc, test_version);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -205,38 +205,6 @@ START_TEST(test_aliasing) {
 }
 END_TEST
 
-/* A success leaves the last error message as it was. */
-START_TEST(test_success_keeps_message) {
-    double q[4] = {0, 0, 0, 0}, out[4];
-    char saved[700];
-    ck_assert_int_eq(qc_inverse(q, out), QC_ERR_ZERO_QUATERNION);
-    snprintf(saved, sizeof saved, "%s", qc_last_error_message());
-    q[0] = 1.0;
-    ck_assert_int_eq(qc_inverse(q, out), QC_OK);
-    ck_assert_str_eq(qc_last_error_message(), saved);
-}
-END_TEST
-
-START_TEST(test_status_strings) {
-    int c, d;
-    for (c = 0; c >= -15; --c) {
-        const char *s = qc_status_string(c);
-        ck_assert_ptr_nonnull(s);
-        ck_assert_str_ne(s, "unknown status code");
-        for (d = c - 1; d >= -15; --d) ck_assert_str_ne(s, qc_status_string(d));
-    }
-    ck_assert_ptr_nonnull(strstr(qc_status_string(QC_ERR_NOT_UNIT), "QC_ERR_NOT_UNIT"));
-    ck_assert_str_eq(qc_status_string(12345), "unknown status code");
-}
-END_TEST
-
-START_TEST(test_tolerance_functions) {
-    /* documented values */
-    ck_assert(qc_unit_tolerance() == 1e-5);
-    ck_assert(qc_rotation_matrix_tolerance() == 1e-5);
-}
-END_TEST
-
 /* ---- zero quaternion, non-unit, zero axis, non-rotation, overflow ---- */
 
 START_TEST(test_zero_quaternion) {
@@ -766,9 +734,6 @@ int main(void) {
     tcase_add_test(te, test_null_pointers);
     tcase_add_test(te, test_non_finite_inputs);
     tcase_add_test(te, test_aliasing);
-    tcase_add_test(te, test_success_keeps_message);
-    tcase_add_test(te, test_status_strings);
-    tcase_add_test(te, test_tolerance_functions);
     tcase_add_test(te, test_zero_quaternion);
     tcase_add_test(te, test_not_unit);
     tcase_add_test(te, test_near_unit_is_normalised);

@@ -5,7 +5,7 @@
  * statuses, failing elements untouched, inputs untouched, first_bad / n_bad, in-place use;
  * on every dispatch path the CPU supports (the others are printed as skipped). The Jacobian
  * and circle-operator forms are also checked against a __float128 reference (ref128.h), and
- * the accuracy goals of docs/accuracy.md are checked on the batch results of the harness regimes.
+ * the accuracy goals of docs/rotation.md are checked on the batch results of the harness regimes.
  * With --env-only the binary checks that QUATCALC_DISPATCH chose the path (CTest runs it so
  * for every path). */
 #include <check.h>
@@ -584,7 +584,7 @@ static r128 regime(int r) {
 #define N_REG 15
 #define M_ACC 400
 
-/* The accuracy harness regimes of tests/algebra/test_accuracy.c, through the batch calls: 1.5 u normwise for
+/* The accuracy harness regimes of tests/rotation/test_accuracy.c, through the batch calls: 1.5 u normwise for
  * expmap, logmap, compose, to_matrix; 2 u for rotate (relative to |v|). */
 START_TEST(test_accuracy_goals) {
     tk_rng g = {4242};

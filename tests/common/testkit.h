@@ -57,6 +57,21 @@ static inline void tk_rotvec(tk_rng *r, double v[3], double angle) {
     v[0] = angle * u[0]; v[1] = angle * u[1]; v[2] = angle * u[2];
 }
 
+/* A unit quaternion with its angle drawn from one of four regimes: 0 random, 1 tiny,
+ * 2 near pi, 3 tiny with w ~ -1. Returns qc_expmap's status. */
+static inline qc_status tk_regime_quat(tk_rng *r, int regime, double q[4]) {
+    double v[3];
+    qc_status s;
+    switch (regime) {
+        case 0: tk_unit_quat(r, q); return QC_OK;
+        case 1: tk_rotvec(r, v, exp(tk_range(r, log(1e-9), log(1e-5)))); break;
+        case 2: tk_rotvec(r, v, 3.14159265358979323846 - exp(tk_range(r, log(1e-8), log(1e-3)))); break;
+        default: tk_rotvec(r, v, exp(tk_range(r, log(1e-9), log(1e-5)))); break;
+    }
+    s = qc_expmap(v, q);
+    if (regime == 3) { q[0] = -q[0]; q[1] = -q[1]; q[2] = -q[2]; q[3] = -q[3]; }
+    return s;
+}
 static inline double tk_dist(const double *a, const double *b, int n) {
     double s = 0.0; int i;
     for (i = 0; i < n; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);

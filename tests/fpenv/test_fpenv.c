@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* The floating-point environment contract (header: error model), over every function of the
- * generated API table (scripts/gen_api_table.py), single and batch, on every dispatch path the
+ * generated API table (tools/qctools/api_table.py), single and batch, on every dispatch path the
  * CPU supports:
  *   - modes: in every directed rounding mode and with FTZ/DAZ on, every result and status is
  *     bitwise the round-to-nearest one and the caller's MXCSR (flags included) is unchanged

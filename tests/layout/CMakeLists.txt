@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: MIT
 # Rules of the source tree that no other test sees.
 
+# Every area has one name in all its homes (tools/qctools/layout.py).
+add_test(NAME layout_areas COMMAND ${QC_TOOL} qctools.layout)
+set_tests_properties(layout_areas PROPERTIES LABELS "layout")
+
 # The two ISA units at -O0 with their instruction-set flags (read from the library's own
 # source properties), and a test that they share no weak function (weak_symbols.sh).
 set(qc_isa_units ${PROJECT_SOURCE_DIR}/src/batch/kernels_avx2.cpp

@@ -3,8 +3,8 @@
 
     python3 -m qctools.refcheck          check the tree (CTest docs_references); exit 1 on a finding
 
-1. Links: in the headers, the docs/ pages and the READMEs, every Markdown link and every
-   repository path written in the text (`docs/math.md`, tests/algebra/...) names a file or
+1. Links: in the headers, the docs/ pages, the READMEs and the sources of src/ and tests/,
+   every Markdown link and every repository path written in the text (`docs/math.md`, tests/algebra/...) names a file or
    folder that exists, and every Doxygen \\ref names a page, section, group or declaration.
 2. Internal references: in the headers, docs/, the READMEs, tests/, bindings/, examples/,
    bench/ and tools/ nothing refers to the development machine or its process: no '@@'
@@ -19,7 +19,8 @@ import sys
 
 from qctools import ROOT
 
-PAGES = ["include/*.h", "include/*.h.in", "docs/*.md", "README.md", "bindings/python/README.md"]
+PAGES = ["include/*.h", "include/*.h.in", "docs/*.md", "README.md", "bindings/python/README.md",
+         "src/*/*.[ch]pp", "tests/*/*.[ch]", "tests/*/*.cpp", "tests/*/*.py", "tests/*/*.f90"]
 TEXT_TREES = ["include", "docs", "tests", "bindings", "examples", "bench", "tools"]
 TEXT_FILES = ["README.md"]
 CODE_TREES = ["tests", "bindings", "examples", "bench"]

@@ -8,7 +8,7 @@ import tempfile
 import unittest
 import warnings
 
-from qctools import api_table, header, refcheck, tags
+from qctools import api_table, header, layout, refcheck, tags
 
 GOOD = r"""/** \file t.h
  * \brief A header. */
@@ -149,6 +149,55 @@ class RefCheck(unittest.TestCase):
             finally:
                 refcheck.ROOT = root
         self.assertEqual(len(problems), 3, problems)
+
+
+class Layout(unittest.TestCase):
+    """An area lacking a home, a capi file without a group, or a function outside its area's
+    capi file fails."""
+
+    def tree(self, tmp, drop=(), extra=None, where="demo"):
+        files = {
+            "include/quatcalc.h": GOOD,
+            "src/capi/%s_api.cpp" % where: "QC_API qc_status qc_demo(const double q[4], int32_t m,\n"
+                                             "                        double out[4]) {}\n",
+            "src/core/demo.hpp": "",
+            "tests/demo/CMakeLists.txt": "",
+            "docs/demo.md": "",
+        }
+        files.update(extra or {})
+        for name, text in files.items():
+            if name in drop:
+                continue
+            os.makedirs(os.path.join(tmp, os.path.dirname(name)), exist_ok=True)
+            write(tmp, text, name)
+        return layout.check(tmp)[0]
+
+    def test_complete_area_passes(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            self.assertEqual(self.tree(tmp), [])
+
+    def test_missing_home_fails(self):
+        for home in ("docs/demo.md", "tests/demo/CMakeLists.txt", "src/core/demo.hpp"):
+            with tempfile.TemporaryDirectory() as tmp:
+                p = self.tree(tmp, drop=(home,))
+                self.assertTrue(any(home.split("/")[0] in x for x in p), (home, p))
+
+    def test_capi_file_without_group_fails(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            p = self.tree(tmp, extra={"src/capi/stray_api.cpp": ""})
+            self.assertTrue(any("stray_api.cpp: no header group" in x for x in p), p)
+
+    def test_function_outside_its_area_fails(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            p = self.tree(tmp, where="other", extra={"src/capi/demo_api.cpp": ""})
+            self.assertTrue(any("qc_demo" in x and "other_api.cpp" in x for x in p), p)
+
+    def test_macro_defined_entry_points_count(self):
+        text = ("#define QC_J(fname) \\\n    QC_API qc_status qc_jacobian_##fname(void) { return 0; } \\\n"
+                "    QC_API qc_status qc_##fname##_j(void) { return 0; }\nQC_J(demo)\n")
+        with tempfile.TemporaryDirectory() as tmp:
+            path = write(tmp, text, "m_api.cpp")
+            self.assertEqual(layout.defined_in(path), {"qc_jacobian_demo", "qc_demo_j"})
 
 
 if __name__ == "__main__":

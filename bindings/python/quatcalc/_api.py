@@ -1111,7 +1111,7 @@ def from_matrix(R, *, q=None, out=None):
     one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
     quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
     orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then the
-    quaternion of the rotation nearest to R (within ~1 u, Accuracy).
+    quaternion of the rotation nearest to R (within ~1 u, Rotations).
     
     Parameters (C):
         R (in): [3x3 row-major; rotation matrix] the rotation matrix
@@ -3429,6 +3429,7 @@ def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
         QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
         QC_ERR_UNSORTED: t not strictly increasing
         QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
         QC_ERR_NOMEM: allocation failed
         QC_ERR_OVERFLOW: a component of the result overflows
 

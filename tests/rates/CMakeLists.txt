@@ -1,3 +1,2 @@
 # SPDX-License-Identifier: MIT
-qc_add_check_test(test_raw_jacobians test_raw_jacobians.c)
 qc_add_check_test(test_rates test_rates.c)

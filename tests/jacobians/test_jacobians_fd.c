@@ -17,7 +17,7 @@
  *   |J_fd - J|_max <= (1e-9 + 10 * 8 u / h) (1 + |J|_max)
  * i.e. 10x the rounding estimate plus 1e-9 for truncation (|g'''| up to ~50). An actual error
  * in a Jacobian formula is O(1) or O(angle) and fails it, except for errors below ~1e-9 in the
- * near-identity set, which test_calculus_accuracy judges against its 113-bit reference. */
+ * near-identity set, which test_circle_accuracy judges against its 113-bit reference. */
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
@@ -284,7 +284,7 @@ START_TEST(test_chain_rule_slerp) {
 END_TEST
 
 int main(void) {
-    Suite *s = suite_create("calculus_fd");
+    Suite *s = suite_create("jacobians_fd");
     TCase *tc = tcase_create("fd");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_fd_all);

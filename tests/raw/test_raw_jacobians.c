@@ -501,7 +501,7 @@ static void print_table(void) {
 }
 
 int main(void) {
-    Suite *s = suite_create("calculus_raw_jacobians");
+    Suite *s = suite_create("raw_jacobians");
     TCase *tc = tcase_create("raw");
     SRunner *sr;
     int failed;

@@ -5,7 +5,7 @@
  * 0), for y/x = |qv|/w (theta < pi/2) and w/|qv| (theta > pi/2), near pi/2 (the branch
  * between the two), near pi, at the small-angle series' threshold |qv|/w = 2^-7, and at tiny
  * angles. Every component is checked against a __float128 reference (ref128.h) computed from
- * the exact double input: |v_i - ref_i| / |ref| <= 1.5 u (logmap's accuracy goal, docs/accuracy.md); the
+ * the exact double input: |v_i - ref_i| / |ref| <= 1.5 u (logmap's accuracy goal, docs/rotation.md); the
  * maximum per group is printed. Then qc_logmap_n must equal qc_logmap bitwise on the same
  * inputs, on every dispatch path the CPU supports, from two block offsets. */
 #include <check.h>

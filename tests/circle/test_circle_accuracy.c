@@ -2,7 +2,7 @@
 /* Accuracy of J_r, J_r^-1, boxplus, boxminus and slerp against a 113-bit (__float128)
  * reference computed from the exact double inputs, in every angle regime from 1e-300 to pi:
  * maximum normwise relative error ||x - ref||_2 / ||ref||_2 (Frobenius for matrices), in
- * units of u = 2^-53. The bound: 2 u everywhere (docs/so3_calculus.md). Prints one table.
+ * units of u = 2^-53. The bound: 2 u everywhere (docs/circle.md). Prints one table.
  *
  * The reference: J_r = I - a [v x] + b [v x]^2, J_r^-1 = I + [v x]/2 + c [v x]^2 with the
  * coefficients from their closed forms in quad above t = 1e-3 (cancellation there costs at most
@@ -133,7 +133,7 @@ START_TEST(test_accuracy_table) {
 END_TEST
 
 int main(void) {
-    Suite *s = suite_create("calculus_accuracy");
+    Suite *s = suite_create("circle_accuracy");
     TCase *tc = tcase_create("accuracy");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_accuracy_table);

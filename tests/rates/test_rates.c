@@ -395,7 +395,7 @@ static void print_table(void) {
 }
 
 int main(void) {
-    Suite *s = suite_create("calculus_rates");
+    Suite *s = suite_create("rates");
     TCase *tc = tcase_create("rates");
     SRunner *sr;
     int failed;

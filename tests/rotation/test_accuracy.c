@@ -172,7 +172,7 @@ static double worst(int f) {
     return m;
 }
 
-/* The accuracy goals (docs/accuracy.md): 1.5 u normwise for expmap, logmap, compose, to_matrix, from_matrix; 2 u
+/* The accuracy goals (docs/rotation.md): 1.5 u normwise for expmap, logmap, compose, to_matrix, from_matrix; 2 u
  * for rotate; 2 u for the vector part of small-angle results. */
 START_TEST(test_all_calls_ok) { ck_assert_int_eq(n_call_failures, 0); }
 END_TEST
