@@ -46,7 +46,8 @@ def defined_in(path):
         forms = re.findall(r"QC_API\b[^(;]*?\b(qc_\w*(?:\s*##\s*\w+)+)\s*\(", body)
         for arg in re.findall(r"^%s\((\w+)" % macro, text, re.M):
             for form in forms:
-                names.add(re.sub(r"\s*##\s*", "", form).replace(param, arg))
+                names.add("".join(arg if t == param else t
+                                  for t in (x.strip() for x in form.split("##"))))
     return names
 
 
