@@ -989,6 +989,406 @@ QC_API const char *qc_batch_dispatch_name(void);
  * Errors: QC_ERR_NULL_POINTER, QC_ERR_INVALID_ARGUMENT (unknown name). */
 QC_API qc_status qc_batch_dispatch_supported(const char *name, int32_t *out);
 
+/* @@SECTION:EULER@@ (rotation representations: Euler and Tait-Bryan angles) */
+
+/* ------------------------------------------------------------------------------------------
+ * Euler and Tait-Bryan angles (docs/euler.md)
+ * ------------------------------------------------------------------------------------------
+ * A sequence constant QC_EULER_INTRINSIC_<ABC> or QC_EULER_EXTRINSIC_<ABC> names three axes A,
+ * B, C (X, Y or Z) and the angles angles[0], angles[1], angles[2] (radians) about them, in
+ * that order, with E_X(t) = [cos(t/2), sin(t/2) e_X] (eq. 15, active, right-handed):
+ *   intrinsic  q = E_A(angles[0]) E_B(angles[1]) E_C(angles[2]): rotate about A, then about
+ *              the rotated B, then about the twice-rotated C (R(q) = R_A R_B R_C);
+ *   extrinsic  q = E_C(angles[2]) E_B(angles[1]) E_A(angles[0]): rotate about the fixed A
+ *              first, then the fixed B, then the fixed C.
+ * An extrinsic ABC sequence is the intrinsic CBA one with the angles in reverse order.
+ * Tait-Bryan sequences have three different axes (XYZ, ...), proper Euler sequences A = C
+ * (ZXZ, ...). Codes 0 ... 23 (every other value is QC_ERR_INVALID_ARGUMENT).
+ * Yaw, pitch and roll (aerospace 3-2-1, ROS RPY): QC_EULER_INTRINSIC_ZYX, angles
+ * [yaw, pitch, roll], q = E_Z(yaw) E_Y(pitch) E_X(roll); body x forward, z down or up as your
+ * frames define (the angles do not depend on it). docs/conventions.md maps SciPy, Eigen, ROS.
+ * Ranges returned: angles[0] and angles[2] in (-pi, pi]; angles[1] in [-pi/2, pi/2]
+ * (Tait-Bryan) or [0, pi] (proper Euler). Inputs may be any finite angles.
+ * Gimbal lock: angles[1] within qc_euler_gimbal_tolerance() (1e-6 rad) of its singular value
+ * (+-pi/2, or 0 and pi). There angles[0] and angles[2] are individually ill-conditioned (only
+ * their sum or difference is determined well), the angle Jacobian and the Euler rates of an
+ * angular velocity give QC_ERR_DOMAIN, and the conversions to angles report it in *gimbal.
+ * The angles returned always reproduce the rotation: qc_from_euler(seq, angles) = +-q to
+ * rounding at every distance from the singularity. Exactly at it (and within 2^-60 rad of it,
+ * where the split between the two angles changes the rotation by less than 0.01 u)
+ * angles[2] = 0 and angles[0] carries the whole turn: a deterministic convention.
+ * Accuracy (tests/euler against 113-bit and MPFR references, u = 2^-53): qc_from_euler within
+ * 1.5 u normwise; qc_to_euler's angles within 2 u normwise relative to max(|angles|, 1) when
+ * angles[1] is at least 1e-6 rad from the singularity, and the round trip within 2 u at every
+ * distance down to 0 (docs/euler.md has the tables).
+ * ------------------------------------------------------------------------------------------ */
+#define QC_EULER_INTRINSIC_XYZ 0
+#define QC_EULER_INTRINSIC_XZY 1
+#define QC_EULER_INTRINSIC_YXZ 2
+#define QC_EULER_INTRINSIC_YZX 3
+#define QC_EULER_INTRINSIC_ZXY 4
+#define QC_EULER_INTRINSIC_ZYX 5
+#define QC_EULER_INTRINSIC_XYX 6
+#define QC_EULER_INTRINSIC_XZX 7
+#define QC_EULER_INTRINSIC_YXY 8
+#define QC_EULER_INTRINSIC_YZY 9
+#define QC_EULER_INTRINSIC_ZXZ 10
+#define QC_EULER_INTRINSIC_ZYZ 11
+#define QC_EULER_EXTRINSIC_XYZ 12
+#define QC_EULER_EXTRINSIC_XZY 13
+#define QC_EULER_EXTRINSIC_YXZ 14
+#define QC_EULER_EXTRINSIC_YZX 15
+#define QC_EULER_EXTRINSIC_ZXY 16
+#define QC_EULER_EXTRINSIC_ZYX 17
+#define QC_EULER_EXTRINSIC_XYX 18
+#define QC_EULER_EXTRINSIC_XZX 19
+#define QC_EULER_EXTRINSIC_YXY 20
+#define QC_EULER_EXTRINSIC_YZY 21
+#define QC_EULER_EXTRINSIC_ZXZ 22
+#define QC_EULER_EXTRINSIC_ZYZ 23
+
+/* The gimbal-lock tolerance of the Euler functions: 1e-6 rad (above). Never fails. */
+QC_API double qc_euler_gimbal_tolerance(void);
+
+/* q = the rotation of the angles `angles` (radians) in sequence `seq` (a QC_EULER_* code):
+ * the three axis quaternions multiplied in double-double, each component rounded once. Any
+ * finite angles; the sign of q is that of the product (q0 may be negative).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq). */
+QC_API qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4]);
+
+/* angles = the angles of the rotation q in sequence seq, in the ranges above, by the direct
+ * quaternion method of Bernardes and Viollet (2022, the general algorithm SciPy uses) with the
+ * steps that decide the first and third angles in double-double. q and -q give the same
+ * angles. *gimbal = 1 at gimbal lock (above: angles[2] may then be 0 by convention), else 0;
+ * gimbal may be NULL.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+ * (unknown seq). */
+QC_API qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal);
+
+/* R = the rotation matrix (row-major, R(q) of eq. 16) of the angles in sequence seq: the three
+ * axis matrices multiplied in double-double, each entry rounded once.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq). */
+QC_API qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9]);
+
+/* angles = the angles of the rotation matrix R (row-major) in sequence seq: qc_from_matrix's
+ * quaternion (the rotation nearest to R), then qc_to_euler. gimbal may be NULL.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq),
+ * QC_ERR_NOT_ROTATION (as qc_from_matrix). */
+QC_API qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3],
+                                    int32_t *gimbal);
+
+/* J = the Jacobian of qc_from_euler in eq. 67's convention, q(angles + d) (-) q(angles) =
+ * J d + O(|d|^2) (row-major 3 x 3): column n is the axis of angle n in the body frame, for an
+ * intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A, R_C(angles[2])^T e_B, e_C. It
+ * is the body-frame matrix M of qc_angular_velocity_from_euler_rates. Defined everywhere; its
+ * rank is 2 at exact gimbal lock.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq). */
+QC_API qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9]);
+
+/* J = the Jacobian of qc_to_euler: angles(q (+) d) - angles(q) = J d + O(|d|^2) (plain
+ * difference of the angles, away from the +-pi wrap), the inverse of qc_jacobian_from_euler at
+ * angles(q). Its entries grow like 1/distance near gimbal lock.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+ * (unknown seq), QC_ERR_DOMAIN (q at gimbal lock). */
+QC_API qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9]);
+
+/* omega = M rates: the angular velocity of q(t) = qc_from_euler(seq, angles(t)) when the
+ * angles change at rates = d angles / dt (rad per unit of time), in the body frame
+ * (frame = QC_FRAME_BODY, eq. 41's omega) or the world frame (QC_FRAME_WORLD: R(q) times it).
+ * M's columns are the angles' axes in that frame; body frame as qc_jacobian_from_euler, world
+ * frame e_A, R_A(angles[0]) e_B, R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC
+ * sequence. For yaw-pitch-roll (QC_EULER_INTRINSIC_ZYX, p = pitch, r = roll) the body frame's
+ * M is the aerospace 3-2-1 matrix [[-sin p, 0, 1], [cos p sin r, cos r, 0],
+ * [cos p cos r, -sin r, 0]].
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq or
+ * frame), QC_ERR_OVERFLOW. */
+QC_API qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame,
+                                                      const double angles[3],
+                                                      const double rates[3], double omega[3]);
+
+/* rates = M^-1 omega, the Euler angle rates that give the angular velocity omega (in frame
+ * `frame`, as above) at the angles `angles`. Singular at gimbal lock: |sin angles[1]| (proper)
+ * or |cos angles[1]| (Tait-Bryan) <= qc_euler_gimbal_tolerance() gives QC_ERR_DOMAIN.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq or
+ * frame), QC_ERR_DOMAIN (gimbal lock), QC_ERR_OVERFLOW. */
+QC_API qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame,
+                                                      const double angles[3],
+                                                      const double omega[3], double rates[3]);
+
+/* q_i = qc_from_euler(seq, angles_i). angles: n x 3, q: n x 4; batch conventions of the BATCH
+ * section (first_bad, n_bad, per-element failures). */
+QC_API qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q,
+                                 size_t *first_bad, size_t *n_bad);
+
+/* angles_i = qc_to_euler(seq, q_i) without the gimbal flags (element i is at gimbal lock when
+ * its angles[1] is within qc_euler_gimbal_tolerance() of the singular value). q: n x 4 (unit),
+ * angles: n x 3. Batch conventions of the BATCH section. */
+QC_API qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles,
+                               size_t *first_bad, size_t *n_bad);
+
+/* R_i = qc_matrix_from_euler(seq, angles_i). angles: n x 3, R: n x 9 (row-major). Batch
+ * conventions of the BATCH section. */
+QC_API qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R,
+                                        size_t *first_bad, size_t *n_bad);
+
+/* angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags. R: n x 9 (row-major
+ * rotations), angles: n x 3. Batch conventions of the BATCH section. */
+QC_API qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles,
+                                      size_t *first_bad, size_t *n_bad);
+
+/* @@SECTION:RODRIGUES@@ (rotation representations: modified Rodrigues parameters, Gibbs vectors) */
+
+/* ------------------------------------------------------------------------------------------
+ * Rodrigues parameters (docs/rodrigues.md). For the rotation by theta about the unit axis u,
+ * q = [cos(theta/2), sin(theta/2) u]:
+ *   modified Rodrigues parameters (MRP)  sigma = qv/(1 + q0) = u tan(theta/4)
+ *   Gibbs vector (classical Rodrigues)   g = qv/q0 = u tan(theta/2)
+ * The MRP of -q is the "shadow" -sigma/|sigma|^2 of the MRP of q (the same rotation);
+ * |sigma| <= 1 exactly when q0 >= 0. A Gibbs vector is the same for q and -q and infinite at
+ * theta = pi. Quaternion arguments are rotations (taken as q/|q|, unit tolerance as above).
+ * ------------------------------------------------------------------------------------------ */
+
+/* qc_to_mrp's choice between the two MRP sets: QC_MRP_SHORTEST, |sigma| <= 1, the MRP of the
+ * representative with q0 >= 0 (the same for q and -q; at theta = pi, |sigma| = 1 and
+ * qc_canonicalize's sign rule picks the set); QC_MRP_AS_GIVEN, the MRP of q with its own sign
+ * (the shadow set when q0 < 0, for filters that switch sets themselves). */
+#define QC_MRP_SHORTEST 0
+#define QC_MRP_AS_GIVEN 1
+
+/* sigma = the MRP of the rotation q in the set `mode` (QC_MRP_SHORTEST or QC_MRP_AS_GIVEN):
+ * qv/(|q| + q0), and for q0 < 0 (QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value without
+ * the cancellation of |q| + q0).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+ * (unknown mode), QC_ERR_DOMAIN (QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP),
+ * QC_ERR_OVERFLOW (QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX). */
+QC_API qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3]);
+
+/* q = [1 - |sigma|^2, 2 sigma] / (1 + |sigma|^2), the unit quaternion of the MRP sigma (any
+ * finite sigma; |sigma| > 1 gives q0 < 0; computed from -shadow(sigma) there, so nothing
+ * overflows). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+QC_API qc_status qc_from_mrp(const double sigma[3], double q[4]);
+
+/* out = the shadow MRP -sigma/|sigma|^2 (the same rotation, the other set).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN (sigma = 0: the shadow of the
+ * identity is at infinity), QC_ERR_OVERFLOW. */
+QC_API qc_status qc_mrp_shadow(const double sigma[3], double out[3]);
+
+/* J = the Jacobian of qc_to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2),
+ * J = B(sigma)/4 with B(sigma) = (1 - |sigma|^2) I + 2 [sigma x] + 2 sigma sigma^T (row-major).
+ * QC_MRP_SHORTEST switches sets at theta = pi, where sigma jumps: J is that of the set returned.
+ * Errors: as qc_to_mrp. */
+QC_API qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9]);
+
+/* J = the Jacobian of qc_from_mrp in eq. 67's convention, q(sigma + d) (-) q(sigma) = J d +
+ * O(|d|^2): J = 4 B(sigma)^T / (1 + |sigma|^2)^2 = 4 B(sigma)^-1, evaluated as
+ * 2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with q = qc_from_mrp(sigma) (bounded for any sigma).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+QC_API qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9]);
+
+/* sigma_dot = B(sigma) omega / 4: the rate of the MRP of q(t) whose body rate is omega (eq. 41;
+ * rad per unit of time). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW. */
+QC_API qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3],
+                                            double sigma_dot[3]);
+
+/* omega = 4 B(sigma)^T sigma_dot / (1 + |sigma|^2)^2 (qc_jacobian_from_mrp times sigma_dot):
+ * the body rate of q(t) = qc_from_mrp(sigma(t)) from the MRP rate sigma_dot.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW. */
+QC_API qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3],
+                                            double omega[3]);
+
+/* g = qv/q0, the Gibbs vector of the rotation q (the same for q and -q).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_DOMAIN (q0 = 0: a
+ * rotation by 180 degrees has no Gibbs vector), QC_ERR_OVERFLOW (|g| beyond DBL_MAX, within
+ * ~1e-308 of 180 degrees). */
+QC_API qc_status qc_to_gibbs(const double q[4], double g[3]);
+
+/* q = [1, g]/sqrt(1 + |g|^2), the rotation of the Gibbs vector g (q0 > 0; any finite g).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE. */
+QC_API qc_status qc_from_gibbs(const double g[3], double q[4]);
+
+/* sigma_i = qc_to_mrp(q_i, mode). q: n x 4, sigma: n x 3; batch conventions of the BATCH
+ * section (first_bad, n_bad, per-element failures). */
+QC_API qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma,
+                             size_t *first_bad, size_t *n_bad);
+
+/* q_i = qc_from_mrp(sigma_i). sigma: n x 3, q: n x 4; batch conventions of the BATCH section. */
+QC_API qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad,
+                               size_t *n_bad);
+
+/* out_i = qc_mrp_shadow(sigma_i). sigma, out: n x 3; batch conventions of the BATCH section. */
+QC_API qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad,
+                                 size_t *n_bad);
+
+/* g_i = qc_to_gibbs(q_i). q: n x 4, g: n x 3; batch conventions of the BATCH section. */
+QC_API qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad,
+                               size_t *n_bad);
+
+/* q_i = qc_from_gibbs(g_i). g: n x 3, q: n x 4; batch conventions of the BATCH section. */
+QC_API qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad,
+                                 size_t *n_bad);
+
+/* @@SECTION:ALIGNMENT@@ (rotation estimation: shortest arc, Wahba's problem) */
+
+/* ------------------------------------------------------------------------------------------
+ * Rotations from vectors (docs/alignment.md)
+ * ------------------------------------------------------------------------------------------ */
+
+/* q = the shortest-arc rotation taking the direction of a to the direction of b (any non-zero
+ * lengths): R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0. The cross and dot
+ * products are exact products summed in double-double (within 2 u normwise for nearly parallel
+ * vectors, 2.5 u for any pair; no cancellation for nearly opposite ones). Exactly parallel:
+ * the identity. Exactly opposite: the half turn about a x e_m / |a x e_m|, e_m the coordinate
+ * axis of a's smallest component in magnitude (the first of equal ones), a deterministic
+ * perpendicular axis.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_AXIS (a or b zero). */
+QC_API qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4]);
+
+/* q_i = qc_rotation_between_vectors(a_i, b_i). a, b: n x 3, q: n x 4; batch conventions of the
+ * BATCH section (first_bad, n_bad, per-element failures). */
+QC_API qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b,
+                                               double *q, size_t *first_bad, size_t *n_bad);
+
+/* Wahba's problem (weighted Kabsch): q = the rotation minimising
+ *   L(q) = 1/2 sum_i w_i |b_i - R(q) a_i|^2
+ * over n pairs (a_i, b_i) (a, b: n x 3, any lengths) with weights w (n, w_i >= 0): R(q) maps
+ * the a_i onto the b_i (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same
+ * problem is Rotation.align_vectors(b, a)). q0 >= 0.
+ * Method: B = sum w_i b_i a_i^T in double-double, its SVD by two-sided Jacobi rotations
+ * (backward stable; the small singular values that fix the rotation about the dominant
+ * direction of a nearly collinear set are accurate to u sigma1 absolute, where QUEST's
+ * characteristic polynomial loses up to half the digits), R = U diag(1, 1, det U V^T) V^T,
+ * then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in
+ * double-double, which remove the SVD's own rounding (of order u sigma1/gap for nearly
+ * degenerate sets).
+ * Optional outputs: loss, cov and unique may be NULL (not computed). *loss = L(q) (summed
+ * directly); cov = the 3 x 3 covariance (row-major) of d in q_true = q (+) d (eq. 32's
+ * tangent, in the frame of the a_i):
+ * cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and Crassidis
+ * 2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~ N(0, s_i^2 I)
+ * and w_i = 1/s_i^2 it is the estimate's covariance to first order; *unique = 1 when the
+ * minimiser is unique, else 0.
+ * Degenerate sets (*unique = 0): a single pair with w > 0 and non-zero vectors gives
+ * qc_rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
+ * all b_i on one line; detected as sigma2 + d sigma3 <= 2^-45 sigma1) give the minimal
+ * solution, the shortest arc between the dominant directions; the rotation about that line
+ * is then free, so cov requested gives QC_ERR_DOMAIN.
+ * Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative weight)
+ * are reported as in the batch API: *first_bad (may be NULL) = the first one's index, or n;
+ * *n_bad (may be NULL) = their number; the call then fails and writes nothing else.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (a negative weight),
+ * QC_ERR_TOO_FEW_SAMPLES (no pair with w > 0 and non-zero vectors, n = 0), QC_ERR_DOMAIN (cov
+ * requested for a degenerate set), QC_ERR_OVERFLOW (loss or cov not representable). */
+QC_API qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w,
+                                  double q[4], double *loss, double cov[9], int32_t *unique,
+                                  size_t *first_bad, size_t *n_bad);
+
+/* @@SECTION:MEAN@@ (rotation estimation: chordal and geodesic means) */
+
+/* ------------------------------------------------------------------------------------------
+ * Averages of n rotations q (n x 4, each taken as q_i/|q_i|, either sign) with weights w (n,
+ * w_i >= 0, at least one positive; a common scale of the weights does not matter)
+ * (docs/mean.md). Bad elements (non-finite, not unit, negative weight) are reported as in the
+ * batch API, *first_bad and *n_bad (optional) receiving the first one's index (or n) and their
+ * number; then the call fails and writes nothing else. The result is canonical (q0 >= 0).
+ * ------------------------------------------------------------------------------------------ */
+
+/* out = the weighted chordal mean: the rotation minimising sum_i w_i ||R(out) - R(q_i)||_F^2,
+ * the unit eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T (Markley, Cheng,
+ * Crassidis and Oshman 2007); q_i and -q_i count alike (sign invariant). first_bad and n_bad
+ * may be NULL.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+ * (a negative weight), QC_ERR_TOO_FEW_SAMPLES (n = 0 or no positive weight), QC_ERR_DOMAIN
+ * (the two largest eigenvalues of M agree within 2^-40 relative: no unique mean). */
+QC_API qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4],
+                                 size_t *first_bad, size_t *n_bad);
+
+/* out = the weighted geodesic (Karcher) mean, the rotation m minimising
+ * sum_i w_i |q_i (-) m|^2, by Gauss-Newton from the chordal mean: with r_i = q_i (-) m and
+ * J_i = J_l^-1(r_i) (the Jacobian of (-) in its second argument, negated),
+ * d = (sum w J^T J)^-1 sum w J^T r, m <- m (+) d, until |d| <= tolerance (radians, > 0) or
+ * max_iterations steps (1 ... 1000000) have been made. cov = the dispersion
+ * sum w_i r_i r_i^T / sum w_i at the mean (3 x 3 row-major, rad^2, in m's body frame:
+ * q_i = m (+) r_i). cov, first_bad and n_bad may be NULL. The minimiser is unique when the
+ * rotations lie within a ball of radius pi/2; for wider sets this finds a local one.
+ * Errors: as qc_mean_chordal, and QC_ERR_INVALID_ARGUMENT (tolerance <= 0, max_iterations out
+ * of range), QC_ERR_NOT_CONVERGED (|d| > tolerance after max_iterations steps; out untouched). */
+QC_API qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance,
+                                 int32_t max_iterations, double out[4], double cov[9],
+                                 size_t *first_bad, size_t *n_bad);
+
+/* @@SECTION:RANDOM@@ (random rotations: Shoemake, counter-based generator) */
+
+/* ------------------------------------------------------------------------------------------
+ * Random rotations (docs/random.md). Uniform means the Haar measure of SO(3): the angle
+ * theta in [0, pi] has density (1 - cos theta)/pi ((theta - sin theta)/pi is uniform on
+ * [0, 1]) and the axis is uniform on the sphere.
+ * The generator is counter-based: element `index` of stream `seed` is a pure function of
+ * (seed, index), computed with Philox4x32-10 (Salmon et al. 2011; key = seed, counter =
+ * (index, block, 0)), integer arithmetic, IEEE +, -, *, /, sqrt and the library's own sine,
+ * cosine and logarithm: the same bits on every platform, thread and dispatch path, and batches
+ * may be split and filled in any order or in parallel. docs/random.md defines the bit stream.
+ * ------------------------------------------------------------------------------------------ */
+
+/* q = Shoemake's uniform rotation of three numbers u (each in [0, 1]; uniform and independent
+ * ones give a uniform rotation): r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]), a1 = 2 pi u[1],
+ * a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2] (Graphics Gems III, 1992).
+ * For users with their own generator.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN (a u[k] outside [0, 1]). */
+QC_API qc_status qc_uniform_rotation(const double u[3], double q[4]);
+
+/* q_i = qc_uniform_rotation(u_i). u: n x 3, q: n x 4; batch conventions of the BATCH section
+ * (first_bad, n_bad, per-element failures). */
+QC_API qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad,
+                                       size_t *n_bad);
+
+/* q = element `index` of the uniform stream `seed`: qc_uniform_rotation(u) with u[0], u[1]
+ * from Philox block 0 and u[2] from block 1 (docs/random.md), each the top 53 bits of a 64-bit
+ * word times 2^-53. Errors: QC_ERR_NULL_POINTER. */
+QC_API qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4]);
+
+/* q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n: element i does not
+ * depend on n, so a stream is the same however it is split into calls. q: n x 4. n = 0 does
+ * nothing. Errors: QC_ERR_NULL_POINTER (q NULL with n > 0). */
+QC_API qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q);
+
+/* q = element `index` of the concentrated stream `seed` around the rotation `mean`:
+ * q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on Philox
+ * blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed as
+ * N(0, sigma^2 I) while sigma |n| < pi, the test distribution of filters. sigma in radians,
+ * >= 0 (0 gives mean/|mean|).
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT (mean),
+ * QC_ERR_INVALID_ARGUMENT (sigma < 0). */
+QC_API qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4],
+                                         double sigma, double q[4]);
+
+/* q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n (independent of n).
+ * q: n x 4. n = 0 does nothing. Errors: as qc_random_rotation_near. */
+QC_API qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first,
+                                           const double mean[4], double sigma, double *q);
+
+/* @@SECTION:SWING_TWIST@@ (rotation decomposition: swing and twist) */
+
+/* ------------------------------------------------------------------------------------------
+ * Swing-twist decomposition (docs/swing_twist.md)
+ * ------------------------------------------------------------------------------------------ */
+
+/* q = swing twist: twist is the rotation about `axis` (any non-zero length) nearest to q,
+ * twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis|, with twist0 >= 0 (canonical),
+ * and swing = q twist^-1 is a rotation about an axis perpendicular to u (R(swing) u = R(q) u:
+ * the twist turns about u first, in the body frame, then the swing tilts u). q = swing twist
+ * to rounding (a few u). Singular case: q0 = 0 and qv . u = 0 exactly (q a half turn about an
+ * axis perpendicular to u): every twist about u fits and the convention is
+ * twist = [1, 0, 0, 0], swing = q; near it the twist angle is ill-conditioned, as the
+ * decomposition itself.
+ * Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS. */
+QC_API qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4],
+                                double twist[4]);
+
+/* (swing_i, twist_i) = qc_swing_twist(q_i, axis_i). q: n x 4, axis: n x 3, swing, twist: n x 4;
+ * batch conventions of the BATCH section (first_bad, n_bad, per-element failures). */
+QC_API qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing,
+                                  double *twist, size_t *first_bad, size_t *n_bad);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

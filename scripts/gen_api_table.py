@@ -9,6 +9,7 @@ function added to the header is covered without anyone remembering to list it.
 Each parameter gets a role inferred from its declaration:
     const double x[K]  input of K doubles          double x[K]  output of K doubles
     double x           scalar input                double *x    output of 1 double
+    uint64_t x         any 64-bit value (seeds, counters: every value is valid)
     int32_t *x         output of 1 int32           size_t n     element count (batch)
     size_t *first_bad / size_t *n_bad              optional batch reports
     const double *x / double *x in a batch function (one with size_t n): K doubles per element,
@@ -31,7 +32,7 @@ import qcheader  # noqa: E402
 
 # C role names (must match qa_role in the emitted header)
 ROLES = ["QA_IN", "QA_OUT", "QA_SCALAR", "QA_COUNT", "QA_SIZE_OUT", "QA_INT_IN", "QA_INT_OUT",
-         "QA_TRAJ_IN", "QA_TRAJ_OUT", "QA_TIMES"]
+         "QA_TRAJ_IN", "QA_TRAJ_OUT", "QA_TIMES", "QA_U64_IN"]
 STATUS = {"QC_ERR_NULL_POINTER": 1, "QC_ERR_NOT_FINITE": 2, "QC_ERR_ZERO_QUATERNION": 3,
           "QC_ERR_NOT_UNIT": 4, "QC_ERR_ZERO_AXIS": 5, "QC_ERR_NOT_ROTATION": 6,
           "QC_ERR_OVERFLOW": 7, "QC_ERR_INVALID_ARGUMENT": 8, "QC_ERR_DOMAIN": 9,
@@ -111,7 +112,8 @@ def documented_errors(f, by_name, seen=()):
 
 def parse_spec(spec):
     """in:K, out:K, opt:K (optional output), in_n:K, out_n:K, opt_n:K, scalar[:lo:hi],
-    count, size_out, int:V|V|..., int_out, unit (modifier: in:4,unit), rot."""
+    count, size_out, int:V|V|..., int_out, range_n:[K:]lo:hi, range:K:lo:hi, unit (modifier:
+    in:4,unit), rot."""
     parts = spec.split(",")
     head = parts[0].split(":")
     kind = head[0]
@@ -130,8 +132,11 @@ def parse_spec(spec):
         return Role("QA_COUNT")
     if kind == "times_n":  # n strictly increasing sample times
         return Role("QA_TIMES", 1, True)
-    if kind == "range_n":  # n doubles drawn from [lo, hi]
-        return Role("QA_IN", 1, True, lo=float(head[1]), hi=float(head[2]))
+    if kind == "range_n":  # n doubles (or n x K: range_n:K:lo:hi) drawn from [lo, hi]
+        k = int(head[1]) if len(head) == 4 else 1
+        return Role("QA_IN", k, True, lo=float(head[-2]), hi=float(head[-1]))
+    if kind == "range":  # range:K:lo:hi, K doubles drawn from [lo, hi]
+        return Role("QA_IN", int(head[1]), False, lo=float(head[2]), hi=float(head[3]))
     if kind == "size_out":
         return Role("QA_SIZE_OUT", optional=True)
     if kind == "int":
@@ -166,6 +171,8 @@ def classify(f, by_name, ann):
             r = Role("QA_TRAJ_OUT")
         elif p.type == "double" and p.pointer == 0:
             r = Role("QA_SCALAR")
+        elif p.type == "uint64_t" and p.pointer == 0:
+            r = Role("QA_U64_IN")
         elif p.type == "double" and p.pointer == 1 and p.size and not has_n:
             r = Role("QA_IN" if p.const else "QA_OUT", p.size)
         elif p.type == "double" and p.pointer == 1 and p.size and has_n:
@@ -194,7 +201,7 @@ def classify(f, by_name, ann):
         if r.role == "QA_IN" and r.k == 9 and "QC_ERR_NOT_ROTATION" in errors and p.name not in given:
             r.rot = True
         roles.append(r)
-    if f.ret != "qc_status" and f.params and not all(r.role in ("QA_SCALAR", "QA_INT_IN") for r in roles):
+    if f.ret != "qc_status" and f.params and not all(r.role in ("QA_SCALAR", "QA_INT_IN", "QA_U64_IN") for r in roles):
         raise Unclassified("returns %s but takes pointers" % f.ret)
     return roles, errors, cp
 
@@ -204,6 +211,8 @@ def c_arg(p, r, i):
         return "*(const double *)a[%d]" % i
     if r.role == "QA_COUNT":
         return "*(const size_t *)a[%d]" % i
+    if r.role == "QA_U64_IN":
+        return "*(const uint64_t *)a[%d]" % i
     if r.role == "QA_INT_IN":
         return "*(const %s *)a[%d]" % (p.type, i)
     if r.role == "QA_SIZE_OUT":

@@ -50,6 +50,32 @@ module quatcalc
   integer(c_int32_t), parameter, public :: QC_RANGE_ERROR = 0_c_int32_t
   integer(c_int32_t), parameter, public :: QC_RANGE_CLAMP = 1_c_int32_t
   integer(c_int32_t), parameter, public :: QC_RANGE_EXTRAPOLATE = 2_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_XYZ = 0_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_XZY = 1_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_YXZ = 2_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_YZX = 3_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_ZXY = 4_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_ZYX = 5_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_XYX = 6_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_XZX = 7_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_YXY = 8_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_YZY = 9_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_ZXZ = 10_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_INTRINSIC_ZYZ = 11_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_XYZ = 12_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_XZY = 13_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_YXZ = 14_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_YZX = 15_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_ZXY = 16_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_ZYX = 17_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_XYX = 18_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_XZX = 19_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_YXY = 20_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_YZY = 21_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_ZXZ = 22_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_EULER_EXTRINSIC_ZYZ = 23_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_MRP_SHORTEST = 0_c_int32_t
+  integer(c_int32_t), parameter, public :: QC_MRP_AS_GIVEN = 1_c_int32_t
 
   ! Opaque handle (qc_trajectory *): create with the *_create calls, free with the *_destroy
   ! call (which nulls ptr). Copies of the variable share the one C object.
@@ -1068,6 +1094,378 @@ module quatcalc
       integer(c_int32_t), intent(inout), optional :: out
       integer(c_int32_t) :: qc_res_
     end function qc_batch_dispatch_supported_c
+    function qc_euler_gimbal_tolerance_c() &
+        bind(c, name="qc_euler_gimbal_tolerance") result(qc_res_)
+      import
+      real(c_double) :: qc_res_
+    end function qc_euler_gimbal_tolerance_c
+    function qc_from_euler_c(seq, angles, q) &
+        bind(c, name="qc_from_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: angles(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_euler_c
+    function qc_to_euler_c(seq, q, angles, gimbal) &
+        bind(c, name="qc_to_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: angles(3)
+      integer(c_int32_t), intent(inout), optional :: gimbal
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_euler_c
+    function qc_matrix_from_euler_c(seq, angles, R) &
+        bind(c, name="qc_matrix_from_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: angles(3)
+      real(c_double), intent(inout), optional :: R(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_matrix_from_euler_c
+    function qc_matrix_to_euler_c(seq, R, angles, gimbal) &
+        bind(c, name="qc_matrix_to_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: R(9)
+      real(c_double), intent(inout), optional :: angles(3)
+      integer(c_int32_t), intent(inout), optional :: gimbal
+      integer(c_int32_t) :: qc_res_
+    end function qc_matrix_to_euler_c
+    function qc_jacobian_from_euler_c(seq, angles, J) &
+        bind(c, name="qc_jacobian_from_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: angles(3)
+      real(c_double), intent(inout), optional :: J(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_jacobian_from_euler_c
+    function qc_jacobian_to_euler_c(seq, q, J) &
+        bind(c, name="qc_jacobian_to_euler") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: J(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_jacobian_to_euler_c
+    function qc_angular_velocity_from_euler_rates_c(seq, frame, angles, rates, omega) &
+        bind(c, name="qc_angular_velocity_from_euler_rates") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      integer(c_int32_t), value :: frame
+      real(c_double), intent(in), optional :: angles(3)
+      real(c_double), intent(in), optional :: rates(3)
+      real(c_double), intent(inout), optional :: omega(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_angular_velocity_from_euler_rates_c
+    function qc_euler_rates_from_angular_velocity_c(seq, frame, angles, omega, rates) &
+        bind(c, name="qc_euler_rates_from_angular_velocity") result(qc_res_)
+      import
+      integer(c_int32_t), value :: seq
+      integer(c_int32_t), value :: frame
+      real(c_double), intent(in), optional :: angles(3)
+      real(c_double), intent(in), optional :: omega(3)
+      real(c_double), intent(inout), optional :: rates(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_euler_rates_from_angular_velocity_c
+    function qc_from_euler_n_c(n, seq, angles, q, first_bad, n_bad) &
+        bind(c, name="qc_from_euler_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: angles(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_euler_n_c
+    function qc_to_euler_n_c(n, seq, q, angles, first_bad, n_bad) &
+        bind(c, name="qc_to_euler_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: angles(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_euler_n_c
+    function qc_matrix_from_euler_n_c(n, seq, angles, R, first_bad, n_bad) &
+        bind(c, name="qc_matrix_from_euler_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: angles(*)
+      real(c_double), intent(inout), optional :: R(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_matrix_from_euler_n_c
+    function qc_matrix_to_euler_n_c(n, seq, R, angles, first_bad, n_bad) &
+        bind(c, name="qc_matrix_to_euler_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int32_t), value :: seq
+      real(c_double), intent(in), optional :: R(*)
+      real(c_double), intent(inout), optional :: angles(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_matrix_to_euler_n_c
+    function qc_to_mrp_c(q, mode, sigma) &
+        bind(c, name="qc_to_mrp") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      integer(c_int32_t), value :: mode
+      real(c_double), intent(inout), optional :: sigma(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_mrp_c
+    function qc_from_mrp_c(sigma, q) &
+        bind(c, name="qc_from_mrp") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: sigma(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_mrp_c
+    function qc_mrp_shadow_c(sigma, out) &
+        bind(c, name="qc_mrp_shadow") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: sigma(3)
+      real(c_double), intent(inout), optional :: out(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_mrp_shadow_c
+    function qc_jacobian_to_mrp_c(q, mode, J) &
+        bind(c, name="qc_jacobian_to_mrp") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      integer(c_int32_t), value :: mode
+      real(c_double), intent(inout), optional :: J(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_jacobian_to_mrp_c
+    function qc_jacobian_from_mrp_c(sigma, J) &
+        bind(c, name="qc_jacobian_from_mrp") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: sigma(3)
+      real(c_double), intent(inout), optional :: J(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_jacobian_from_mrp_c
+    function qc_mrp_rate_from_body_rate_c(sigma, omega, sigma_dot) &
+        bind(c, name="qc_mrp_rate_from_body_rate") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: sigma(3)
+      real(c_double), intent(in), optional :: omega(3)
+      real(c_double), intent(inout), optional :: sigma_dot(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_mrp_rate_from_body_rate_c
+    function qc_body_rate_from_mrp_rate_c(sigma, sigma_dot, omega) &
+        bind(c, name="qc_body_rate_from_mrp_rate") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: sigma(3)
+      real(c_double), intent(in), optional :: sigma_dot(3)
+      real(c_double), intent(inout), optional :: omega(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_body_rate_from_mrp_rate_c
+    function qc_to_gibbs_c(q, g) &
+        bind(c, name="qc_to_gibbs") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: g(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_gibbs_c
+    function qc_from_gibbs_c(g, q) &
+        bind(c, name="qc_from_gibbs") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: g(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_gibbs_c
+    function qc_to_mrp_n_c(n, q, mode, sigma, first_bad, n_bad) &
+        bind(c, name="qc_to_mrp_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      integer(c_int32_t), value :: mode
+      real(c_double), intent(inout), optional :: sigma(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_mrp_n_c
+    function qc_from_mrp_n_c(n, sigma, q, first_bad, n_bad) &
+        bind(c, name="qc_from_mrp_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: sigma(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_mrp_n_c
+    function qc_mrp_shadow_n_c(n, sigma, out, first_bad, n_bad) &
+        bind(c, name="qc_mrp_shadow_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: sigma(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_mrp_shadow_n_c
+    function qc_to_gibbs_n_c(n, q, g, first_bad, n_bad) &
+        bind(c, name="qc_to_gibbs_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: g(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_to_gibbs_n_c
+    function qc_from_gibbs_n_c(n, g, q, first_bad, n_bad) &
+        bind(c, name="qc_from_gibbs_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: g(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_from_gibbs_n_c
+    function qc_rotation_between_vectors_c(a, b, q) &
+        bind(c, name="qc_rotation_between_vectors") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: a(3)
+      real(c_double), intent(in), optional :: b(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_rotation_between_vectors_c
+    function qc_rotation_between_vectors_n_c(n, a, b, q, first_bad, n_bad) &
+        bind(c, name="qc_rotation_between_vectors_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: a(*)
+      real(c_double), intent(in), optional :: b(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_rotation_between_vectors_n_c
+    function qc_align_vectors_c(n, a, b, w, q, loss, cov, unique, first_bad, n_bad) &
+        bind(c, name="qc_align_vectors") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: a(*)
+      real(c_double), intent(in), optional :: b(*)
+      real(c_double), intent(in), optional :: w(*)
+      real(c_double), intent(inout), optional :: q(4)
+      real(c_double), intent(inout), optional :: loss
+      real(c_double), intent(inout), optional :: cov(9)
+      integer(c_int32_t), intent(inout), optional :: unique
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_align_vectors_c
+    function qc_mean_chordal_c(n, q, w, out, first_bad, n_bad) &
+        bind(c, name="qc_mean_chordal") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: w(*)
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_mean_chordal_c
+    function qc_mean_karcher_c(n, q, w, tolerance, max_iterations, out, cov, first_bad, n_bad) &
+        bind(c, name="qc_mean_karcher") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: w(*)
+      real(c_double), value :: tolerance
+      integer(c_int32_t), value :: max_iterations
+      real(c_double), intent(inout), optional :: out(4)
+      real(c_double), intent(inout), optional :: cov(9)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_mean_karcher_c
+    function qc_uniform_rotation_c(u, q) &
+        bind(c, name="qc_uniform_rotation") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: u(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_uniform_rotation_c
+    function qc_uniform_rotation_n_c(n, u, q, first_bad, n_bad) &
+        bind(c, name="qc_uniform_rotation_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: u(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_uniform_rotation_n_c
+    function qc_random_rotation_c(seed, index, q) &
+        bind(c, name="qc_random_rotation") result(qc_res_)
+      import
+      integer(c_int64_t), value :: seed
+      integer(c_int64_t), value :: index
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_random_rotation_c
+    function qc_random_rotation_n_c(n, seed, first, q) &
+        bind(c, name="qc_random_rotation_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int64_t), value :: seed
+      integer(c_int64_t), value :: first
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_int32_t) :: qc_res_
+    end function qc_random_rotation_n_c
+    function qc_random_rotation_near_c(seed, index, mean, sigma, q) &
+        bind(c, name="qc_random_rotation_near") result(qc_res_)
+      import
+      integer(c_int64_t), value :: seed
+      integer(c_int64_t), value :: index
+      real(c_double), intent(in), optional :: mean(4)
+      real(c_double), value :: sigma
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_random_rotation_near_c
+    function qc_random_rotation_near_n_c(n, seed, first, mean, sigma, q) &
+        bind(c, name="qc_random_rotation_near_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      integer(c_int64_t), value :: seed
+      integer(c_int64_t), value :: first
+      real(c_double), intent(in), optional :: mean(4)
+      real(c_double), value :: sigma
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_int32_t) :: qc_res_
+    end function qc_random_rotation_near_n_c
+    function qc_swing_twist_c(q, axis, swing, twist) &
+        bind(c, name="qc_swing_twist") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: axis(3)
+      real(c_double), intent(inout), optional :: swing(4)
+      real(c_double), intent(inout), optional :: twist(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_swing_twist_c
+    function qc_swing_twist_n_c(n, q, axis, swing, twist, first_bad, n_bad) &
+        bind(c, name="qc_swing_twist_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: axis(*)
+      real(c_double), intent(inout), optional :: swing(*)
+      real(c_double), intent(inout), optional :: twist(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_swing_twist_n_c
   end interface
 
   public :: qc_version_number, qc_version_number_c
@@ -1184,6 +1582,46 @@ module quatcalc
   public :: qc_batch_set_dispatch, qc_batch_set_dispatch_c
   public :: qc_batch_dispatch_name, qc_batch_dispatch_name_c
   public :: qc_batch_dispatch_supported, qc_batch_dispatch_supported_c
+  public :: qc_euler_gimbal_tolerance, qc_euler_gimbal_tolerance_c
+  public :: qc_from_euler, qc_from_euler_c
+  public :: qc_to_euler, qc_to_euler_c
+  public :: qc_matrix_from_euler, qc_matrix_from_euler_c
+  public :: qc_matrix_to_euler, qc_matrix_to_euler_c
+  public :: qc_jacobian_from_euler, qc_jacobian_from_euler_c
+  public :: qc_jacobian_to_euler, qc_jacobian_to_euler_c
+  public :: qc_angular_velocity_from_euler_rates, qc_angular_velocity_from_euler_rates_c
+  public :: qc_euler_rates_from_angular_velocity, qc_euler_rates_from_angular_velocity_c
+  public :: qc_from_euler_n, qc_from_euler_n_c
+  public :: qc_to_euler_n, qc_to_euler_n_c
+  public :: qc_matrix_from_euler_n, qc_matrix_from_euler_n_c
+  public :: qc_matrix_to_euler_n, qc_matrix_to_euler_n_c
+  public :: qc_to_mrp, qc_to_mrp_c
+  public :: qc_from_mrp, qc_from_mrp_c
+  public :: qc_mrp_shadow, qc_mrp_shadow_c
+  public :: qc_jacobian_to_mrp, qc_jacobian_to_mrp_c
+  public :: qc_jacobian_from_mrp, qc_jacobian_from_mrp_c
+  public :: qc_mrp_rate_from_body_rate, qc_mrp_rate_from_body_rate_c
+  public :: qc_body_rate_from_mrp_rate, qc_body_rate_from_mrp_rate_c
+  public :: qc_to_gibbs, qc_to_gibbs_c
+  public :: qc_from_gibbs, qc_from_gibbs_c
+  public :: qc_to_mrp_n, qc_to_mrp_n_c
+  public :: qc_from_mrp_n, qc_from_mrp_n_c
+  public :: qc_mrp_shadow_n, qc_mrp_shadow_n_c
+  public :: qc_to_gibbs_n, qc_to_gibbs_n_c
+  public :: qc_from_gibbs_n, qc_from_gibbs_n_c
+  public :: qc_rotation_between_vectors, qc_rotation_between_vectors_c
+  public :: qc_rotation_between_vectors_n, qc_rotation_between_vectors_n_c
+  public :: qc_align_vectors, qc_align_vectors_c
+  public :: qc_mean_chordal, qc_mean_chordal_c
+  public :: qc_mean_karcher, qc_mean_karcher_c
+  public :: qc_uniform_rotation, qc_uniform_rotation_c
+  public :: qc_uniform_rotation_n, qc_uniform_rotation_n_c
+  public :: qc_random_rotation, qc_random_rotation_c
+  public :: qc_random_rotation_n, qc_random_rotation_n_c
+  public :: qc_random_rotation_near, qc_random_rotation_near_c
+  public :: qc_random_rotation_near_n, qc_random_rotation_near_n_c
+  public :: qc_swing_twist, qc_swing_twist_c
+  public :: qc_swing_twist_n, qc_swing_twist_n_c
 
 contains
 
@@ -2863,5 +3301,562 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_batch_dispatch_supported
+
+  function qc_euler_gimbal_tolerance() result(qc_res_)
+    real(c_double) :: qc_res_
+    qc_res_ = qc_euler_gimbal_tolerance_c()
+  end function qc_euler_gimbal_tolerance
+
+  subroutine qc_from_euler(seq, angles, q, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: angles(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_euler_c(seq, angles, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_euler
+
+  subroutine qc_to_euler(seq, q, angles, gimbal, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout), optional :: angles(3)
+    integer(c_int32_t), intent(inout), optional :: gimbal
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_euler_c(seq, q, angles, gimbal)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_euler
+
+  subroutine qc_matrix_from_euler(seq, angles, R, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: angles(3)
+    real(c_double), intent(inout) :: R(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: R_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    R_t = transpose(R)
+    qc_s_ = qc_matrix_from_euler_c(seq, angles, R_t)
+    R = transpose(R_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_matrix_from_euler
+
+  subroutine qc_matrix_to_euler(seq, R, angles, gimbal, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: R(3,3)
+    real(c_double), intent(inout), optional :: angles(3)
+    integer(c_int32_t), intent(inout), optional :: gimbal
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: R_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    R_t = transpose(R)
+    qc_s_ = qc_matrix_to_euler_c(seq, R_t, angles, gimbal)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_matrix_to_euler
+
+  subroutine qc_jacobian_from_euler(seq, angles, J, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: angles(3)
+    real(c_double), intent(inout) :: J(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: J_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    J_t = transpose(J)
+    qc_s_ = qc_jacobian_from_euler_c(seq, angles, J_t)
+    J = transpose(J_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_jacobian_from_euler
+
+  subroutine qc_jacobian_to_euler(seq, q, J, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: J(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: J_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    J_t = transpose(J)
+    qc_s_ = qc_jacobian_to_euler_c(seq, q, J_t)
+    J = transpose(J_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_jacobian_to_euler
+
+  subroutine qc_angular_velocity_from_euler_rates(seq, frame, angles, rates, omega, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    integer(c_int32_t), intent(in) :: frame
+    real(c_double), intent(in) :: angles(3)
+    real(c_double), intent(in) :: rates(3)
+    real(c_double), intent(inout) :: omega(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_angular_velocity_from_euler_rates_c(seq, frame, angles, rates, omega)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_angular_velocity_from_euler_rates
+
+  subroutine qc_euler_rates_from_angular_velocity(seq, frame, angles, omega, rates, stat, errmsg)
+    integer(c_int32_t), intent(in) :: seq
+    integer(c_int32_t), intent(in) :: frame
+    real(c_double), intent(in) :: angles(3)
+    real(c_double), intent(in) :: omega(3)
+    real(c_double), intent(inout) :: rates(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_euler_rates_from_angular_velocity_c(seq, frame, angles, omega, rates)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_euler_rates_from_angular_velocity
+
+  subroutine qc_from_euler_n(n, seq, angles, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: angles(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_euler_n_c(n, seq, angles, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_euler_n
+
+  subroutine qc_to_euler_n(n, seq, q, angles, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: angles(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_euler_n_c(n, seq, q, angles, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_euler_n
+
+  subroutine qc_matrix_from_euler_n(n, seq, angles, R, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: angles(3,n)
+    real(c_double), intent(inout) :: R(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: R_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    R_t = qc_transpose_each_(R)
+    qc_s_ = qc_matrix_from_euler_n_c(n, seq, angles, R_t, first_bad, n_bad)
+    R = qc_transpose_each_(R_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_matrix_from_euler_n
+
+  subroutine qc_matrix_to_euler_n(n, seq, R, angles, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int32_t), intent(in) :: seq
+    real(c_double), intent(in) :: R(3,3,n)
+    real(c_double), intent(inout) :: angles(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: R_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    R_t = qc_transpose_each_(R)
+    qc_s_ = qc_matrix_to_euler_n_c(n, seq, R_t, angles, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_matrix_to_euler_n
+
+  subroutine qc_to_mrp(q, mode, sigma, stat, errmsg)
+    integer(c_int32_t), intent(in) :: mode
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: sigma(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_mrp_c(q, mode, sigma)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_mrp
+
+  subroutine qc_from_mrp(sigma, q, stat, errmsg)
+    real(c_double), intent(in) :: sigma(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_mrp_c(sigma, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_mrp
+
+  subroutine qc_mrp_shadow(sigma, out, stat, errmsg)
+    real(c_double), intent(in) :: sigma(3)
+    real(c_double), intent(inout) :: out(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_mrp_shadow_c(sigma, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_mrp_shadow
+
+  subroutine qc_jacobian_to_mrp(q, mode, J, stat, errmsg)
+    integer(c_int32_t), intent(in) :: mode
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: J(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: J_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    J_t = transpose(J)
+    qc_s_ = qc_jacobian_to_mrp_c(q, mode, J_t)
+    J = transpose(J_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_jacobian_to_mrp
+
+  subroutine qc_jacobian_from_mrp(sigma, J, stat, errmsg)
+    real(c_double), intent(in) :: sigma(3)
+    real(c_double), intent(inout) :: J(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: J_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    J_t = transpose(J)
+    qc_s_ = qc_jacobian_from_mrp_c(sigma, J_t)
+    J = transpose(J_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_jacobian_from_mrp
+
+  subroutine qc_mrp_rate_from_body_rate(sigma, omega, sigma_dot, stat, errmsg)
+    real(c_double), intent(in) :: sigma(3)
+    real(c_double), intent(in) :: omega(3)
+    real(c_double), intent(inout) :: sigma_dot(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_mrp_rate_from_body_rate_c(sigma, omega, sigma_dot)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_mrp_rate_from_body_rate
+
+  subroutine qc_body_rate_from_mrp_rate(sigma, sigma_dot, omega, stat, errmsg)
+    real(c_double), intent(in) :: sigma(3)
+    real(c_double), intent(in) :: sigma_dot(3)
+    real(c_double), intent(inout) :: omega(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_body_rate_from_mrp_rate_c(sigma, sigma_dot, omega)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_body_rate_from_mrp_rate
+
+  subroutine qc_to_gibbs(q, g, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: g(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_gibbs_c(q, g)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_gibbs
+
+  subroutine qc_from_gibbs(g, q, stat, errmsg)
+    real(c_double), intent(in) :: g(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_gibbs_c(g, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_gibbs
+
+  subroutine qc_to_mrp_n(n, q, mode, sigma, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int32_t), intent(in) :: mode
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: sigma(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_mrp_n_c(n, q, mode, sigma, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_mrp_n
+
+  subroutine qc_from_mrp_n(n, sigma, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: sigma(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_mrp_n_c(n, sigma, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_mrp_n
+
+  subroutine qc_mrp_shadow_n(n, sigma, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: sigma(3,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_mrp_shadow_n_c(n, sigma, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_mrp_shadow_n
+
+  subroutine qc_to_gibbs_n(n, q, g, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: g(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_to_gibbs_n_c(n, q, g, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_to_gibbs_n
+
+  subroutine qc_from_gibbs_n(n, g, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: g(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_from_gibbs_n_c(n, g, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_from_gibbs_n
+
+  subroutine qc_rotation_between_vectors(a, b, q, stat, errmsg)
+    real(c_double), intent(in) :: a(3)
+    real(c_double), intent(in) :: b(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_rotation_between_vectors_c(a, b, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_rotation_between_vectors
+
+  subroutine qc_rotation_between_vectors_n(n, a, b, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: a(3,n)
+    real(c_double), intent(in) :: b(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_rotation_between_vectors_n_c(n, a, b, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_rotation_between_vectors_n
+
+  subroutine qc_align_vectors(n, a, b, w, q, loss, cov, unique, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: a(3,n)
+    real(c_double), intent(in) :: b(3,n)
+    real(c_double), intent(in) :: w(n)
+    real(c_double), intent(inout), optional :: q(4)
+    real(c_double), intent(inout), optional :: loss
+    real(c_double), intent(inout), optional :: cov(3,3)
+    integer(c_int32_t), intent(inout), optional :: unique
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: cov_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(cov)) cov_t = transpose(cov)
+    qc_s_ = qc_align_vectors_c(n, a, b, w, q, loss, cov_t, unique, first_bad, n_bad)
+    if (present(cov)) cov = transpose(cov_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_align_vectors
+
+  subroutine qc_mean_chordal(n, q, w, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: w(n)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_mean_chordal_c(n, q, w, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_mean_chordal
+
+  subroutine qc_mean_karcher(n, q, w, tolerance, max_iterations, out, cov, first_bad, n_bad, &
+      stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: tolerance
+    integer(c_int32_t), intent(in) :: max_iterations
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: w(n)
+    real(c_double), intent(inout), optional :: out(4)
+    real(c_double), intent(inout), optional :: cov(3,3)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: cov_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(cov)) cov_t = transpose(cov)
+    qc_s_ = qc_mean_karcher_c(n, q, w, tolerance, max_iterations, out, cov_t, first_bad, n_bad)
+    if (present(cov)) cov = transpose(cov_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_mean_karcher
+
+  subroutine qc_uniform_rotation(u, q, stat, errmsg)
+    real(c_double), intent(in) :: u(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_uniform_rotation_c(u, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_uniform_rotation
+
+  subroutine qc_uniform_rotation_n(n, u, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: u(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_uniform_rotation_n_c(n, u, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_uniform_rotation_n
+
+  subroutine qc_random_rotation(seed, index, q, stat, errmsg)
+    integer(c_int64_t), intent(in) :: seed
+    integer(c_int64_t), intent(in) :: index
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_random_rotation_c(seed, index, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_random_rotation
+
+  subroutine qc_random_rotation_n(n, seed, first, q, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int64_t), intent(in) :: seed
+    integer(c_int64_t), intent(in) :: first
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_random_rotation_n_c(n, seed, first, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_random_rotation_n
+
+  subroutine qc_random_rotation_near(seed, index, mean, sigma, q, stat, errmsg)
+    integer(c_int64_t), intent(in) :: seed
+    integer(c_int64_t), intent(in) :: index
+    real(c_double), intent(in) :: sigma
+    real(c_double), intent(in) :: mean(4)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_random_rotation_near_c(seed, index, mean, sigma, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_random_rotation_near
+
+  subroutine qc_random_rotation_near_n(n, seed, first, mean, sigma, q, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    integer(c_int64_t), intent(in) :: seed
+    integer(c_int64_t), intent(in) :: first
+    real(c_double), intent(in) :: sigma
+    real(c_double), intent(in) :: mean(4)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_random_rotation_near_n_c(n, seed, first, mean, sigma, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_random_rotation_near_n
+
+  subroutine qc_swing_twist(q, axis, swing, twist, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: axis(3)
+    real(c_double), intent(inout), optional :: swing(4)
+    real(c_double), intent(inout), optional :: twist(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_swing_twist_c(q, axis, swing, twist)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_swing_twist
+
+  subroutine qc_swing_twist_n(n, q, axis, swing, twist, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: axis(3,n)
+    real(c_double), intent(inout), optional :: swing(4,n)
+    real(c_double), intent(inout), optional :: twist(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_swing_twist_n_c(n, q, axis, swing, twist, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_swing_twist_n
 
 end module quatcalc

@@ -8,6 +8,7 @@
 
 #include "../batch/kernels.hpp"
 #include "../core/so3.hpp"
+#include "elements.hpp"
 #include "guard.hpp"
 
 using namespace quatcalc;
@@ -473,3 +474,16 @@ QC_API qc_status qc_batch_dispatch_supported(const char* name, int32_t* out) {
 }
 
 }  // extern "C"
+
+// ---- The element loop of batch forms defined in other files (src/capi/elements.hpp) --------
+namespace quatcalc {
+namespace capi {
+qc_status run_elements(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                       std::initializer_list<std::pair<const void*, const char*>> arrays,
+                       ElementFn elem, void* ctx) {
+    qc_status st;
+    if (precheck(fn, n, first_bad, n_bad, arrays, &st)) return st;
+    return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) { return elem(ctx, i); });
+}
+}  // namespace capi
+}  // namespace quatcalc

@@ -25,7 +25,7 @@ typedef struct {
     double *buf[QA_MAXP];      /* storage of double parameters */
     double dv[QA_MAXP];        /* scalar double inputs */
     int32_t iv[QA_MAXP];       /* integer inputs and outputs */
-    size_t zv[QA_MAXP];        /* count and size_t outputs */
+    size_t zv[QA_MAXP];        /* count, size_t outputs and uint64_t inputs */
     void *hv[QA_MAXP];         /* trajectory handles */
     void *a[QA_MAXP];          /* the arguments as passed */
     void *own_traj;            /* handle created for QA_TRAJ_IN */
@@ -35,7 +35,7 @@ static inline int qa_is_output(const qa_param *p) {
     return p->role == QA_OUT || p->role == QA_SIZE_OUT || p->role == QA_INT_OUT || p->role == QA_TRAJ_OUT;
 }
 static inline int qa_is_pointer(const qa_param *p) {
-    return p->role != QA_SCALAR && p->role != QA_COUNT && p->role != QA_INT_IN;
+    return p->role != QA_SCALAR && p->role != QA_COUNT && p->role != QA_INT_IN && p->role != QA_U64_IN;
 }
 static inline int qa_is_batch(const qa_func *f) {
     int i;
@@ -126,6 +126,7 @@ static inline void qa_fill_valid(qa_call *c, tk_rng *r) {
             break;
         case QA_INT_IN: c->iv[i] = p->nints ? p->ints[tk_next(r) % (uint64_t)p->nints] : 0; break;
         case QA_COUNT: c->zv[i] = c->n; break;
+        case QA_U64_IN: c->zv[i] = (size_t)tk_next(r); break;
         default: break;
         }
     }
@@ -153,7 +154,7 @@ static inline void qa_point(qa_call *c) {
         case QA_IN: case QA_OUT: case QA_TIMES: c->a[i] = c->buf[i]; break;
         case QA_SCALAR: c->a[i] = &c->dv[i]; break;
         case QA_INT_IN: case QA_INT_OUT: c->a[i] = &c->iv[i]; break;
-        case QA_COUNT: case QA_SIZE_OUT: c->a[i] = &c->zv[i]; break;
+        case QA_COUNT: case QA_SIZE_OUT: case QA_U64_IN: c->a[i] = &c->zv[i]; break;
         case QA_TRAJ_IN: c->a[i] = c->own_traj; break;
         case QA_TRAJ_OUT: c->a[i] = &c->hv[i]; break;
         }

@@ -20,7 +20,8 @@ typedef enum {
     QA_INT_OUT,  /* int32_t * output                                     */
     QA_TRAJ_IN,  /* const qc_trajectory * (a valid handle)                */
     QA_TRAJ_OUT, /* qc_trajectory ** (a new handle on success)            */
-    QA_TIMES     /* n strictly increasing sample times                   */
+    QA_TIMES,    /* n strictly increasing sample times                   */
+    QA_U64_IN    /* uint64_t by value (seeds, counters; every value valid) */
 } qa_role;
 
 #define QA_MAXP 16

@@ -51,6 +51,8 @@ static void compare_with_counterpart(const qa_func *b, fz_stream *s, size_t n) {
             const qa_param *p = &b->p[i];
             if (map[i] < 0) continue;
             if (p->role == QA_SCALAR) e->dv[map[i]] = c->dv[i];
+            else if (p->role == QA_INT_IN) e->iv[map[i]] = c->iv[i];
+            else if (p->role == QA_U64_IN) e->zv[map[i]] = c->zv[i];
             else if (p->role == QA_IN && f->p[map[i]].role == QA_SCALAR) e->dv[map[i]] = c->buf[i][p->per_n ? el : 0];
             else if (p->role == QA_IN) memcpy(e->buf[map[i]], c->buf[i] + (p->per_n ? el * (size_t)p->k : 0), sizeof(double) * (size_t)p->k);
         }

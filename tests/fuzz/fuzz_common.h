@@ -64,6 +64,13 @@ static inline void fz_fill(qa_call *c, fz_stream *s, unsigned flags) {
                 for (j = 1; j < c->len[i]; ++j) c->buf[i][j] = c->buf[i][j - 1] + fabs(c->buf[i][j]);
             break;
         case QA_SCALAR: c->dv[i] = fz_double(s); break;
+        case QA_U64_IN: {
+            uint64_t v = 0;
+            int b;
+            for (b = 0; b < 8; ++b) v = v << 8 | fz_byte(s);
+            c->zv[i] = (size_t)v;
+            break;
+        }
         case QA_INT_IN: {
             uint8_t b = fz_byte(s);
             c->iv[i] = p->nints && b % (p->nints + 2) < (unsigned)p->nints ? p->ints[b % (p->nints + 2)]

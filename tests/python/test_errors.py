@@ -23,6 +23,8 @@ def sample(kind, shape, name):
         return 0.25
     if kind == "i":
         return 0
+    if kind == "nin":
+        return NS
     if kind == "str":
         return "portable"
     if kind == "cb":
@@ -135,7 +137,7 @@ def raw_args(spec):
         elif kind == "str":
             cargs.append(v.encode())
             inputs.append(pos)
-        elif kind in ("f", "i"):
+        elif kind in ("f", "i", "nin"):
             cargs.append(v)
         else:
             a = np.ascontiguousarray(v, dtype=np.float64)

@@ -34,6 +34,7 @@ typedef struct {
     double *base[QA_MAXP];  /* outputs of the valid call */
     double dv[QA_MAXP];
     int32_t iv[QA_MAXP];
+    size_t zv[QA_MAXP];
 } fixture;
 
 static void restore(fixture *x) {
@@ -45,6 +46,7 @@ static void restore(fixture *x) {
         if (p->role == QA_SCALAR) x->c.dv[i] = x->dv[i];
         if (p->role == QA_INT_IN) x->c.iv[i] = x->iv[i];
         if (p->role == QA_COUNT) x->c.zv[i] = x->c.n;
+        if (p->role == QA_U64_IN) x->c.zv[i] = x->zv[i];
     }
     qa_fill_canary(&x->c);
     qa_point(&x->c);
@@ -113,6 +115,7 @@ static int setup_fixture(fixture *x, const qa_func *f, tk_rng *r) {
         if (x->c.buf[i]) memcpy(x->valid[i], x->c.buf[i], bytes);
         x->dv[i] = x->c.dv[i];
         x->iv[i] = x->c.iv[i];
+        x->zv[i] = x->c.zv[i];
     }
     return 1;
 }
@@ -253,7 +256,10 @@ static void sweep(const qa_func *f, tk_rng *r) {
         if (f->p[i].role != QA_COUNT) continue;
         restore(x);
         c->zv[i] = 0;
-        if (ew) {
+        if (ew && ((f->errors >> (unsigned)(-QC_ERR_TOO_FEW_SAMPLES)) & 1u)) {
+            /* an array function (a mean, an estimate) needs elements: n = 0 is refused */
+            expect_fail(x, "n = 0", QC_ERR_TOO_FEW_SAMPLES, (size_t)-1);
+        } else if (ew) {
             expect_ok(x, "n = 0");
             if (!qa_untouched(c, (size_t)-1)) failf(f, "n = 0 wrote an output", 0, 0);
             restore(x);

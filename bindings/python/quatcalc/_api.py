@@ -48,6 +48,32 @@ QC_TRAJ_BSPLINE = 3
 QC_RANGE_ERROR = 0
 QC_RANGE_CLAMP = 1
 QC_RANGE_EXTRAPOLATE = 2
+QC_EULER_INTRINSIC_XYZ = 0
+QC_EULER_INTRINSIC_XZY = 1
+QC_EULER_INTRINSIC_YXZ = 2
+QC_EULER_INTRINSIC_YZX = 3
+QC_EULER_INTRINSIC_ZXY = 4
+QC_EULER_INTRINSIC_ZYX = 5
+QC_EULER_INTRINSIC_XYX = 6
+QC_EULER_INTRINSIC_XZX = 7
+QC_EULER_INTRINSIC_YXY = 8
+QC_EULER_INTRINSIC_YZY = 9
+QC_EULER_INTRINSIC_ZXZ = 10
+QC_EULER_INTRINSIC_ZYZ = 11
+QC_EULER_EXTRINSIC_XYZ = 12
+QC_EULER_EXTRINSIC_XZY = 13
+QC_EULER_EXTRINSIC_YXZ = 14
+QC_EULER_EXTRINSIC_YZX = 15
+QC_EULER_EXTRINSIC_ZXY = 16
+QC_EULER_EXTRINSIC_ZYX = 17
+QC_EULER_EXTRINSIC_XYX = 18
+QC_EULER_EXTRINSIC_XZX = 19
+QC_EULER_EXTRINSIC_YXY = 20
+QC_EULER_EXTRINSIC_YZY = 21
+QC_EULER_EXTRINSIC_ZXZ = 22
+QC_EULER_EXTRINSIC_ZYZ = 23
+QC_MRP_SHORTEST = 0
+QC_MRP_AS_GIVEN = 1
 
 STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL}
 
@@ -191,6 +217,46 @@ FUNCTIONS = {
     'qc_batch_set_dispatch': (c_int32, (c_char_p,), ('name',)),
     'qc_batch_dispatch_name': (c_char_p, (), ()),
     'qc_batch_dispatch_supported': (c_int32, (c_char_p, c_void_p), ('name', 'out')),
+    'qc_euler_gimbal_tolerance': (c_double, (), ()),
+    'qc_from_euler': (c_int32, (c_int32, c_void_p, c_void_p), ('seq', 'angles', 'q')),
+    'qc_to_euler': (c_int32, (c_int32, c_void_p, c_void_p, c_void_p), ('seq', 'q', 'angles', 'gimbal')),
+    'qc_matrix_from_euler': (c_int32, (c_int32, c_void_p, c_void_p), ('seq', 'angles', 'R')),
+    'qc_matrix_to_euler': (c_int32, (c_int32, c_void_p, c_void_p, c_void_p), ('seq', 'R', 'angles', 'gimbal')),
+    'qc_jacobian_from_euler': (c_int32, (c_int32, c_void_p, c_void_p), ('seq', 'angles', 'J')),
+    'qc_jacobian_to_euler': (c_int32, (c_int32, c_void_p, c_void_p), ('seq', 'q', 'J')),
+    'qc_angular_velocity_from_euler_rates': (c_int32, (c_int32, c_int32, c_void_p, c_void_p, c_void_p), ('seq', 'frame', 'angles', 'rates', 'omega')),
+    'qc_euler_rates_from_angular_velocity': (c_int32, (c_int32, c_int32, c_void_p, c_void_p, c_void_p), ('seq', 'frame', 'angles', 'omega', 'rates')),
+    'qc_from_euler_n': (c_int32, (c_size_t, c_int32, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'seq', 'angles', 'q', 'first_bad', 'n_bad')),
+    'qc_to_euler_n': (c_int32, (c_size_t, c_int32, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'seq', 'q', 'angles', 'first_bad', 'n_bad')),
+    'qc_matrix_from_euler_n': (c_int32, (c_size_t, c_int32, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'seq', 'angles', 'R', 'first_bad', 'n_bad')),
+    'qc_matrix_to_euler_n': (c_int32, (c_size_t, c_int32, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'seq', 'R', 'angles', 'first_bad', 'n_bad')),
+    'qc_to_mrp': (c_int32, (c_void_p, c_int32, c_void_p), ('q', 'mode', 'sigma')),
+    'qc_from_mrp': (c_int32, (c_void_p, c_void_p), ('sigma', 'q')),
+    'qc_mrp_shadow': (c_int32, (c_void_p, c_void_p), ('sigma', 'out')),
+    'qc_jacobian_to_mrp': (c_int32, (c_void_p, c_int32, c_void_p), ('q', 'mode', 'J')),
+    'qc_jacobian_from_mrp': (c_int32, (c_void_p, c_void_p), ('sigma', 'J')),
+    'qc_mrp_rate_from_body_rate': (c_int32, (c_void_p, c_void_p, c_void_p), ('sigma', 'omega', 'sigma_dot')),
+    'qc_body_rate_from_mrp_rate': (c_int32, (c_void_p, c_void_p, c_void_p), ('sigma', 'sigma_dot', 'omega')),
+    'qc_to_gibbs': (c_int32, (c_void_p, c_void_p), ('q', 'g')),
+    'qc_from_gibbs': (c_int32, (c_void_p, c_void_p), ('g', 'q')),
+    'qc_to_mrp_n': (c_int32, (c_size_t, c_void_p, c_int32, c_void_p, c_void_p, c_void_p), ('n', 'q', 'mode', 'sigma', 'first_bad', 'n_bad')),
+    'qc_from_mrp_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'sigma', 'q', 'first_bad', 'n_bad')),
+    'qc_mrp_shadow_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'sigma', 'out', 'first_bad', 'n_bad')),
+    'qc_to_gibbs_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'g', 'first_bad', 'n_bad')),
+    'qc_from_gibbs_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'g', 'q', 'first_bad', 'n_bad')),
+    'qc_rotation_between_vectors': (c_int32, (c_void_p, c_void_p, c_void_p), ('a', 'b', 'q')),
+    'qc_rotation_between_vectors_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'a', 'b', 'q', 'first_bad', 'n_bad')),
+    'qc_align_vectors': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'a', 'b', 'w', 'q', 'loss', 'cov', 'unique', 'first_bad', 'n_bad')),
+    'qc_mean_chordal': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'w', 'out', 'first_bad', 'n_bad')),
+    'qc_mean_karcher': (c_int32, (c_size_t, c_void_p, c_void_p, c_double, c_int32, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'w', 'tolerance', 'max_iterations', 'out', 'cov', 'first_bad', 'n_bad')),
+    'qc_uniform_rotation': (c_int32, (c_void_p, c_void_p), ('u', 'q')),
+    'qc_uniform_rotation_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'u', 'q', 'first_bad', 'n_bad')),
+    'qc_random_rotation': (c_int32, (c_uint64, c_uint64, c_void_p), ('seed', 'index', 'q')),
+    'qc_random_rotation_n': (c_int32, (c_size_t, c_uint64, c_uint64, c_void_p), ('n', 'seed', 'first', 'q')),
+    'qc_random_rotation_near': (c_int32, (c_uint64, c_uint64, c_void_p, c_double, c_void_p), ('seed', 'index', 'mean', 'sigma', 'q')),
+    'qc_random_rotation_near_n': (c_int32, (c_size_t, c_uint64, c_uint64, c_void_p, c_double, c_void_p), ('n', 'seed', 'first', 'mean', 'sigma', 'q')),
+    'qc_swing_twist': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'axis', 'swing', 'twist')),
+    'qc_swing_twist_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'axis', 'swing', 'twist', 'first_bad', 'n_bad')),
 }
 
 # _lib releases the GIL during calls (batches, callbacks); _plib keeps it, which is
@@ -311,6 +377,46 @@ _c_qc_jacobian_boxminus_n = _lib.qc_jacobian_boxminus_n
 _c_qc_batch_set_dispatch = _lib.qc_batch_set_dispatch
 _c_qc_batch_dispatch_name = _lib.qc_batch_dispatch_name
 _c_qc_batch_dispatch_supported = _lib.qc_batch_dispatch_supported
+_c_qc_euler_gimbal_tolerance = _lib.qc_euler_gimbal_tolerance
+_c_qc_from_euler = _lib.qc_from_euler
+_c_qc_to_euler = _lib.qc_to_euler
+_c_qc_matrix_from_euler = _lib.qc_matrix_from_euler
+_c_qc_matrix_to_euler = _lib.qc_matrix_to_euler
+_c_qc_jacobian_from_euler = _lib.qc_jacobian_from_euler
+_c_qc_jacobian_to_euler = _lib.qc_jacobian_to_euler
+_c_qc_angular_velocity_from_euler_rates = _lib.qc_angular_velocity_from_euler_rates
+_c_qc_euler_rates_from_angular_velocity = _lib.qc_euler_rates_from_angular_velocity
+_c_qc_from_euler_n = _lib.qc_from_euler_n
+_c_qc_to_euler_n = _lib.qc_to_euler_n
+_c_qc_matrix_from_euler_n = _lib.qc_matrix_from_euler_n
+_c_qc_matrix_to_euler_n = _lib.qc_matrix_to_euler_n
+_c_qc_to_mrp = _lib.qc_to_mrp
+_c_qc_from_mrp = _lib.qc_from_mrp
+_c_qc_mrp_shadow = _lib.qc_mrp_shadow
+_c_qc_jacobian_to_mrp = _lib.qc_jacobian_to_mrp
+_c_qc_jacobian_from_mrp = _lib.qc_jacobian_from_mrp
+_c_qc_mrp_rate_from_body_rate = _lib.qc_mrp_rate_from_body_rate
+_c_qc_body_rate_from_mrp_rate = _lib.qc_body_rate_from_mrp_rate
+_c_qc_to_gibbs = _lib.qc_to_gibbs
+_c_qc_from_gibbs = _lib.qc_from_gibbs
+_c_qc_to_mrp_n = _lib.qc_to_mrp_n
+_c_qc_from_mrp_n = _lib.qc_from_mrp_n
+_c_qc_mrp_shadow_n = _lib.qc_mrp_shadow_n
+_c_qc_to_gibbs_n = _lib.qc_to_gibbs_n
+_c_qc_from_gibbs_n = _lib.qc_from_gibbs_n
+_c_qc_rotation_between_vectors = _lib.qc_rotation_between_vectors
+_c_qc_rotation_between_vectors_n = _lib.qc_rotation_between_vectors_n
+_c_qc_align_vectors = _lib.qc_align_vectors
+_c_qc_mean_chordal = _lib.qc_mean_chordal
+_c_qc_mean_karcher = _lib.qc_mean_karcher
+_c_qc_uniform_rotation = _lib.qc_uniform_rotation
+_c_qc_uniform_rotation_n = _lib.qc_uniform_rotation_n
+_c_qc_random_rotation = _lib.qc_random_rotation
+_c_qc_random_rotation_n = _lib.qc_random_rotation_n
+_c_qc_random_rotation_near = _lib.qc_random_rotation_near
+_c_qc_random_rotation_near_n = _lib.qc_random_rotation_near_n
+_c_qc_swing_twist = _lib.qc_swing_twist
+_c_qc_swing_twist_n = _lib.qc_swing_twist_n
 _p_qc_compose = _plib.qc_compose
 _p_qc_inverse = _plib.qc_inverse
 _p_qc_conjugate = _plib.qc_conjugate
@@ -381,6 +487,28 @@ _p_qc_body_rate_from_qdot = _plib.qc_body_rate_from_qdot
 _p_qc_world_rate_from_body = _plib.qc_world_rate_from_body
 _p_qc_body_rate_from_world = _plib.qc_body_rate_from_world
 _p_qc_integrate_step = _plib.qc_integrate_step
+_p_qc_from_euler = _plib.qc_from_euler
+_p_qc_to_euler = _plib.qc_to_euler
+_p_qc_matrix_from_euler = _plib.qc_matrix_from_euler
+_p_qc_matrix_to_euler = _plib.qc_matrix_to_euler
+_p_qc_jacobian_from_euler = _plib.qc_jacobian_from_euler
+_p_qc_jacobian_to_euler = _plib.qc_jacobian_to_euler
+_p_qc_angular_velocity_from_euler_rates = _plib.qc_angular_velocity_from_euler_rates
+_p_qc_euler_rates_from_angular_velocity = _plib.qc_euler_rates_from_angular_velocity
+_p_qc_to_mrp = _plib.qc_to_mrp
+_p_qc_from_mrp = _plib.qc_from_mrp
+_p_qc_mrp_shadow = _plib.qc_mrp_shadow
+_p_qc_jacobian_to_mrp = _plib.qc_jacobian_to_mrp
+_p_qc_jacobian_from_mrp = _plib.qc_jacobian_from_mrp
+_p_qc_mrp_rate_from_body_rate = _plib.qc_mrp_rate_from_body_rate
+_p_qc_body_rate_from_mrp_rate = _plib.qc_body_rate_from_mrp_rate
+_p_qc_to_gibbs = _plib.qc_to_gibbs
+_p_qc_from_gibbs = _plib.qc_from_gibbs
+_p_qc_rotation_between_vectors = _plib.qc_rotation_between_vectors
+_p_qc_uniform_rotation = _plib.qc_uniform_rotation
+_p_qc_random_rotation = _plib.qc_random_rotation
+_p_qc_random_rotation_near = _plib.qc_random_rotation_near
+_p_qc_swing_twist = _plib.qc_swing_twist
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -496,6 +624,46 @@ _S_qc_jacobian_boxminus_n = _rt.Spec('qc_jacobian_boxminus_n', _c_qc_jacobian_bo
 _S_qc_batch_set_dispatch = _rt.Spec('qc_batch_set_dispatch', _c_qc_batch_set_dispatch, [('name', 'str', None)], 'c_int32', True, [])
 _S_qc_batch_dispatch_name = _rt.Spec('qc_batch_dispatch_name', _c_qc_batch_dispatch_name, [], 'c_char_p', False, [])
 _S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outi', ())], 'c_int32', True, [])
+_S_qc_euler_gimbal_tolerance = _rt.Spec('qc_euler_gimbal_tolerance', _c_qc_euler_gimbal_tolerance, [], 'c_double', False, [])
+_S_qc_from_euler = _rt.Spec('qc_from_euler', _c_qc_from_euler, [('seq', 'i', None), ('angles', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((False, True), 'qc_from_euler_n')])
+_S_qc_to_euler = _rt.Spec('qc_to_euler', _c_qc_to_euler, [('seq', 'i', None), ('q', 'ind', (4,)), ('angles', 'outd', (3,)), ('gimbal', 'outi', ())], 'c_int32', True, [((False, True), 'qc_to_euler_n')])
+_S_qc_matrix_from_euler = _rt.Spec('qc_matrix_from_euler', _c_qc_matrix_from_euler, [('seq', 'i', None), ('angles', 'ind', (3,)), ('R', 'outd', (3, 3))], 'c_int32', True, [((False, True), 'qc_matrix_from_euler_n')])
+_S_qc_matrix_to_euler = _rt.Spec('qc_matrix_to_euler', _c_qc_matrix_to_euler, [('seq', 'i', None), ('R', 'ind', (3, 3)), ('angles', 'outd', (3,)), ('gimbal', 'outi', ())], 'c_int32', True, [((False, True), 'qc_matrix_to_euler_n')])
+_S_qc_jacobian_from_euler = _rt.Spec('qc_jacobian_from_euler', _c_qc_jacobian_from_euler, [('seq', 'i', None), ('angles', 'ind', (3,)), ('J', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_jacobian_to_euler = _rt.Spec('qc_jacobian_to_euler', _c_qc_jacobian_to_euler, [('seq', 'i', None), ('q', 'ind', (4,)), ('J', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_angular_velocity_from_euler_rates = _rt.Spec('qc_angular_velocity_from_euler_rates', _c_qc_angular_velocity_from_euler_rates, [('seq', 'i', None), ('frame', 'i', None), ('angles', 'ind', (3,)), ('rates', 'ind', (3,)), ('omega', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_euler_rates_from_angular_velocity = _rt.Spec('qc_euler_rates_from_angular_velocity', _c_qc_euler_rates_from_angular_velocity, [('seq', 'i', None), ('frame', 'i', None), ('angles', 'ind', (3,)), ('omega', 'ind', (3,)), ('rates', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_from_euler_n = _rt.Spec('qc_from_euler_n', _c_qc_from_euler_n, [('n', 'n', None), ('seq', 'i', None), ('angles', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_to_euler_n = _rt.Spec('qc_to_euler_n', _c_qc_to_euler_n, [('n', 'n', None), ('seq', 'i', None), ('q', 'indn', (4,)), ('angles', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_matrix_from_euler_n = _rt.Spec('qc_matrix_from_euler_n', _c_qc_matrix_from_euler_n, [('n', 'n', None), ('seq', 'i', None), ('angles', 'indn', (3,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_matrix_to_euler_n = _rt.Spec('qc_matrix_to_euler_n', _c_qc_matrix_to_euler_n, [('n', 'n', None), ('seq', 'i', None), ('R', 'indn', (3, 3)), ('angles', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_to_mrp = _rt.Spec('qc_to_mrp', _c_qc_to_mrp, [('q', 'ind', (4,)), ('mode', 'i', None), ('sigma', 'outd', (3,))], 'c_int32', True, [((True, False), 'qc_to_mrp_n')])
+_S_qc_from_mrp = _rt.Spec('qc_from_mrp', _c_qc_from_mrp, [('sigma', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_from_mrp_n')])
+_S_qc_mrp_shadow = _rt.Spec('qc_mrp_shadow', _c_qc_mrp_shadow, [('sigma', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True,), 'qc_mrp_shadow_n')])
+_S_qc_jacobian_to_mrp = _rt.Spec('qc_jacobian_to_mrp', _c_qc_jacobian_to_mrp, [('q', 'ind', (4,)), ('mode', 'i', None), ('J', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_jacobian_from_mrp = _rt.Spec('qc_jacobian_from_mrp', _c_qc_jacobian_from_mrp, [('sigma', 'ind', (3,)), ('J', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_mrp_rate_from_body_rate = _rt.Spec('qc_mrp_rate_from_body_rate', _c_qc_mrp_rate_from_body_rate, [('sigma', 'ind', (3,)), ('omega', 'ind', (3,)), ('sigma_dot', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_body_rate_from_mrp_rate = _rt.Spec('qc_body_rate_from_mrp_rate', _c_qc_body_rate_from_mrp_rate, [('sigma', 'ind', (3,)), ('sigma_dot', 'ind', (3,)), ('omega', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_to_gibbs = _rt.Spec('qc_to_gibbs', _c_qc_to_gibbs, [('q', 'ind', (4,)), ('g', 'outd', (3,))], 'c_int32', True, [((True,), 'qc_to_gibbs_n')])
+_S_qc_from_gibbs = _rt.Spec('qc_from_gibbs', _c_qc_from_gibbs, [('g', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_from_gibbs_n')])
+_S_qc_to_mrp_n = _rt.Spec('qc_to_mrp_n', _c_qc_to_mrp_n, [('n', 'n', None), ('q', 'indn', (4,)), ('mode', 'i', None), ('sigma', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_from_mrp_n = _rt.Spec('qc_from_mrp_n', _c_qc_from_mrp_n, [('n', 'n', None), ('sigma', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_mrp_shadow_n = _rt.Spec('qc_mrp_shadow_n', _c_qc_mrp_shadow_n, [('n', 'n', None), ('sigma', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_to_gibbs_n = _rt.Spec('qc_to_gibbs_n', _c_qc_to_gibbs_n, [('n', 'n', None), ('q', 'indn', (4,)), ('g', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_from_gibbs_n = _rt.Spec('qc_from_gibbs_n', _c_qc_from_gibbs_n, [('n', 'n', None), ('g', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_rotation_between_vectors = _rt.Spec('qc_rotation_between_vectors', _c_qc_rotation_between_vectors, [('a', 'ind', (3,)), ('b', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_rotation_between_vectors_n')])
+_S_qc_rotation_between_vectors_n = _rt.Spec('qc_rotation_between_vectors_n', _c_qc_rotation_between_vectors_n, [('n', 'n', None), ('a', 'indn', (3,)), ('b', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_align_vectors = _rt.Spec('qc_align_vectors', _c_qc_align_vectors, [('n', 'n', None), ('a', 'indn', (3,)), ('b', 'indn', (3,)), ('w', 'indn', ()), ('q', 'outd', (4,)), ('loss', 'outd', ()), ('cov', 'outd', (3, 3)), ('unique', 'outi', ()), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_mean_chordal = _rt.Spec('qc_mean_chordal', _c_qc_mean_chordal, [('n', 'n', None), ('q', 'indn', (4,)), ('w', 'indn', ()), ('out', 'outd', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_mean_karcher = _rt.Spec('qc_mean_karcher', _c_qc_mean_karcher, [('n', 'n', None), ('q', 'indn', (4,)), ('w', 'indn', ()), ('tolerance', 'f', None), ('max_iterations', 'i', None), ('out', 'outd', (4,)), ('cov', 'outd', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_uniform_rotation = _rt.Spec('qc_uniform_rotation', _c_qc_uniform_rotation, [('u', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_uniform_rotation_n')])
+_S_qc_uniform_rotation_n = _rt.Spec('qc_uniform_rotation_n', _c_qc_uniform_rotation_n, [('n', 'n', None), ('u', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_random_rotation = _rt.Spec('qc_random_rotation', _c_qc_random_rotation, [('seed', 'i', None), ('index', 'i', None), ('q', 'outd', (4,))], 'c_int32', True, [((False, False), 'qc_random_rotation_n')])
+_S_qc_random_rotation_n = _rt.Spec('qc_random_rotation_n', _c_qc_random_rotation_n, [('n', 'nin', None), ('seed', 'i', None), ('first', 'i', None), ('q', 'outdn', (4,))], 'c_int32', True, [])
+_S_qc_random_rotation_near = _rt.Spec('qc_random_rotation_near', _c_qc_random_rotation_near, [('seed', 'i', None), ('index', 'i', None), ('mean', 'ind', (4,)), ('sigma', 'f', None), ('q', 'outd', (4,))], 'c_int32', True, [((False, False, False, False), 'qc_random_rotation_near_n')])
+_S_qc_random_rotation_near_n = _rt.Spec('qc_random_rotation_near_n', _c_qc_random_rotation_near_n, [('n', 'nin', None), ('seed', 'i', None), ('first', 'i', None), ('mean', 'ind', (4,)), ('sigma', 'f', None), ('q', 'outdn', (4,))], 'c_int32', True, [])
+_S_qc_swing_twist = _rt.Spec('qc_swing_twist', _c_qc_swing_twist, [('q', 'ind', (4,)), ('axis', 'ind', (3,)), ('swing', 'outd', (4,)), ('twist', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_swing_twist_n')])
+_S_qc_swing_twist_n = _rt.Spec('qc_swing_twist_n', _c_qc_swing_twist_n, [('n', 'n', None), ('q', 'indn', (4,)), ('axis', 'indn', (3,)), ('swing', 'outdn', (4,)), ('twist', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 # Output buffers of the single-element fast paths
 _frombuffer = _rt.np.frombuffer
@@ -2766,6 +2934,802 @@ def batch_dispatch_supported(name, *, out=None):
     return _rt.call(_S_qc_batch_dispatch_supported, (name,), {'out': out})
 
 
+def euler_gimbal_tolerance():
+    """The gimbal-lock tolerance of the Euler functions: 1e-6 rad (above). Never fails.
+
+    C: double qc_euler_gimbal_tolerance()"""
+    return _rt.call(_S_qc_euler_gimbal_tolerance, (), None)
+
+
+def from_euler(seq, angles, *, q=None, out=None):
+    """q = the rotation of the angles `angles` (radians) in sequence `seq` (a QC_EULER_* code):
+    the three axis quaternions multiplied in double-double, each component rounded once. Any
+    finite angles; the sign of q is that of the product (q0 may be negative).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq).
+
+    C: qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = angles.shape == (3,) and angles.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_from_euler(seq, angles.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_from_euler')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_from_euler, (seq, angles), {'q': q})
+
+
+def to_euler(seq, q, *, angles=None, gimbal=None):
+    """angles = the angles of the rotation q in sequence seq, in the ranges above, by the direct
+    quaternion method of Bernardes and Viollet (2022, the general algorithm SciPy uses) with the
+    steps that decide the first and third angles in double-double. q and -q give the same
+    angles. *gimbal = 1 at gimbal lock (above: angles[2] may then be 0 by convention), else 0;
+    gimbal may be NULL.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+    (unknown seq).
+
+    C: qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal)"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        r1 = _I1()
+        s = _p_qc_to_euler(seq, q.tobytes(), r0, r1)
+        if s:
+            _rt.fail(s, 'qc_to_euler')
+        if angles is None:
+            angles = _frombuffer(r0)
+        else:
+            angles[...] = _frombuffer(r0)
+        return angles, r1[0]
+    return _rt.call(_S_qc_to_euler, (seq, q), {'angles': angles, 'gimbal': gimbal})
+
+
+def matrix_from_euler(seq, angles, *, R=None, out=None):
+    """R = the rotation matrix (row-major, R(q) of eq. 16) of the angles in sequence seq: the three
+    axis matrices multiplied in double-double, each entry rounded once.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq).
+
+    C: qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9])"""
+    if out is not None:
+        R = out
+    try:
+        fast = angles.shape == (3,) and angles.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D9()
+        s = _p_qc_matrix_from_euler(seq, angles.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_matrix_from_euler')
+        if R is None:
+            R = _frombuffer(r0).reshape((3, 3))
+        else:
+            R[...] = _frombuffer(r0).reshape((3, 3))
+        return R
+    return _rt.call(_S_qc_matrix_from_euler, (seq, angles), {'R': R})
+
+
+def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
+    """angles = the angles of the rotation matrix R (row-major) in sequence seq: qc_from_matrix's
+    quaternion (the rotation nearest to R), then qc_to_euler. gimbal may be NULL.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq),
+    QC_ERR_NOT_ROTATION (as qc_from_matrix).
+
+    C: qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3], int32_t *gimbal)"""
+    try:
+        fast = R.shape == (3, 3) and R.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        r1 = _I1()
+        s = _p_qc_matrix_to_euler(seq, R.tobytes(), r0, r1)
+        if s:
+            _rt.fail(s, 'qc_matrix_to_euler')
+        if angles is None:
+            angles = _frombuffer(r0)
+        else:
+            angles[...] = _frombuffer(r0)
+        return angles, r1[0]
+    return _rt.call(_S_qc_matrix_to_euler, (seq, R), {'angles': angles, 'gimbal': gimbal})
+
+
+def jacobian_from_euler(seq, angles, *, J=None, out=None):
+    """J = the Jacobian of qc_from_euler in eq. 67's convention, q(angles + d) (-) q(angles) =
+    J d + O(|d|^2) (row-major 3 x 3): column n is the axis of angle n in the body frame, for an
+    intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A, R_C(angles[2])^T e_B, e_C. It
+    is the body-frame matrix M of qc_angular_velocity_from_euler_rates. Defined everywhere; its
+    rank is 2 at exact gimbal lock.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq).
+
+    C: qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9])"""
+    if out is not None:
+        J = out
+    try:
+        fast = angles.shape == (3,) and angles.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D9()
+        s = _p_qc_jacobian_from_euler(seq, angles.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_jacobian_from_euler')
+        if J is None:
+            J = _frombuffer(r0).reshape((3, 3))
+        else:
+            J[...] = _frombuffer(r0).reshape((3, 3))
+        return J
+    return _rt.call(_S_qc_jacobian_from_euler, (seq, angles), {'J': J})
+
+
+def jacobian_to_euler(seq, q, *, J=None, out=None):
+    """J = the Jacobian of qc_to_euler: angles(q (+) d) - angles(q) = J d + O(|d|^2) (plain
+    difference of the angles, away from the +-pi wrap), the inverse of qc_jacobian_from_euler at
+    angles(q). Its entries grow like 1/distance near gimbal lock.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+    (unknown seq), QC_ERR_DOMAIN (q at gimbal lock).
+
+    C: qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9])"""
+    if out is not None:
+        J = out
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D9()
+        s = _p_qc_jacobian_to_euler(seq, q.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_jacobian_to_euler')
+        if J is None:
+            J = _frombuffer(r0).reshape((3, 3))
+        else:
+            J[...] = _frombuffer(r0).reshape((3, 3))
+        return J
+    return _rt.call(_S_qc_jacobian_to_euler, (seq, q), {'J': J})
+
+
+def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, out=None):
+    """omega = M rates: the angular velocity of q(t) = qc_from_euler(seq, angles(t)) when the
+    angles change at rates = d angles / dt (rad per unit of time), in the body frame
+    (frame = QC_FRAME_BODY, eq. 41's omega) or the world frame (QC_FRAME_WORLD: R(q) times it).
+    M's columns are the angles' axes in that frame; body frame as qc_jacobian_from_euler, world
+    frame e_A, R_A(angles[0]) e_B, R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC
+    sequence. For yaw-pitch-roll (QC_EULER_INTRINSIC_ZYX, p = pitch, r = roll) the body frame's
+    M is the aerospace 3-2-1 matrix [[-sin p, 0, 1], [cos p sin r, cos r, 0],
+    [cos p cos r, -sin r, 0]].
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq or
+    frame), QC_ERR_OVERFLOW.
+
+    C: qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame, const double angles[3], const double rates[3], double omega[3])"""
+    if out is not None:
+        omega = out
+    try:
+        fast = angles.shape == (3,) and angles.dtype is _F8 and rates.shape == (3,) and rates.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_angular_velocity_from_euler_rates(seq, frame, angles.tobytes(), rates.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_angular_velocity_from_euler_rates')
+        if omega is None:
+            omega = _frombuffer(r0)
+        else:
+            omega[...] = _frombuffer(r0)
+        return omega
+    return _rt.call(_S_qc_angular_velocity_from_euler_rates, (seq, frame, angles, rates), {'omega': omega})
+
+
+def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, out=None):
+    """rates = M^-1 omega, the Euler angle rates that give the angular velocity omega (in frame
+    `frame`, as above) at the angles `angles`. Singular at gimbal lock: |sin angles[1]| (proper)
+    or |cos angles[1]| (Tait-Bryan) <= qc_euler_gimbal_tolerance() gives QC_ERR_DOMAIN.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (unknown seq or
+    frame), QC_ERR_DOMAIN (gimbal lock), QC_ERR_OVERFLOW.
+
+    C: qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame, const double angles[3], const double omega[3], double rates[3])"""
+    if out is not None:
+        rates = out
+    try:
+        fast = angles.shape == (3,) and angles.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_euler_rates_from_angular_velocity(seq, frame, angles.tobytes(), omega.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_euler_rates_from_angular_velocity')
+        if rates is None:
+            rates = _frombuffer(r0)
+        else:
+            rates[...] = _frombuffer(r0)
+        return rates
+    return _rt.call(_S_qc_euler_rates_from_angular_velocity, (seq, frame, angles, omega), {'rates': rates})
+
+
+def from_euler_n(seq, angles, *, q=None, out=None):
+    """q_i = qc_from_euler(seq, angles_i). angles: n x 3, q: n x 4; batch conventions of the BATCH
+    section (first_bad, n_bad, per-element failures).
+
+    C: qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_from_euler_n, (seq, angles), {'q': q})
+
+
+def to_euler_n(seq, q, *, angles=None, out=None):
+    """angles_i = qc_to_euler(seq, q_i) without the gimbal flags (element i is at gimbal lock when
+    its angles[1] is within qc_euler_gimbal_tolerance() of the singular value). q: n x 4 (unit),
+    angles: n x 3. Batch conventions of the BATCH section.
+
+    C: qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        angles = out
+    return _rt.call(_S_qc_to_euler_n, (seq, q), {'angles': angles})
+
+
+def matrix_from_euler_n(seq, angles, *, R=None, out=None):
+    """R_i = qc_matrix_from_euler(seq, angles_i). angles: n x 3, R: n x 9 (row-major). Batch
+    conventions of the BATCH section.
+
+    C: qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        R = out
+    return _rt.call(_S_qc_matrix_from_euler_n, (seq, angles), {'R': R})
+
+
+def matrix_to_euler_n(seq, R, *, angles=None, out=None):
+    """angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags. R: n x 9 (row-major
+    rotations), angles: n x 3. Batch conventions of the BATCH section.
+
+    C: qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        angles = out
+    return _rt.call(_S_qc_matrix_to_euler_n, (seq, R), {'angles': angles})
+
+
+def to_mrp(q, mode, *, sigma=None, out=None):
+    """sigma = the MRP of the rotation q in the set `mode` (QC_MRP_SHORTEST or QC_MRP_AS_GIVEN):
+    qv/(|q| + q0), and for q0 < 0 (QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value without
+    the cancellation of |q| + q0).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+    (unknown mode), QC_ERR_DOMAIN (QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP),
+    QC_ERR_OVERFLOW (QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX).
+
+    C: qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3])"""
+    if out is not None:
+        sigma = out
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_to_mrp(q.tobytes(), mode, r0)
+        if s:
+            _rt.fail(s, 'qc_to_mrp')
+        if sigma is None:
+            sigma = _frombuffer(r0)
+        else:
+            sigma[...] = _frombuffer(r0)
+        return sigma
+    return _rt.call(_S_qc_to_mrp, (q, mode), {'sigma': sigma})
+
+
+def from_mrp(sigma, *, q=None, out=None):
+    """q = [1 - |sigma|^2, 2 sigma] / (1 + |sigma|^2), the unit quaternion of the MRP sigma (any
+    finite sigma; |sigma| > 1 gives q0 < 0; computed from -shadow(sigma) there, so nothing
+    overflows). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+
+    C: qc_status qc_from_mrp(const double sigma[3], double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = sigma.shape == (3,) and sigma.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_from_mrp(sigma.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_from_mrp')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_from_mrp, (sigma,), {'q': q})
+
+
+def mrp_shadow(sigma, *, out=None):
+    """out = the shadow MRP -sigma/|sigma|^2 (the same rotation, the other set).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN (sigma = 0: the shadow of the
+    identity is at infinity), QC_ERR_OVERFLOW.
+
+    C: qc_status qc_mrp_shadow(const double sigma[3], double out[3])"""
+    try:
+        fast = sigma.shape == (3,) and sigma.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_mrp_shadow(sigma.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_mrp_shadow')
+        if out is None:
+            out = _frombuffer(r0)
+        else:
+            out[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_mrp_shadow, (sigma,), {'out': out})
+
+
+def jacobian_to_mrp(q, mode, *, J=None, out=None):
+    """J = the Jacobian of qc_to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2),
+    J = B(sigma)/4 with B(sigma) = (1 - |sigma|^2) I + 2 [sigma x] + 2 sigma sigma^T (row-major).
+    QC_MRP_SHORTEST switches sets at theta = pi, where sigma jumps: J is that of the set returned.
+    Errors: as qc_to_mrp.
+
+    C: qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9])"""
+    if out is not None:
+        J = out
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D9()
+        s = _p_qc_jacobian_to_mrp(q.tobytes(), mode, r0)
+        if s:
+            _rt.fail(s, 'qc_jacobian_to_mrp')
+        if J is None:
+            J = _frombuffer(r0).reshape((3, 3))
+        else:
+            J[...] = _frombuffer(r0).reshape((3, 3))
+        return J
+    return _rt.call(_S_qc_jacobian_to_mrp, (q, mode), {'J': J})
+
+
+def jacobian_from_mrp(sigma, *, J=None, out=None):
+    """J = the Jacobian of qc_from_mrp in eq. 67's convention, q(sigma + d) (-) q(sigma) = J d +
+    O(|d|^2): J = 4 B(sigma)^T / (1 + |sigma|^2)^2 = 4 B(sigma)^-1, evaluated as
+    2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with q = qc_from_mrp(sigma) (bounded for any sigma).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+
+    C: qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9])"""
+    if out is not None:
+        J = out
+    try:
+        fast = sigma.shape == (3,) and sigma.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D9()
+        s = _p_qc_jacobian_from_mrp(sigma.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_jacobian_from_mrp')
+        if J is None:
+            J = _frombuffer(r0).reshape((3, 3))
+        else:
+            J[...] = _frombuffer(r0).reshape((3, 3))
+        return J
+    return _rt.call(_S_qc_jacobian_from_mrp, (sigma,), {'J': J})
+
+
+def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
+    """sigma_dot = B(sigma) omega / 4: the rate of the MRP of q(t) whose body rate is omega (eq. 41;
+    rad per unit of time). Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW.
+
+    C: qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3], double sigma_dot[3])"""
+    if out is not None:
+        sigma_dot = out
+    try:
+        fast = sigma.shape == (3,) and sigma.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_mrp_rate_from_body_rate(sigma.tobytes(), omega.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_mrp_rate_from_body_rate')
+        if sigma_dot is None:
+            sigma_dot = _frombuffer(r0)
+        else:
+            sigma_dot[...] = _frombuffer(r0)
+        return sigma_dot
+    return _rt.call(_S_qc_mrp_rate_from_body_rate, (sigma, omega), {'sigma_dot': sigma_dot})
+
+
+def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
+    """omega = 4 B(sigma)^T sigma_dot / (1 + |sigma|^2)^2 (qc_jacobian_from_mrp times sigma_dot):
+    the body rate of q(t) = qc_from_mrp(sigma(t)) from the MRP rate sigma_dot.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_OVERFLOW.
+
+    C: qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3], double omega[3])"""
+    if out is not None:
+        omega = out
+    try:
+        fast = sigma.shape == (3,) and sigma.dtype is _F8 and sigma_dot.shape == (3,) and sigma_dot.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_body_rate_from_mrp_rate(sigma.tobytes(), sigma_dot.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_body_rate_from_mrp_rate')
+        if omega is None:
+            omega = _frombuffer(r0)
+        else:
+            omega[...] = _frombuffer(r0)
+        return omega
+    return _rt.call(_S_qc_body_rate_from_mrp_rate, (sigma, sigma_dot), {'omega': omega})
+
+
+def to_gibbs(q, *, g=None, out=None):
+    """g = qv/q0, the Gibbs vector of the rotation q (the same for q and -q).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_DOMAIN (q0 = 0: a
+    rotation by 180 degrees has no Gibbs vector), QC_ERR_OVERFLOW (|g| beyond DBL_MAX, within
+    ~1e-308 of 180 degrees).
+
+    C: qc_status qc_to_gibbs(const double q[4], double g[3])"""
+    if out is not None:
+        g = out
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D3()
+        s = _p_qc_to_gibbs(q.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_to_gibbs')
+        if g is None:
+            g = _frombuffer(r0)
+        else:
+            g[...] = _frombuffer(r0)
+        return g
+    return _rt.call(_S_qc_to_gibbs, (q,), {'g': g})
+
+
+def from_gibbs(g, *, q=None, out=None):
+    """q = [1, g]/sqrt(1 + |g|^2), the rotation of the Gibbs vector g (q0 > 0; any finite g).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE.
+
+    C: qc_status qc_from_gibbs(const double g[3], double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = g.shape == (3,) and g.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_from_gibbs(g.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_from_gibbs')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_from_gibbs, (g,), {'q': q})
+
+
+def to_mrp_n(q, mode, *, sigma=None, out=None):
+    """sigma_i = qc_to_mrp(q_i, mode). q: n x 4, sigma: n x 3; batch conventions of the BATCH
+    section (first_bad, n_bad, per-element failures).
+
+    C: qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        sigma = out
+    return _rt.call(_S_qc_to_mrp_n, (q, mode), {'sigma': sigma})
+
+
+def from_mrp_n(sigma, *, q=None, out=None):
+    """q_i = qc_from_mrp(sigma_i). sigma: n x 3, q: n x 4; batch conventions of the BATCH section.
+
+    C: qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_from_mrp_n, (sigma,), {'q': q})
+
+
+def mrp_shadow_n(sigma, *, out=None):
+    """out_i = qc_mrp_shadow(sigma_i). sigma, out: n x 3; batch conventions of the BATCH section.
+
+    C: qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_mrp_shadow_n, (sigma,), {'out': out})
+
+
+def to_gibbs_n(q, *, g=None, out=None):
+    """g_i = qc_to_gibbs(q_i). q: n x 4, g: n x 3; batch conventions of the BATCH section.
+
+    C: qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        g = out
+    return _rt.call(_S_qc_to_gibbs_n, (q,), {'g': g})
+
+
+def from_gibbs_n(g, *, q=None, out=None):
+    """q_i = qc_from_gibbs(g_i). g: n x 3, q: n x 4; batch conventions of the BATCH section.
+
+    C: qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_from_gibbs_n, (g,), {'q': q})
+
+
+def rotation_between_vectors(a, b, *, q=None, out=None):
+    """q = the shortest-arc rotation taking the direction of a to the direction of b (any non-zero
+    lengths): R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0. The cross and dot
+    products are exact products summed in double-double (within 2 u normwise for nearly parallel
+    vectors, 2.5 u for any pair; no cancellation for nearly opposite ones). Exactly parallel:
+    the identity. Exactly opposite: the half turn about a x e_m / |a x e_m|, e_m the coordinate
+    axis of a's smallest component in magnitude (the first of equal ones), a deterministic
+    perpendicular axis.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_ZERO_AXIS (a or b zero).
+
+    C: qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = a.shape == (3,) and a.dtype is _F8 and b.shape == (3,) and b.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_rotation_between_vectors(a.tobytes(), b.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_rotation_between_vectors')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_rotation_between_vectors, (a, b), {'q': q})
+
+
+def rotation_between_vectors_n(a, b, *, q=None, out=None):
+    """q_i = qc_rotation_between_vectors(a_i, b_i). a, b: n x 3, q: n x 4; batch conventions of the
+    BATCH section (first_bad, n_bad, per-element failures).
+
+    C: qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_rotation_between_vectors_n, (a, b), {'q': q})
+
+
+def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
+    """Wahba's problem (weighted Kabsch): q = the rotation minimising
+      L(q) = 1/2 sum_i w_i |b_i - R(q) a_i|^2
+    over n pairs (a_i, b_i) (a, b: n x 3, any lengths) with weights w (n, w_i >= 0): R(q) maps
+    the a_i onto the b_i (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same
+    problem is Rotation.align_vectors(b, a)). q0 >= 0.
+    Method: B = sum w_i b_i a_i^T in double-double, its SVD by two-sided Jacobi rotations
+    (backward stable; the small singular values that fix the rotation about the dominant
+    direction of a nearly collinear set are accurate to u sigma1 absolute, where QUEST's
+    characteristic polynomial loses up to half the digits), R = U diag(1, 1, det U V^T) V^T,
+    then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in
+    double-double, which remove the SVD's own rounding (of order u sigma1/gap for nearly
+    degenerate sets).
+    Optional outputs: loss, cov and unique may be NULL (not computed). *loss = L(q) (summed
+    directly); cov = the 3 x 3 covariance (row-major) of d in q_true = q (+) d (eq. 32's
+    tangent, in the frame of the a_i):
+    cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and Crassidis
+    2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~ N(0, s_i^2 I)
+    and w_i = 1/s_i^2 it is the estimate's covariance to first order; *unique = 1 when the
+    minimiser is unique, else 0.
+    Degenerate sets (*unique = 0): a single pair with w > 0 and non-zero vectors gives
+    qc_rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
+    all b_i on one line; detected as sigma2 + d sigma3 <= 2^-45 sigma1) give the minimal
+    solution, the shortest arc between the dominant directions; the rotation about that line
+    is then free, so cov requested gives QC_ERR_DOMAIN.
+    Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative weight)
+    are reported as in the batch API: *first_bad (may be NULL) = the first one's index, or n;
+    *n_bad (may be NULL) = their number; the call then fails and writes nothing else.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_INVALID_ARGUMENT (a negative weight),
+    QC_ERR_TOO_FEW_SAMPLES (no pair with w > 0 and non-zero vectors, n = 0), QC_ERR_DOMAIN (cov
+    requested for a degenerate set), QC_ERR_OVERFLOW (loss or cov not representable).
+
+    C: qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w, double q[4], double *loss, double cov[9], int32_t *unique, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_align_vectors, (a, b, w), {'q': q, 'loss': loss, 'cov': cov, 'unique': unique})
+
+
+def mean_chordal(q, w, *, out=None):
+    """out = the weighted chordal mean: the rotation minimising sum_i w_i ||R(out) - R(q_i)||_F^2,
+    the unit eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T (Markley, Cheng,
+    Crassidis and Oshman 2007); q_i and -q_i count alike (sign invariant). first_bad and n_bad
+    may be NULL.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_INVALID_ARGUMENT
+    (a negative weight), QC_ERR_TOO_FEW_SAMPLES (n = 0 or no positive weight), QC_ERR_DOMAIN
+    (the two largest eigenvalues of M agree within 2^-40 relative: no unique mean).
+
+    C: qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4], size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_mean_chordal, (q, w), {'out': out})
+
+
+def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
+    """out = the weighted geodesic (Karcher) mean, the rotation m minimising
+    sum_i w_i |q_i (-) m|^2, by Gauss-Newton from the chordal mean: with r_i = q_i (-) m and
+    J_i = J_l^-1(r_i) (the Jacobian of (-) in its second argument, negated),
+    d = (sum w J^T J)^-1 sum w J^T r, m <- m (+) d, until |d| <= tolerance (radians, > 0) or
+    max_iterations steps (1 ... 1000000) have been made. cov = the dispersion
+    sum w_i r_i r_i^T / sum w_i at the mean (3 x 3 row-major, rad^2, in m's body frame:
+    q_i = m (+) r_i). cov, first_bad and n_bad may be NULL. The minimiser is unique when the
+    rotations lie within a ball of radius pi/2; for wider sets this finds a local one.
+    Errors: as qc_mean_chordal, and QC_ERR_INVALID_ARGUMENT (tolerance <= 0, max_iterations out
+    of range), QC_ERR_NOT_CONVERGED (|d| > tolerance after max_iterations steps; out untouched).
+
+    C: qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance, int32_t max_iterations, double out[4], double cov[9], size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_mean_karcher, (q, w, tolerance, max_iterations), {'out': out, 'cov': cov})
+
+
+def uniform_rotation(u, *, q=None, out=None):
+    """q = Shoemake's uniform rotation of three numbers u (each in [0, 1]; uniform and independent
+    ones give a uniform rotation): r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]), a1 = 2 pi u[1],
+    a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2] (Graphics Gems III, 1992).
+    For users with their own generator.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_DOMAIN (a u[k] outside [0, 1]).
+
+    C: qc_status qc_uniform_rotation(const double u[3], double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = u.shape == (3,) and u.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_uniform_rotation(u.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_uniform_rotation')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_uniform_rotation, (u,), {'q': q})
+
+
+def uniform_rotation_n(u, *, q=None, out=None):
+    """q_i = qc_uniform_rotation(u_i). u: n x 3, q: n x 4; batch conventions of the BATCH section
+    (first_bad, n_bad, per-element failures).
+
+    C: qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_uniform_rotation_n, (u,), {'q': q})
+
+
+def random_rotation(seed, index, *, q=None, out=None):
+    """q = element `index` of the uniform stream `seed`: qc_uniform_rotation(u) with u[0], u[1]
+    from Philox block 0 and u[2] from block 1 (docs/random.md), each the top 53 bits of a 64-bit
+    word times 2^-53. Errors: QC_ERR_NULL_POINTER.
+
+    C: qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = True
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_random_rotation(seed, index, r0)
+        if s:
+            _rt.fail(s, 'qc_random_rotation')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_random_rotation, (seed, index), {'q': q})
+
+
+def random_rotation_n(n, seed, first, *, q=None, out=None):
+    """q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n: element i does not
+    depend on n, so a stream is the same however it is split into calls. q: n x 4. n = 0 does
+    nothing. Errors: QC_ERR_NULL_POINTER (q NULL with n > 0).
+
+    C: qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_random_rotation_n, (n, seed, first), {'q': q})
+
+
+def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
+    """q = element `index` of the concentrated stream `seed` around the rotation `mean`:
+    q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on Philox
+    blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed as
+    N(0, sigma^2 I) while sigma |n| < pi, the test distribution of filters. sigma in radians,
+    >= 0 (0 gives mean/|mean|).
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT (mean),
+    QC_ERR_INVALID_ARGUMENT (sigma < 0).
+
+    C: qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4], double sigma, double q[4])"""
+    if out is not None:
+        q = out
+    try:
+        fast = mean.shape == (4,) and mean.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        s = _p_qc_random_rotation_near(seed, index, mean.tobytes(), sigma, r0)
+        if s:
+            _rt.fail(s, 'qc_random_rotation_near')
+        if q is None:
+            q = _frombuffer(r0)
+        else:
+            q[...] = _frombuffer(r0)
+        return q
+    return _rt.call(_S_qc_random_rotation_near, (seed, index, mean, sigma), {'q': q})
+
+
+def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
+    """q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n (independent of n).
+    q: n x 4. n = 0 does nothing. Errors: as qc_random_rotation_near.
+
+    C: qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first, const double mean[4], double sigma, double *q)"""
+    if out is not None:
+        q = out
+    return _rt.call(_S_qc_random_rotation_near_n, (n, seed, first, mean, sigma), {'q': q})
+
+
+def swing_twist(q, axis, *, swing=None, twist=None):
+    """q = swing twist: twist is the rotation about `axis` (any non-zero length) nearest to q,
+    twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis|, with twist0 >= 0 (canonical),
+    and swing = q twist^-1 is a rotation about an axis perpendicular to u (R(swing) u = R(q) u:
+    the twist turns about u first, in the body frame, then the swing tilts u). q = swing twist
+    to rounding (a few u). Singular case: q0 = 0 and qv . u = 0 exactly (q a half turn about an
+    axis perpendicular to u): every twist about u fits and the convention is
+    twist = [1, 0, 0, 0], swing = q; near it the twist angle is ill-conditioned, as the
+    decomposition itself.
+    Errors: QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS.
+
+    C: qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4], double twist[4])"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8 and axis.shape == (3,) and axis.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        r0 = _D4()
+        r1 = _D4()
+        s = _p_qc_swing_twist(q.tobytes(), axis.tobytes(), r0, r1)
+        if s:
+            _rt.fail(s, 'qc_swing_twist')
+        if swing is None:
+            swing = _frombuffer(r0)
+        else:
+            swing[...] = _frombuffer(r0)
+        if twist is None:
+            twist = _frombuffer(r1)
+        else:
+            twist[...] = _frombuffer(r1)
+        return swing, twist
+    return _rt.call(_S_qc_swing_twist, (q, axis), {'swing': swing, 'twist': twist})
+
+
+def swing_twist_n(q, axis, *, swing=None, twist=None):
+    """(swing_i, twist_i) = qc_swing_twist(q_i, axis_i). q: n x 4, axis: n x 3, swing, twist: n x 4;
+    batch conventions of the BATCH section (first_bad, n_bad, per-element failures).
+
+    C: qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing, double *twist, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_swing_twist_n, (q, axis), {'swing': swing, 'twist': twist})
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -2796,4 +3760,4 @@ class Trajectory(_rt.Handle):
 
 _rt.HANDLE_CLASSES['qc_trajectory'] = Trajectory
 
-__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported']
+__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported', 'euler_gimbal_tolerance', 'from_euler', 'to_euler', 'matrix_from_euler', 'matrix_to_euler', 'jacobian_from_euler', 'jacobian_to_euler', 'angular_velocity_from_euler_rates', 'euler_rates_from_angular_velocity', 'from_euler_n', 'to_euler_n', 'matrix_from_euler_n', 'matrix_to_euler_n', 'to_mrp', 'from_mrp', 'mrp_shadow', 'jacobian_to_mrp', 'jacobian_from_mrp', 'mrp_rate_from_body_rate', 'body_rate_from_mrp_rate', 'to_gibbs', 'from_gibbs', 'to_mrp_n', 'from_mrp_n', 'mrp_shadow_n', 'to_gibbs_n', 'from_gibbs_n', 'rotation_between_vectors', 'rotation_between_vectors_n', 'align_vectors', 'mean_chordal', 'mean_karcher', 'uniform_rotation', 'uniform_rotation_n', 'random_rotation', 'random_rotation_n', 'random_rotation_near', 'random_rotation_near_n', 'swing_twist', 'swing_twist_n']

@@ -143,7 +143,8 @@ class Spec:
     """How to call one C function. params: (name, kind, shape) per C parameter, kinds:
     n (element count, inferred), f/i (double/integer by value), in?/out? (array of shape,
     ? = d double, i int32, z size_t), in?n/out?n (n elements of shape), in?*/out?* (array of
-    unknown shape: passed as given), first_bad/n_bad, str, hin/hout (handle), user, cb."""
+    unknown shape: passed as given), first_bad/n_bad, str, hin/hout (handle), user, cb, nin
+    (an element count passed as an argument: no input array holds the elements)."""
 
     def __init__(self, name, cfunc, params, restype, status, variants):
         self.name, self.cfunc, self.params, self.status = name, cfunc, params, status
@@ -233,9 +234,12 @@ def _call(spec, args, outs):
             if kind.endswith(("n", "*")) and outs.get(name) is not None:
                 n = np.shape(outs[name])[0]
                 break
+    for name, kind, shape in spec.params:
+        if kind == "nin":  # a count no input array gives (generators): an argument
+            n = int(given[name])
     cargs, keep, results, extras, errbox = [], [], [], {}, []
     for name, kind, shape in spec.params:
-        if kind == "n":
+        if kind in ("n", "nin"):
             if n is None:
                 raise TypeError("%s: cannot tell the element count" % fn)
             cargs.append(n)
@@ -278,6 +282,9 @@ def _call(spec, args, outs):
         else:  # outputs
             dt = _DT[kind[3]]
             o = outs.get(name)
+            if o is False:  # an optional output not wanted: NULL, and left out of the result
+                cargs.append(None)
+                continue
             if o is None:
                 if kind.endswith("*"):
                     raise TypeError("%s: pass the output array %s=" % (fn, name))

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// Averages of rotations (docs/mean.md): the weighted chordal mean (Markley, Cheng, Crassidis and
+// Oshman 2007) and the weighted geodesic (Karcher) mean by Gauss-Newton.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "circle.hpp"
+#include "jacobians.hpp"
+#include "numerics.hpp"
+#include "so3.hpp"
+#include "types.hpp"
+
+namespace quatcalc {
+namespace mean {
+
+// A top eigenvalue within this fraction of the next one: the chordal mean is not unique (e.g.
+// equal weights on two rotations 180 degrees apart); QC_ERR_DOMAIN.
+constexpr double kTieGap = 0x1p-40;
+
+// max w_i (w_i >= 0, one positive): both means are invariant to a common scale of the weights,
+// which are used as w_i / max w (no overflow for any finite weights).
+inline double weight_max(std::size_t n, const double* w) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < n; ++i) m = w[i] > m ? w[i] : m;
+    return m;
+}
+
+// M = sum w_i q_i q_i^T / |q_i|^2, each q_i taken as q_i/|q_i| (the unit-tolerance contract).
+inline Eigen::Matrix4d scatter(std::size_t n, const double* q, const double* w) {
+    const double wm = weight_max(n, w);
+    Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0)) continue;
+        const Eigen::Vector4d x(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+        M.noalias() += (w[i] / wm / x.squaredNorm()) * (x * x.transpose());
+    }
+    return M;
+}
+
+struct Chordal {
+    Quat q;
+    double top = 0.0, next = 0.0;  // the two largest eigenvalues of M
+};
+
+// The unit eigenvector of M's largest eigenvalue (Eigen's self-adjoint solver: tridiagonal QR,
+// backward stable), canonical. It maximises sum w_i (q_i . q)^2, which is the rotation
+// minimising sum w_i ||R(q) - R(q_i)||_F^2 (the chordal L2 mean); q and -q enter M alike.
+inline Chordal chordal(const Eigen::Matrix4d& M) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(M);
+    const Eigen::Vector4d v = es.eigenvectors().col(3);
+    Chordal r;
+    r.q = canonical(normalized(Quat(v[0], v[1], v[2], v[3])));
+    r.top = es.eigenvalues()[3];
+    r.next = es.eigenvalues()[2];
+    return r;
+}
+
+struct Karcher {
+    Quat q;
+    Mat3 cov = Mat3::Zero();
+    int iterations = 0;
+    double last_step = 0.0;
+    bool converged = false;
+};
+
+// The rotation m minimising sum w_i |q_i (-) m|^2, from m0 (the chordal mean), by Gauss-Newton
+// on the residuals r_i(d) = q_i (-) (m (+) d) = r_i - J_l^-1(r_i) d + O(|d|^2) (the Jacobian of
+// (-) in its second argument): (sum w J^T J) d = sum w J^T r, m <- m (+) d, until |d| <= tol.
+// cov = sum w_i r_i r_i^T / sum w_i at the mean (the dispersion, in m's body frame).
+inline Karcher karcher(std::size_t n, const double* q, const double* w, const Quat& m0, double tol,
+                       int max_iterations) {
+    const double wm = weight_max(n, w);
+    Karcher r;
+    r.q = m0;
+    for (int it = 1; it <= max_iterations; ++it) {
+        Mat3 A = Mat3::Zero();
+        Vec3 g = Vec3::Zero();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!(w[i] > 0.0)) continue;
+            const Vec3 ri = boxminus(Quat::load(q + 4 * i), r.q);
+            const Mat3 J = left_jacobian_inverse(ri);
+            A.noalias() += (w[i] / wm) * (J.transpose() * J);
+            g.noalias() += (w[i] / wm) * (J.transpose() * ri);
+        }
+        const Vec3 d = A.inverse() * g;
+        r.q = boxplus(r.q, d);
+        r.iterations = it;
+        r.last_step = norm(d);
+        if (r.last_step <= tol) {
+            r.converged = true;
+            break;
+        }
+    }
+    double W = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0)) continue;
+        const Vec3 ri = boxminus(Quat::load(q + 4 * i), r.q);
+        r.cov.noalias() += (w[i] / wm) * (ri * ri.transpose());
+        W += w[i] / wm;
+    }
+    r.cov /= W;
+    r.q = canonical(r.q);
+    return r;
+}
+
+}  // namespace mean
+}  // namespace quatcalc
