@@ -18,6 +18,10 @@ _DT = {"d": np.float64, "i": np.int32, "z": np.uintp}
 _keep = []
 
 
+# integers for which 0 is not valid
+INTS = {"max_iterations": 100}
+
+
 def trajectory():
     # uniform times, 6 keyframes: valid for every kind (B-spline range [1, 4])
     t = np.arange(6, dtype=float)
@@ -31,6 +35,8 @@ def value(kind, shape, lead, handle):
         return 2.5 if handle else 0.25
     if kind == "i":
         return 0
+    if kind == "nin":  # the element count of a generator
+        return N
     if kind == "str":
         return "portable"
     if kind == "cb":
@@ -45,6 +51,8 @@ def value(kind, shape, lead, handle):
         return np.tile(qc.expmap([0.1, 0.2, 0.3]), lead + (1,))
     if elem in ((3, 3), (4, 4)):
         return np.broadcast_to(np.eye(elem[0]), lead + elem).copy()
+    if elem == (3,) and lead == (N,):  # N vectors, not collinear (a set Wahba can solve)
+        return 0.125 * (1 + np.eye(3)[np.arange(N) % 3])
     return np.full(lead + elem, 0.125)
 
 
@@ -57,7 +65,8 @@ def cases():
             continue
         fn = getattr(qc, name[3:])
         handle = any(k == "hin" for _, k, _ in spec.inputs)
-        args = [value(k, s, (), handle) for _, k, s in spec.inputs]
+        args = [INTS.get(a, value(k, s, (), handle)) if k == "i" else value(k, s, (), handle)
+                for a, k, s in spec.inputs]
         out.append(pytest.param(fn, spec, args, (), id=name[3:] + "-single"))
         full = [v for pat, v in spec.variants if all(pat)]
         if full and full[0] not in _runtime.MISSING:

@@ -151,7 +151,8 @@ class Spec:
     """How to call one C function. params: (name, kind, shape) per C parameter, kinds:
     n (element count, inferred), f/i (double/integer by value), in?/out? (array of shape,
     ? = d double, i int32, z size_t), in?n/out?n (n elements of shape), in?*/out?* (array of
-    unknown shape: passed as given), first_bad/n_bad, str, hin/hout (handle), user, cb."""
+    unknown shape: passed as given), first_bad/n_bad, str, hin/hout (handle), user, cb, nin
+    (an element count passed as an argument: no input array holds the elements)."""
 
     def __init__(self, name, cfunc, params, restype, status, variants):
         self.name, self.cfunc, self.params, self.status = name, cfunc, params, status
@@ -240,9 +241,13 @@ def _call(spec, args, outs, labels=None):
             break
     if n is None:
         for name, kind, shape in spec.outputs:
-            if kind.endswith(("n", "*")) and outs.get(name) is not None:
+            if kind.endswith(("n", "*")) and outs.get(name) is not None and \
+                    outs.get(name) is not False:
                 n = np.shape(outs[name])[0]
                 break
+    for name, kind, shape in spec.params:
+        if kind == "nin":  # a count no input array gives (generators): an argument
+            n = int(given[name])
     held = []  # the handles this call holds (counted in flight) until it returns
     try:
         return _call_c(spec, fn, n, given, outs, labels or {}, held)
@@ -308,7 +313,7 @@ def _call_c(spec, fn, n, given, outs, labels, held):
     cargs, keep, results, extras, errbox = [], [], [], {}, []
     arrays_in, arrays_out = [], []  # (name, array, position in cargs): for the overlap rule
     for name, kind, shape in spec.params:
-        if kind == "n":
+        if kind in ("n", "nin"):
             if n is None:
                 raise TypeError("%s: cannot tell the element count" % fn)
             cargs.append(n)
@@ -354,6 +359,9 @@ def _call_c(spec, fn, n, given, outs, labels, held):
         else:  # outputs
             dt = _DT[kind[3]]
             o = outs.get(name)
+            if o is False:  # an optional output not wanted: NULL, and left out of the result
+                cargs.append(None)
+                continue
             if o is None:
                 if kind.endswith("*"):
                     raise TypeError("%s: pass the output array %s=" % (fn, name))
