@@ -16,6 +16,12 @@
  *   - \ref quatcalc_calculus_raw
  *   - \ref quatcalc_time
  *   - \ref quatcalc_batch
+ *   - \ref quatcalc_euler
+ *   - \ref quatcalc_rodrigues
+ *   - \ref quatcalc_alignment
+ *   - \ref quatcalc_mean
+ *   - \ref quatcalc_random
+ *   - \ref quatcalc_swing_twist
  *
  * \section qc_conventions Conventions
  * Part of the ABI: they never change.
