@@ -16,6 +16,12 @@
  *   - \ref quatcalc_calculus_raw
  *   - \ref quatcalc_time
  *   - \ref quatcalc_batch
+ *   - \ref quatcalc_euler
+ *   - \ref quatcalc_rodrigues
+ *   - \ref quatcalc_alignment
+ *   - \ref quatcalc_mean
+ *   - \ref quatcalc_random
+ *   - \ref quatcalc_swing_twist
  *
  * \section qc_conventions Conventions
  * Part of the ABI: they never change.
@@ -2467,6 +2473,845 @@ QC_API const char *qc_batch_dispatch_name(void);
 QC_API qc_status qc_batch_dispatch_supported(const char *name, int32_t *out);
 
 /** @} */
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_euler Euler and Tait-Bryan angles
+ * \brief Rotations from and to three angles about coordinate axes, their Jacobians and rates.
+ *
+ * A sequence constant QC_EULER_INTRINSIC_<ABC> or QC_EULER_EXTRINSIC_<ABC> names three axes
+ * A, B, C (X, Y or Z) and the angles angles[0], angles[1], angles[2] (radians) about them, in
+ * that order, with E_X(t) = [cos(t/2), sin(t/2) e_X] (eq. 15, active, right-handed):
+ * \verbatim
+   intrinsic  q = E_A(angles[0]) E_B(angles[1]) E_C(angles[2]): rotate about A, then about
+              the rotated B, then about the twice-rotated C (R(q) = R_A R_B R_C);
+   extrinsic  q = E_C(angles[2]) E_B(angles[1]) E_A(angles[0]): rotate about the fixed A
+              first, then the fixed B, then the fixed C.
+   \endverbatim
+ * An extrinsic ABC sequence is the intrinsic CBA one with the angles in reverse order.
+ * Tait-Bryan sequences have three different axes (XYZ, ...), proper Euler sequences A = C
+ * (ZXZ, ...). Codes 0 ... 23 (every other value is ::QC_ERR_INVALID_ARGUMENT).
+ *
+ * Yaw, pitch and roll (aerospace 3-2-1, ROS RPY): ::QC_EULER_INTRINSIC_ZYX, angles
+ * [yaw, pitch, roll], q = E_Z(yaw) E_Y(pitch) E_X(roll); body x forward, z down or up as your
+ * frames define (the angles do not depend on it). docs/conventions.md maps SciPy, Eigen, ROS.
+ *
+ * Ranges returned: angles[0] and angles[2] in (-pi, pi]; angles[1] in [-pi/2, pi/2]
+ * (Tait-Bryan) or [0, pi] (proper Euler). Inputs may be any finite angles.
+ *
+ * Gimbal lock: angles[1] within qc_euler_gimbal_tolerance() (1e-6 rad) of its singular value
+ * (+-pi/2, or 0 and pi). There angles[0] and angles[2] are individually ill-conditioned (only
+ * their sum or difference is determined well), the angle Jacobian and the Euler rates of an
+ * angular velocity give ::QC_ERR_DOMAIN, and the conversions to angles report it in *gimbal.
+ * The angles returned always reproduce the rotation: qc_from_euler(seq, angles) = +-q to
+ * rounding at every distance from the singularity. Exactly at it (and within 2^-60 rad of it,
+ * where the split between the two angles changes the rotation by less than 0.01 u)
+ * angles[2] = 0 and angles[0] carries the whole turn: a deterministic convention.
+ *
+ * Accuracy (tests/euler against 113-bit and MPFR references, u = 2^-53): qc_from_euler() within
+ * 1.5 u normwise; qc_to_euler()'s angles within 2 u normwise relative to max(|angles|, 1) when
+ * angles[1] is at least 1e-6 rad from the singularity, and the round trip within 2 u at every
+ * distance down to 0 (docs/euler.md has the tables).
+ * @{
+ */
+
+#define QC_EULER_INTRINSIC_XYZ 0  /**< Intrinsic x-y'-z''. */
+#define QC_EULER_INTRINSIC_XZY 1  /**< Intrinsic x-z'-y''. */
+#define QC_EULER_INTRINSIC_YXZ 2  /**< Intrinsic y-x'-z''. */
+#define QC_EULER_INTRINSIC_YZX 3  /**< Intrinsic y-z'-x''. */
+#define QC_EULER_INTRINSIC_ZXY 4  /**< Intrinsic z-x'-y''. */
+#define QC_EULER_INTRINSIC_ZYX 5  /**< Intrinsic z-y'-x'' (yaw, pitch, roll). */
+#define QC_EULER_INTRINSIC_XYX 6  /**< Intrinsic x-y'-x'' (proper Euler). */
+#define QC_EULER_INTRINSIC_XZX 7  /**< Intrinsic x-z'-x'' (proper Euler). */
+#define QC_EULER_INTRINSIC_YXY 8  /**< Intrinsic y-x'-y'' (proper Euler). */
+#define QC_EULER_INTRINSIC_YZY 9  /**< Intrinsic y-z'-y'' (proper Euler). */
+#define QC_EULER_INTRINSIC_ZXZ 10 /**< Intrinsic z-x'-z'' (proper Euler). */
+#define QC_EULER_INTRINSIC_ZYZ 11 /**< Intrinsic z-y'-z'' (proper Euler). */
+#define QC_EULER_EXTRINSIC_XYZ 12 /**< Extrinsic x-y-z (fixed axes). */
+#define QC_EULER_EXTRINSIC_XZY 13 /**< Extrinsic x-z-y (fixed axes). */
+#define QC_EULER_EXTRINSIC_YXZ 14 /**< Extrinsic y-x-z (fixed axes). */
+#define QC_EULER_EXTRINSIC_YZX 15 /**< Extrinsic y-z-x (fixed axes). */
+#define QC_EULER_EXTRINSIC_ZXY 16 /**< Extrinsic z-x-y (fixed axes). */
+#define QC_EULER_EXTRINSIC_ZYX 17 /**< Extrinsic z-y-x (fixed axes). */
+#define QC_EULER_EXTRINSIC_XYX 18 /**< Extrinsic x-y-x (fixed axes, proper Euler). */
+#define QC_EULER_EXTRINSIC_XZX 19 /**< Extrinsic x-z-x (fixed axes, proper Euler). */
+#define QC_EULER_EXTRINSIC_YXY 20 /**< Extrinsic y-x-y (fixed axes, proper Euler). */
+#define QC_EULER_EXTRINSIC_YZY 21 /**< Extrinsic y-z-y (fixed axes, proper Euler). */
+#define QC_EULER_EXTRINSIC_ZXZ 22 /**< Extrinsic z-x-z (fixed axes, proper Euler). */
+#define QC_EULER_EXTRINSIC_ZYZ 23 /**< Extrinsic z-y-z (fixed axes, proper Euler). */
+
+/**
+ * \brief The gimbal-lock tolerance of the Euler functions: 1e-6 rad. Never fails.
+ * \return 1e-6
+ */
+QC_API double qc_euler_gimbal_tolerance(void);
+
+/**
+ * \brief q = the rotation of the angles `angles` in sequence `seq`.
+ *
+ * The three axis quaternions multiplied in double-double, each component rounded once. Any
+ * finite angles; the sign of q is that of the product (q0 may be negative).
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  angles \qc{3} the angles, radians, in the order of the sequence
+ * \param[out] q      \qc{4,unit} the rotation
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an angle is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ */
+QC_API qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4]);
+
+/**
+ * \brief angles = the angles of the rotation q in sequence seq, in the ranges of the group.
+ *
+ * By the direct quaternion method of Bernardes and Viollet (2022, the general algorithm SciPy
+ * uses) with the steps that decide the first and third angles in double-double. q and -q give
+ * the same angles.
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  q      \qc{4,unit} the rotation
+ * \param[out] angles \qc{3} its angles, radians
+ * \param[out] gimbal \qc{1,opt} 1 at gimbal lock (angles[2] may then be 0 by convention), else 0
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     q or angles is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ */
+QC_API qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal);
+
+/**
+ * \brief R = the rotation matrix (R(q) of eq. 16) of the angles in sequence seq.
+ *
+ * The three axis matrices multiplied in double-double, each entry rounded once.
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  angles \qc{3} the angles, radians
+ * \param[out] R      \qc{3x3,rot} the rotation matrix
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an angle is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ */
+QC_API qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9]);
+
+/**
+ * \brief angles = the angles of the rotation matrix R in sequence seq.
+ *
+ * qc_from_matrix()'s quaternion (the rotation nearest to R), then qc_to_euler().
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  R      \qc{3x3,rot} the rotation matrix
+ * \param[out] angles \qc{3} its angles, radians
+ * \param[out] gimbal \qc{1,opt} 1 at gimbal lock, else 0
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     R or angles is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an entry of R is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ * \retval ::QC_ERR_NOT_ROTATION     R is not a rotation within the tolerance (as qc_from_matrix())
+ */
+QC_API qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3],
+                                    int32_t *gimbal);
+
+/**
+ * \brief J = the Jacobian of qc_from_euler() in eq. 67's convention.
+ *
+ * q(angles + d) (-) q(angles) = J d + O(|d|^2): column n is the axis of angle n in the body
+ * frame, for an intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A,
+ * R_C(angles[2])^T e_B, e_C. It is the body-frame matrix M of
+ * qc_angular_velocity_from_euler_rates(). Defined everywhere; its rank is 2 at exact gimbal
+ * lock.
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  angles \qc{3} the angles, radians
+ * \param[out] J      \qc{3x3} the Jacobian
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an angle is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ */
+QC_API qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9]);
+
+/**
+ * \brief J = the Jacobian of qc_to_euler(): angles(q (+) d) - angles(q) = J d + O(|d|^2).
+ *
+ * The plain difference of the angles, away from the +-pi wrap; the inverse of
+ * qc_jacobian_from_euler() at angles(q). Its entries grow like 1/distance near gimbal lock.
+ * \param[in]  seq \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[out] J   \qc{3x3} the Jacobian
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq
+ * \retval ::QC_ERR_DOMAIN           q at gimbal lock
+ */
+QC_API qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9]);
+
+/**
+ * \brief omega = M rates: the angular velocity of Euler angles changing at `rates`.
+ *
+ * The angular velocity of q(t) = qc_from_euler(seq, angles(t)) when the angles change at
+ * rates = d angles / dt (rad per unit of time), in the body frame (::QC_FRAME_BODY, eq. 41's
+ * omega) or the world frame (::QC_FRAME_WORLD: R(q) times it). M's columns are the angles'
+ * axes in that frame; body frame as qc_jacobian_from_euler(), world frame e_A,
+ * R_A(angles[0]) e_B, R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC sequence. For
+ * yaw-pitch-roll (::QC_EULER_INTRINSIC_ZYX, p = pitch, r = roll) the body frame's M is the
+ * aerospace 3-2-1 matrix [[-sin p, 0, 1], [cos p sin r, cos r, 0], [cos p cos r, -sin r, 0]].
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of omega
+ * \param[in]  angles \qc{3} the angles, radians
+ * \param[in]  rates  \qc{3} their rates, rad per unit of time
+ * \param[out] omega  \qc{3} the angular velocity
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an input component is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq or frame
+ * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
+ */
+QC_API qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame,
+                                                      const double angles[3],
+                                                      const double rates[3], double omega[3]);
+
+/**
+ * \brief rates = M^-1 omega, the Euler angle rates that give the angular velocity omega.
+ *
+ * omega in frame `frame`, M as in qc_angular_velocity_from_euler_rates(), at the angles
+ * `angles`. Singular at gimbal lock: |sin angles[1]| (proper) or |cos angles[1]| (Tait-Bryan)
+ * <= qc_euler_gimbal_tolerance() gives ::QC_ERR_DOMAIN.
+ * \param[in]  seq    \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of omega
+ * \param[in]  angles \qc{3} the angles, radians
+ * \param[in]  omega  \qc{3} the angular velocity
+ * \param[out] rates  \qc{3} the angle rates, rad per unit of time
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       an input component is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown seq or frame
+ * \retval ::QC_ERR_DOMAIN           gimbal lock
+ * \retval ::QC_ERR_OVERFLOW         a component of the result overflows
+ */
+QC_API qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame,
+                                                      const double angles[3],
+                                                      const double omega[3], double rates[3]);
+
+/**
+ * \brief q_i = qc_from_euler(seq, angles_i) (batch conventions of \ref quatcalc_batch_forms).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  seq       \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  angles    \qc{n*3} angles, radians
+ * \param[out] q         \qc{n*4,unit} rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_from_euler())
+ */
+QC_API qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q,
+                                 size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief angles_i = qc_to_euler(seq, q_i) without the gimbal flags.
+ *
+ * Element i is at gimbal lock when its angles[1] is within qc_euler_gimbal_tolerance() of the
+ * singular value.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  seq       \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] angles    \qc{n*3} their angles, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_to_euler())
+ */
+QC_API qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles,
+                               size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief R_i = qc_matrix_from_euler(seq, angles_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  seq       \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  angles    \qc{n*3} angles, radians
+ * \param[out] R         \qc{n*3x3,rot} rotation matrices
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_matrix_from_euler())
+ */
+QC_API qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R,
+                                        size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  seq       \qc{enum:QC_EULER_*} the axis sequence
+ * \param[in]  R         \qc{n*3x3,rot} rotation matrices
+ * \param[out] angles    \qc{n*3} their angles, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_matrix_to_euler())
+ */
+QC_API qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles,
+                                      size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_rodrigues Rodrigues parameters
+ * \brief Modified Rodrigues parameters (MRP) and Gibbs vectors, their Jacobians and rates.
+ *
+ * For the rotation by theta about the unit axis u, q = [cos(theta/2), sin(theta/2) u]:
+ * \verbatim
+   modified Rodrigues parameters (MRP)  sigma = qv/(1 + q0) = u tan(theta/4)
+   Gibbs vector (classical Rodrigues)   g = qv/q0 = u tan(theta/2)
+   \endverbatim
+ * The MRP of -q is the "shadow" -sigma/|sigma|^2 of the MRP of q (the same rotation);
+ * |sigma| <= 1 exactly when q0 >= 0. A Gibbs vector is the same for q and -q and infinite at
+ * theta = pi. Quaternion arguments are rotations (taken as q/|q|, within qc_unit_tolerance()).
+ * docs/rodrigues.md has the derivations and the measured accuracy.
+ * @{
+ */
+
+/** qc_to_mrp()'s set: the MRP of the representative with q0 >= 0, |sigma| <= 1 (the same for
+ *  q and -q; at theta = pi, |sigma| = 1 and qc_canonicalize()'s sign rule picks the set). */
+#define QC_MRP_SHORTEST 0
+/** qc_to_mrp()'s set: the MRP of q with its own sign (the shadow set when q0 < 0, for filters
+ *  that switch sets themselves). */
+#define QC_MRP_AS_GIVEN 1
+
+/**
+ * \brief sigma = the MRP of the rotation q in the set `mode`.
+ *
+ * qv/(|q| + q0), and for q0 < 0 (::QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value
+ * without the cancellation of |q| + q0).
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[in]  mode  \qc{enum:QC_MRP_*} the set
+ * \param[out] sigma \qc{3} its MRP
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown mode
+ * \retval ::QC_ERR_DOMAIN           ::QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP
+ * \retval ::QC_ERR_OVERFLOW         ::QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX
+ */
+QC_API qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3]);
+
+/**
+ * \brief q = [1 - |sigma|^2, 2 sigma] / (1 + |sigma|^2), the unit quaternion of the MRP sigma.
+ *
+ * Any finite sigma; |sigma| > 1 gives q0 < 0, computed from -shadow(sigma) there, so nothing
+ * overflows.
+ * \param[in]  sigma \qc{3} the MRP
+ * \param[out] q     \qc{4,unit} its rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of sigma is not finite
+ */
+QC_API qc_status qc_from_mrp(const double sigma[3], double q[4]);
+
+/**
+ * \brief out = the shadow MRP -sigma/|sigma|^2 (the same rotation, the other set).
+ * \param[in]  sigma \qc{3} the MRP
+ * \param[out] out   \qc{3} its shadow
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of sigma is not finite
+ * \retval ::QC_ERR_DOMAIN       sigma = 0: the shadow of the identity is at infinity
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
+QC_API qc_status qc_mrp_shadow(const double sigma[3], double out[3]);
+
+/**
+ * \brief J = the Jacobian of qc_to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2).
+ *
+ * J = B(sigma)/4 with B(sigma) = (1 - |sigma|^2) I + 2 [sigma x] + 2 sigma sigma^T.
+ * ::QC_MRP_SHORTEST switches sets at theta = pi, where sigma jumps: J is that of the set
+ * returned.
+ * \param[in]  q    \qc{4,unit} the rotation
+ * \param[in]  mode \qc{enum:QC_MRP_*} the set
+ * \param[out] J    \qc{3x3} the Jacobian
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT         q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT unknown mode
+ * \retval ::QC_ERR_DOMAIN           ::QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP
+ * \retval ::QC_ERR_OVERFLOW         ::QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX
+ */
+QC_API qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9]);
+
+/**
+ * \brief J = the Jacobian of qc_from_mrp() in eq. 67's convention.
+ *
+ * q(sigma + d) (-) q(sigma) = J d + O(|d|^2): J = 4 B(sigma)^T / (1 + |sigma|^2)^2
+ * = 4 B(sigma)^-1, evaluated as 2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with
+ * q = qc_from_mrp(sigma) (bounded for any sigma).
+ * \param[in]  sigma \qc{3} the MRP
+ * \param[out] J     \qc{3x3} the Jacobian
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of sigma is not finite
+ */
+QC_API qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9]);
+
+/**
+ * \brief sigma_dot = B(sigma) omega / 4: the rate of the MRP of q(t) whose body rate is omega.
+ *
+ * omega as in eq. 41, rad per unit of time.
+ * \param[in]  sigma     \qc{3} the MRP
+ * \param[in]  omega     \qc{3} the body angular velocity
+ * \param[out] sigma_dot \qc{3} the MRP rate
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
+QC_API qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3],
+                                            double sigma_dot[3]);
+
+/**
+ * \brief omega = 4 B(sigma)^T sigma_dot / (1 + |sigma|^2)^2, the body rate from an MRP rate.
+ *
+ * qc_jacobian_from_mrp() times sigma_dot: the body rate of q(t) = qc_from_mrp(sigma(t)).
+ * \param[in]  sigma     \qc{3} the MRP
+ * \param[in]  sigma_dot \qc{3} its rate
+ * \param[out] omega     \qc{3} the body angular velocity
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   an input component is not finite
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
+QC_API qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3],
+                                            double omega[3]);
+
+/**
+ * \brief g = qv/q0, the Gibbs vector of the rotation q (the same for q and -q).
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] g \qc{3} its Gibbs vector
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_DOMAIN       q0 = 0: a rotation by 180 degrees has no Gibbs vector
+ * \retval ::QC_ERR_OVERFLOW     |g| beyond DBL_MAX (within ~1e-308 of 180 degrees)
+ */
+QC_API qc_status qc_to_gibbs(const double q[4], double g[3]);
+
+/**
+ * \brief q = [1, g]/sqrt(1 + |g|^2), the rotation of the Gibbs vector g (q0 > 0; any finite g).
+ * \param[in]  g \qc{3} the Gibbs vector
+ * \param[out] q \qc{4,unit} its rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of g is not finite
+ */
+QC_API qc_status qc_from_gibbs(const double g[3], double q[4]);
+
+/**
+ * \brief sigma_i = qc_to_mrp(q_i, mode).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  mode      \qc{enum:QC_MRP_*} the set
+ * \param[out] sigma     \qc{n*3} their MRP
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_to_mrp())
+ */
+QC_API qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma,
+                             size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief q_i = qc_from_mrp(sigma_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  sigma     \qc{n*3} MRP
+ * \param[out] q         \qc{n*4,unit} their rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_from_mrp())
+ */
+QC_API qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad,
+                               size_t *n_bad);
+
+/**
+ * \brief out_i = qc_mrp_shadow(sigma_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  sigma     \qc{n*3} MRP
+ * \param[out] out       \qc{n*3} their shadows
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_mrp_shadow())
+ */
+QC_API qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad,
+                                 size_t *n_bad);
+
+/**
+ * \brief g_i = qc_to_gibbs(q_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] g         \qc{n*3} their Gibbs vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_to_gibbs())
+ */
+QC_API qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad,
+                               size_t *n_bad);
+
+/**
+ * \brief q_i = qc_from_gibbs(g_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  g         \qc{n*3} Gibbs vectors
+ * \param[out] q         \qc{n*4,unit} their rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_from_gibbs())
+ */
+QC_API qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad,
+                                 size_t *n_bad);
+
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_alignment Rotations from vectors
+ * \brief The shortest arc between two directions, and Wahba's problem (weighted Kabsch).
+ *
+ * docs/alignment.md has the methods and the measured accuracy.
+ * @{
+ */
+
+/**
+ * \brief q = the shortest-arc rotation taking the direction of a to the direction of b.
+ *
+ * Any non-zero lengths: R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0. The
+ * cross and dot products are exact products summed in double-double (within 2 u normwise for
+ * nearly parallel vectors, 2.5 u for any pair; no cancellation for nearly opposite ones).
+ * Exactly parallel: the identity. Exactly opposite: the half turn about a x e_m / |a x e_m|,
+ * e_m the coordinate axis of a's smallest component in magnitude (the first of equal ones), a
+ * deterministic perpendicular axis.
+ * \param[in]  a \qc{3} the first direction
+ * \param[in]  b \qc{3} the second direction
+ * \param[out] q \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of a or b is not finite
+ * \retval ::QC_ERR_ZERO_AXIS    a or b is zero
+ */
+QC_API qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4]);
+
+/**
+ * \brief q_i = qc_rotation_between_vectors(a_i, b_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  a         \qc{n*3} first directions
+ * \param[in]  b         \qc{n*3} second directions
+ * \param[out] q         \qc{n*4,unit} the rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element
+ *                               (qc_rotation_between_vectors())
+ */
+QC_API qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b,
+                                               double *q, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief Wahba's problem: q = the rotation minimising L(q) = 1/2 sum_i w_i |b_i - R(q) a_i|^2.
+ *
+ * Over n pairs (a_i, b_i) (any lengths) with weights w_i >= 0: R(q) maps the a_i onto the b_i
+ * (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same problem is
+ * Rotation.align_vectors(b, a)). q0 >= 0.
+ *
+ * Method: B = sum w_i b_i a_i^T in double-double, its SVD by two-sided Jacobi rotations
+ * (backward stable; the small singular values that fix the rotation about the dominant
+ * direction of a nearly collinear set are accurate to u sigma1 absolute, where QUEST's
+ * characteristic polynomial loses up to half the digits), R = U diag(1, 1, det U V^T) V^T,
+ * then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in
+ * double-double, which remove the SVD's own rounding (of order u sigma1/gap for nearly
+ * degenerate sets).
+ *
+ * cov is the covariance of d in q_true = q (+) d (eq. 32's tangent, in the frame of the a_i):
+ * cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and Crassidis
+ * 2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~ N(0, s_i^2 I)
+ * and w_i = 1/s_i^2 it is the estimate's covariance to first order.
+ *
+ * Degenerate sets (*unique = 0): a single pair with w > 0 and non-zero vectors gives
+ * qc_rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
+ * all b_i on one line; detected as sigma2 + d sigma3 <= 2^-45 sigma1) give the minimal
+ * solution, the shortest arc between the dominant directions; the rotation about that line
+ * is then free, so cov requested gives ::QC_ERR_DOMAIN.
+ *
+ * Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative weight)
+ * are reported as in the batch API (*first_bad, *n_bad); the call then fails and writes
+ * nothing else.
+ * \param[in]  n         \qc{count} number of pairs
+ * \param[in]  a         \qc{n*3} the vectors a_i
+ * \param[in]  b         \qc{n*3} the vectors b_i
+ * \param[in]  w         \qc{n*1,range:0.5:2} the weights, w_i >= 0
+ * \param[out] q         \qc{4,unit} the rotation
+ * \param[out] loss      \qc{1,opt} L(q), summed directly
+ * \param[out] cov       \qc{3x3,opt} the covariance of the estimate, rad^2
+ * \param[out] unique    \qc{1,opt} 1 when the minimiser is unique, else 0
+ * \param[out] first_bad \qc{1,first_bad,opt} first bad pair
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of bad pairs
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a required pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of a pair or a weight is not finite
+ * \retval ::QC_ERR_INVALID_ARGUMENT a negative weight
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  no pair with w > 0 and non-zero vectors (n = 0 included)
+ * \retval ::QC_ERR_DOMAIN           cov requested for a degenerate set
+ * \retval ::QC_ERR_OVERFLOW         loss or cov not representable
+ */
+QC_API qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w,
+                                  double q[4], double *loss, double cov[9], int32_t *unique,
+                                  size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_mean Means of rotations
+ * \brief Chordal and geodesic (Karcher) weighted means of n rotations.
+ *
+ * The rotations q (n x 4) are each taken as q_i/|q_i|, either sign, with weights w (n,
+ * w_i >= 0, at least one positive; a common scale of the weights does not matter)
+ * (docs/mean.md). Bad elements (non-finite, not unit, negative weight) are reported as in the
+ * batch API, *first_bad and *n_bad (optional) receiving the first one's index (or n) and their
+ * number; then the call fails and writes nothing else. The result is canonical (q0 >= 0).
+ * @{
+ */
+
+/**
+ * \brief out = the weighted chordal mean, minimising sum_i w_i ||R(out) - R(q_i)||_F^2.
+ *
+ * The unit eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T (Markley, Cheng,
+ * Crassidis and Oshman 2007); q_i and -q_i count alike (sign invariant).
+ * \param[in]  n         \qc{count} number of rotations
+ * \param[in]  q         \qc{n*4,unit} the rotations
+ * \param[in]  w         \qc{n*1,range:0.5:2} the weights, w_i >= 0
+ * \param[out] out       \qc{4,unit} the mean
+ * \param[out] first_bad \qc{1,first_bad,opt} first bad element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of bad elements
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a required pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component or a weight is not finite
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT a negative weight
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n = 0 or no positive weight
+ * \retval ::QC_ERR_DOMAIN           the two largest eigenvalues of M agree within 2^-40
+ *                                   relative: no unique mean
+ */
+QC_API qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4],
+                                 size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out = the weighted geodesic (Karcher) mean, minimising sum_i w_i |q_i (-) m|^2.
+ *
+ * By Gauss-Newton from the chordal mean: with r_i = q_i (-) m and J_i = J_l^-1(r_i) (the
+ * Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r,
+ * m <- m (+) d, until |d| <= tolerance or max_iterations steps have been made. The minimiser
+ * is unique when the rotations lie within a ball of radius pi/2; for wider sets this finds a
+ * local one.
+ * \param[in]  n              \qc{count} number of rotations
+ * \param[in]  q              \qc{n*4,unit} the rotations
+ * \param[in]  w              \qc{n*1,range:0.5:2} the weights, w_i >= 0
+ * \param[in]  tolerance      \qc{range:0:inf} the step length that stops, radians, > 0
+ * \param[in]  max_iterations \qc{range:1:1000000} the most steps made
+ * \param[out] out            \qc{4,unit} the mean
+ * \param[out] cov            \qc{3x3,opt} the dispersion sum w_i r_i r_i^T / sum w_i at the
+ *                            mean, rad^2, in m's body frame (q_i = m (+) r_i)
+ * \param[out] first_bad      \qc{1,first_bad,opt} first bad element
+ * \param[out] n_bad          \qc{1,n_bad,opt} number of bad elements
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a required pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component, a weight or the tolerance is not finite
+ * \retval ::QC_ERR_NOT_UNIT         a q_i is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT a negative weight, tolerance <= 0, max_iterations out of
+ *                                   range
+ * \retval ::QC_ERR_TOO_FEW_SAMPLES  n = 0 or no positive weight
+ * \retval ::QC_ERR_DOMAIN           as qc_mean_chordal(): no unique chordal mean to start from
+ * \retval ::QC_ERR_NOT_CONVERGED    |d| > tolerance after max_iterations steps (out untouched)
+ */
+QC_API qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance,
+                                 int32_t max_iterations, double out[4], double cov[9],
+                                 size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_random Random rotations
+ * \brief Uniform rotations (Shoemake) and rotations concentrated around a mean, from a
+ *        counter-based generator.
+ *
+ * Uniform means the Haar measure of SO(3): the angle theta in [0, pi] has density
+ * (1 - cos theta)/pi ((theta - sin theta)/pi is uniform on [0, 1]) and the axis is uniform on
+ * the sphere.
+ *
+ * The generator is counter-based: element `index` of stream `seed` is a pure function of
+ * (seed, index), computed with Philox4x32-10 (Salmon et al. 2011; key = seed, counter =
+ * (index, block, 0)), integer arithmetic, IEEE +, -, *, /, sqrt and the library's own sine,
+ * cosine and logarithm: the same bits on every platform, thread and dispatch path, and batches
+ * may be split and filled in any order or in parallel. docs/random.md defines the bit stream.
+ * @{
+ */
+
+/**
+ * \brief q = Shoemake's uniform rotation of three numbers u in [0, 1].
+ *
+ * Uniform and independent u give a uniform rotation: r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]),
+ * a1 = 2 pi u[1], a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2] (Graphics
+ * Gems III, 1992). For users with their own generator.
+ * \param[in]  u \qc{3,range:0:1} the three numbers
+ * \param[out] q \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a u[k] is not finite
+ * \retval ::QC_ERR_DOMAIN       a u[k] outside [0, 1]
+ */
+QC_API qc_status qc_uniform_rotation(const double u[3], double q[4]);
+
+/**
+ * \brief q_i = qc_uniform_rotation(u_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  u         \qc{n*3,range:0:1} the numbers
+ * \param[out] q         \qc{n*4,unit} the rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_uniform_rotation())
+ */
+QC_API qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad,
+                                       size_t *n_bad);
+
+/**
+ * \brief q = element `index` of the uniform stream `seed`.
+ *
+ * qc_uniform_rotation(u) with u[0], u[1] from Philox block 0 and u[2] from block 1
+ * (docs/random.md), each the top 53 bits of a 64-bit word times 2^-53.
+ * \param[in]  seed  \qc{any} the stream
+ * \param[in]  index \qc{any} the element
+ * \param[out] q     \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q is NULL
+ */
+QC_API qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4]);
+
+/**
+ * \brief q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
+ *
+ * Element i does not depend on n, so a stream is the same however it is split into calls.
+ * n = 0 does nothing.
+ * \param[in]  n     \qc{count} number of elements
+ * \param[in]  seed  \qc{any} the stream
+ * \param[in]  first \qc{any} the index of element 0
+ * \param[out] q     \qc{n*4,unit} the rotations
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q is NULL with n > 0
+ */
+QC_API qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q);
+
+/**
+ * \brief q = element `index` of the concentrated stream `seed` around the rotation `mean`.
+ *
+ * q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on
+ * Philox blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed as
+ * N(0, sigma^2 I) while sigma |n| < pi, the test distribution of filters.
+ * \param[in]  seed  \qc{any} the stream
+ * \param[in]  index \qc{any} the element
+ * \param[in]  mean  \qc{4,unit} the mean rotation
+ * \param[in]  sigma \qc{range:0:inf} the standard deviation, radians (0 gives mean/|mean|)
+ * \param[out] q     \qc{4,unit} the rotation
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE       a component of mean or sigma is not finite
+ * \retval ::QC_ERR_NOT_UNIT         mean is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT sigma < 0
+ */
+QC_API qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4],
+                                         double sigma, double q[4]);
+
+/**
+ * \brief q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
+ *
+ * Element i does not depend on n. n = 0 does nothing.
+ * \param[in]  n     \qc{count} number of elements
+ * \param[in]  seed  \qc{any} the stream
+ * \param[in]  first \qc{any} the index of element 0
+ * \param[in]  mean  \qc{4,unit} the mean rotation
+ * \param[in]  sigma \qc{range:0:inf} the standard deviation, radians
+ * \param[out] q     \qc{n*4,unit} the rotations
+ * \retval ::QC_OK                   success
+ * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL (q with n > 0)
+ * \retval ::QC_ERR_NOT_FINITE       a component of mean or sigma is not finite
+ * \retval ::QC_ERR_NOT_UNIT         mean is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_INVALID_ARGUMENT sigma < 0
+ */
+QC_API qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first,
+                                           const double mean[4], double sigma, double *q);
+
+/** @} */
+
+/* ========================================================================================== */
+/**
+ * \defgroup quatcalc_swing_twist Swing-twist decomposition
+ * \brief q = swing twist, the twist a rotation about a given axis (docs/swing_twist.md).
+ * @{
+ */
+
+/**
+ * \brief q = swing twist: twist is the rotation about `axis` nearest to q.
+ *
+ * twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis| (any non-zero length), with
+ * twist0 >= 0 (canonical), and swing = q twist^-1 is a rotation about an axis perpendicular
+ * to u (R(swing) u = R(q) u: the twist turns about u first, in the body frame, then the swing
+ * tilts u). q = swing twist to rounding (a few u). Singular case: q0 = 0 and qv . u = 0
+ * exactly (q a half turn about an axis perpendicular to u): every twist about u fits and the
+ * convention is twist = [1, 0, 0, 0], swing = q; near it the twist angle is ill-conditioned,
+ * as the decomposition itself.
+ * \param[in]  q     \qc{4,unit} the rotation
+ * \param[in]  axis  \qc{3} the twist axis
+ * \param[out] swing \qc{4,unit} the swing
+ * \param[out] twist \qc{4,unit} the twist
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or axis is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_ZERO_AXIS    axis is zero
+ */
+QC_API qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4],
+                                double twist[4]);
+
+/**
+ * \brief (swing_i, twist_i) = qc_swing_twist(q_i, axis_i).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  axis      \qc{n*3} twist axes
+ * \param[out] swing     \qc{n*4,unit} the swings
+ * \param[out] twist     \qc{n*4,unit} the twists
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_swing_twist())
+ */
+QC_API qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing,
+                                  double *twist, size_t *first_bad, size_t *n_bad);
+
 /** @} */
 
 #ifdef __cplusplus

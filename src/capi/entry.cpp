@@ -54,6 +54,22 @@ Args& Args::unit(const double* q, const char* name, Quat& out) {
     return *this;
 }
 
+Args& Args::rotation(const double* R, const char* name, Mat3& out) {
+    if (status != QC_OK) return *this;
+    const Mat3 M = Eigen::Map<const Mat3>(R);
+    const double worst = (M.transpose() * M - Mat3::Identity()).cwiseAbs().maxCoeff();
+    const double det = M.determinant();
+    if (!(worst <= kRotationMatrixTolerance && det > 0.0)) {
+        status = fail(fn, QC_ERR_NOT_ROTATION,
+                      "argument '%s' is not a rotation: max |R^T R - I| = %.3g (tolerance %g), "
+                      "det R = %.17g",
+                      name, worst, kRotationMatrixTolerance, det);
+        return *this;
+    }
+    out = M;
+    return *this;
+}
+
 Args& Args::nonzero(const double* q, const char* name, Quat& out) {
     if (status != QC_OK) return *this;
     const Quat v = Quat::load(q);

@@ -84,6 +84,9 @@ struct Args {
     Args& finite(double x, const char* name) { return finite(&x, 1, name); }
     // A quaternion usable as a rotation: | |q| - 1 | <= qc_unit_tolerance(). Loads it into out.
     Args& unit(const double* q, const char* name, Quat& out);
+    // A rotation matrix (row-major, finite): max |R^T R - I| <= qc_rotation_matrix_tolerance()
+    // and det R > 0. Loads it into out.
+    Args& rotation(const double* R, const char* name, Mat3& out);
     // A non-zero quaternion (inverse, log, normalize). Loads it into out.
     Args& nonzero(const double* q, const char* name, Quat& out);
     // At least one of the outputs requested (Jacobian pointers that may be NULL).

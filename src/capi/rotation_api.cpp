@@ -1,25 +1,11 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of rotations (eq. 15-17): check, convert, call.
-#include <cmath>
-
 #include "../batch/table.hpp"
 #include "../core/rotation.hpp"
 #include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
-
-namespace {
-
-// A matrix is a rotation when R^T R = I within the tolerance and det R > 0.
-bool is_rotation(const Mat3& R, double* worst, double* det) {
-    const Mat3 e = R.transpose() * R - Mat3::Identity();
-    *worst = e.cwiseAbs().maxCoeff();
-    *det = R.determinant();
-    return *worst <= kRotationMatrixTolerance && *det > 0.0;
-}
-
-}  // namespace
 
 extern "C" {
 
@@ -74,17 +60,9 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
 
 QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
     return entry(__func__, [&](Args& a) {
-        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R");
+        Mat3 M;
+        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R").rotation(R, "R", M);
         if (!a) return a.status;
-        const Mat3 M = Eigen::Map<const Mat3>(R);
-        double worst = 0.0, det = 0.0;
-        if (!is_rotation(M, &worst, &det))
-            return a
-                .fail_with(QC_ERR_NOT_ROTATION,
-                           "argument 'R' is not a rotation: max |R^T R - I| = %.3g "
-                           "(tolerance %g), det R = %.17g",
-                           worst, kRotationMatrixTolerance, det)
-                .status;
         return a.commit(Out(q, from_matrix(M)));
     });
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "../lanes/atan.hpp"
 #include "../lanes/dd.hpp"
 #include "../lanes/tolerances.hpp"
 #include "types.hpp"
@@ -130,6 +131,76 @@ inline DD dd_norm(const double* x) {
     for (int i = 0; i < N; ++i) y[i] = std::ldexp(x[i], -e);
     const DD r = dd_sqrt(lanes::dd_sum_squares<Scalar, N>(y));
     return {std::ldexp(r.hi, e), std::ldexp(r.lo, e)};
+}
+
+// ---- Double-double angles at width 1 ----------------------------------------------------------
+// For the conversions to and from angles (euler.hpp, random.hpp) and the shortest arc
+// (alignment.hpp): their results keep a low part, so that a sum or difference of two angles
+// (Euler's first and third angles are half-sums of atan2 results) is rounded once.
+
+// pi, pi/2 and 2 pi as double-doubles (hi the rounded value, lo the next 53 bits).
+constexpr DD kPiDD{3.141592653589793116, 1.2246467991473532e-16};
+constexpr DD kHalfPiDD{1.5707963267948966192, 6.123233995736766e-17};
+constexpr DD kTwoPiDD{6.283185307179586232, 2.4492935982947064e-16};
+
+inline DD dd_neg(const DD& x) { return lanes::neg<Scalar>(x); }
+inline DD dd_sub(const DD& x, const DD& y) { return dd_add(x, dd_neg(y)); }
+// x y, normalised, relative error O(u^2) (products exact while |x.hi y.hi| >= 2^-969; below
+// that the error is absolute, under 2^-1074).
+inline DD dd_mul(const DD& x, const DD& y) {
+    const DD p = lanes::mul_dd<Scalar>(x, y);
+    return fast_two_sum(p.hi, p.lo);
+}
+inline double dd_round(const DD& x) { return x.hi + x.lo; }
+// x 2^e (exact while neither part underflows).
+inline DD dd_ldexp(const DD& x, int e) { return {std::ldexp(x.hi, e), std::ldexp(x.lo, e)}; }
+inline bool dd_less(const DD& x, const DD& y) {
+    return x.hi < y.hi || (x.hi == y.hi && x.lo < y.lo);
+}
+inline DD dd_abs(const DD& x) { return x.hi < 0.0 ? dd_neg(x) : x; }
+
+// The exponent e with 2^(e-1) <= m < 2^e (m > 0 finite; 0 for m = 0), for exact rescaling.
+inline int exponent_of(double m) {
+    int e = 0;
+    if (m > 0.0) std::frexp(m, &e);
+    return e;
+}
+
+// sqrt(x^2 + y^2) for double-doubles, relative error O(u^2). Rescaled by a power of two so
+// that the squares neither overflow nor underflow.
+inline DD dd_hypot(const DD& x, const DD& y) {
+    const double m = std::fabs(x.hi) > std::fabs(y.hi) ? std::fabs(x.hi) : std::fabs(y.hi);
+    if (m == 0.0) return {0.0, 0.0};
+    const int e = exponent_of(m);
+    const DD a = dd_ldexp(x, -e), b = dd_ldexp(y, -e);
+    return dd_ldexp(dd_sqrt(dd_add(dd_mul(a, a), dd_mul(b, b))), e);
+}
+
+// atan2(y, x) in (-pi, pi] for double-doubles not both zero, as a double-double with error
+// O(u^2) plus atan_ratio's <= 0.015 u of the result. The operands are rescaled together (the
+// angle does not change) so that the larger is in [1/2, 1), where atan_ratio's products are
+// exact; the octant is folded onto 0 <= y <= x and unfolded with pi/2 and pi in double-double.
+// Signed zeros as std::atan2: atan2(-0, x < 0) = -pi.
+inline DD dd_atan2(const DD& y_in, const DD& x_in) {
+    const double m =
+        std::fabs(y_in.hi) > std::fabs(x_in.hi) ? std::fabs(y_in.hi) : std::fabs(x_in.hi);
+    if (m == 0.0) return {std::atan2(y_in.hi, x_in.hi), 0.0};
+    const int e = exponent_of(m);
+    const DD y = dd_abs(dd_ldexp(y_in, -e)), x = dd_abs(dd_ldexp(x_in, -e));
+    DD a;
+    if (!dd_less(x, y))
+        a = lanes::atan_ratio<Scalar>(y.hi, y.lo, x.hi, x.lo, 1.0 / x.hi, false);
+    else
+        a = lanes::atan_ratio<Scalar>(x.hi, x.lo, y.hi, y.lo, 1.0 / y.hi, true);
+    if (std::signbit(x_in.hi)) a = dd_sub(kPiDD, a);
+    return std::signbit(y_in.hi) ? dd_neg(a) : a;
+}
+
+// x reduced to (-pi, pi] by adding a multiple of 2 pi (exact in double-double for |x| < 4 pi).
+inline DD dd_wrap_pi(DD x) {
+    while (dd_less(kPiDD, x)) x = dd_sub(x, kTwoPiDD);
+    while (!dd_less(dd_neg(kPiDD), x)) x = dd_add(x, kTwoPiDD);
+    return x;
 }
 
 // [v x], the cross-product matrix: hat(v) u = v x u.
