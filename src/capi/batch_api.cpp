@@ -8,6 +8,7 @@
 
 #include "../batch/table.hpp"
 #include "../core/rotation.hpp"
+#include "elements.hpp"
 #include "entry.hpp"
 
 using namespace quatcalc;
@@ -42,7 +43,7 @@ struct Failures {
 // The common argument checks: n = 0 succeeds at once; a NULL array with n > 0 fails before
 // anything is computed. Returns true when the call is over (*st says how).
 bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-              std::initializer_list<std::pair<const void*, const char*>> arrays, qc_status* st) {
+              std::initializer_list<Span> arrays, qc_status* st) {
     *st = QC_OK;
     if (n == 0) {
         if (first_bad != nullptr) *first_bad = 0;
@@ -50,7 +51,8 @@ bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t
         return true;
     }
     Args a(fn);
-    for (const auto& p : arrays) a.ptr(p.first, p.second);
+    for (const Span& p : arrays)
+        if (!p.optional) a.ptr(p.p, p.name);
     if (a) return false;
     if (first_bad != nullptr) *first_bad = 0;
     if (n_bad != nullptr) *n_bad = n;
@@ -58,21 +60,9 @@ bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t
     return true;
 }
 
-// An array argument for the overlap test: k doubles, per element (n k in all) when per_n.
-struct Span {
-    const void* p;
-    const char* name;
-    std::size_t k;
-    bool per_n, out;
-};
-
 // Partially overlapping arrays (header: BATCH) fail before any element is computed: an output
 // and another array whose byte ranges intersect, unless both are exactly the same memory of
 // the same shape (in-place use). Returns true when the call is over (*st says how).
-Span in_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, false}; }
-Span in_1(const void* p, const char* name, std::size_t k) { return {p, name, k, false, false}; }
-Span out_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, true}; }
-
 bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
                  std::initializer_list<Span> arrays, qc_status* st) {
     const auto end = [n](const Span& s) {
@@ -558,3 +548,16 @@ QC_API qc_status qc_batch_dispatch_supported(const char* name, int32_t* out) {
 }
 
 }  // extern "C"
+
+// ---- The element loop of the array functions of other files (elements.hpp) ---------------------
+namespace quatcalc {
+namespace capi {
+qc_status run_elements(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                       std::initializer_list<Span> arrays, ElementFn elem, void* ctx) {
+    qc_status st;
+    if (precheck(fn, n, first_bad, n_bad, arrays, &st)) return st;
+    if (overlapping(fn, n, first_bad, n_bad, arrays, &st)) return st;
+    return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) { return elem(ctx, i); });
+}
+}  // namespace capi
+}  // namespace quatcalc

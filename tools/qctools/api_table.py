@@ -15,7 +15,9 @@ never from the prose:
     count                                 the element count; first_bad / n_bad: batch reports
     enum:SET                              an integer from the set of macros SET
     handle                                a trajectory handle (const *: valid; **: receives one)
-    range:LO:HI                           valid scalars are drawn from [LO, HI] when finite
+    range:LO:HI                           valid scalars and input arrays are drawn from [LO, HI]
+                                          when finite; an int32_t from {(LO + HI) / 2, HI}
+    any                                   a uint64_t (seed, counter) of which every value is valid
 The statuses a function may return are its \\retval lines, and for a batch form qc_<op>_n
 (_1n, _n1, _n_scalar) also those of qc_<op>. A function with an untagged pointer is listed in
 qa_unclassified[] and the sweep's classification test fails, naming it (the header lint fails
@@ -30,7 +32,7 @@ from qctools import tags as qctags
 
 # C role names (must match qa_role in the emitted header)
 ROLES = ["QA_IN", "QA_OUT", "QA_SCALAR", "QA_COUNT", "QA_SIZE_OUT", "QA_INT_IN", "QA_INT_OUT",
-         "QA_TRAJ_IN", "QA_TRAJ_OUT", "QA_TIMES"]
+         "QA_TRAJ_IN", "QA_TRAJ_OUT", "QA_TIMES", "QA_U64_IN"]
 # the range of valid traj_time values: C macros of qa_table_types.h (they depend on the
 # trajectory the harness builds, qa_setup in qa_args.h)
 TRAJ_TIME = ("QA_TRAJ_TIME_LO", "QA_TRAJ_TIME_HI")
@@ -101,7 +103,16 @@ def role_of(f, p, constants, handles):
                  unit="unit" in fl, rot="rot" in fl)
         if "traj_time" in fl:
             r.lo, r.hi = TRAJ_TIME
+        elif t.range and not output and all(abs(x) != float("inf") for x in t.range):
+            r.lo, r.hi = t.range
         return r
+    if p.type == "uint64_t" and p.pointer == 0 and t and "any" in fl:
+        return Role("QA_U64_IN")
+    if p.type == "int32_t" and p.pointer == 0 and t and t.range and not t.enum:
+        # a count such as an iteration limit: the sweep passes HI + 1 and -1, valid calls the
+        # middle and the upper end (the lower end may be too few to succeed)
+        lo, hi = int(t.range[0]), int(t.range[1])
+        return Role("QA_INT_IN", ints=[(lo + hi) // 2, hi])
     if p.type in ("int32_t", "qc_status") and p.pointer == 0:
         if not (t and t.enum):
             raise Unclassified("parameter '%s': an integer without \\qc{enum:...}" % p.text)
@@ -127,7 +138,7 @@ def classify(f, by_name, constants, handles, callbacks):
     cp = qcheader.counterpart(f, by_name) if has_n else None
     errors = set(f.errors) | (set(cp.errors) if cp else set())
     roles = [role_of(f, p, constants, handles) for p in f.params]
-    if f.ret != "qc_status" and f.params and not all(r.role in ("QA_SCALAR", "QA_INT_IN") for r in roles):
+    if f.ret != "qc_status" and f.params and not all(r.role in ("QA_SCALAR", "QA_INT_IN", "QA_U64_IN") for r in roles):
         raise Unclassified("returns %s but takes pointers" % f.ret)
     return roles, errors, cp
 
@@ -149,6 +160,8 @@ def c_arg(p, r, i):
         return "*(const size_t *)a[%d]" % i
     if r.role == "QA_INT_IN":
         return "*(const %s *)a[%d]" % (p.type, i)
+    if r.role == "QA_U64_IN":
+        return "*(const uint64_t *)a[%d]" % i
     if r.role == "QA_SIZE_OUT":
         return "(size_t *)a[%d]" % i
     if r.role == "QA_INT_OUT":

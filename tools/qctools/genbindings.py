@@ -50,7 +50,11 @@ def elem_of(f, p):
         return p.size
     if p.elem is not None:
         return p.elem
-    return 1 if p.tag is not None and not p.tag.count else None
+    if p.tag is None or p.tag.count:
+        return None
+    # a single value through a pointer: 0 marks it in a function over n elements (a loss, a
+    # flag), where 1 would read as one double per element
+    return 0 if f.is_batch else 1
 
 
 # ----------------------------------------------------------------------------------------------
@@ -95,7 +99,8 @@ def fortran_raw_param(api, p, f):
     intent = "in" if p.const else "inout"
     if p.size:
         dim = "(%d)" % p.size
-    elif (f.is_batch and p.is_report) or (not f.is_batch and elem_of(f, p) == 1):
+    elif (f.is_batch and p.is_report) or elem_of(f, p) == 0 or \
+            (not f.is_batch and elem_of(f, p) == 1):
         dim = ""  # a scalar by reference
     else:
         dim = "(*)"
@@ -208,7 +213,7 @@ def fortran_wrapper(api, f):
             continue
         e = elem_of(f, p)
         cnt = f.count_param.name if f.is_batch else None
-        if p.is_report or (e == 1 and not f.is_batch):
+        if p.is_report or e == 0 or (e == 1 and not f.is_batch):
             decls.append("%s, intent(%s)%s :: %s" % (kind, intent, opt, n))
             actual.append(n)
         elif cnt and matrix_shape(f, p):
@@ -449,7 +454,10 @@ def py_spec(api, f):
             if t in api.callbacks_by_name:
                 out.append((n, "cb", t))
             elif p is f.count_param:
-                out.append((n, "n", None))
+                # inferred from the first array of elements; an argument when no input array
+                # has elements (a generator filling n outputs)
+                arrays = [x for x in f.params if x.const and x.elem is not None]
+                out.append((n, "n" if arrays else "nin", None))
             elif t == "double":
                 out.append((n, "f", None))
             else:
@@ -474,7 +482,7 @@ def py_spec(api, f):
                 e = elem_of(f, p)
                 if e is None:
                     out.append((n, kind + "*", None))  # caller passes the array
-                elif e == 1 and not f.is_batch:
+                elif e == 0 or (e == 1 and not f.is_batch):
                     out.append((n, kind, ()))  # a scalar through a pointer
                 elif matrix_shape(f, p):
                     out.append((n, kind + "n", matrix_shape(f, p)))
