@@ -12,9 +12,9 @@ profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
 case "$profile" in
   build) ;;
-  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen man-db
+  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy python3-hypothesis libmpfr-dev doxygen man-db
              clang-format) ;;
-  ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
+  ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy python3-hypothesis libmpfr-dev
              abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db clang-format
              dpkg-dev file lintian debootstrap) ;;
   bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;

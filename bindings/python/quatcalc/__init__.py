@@ -13,6 +13,7 @@ from ._api import *  # noqa: F401,F403
 from ._api import FUNCTIONS, STATUS_CODES, QuatcalcError, __all__ as _api_all  # noqa: F401
 from . import _api
 from .interop import from_scalar_last, to_scalar_last, from_scipy, to_scipy  # noqa: F401
+from .rotation import Rotation, Slerp, RotationSpline  # noqa: F401
 from ._version import __version__  # noqa: F401
 
 lib = _api._lib

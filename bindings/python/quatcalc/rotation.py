@@ -1,0 +1,522 @@
+# SPDX-License-Identifier: MIT
+"""Rotation, Slerp and RotationSpline with the API of scipy.spatial.transform (SciPy 1.10), so
+that `from quatcalc import Rotation, Slerp` replaces the SciPy import in a program.
+
+A Rotation holds an (n, 4) C-contiguous float64 array of unit quaternions in quatcalc's order
+(w, x, y, z), never written after creation (copy on __setitem__), plus SciPy's `single` flag.
+Every operation is one C batch call (the generated `*_n` functions with `out=`) on that array,
+with numpy only for reordering, scaling and reductions. The differences from SciPy are listed
+in docs/rotation.md."""
+import numpy as np
+
+from . import _api
+
+_F8 = np.float64
+
+__all__ = ["Rotation", "Slerp", "RotationSpline"]
+
+
+# ----------------------------------------------------------------------------------------------
+# Input checks: SciPy's shape rules, real numbers only
+# ----------------------------------------------------------------------------------------------
+
+def _real(x, name):
+    """x as a C-contiguous float64 array (no copy when it already is one); complex, strings,
+    objects and None raise TypeError naming the argument."""
+    if isinstance(x, np.ndarray) and x.dtype == _F8 and x.flags.c_contiguous:
+        return x
+    a = np.asarray(x)
+    if a.dtype.kind not in "fiub":
+        raise TypeError("`%s` must hold real numbers, got dtype %s" % (name, a.dtype))
+    return np.asarray(a, dtype=_F8, order="C")  # keeps 0-d input 0-d
+
+
+def _stack(x, name, width, label):
+    """(width,) -> ((1, width), single=True); (n, width) -> ((n, width), False); else the
+    ValueError SciPy raises for that argument."""
+    a = _real(x, name)
+    if a.ndim == 1 and a.shape[0] == width:
+        return a.reshape(1, width), True
+    if a.ndim == 2 and a.shape[1] == width:
+        return a, False
+    raise ValueError("Expected `%s` to have shape %s, got %s" % (name, label, a.shape))
+
+
+def _scalar_first(q, scalar_first):
+    """(n, 4) quaternions in the caller's order -> a new (n, 4) array in w, x, y, z."""
+    if scalar_first:
+        return q.copy()
+    out = np.empty_like(q)
+    out[:, 0] = q[:, 3]
+    out[:, 1:] = q[:, :3]
+    return out
+
+
+def _frozen(q):
+    q.flags.writeable = False
+    return q
+
+
+def _pair_count(n1, n2):
+    """SciPy's broadcasting of two stacks: equal lengths, or one of them of length 1."""
+    return n1 == n2 or n1 == 1 or n2 == 1
+
+
+_DIFF = {"forward": _api.QC_DIFF_FORWARD, "backward": _api.QC_DIFF_BACKWARD,
+         "central": _api.QC_DIFF_CENTRAL, "fourth": _api.QC_DIFF_FOURTH}
+_FRAME = {"body": _api.QC_FRAME_BODY, "world": _api.QC_FRAME_WORLD}
+_RANGE = {"error": _api.QC_RANGE_ERROR, "clamp": _api.QC_RANGE_CLAMP,
+          "extrapolate": _api.QC_RANGE_EXTRAPOLATE}
+
+
+def _choice(value, table, name):
+    if not isinstance(value, str) or value.lower() not in table:
+        raise ValueError("`%s` must be one of %s, got %r" % (name, sorted(table), value))
+    return table[value.lower()]
+
+
+class Rotation:
+    """Rotations in 3 dimensions: one rotation or a stack of them, with the API of SciPy
+    1.10's scipy.spatial.transform.Rotation (constructors from_*, converters as_*, apply, *,
+    **, inv, magnitude, mean, align_vectors, random, identity, concatenate, indexing).
+
+    Active rotations, Hamilton product: `(p * q).apply(v) == p.apply(q.apply(v))`. Quaternions
+    are scalar-last (x, y, z, w) by default as in SciPy; `scalar_first=True` gives quatcalc's
+    own order. Beyond SciPy: boxplus, boxminus, their Jacobians, jacobian_compose,
+    jacobian_apply and angular_velocity of a sampled series.
+
+    Create rotations with the from_* class methods; `Rotation(quat)` is `from_quat(quat)`."""
+
+    __slots__ = ("_q", "_single", "__weakref__")
+
+    def __init__(self, quat, normalize=True, copy=True, *, scalar_first=False):
+        q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)")
+        q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
+        if normalize:
+            _api.normalize_n(q, out=q)
+        self._q = _frozen(q)
+        self._single = single
+
+    @classmethod
+    def _wrap(cls, q, single):
+        """A Rotation over q ((n, 4) w-first unit quaternions, owned by the new object)."""
+        r = cls.__new__(cls)
+        r._q = _frozen(q)
+        r._single = single
+        return r
+
+    def _out(self, q):
+        return type(self)._wrap(q, self._single)
+
+    def __reduce__(self):
+        return (type(self)._wrap, (np.array(self._q), self._single))
+
+    # ------------------------------------------------------------------------------------------
+    # Containers
+    # ------------------------------------------------------------------------------------------
+
+    @property
+    def single(self):
+        """True when this object holds one rotation (created from a (4,), (3,) or (3, 3) input
+        or by an integer index), not a stack of them."""
+        return self._single
+
+    def __len__(self):
+        if self._single:
+            raise TypeError("Single rotation has no len")
+        return self._q.shape[0]
+
+    def __bool__(self):
+        return True
+
+    def __getitem__(self, indexer):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        q = self._q[indexer]
+        if q.ndim == 1:
+            return type(self)._wrap(q.reshape(1, 4).copy(), True)
+        return type(self)._wrap(np.ascontiguousarray(q), False)
+
+    def __setitem__(self, indexer, value):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        q = self._q.copy()
+        q[indexer] = value._q[0] if value._single else value._q
+        self._q = _frozen(q)
+
+    def __repr__(self):
+        n = self._q.shape[0]
+        body = np.array2string(self._q[0] if self._single else self._q, separator=", ",
+                               threshold=12, edgeitems=2)
+        what = "1 rotation" if self._single else "%d rotation%s" % (n, "" if n == 1 else "s")
+        return "Rotation(%s, quaternions w, x, y, z:\n%s)" % (what, body)
+
+    @classmethod
+    def concatenate(cls, rotations):
+        """One stack of every rotation of `rotations` (a sequence of Rotation objects); never
+        single. TypeError for anything else in the sequence."""
+        if not all(isinstance(r, Rotation) for r in rotations):
+            raise TypeError("input must contain Rotation objects only")
+        return cls._wrap(np.concatenate([r._q for r in rotations]), False)
+
+    # ------------------------------------------------------------------------------------------
+    # Constructors and conversions
+    # ------------------------------------------------------------------------------------------
+
+    @classmethod
+    def from_quat(cls, quat, *, scalar_first=False):
+        """From quaternions, (4,) or (N, 4), normalized here (ZeroQuaternionError, a
+        ValueError, for a zero one). Scalar-last (x, y, z, w) unless scalar_first=True."""
+        return cls(quat, scalar_first=scalar_first)
+
+    def as_quat(self, canonical=False, *, scalar_first=False):
+        """Unit quaternions, (4,) or (N, 4), scalar-last unless scalar_first=True. The sign is
+        the one the rotation was built with (SciPy's where SciPy builds the same one);
+        canonical=True chooses w >= 0."""
+        q = self._q.copy() if scalar_first else np.concatenate([self._q[:, 1:], self._q[:, :1]], 1)
+        if canonical:
+            w = q[:, 0] if scalar_first else q[:, 3]
+            q[w < 0] *= -1.0
+        return q[0] if self._single else q
+
+    @classmethod
+    def from_matrix(cls, matrix):
+        """From rotation matrices, (3, 3) or (N, 3, 3). Each must be a rotation within
+        quatcalc.rotation_matrix_tolerance() (NotRotationError, a ValueError, otherwise);
+        SciPy also accepts any matrix and returns an approximation."""
+        m = _real(matrix, "matrix")
+        if m.shape == (3, 3):
+            m, single = m.reshape(1, 3, 3), True
+        elif m.ndim == 3 and m.shape[1:] == (3, 3):
+            single = False
+        else:
+            raise ValueError("Expected `matrix` to have shape (3, 3) or (N, 3, 3), got %s"
+                             % (m.shape,))
+        return cls._wrap(_api.from_matrix_n(m, out=np.empty((m.shape[0], 4))), single)
+
+    def as_matrix(self):
+        """Rotation matrices R (R @ v rotates v), (3, 3) or (N, 3, 3)."""
+        m = _api.to_matrix_n(self._q, out=np.empty((self._q.shape[0], 3, 3)))
+        return m[0] if self._single else m
+
+    @classmethod
+    def from_rotvec(cls, rotvec, degrees=False):
+        """From rotation vectors (axis times angle, radians unless degrees=True), (3,) or
+        (N, 3): the exponential map, w = cos(|v| / 2) as in SciPy."""
+        v, single = _stack(rotvec, "rot_vec", 3, "(3,) or (N, 3)")
+        if degrees:
+            v = np.deg2rad(v)
+        return cls._wrap(_api.expmap_n(v, out=np.empty((v.shape[0], 4))), single)
+
+    def as_rotvec(self, degrees=False):
+        """Rotation vectors, (3,) or (N, 3): the shortest one, angle in [0, pi]."""
+        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        if degrees:
+            np.rad2deg(v, out=v)
+        return v[0] if self._single else v
+
+    @classmethod
+    def identity(cls, num=None):
+        """The identity: one rotation (num None) or a stack of num."""
+        q = np.zeros((1 if num is None else num, 4))
+        q[:, 0] = 1.0
+        return cls._wrap(q, num is None)
+
+    @classmethod
+    def random(cls, num=None, random_state=None, *, seed=None):
+        """Rotations uniform over SO(3): one (num None) or a stack of num. random_state (or
+        its alias seed) is None (numpy's global RandomState), an int seed, a
+        numpy.random.RandomState or a numpy.random.Generator, as in SciPy; for the same state
+        the rotations are SciPy's (normal deviates taken as x, y, z, w, then normalized)."""
+        state = random_state if seed is None else seed
+        if state is None:
+            state = np.random.mtrand._rand
+        elif isinstance(state, (int, np.integer)):
+            state = np.random.RandomState(state)
+        elif not isinstance(state, (np.random.RandomState, np.random.Generator)):
+            raise ValueError("%r cannot be used to seed a numpy.random.RandomState instance"
+                             % (state,))
+        sample = state.normal(size=(1 if num is None else num, 4))
+        q = _scalar_first(sample, False)
+        _api.normalize_n(q, out=q)
+        return cls._wrap(q, num is None)
+
+    # ------------------------------------------------------------------------------------------
+    # Operations
+    # ------------------------------------------------------------------------------------------
+
+    def inv(self):
+        """The inverse rotations (the conjugate quaternions)."""
+        return self._out(_api.inverse_n(self._q, out=np.empty_like(self._q)))
+
+    def __mul__(self, other):
+        """self * other: other first, then self (the quaternion product self other). Stacks of
+        equal length pair element-wise; a length-1 stack or single rotation pairs with all."""
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        n1, n2 = self._q.shape[0], other._q.shape[0]
+        if not _pair_count(n1, n2):
+            raise ValueError("Expected equal number of rotations in both or a single rotation "
+                             "in either object, got %d rotations in first and %d rotations in "
+                             "second object." % (n1, n2))
+        out = np.empty((max(n1, n2), 4))
+        if n1 == n2:
+            _api.compose_n(self._q, other._q, out=out)
+        elif n1 == 1:
+            _api.compose_1n(self._q[0], other._q, out=out)
+        else:
+            _api.compose_n1(self._q, other._q[0], out=out)
+        return type(self)._wrap(out, self._single and other._single)
+
+    def __pow__(self, n, modulus=None):
+        """The rotation(s) raised to the real power n: angle times n about the same axis, from
+        the shortest rotation vector (n * as_rotvec(), as SciPy); 0, 1 and -1 exactly."""
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        if n == 0:
+            return type(self).identity(None if self._single else self._q.shape[0])
+        if n == -1:
+            return self.inv()
+        if n == 1:
+            return self._out(self._q.copy())
+        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        v *= n
+        return self._out(_api.expmap_n(v, out=np.empty_like(self._q)))
+
+    pow = __pow__
+
+    def magnitude(self):
+        """Rotation angles in radians, in [0, pi]: float for a single rotation, else (N,)."""
+        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        a = np.sqrt(np.einsum("ij,ij->i", v, v))
+        return float(a[0]) if self._single else a
+
+    def apply(self, vectors, inverse=False):
+        """Rotates vectors, (3,) or (P, 3): R v, or R^T v with inverse=True. N rotations and P
+        vectors pair when N == P, or when either is 1; the result is (3,) when both this
+        object and vectors are single, else (max(N, P), 3)."""
+        v = _real(vectors, "vectors")
+        single_v = v.ndim == 1
+        if v.shape[-1:] != (3,) or v.ndim > 2:
+            raise ValueError("Expected input of shape (3,) or (P, 3), got %s." % (v.shape,))
+        v = v.reshape(-1, 3)
+        n, p = self._q.shape[0], v.shape[0]
+        if not _pair_count(n, p):
+            raise ValueError("Expected equal numbers of rotations and vectors , or a single "
+                             "rotation, or a single vector, got %d rotations and %d vectors."
+                             % (n, p))
+        out = np.empty((max(n, p), 3))
+        if n == 1:
+            (_api.rotate_inverse_1n if inverse else _api.rotate_1n)(self._q[0], v, out=out)
+        else:
+            if p == 1:
+                v = np.broadcast_to(v, (n, 3))
+            (_api.rotate_inverse_n if inverse else _api.rotate_n)(self._q, v, out=out)
+        return out[0] if self._single and single_v else out
+
+    def approx_equal(self, other, atol=None, degrees=False):
+        """Whether self and other are the same rotation(s) within atol (radians, degrees with
+        degrees=True; 1e-8 rad when None): bool, or a bool array for stacks."""
+        if atol is None:
+            if degrees:
+                import warnings
+                warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 "
+                              "radians.")
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        angles = (other * self.inv()).magnitude()
+        return bool(angles < atol) if np.ndim(angles) == 0 else angles < atol
+
+    # ------------------------------------------------------------------------------------------
+    # Beyond SciPy: the manifold operations and their Jacobians
+    # ------------------------------------------------------------------------------------------
+
+    def _vec_pair(self, v, name):
+        """(this stack, a (n, 3) C-contiguous vector stack) paired by SciPy's rule."""
+        v, single_v = _stack(v, name, 3, "(3,) or (N, 3)")
+        n, p = self._q.shape[0], v.shape[0]
+        if not _pair_count(n, p):
+            raise ValueError("Expected equal numbers of rotations and `%s`, or one of either, "
+                             "got %d and %d" % (name, n, p))
+        m = max(n, p)
+        q = self._q if n == m else np.broadcast_to(self._q, (m, 4))
+        v = v if p == m else np.broadcast_to(v, (m, 3))
+        return q, v, self._single and single_v
+
+    def _rot_pair(self, other):
+        if not isinstance(other, Rotation):
+            raise TypeError("`other` must be a Rotation, not %s" % type(other).__name__)
+        n, p = self._q.shape[0], other._q.shape[0]
+        if not _pair_count(n, p):
+            raise ValueError("Expected equal numbers of rotations in both objects, or one in "
+                             "either, got %d and %d" % (n, p))
+        m = max(n, p)
+        a = self._q if n == m else np.broadcast_to(self._q, (m, 4))
+        b = other._q if p == m else np.broadcast_to(other._q, (m, 4))
+        return a, b, self._single and other._single
+
+    def boxplus(self, delta):
+        """self (+) delta = self * Rotation.from_rotvec(delta): a body-frame perturbation by
+        the rotation vector delta (radians), (3,) or (N, 3)."""
+        q, v, single = self._vec_pair(delta, "delta")
+        return type(self)._wrap(_api.boxplus_n(q, v, out=np.empty((q.shape[0], 4))), single)
+
+    def boxminus(self, other):
+        """self (-) other = (other.inv() * self).as_rotvec(): the body-frame rotation vector
+        from other to self, (3,) or (N, 3), radians."""
+        a, b, single = self._rot_pair(other)
+        v = _api.boxminus_n(a, b, out=np.empty((a.shape[0], 3)))
+        return v[0] if single else v
+
+    @staticmethod
+    def _jac(J1, J2, single):
+        return (J1[0], J2[0]) if single else (J1, J2)
+
+    def jacobian_boxplus(self, delta):
+        """(J_self, J_delta) of self (+) delta in quatcalc's right-perturbation convention
+        (d(x (+) e) (-) x / de at e = 0 for each argument), (3, 3) or (N, 3, 3) each."""
+        q, v, single = self._vec_pair(delta, "delta")
+        m = q.shape[0]
+        Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
+        _api.jacobian_boxplus_n(q, v, Jq=Jq, Jv=Jv)
+        return self._jac(Jq, Jv, single)
+
+    def jacobian_boxminus(self, other):
+        """(J_self, J_other) of self (-) other, right perturbations, (3, 3) or (N, 3, 3)."""
+        a, b, single = self._rot_pair(other)
+        m = a.shape[0]
+        Jq, Jp = np.empty((m, 3, 3)), np.empty((m, 3, 3))
+        _api.jacobian_boxminus_n(a, b, Jq=Jq, Jp=Jp)
+        return self._jac(Jq, Jp, single)
+
+    def jacobian_compose(self, other):
+        """(J_self, J_other) of self * other, right perturbations, (3, 3) or (N, 3, 3)."""
+        a, b, single = self._rot_pair(other)
+        m = a.shape[0]
+        J1, J2 = np.empty((m, 3, 3)), np.empty((m, 3, 3))
+        _api.jacobian_compose_n(a, b, J1=J1, J2=J2)
+        return self._jac(J1, J2, single)
+
+    def jacobian_apply(self, vectors):
+        """(J_rotation, J_vectors) of self.apply(vectors): d(R v) for a right perturbation of
+        the rotation and d(R v)/dv = R, (3, 3) or (N, 3, 3) each."""
+        q, v, single = self._vec_pair(vectors, "vectors")
+        m = q.shape[0]
+        Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
+        _api.jacobian_rotate_n(q, v, Jq=Jq, Jv=Jv)
+        return self._jac(Jq, Jv, single)
+
+    def angular_velocity(self, times, method="central", frame="body"):
+        """The angular velocity (rad per unit of times) at each rotation of this stack sampled
+        at `times` (strictly increasing, (N,)), by finite differences on the manifold:
+        method 'forward', 'backward', 'central' (default) or 'fourth'; frame 'body' (default)
+        or 'world'. (N, 3)."""
+        if self._single:
+            raise TypeError("angular_velocity needs a stack of rotations, not a single one")
+        t = _real(times, "times")
+        if t.shape != (self._q.shape[0],):
+            raise ValueError("Expected `times` of shape (%d,), got %s"
+                             % (self._q.shape[0], t.shape))
+        return _api.angular_velocity(t, self._q, _choice(method, _DIFF, "method"),
+                                     _choice(frame, _FRAME, "frame"))
+
+
+# ----------------------------------------------------------------------------------------------
+# Interpolation over the library's trajectory handles
+# ----------------------------------------------------------------------------------------------
+
+class _Interpolant:
+    """Keyframes (times, rotations) checked as SciPy checks them, in a C trajectory handle."""
+    _kind = None
+
+    def __init__(self, times, rotations, out_of_range):
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single or len(rotations) == 1:
+            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+        t = _real(times, "times")
+        if t.ndim != 1:
+            raise ValueError("Expected times to be specified in a 1 dimensional array, got "
+                             "%d dimensions." % t.ndim)
+        if t.shape[0] != len(rotations):
+            raise ValueError("Expected number of rotations to be equal to number of timestamps "
+                             "given, got %d rotations and %d timestamps."
+                             % (len(rotations), t.shape[0]))
+        if not np.all(t[1:] > t[:-1]):
+            raise ValueError("Times must be in strictly increasing order.")
+        self.times = t.copy()
+        self.rotations = rotations
+        self.out_of_range = out_of_range
+        self._traj = _api.trajectory_create_ex(self.times, rotations._q, self._kind,
+                                               _choice(out_of_range, _RANGE, "out_of_range"))
+
+    def __reduce__(self):
+        return (_rebuild_interpolant, (type(self), self.times, self.rotations, self.out_of_range))
+
+    def __repr__(self):
+        return "%s(%d keyframes, times %r to %r, out_of_range=%r)" % (
+            type(self).__name__, self.times.shape[0], float(self.times[0]),
+            float(self.times[-1]), self.out_of_range)
+
+    def _eval(self, times):
+        t = _real(times, "times")
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        t = t.reshape(-1)
+        m = t.shape[0]
+        q, w, a = np.empty((m, 4)), np.empty((m, 3)), np.empty((m, 3))
+        _api.trajectory_eval_many(self._traj, t, q=q, omega=w, alpha=a)
+        return single, q, w, a
+
+
+def _rebuild_interpolant(cls, times, rotations, out_of_range):
+    return cls(times, rotations, out_of_range=out_of_range)
+
+
+class Slerp(_Interpolant):
+    """Spherical linear interpolation between keyframe rotations at strictly increasing times,
+    SciPy's Slerp: the shortest rotation between neighbouring keyframes at constant angular
+    velocity. Slerp(times, rotations)(t) -> Rotation (single for a scalar t).
+
+    out_of_range (beyond SciPy): 'error' (SciPy's behaviour: OutOfRangeError, a ValueError,
+    for t outside [times[0], times[-1]]), 'clamp' (the end rotation) or 'extrapolate'
+    (continue at the end interval's angular velocity)."""
+    _kind = _api.QC_TRAJ_SLERP
+
+    def __init__(self, times, rotations, *, out_of_range="error"):
+        super().__init__(times, rotations, out_of_range)
+
+    def __call__(self, times):
+        single, q, _, _ = self._eval(times)
+        return Rotation._wrap(q, single)
+
+
+class RotationSpline(_Interpolant):
+    """An interpolating cubic rotation spline with continuous angular velocity and
+    acceleration (quatcalc's natural C2 spline, QC_TRAJ_CUBIC_C2), with SciPy's call:
+    RotationSpline(times, rotations)(t, order) is a Rotation (order 0), the body-frame angular
+    velocity (order 1, (3,) or (M, 3)) or its time derivative (order 2).
+
+    It passes through the keyframes as SciPy's does, but its end conditions are natural (zero
+    angular acceleration) where SciPy's are not, so between keyframes the two curves differ.
+    out_of_range: 'extrapolate' (default: constant angular velocity from the end), 'clamp'
+    or 'error'."""
+    _kind = _api.QC_TRAJ_CUBIC_C2
+
+    def __init__(self, times, rotations, *, out_of_range="extrapolate"):
+        if isinstance(rotations, Rotation) and rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations.")
+        super().__init__(times, rotations, out_of_range)
+
+    def __call__(self, times, order=0):
+        if order not in (0, 1, 2):
+            raise ValueError("`order` must be 0, 1 or 2.")
+        single, q, w, a = self._eval(times)
+        if order == 0:
+            return Rotation._wrap(q, single)
+        r = w if order == 1 else a
+        return r[0] if single else r
