@@ -366,7 +366,7 @@ quats = hnp.arrays(np.float64, st.tuples(st.integers(1, 8), st.just(4)),
     lambda x: np.all(np.linalg.norm(x, axis=1) > 1e-3))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, database=None)
 @given(quats, quats)
 def test_identities(x, y):
     a = Rotation.from_quat(x)

@@ -4,16 +4,54 @@ that `from quatcalc import Rotation, Slerp` replaces the SciPy import in a progr
 
 A Rotation holds an (n, 4) C-contiguous float64 array of unit quaternions in quatcalc's order
 (w, x, y, z), never written after creation (copy on __setitem__), plus SciPy's `single` flag.
-Every operation is one C batch call (the generated `*_n` functions with `out=`) on that array,
-with numpy only for reordering, scaling and reductions. The differences from SciPy are listed
+Every operation is one C batch call (qc_*_n) on that array, with numpy only for reordering,
+scaling and reductions. The batch calls go straight to the library's ctypes functions (_c
+below): every array here is a C-contiguous float64 one this module allocated or checked, and
+every output is fresh, so the generated wrappers' conversions and overlap checks, which cost
+microseconds per call, have nothing to do. The differences from SciPy are listed
 in docs/rotation.md."""
+import ctypes
+
 import numpy as np
 
 from . import _api
+from . import _runtime as _rt
 
 _F8 = np.float64
 
 __all__ = ["Rotation", "Slerp", "RotationSpline"]
+
+
+def _c(name):
+    """The C batch function qc_<name>: call(n, *arrays) passes n and the arrays' addresses
+    (inputs, then outputs: C-contiguous float64, sized for n) and returns the last array. A
+    failure raises the library's error class with the first failing element and the count
+    (found by calling again with the two counters: failures are not the fast path)."""
+    fn = getattr(_api._lib, "qc_" + name)
+
+    def call(n, *arrays):
+        ptrs = [a.ctypes.data for a in arrays]
+        status = fn(n, *ptrs, None, None)
+        if status:
+            first, count = ctypes.c_size_t(), ctypes.c_size_t()
+            fn(n, *ptrs, ctypes.addressof(first), ctypes.addressof(count))
+            _rt.fail(status, "qc_" + name, first.value, count.value)
+        return arrays[-1]
+
+    call.__name__ = name
+    return call
+
+
+_normalize = _c("normalize_n")
+_inverse = _c("inverse_n")
+_compose, _compose_1n, _compose_n1 = _c("compose_n"), _c("compose_1n"), _c("compose_n1")
+_rotate, _rotate_1n = _c("rotate_n"), _c("rotate_1n")
+_rotate_inverse, _rotate_inverse_1n = _c("rotate_inverse_n"), _c("rotate_inverse_1n")
+_expmap, _logmap = _c("expmap_n"), _c("logmap_n")
+_to_matrix, _from_matrix = _c("to_matrix_n"), _c("from_matrix_n")
+_boxplus, _boxminus = _c("boxplus_n"), _c("boxminus_n")
+_jac_boxplus, _jac_boxminus = _c("jacobian_boxplus_n"), _c("jacobian_boxminus_n")
+_jac_compose, _jac_rotate = _c("jacobian_compose_n"), _c("jacobian_rotate_n")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -93,7 +131,7 @@ class Rotation:
         q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)")
         q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
         if normalize:
-            _api.normalize_n(q, out=q)
+            _normalize(q.shape[0], q, q)
         self._q = _frozen(q)
         self._single = single
 
@@ -194,11 +232,11 @@ class Rotation:
         else:
             raise ValueError("Expected `matrix` to have shape (3, 3) or (N, 3, 3), got %s"
                              % (m.shape,))
-        return cls._wrap(_api.from_matrix_n(m, out=np.empty((m.shape[0], 4))), single)
+        return cls._wrap(_from_matrix(m.shape[0], m, np.empty((m.shape[0], 4))), single)
 
     def as_matrix(self):
         """Rotation matrices R (R @ v rotates v), (3, 3) or (N, 3, 3)."""
-        m = _api.to_matrix_n(self._q, out=np.empty((self._q.shape[0], 3, 3)))
+        m = _to_matrix(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3, 3)))
         return m[0] if self._single else m
 
     @classmethod
@@ -208,11 +246,11 @@ class Rotation:
         v, single = _stack(rotvec, "rot_vec", 3, "(3,) or (N, 3)")
         if degrees:
             v = np.deg2rad(v)
-        return cls._wrap(_api.expmap_n(v, out=np.empty((v.shape[0], 4))), single)
+        return cls._wrap(_expmap(v.shape[0], v, np.empty((v.shape[0], 4))), single)
 
     def as_rotvec(self, degrees=False):
         """Rotation vectors, (3,) or (N, 3): the shortest one, angle in [0, pi]."""
-        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
         if degrees:
             np.rad2deg(v, out=v)
         return v[0] if self._single else v
@@ -240,7 +278,7 @@ class Rotation:
                              % (state,))
         sample = state.normal(size=(1 if num is None else num, 4))
         q = _scalar_first(sample, False)
-        _api.normalize_n(q, out=q)
+        _normalize(q.shape[0], q, q)
         return cls._wrap(q, num is None)
 
     # ------------------------------------------------------------------------------------------
@@ -249,7 +287,7 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations (the conjugate quaternions)."""
-        return self._out(_api.inverse_n(self._q, out=np.empty_like(self._q)))
+        return self._out(_inverse(self._q.shape[0], self._q, np.empty_like(self._q)))
 
     def __mul__(self, other):
         """self * other: other first, then self (the quaternion product self other). Stacks of
@@ -263,11 +301,11 @@ class Rotation:
                              "second object." % (n1, n2))
         out = np.empty((max(n1, n2), 4))
         if n1 == n2:
-            _api.compose_n(self._q, other._q, out=out)
+            _compose(n1, self._q, other._q, out)
         elif n1 == 1:
-            _api.compose_1n(self._q[0], other._q, out=out)
+            _compose_1n(n2, self._q[0], other._q, out)
         else:
-            _api.compose_n1(self._q, other._q[0], out=out)
+            _compose_n1(n1, self._q, other._q[0], out)
         return type(self)._wrap(out, self._single and other._single)
 
     def __pow__(self, n, modulus=None):
@@ -281,15 +319,15 @@ class Rotation:
             return self.inv()
         if n == 1:
             return self._out(self._q.copy())
-        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
         v *= n
-        return self._out(_api.expmap_n(v, out=np.empty_like(self._q)))
+        return self._out(_expmap(v.shape[0], v, np.empty_like(self._q)))
 
     pow = __pow__
 
     def magnitude(self):
         """Rotation angles in radians, in [0, pi]: float for a single rotation, else (N,)."""
-        v = _api.logmap_n(self._q, out=np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
         a = np.sqrt(np.einsum("ij,ij->i", v, v))
         return float(a[0]) if self._single else a
 
@@ -309,11 +347,11 @@ class Rotation:
                              % (n, p))
         out = np.empty((max(n, p), 3))
         if n == 1:
-            (_api.rotate_inverse_1n if inverse else _api.rotate_1n)(self._q[0], v, out=out)
+            (_rotate_inverse_1n if inverse else _rotate_1n)(p, self._q[0], v, out)
         else:
             if p == 1:
-                v = np.broadcast_to(v, (n, 3))
-            (_api.rotate_inverse_n if inverse else _api.rotate_n)(self._q, v, out=out)
+                v = np.repeat(v, n, axis=0)
+            (_rotate_inverse if inverse else _rotate)(n, self._q, v, out)
         return out[0] if self._single and single_v else out
 
     def approx_equal(self, other, atol=None, degrees=False):
@@ -342,8 +380,8 @@ class Rotation:
             raise ValueError("Expected equal numbers of rotations and `%s`, or one of either, "
                              "got %d and %d" % (name, n, p))
         m = max(n, p)
-        q = self._q if n == m else np.broadcast_to(self._q, (m, 4))
-        v = v if p == m else np.broadcast_to(v, (m, 3))
+        q = self._q if n == m else np.repeat(self._q, m, axis=0)
+        v = v if p == m else np.repeat(v, m, axis=0)
         return q, v, self._single and single_v
 
     def _rot_pair(self, other):
@@ -354,21 +392,21 @@ class Rotation:
             raise ValueError("Expected equal numbers of rotations in both objects, or one in "
                              "either, got %d and %d" % (n, p))
         m = max(n, p)
-        a = self._q if n == m else np.broadcast_to(self._q, (m, 4))
-        b = other._q if p == m else np.broadcast_to(other._q, (m, 4))
+        a = self._q if n == m else np.repeat(self._q, m, axis=0)
+        b = other._q if p == m else np.repeat(other._q, m, axis=0)
         return a, b, self._single and other._single
 
     def boxplus(self, delta):
         """self (+) delta = self * Rotation.from_rotvec(delta): a body-frame perturbation by
         the rotation vector delta (radians), (3,) or (N, 3)."""
         q, v, single = self._vec_pair(delta, "delta")
-        return type(self)._wrap(_api.boxplus_n(q, v, out=np.empty((q.shape[0], 4))), single)
+        return type(self)._wrap(_boxplus(q.shape[0], q, v, np.empty((q.shape[0], 4))), single)
 
     def boxminus(self, other):
         """self (-) other = (other.inv() * self).as_rotvec(): the body-frame rotation vector
         from other to self, (3,) or (N, 3), radians."""
         a, b, single = self._rot_pair(other)
-        v = _api.boxminus_n(a, b, out=np.empty((a.shape[0], 3)))
+        v = _boxminus(a.shape[0], a, b, np.empty((a.shape[0], 3)))
         return v[0] if single else v
 
     @staticmethod
@@ -381,7 +419,7 @@ class Rotation:
         q, v, single = self._vec_pair(delta, "delta")
         m = q.shape[0]
         Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _api.jacobian_boxplus_n(q, v, Jq=Jq, Jv=Jv)
+        _jac_boxplus(m, q, v, Jq, Jv)
         return self._jac(Jq, Jv, single)
 
     def jacobian_boxminus(self, other):
@@ -389,7 +427,7 @@ class Rotation:
         a, b, single = self._rot_pair(other)
         m = a.shape[0]
         Jq, Jp = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _api.jacobian_boxminus_n(a, b, Jq=Jq, Jp=Jp)
+        _jac_boxminus(m, a, b, Jq, Jp)
         return self._jac(Jq, Jp, single)
 
     def jacobian_compose(self, other):
@@ -397,7 +435,7 @@ class Rotation:
         a, b, single = self._rot_pair(other)
         m = a.shape[0]
         J1, J2 = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _api.jacobian_compose_n(a, b, J1=J1, J2=J2)
+        _jac_compose(m, a, b, J1, J2)
         return self._jac(J1, J2, single)
 
     def jacobian_apply(self, vectors):
@@ -406,7 +444,7 @@ class Rotation:
         q, v, single = self._vec_pair(vectors, "vectors")
         m = q.shape[0]
         Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _api.jacobian_rotate_n(q, v, Jq=Jq, Jv=Jv)
+        _jac_rotate(m, q, v, Jq, Jv)
         return self._jac(Jq, Jv, single)
 
     def angular_velocity(self, times, method="central", frame="body"):

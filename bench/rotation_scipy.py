@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""quatcalc.Rotation against SciPy's Rotation and against the C batch call it makes.
+
+    QUATCALC_LIBRARY=build/libquatcalc.so.1 PYTHONPATH=bindings/python \\
+        /usr/bin/python3 bench/rotation_scipy.py [--sizes 1,1000,1000000] [--repeat 7]
+
+For each operation and size, three contenders run interleaved in every repetition (the
+machine is shared: the order rotates between repetitions): SciPy 1.10, quatcalc.Rotation, and
+the C batch function alone (called through ctypes on preallocated arrays, the floor any
+binding pays). A repetition times a loop of calls sized to about 0.05 s; the table gives the
+minimum and median time per call over the repetitions and the ratios of the medians:
+scipy/Rotation (speed-up) and Rotation/C (the binding's overhead)."""
+import argparse
+import ctypes
+import time
+
+import numpy as np
+from scipy.spatial.transform import Rotation as SR, Slerp as SSlerp
+
+import quatcalc as qc
+from quatcalc import Rotation, Slerp
+
+
+def c_floor(name, *arrays):
+    """A zero-argument callable making the raw C batch call on the given arrays (the last is
+    the output); n is the first array's length."""
+    fn = getattr(qc.lib, name)
+    ptrs = [a.ctypes.data for a in arrays]
+    n = arrays[0].shape[0]
+    return lambda arrays=arrays: fn(n, *ptrs, None, None)  # holds the arrays alive
+
+
+def cases(n, rng):
+    qs = SR.random(n, random_state=1)
+    ps = SR.random(n, random_state=2)
+    qr, pr = Rotation.from_quat(qs.as_quat()), Rotation.from_quat(ps.as_quat())
+    Q, P = qr.as_quat(scalar_first=True), pr.as_quat(scalar_first=True)
+    v = rng.normal(size=(n, 3))
+    xyzw = qs.as_quat()
+    M = qs.as_matrix()
+    o4, o3, o33 = np.empty((n, 4)), np.empty((n, 3)), np.empty((n, 3, 3))
+    t = np.arange(max(n, 2), dtype=float)
+    keys = SR.random(max(n, 2), random_state=3)
+    keyq = Rotation.from_quat(keys.as_quat())
+    tt = np.linspace(0, t[-1], n)
+    ss, qsl = SSlerp(t, keys), Slerp(t, keyq)
+    traj = qsl._traj
+    o4b = np.empty((n, 4))
+
+    def traj_c(keep=(tt, o4b, qsl)):
+        qc.lib.qc_trajectory_eval_many(traj._h, tt.ctypes.data, n, o4b.ctypes.data, None, None)
+
+    return {
+        "a * b": (lambda: qs * ps, lambda: qr * pr, c_floor("qc_compose_n", Q, P, o4)),
+        "apply": (lambda: qs.apply(v), lambda: qr.apply(v), c_floor("qc_rotate_n", Q, v, o3)),
+        "inv": (lambda: qs.inv(), lambda: qr.inv(), c_floor("qc_inverse_n", Q, o4)),
+        "as_matrix": (lambda: qs.as_matrix(), lambda: qr.as_matrix(),
+                      c_floor("qc_to_matrix_n", Q, o33)),
+        "from_matrix": (lambda: SR.from_matrix(M), lambda: Rotation.from_matrix(M),
+                        c_floor("qc_from_matrix_n", M, o4)),
+        "as_rotvec": (lambda: qs.as_rotvec(), lambda: qr.as_rotvec(),
+                      c_floor("qc_logmap_n", Q, o3)),
+        "from_rotvec": (lambda: SR.from_rotvec(v), lambda: Rotation.from_rotvec(v),
+                        c_floor("qc_expmap_n", v, o4)),
+        "magnitude": (lambda: qs.magnitude(), lambda: qr.magnitude(),
+                      c_floor("qc_logmap_n", Q, o3)),
+        "from_quat": (lambda: SR.from_quat(xyzw), lambda: Rotation.from_quat(xyzw),
+                      c_floor("qc_normalize_n", Q, o4)),
+        "Slerp(t)": (lambda: ss(tt), lambda: qsl(tt), traj_c),
+    }
+
+
+def per_call(f, budget=0.05):
+    """Seconds per call of f, over a loop that lasts about budget seconds."""
+    t0 = time.perf_counter()
+    f()
+    one = max(time.perf_counter() - t0, 1e-7)
+    k = max(1, min(100000, int(budget / one)))
+    t0 = time.perf_counter()
+    for _ in range(k):
+        f()
+    return (time.perf_counter() - t0) / k
+
+
+def fmt(s):
+    for unit, scale in (("s", 1), ("ms", 1e-3), ("us", 1e-6)):
+        if s >= scale:
+            return "%.3g %s" % (s / scale, unit)
+    return "%.3g ns" % (s * 1e9)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sizes", default="1,1000,1000000")
+    ap.add_argument("--repeat", type=int, default=7)
+    args = ap.parse_args()
+    rng = np.random.default_rng(0)
+    print("| op | n | SciPy min / median | Rotation min / median | C call min / median "
+          "| SciPy / Rotation | Rotation / C |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for n in (int(s) for s in args.sizes.split(",")):
+        table = cases(n, rng)
+        for op, fns in table.items():
+            times = [[], [], []]
+            for r in range(args.repeat):
+                for k in range(3):
+                    j = (k + r) % 3  # rotate the order: no contender always runs first
+                    times[j].append(per_call(fns[j]))
+            mins = [min(x) for x in times]
+            meds = [float(np.median(x)) for x in times]
+            print("| %s | %d | %s / %s | %s / %s | %s / %s | %.1f | %.2f |" % (
+                op, n, fmt(mins[0]), fmt(meds[0]), fmt(mins[1]), fmt(meds[1]), fmt(mins[2]),
+                fmt(meds[2]), meds[0] / meds[1], meds[1] / meds[2]), flush=True)
+
+
+if __name__ == "__main__":
+    main()
