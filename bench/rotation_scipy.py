@@ -7,8 +7,9 @@
 
 For each operation and size, three contenders run interleaved in every repetition (the
 machine is shared: the order rotates between repetitions): SciPy 1.10, quatcalc.Rotation, and
-the C batch function alone (called through ctypes on preallocated arrays, the floor any
-binding pays). A repetition times a loop of calls sized to about 0.05 s; the table gives the
+the C batch function alone (called through ctypes into a fresh output array, the floor any
+binding returning a new array pays; for as_quat, which makes no C call, a copy of the
+array). A repetition times a loop of calls sized to about 0.05 s; the table gives the
 minimum and median time per call over the repetitions and the ratios of the medians:
 scipy/Rotation (speed-up) and Rotation/C (the binding's overhead)."""
 import argparse
@@ -24,11 +25,17 @@ from quatcalc import Rotation, Slerp
 
 def c_floor(name, *arrays):
     """A zero-argument callable making the raw C batch call on the given arrays (the last is
-    the output); n is the first array's length."""
+    the output's template): into a fresh output array, as every Rotation operation returns
+    one (at n = 1e6 its first-touch page faults are a visible part of the cost)."""
     fn = getattr(qc.lib, name)
-    ptrs = [a.ctypes.data for a in arrays]
-    n = arrays[0].shape[0]
-    return lambda arrays=arrays: fn(n, *ptrs, None, None)  # holds the arrays alive
+    ptrs = [a.ctypes.data for a in arrays[:-1]]
+    n, shape = arrays[0].shape[0], arrays[-1].shape
+
+    def call(keep=arrays):  # holds the input arrays alive
+        out = np.empty(shape)
+        fn(n, *ptrs, out.ctypes.data, None, None)
+        return out
+    return call
 
 
 def cases(n, rng):
@@ -46,10 +53,10 @@ def cases(n, rng):
     tt = np.linspace(0, t[-1], n)
     ss, qsl = SSlerp(t, keys), Slerp(t, keyq)
     traj = qsl._traj
-    o4b = np.empty((n, 4))
 
-    def traj_c(keep=(tt, o4b, qsl)):
-        qc.lib.qc_trajectory_eval_many(traj._h, tt.ctypes.data, n, o4b.ctypes.data, None, None)
+    def traj_c(keep=(tt, qsl)):
+        out = np.empty((n, 4))
+        qc.lib.qc_trajectory_eval_many(traj._h, tt.ctypes.data, n, out.ctypes.data, None, None)
 
     return {
         "a * b": (lambda: qs * ps, lambda: qr * pr, c_floor("qc_compose_n", Q, P, o4)),
@@ -67,6 +74,7 @@ def cases(n, rng):
                       c_floor("qc_logmap_n", Q, o3)),
         "from_quat": (lambda: SR.from_quat(xyzw), lambda: Rotation.from_quat(xyzw),
                       c_floor("qc_normalize_n", Q, o4)),
+        "as_quat": (lambda: qs.as_quat(), lambda: qr.as_quat(), lambda: Q.copy()),
         "Slerp(t)": (lambda: ss(tt), lambda: qsl(tt), traj_c),
     }
 
