@@ -385,6 +385,46 @@ def test_identities(x, y):
     assert np.array_equal(c.as_quat(), a.as_quat())
 
 
+def outcome(f, *args):
+    """('ok', shape of the result's quaternions or the array, single) or ('error', class)."""
+    try:
+        r = f(*args)
+    except Exception as e:  # noqa: BLE001 (compared with SciPy's below)
+        return "error", type(e)
+    if isinstance(r, np.ndarray):
+        return "ok", r.shape, None
+    return "ok", np.shape(r.as_quat()), r.single
+
+
+@settings(max_examples=150, deadline=None, database=None)
+@given(hnp.arrays(np.float64, hnp.array_shapes(min_dims=0, max_dims=3, min_side=0, max_side=5),
+                  elements=st.floats(0.1, 1)), st.sampled_from(["quat", "rotvec", "matrix",
+                                                               "apply1", "applyN"]))
+def test_shapes_and_errors_follow_scipy(x, what):
+    """Every input shape: SciPy and quatcalc both succeed, with the same result shape and
+    single flag, or both raise, quatcalc an instance of SciPy's exception class (ValueError,
+    TypeError)."""
+    def run(R):
+        if what == "quat":
+            return outcome(R.from_quat, x)
+        if what == "rotvec":
+            return outcome(R.from_rotvec, x)
+        if what == "matrix":  # rotation matrices of x's shape where it has one
+            m = x
+            if x.shape[-2:] == (3, 3):
+                m = np.broadcast_to(np.eye(3), x.shape)
+            return outcome(R.from_matrix, m)
+        n = 1 if what == "apply1" else 3
+        return outcome(R.identity(n if what == "applyN" else None).apply, x)
+    want, got = run(SR), run(Rotation)
+    if want[0] == "error":
+        # SciPy's IndexError for a 0-d vector is an accident of its indexing: ValueError here
+        wanted = want[1] if want[1] in (ValueError, TypeError) else (ValueError, TypeError)
+        assert got[0] == "error" and issubclass(got[1], wanted), (want, got)
+    else:
+        assert got == want
+
+
 # ----------------------------------------------------------------------------------------------
 # A SciPy program with its import swapped
 # ----------------------------------------------------------------------------------------------
