@@ -58,7 +58,7 @@ def cases(n, rng):
         out = np.empty((n, 4))
         qc.lib.qc_trajectory_eval_many(traj._h, tt.ctypes.data, n, out.ctypes.data, None, None)
 
-    return {
+    table = {
         "a * b": (lambda: qs * ps, lambda: qr * pr, c_floor("qc_compose_n", Q, P, o4)),
         "apply": (lambda: qs.apply(v), lambda: qr.apply(v), c_floor("qc_rotate_n", Q, v, o3)),
         "inv": (lambda: qs.inv(), lambda: qr.inv(), c_floor("qc_inverse_n", Q, o4)),
@@ -77,6 +77,38 @@ def cases(n, rng):
         "as_quat": (lambda: qs.as_quat(), lambda: qr.as_quat(), lambda: Q.copy()),
         "Slerp(t)": (lambda: ss(tt), lambda: qsl(tt), traj_c),
     }
+    if hasattr(Rotation, "from_euler"):  # the library's Euler angles, MRP, means, Wahba
+        lib, seq = qc.lib, qc.QC_EULER_INTRINSIC_ZYX
+        ang = qs.as_euler("ZYX")
+        w = np.ones(n)
+
+        def raw(fn, *args, out):
+            def call(keep=args):
+                o = np.empty(out)
+                fn(*[a.ctypes.data if isinstance(a, np.ndarray) else a for a in args],
+                   o.ctypes.data, None, None)
+                return o
+            return call
+        table.update({
+            "from_euler": (lambda: SR.from_euler("ZYX", ang), lambda: Rotation.from_euler(
+                "ZYX", ang), raw(lib.qc_from_euler_n, n, seq, ang, out=(n, 4))),
+            "as_euler": (lambda: qs.as_euler("ZYX"), lambda: qr.as_euler("ZYX"),
+                         raw(lib.qc_to_euler_n, n, seq, Q, out=(n, 3))),
+            "as_mrp": (lambda: qs.as_mrp(), lambda: qr.as_mrp(),
+                       raw(lib.qc_to_mrp_n, n, Q, qc.QC_MRP_SHORTEST, out=(n, 3))),
+            "mean": (lambda: qs.mean(), lambda: qr.mean(),
+                     raw(lib.qc_mean_chordal, n, Q, w, out=(4,))),
+        })
+        a, b = qs.apply(v), v
+
+        def align_c(keep=(a, b, w)):
+            q, loss = np.empty(4), np.empty(1)
+            lib.qc_align_vectors(n, b.ctypes.data, a.ctypes.data, w.ctypes.data, q.ctypes.data,
+                                 loss.ctypes.data, None, None, None, None)
+            return q
+        table["align_vectors"] = (lambda: SR.align_vectors(a, b),
+                                  lambda: Rotation.align_vectors(a, b), align_c)
+    return table
 
 
 def per_call(f, budget=0.05):

@@ -24,13 +24,14 @@ __all__ = ["Rotation", "Slerp", "RotationSpline"]
 
 def _c(name):
     """The C batch function qc_<name>: call(n, *arrays) passes n and the arrays' addresses
-    (inputs, then outputs: C-contiguous float64, sized for n) and returns the last array. A
+    (inputs, then outputs: C-contiguous float64, sized for n; None for NULL, an optional
+    output not wanted) and returns the last array. A
     failure raises the library's error class with the first failing element and the count
     (found by calling again with the two counters: failures are not the fast path)."""
     fn = getattr(_api._lib, "qc_" + name)
 
     def call(n, *arrays):
-        ptrs = [a.ctypes.data for a in arrays]
+        ptrs = [None if a is None else a.ctypes.data for a in arrays]
         status = fn(n, *ptrs, None, None)
         if status:
             first, count = ctypes.c_size_t(), ctypes.c_size_t()
