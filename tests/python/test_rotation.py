@@ -412,7 +412,7 @@ def test_shapes_and_errors_follow_scipy(x, what):
         if what == "matrix":  # rotation matrices of x's shape where it has one
             m = x
             if x.shape[-2:] == (3, 3):
-                m = np.broadcast_to(np.eye(3), x.shape)
+                m = np.array(np.broadcast_to(np.eye(3), x.shape))  # SciPy needs it writeable
             return outcome(R.from_matrix, m)
         n = 1 if what == "apply1" else 3
         return outcome(R.identity(n if what == "applyN" else None).apply, x)

@@ -411,42 +411,30 @@ class Rotation:
         return v[0] if single else v
 
     @staticmethod
-    def _jac(J1, J2, single):
+    def _jacobians(fn, x, y, single):
+        """Both Jacobians from one C batch call on the paired stacks x and y."""
+        m = x.shape[0]
+        J1, J2 = np.empty((m, 3, 3)), np.empty((m, 3, 3))
+        fn(m, x, y, J1, J2)
         return (J1[0], J2[0]) if single else (J1, J2)
 
     def jacobian_boxplus(self, delta):
         """(J_self, J_delta) of self (+) delta in quatcalc's right-perturbation convention
         (d(x (+) e) (-) x / de at e = 0 for each argument), (3, 3) or (N, 3, 3) each."""
-        q, v, single = self._vec_pair(delta, "delta")
-        m = q.shape[0]
-        Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _jac_boxplus(m, q, v, Jq, Jv)
-        return self._jac(Jq, Jv, single)
+        return self._jacobians(_jac_boxplus, *self._vec_pair(delta, "delta"))
 
     def jacobian_boxminus(self, other):
         """(J_self, J_other) of self (-) other, right perturbations, (3, 3) or (N, 3, 3)."""
-        a, b, single = self._rot_pair(other)
-        m = a.shape[0]
-        Jq, Jp = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _jac_boxminus(m, a, b, Jq, Jp)
-        return self._jac(Jq, Jp, single)
+        return self._jacobians(_jac_boxminus, *self._rot_pair(other))
 
     def jacobian_compose(self, other):
         """(J_self, J_other) of self * other, right perturbations, (3, 3) or (N, 3, 3)."""
-        a, b, single = self._rot_pair(other)
-        m = a.shape[0]
-        J1, J2 = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _jac_compose(m, a, b, J1, J2)
-        return self._jac(J1, J2, single)
+        return self._jacobians(_jac_compose, *self._rot_pair(other))
 
     def jacobian_apply(self, vectors):
         """(J_rotation, J_vectors) of self.apply(vectors): d(R v) for a right perturbation of
         the rotation and d(R v)/dv = R, (3, 3) or (N, 3, 3) each."""
-        q, v, single = self._vec_pair(vectors, "vectors")
-        m = q.shape[0]
-        Jq, Jv = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        _jac_rotate(m, q, v, Jq, Jv)
-        return self._jac(Jq, Jv, single)
+        return self._jacobians(_jac_rotate, *self._vec_pair(vectors, "vectors"))
 
     def angular_velocity(self, times, method="central", frame="body"):
         """The angular velocity (rad per unit of times) at each rotation of this stack sampled
