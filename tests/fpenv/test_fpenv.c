@@ -538,9 +538,10 @@ START_TEST(test_overlap) {
                     qa_setup(&c, f, 8, &r);
                     la = (long)c.len[i];
                     lb = (long)c.len[j];
-                    /* b starts inside a, a starts inside b, same start with another shape */
-                    offs[no++] = 1;
-                    if (la > 1) offs[no++] = la - 1;
+                    /* b starts inside a, a starts inside b, same start with another shape
+                       (b one double after a one-double a is no overlap) */
+                    if (la > 1) offs[no++] = 1;
+                    if (la > 2) offs[no++] = la - 1;
                     offs[no++] = -(lb - 1);
                     if (la != lb) offs[no++] = 0;
                     for (o = 0; o < no; ++o) {

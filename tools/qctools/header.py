@@ -304,8 +304,10 @@ def lint_tags(f, p, constants, handles, callbacks):
     t = p.tag
     if p.pointer and t is None:
         return ["%s: a pointer without a \\qc{...} tag (docs/header_tags.md)" % where]
-    if p.pointer == 0 and p.type in INTEGER_TYPES - {"size_t"} and (t is None or not t.enum):
-        return ["%s: an integer by value needs \\qc{enum:...}" % where]
+    if p.pointer == 0 and p.type in INTEGER_TYPES - {"size_t"} and \
+            (t is None or not (t.enum or t.range or "any" in t.flags)):
+        return ["%s: an integer by value needs \\qc{enum:...}, \\qc{range:LO:HI} or \\qc{any}"
+                % where]
     if p.pointer == 0 and p.type == "size_t" and t is not None and t.flags != {"count"}:
         out.append("%s: a size_t by value takes no tag or \\qc{count}" % where)
     # non-const pointers are outputs, except user data and a handle passed by value
@@ -370,8 +372,13 @@ def lint_tags(f, p, constants, handles, callbacks):
             qctags.enum_values(t, constants)
         except qctags.TagError as e:
             out.append("%s: %s" % (where, e))
-    if t.range and (p.type != "double" or p.pointer):
-        out.append("%s: range is for doubles by value" % where)
+    if "any" in fl and (p.type != "uint64_t" or p.pointer):
+        out.append("%s: any is for uint64_t values" % where)
+    if t.range and not ((p.type == "double" and (p.pointer == 0 or p.const)) or
+                        (p.type == "int32_t" and p.pointer == 0)):
+        out.append("%s: range is for doubles (values, input arrays) and int32_t values" % where)
+    if t.range and p.type == "int32_t" and not all(x == int(x) for x in t.range):
+        out.append("%s: an integer range has integer ends" % where)
     return out
 
 

@@ -28,6 +28,7 @@ FLAGS = {
     "user": "passed to the callback unchanged; may be NULL",
     "string": "NUL-terminated string",
     "traj_time": "a time in the trajectory's range",
+    "any": "every value valid",
 }
 # words of a function tag
 FN_FLAGS = {
@@ -156,7 +157,7 @@ def render(tag, constants=(), link=True):
     if s and s != "1":
         words.append(s)
     for f in ("unit", "rot", "times", "traj_time", "count", "first_bad", "n_bad", "handle",
-              "callback", "user", "string", "opt"):
+              "callback", "user", "string", "any", "opt"):
         if f in tag.flags:
             w = FLAGS[f]
             if f in ("unit", "rot") and tag.count:
