@@ -283,6 +283,107 @@ def test_spline_through_keyframes_and_derivatives(rng):
 
 
 # ----------------------------------------------------------------------------------------------
+# Euler angles, MRP, means, alignment
+# ----------------------------------------------------------------------------------------------
+
+SEQS = [s for s in ("xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz",
+                    "zyz")]
+SEQS += [s.upper() for s in SEQS]
+
+
+@pytest.mark.parametrize("seq", SEQS)
+def test_euler_matches_scipy(seq, rng):
+    ang = rng.uniform(-np.pi, np.pi, size=(N, 3))
+    assert same_quat(Rotation.from_euler(seq, ang).as_quat(), SR.from_euler(seq, ang).as_quat())
+    deg = np.rad2deg(ang)
+    assert same_quat(Rotation.from_euler(seq, deg, degrees=True).as_quat(),
+                     SR.from_euler(seq, deg, degrees=True).as_quat())
+    a, b = pair(13)
+    got, want = a.as_euler(seq), b.as_euler(seq)
+    # away from gimbal lock (random rotations: the middle angle is far from it) the angles
+    # are unique, so SciPy's to its rounding (condition number 1 / cos or 1 / sin of it)
+    assert np.max(np.abs(got - want)) <= 1e-10
+    assert np.max(np.abs(a.as_euler(seq, degrees=True) - b.as_euler(seq, degrees=True))) <= 1e-8
+    assert a[0].as_euler(seq).shape == (3,)
+
+
+@pytest.mark.parametrize("seq,angles", [("x", 0.3), ("x", [0.1, 0.2]), ("Z", [[0.1], [0.2]]),
+                                        ("xy", [0.1, 0.2]), ("ZX", [[0.1, 0.2], [0.3, 0.4]]),
+                                        ("yz", [[0.1, 0.2]]), ("XYZ", [0.1, 0.2, 0.3])])
+def test_euler_shapes_of_fewer_axes(seq, angles):
+    a, b = Rotation.from_euler(seq, angles), SR.from_euler(seq, angles)
+    assert a.single == b.single and same_quat(a.as_quat(), b.as_quat())
+
+
+@pytest.mark.parametrize("call", [
+    lambda R: R.from_euler("xyzx", [1, 2, 3, 4]), lambda R: R.from_euler("xYz", [1, 2, 3]),
+    lambda R: R.from_euler("xxz", [1, 2, 3]), lambda R: R.from_euler("xyz", [1, 2]),
+    lambda R: R.from_euler("x", [[1, 2]]), lambda R: R.from_euler("xy", np.ones((2, 2, 2))),
+    lambda R: R.identity().as_euler("xy"), lambda R: R.identity().as_euler("xyy"),
+    lambda R: R.from_mrp(np.ones(4)), lambda R: R.random(3).mean([1, 2]),
+    lambda R: R.random(3).mean([1, -2, 1]), lambda R: R.random(3).mean(np.ones((3, 1))),
+    lambda R: R.align_vectors(np.ones((3, 3)), np.ones((2, 3))),
+    lambda R: R.align_vectors(np.ones((3, 2)), np.ones((3, 2))),
+    lambda R: R.align_vectors(np.eye(3), np.eye(3), [1, 1]),
+    lambda R: R.align_vectors(np.eye(3), np.eye(3), [1, -1, 1])])
+def test_repr_errors_are_scipys_classes(call):
+    with pytest.raises(Exception) as want:
+        call(SR)
+    with pytest.raises(want.type):
+        call(Rotation)
+
+
+def test_gimbal_lock_warns_and_reproduces():
+    for seq, mid in (("xyz", np.pi / 2), ("ZXZ", 0.0), ("zyz", np.pi)):
+        r = Rotation.from_euler(seq, [0.3, mid, 0.2])
+        with pytest.warns(UserWarning):
+            SR.from_euler(seq, [0.3, mid, 0.2]).as_euler(seq)
+        with pytest.warns(UserWarning):
+            ang = r.as_euler(seq)
+        # only the outer angles' sum or difference is fixed: the rotation is what must agree
+        assert same_quat(SR.from_euler(seq, ang).as_quat(), r.as_quat(), 1e-12)
+
+
+def test_mrp_matches_scipy(rng):
+    a, b = pair(14)
+    assert np.max(np.abs(a.as_mrp() - b.as_mrp())) <= TOL
+    m = rng.normal(size=(N, 3)) * 2
+    assert same_quat(Rotation.from_mrp(m).as_quat(), SR.from_mrp(m).as_quat())
+    assert Rotation.from_mrp(m[0]).single and a[0].as_mrp().shape == (3,)
+
+
+def test_mean_matches_scipy(rng):
+    a, b = pair(15, 30)
+    small = Rotation.from_rotvec(rng.normal(size=(30, 3)) * 0.3)
+    for x, y in ((a, b), (small, SR.from_quat(small.as_quat()))):
+        w = rng.uniform(0, 2, 30)
+        assert same_quat(x.mean().as_quat(), y.mean().as_quat(), 1e-11)
+        m = x.mean(w)
+        assert m.single and same_quat(m.as_quat(), y.mean(w).as_quat(), 1e-11)
+    assert same_quat(a[3].mean().as_quat(), a[3].as_quat())
+
+
+def test_align_vectors_matches_scipy(rng):
+    truth = SR.random(random_state=16)
+    b = rng.normal(size=(20, 3))
+    a = truth.apply(b) + rng.normal(size=(20, 3)) * 1e-2
+    w = rng.uniform(0.5, 2, 20)
+    for weights in (None, w):
+        r, rssd = Rotation.align_vectors(a, b, weights)
+        s, srssd = SR.align_vectors(a, b, weights)
+        assert r.single and same_quat(r.as_quat(), s.as_quat(), 1e-12)
+        assert abs(rssd - srssd) <= 1e-12 * max(1.0, srssd)
+        r, rssd, sens = Rotation.align_vectors(a, b, weights, return_sensitivity=True)
+        _, _, ssens = SR.align_vectors(a, b, weights, return_sensitivity=True)
+        assert np.max(np.abs(sens - ssens)) <= 1e-12 * np.max(np.abs(ssens))
+    with pytest.warns(UserWarning):  # a single pair: the shortest arc
+        r, _ = Rotation.align_vectors([[1.0, 0, 0]], [[0, 1.0, 0]])
+    assert np.max(np.abs(r.apply([0, 1.0, 0]) - [1.0, 0, 0])) <= TOL
+    with pytest.raises(qc.DomainError):  # its covariance is infinite
+        Rotation.align_vectors([[1.0, 0, 0]], [[0, 1.0, 0]], return_sensitivity=True)
+
+
+# ----------------------------------------------------------------------------------------------
 # Beyond SciPy: boxplus / boxminus, Jacobians, angular velocity
 # ----------------------------------------------------------------------------------------------
 

@@ -53,6 +53,7 @@ _to_matrix, _from_matrix = _c("to_matrix_n"), _c("from_matrix_n")
 _boxplus, _boxminus = _c("boxplus_n"), _c("boxminus_n")
 _jac_boxplus, _jac_boxminus = _c("jacobian_boxplus_n"), _c("jacobian_boxminus_n")
 _jac_compose, _jac_rotate = _c("jacobian_compose_n"), _c("jacobian_rotate_n")
+_mean, _align = _c("mean_chordal"), _c("align_vectors")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -112,6 +113,43 @@ def _choice(value, table, name):
     if not isinstance(value, str) or value.lower() not in table:
         raise ValueError("`%s` must be one of %s, got %r" % (name, sorted(table), value))
     return table[value.lower()]
+
+
+def _weights(weights, n, what):
+    """(n,) non-negative weights as SciPy checks them (None: all 1); what: what they weigh."""
+    if weights is None:
+        return np.ones(n)
+    w = _real(weights, "weights")
+    if w.ndim != 1:
+        raise ValueError("Expected `weights` to be 1 dimensional, got shape %s." % (w.shape,))
+    if w.shape[0] != n:
+        raise ValueError("Expected `weights` to have number of values equal to number of %s, "
+                         "got %d values and %d %s." % (what, w.shape[0], n, what))
+    if np.any(w < 0):
+        raise ValueError("`weights` must be non-negative.")
+    return w
+
+
+def _euler_seq(seq, complete):
+    """The library's sequence code of a SciPy axis string ('xyz' extrinsic, 'XYZ' intrinsic)
+    and its number of axes; complete=True lets 1 or 2 axes be completed by axes not used yet
+    (their angles are then 0), else exactly 3 are needed. SciPy's ValueErrors otherwise."""
+    if not isinstance(seq, str) or not 1 <= len(seq) <= 3:
+        raise ValueError("Expected axis specification to be a non-empty string of upto 3 "
+                         "characters, got %r" % (seq,))
+    intrinsic = all(c in "XYZ" for c in seq)
+    if not intrinsic and not all(c in "xyz" for c in seq):
+        raise ValueError("Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', "
+                         "'Z'], got %s" % seq)
+    if any(a == b for a, b in zip(seq, seq[1:])):
+        raise ValueError("Expected consecutive axes to be different, got %s" % seq)
+    if not complete and len(seq) != 3:
+        raise ValueError("Expected 3 axes, got %s." % seq)
+    full = seq.upper()
+    while len(full) < 3:
+        full += next(c for c in "XYZ" if c not in full)
+    kind = "INTRINSIC" if intrinsic else "EXTRINSIC"
+    return getattr(_api, "QC_EULER_%s_%s" % (kind, full)), len(seq)
 
 
 class Rotation:
@@ -368,6 +406,115 @@ class Rotation:
             atol = np.deg2rad(atol)
         angles = (other * self.inv()).magnitude()
         return bool(angles < atol) if np.ndim(angles) == 0 else angles < atol
+
+    # ------------------------------------------------------------------------------------------
+    # Euler angles, MRP, means, alignment
+    # ------------------------------------------------------------------------------------------
+
+    @classmethod
+    def from_euler(cls, seq, angles, degrees=False):
+        """From Euler angles about the axes of seq: 1 to 3 characters of 'xyz' (extrinsic:
+        fixed axes) or 'XYZ' (intrinsic: rotating axes), consecutive axes different; angles
+        in radians (degrees=True: degrees) as SciPy shapes them: a float or (N,) for one
+        axis, (k,) or (N, k) for k axes. Fewer than 3 axes complete the sequence with a zero
+        angle about a remaining axis."""
+        code, k = _euler_seq(seq, complete=True)
+        a = _real(angles, "angles")
+        single = False
+        if k == 1 and a.ndim <= 1:
+            single = a.ndim == 0
+            a = a.reshape(-1, 1)
+        elif k == 1 and a.ndim == 2 and a.shape[1] != 1:
+            raise ValueError("Expected `angles` parameter to have shape (N, 1), got %s."
+                             % (a.shape,))
+        elif a.ndim not in (1, 2) or a.shape[-1] != k:
+            raise ValueError("Expected `angles` to be at most 2-dimensional with width equal "
+                             "to number of axes specified, got %s for shape" % (a.shape,))
+        elif a.ndim == 1:
+            a, single = a.reshape(1, k), True
+        full = np.zeros((a.shape[0], 3))
+        full[:, :k] = np.deg2rad(a) if degrees else a
+        q = np.empty((a.shape[0], 4))
+        _api.from_euler_n(code, full, out=q)
+        return cls._wrap(q, single)
+
+    def as_euler(self, seq, degrees=False):
+        """Euler angles about the axes of seq (3 characters, as from_euler), (3,) or (N, 3):
+        first and last in (-pi, pi], the middle one in [-pi/2, pi/2] (three different axes)
+        or [0, pi] (first axis = last). At gimbal lock (the middle angle within
+        quatcalc.euler_gimbal_tolerance() of its singular value) a UserWarning, as SciPy's:
+        only the sum or difference of the outer angles is determined there."""
+        code, _ = _euler_seq(seq, complete=False)
+        a = np.empty((self._q.shape[0], 3))
+        _api.to_euler_n(code, self._q, out=a)
+        proper = seq[0].lower() == seq[2].lower()
+        singular = (0.0, np.pi) if proper else (np.pi / 2,)
+        mid = a[:, 1] if proper else np.abs(a[:, 1])
+        tol = _api.euler_gimbal_tolerance()
+        if any(np.any(np.abs(mid - s) <= tol) for s in singular):
+            import warnings
+            warnings.warn("Gimbal lock detected: only the sum or difference of the first and "
+                          "third angles is determined.", stacklevel=2)
+        if degrees:
+            np.rad2deg(a, out=a)
+        return a[0] if self._single else a
+
+    @classmethod
+    def from_mrp(cls, mrp):
+        """From modified Rodrigues parameters (axis times tan(angle / 4)), (3,) or (N, 3)."""
+        s, single = _stack(mrp, "mrp", 3, "(3,) or (N, 3)")
+        q = np.empty((s.shape[0], 4))
+        _api.from_mrp_n(s, out=q)
+        return cls._wrap(q, single)
+
+    def as_mrp(self):
+        """Modified Rodrigues parameters, (3,) or (N, 3): the shortest set (|mrp| <= 1,
+        angle in [0, pi]), as SciPy."""
+        s = np.empty((self._q.shape[0], 3))
+        _api.to_mrp_n(self._q, _api.QC_MRP_SHORTEST, out=s)
+        return s[0] if self._single else s
+
+    def mean(self, weights=None):
+        """The weighted chordal mean: the rotation minimising sum_i w_i |R - R_i|_F^2 (single).
+        weights: (N,) non-negative, default all 1. DomainError (a ValueError) when the mean is
+        not unique."""
+        w = _weights(weights, self._q.shape[0], "rotations")
+        return type(self)._wrap(_mean(self._q.shape[0], self._q, w, np.empty((1, 4))), True)
+
+    @classmethod
+    def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+        """The rotation R that best maps the vectors b onto a (Wahba's problem: minimises
+        1/2 sum_i w_i |a_i - R b_i|^2), as SciPy: returns (R, rssd) with rssd the root of the
+        weighted sum of squared residuals, and with return_sensitivity=True also the
+        sensitivity matrix, mean(w) times the covariance of R's rotation vector error in the
+        frame of a ((3, 3)). a, b: (N, 3) or (3,); weights (N,), non-negative. A set whose
+        rotation is not unique (one pair, collinear vectors) gives the shortest arc with a
+        UserWarning, as SciPy; its sensitivity is refused (DomainError, a ValueError)."""
+        a = np.atleast_2d(_real(a, "a"))
+        b = np.atleast_2d(_real(b, "b"))
+        if a.ndim != 2 or a.shape[-1] != 3:
+            raise ValueError("Expected input `a` to have shape (N, 3), got %s" % (a.shape,))
+        if b.ndim != 2 or b.shape[-1] != 3:
+            raise ValueError("Expected input `b` to have shape (N, 3), got %s." % (b.shape,))
+        if a.shape != b.shape:
+            raise ValueError("Expected inputs `a` and `b` to have same shapes, got %s and %s "
+                             "respectively." % (a.shape, b.shape))
+        w = _weights(weights, a.shape[0], "vectors")
+        q, loss, unique = np.empty((1, 4)), np.empty(1), np.zeros(1, dtype=np.int32)
+        cov = np.empty((3, 3)) if return_sensitivity else None  # NULL: no covariance wanted
+        # quatcalc's R maps its first argument onto its second: SciPy's b onto a
+        _align(a.shape[0], b, a, w, q, loss, cov, unique)
+        if not unique[0]:
+            import warnings
+            warnings.warn("Optimal rotation is not uniquely defined for the given sets of "
+                          "vectors (one pair, or collinear sets): the shortest arc is "
+                          "returned.", stacklevel=2)
+        r = cls._wrap(q, True)
+        rssd = float(np.sqrt(max(2.0 * loss[0], 0.0)))
+        if not return_sensitivity:
+            return r, rssd
+        m = r.as_matrix()
+        return r, rssd, np.mean(w) * (m @ cov @ m.T)  # the covariance in the frame of a
 
     # ------------------------------------------------------------------------------------------
     # Beyond SciPy: the manifold operations and their Jacobians
