@@ -276,10 +276,10 @@ inline typename T::M boxminus_checked(const typename T::V* q_in, const typename 
     return ok;
 }
 
-// qc_boxplus: q (+) v = as_rotation(q) Exp(v) (eq. 32), rounded once per component.
+// qc_boxplus: q (+) v = as_rotation(q) Exp(v) (eq. 32), rounded once per component; e = Exp(v).
 template <class T>
 inline typename T::M boxplus_checked(const typename T::V* q_in, const typename T::V* v,
-                                     typename T::V* out) {
+                                     typename T::V* out, typename T::V* e) {
     using V = typename T::V;
     V q[4] = {q_in[0], q_in[1], q_in[2], q_in[3]};
     typename T::M ok = T::mand(as_rotation<T>(q), not_tiny<T, 4>(q));
@@ -289,9 +289,18 @@ inline typename T::M boxplus_checked(const typename T::V* q_in, const typename T
     ok = T::mand(ok, exp_pure_accepts<T>(a, s));
     if (!T::all(ok)) return ok;
     const Quat4<T> r = exp_pure<T>(a, T::sqrt(s));
-    const V e[4] = {r.w, r.x, r.y, r.z};
+    e[0] = r.w;
+    e[1] = r.x;
+    e[2] = r.y;
+    e[3] = r.z;
     compose<T>(q, e, out);
     return T::mand(not_tiny<T, 4>(e), finite<T, 4>(out));
+}
+template <class T>
+inline typename T::M boxplus_checked(const typename T::V* q_in, const typename T::V* v,
+                                     typename T::V* out) {
+    typename T::V e[4];
+    return boxplus_checked<T>(q_in, v, out, e);
 }
 
 // qc_slerp: d = q2 (-) q1 rounded, then the plan and compose_exp_scaled, for the rotations
