@@ -2420,6 +2420,186 @@ QC_API qc_status qc_jacobian_boxplus_n(size_t n, const double *q, const double *
 QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double *q, const double *p, double *Jq,
                                         double *Jp, size_t *first_bad, size_t *n_bad);
 
+/**
+ * \brief out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_compose_j(), eq. 74-75).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_compose_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} left factors
+ * \param[in]  q2        \qc{n*4,unit} right factors
+ * \param[out] out       \qc{n*4,unit} products
+ * \param[out] J_q1      \qc{n*3x3,opt} d(q1 q2)/dq1
+ * \param[out] J_q2      \qc{n*3x3,opt} d(q1 q2)/dq2
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_compose_j())
+ */
+QC_API qc_status qc_compose_j_n(size_t n, const double *q1, const double *q2, double *out,
+                        double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (qc_between_j(), eq. 82, 85).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_between_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} reference rotations
+ * \param[in]  q2        \qc{n*4,unit} rotations
+ * \param[out] out       \qc{n*4,unit} q1^-1 q2
+ * \param[out] J_q1      \qc{n*3x3,opt} d(q1^-1 q2)/dq1
+ * \param[out] J_q2      \qc{n*3x3,opt} d(q1^-1 q2)/dq2
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_between_j())
+ */
+QC_API qc_status qc_between_j_n(size_t n, const double *q1, const double *q2, double *out,
+                        double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_rotate_j()).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_rotate_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] J_q       \qc{n*3x3,opt} d(R(q) v)/dq
+ * \param[out] J_v       \qc{n*3x3,opt} d(R(q) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate_j())
+ */
+QC_API qc_status qc_rotate_j_n(size_t n, const double *q, const double *v, double *out,
+                        double *J_q, double *J_v, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (qc_rotate_inverse_j()).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_rotate_inverse_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} vectors rotated by q^-1
+ * \param[out] J_q       \qc{n*3x3,opt} d(R(q)^T v)/dq
+ * \param[out] J_v       \qc{n*3x3,opt} d(R(q)^T v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_rotate_inverse_j())
+ */
+QC_API qc_status qc_rotate_inverse_j_n(size_t n, const double *q, const double *v, double *out,
+                        double *J_q, double *J_v, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (qc_boxplus_j(), eq. 32).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_boxplus_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} perturbations, radians
+ * \param[out] out       \qc{n*4,unit} perturbed rotations
+ * \param[out] J_q       \qc{n*3x3,opt} d(q (+) v)/dq
+ * \param[out] J_v       \qc{n*3x3,opt} d(q (+) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_boxplus_j())
+ */
+QC_API qc_status qc_boxplus_j_n(size_t n, const double *q, const double *v, double *out,
+                        double *J_q, double *J_v, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (qc_boxminus_j(), eq. 33).
+ *
+ * The value is required; either Jacobian may be NULL (not computed), both too. Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_boxminus_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} end rotations
+ * \param[in]  p         \qc{n*4,unit} start rotations
+ * \param[out] out       \qc{n*3} rotation vectors, radians
+ * \param[out] J_q       \qc{n*3x3,opt} d(q (-) p)/dq
+ * \param[out] J_p       \qc{n*3x3,opt} d(q (-) p)/dp
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_boxminus_j())
+ */
+QC_API qc_status qc_boxminus_j_n(size_t n, const double *q, const double *p, double *out,
+                        double *J_q, double *J_p, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i^-1 with J_q_i = -R(q_i) (qc_inverse_j(), eq. 80).
+ *
+ * The value is required; the Jacobian may be NULL (not computed). Every output is bitwise
+ * that of qc_inverse_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] out       \qc{n*4,unit} inverse rotations
+ * \param[out] J_q       \qc{n*3x3,opt} d(q^-1)/dq
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_inverse_j())
+ */
+QC_API qc_status qc_inverse_j_n(size_t n, const double *q, double *out, double *J_q,
+                        size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief q_i = Exp(v_i) with J_v_i = J_r(v_i) (qc_expmap_j(), eq. 13).
+ *
+ * The value is required; the Jacobian may be NULL (not computed). Every output is bitwise
+ * that of qc_expmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  v         \qc{n*3} rotation vectors, radians
+ * \param[out] q         \qc{n*4,unit} rotations
+ * \param[out] J_v       \qc{n*3x3,opt} dExp(v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or q is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_expmap_j())
+ */
+QC_API qc_status qc_expmap_j_n(size_t n, const double *v, double *q, double *J_v,
+                        size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (qc_logmap_j(), shortest branch).
+ *
+ * The value is required; the Jacobian may be NULL (not computed). Every output is bitwise
+ * that of qc_logmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] v         \qc{n*3} rotation vectors, radians
+ * \param[out] J_q       \qc{n*3x3,opt} dLog(q)/dq
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or v is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_logmap_j())
+ */
+QC_API qc_status qc_logmap_j_n(size_t n, const double *q, double *v, double *J_q,
+                        size_t *first_bad, size_t *n_bad);
+
 /** @} */
 
 /**

@@ -151,6 +151,50 @@ std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const d
     });
 }
 
+// The value-and-Jacobian forms: one block loads a and b, runs Op::run (value o, Jacobians P, Q,
+// all in lanes) and stores o and the Jacobians asked for; everything it calls is inlined (the
+// work shared between the value and the Jacobians stays in registers).
+template <class L, class A, class B, class Out, class Op>
+[[gnu::flatten]] bool jblock(const double* a, const double* b, double* out, double* J1, double* J2,
+                             std::size_t j) {
+    typename L::V x[A::width], y[B::width], o[Out::width], P[9], Q[9];
+    load<L>(A{}, a, j, x);
+    load<L>(B{}, b, j, y);
+    if (!L::all(Op::template run<L>(x, y, o, P, Q))) return false;
+    store<L>(Out{}, out, j, o);
+    if (J1 != nullptr) store<L>(Rows<9>{}, J1, j, P);
+    if (Op::two && J2 != nullptr) store<L>(Rows<9>{}, J2, j, Q);
+    return true;
+}
+template <class T, class A, class B, class Out, class Op>
+std::size_t jkernel(std::size_t i, std::size_t n, const double* a, const double* b, double* out,
+                    double* J1, double* J2) {
+    return blocks<T, Op::pairs>(i, n, [&](auto tag, std::size_t j) {
+        using L = typename decltype(tag)::type;
+        return jblock<L, A, B, Out, Op>(a, b, out, J1, J2, j);
+    });
+}
+#define QC_BATCH_JOP(Name, pairs_, two_, call)                                                     \
+    struct Name {                                                                                  \
+        static constexpr bool pairs = pairs_, two = two_;                                          \
+        template <class L>                                                                         \
+        static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o, \
+                                 typename L::V* P, typename L::V* Q) {                             \
+            return call;                                                                           \
+        }                                                                                          \
+    };
+namespace LJ_ = quatcalc::lanes;
+QC_BATCH_JOP(ComposeJOp, false, true, LJ_::compose_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(BetweenJOp, false, true, LJ_::between_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(InverseJOp, false, false, LJ_::inverse_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(RotateJOp, false, true, (LJ_::rotate_j_checked<L, false>(a, b, o, P, Q)))
+QC_BATCH_JOP(RotateInverseJOp, false, true, (LJ_::rotate_j_checked<L, true>(a, b, o, P, Q)))
+QC_BATCH_JOP(ExpmapJOp, false, false, LJ_::expmap_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(LogmapJOp, false, false, LJ_::logmap_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(BoxplusJOp, false, true, LJ_::boxplus_j_checked<L>(a, b, o, P, Q))
+QC_BATCH_JOP(BoxminusJOp, false, true, LJ_::boxminus_j_checked<L>(a, b, o, P, Q))
+#undef QC_BATCH_JOP
+
 // The operations: which lanes function, whether blocks go in pairs, whether flattened.
 #define QC_BATCH_OP(Name, pairs_, flatten_, call)                                \
     struct Name {                                                                \
@@ -197,6 +241,15 @@ constexpr quatcalc::batch::Kernels make_table(const char* name) {
     k.slerp_n = slerp_kernel<T>;
     k.boxminus_n = kernel<T, Q, Q, V3, BoxminusOp>;
     k.boxplus_n = kernel<T, Q, V3, Q, BoxplusOp>;
+    k.compose_j_n = jkernel<T, Q, Q, Q, ComposeJOp>;
+    k.between_j_n = jkernel<T, Q, Q, Q, BetweenJOp>;
+    k.inverse_j_n = jkernel<T, Q, None, Q, InverseJOp>;
+    k.rotate_j_n = jkernel<T, Q, V3, V3, RotateJOp>;
+    k.rotinv_j_n = jkernel<T, Q, V3, V3, RotateInverseJOp>;
+    k.expmap_j_n = jkernel<T, V3, None, Q, ExpmapJOp>;
+    k.logmap_j_n = jkernel<T, Q, None, V3, LogmapJOp>;
+    k.boxplus_j_n = jkernel<T, Q, V3, Q, BoxplusJOp>;
+    k.boxminus_j_n = jkernel<T, Q, Q, V3, BoxminusJOp>;
     k.compose_one = compose_one;
     k.rotate_one = rotate_one;
     return k;

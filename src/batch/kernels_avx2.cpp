@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
 #include "table.hpp"
 

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
 #include "table.hpp"
 

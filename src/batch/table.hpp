@@ -21,6 +21,12 @@ using Kernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, co
 using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* q1,
                                     const double* q2, const double* eta, double eta1, double* out);
 
+// (i, n, a, b, out, J1, J2) -> first index not stored, for the value-and-Jacobian forms: out
+// as for Kernel, J1 and J2 n x 9 (row-major 3x3 per element), each stored only when non-null
+// (one-Jacobian operations ignore J2; unary ones b).
+using JKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
+                                double* out, double* J1, double* J2);
+
 // Slots are filled by name; an unfilled slot is null.
 struct Kernels {
     const char* name;
@@ -41,6 +47,16 @@ struct Kernels {
     SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
     Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
     Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
+    // value and Jacobians (eq. 74-85), a_i, b_i rotations as the C layer uses them:
+    JKernel compose_j_n = nullptr;   // a_i b_i; R(b_i)^T, I
+    JKernel between_j_n = nullptr;   // a_i^-1 b_i; -R(a_i^-1 b_i)^T, I
+    JKernel inverse_j_n = nullptr;   // a_i^-1; -R(a_i)
+    JKernel rotate_j_n = nullptr;    // R(a_i) b_i; -R(a_i) [b_i x], R(a_i)
+    JKernel rotinv_j_n = nullptr;    // R(a_i)^T b_i; [out_i x], R(a_i)^T
+    JKernel expmap_j_n = nullptr;    // Exp(a_i); J_r(a_i)
+    JKernel logmap_j_n = nullptr;    // Log(a_i); J_r^-1(out_i)
+    JKernel boxplus_j_n = nullptr;   // a_i (+) b_i; R(Exp b_i)^T, J_r(b_i)
+    JKernel boxminus_j_n = nullptr;  // a_i (-) b_i; J_r^-1(out_i), -J_r^-1(out_i)^T
     // Single-element compose for qc_compose: writes out = a b and returns true, or returns
     // false without writing (operands outside the exact-product range, or a non-finite result)
     // for the scalar core to handle.

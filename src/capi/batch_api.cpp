@@ -469,6 +469,39 @@ qc_status jacobian_common(const char* fn, size_t n, const double* a, const char*
         });
     });
 }
+// The value-and-Jacobian forms qc_<op>_j_n: a (wa per element), b (wb, 0 for unary
+// operations), out (wo) required; J1, J2 (9 per element) optional. Whole valid blocks go
+// through the kernel k, every other element through elem(i), the single-element qc_<op>_j.
+struct JArg {
+    const double* p;
+    const char* name;
+    std::size_t w;
+};
+template <class Elem>
+qc_status jacobian_batch(const char* fn, size_t n, JArg a, JArg b, double* out, const char* nout,
+                         std::size_t wo, double* J1, const char* n1, double* J2, const char* n2,
+                         batch::JKernel k, std::size_t width, size_t* first_bad, size_t* n_bad,
+                         Elem&& elem) {
+    return guard(fn, [&] {
+        qc_status st;
+        const bool unary = b.w == 0;
+        if (precheck(fn, n, first_bad, n_bad,
+                     {{a.p, a.name}, {unary ? a.p : b.p, unary ? a.name : b.name}, {out, nout}},
+                     &st))
+            return st;
+        if (overlapping(
+                fn, n, first_bad, n_bad,
+                {in_n(a.p, a.name, a.w), in_n(unary ? nullptr : b.p, b.name, unary ? 1 : b.w),
+                 out_n(out, nout, wo), out_n(J1, n1, 9), out_n(J2, n2, 9)},
+                &st))
+            return st;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, width,
+            [&](std::size_t i) { return k(i, n, a.p, b.p, out, J1, J2); }, elem);
+    });
+}
+double* row9(double* J, std::size_t i) { return J != nullptr ? J + 9 * i : nullptr; }
+
 }  // namespace
 extern "C" {
 
@@ -516,6 +549,41 @@ QC_API qc_status qc_jacobian_boxminus_n(size_t n, const double* q, const double*
     return jacobian_common(__func__, n, q, "q", 4, p, "p", 4, Jq, Jp, "Jq", "Jp", "'Jq', 'Jp'",
                            first_bad, n_bad, qc_jacobian_boxminus);
 }
+
+// ---- value and Jacobians (eq. 67): qc_<op>_j per element, SIMD kernels on whole blocks -----
+
+#define QC_JN2(op, slot, A, wa, B, wb, wo, nJ1, nJ2)                                            \
+    QC_API qc_status qc_##op##_j_n(size_t n, const double* a, const double* b, double* out,     \
+                                   double* J1, double* J2, size_t* first_bad, size_t* n_bad) {  \
+        const batch::Kernels& K = batch::active();                                              \
+        return jacobian_batch(__func__, n, {a, A, wa}, {b, B, wb}, out, "out", wo, J1, nJ1, J2, \
+                              nJ2, K.slot, K.width, first_bad, n_bad, [&](std::size_t i) {      \
+                                  return qc_##op##_j(a + wa * i, b + wb * i, out + wo * i,      \
+                                                     row9(J1, i), row9(J2, i));                 \
+                              });                                                               \
+    }
+#define QC_JN1(op, slot, A, wa, wo, OUT, nJ)                                                       \
+    QC_API qc_status qc_##op##_j_n(size_t n, const double* a, double* out, double* J,              \
+                                   size_t* first_bad, size_t* n_bad) {                             \
+        const batch::Kernels& K = batch::active();                                                 \
+        return jacobian_batch(__func__, n, {a, A, wa}, {nullptr, "", 0}, out, OUT, wo, J, nJ,      \
+                              nullptr, "", K.slot, K.width, first_bad, n_bad, [&](std::size_t i) { \
+                                  return qc_##op##_j(a + wa * i, out + wo * i, row9(J, i));        \
+                              });                                                                  \
+    }
+
+QC_JN2(compose, compose_j_n, "q1", 4, "q2", 4, 4, "J_q1", "J_q2")
+QC_JN2(between, between_j_n, "q1", 4, "q2", 4, 4, "J_q1", "J_q2")
+QC_JN2(rotate, rotate_j_n, "q", 4, "v", 3, 3, "J_q", "J_v")
+QC_JN2(rotate_inverse, rotinv_j_n, "q", 4, "v", 3, 3, "J_q", "J_v")
+QC_JN2(boxplus, boxplus_j_n, "q", 4, "v", 3, 4, "J_q", "J_v")
+QC_JN2(boxminus, boxminus_j_n, "q", 4, "p", 4, 3, "J_q", "J_p")
+QC_JN1(inverse, inverse_j_n, "q", 4, 4, "out", "J_q")
+QC_JN1(expmap, expmap_j_n, "v", 3, 4, "q", "J_v")
+QC_JN1(logmap, logmap_j_n, "q", 4, 3, "v", "J_q")
+
+#undef QC_JN2
+#undef QC_JN1
 
 // ---- dispatch -------------------------------------------------------------------------------
 

@@ -105,6 +105,64 @@ S2(s_jp2, qc_jacobian_boxplus(a, b, NULL, o))
 S2(s_jm1, qc_jacobian_boxminus(a, b, o, NULL))
 S2(s_jm2, qc_jacobian_boxminus(a, b, NULL, o))
 
+/* Value-and-Jacobian forms: the value and both Jacobians packed per element into one output
+ * of WO + 18 doubles (value, J1, J2); MODE bit 1 asks for J1, bit 2 for J2 (an output not
+ * asked for keeps the canary in both the batch and the single-element result). */
+#define MAXOUT 22
+static void jsplit(double *o, size_t n, int wo, double *v, double *P, double *Q, int back) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        double *e = o + (size_t)(wo + 18) * i;
+        if (back) {
+            memcpy(e, v + wo * i, sizeof(double) * wo);
+            memcpy(e + wo, P + 9 * i, sizeof(double) * 9);
+            memcpy(e + wo + 9, Q + 9 * i, sizeof(double) * 9);
+        } else {
+            memcpy(v + wo * i, e, sizeof(double) * wo);
+            memcpy(P + 9 * i, e + wo, sizeof(double) * 9);
+            memcpy(Q + 9 * i, e + wo + 9, sizeof(double) * 9);
+        }
+    }
+}
+#define BJ(NAME, WO, MODE, CALL)                                                             \
+    static qc_status NAME(size_t n, const double *a, const double *b, const double *e,       \
+                          double *o, size_t *f, size_t *c) {                                 \
+        double *v = malloc(sizeof(double) * n * WO), *P = malloc(sizeof(double) * n * 9),    \
+               *Q = malloc(sizeof(double) * n * 9), *J1, *J2;                                \
+        qc_status s;                                                                         \
+        (void)a; (void)b; (void)e;                                                           \
+        jsplit(o, n, WO, v, P, Q, 0);                                                        \
+        J1 = (MODE & 1) ? P : NULL; J2 = (MODE & 2) ? Q : NULL;                              \
+        (void)J2;                                                                            \
+        s = CALL;                                                                            \
+        jsplit(o, n, WO, v, P, Q, 1);                                                        \
+        free(v); free(P); free(Q);                                                           \
+        return s;                                                                            \
+    }
+#define SJ(NAME, WO, MODE, CALL)                                                              \
+    static qc_status NAME(const double *a, const double *b, const double *e, double *o) {    \
+        double *J1 = (MODE & 1) ? o + WO : NULL, *J2 = (MODE & 2) ? o + WO + 9 : NULL;        \
+        (void)a; (void)b; (void)e; (void)J2;                                                  \
+        return CALL;                                                                          \
+    }
+#define JOP2(OP, WO, MODE)                                                     \
+    BJ(bj_##OP##MODE, WO, MODE, qc_##OP##_j_n(n, a, b, v, J1, J2, f, c))       \
+    SJ(sj_##OP##MODE, WO, MODE, qc_##OP##_j(a, b, o, J1, J2))
+#define JOP1(OP, WO, MODE)                                                     \
+    BJ(bj_##OP##MODE, WO, MODE, qc_##OP##_j_n(n, a, v, J1, f, c))              \
+    SJ(sj_##OP##MODE, WO, MODE, qc_##OP##_j(a, o, J1))
+JOP2(compose, 4, 3) JOP2(compose, 4, 1) JOP2(compose, 4, 2) JOP2(compose, 4, 0)
+JOP2(between, 4, 3) JOP2(between, 4, 1)
+JOP2(rotate, 3, 3) JOP2(rotate, 3, 2)
+JOP2(rotate_inverse, 3, 3) JOP2(rotate_inverse, 3, 1)
+JOP2(boxplus, 4, 3) JOP2(boxplus, 4, 2)
+JOP2(boxminus, 3, 3) JOP2(boxminus, 3, 1) JOP2(boxminus, 3, 0)
+JOP1(inverse, 4, 1) JOP1(inverse, 4, 0)
+JOP1(expmap, 4, 1) JOP1(expmap, 4, 0)
+JOP1(logmap, 3, 1)
+#define JENT(OP, KA, KB, WO, MODE) \
+    {#OP "_j_n mode " #MODE, KA, KB, K_NONE, WO + 18, 0, 0, bj_##OP##MODE, sj_##OP##MODE}
+
 static op_t ops[] = {
     {"compose_n", K_QUAT, K_QUAT, K_NONE, 4, 0, 0, b_compose, s_compose},
     {"compose_1n", K_QUAT, K_QUAT, K_NONE, 4, 1, 0, b_compose_1n, s_compose},
@@ -131,6 +189,17 @@ static op_t ops[] = {
     {"jacobian_boxplus_n Jv", K_UNIT, K_VEC, K_NONE, 9, 0, 0, b_jp2, s_jp2},
     {"jacobian_boxminus_n Jq", K_UNIT, K_UNIT, K_NONE, 9, 0, 0, b_jm1, s_jm1},
     {"jacobian_boxminus_n Jp", K_UNIT, K_UNIT, K_NONE, 9, 0, 0, b_jm2, s_jm2},
+    JENT(compose, K_UNIT, K_UNIT, 4, 3), JENT(compose, K_UNIT, K_UNIT, 4, 1),
+    JENT(compose, K_UNIT, K_UNIT, 4, 2), JENT(compose, K_UNIT, K_UNIT, 4, 0),
+    JENT(between, K_UNIT, K_UNIT, 4, 3), JENT(between, K_UNIT, K_UNIT, 4, 1),
+    JENT(rotate, K_UNIT, K_VEC, 3, 3), JENT(rotate, K_UNIT, K_VEC, 3, 2),
+    JENT(rotate_inverse, K_UNIT, K_VEC, 3, 3), JENT(rotate_inverse, K_UNIT, K_VEC, 3, 1),
+    JENT(boxplus, K_UNIT, K_VEC, 4, 3), JENT(boxplus, K_UNIT, K_VEC, 4, 2),
+    JENT(boxminus, K_UNIT, K_UNIT, 3, 3), JENT(boxminus, K_UNIT, K_UNIT, 3, 1),
+    JENT(boxminus, K_UNIT, K_UNIT, 3, 0),
+    JENT(inverse, K_UNIT, K_NONE, 4, 1), JENT(inverse, K_UNIT, K_NONE, 4, 0),
+    JENT(expmap, K_VEC, K_NONE, 4, 1), JENT(expmap, K_VEC, K_NONE, 4, 0),
+    JENT(logmap, K_UNIT, K_NONE, 3, 1),
 };
 #define N_OPS ((int)(sizeof ops / sizeof ops[0]))
 
@@ -245,14 +314,14 @@ static size_t check_op(const op_t *op, const inputs_t *in, int in_place) {
     int wa = width(op->ka), wb = width(op->kb), no = op->nout;
     size_t i, fb = 12345, nb = 12345, ref_first = N, ref_bad = 0;
     qc_status ref_st = QC_OK, st;
-    double *ref = malloc(sizeof(double) * N * 9), *out = malloc(sizeof(double) * N * 9);
+    double *ref = malloc(sizeof(double) * N * MAXOUT), *out = malloc(sizeof(double) * N * MAXOUT);
     double *a0 = malloc(sizeof(double) * N * 9), *b0 = malloc(sizeof(double) * N * 9);
     double *e0 = malloc(sizeof(double) * N);
     double *aa = in->a;
     memcpy(a0, in->a, sizeof(double) * N * 9);
     memcpy(b0, in->b, sizeof(double) * N * 9);
     memcpy(e0, in->e, sizeof(double) * N);
-    for (i = 0; i < N * 9; ++i) ref[i] = TK_CANARY;
+    for (i = 0; i < N * MAXOUT; ++i) ref[i] = TK_CANARY;
     /* expected: the single-element results; failing elements keep the canary */
     for (i = 0; i < N; ++i) {
         const double *ai = op->bcast_a ? in->a : in->a + wa * i;
@@ -269,7 +338,7 @@ static size_t check_op(const op_t *op, const inputs_t *in, int in_place) {
         st = op->bf(N, aa, in->b, in->e, aa, &fb, &nb);
         memcpy(out, aa, sizeof(double) * N * 9);
     } else {
-        for (i = 0; i < N * 9; ++i) out[i] = TK_CANARY;
+        for (i = 0; i < N * MAXOUT; ++i) out[i] = TK_CANARY;
         st = op->bf(N, in->a, in->b, in->e, out, &fb, &nb);
     }
     /* inputs untouched */
