@@ -1,24 +1,43 @@
 // SPDX-License-Identifier: MIT
-// Side-by-side benchmarks (one binary, one run): Eigen loops (-O3 -march=native),
-// the batch calls qc_*_n on the active dispatch path, single-element qc_* calls in a loop,
-// and a STREAM-like copy for the memory bandwidth. Every benchmark reports items = elements;
-// bench/run.sh turns the JSON into ns per element and ratios.
+// Side-by-side benchmarks in one binary and one run: for every operation, quatcalc's batch
+// call (qc_n) and single calls in a loop (qc_single) on each code path this CPU supports, and
+// the peers of peers.cpp compiled by GCC and by Clang. Names are op/contender/n; every
+// benchmark reports items = elements, and bench/run.sh (random interleaving of the
+// repetitions, pinned to one core) turns the JSON into ns per element, minimum and median,
+// and ratios to the baselines of the same run (make_table.py).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
-#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
-#include "baseline.hpp"
+#include "peers.hpp"
 #include "quatcalc.h"
 
 namespace {
+using qcbench::Arrays;
+using qcbench::Loop;
+
+constexpr std::size_t kSmall = 1000, kBig = 1000000;
 
 struct Data {
-    std::vector<double> q, p, v, eta, out;  // out: room for n matrices
-    explicit Data(std::size_t n) : q(4 * n), p(4 * n), v(3 * n), eta(n), out(9 * n) {
+    std::vector<double> q, p, v, m, eta, out, J1, J2, src;
+    Arrays a{};
+    // The matrices and Jacobians only for the small size (the big one runs compose, rotate
+    // and to_matrix); src feeds the streaming copy (13 doubles per 2 elements at most).
+    explicit Data(std::size_t n)
+        : q(4 * n),
+          p(4 * n),
+          v(3 * n),
+          m(9 * std::min(n, kSmall)),
+          eta(n),
+          out(9 * n),
+          J1(9 * std::min(n, kSmall)),
+          J2(9 * std::min(n, kSmall)),
+          src(7 * n) {
         std::mt19937_64 g(12345);
         std::normal_distribution<double> N(0.0, 1.0);
         std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -34,285 +53,177 @@ struct Data {
             for (int k = 0; k < 3; ++k) v[3 * i + k] = 2.0 * N(g);  // rotation vectors ~ 1-5 rad
             eta[i] = U(g);
         }
+        for (std::size_t i = 0; i < std::min(n, kSmall); ++i) qc_to_matrix(&q[4 * i], &m[9 * i]);
+        for (std::size_t i = 0; i < src.size(); ++i) src[i] = U(g);
+        a = Arrays{q.data(),   p.data(),   v.data(),  m.data(),
+                   eta.data(), out.data(), J1.data(), J2.data()};
     }
 };
-
-// One data set per size, built outside the timed region.
 Data& data(std::size_t n) {
-    static Data small(1000), big(1000000);
-    return n == 1000 ? small : big;
+    static Data small(kSmall);
+    if (n == kSmall) return small;
+    static Data big(kBig);
+    return big;
 }
 
-void finish(benchmark::State& st, std::size_t n) {
+// A failed call would time an error path: stop the benchmark instead.
+thread_local bool g_failed = false;
+inline void must(qc_status s) {
+    if (s != QC_OK) g_failed = true;
+}
+
+// ---- quatcalc contenders: batch calls (value, then Jacobians) and single calls ----
+#define QC_LOOP(body)                             \
+    [](const Arrays& a, std::size_t n) {          \
+        for (std::size_t i = 0; i < n; ++i) body; \
+    }
+#define QC_N(body) [](const Arrays& a, std::size_t n) { body; }
+struct QcRow {
+    const char* op;
+    const char* who;
+    Loop run;
+};
+const QcRow qc_rows[] = {
+    {"compose", "qc_n", QC_N(must(qc_compose_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
+    {"compose", "qc_single", QC_LOOP(must(qc_compose(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i)))},
+    {"rotate", "qc_n", QC_N(must(qc_rotate_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"rotate", "qc_single", QC_LOOP(must(qc_rotate(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
+    {"rotate_inverse", "qc_n",
+     QC_N(must(qc_rotate_inverse_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"rotate_inverse", "qc_single",
+     QC_LOOP(must(qc_rotate_inverse(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
+    {"to_matrix", "qc_n", QC_N(must(qc_to_matrix_n(n, a.q, a.out, nullptr, nullptr)))},
+    {"to_matrix", "qc_single", QC_LOOP(must(qc_to_matrix(a.q + 4 * i, a.out + 9 * i)))},
+    {"from_matrix", "qc_n", QC_N(must(qc_from_matrix_n(n, a.m, a.out, nullptr, nullptr)))},
+    {"from_matrix", "qc_single", QC_LOOP(must(qc_from_matrix(a.m + 9 * i, a.out + 4 * i)))},
+    {"expmap", "qc_n", QC_N(must(qc_expmap_n(n, a.v, a.out, nullptr, nullptr)))},
+    {"expmap", "qc_single", QC_LOOP(must(qc_expmap(a.v + 3 * i, a.out + 4 * i)))},
+    {"logmap", "qc_n", QC_N(must(qc_logmap_n(n, a.q, a.out, nullptr, nullptr)))},
+    {"logmap", "qc_single", QC_LOOP(must(qc_logmap(a.q + 4 * i, a.out + 3 * i)))},
+    {"slerp", "qc_n", QC_N(must(qc_slerp_n(n, a.q, a.p, a.eta, a.out, nullptr, nullptr)))},
+    {"slerp", "qc_single",
+     QC_LOOP(must(qc_slerp(a.q + 4 * i, a.p + 4 * i, a.eta[i], a.out + 4 * i)))},
+    {"boxplus", "qc_n", QC_N(must(qc_boxplus_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"boxplus", "qc_single", QC_LOOP(must(qc_boxplus(a.q + 4 * i, a.v + 3 * i, a.out + 4 * i)))},
+    {"boxminus", "qc_n", QC_N(must(qc_boxminus_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
+    {"boxminus", "qc_single", QC_LOOP(must(qc_boxminus(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i)))},
+    {"compose_j", "qc_n",
+     QC_N(must(qc_compose_n(n, a.q, a.p, a.out, nullptr, nullptr));
+          must(qc_jacobian_compose_n(n, a.q, a.p, a.J1, a.J2, nullptr, nullptr)))},
+    {"compose_j", "qc_single",
+     QC_LOOP(
+         must(qc_compose_j(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    {"rotate_j", "qc_n",
+     QC_N(must(qc_rotate_n(n, a.q, a.v, a.out, nullptr, nullptr));
+          must(qc_jacobian_rotate_n(n, a.q, a.v, a.J1, a.J2, nullptr, nullptr)))},
+    {"rotate_j", "qc_single",
+     QC_LOOP(
+         must(qc_rotate_j(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    {"expmap_j", "qc_single", QC_LOOP(must(qc_expmap_j(a.v + 3 * i, a.out + 4 * i, a.J1 + 9 * i)))},
+    {"logmap_j", "qc_single", QC_LOOP(must(qc_logmap_j(a.q + 4 * i, a.out + 3 * i, a.J1 + 9 * i)))},
+    {"boxplus_j", "qc_n",
+     QC_N(must(qc_boxplus_n(n, a.q, a.v, a.out, nullptr, nullptr));
+          must(qc_jacobian_boxplus_n(n, a.q, a.v, a.J1, a.J2, nullptr, nullptr)))},
+    {"boxplus_j", "qc_single",
+     QC_LOOP(
+         must(qc_boxplus_j(a.q + 4 * i, a.v + 3 * i, a.out + 4 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    {"boxminus_j", "qc_n",
+     QC_N(must(qc_boxminus_n(n, a.q, a.p, a.out, nullptr, nullptr));
+          must(qc_jacobian_boxminus_n(n, a.q, a.p, a.J1, a.J2, nullptr, nullptr)))},
+    {"boxminus_j", "qc_single",
+     QC_LOOP(
+         must(qc_boxminus_j(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+};
+#undef QC_LOOP
+#undef QC_N
+
+// Doubles a streaming copy reads (and writes) per 2 elements to move an operation's bytes.
+struct CopyRow {
+    const char* op;
+    std::size_t doubles_per_2;
+};
+const CopyRow copy_rows[] = {{"compose", 12}, {"rotate", 10}, {"to_matrix", 13}};
+
+bool big_size(const std::string& op) {
+    return op == "compose" || op == "rotate" || op == "to_matrix";
+}
+
+// Runs one contender; `path` forces a quatcalc code path for its duration, `upward` runs it
+// with the caller's rounding mode set upward (the entry guard then switches and restores).
+void run(benchmark::State& st, Loop f, const char* path, bool upward) {
+    const std::size_t n = static_cast<std::size_t>(st.range(0));
+    const Arrays a = data(n).a;
+    if (path != nullptr && qc_batch_set_dispatch(path) != QC_OK) {
+        st.SkipWithError("path not supported");
+        return;
+    }
+    if (upward) std::fesetround(FE_UPWARD);
+    g_failed = false;
+    for (auto _ : st) {
+        f(a, n);
+        benchmark::ClobberMemory();
+    }
+    if (upward) std::fesetround(FE_TONEAREST);
+    if (path != nullptr) qc_batch_set_dispatch("auto");
+    if (g_failed) st.SkipWithError(qc_last_error_message());
     st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * static_cast<int64_t>(n));
 }
-void must(qc_status s, benchmark::State& st) {
-    if (s != QC_OK) st.SkipWithError(qc_last_error_message());
+void copy(benchmark::State& st, std::size_t doubles_per_2) {
+    const std::size_t n = static_cast<std::size_t>(st.range(0));
+    Data& d = data(n);
+    for (auto _ : st) {
+        qcbench::stream_copy(d.src.data(), d.out.data(), doubles_per_2 * n / 2);
+        benchmark::ClobberMemory();
+    }
+    st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * static_cast<int64_t>(n));
 }
 
-// ---- compose ----
-void BM_compose_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_compose(d.q.data(), d.p.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_compose_plain(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::plain_compose(d.q.data(), d.p.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_compose_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_compose_n(n, d.q.data(), d.p.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_compose_qc_single(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        for (std::size_t i = 0; i < n; ++i) qc_compose(&d.q[4 * i], &d.p[4 * i], &d.out[4 * i]);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
+void add(const std::string& name, const std::string& op, Loop f, const char* path = nullptr,
+         bool upward = false) {
+    auto* b = benchmark::RegisterBenchmark(name.c_str(), run, f, path, upward);
+    b->Arg(kSmall)->UseRealTime();
+    if (big_size(op)) b->Arg(kBig);
 }
 
-// ---- rotate ----
-void BM_rotate_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_rotate(d.q.data(), d.v.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
+void register_all() {
+    data(kSmall);  // built before any timing (and outside callgrind's collection in run)
+    // String literals: a path name outlives the registration.
+    std::vector<const char*> paths;
+    for (const char* p : {"avx512", "avx2", "portable"}) {
+        int32_t ok = 0;
+        if (qc_batch_dispatch_supported(p, &ok) == QC_OK && ok) paths.push_back(p);
     }
-    finish(st, n);
+    for (const QcRow& r : qc_rows)
+        for (const char* p : paths) add(std::string(r.op) + "/" + r.who + "@" + p, r.op, r.run, p);
+    // The entry guard's cost when the caller's rounding mode is not the default.
+    for (const QcRow& r : qc_rows)
+        if (std::string(r.who) == "qc_single" &&
+            (std::string(r.op) == "compose" || std::string(r.op) == "expmap" ||
+             std::string(r.op) == "logmap"))
+            add(std::string(r.op) + "/qc_single_upward", r.op, r.run, nullptr, true);
+    auto peers = [](const char* cc, const qcbench::Peer* t, std::size_t count) {
+        for (std::size_t i = 0; i < count; ++i)
+            add(std::string(t[i].op) + "/" + t[i].who + "-" + cc, t[i].op, t[i].run);
+    };
+    std::size_t count = 0;
+#ifdef QC_BENCH_HAVE_gcc
+    const qcbench::Peer* g = qcbench::gcc::peers(&count);
+    peers("gcc", g, count);
+#endif
+#ifdef QC_BENCH_HAVE_clang
+    const qcbench::Peer* c = qcbench::clang::peers(&count);
+    peers("clang", c, count);
+#endif
+    for (const CopyRow& r : copy_rows)
+        benchmark::RegisterBenchmark((std::string(r.op) + "/copy").c_str(), copy, r.doubles_per_2)
+            ->Arg(kSmall)
+            ->Arg(kBig)
+            ->UseRealTime();
 }
-void BM_rotate_plain(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::plain_rotate(d.q.data(), d.v.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_rotate_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_rotate_n(n, d.q.data(), d.v.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_rotate_qc_1n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_rotate_1n(n, d.q.data(), d.v.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_rotate_qc_single(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        for (std::size_t i = 0; i < n; ++i) qc_rotate(&d.q[4 * i], &d.v[3 * i], &d.out[3 * i]);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-
-// ---- expmap / logmap / slerp / boxplus / boxminus / to_matrix ----
-void BM_expmap_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_expmap(d.v.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_expmap_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_expmap_n(n, d.v.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_logmap_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_logmap(d.q.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_logmap_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_logmap_n(n, d.q.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_slerp_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_slerp(d.q.data(), d.p.data(), d.eta.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_slerp_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_slerp_n(n, d.q.data(), d.p.data(), d.eta.data(), d.out.data(), nullptr, nullptr),
-             st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_boxplus_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_boxplus(d.q.data(), d.v.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_boxplus_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_boxplus_n(n, d.q.data(), d.v.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_boxminus_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_boxminus(d.q.data(), d.p.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_boxminus_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_boxminus_n(n, d.q.data(), d.p.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_to_matrix_eigen(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::eigen_to_matrix(d.q.data(), d.out.data(), n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-void BM_to_matrix_qc_n(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        must(qc_to_matrix_n(n, d.q.data(), d.out.data(), nullptr, nullptr), st);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-
-// ---- bandwidth: copy of n quaternions (32 bytes read + 32 written per element) ----
-void BM_copy_stream(benchmark::State& st) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    for (auto _ : st) {
-        qcbench::stream_copy(d.q.data(), d.out.data(), 4 * n);
-        benchmark::ClobberMemory();
-    }
-    finish(st, n);
-}
-
 }  // namespace
 
-// Single calls in the caller's environment: the entry guard reads MXCSR (default
-// environment), or switches to it and back (mode = FE_UPWARD: results then differ only on a
-// library without the guard). n = 1000 (in cache).
-void single_calls(benchmark::State& st, int mode, int fn) {
-    const std::size_t n = st.range(0);
-    Data& d = data(n);
-    std::fesetround(mode);
-    for (auto _ : st) {
-        for (std::size_t i = 0; i < n; ++i) {
-            if (fn == 0) qc_expmap(&d.v[3 * i], &d.out[4 * i]);
-            if (fn == 1) qc_logmap(&d.q[4 * i], &d.out[3 * i]);
-            if (fn == 2) qc_compose(&d.q[4 * i], &d.p[4 * i], &d.out[4 * i]);
-        }
-        benchmark::ClobberMemory();
-    }
-    std::fesetround(FE_TONEAREST);
-    finish(st, n);
-}
-void BM_expmap_qc_single(benchmark::State& st) { single_calls(st, FE_TONEAREST, 0); }
-void BM_expmap_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 0); }
-void BM_logmap_qc_single(benchmark::State& st) { single_calls(st, FE_TONEAREST, 1); }
-void BM_logmap_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 1); }
-void BM_compose_qc_single_upward(benchmark::State& st) { single_calls(st, FE_UPWARD, 2); }
-
-#define QC_SIZES ->Arg(1000)->Arg(1000000)->UseRealTime()
-BENCHMARK(BM_copy_stream) QC_SIZES;
-BENCHMARK(BM_compose_eigen) QC_SIZES;
-BENCHMARK(BM_compose_plain) QC_SIZES;
-BENCHMARK(BM_compose_qc_n) QC_SIZES;
-BENCHMARK(BM_compose_qc_single) QC_SIZES;
-BENCHMARK(BM_rotate_eigen) QC_SIZES;
-BENCHMARK(BM_rotate_plain) QC_SIZES;
-BENCHMARK(BM_rotate_qc_n) QC_SIZES;
-BENCHMARK(BM_rotate_qc_1n) QC_SIZES;
-BENCHMARK(BM_rotate_qc_single) QC_SIZES;
-BENCHMARK(BM_expmap_eigen) QC_SIZES;
-BENCHMARK(BM_expmap_qc_n) QC_SIZES;
-BENCHMARK(BM_logmap_eigen) QC_SIZES;
-BENCHMARK(BM_logmap_qc_n) QC_SIZES;
-BENCHMARK(BM_slerp_eigen) QC_SIZES;
-BENCHMARK(BM_slerp_qc_n) QC_SIZES;
-BENCHMARK(BM_boxplus_eigen) QC_SIZES;
-BENCHMARK(BM_boxplus_qc_n) QC_SIZES;
-BENCHMARK(BM_boxminus_eigen) QC_SIZES;
-BENCHMARK(BM_boxminus_qc_n) QC_SIZES;
-BENCHMARK(BM_to_matrix_eigen) QC_SIZES;
-BENCHMARK(BM_to_matrix_qc_n) QC_SIZES;
-BENCHMARK(BM_expmap_qc_single)->Arg(1000)->UseRealTime();
-BENCHMARK(BM_expmap_qc_single_upward)->Arg(1000)->UseRealTime();
-BENCHMARK(BM_logmap_qc_single)->Arg(1000)->UseRealTime();
-BENCHMARK(BM_logmap_qc_single_upward)->Arg(1000)->UseRealTime();
-BENCHMARK(BM_compose_qc_single_upward)->Arg(1000)->UseRealTime();
-
 int main(int argc, char** argv) {
+    register_all();
     benchmark::Initialize(&argc, argv);
     benchmark::AddCustomContext("qc_batch_dispatch", qc_batch_dispatch_name());
     benchmark::RunSpecifiedBenchmarks();

@@ -1,15 +1,13 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Turns qc_bench's JSON (--benchmark_out) into a Markdown table: ns per element (min, median,
-max over the repetitions), speed-up against the Eigen loop, and time against the STREAM-like
-copy's bandwidth for the bytes each operation moves. Usage: make_table.py bench.json"""
+"""Turns qc_bench's JSON (--benchmark_out, repetitions) into Markdown: per operation and size,
+every contender's ns per element (minimum and median over the repetitions), its ratio to
+Eigen-clang and to the fastest peer of the same run, to the streaming copy moving the same
+bytes (op/copy), single calls against the batch call on the same path; then the goals of the
+performance issue, measured on the minima. Usage: make_table.py bench.json"""
 import json
 import statistics
 import sys
-
-# bytes read + written per element (doubles of 8 bytes)
-BYTES = {"copy": 64, "compose": 96, "rotate": 80, "rotate_1n": 48, "expmap": 56,
-         "logmap": 56, "slerp": 104, "to_matrix": 104, "boxplus": 88, "boxminus": 88}
 
 
 def load(path):
@@ -17,77 +15,112 @@ def load(path):
         doc = json.load(f)
     runs = {}
     for b in doc["benchmarks"]:
-        if b.get("run_type") != "iteration":
+        if b.get("run_type") != "iteration" or b.get("error_occurred"):
             continue
-        # BM_<op>_<variant>/<n>/real_time
-        parts = b["name"].split("/")
-        n = int(parts[1])
-        name = parts[0][3:]
+        op, who, n = b["run_name"].split("/")[:3]
+        n = int(n)
         scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
-        runs.setdefault((name, n), []).append(b["real_time"] * scale / n)
-    return doc.get("context", {}), runs
+        runs.setdefault((op, n), {}).setdefault(who, []).append(b["real_time"] * scale / n)
+    return doc.get("context", {}), {k: {w: (min(v), statistics.median(v), len(v))
+                                         for w, v in c.items()} for k, c in runs.items()}
+
+
+def is_peer(who):
+    return who.endswith("-gcc") or who.endswith("-clang")
+
+
+def fastest_peer(c):
+    peers = [(s[0], w) for w, s in c.items() if is_peer(w)]
+    return min(peers) if peers else (float("nan"), "")
 
 
 def main():
     ctx, runs = load(sys.argv[1])
-    stat = {k: (min(v), statistics.median(v), max(v), len(v)) for k, v in runs.items()}
-    print("# quatcalc batch benchmarks\n")
-    print("Host: %s CPUs at %s MHz, batch path `%s`, %s; %s repetitions, min over them is used "
-          "for the ratios.\n" % (ctx.get("num_cpus"), ctx.get("mhz_per_cpu"),
-                                 ctx.get("qc_batch_dispatch"), ctx.get("date", ""),
-                                 max(s[3] for s in stat.values())))
-    print("| benchmark | n | ns/element min | median | max | Eigen / this | this / copy-bandwidth time |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
-    goals = []
-    order = ["copy_stream", "compose_eigen", "compose_plain", "compose_qc_n", "compose_qc_single",
-             "rotate_eigen", "rotate_plain", "rotate_qc_n", "rotate_qc_1n", "rotate_qc_single", "expmap_eigen", "expmap_qc_n",
-             "logmap_eigen", "logmap_qc_n", "slerp_eigen", "slerp_qc_n", "to_matrix_eigen",
-             "to_matrix_qc_n", "boxplus_eigen", "boxplus_qc_n", "boxminus_eigen", "boxminus_qc_n"]
-    for n in (1000, 1000000):
-        copy = stat.get(("copy_stream", n))
-        for name in order:
-            s = stat.get((name, n))
-            if s is None:
-                continue
-            op = name.rsplit("_qc_", 1)[0].rsplit("_eigen", 1)[0].rsplit("_plain", 1)[0]
-            base = stat.get((op + "_eigen", n))
-            speed = "" if base is None or name.endswith("_eigen") else "%.2fx" % (base[0] / s[0])
-            plain = stat.get((op + "_plain", n))
-            if plain is not None and "_qc_" in name:
-                speed += " (plain loop / this: %.2fx)" % (plain[0] / s[0])
-            key = "rotate_1n" if name == "rotate_qc_1n" else op.replace("copy_stream", "copy")
-            bw = ""
-            if copy is not None and key in BYTES and not name.endswith("single"):
-                equiv = copy[0] * BYTES[key] / BYTES["copy"]
-                bw = "%.2f" % (s[0] / equiv)
-            print("| %s | %d | %.3f | %.3f | %.3f | %s | %s |" % (name, n, s[0], s[1], s[2], speed, bw))
-        if copy is not None:
-            print("| (copy bandwidth: %.1f GB/s at n = %d) | | | | | | |" % (BYTES["copy"] / copy[0], n))
+    reps = max(s[2] for c in runs.values() for s in c.values())
+    print("# quatcalc benchmark: quatcalc and its peers side by side\n")
+    print("Host: %s CPUs at %s MHz, automatic path `%s`, %s; %d repetitions interleaved at "
+          "random, ns per element; ratios use the minima.\n" % (
+              ctx.get("num_cpus"), ctx.get("mhz_per_cpu"), ctx.get("qc_batch_dispatch"),
+              ctx.get("date", ""), reps))
+    ops = []
+    for op, n in runs:
+        if op not in ops:
+            ops.append(op)
+    for op in ops:
+        for n in sorted(k[1] for k in runs if k[0] == op):
+            c = runs[(op, n)]
+            eig = c.get("eigen-clang", (float("nan"),))[0]
+            best, best_who = fastest_peer(c)
+            copy = c.get("copy", (float("nan"),))[0]
+            print("\n## %s, n = %d\n" % (op, n))
+            print("| contender | min | median | / eigen-clang | / fastest peer (%s) | / copy | "
+                  "single / batch |" % best_who)
+            print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+            for who, s in sorted(c.items(), key=lambda kv: kv[1][0]):
+                sb = ""
+                if who.startswith("qc_single@"):
+                    batch = c.get("qc_n@" + who.split("@")[1])
+                    if batch:
+                        sb = "%.2f" % (s[0] / batch[0])
+                print("| %s | %.3f | %.3f | %.2f | %.2f | %.2f | %s |" % (
+                    who, s[0], s[1], s[0] / eig, s[0] / best, s[0] / copy, sb))
+    goals(runs)
 
-    def ratio(a, b):
-        return stat[b][0] / stat[a][0] if a in stat and b in stat else float("nan")
 
-    def bw(name, key, n):
-        if (name, n) not in stat or ("copy_stream", n) not in stat:
-            return float("nan")
-        return stat[(name, n)][0] / (stat[("copy_stream", n)][0] * BYTES[key] / BYTES["copy"])
+def goals(runs):
+    nan = float("nan")
 
-    goals = [
-        ("compose_n vs Eigen loop, n = 1000 (>= 2.5x faster)", ratio(("compose_qc_n", 1000), ("compose_eigen", 1000)), lambda r: r >= 2.5),
-        ("rotate_n vs Eigen loop, n = 1000 (>= 2.5x faster)", ratio(("rotate_qc_n", 1000), ("rotate_eigen", 1000)), lambda r: r >= 2.5),
-        ("compose_n at 1e6 / copy time for its bytes (<= 1.15)", bw("compose_qc_n", "compose", 1000000), lambda r: r <= 1.15),
-        ("rotate_n at 1e6 / copy time for its bytes (<= 1.15)", bw("rotate_qc_n", "rotate", 1000000), lambda r: r <= 1.15),
-        ("expmap_n vs Eigen loop, n = 1000 (>= 3x faster)", ratio(("expmap_qc_n", 1000), ("expmap_eigen", 1000)), lambda r: r >= 3),
-        ("logmap_n vs Eigen loop, n = 1000 (>= 3x faster)", ratio(("logmap_qc_n", 1000), ("logmap_eigen", 1000)), lambda r: r >= 3),
-        ("slerp_n vs Eigen loop, n = 1000 (>= 3x faster)", ratio(("slerp_qc_n", 1000), ("slerp_eigen", 1000)), lambda r: r >= 3),
-        ("single qc_compose calls vs Eigen loop, n = 1000 (Eigen/this >= 1/1.5)", ratio(("compose_qc_single", 1000), ("compose_eigen", 1000)), lambda r: r >= 1 / 1.5),
-        ("single qc_rotate calls vs Eigen loop, n = 1000 (Eigen/this >= 1/1.5)", ratio(("rotate_qc_single", 1000), ("rotate_eigen", 1000)), lambda r: r >= 1 / 1.5),
-    ]
-    print("\n## Goals\n")
-    print("| goal | measured | met |")
-    print("| --- | ---: | :---: |")
-    for text, r, ok in goals:
-        print("| %s | %.2f | %s |" % (text, r, "yes" if r == r and ok(r) else "NO"))
+    def t(op, who, n=1000):
+        return runs.get((op, n), {}).get(who, (nan,))[0]
+
+    rows = []
+    single_ops = sorted({op for (op, n), c in runs.items() if "qc_single@avx512" in c})
+    for path in ("avx512", "avx2"):
+        for op in single_ops:
+            s, b = t(op, "qc_single@" + path), t(op, "qc_n@" + path)
+            if b == b:
+                rows.append(("%s single <= 2 x batch + 4 ns (%s)" % (op, path), s, 2 * b + 4,
+                             s <= 2 * b + 4))
+    rows.append(("qc_rotate single <= 8 ns (avx512)", t("rotate", "qc_single@avx512"), 8,
+                 t("rotate", "qc_single@avx512") <= 8))
+    rows.append(("qc_compose single <= 4 ns (avx512)", t("compose", "qc_single@avx512"), 4,
+                 t("compose", "qc_single@avx512") <= 4))
+    for op in ("expmap", "logmap", "boxplus", "boxminus", "slerp"):
+        best, who = fastest_peer(runs.get((op, 1000), {}))
+        s = t(op, "qc_single@avx512")
+        rows.append(("%s single < fastest peer (%s)" % (op, who), s, best, s < best))
+    e = t("from_matrix", "eigen-clang")
+    rows.append(("from_matrix batch <= Eigen-clang", t("from_matrix", "qc_n@avx512"), e,
+                 t("from_matrix", "qc_n@avx512") <= e))
+    for op in ("compose", "rotate", "rotate_inverse", "to_matrix"):
+        e = t(op, "eigen-clang")
+        b = t(op, "qc_n@avx512")
+        rows.append(("%s batch <= 1.3 x Eigen-clang, n = 1000" % op, b, 1.3 * e, b <= 1.3 * e))
+        c = t(op, "copy", 1000000)
+        if c == c:
+            b = t(op, "qc_n@avx512", 1000000)
+            rows.append(("%s batch <= 1.2 x copy, n = 1e6" % op, b, 1.2 * c, b <= 1.2 * c))
+    for (op, n), c in sorted(runs.items()):
+        a2, a5 = c.get("qc_n@avx2", (nan,))[0], c.get("qc_n@avx512", (nan,))[0]
+        if a5 == a5 and a2 == a2:
+            rows.append(("%s avx2 batch <= 2.2 x avx512, n = %d" % (op, n), a2, 2.2 * a5,
+                         a2 <= 2.2 * a5))
+    for (op, n), c in sorted(runs.items()):
+        if not op.endswith("_j"):
+            continue
+        rivals = [(s[0], w) for w, s in c.items() if w.startswith(("manif", "sophus"))]
+        if not rivals:
+            continue
+        best, who = min(rivals)
+        for w in ("qc_n@avx512", "qc_single@avx512"):
+            if w in c:
+                rows.append(("%s %s faster than manif and Sophus (%s)" % (op, w, who), c[w][0],
+                             best, c[w][0] < best))
+    print("\n## Goals (minima, ns per element)\n")
+    print("| goal | measured | bound | met |")
+    print("| --- | ---: | ---: | :---: |")
+    for text, m, bound, ok in rows:
+        print("| %s | %.2f | %.2f | %s |" % (text, m, bound, "yes" if ok else "NO"))
 
 
 if __name__ == "__main__":

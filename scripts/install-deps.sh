@@ -6,7 +6,7 @@
 #                                   clang-format (the formatting test)
 #   scripts/install-deps.sh ci      + ABI tools, valgrind, clang sanitizers/fuzzer, packaging
 #                                   (dpkg-dev, file, lintian, debootstrap)
-#   scripts/install-deps.sh bench   + Google Benchmark
+#   scripts/install-deps.sh bench   + Google Benchmark, Clang (second peer compiler), valgrind
 set -euo pipefail
 profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
@@ -17,7 +17,7 @@ case "$profile" in
   ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
              abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db clang-format
              dpkg-dev file lintian debootstrap) ;;
-  bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev) ;;
+  bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev clang valgrind) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac
 missing=()
