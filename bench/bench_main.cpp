@@ -72,7 +72,7 @@ inline void must(qc_status s) {
     if (s != QC_OK) g_failed = true;
 }
 
-// ---- quatcalc contenders: batch calls (value, then Jacobians) and single calls ----
+// ---- quatcalc contenders: batch calls (the combined value + Jacobian forms) and single calls ----
 #define QC_LOOP(body)                             \
     [](const Arrays& a, std::size_t n) {          \
         for (std::size_t i = 0; i < n; ++i) body; \
@@ -107,29 +107,23 @@ const QcRow qc_rows[] = {
     {"boxplus", "qc_single", QC_LOOP(must(qc_boxplus(a.q + 4 * i, a.v + 3 * i, a.out + 4 * i)))},
     {"boxminus", "qc_n", QC_N(must(qc_boxminus_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
     {"boxminus", "qc_single", QC_LOOP(must(qc_boxminus(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i)))},
-    {"compose_j", "qc_n",
-     QC_N(must(qc_compose_n(n, a.q, a.p, a.out, nullptr, nullptr));
-          must(qc_jacobian_compose_n(n, a.q, a.p, a.J1, a.J2, nullptr, nullptr)))},
+    {"compose_j", "qc_n", QC_N(must(qc_compose_j_n(n, a.q, a.p, a.out, a.J1, a.J2, nullptr, nullptr)))},
     {"compose_j", "qc_single",
      QC_LOOP(
          must(qc_compose_j(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
-    {"rotate_j", "qc_n",
-     QC_N(must(qc_rotate_n(n, a.q, a.v, a.out, nullptr, nullptr));
-          must(qc_jacobian_rotate_n(n, a.q, a.v, a.J1, a.J2, nullptr, nullptr)))},
+    {"rotate_j", "qc_n", QC_N(must(qc_rotate_j_n(n, a.q, a.v, a.out, a.J1, a.J2, nullptr, nullptr)))},
     {"rotate_j", "qc_single",
      QC_LOOP(
          must(qc_rotate_j(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    {"expmap_j", "qc_n", QC_N(must(qc_expmap_j_n(n, a.v, a.out, a.J1, nullptr, nullptr)))},
+    {"logmap_j", "qc_n", QC_N(must(qc_logmap_j_n(n, a.q, a.out, a.J1, nullptr, nullptr)))},
     {"expmap_j", "qc_single", QC_LOOP(must(qc_expmap_j(a.v + 3 * i, a.out + 4 * i, a.J1 + 9 * i)))},
     {"logmap_j", "qc_single", QC_LOOP(must(qc_logmap_j(a.q + 4 * i, a.out + 3 * i, a.J1 + 9 * i)))},
-    {"boxplus_j", "qc_n",
-     QC_N(must(qc_boxplus_n(n, a.q, a.v, a.out, nullptr, nullptr));
-          must(qc_jacobian_boxplus_n(n, a.q, a.v, a.J1, a.J2, nullptr, nullptr)))},
+    {"boxplus_j", "qc_n", QC_N(must(qc_boxplus_j_n(n, a.q, a.v, a.out, a.J1, a.J2, nullptr, nullptr)))},
     {"boxplus_j", "qc_single",
      QC_LOOP(
          must(qc_boxplus_j(a.q + 4 * i, a.v + 3 * i, a.out + 4 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
-    {"boxminus_j", "qc_n",
-     QC_N(must(qc_boxminus_n(n, a.q, a.p, a.out, nullptr, nullptr));
-          must(qc_jacobian_boxminus_n(n, a.q, a.p, a.J1, a.J2, nullptr, nullptr)))},
+    {"boxminus_j", "qc_n", QC_N(must(qc_boxminus_j_n(n, a.q, a.p, a.out, a.J1, a.J2, nullptr, nullptr)))},
     {"boxminus_j", "qc_single",
      QC_LOOP(
          must(qc_boxminus_j(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},

@@ -2022,10 +2022,11 @@ QC_API qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, doub
  *     single-element function's own code per element (bitwise by construction);
  *   - the AVX2 / AVX-512 kernels (compose, between, rotate, rotate_inverse and their
  *     broadcast forms, to_matrix, inverse, normalize, expmap, logmap, boxplus, boxminus,
- *     slerp) run the core's own arithmetic, written once over scalar or vector lanes: the same
- *     compensated (double-double) sums in the same order, the library's own sin/cos and atan
- *     polynomials (no libm), with the exact products a b = p + e taken by one FMA instead of
- *     Dekker's split (the same exact e). Blocks with an operand where the two could differ (a
+ *     slerp, and the value + Jacobian forms `qc_<op>_j_n`) run the core's own arithmetic,
+ *     written once over scalar or vector lanes: the same compensated (double-double) sums
+ *     in the same order, the library's own sin/cos and atan polynomials (no libm), with
+ *     the exact products a b = p + e taken by one FMA instead of Dekker's split (the same
+ *     exact e). Blocks with an operand where the two could differ (a
  *     non-zero component outside [2^-400, 2^400], a vector or norm outside the core's
  *     unscaled range, an expmap angle beyond 2^24 where the core uses libm) or with a bad
  *     element go to the scalar core. The batch tests check the equality on every path the

@@ -1051,6 +1051,117 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_jacobian_boxminus_n_c
+    function qc_compose_j_n_c(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad) &
+        bind(c, name="qc_compose_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q1(*)
+      real(c_double), intent(inout), optional :: J_q2(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_compose_j_n_c
+    function qc_between_j_n_c(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad) &
+        bind(c, name="qc_between_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q1(*)
+      real(c_double), intent(inout), optional :: J_q2(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_between_j_n_c
+    function qc_rotate_j_n_c(n, q, v, out, J_q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_rotate_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_rotate_j_n_c
+    function qc_rotate_inverse_j_n_c(n, q, v, out, J_q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_rotate_inverse_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_rotate_inverse_j_n_c
+    function qc_boxplus_j_n_c(n, q, v, out, J_q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_boxplus_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_boxplus_j_n_c
+    function qc_boxminus_j_n_c(n, q, p, out, J_q, J_p, first_bad, n_bad) &
+        bind(c, name="qc_boxminus_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: p(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_p(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_boxminus_j_n_c
+    function qc_inverse_j_n_c(n, q, out, J_q, first_bad, n_bad) &
+        bind(c, name="qc_inverse_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_inverse_j_n_c
+    function qc_expmap_j_n_c(n, v, q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_expmap_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_expmap_j_n_c
+    function qc_logmap_j_n_c(n, q, v, J_q, first_bad, n_bad) &
+        bind(c, name="qc_logmap_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: v(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_logmap_j_n_c
     function qc_batch_set_dispatch_c(name) &
         bind(c, name="qc_batch_set_dispatch") result(qc_res_)
       import
@@ -1182,6 +1293,15 @@ module quatcalc
   public :: qc_jacobian_rotate_n, qc_jacobian_rotate_n_c
   public :: qc_jacobian_boxplus_n, qc_jacobian_boxplus_n_c
   public :: qc_jacobian_boxminus_n, qc_jacobian_boxminus_n_c
+  public :: qc_compose_j_n, qc_compose_j_n_c
+  public :: qc_between_j_n, qc_between_j_n_c
+  public :: qc_rotate_j_n, qc_rotate_j_n_c
+  public :: qc_rotate_inverse_j_n, qc_rotate_inverse_j_n_c
+  public :: qc_boxplus_j_n, qc_boxplus_j_n_c
+  public :: qc_boxminus_j_n, qc_boxminus_j_n_c
+  public :: qc_inverse_j_n, qc_inverse_j_n_c
+  public :: qc_expmap_j_n, qc_expmap_j_n_c
+  public :: qc_logmap_j_n, qc_logmap_j_n_c
   public :: qc_batch_set_dispatch, qc_batch_set_dispatch_c
   public :: qc_batch_dispatch_name, qc_batch_dispatch_name_c
   public :: qc_batch_dispatch_supported, qc_batch_dispatch_supported_c
@@ -2838,6 +2958,198 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_jacobian_boxminus_n
+
+  subroutine qc_compose_j_n(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q1(3,3,n)
+    real(c_double), intent(inout), optional :: J_q2(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q1_t(:,:,:)
+    real(c_double), allocatable :: J_q2_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q1)) J_q1_t = qc_transpose_each_(J_q1)
+    if (present(J_q2)) J_q2_t = qc_transpose_each_(J_q2)
+    qc_s_ = qc_compose_j_n_c(n, q1, q2, out, J_q1_t, J_q2_t, first_bad, n_bad)
+    if (present(J_q1)) J_q1 = qc_transpose_each_(J_q1_t)
+    if (present(J_q2)) J_q2 = qc_transpose_each_(J_q2_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_compose_j_n
+
+  subroutine qc_between_j_n(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q1(3,3,n)
+    real(c_double), intent(inout), optional :: J_q2(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q1_t(:,:,:)
+    real(c_double), allocatable :: J_q2_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q1)) J_q1_t = qc_transpose_each_(J_q1)
+    if (present(J_q2)) J_q2_t = qc_transpose_each_(J_q2)
+    qc_s_ = qc_between_j_n_c(n, q1, q2, out, J_q1_t, J_q2_t, first_bad, n_bad)
+    if (present(J_q1)) J_q1 = qc_transpose_each_(J_q1_t)
+    if (present(J_q2)) J_q2 = qc_transpose_each_(J_q2_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_between_j_n
+
+  subroutine qc_rotate_j_n(n, q, v, out, J_q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: out(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_rotate_j_n_c(n, q, v, out, J_q_t, J_v_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_rotate_j_n
+
+  subroutine qc_rotate_inverse_j_n(n, q, v, out, J_q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: out(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_rotate_inverse_j_n_c(n, q, v, out, J_q_t, J_v_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_rotate_inverse_j_n
+
+  subroutine qc_boxplus_j_n(n, q, v, out, J_q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_boxplus_j_n_c(n, q, v, out, J_q_t, J_v_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_boxplus_j_n
+
+  subroutine qc_boxminus_j_n(n, q, p, out, J_q, J_p, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: p(4,n)
+    real(c_double), intent(inout), optional :: out(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_p(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_p_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_p)) J_p_t = qc_transpose_each_(J_p)
+    qc_s_ = qc_boxminus_j_n_c(n, q, p, out, J_q_t, J_p_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_p)) J_p = qc_transpose_each_(J_p_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_boxminus_j_n
+
+  subroutine qc_inverse_j_n(n, q, out, J_q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    qc_s_ = qc_inverse_j_n_c(n, q, out, J_q_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_inverse_j_n
+
+  subroutine qc_expmap_j_n(n, v, q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: q(4,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_expmap_j_n_c(n, v, q, J_v_t, first_bad, n_bad)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_expmap_j_n
+
+  subroutine qc_logmap_j_n(n, q, v, J_q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout), optional :: v(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    qc_s_ = qc_logmap_j_n_c(n, q, v, J_q_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_logmap_j_n
 
   subroutine qc_batch_set_dispatch(name, stat, errmsg)
     character(len=*), intent(in) :: name

@@ -30,10 +30,14 @@ inline typename T::V horner(const double* c, int n, typename T::V x) {
 // would cost ~2 u. Components 0 or in [kProductMin, 2^400) (exact squares).
 template <class T>
 inline DDv<T> jacobian_angle(const typename T::V* v) {
+    using V = typename T::V;
     const typename T::M dd = T::gt(max_abs<T, 3>(v), T::set1(0x1p-20));
     const DDv<T> plain{plain_norm<T, 3>(v), T::set1(0.0)};
     if (!T::any(dd)) return plain;
-    return DDv<T>::select(dd, dd_sqrt<T>(dd_sum_squares<T, 3>(v)), plain);
+    // lanes of the plain norm take [1, 0, 0] here: no 0/0 in dd_sqrt at v = 0
+    const V one = T::set1(1.0), zero = T::set1(0.0);
+    const V u[3] = {T::select(dd, v[0], one), T::select(dd, v[1], zero), T::select(dd, v[2], zero)};
+    return DDv<T>::select(dd, dd_sqrt<T>(dd_sum_squares<T, 3>(u)), plain);
 }
 
 // ---- coefficients of J_r(v) = I - a [v x] + b [v x]^2 -----------------------------------------

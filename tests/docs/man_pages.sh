@@ -19,7 +19,9 @@ for f in $(PYTHONPATH="$src/tools" python3 -m qctools.header names "$src/include
   [ -f "$page" ] && target=$(zcat "$page" | sed -n 's/^\.so //p' | head -1) || target=
   body=$page
   [ -z "$target" ] || body=${man3%/man3}/$target.gz
-  if [ ! -f "$page" ] || [ ! -f "$body" ] || ! zcat "$body" | grep -q "$f"; then
+  # (grep without -q reads the whole page: with -q, zcat of a group page longer than the pipe
+  # buffer dies of SIGPIPE and pipefail reports a found name as missing)
+  if [ ! -f "$page" ] || [ ! -f "$body" ] || ! zcat "$body" | grep "$f" >/dev/null; then
     echo "man $f: no page"; missing=$((missing + 1))
   fi
 done

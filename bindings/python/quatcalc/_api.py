@@ -190,6 +190,15 @@ FUNCTIONS = {
     'qc_jacobian_rotate_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'Jq', 'Jv', 'first_bad', 'n_bad')),
     'qc_jacobian_boxplus_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'Jq', 'Jv', 'first_bad', 'n_bad')),
     'qc_jacobian_boxminus_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'Jq', 'Jp', 'first_bad', 'n_bad')),
+    'qc_compose_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'J_q1', 'J_q2', 'first_bad', 'n_bad')),
+    'qc_between_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'J_q1', 'J_q2', 'first_bad', 'n_bad')),
+    'qc_rotate_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_rotate_inverse_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_boxplus_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_boxminus_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'J_q', 'J_p', 'first_bad', 'n_bad')),
+    'qc_inverse_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'J_q', 'first_bad', 'n_bad')),
+    'qc_expmap_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'v', 'q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_logmap_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'J_q', 'first_bad', 'n_bad')),
     'qc_batch_set_dispatch': (c_int32, (c_char_p,), ('name',)),
     'qc_batch_dispatch_name': (c_char_p, (), ()),
     'qc_batch_dispatch_supported': (c_int32, (c_char_p, c_void_p), ('name', 'out')),
@@ -310,6 +319,15 @@ _c_qc_jacobian_compose_n = _lib.qc_jacobian_compose_n
 _c_qc_jacobian_rotate_n = _lib.qc_jacobian_rotate_n
 _c_qc_jacobian_boxplus_n = _lib.qc_jacobian_boxplus_n
 _c_qc_jacobian_boxminus_n = _lib.qc_jacobian_boxminus_n
+_c_qc_compose_j_n = _lib.qc_compose_j_n
+_c_qc_between_j_n = _lib.qc_between_j_n
+_c_qc_rotate_j_n = _lib.qc_rotate_j_n
+_c_qc_rotate_inverse_j_n = _lib.qc_rotate_inverse_j_n
+_c_qc_boxplus_j_n = _lib.qc_boxplus_j_n
+_c_qc_boxminus_j_n = _lib.qc_boxminus_j_n
+_c_qc_inverse_j_n = _lib.qc_inverse_j_n
+_c_qc_expmap_j_n = _lib.qc_expmap_j_n
+_c_qc_logmap_j_n = _lib.qc_logmap_j_n
 _c_qc_batch_set_dispatch = _lib.qc_batch_set_dispatch
 _c_qc_batch_dispatch_name = _lib.qc_batch_dispatch_name
 _c_qc_batch_dispatch_supported = _lib.qc_batch_dispatch_supported
@@ -423,23 +441,23 @@ _S_qc_right_jacobian_inverse = _rt.Spec('qc_right_jacobian_inverse', _c_qc_right
 _S_qc_left_jacobian = _rt.Spec('qc_left_jacobian', _c_qc_left_jacobian, [('v', 'ind', (3,)), ('J', 'outd', (3, 3))], 'c_int32', True, [])
 _S_qc_left_jacobian_inverse = _rt.Spec('qc_left_jacobian_inverse', _c_qc_left_jacobian_inverse, [('v', 'ind', (3,)), ('J', 'outd', (3, 3))], 'c_int32', True, [])
 _S_qc_jacobian_compose = _rt.Spec('qc_jacobian_compose', _c_qc_jacobian_compose, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_jacobian_compose_n')])
-_S_qc_compose_j = _rt.Spec('qc_compose_j', _c_qc_compose_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_compose_j = _rt.Spec('qc_compose_j', _c_qc_compose_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_compose_j_n')])
 _S_qc_jacobian_inverse = _rt.Spec('qc_jacobian_inverse', _c_qc_jacobian_inverse, [('q', 'ind', (4,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [])
-_S_qc_inverse_j = _rt.Spec('qc_inverse_j', _c_qc_inverse_j, [('q', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_inverse_j = _rt.Spec('qc_inverse_j', _c_qc_inverse_j, [('q', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [((True,), 'qc_inverse_j_n')])
 _S_qc_jacobian_between = _rt.Spec('qc_jacobian_between', _c_qc_jacobian_between, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [])
-_S_qc_between_j = _rt.Spec('qc_between_j', _c_qc_between_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_between_j = _rt.Spec('qc_between_j', _c_qc_between_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_between_j_n')])
 _S_qc_jacobian_rotate = _rt.Spec('qc_jacobian_rotate', _c_qc_jacobian_rotate, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_jacobian_rotate_n')])
-_S_qc_rotate_j = _rt.Spec('qc_rotate_j', _c_qc_rotate_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_rotate_j = _rt.Spec('qc_rotate_j', _c_qc_rotate_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_rotate_j_n')])
 _S_qc_jacobian_rotate_inverse = _rt.Spec('qc_jacobian_rotate_inverse', _c_qc_jacobian_rotate_inverse, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
-_S_qc_rotate_inverse_j = _rt.Spec('qc_rotate_inverse_j', _c_qc_rotate_inverse_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_rotate_inverse_j = _rt.Spec('qc_rotate_inverse_j', _c_qc_rotate_inverse_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_rotate_inverse_j_n')])
 _S_qc_jacobian_expmap = _rt.Spec('qc_jacobian_expmap', _c_qc_jacobian_expmap, [('v', 'ind', (3,)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
-_S_qc_expmap_j = _rt.Spec('qc_expmap_j', _c_qc_expmap_j, [('v', 'ind', (3,)), ('q', 'outd', (4,)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_expmap_j = _rt.Spec('qc_expmap_j', _c_qc_expmap_j, [('v', 'ind', (3,)), ('q', 'outd', (4,)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True,), 'qc_expmap_j_n')])
 _S_qc_jacobian_logmap = _rt.Spec('qc_jacobian_logmap', _c_qc_jacobian_logmap, [('q', 'ind', (4,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [])
-_S_qc_logmap_j = _rt.Spec('qc_logmap_j', _c_qc_logmap_j, [('q', 'ind', (4,)), ('v', 'outd', (3,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_logmap_j = _rt.Spec('qc_logmap_j', _c_qc_logmap_j, [('q', 'ind', (4,)), ('v', 'outd', (3,)), ('J_q', 'outd', (3, 3))], 'c_int32', True, [((True,), 'qc_logmap_j_n')])
 _S_qc_jacobian_boxplus = _rt.Spec('qc_jacobian_boxplus', _c_qc_jacobian_boxplus, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_jacobian_boxplus_n')])
-_S_qc_boxplus_j = _rt.Spec('qc_boxplus_j', _c_qc_boxplus_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_boxplus_j = _rt.Spec('qc_boxplus_j', _c_qc_boxplus_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_boxplus_j_n')])
 _S_qc_jacobian_boxminus = _rt.Spec('qc_jacobian_boxminus', _c_qc_jacobian_boxminus, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_jacobian_boxminus_n')])
-_S_qc_boxminus_j = _rt.Spec('qc_boxminus_j', _c_qc_boxminus_j, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [])
+_S_qc_boxminus_j = _rt.Spec('qc_boxminus_j', _c_qc_boxminus_j, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_boxminus_j_n')])
 _S_qc_jacobian_slerp = _rt.Spec('qc_jacobian_slerp', _c_qc_jacobian_slerp, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3)), ('d_eta', 'outd', (3,))], 'c_int32', True, [])
 _S_qc_slerp_j = _rt.Spec('qc_slerp_j', _c_qc_slerp_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3)), ('d_eta', 'outd', (3,))], 'c_int32', True, [])
 _S_qc_jacobian_pow_unit = _rt.Spec('qc_jacobian_pow_unit', _c_qc_jacobian_pow_unit, [('q', 'ind', (4,)), ('t', 'f', None), ('J_q', 'outd', (3, 3)), ('d_t', 'outd', (3,))], 'c_int32', True, [])
@@ -495,6 +513,15 @@ _S_qc_jacobian_compose_n = _rt.Spec('qc_jacobian_compose_n', _c_qc_jacobian_comp
 _S_qc_jacobian_rotate_n = _rt.Spec('qc_jacobian_rotate_n', _c_qc_jacobian_rotate_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('Jq', 'outdn', (3, 3)), ('Jv', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_jacobian_boxplus_n = _rt.Spec('qc_jacobian_boxplus_n', _c_qc_jacobian_boxplus_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('Jq', 'outdn', (3, 3)), ('Jv', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_jacobian_boxminus_n = _rt.Spec('qc_jacobian_boxminus_n', _c_qc_jacobian_boxminus_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('Jq', 'outdn', (3, 3)), ('Jp', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_compose_j_n = _rt.Spec('qc_compose_j_n', _c_qc_compose_j_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q1', 'outdn', (3, 3)), ('J_q2', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_between_j_n = _rt.Spec('qc_between_j_n', _c_qc_between_j_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q1', 'outdn', (3, 3)), ('J_q2', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_rotate_j_n = _rt.Spec('qc_rotate_j_n', _c_qc_rotate_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_rotate_inverse_j_n = _rt.Spec('qc_rotate_inverse_j_n', _c_qc_rotate_inverse_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_boxplus_j_n = _rt.Spec('qc_boxplus_j_n', _c_qc_boxplus_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (4,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_boxminus_j_n = _rt.Spec('qc_boxminus_j_n', _c_qc_boxminus_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_p', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_inverse_j_n = _rt.Spec('qc_inverse_j_n', _c_qc_inverse_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_expmap_j_n = _rt.Spec('qc_expmap_j_n', _c_qc_expmap_j_n, [('n', 'n', None), ('v', 'indn', (3,)), ('q', 'outdn', (4,)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_logmap_j_n = _rt.Spec('qc_logmap_j_n', _c_qc_logmap_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_batch_set_dispatch = _rt.Spec('qc_batch_set_dispatch', _c_qc_batch_set_dispatch, [('name', 'str', None)], 'c_int32', True, [])
 _S_qc_batch_dispatch_name = _rt.Spec('qc_batch_dispatch_name', _c_qc_batch_dispatch_name, [], 'c_char_p', False, [])
 _S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outi', ())], 'c_int32', True, [])
@@ -3429,6 +3456,7 @@ def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
         QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
         QC_ERR_UNSORTED: t not strictly increasing
         QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
         QC_ERR_NOMEM: allocation failed
         QC_ERR_OVERFLOW: a component of the result overflows
 
@@ -4322,6 +4350,250 @@ def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
     return _rt.call(_S_qc_jacobian_boxminus_n, (q, p), {'Jq': Jq, 'Jp': Jp})
 
 
+def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
+    """out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_compose_j(), eq. 74-75).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_compose_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] left factors
+        q2 (in): [n x 4; unit quaternions] right factors
+        out (out): [n x 4; unit quaternions] products
+        J_q1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq1
+        J_q2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq2
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_compose_j())
+
+    C: qc_status qc_compose_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_compose_j_n, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+
+
+def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
+    """out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (qc_between_j(), eq. 82, 85).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_between_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] reference rotations
+        q2 (in): [n x 4; unit quaternions] rotations
+        out (out): [n x 4; unit quaternions] q1^-1 q2
+        J_q1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1^-1 q2)/dq1
+        J_q2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1^-1 q2)/dq2
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_between_j())
+
+    C: qc_status qc_between_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_between_j_n, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+
+
+def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
+    """out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_rotate_j()).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_rotate_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dq
+        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_rotate_j())
+
+    C: qc_status qc_rotate_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_rotate_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+
+
+def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
+    """out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (qc_rotate_inverse_j()).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_rotate_inverse_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] vectors rotated by q^-1
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q)^T v)/dq
+        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q)^T v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_rotate_inverse_j())
+
+    C: qc_status qc_rotate_inverse_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_rotate_inverse_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+
+
+def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
+    """out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (qc_boxplus_j(), eq. 32).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_boxplus_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] perturbations, radians
+        out (out): [n x 4; unit quaternions] perturbed rotations
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dq
+        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_boxplus_j())
+
+    C: qc_status qc_boxplus_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_boxplus_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+
+
+def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
+    """out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (qc_boxminus_j(), eq.
+    33).
+    
+    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_boxminus_j() on every dispatch path.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] end rotations
+        p (in): [n x 4; unit quaternions] start rotations
+        out (out): [n x 3] rotation vectors, radians
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dq
+        J_p (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dp
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_boxminus_j())
+
+    C: qc_status qc_boxminus_j_n(size_t n, const double *q, const double *p, double *out, double *J_q, double *J_p, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_boxminus_j_n, (q, p), {'out': out, 'J_q': J_q, 'J_p': J_p})
+
+
+def inverse_j_n(q, *, out=None, J_q=None):
+    """out_i = q_i^-1 with J_q_i = -R(q_i) (qc_inverse_j(), eq. 80).
+    
+    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
+    of qc_inverse_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        out (out): [n x 4; unit quaternions] inverse rotations
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q^-1)/dq
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
+        other: the status of the first failing element (qc_inverse_j())
+
+    C: qc_status qc_inverse_j_n(size_t n, const double *q, double *out, double *J_q, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_inverse_j_n, (q,), {'out': out, 'J_q': J_q})
+
+
+def expmap_j_n(v, *, q=None, J_v=None):
+    """q_i = Exp(v_i) with J_v_i = J_r(v_i) (qc_expmap_j(), eq. 13).
+    
+    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
+    of qc_expmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        v (in): [n x 3] rotation vectors, radians
+        q (out): [n x 4; unit quaternions] rotations
+        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] dExp(v)/dv
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or q is NULL with n > 0
+        other: the status of the first failing element (qc_expmap_j())
+
+    C: qc_status qc_expmap_j_n(size_t n, const double *v, double *q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_expmap_j_n, (v,), {'q': q, 'J_v': J_v})
+
+
+def logmap_j_n(q, *, v=None, J_q=None):
+    """v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (qc_logmap_j(), shortest branch).
+    
+    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
+    of qc_logmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (out): [n x 3] rotation vectors, radians
+        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] dLog(q)/dq
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an input array or v is NULL with n > 0
+        other: the status of the first failing element (qc_logmap_j())
+
+    C: qc_status qc_logmap_j_n(size_t n, const double *q, double *v, double *J_q, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_logmap_j_n, (q,), {'v': v, 'J_q': J_q})
+
+
 def batch_set_dispatch(name):
     """Forces a code path for all threads from now on, or returns to the automatic choice.
     
@@ -4400,4 +4672,4 @@ class Trajectory(_rt.Handle):
 
 _rt.HANDLE_CLASSES['qc_trajectory'] = Trajectory
 
-__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported']
+__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'compose_j_n', 'between_j_n', 'rotate_j_n', 'rotate_inverse_j_n', 'boxplus_j_n', 'boxminus_j_n', 'inverse_j_n', 'expmap_j_n', 'logmap_j_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported']
