@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "../lanes/trig.hpp"
+
 namespace quatcalc {
 
 using Vec3 = Eigen::Matrix<double, 3, 1>;
@@ -13,7 +15,7 @@ using Mat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 using Vec4 = Eigen::Matrix<double, 4, 1>;
 using Mat4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
 
-constexpr double kPi = 3.14159265358979323846;
+using lanes::kPi;
 
 // q = [w, v] (eq. 1). Storage order w, x, y, z is the ABI's.
 struct Quat {

@@ -182,7 +182,6 @@ constexpr double kLogSeries[28] = {
     1.51745488446829032e-35, 3.84375812545418860e-37, 9.73635307264669126e-39,
     2.46624704420068111e-40, 6.24707674182074342e-42, 1.58240302446449140e-43,
     4.00827368594893575e-45};
-constexpr double kPiD = 3.14159265358979323846;
 
 // t <= pi: the series with n terms, corrected by dc/d(t^2) (12 terms of the differentiated
 // series, term ratio <= 1/4: 1e-7 relative) times t^2's exact low part.
@@ -236,7 +235,7 @@ inline SeriesCoefficients<T> log_coefficients(const DDv<T>& t) {
     using V = typename T::V;
     using L = Lane<T>;
     const V zero = T::set1(0.0);
-    const typename T::M series = T::le(t.hi, T::set1(kPiD));
+    const typename T::M series = T::le(t.hi, T::set1(kPi));
     const typename T::M small = T::lt(t.hi, T::set1(kSmallSeries));
     const V c = choose<T, L>(
                     series, T::mnot(series),

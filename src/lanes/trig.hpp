@@ -33,6 +33,8 @@
 namespace quatcalc {
 namespace lanes {
 
+constexpr double kPi = 3.14159265358979323846;
+
 // The bound B on |hi|: k C1, k C2 stay exact for k < 2^24.
 constexpr double kTrigMax = 0x1p24;
 
