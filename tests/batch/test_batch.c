@@ -145,21 +145,32 @@ static void jsplit(double *o, size_t n, int wo, double *v, double *P, double *Q,
         (void)a; (void)b; (void)e; (void)J2;                                                  \
         return CALL;                                                                          \
     }
-#define JOP2(OP, WO, MODE)                                                     \
-    BJ(bj_##OP##MODE, WO, MODE, qc_##OP##_j_n(n, a, b, v, J1, J2, f, c))       \
-    SJ(sj_##OP##MODE, WO, MODE, qc_##OP##_j(a, b, o, J1, J2))
-#define JOP1(OP, WO, MODE)                                                     \
-    BJ(bj_##OP##MODE, WO, MODE, qc_##OP##_j_n(n, a, v, J1, f, c))              \
-    SJ(sj_##OP##MODE, WO, MODE, qc_##OP##_j(a, o, J1))
-JOP2(compose, 4, 3) JOP2(compose, 4, 1) JOP2(compose, 4, 2) JOP2(compose, 4, 0)
-JOP2(between, 4, 3) JOP2(between, 4, 1)
-JOP2(rotate, 3, 3) JOP2(rotate, 3, 2)
-JOP2(rotate_inverse, 3, 3) JOP2(rotate_inverse, 3, 1)
-JOP2(boxplus, 4, 3) JOP2(boxplus, 4, 2)
-JOP2(boxminus, 3, 3) JOP2(boxminus, 3, 1) JOP2(boxminus, 3, 0)
-JOP1(inverse, 4, 1) JOP1(inverse, 4, 0)
-JOP1(expmap, 4, 1) JOP1(expmap, 4, 0)
-JOP1(logmap, 3, 1)
+#define JOP2(OP, BATCH, SINGLE, WO, MODE)                                 \
+    BJ(bj_##OP##MODE, WO, MODE, BATCH(n, a, b, v, J1, J2, f, c))          \
+    SJ(sj_##OP##MODE, WO, MODE, SINGLE(a, b, o, J1, J2))
+#define JOP1(OP, BATCH, SINGLE, WO, MODE)                                 \
+    BJ(bj_##OP##MODE, WO, MODE, BATCH(n, a, v, J1, f, c))                 \
+    SJ(sj_##OP##MODE, WO, MODE, SINGLE(a, o, J1))
+JOP2(compose, qc_compose_j_n, qc_compose_j, 4, 3)
+JOP2(compose, qc_compose_j_n, qc_compose_j, 4, 1)
+JOP2(compose, qc_compose_j_n, qc_compose_j, 4, 2)
+JOP2(compose, qc_compose_j_n, qc_compose_j, 4, 0)
+JOP2(between, qc_between_j_n, qc_between_j, 4, 3)
+JOP2(between, qc_between_j_n, qc_between_j, 4, 1)
+JOP2(rotate, qc_rotate_j_n, qc_rotate_j, 3, 3)
+JOP2(rotate, qc_rotate_j_n, qc_rotate_j, 3, 2)
+JOP2(rotate_inverse, qc_rotate_inverse_j_n, qc_rotate_inverse_j, 3, 3)
+JOP2(rotate_inverse, qc_rotate_inverse_j_n, qc_rotate_inverse_j, 3, 1)
+JOP2(boxplus, qc_boxplus_j_n, qc_boxplus_j, 4, 3)
+JOP2(boxplus, qc_boxplus_j_n, qc_boxplus_j, 4, 2)
+JOP2(boxminus, qc_boxminus_j_n, qc_boxminus_j, 3, 3)
+JOP2(boxminus, qc_boxminus_j_n, qc_boxminus_j, 3, 1)
+JOP2(boxminus, qc_boxminus_j_n, qc_boxminus_j, 3, 0)
+JOP1(inverse, qc_inverse_j_n, qc_inverse_j, 4, 1)
+JOP1(inverse, qc_inverse_j_n, qc_inverse_j, 4, 0)
+JOP1(expmap, qc_expmap_j_n, qc_expmap_j, 4, 1)
+JOP1(expmap, qc_expmap_j_n, qc_expmap_j, 4, 0)
+JOP1(logmap, qc_logmap_j_n, qc_logmap_j, 3, 1)
 #define JENT(OP, KA, KB, WO, MODE) \
     {#OP "_j_n mode " #MODE, KA, KB, K_NONE, WO + 18, 0, 0, bj_##OP##MODE, sj_##OP##MODE}
 
