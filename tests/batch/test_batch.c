@@ -492,6 +492,28 @@ START_TEST(test_null_and_empty) {
     ck_assert_int_eq(qc_jacobian_rotate_n(2, q, q, NULL, NULL, &fb, &nb), QC_ERR_INVALID_ARGUMENT);
     ck_assert(fb == 0 && nb == 2);
     ck_assert_int_eq(qc_jacobian_boxminus_n(2, q, q, NULL, NULL, NULL, NULL), QC_ERR_INVALID_ARGUMENT);
+    /* combined forms: the value is required, the Jacobians are not; a Jacobian that overlaps an
+     * input partially fails before anything is written */
+    {
+        double J[18], big[40];
+        tk_fill(out, 8);
+        tk_fill(J, 18);
+        ck_assert_int_eq(qc_compose_j_n(0, NULL, NULL, NULL, NULL, NULL, &fb, &nb), QC_OK);
+        ck_assert(fb == 0 && nb == 0);
+        ck_assert_int_eq(qc_compose_j_n(2, q, q, NULL, J, J + 9, &fb, &nb), QC_ERR_NULL_POINTER);
+        ck_assert(fb == 0 && nb == 2);
+        ck_assert(tk_untouched(J, 18));
+        ck_assert_int_eq(qc_expmap_j_n(1, NULL, out, J, NULL, NULL), QC_ERR_NULL_POINTER);
+        ck_assert_int_eq(qc_boxminus_j_n(2, q, q, out, NULL, NULL, &fb, &nb), QC_OK);
+        ck_assert(fb == 2 && nb == 0);
+        memcpy(big, q, sizeof q);
+        tk_fill(big + 8, 32);
+        ck_assert_int_eq(qc_compose_j_n(2, big, big, big + 8, big + 4, NULL, &fb, &nb),
+                         QC_ERR_INVALID_ARGUMENT);
+        ck_assert(fb == 0 && nb == 2);
+        ck_assert(tk_untouched(big + 8, 32));
+        ck_assert_ptr_nonnull(strstr(qc_last_error_message(), "overlap"));
+    }
 }
 END_TEST
 
