@@ -110,7 +110,8 @@ def cmd_map(a):
             print("new functions need a new version node (--node QUATCALC_x.y): "
                   + " ".join(f.name for f in new), file=sys.stderr)
             return 1
-        nodes.append((a.node, nodes[-1][0], []))
+        if a.node != nodes[-1][0]:  # an unreleased last node named again takes the new ones
+            nodes.append((a.node, nodes[-1][0], []))
     target = nodes[-1][0]
     for f in new:
         assigned[f.name] = target
