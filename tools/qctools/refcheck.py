@@ -85,7 +85,9 @@ def check_links(problems):
             base = os.path.dirname(path)
             for ln, line in enumerate(text.split("\n"), 1):
                 where = "%s:%d" % (rel(path), ln)
-                for target in re.findall(r"\]\(([^)\s]+)\)", line):
+                # Markdown links live in pages and Doxygen comments; in code `a[i](b)` is a call
+                markdown = path.endswith((".md", ".h", ".h.in"))
+                for target in re.findall(r"\]\(([^)\s]+)\)", line) if markdown else ():
                     if re.match(r"^[a-z]+:", target) or target.startswith("#"):
                         continue
                     t = target.split("#")[0]
