@@ -3,8 +3,8 @@
 """Turns qc_bench's JSON (--benchmark_out, repetitions) into Markdown: per operation and size,
 every contender's ns per element (minimum and median over the repetitions), its ratio to
 Eigen-clang and to the fastest peer of the same run, to the streaming copy moving the same
-bytes (op/copy), single calls against the batch call on the same path; then the goals of the
-performance issue, measured on the minima. Usage: make_table.py bench.json"""
+bytes (op/copy), single calls against the batch call on the same path; then the performance goals, measured
+on the minima. Usage: make_table.py bench.json"""
 import json
 import statistics
 import sys

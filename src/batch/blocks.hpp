@@ -113,7 +113,7 @@ template <class L, class A, class B, class Out, class Op>
 
 template <class T, class A, class B, class Out, class Op>
 std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* b, double* out) {
-    if constexpr (Op::pairs) {
+    if constexpr (Op::pairs && T::W > 1) {
         return blocks<T, true>(i, n, [&](auto tag, std::size_t j) {
             using L = typename decltype(tag)::type;
             const Operand<L, A> oa(a);
@@ -176,9 +176,12 @@ QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
 QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
 #undef QC_BATCH_OP
 
+// single: the width-1 table of the same path (for the single-element entry points), or null.
 template <class T>
-constexpr quatcalc::batch::Kernels make_table(const char* name) {
+constexpr quatcalc::batch::Kernels make_table(const char* name,
+                                              const quatcalc::batch::Kernels* single = nullptr) {
     quatcalc::batch::Kernels k{name, T::W};
+    k.single = single;
     using Q = Rows<4>;
     using V3 = Rows<3>;
     k.compose_nn = kernel<T, Q, Q, Q, ComposeOp>;

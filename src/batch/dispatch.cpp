@@ -70,21 +70,25 @@ const Kernels* initial() {
     return best();
 }
 
-std::atomic<const Kernels*>& slot() {
-    static std::atomic<const Kernels*> s{initial()};  // thread-safe one-time init
-    return s;
-}
-
 }  // namespace
 
-const Kernels& active() { return *slot().load(std::memory_order_acquire); }
+namespace detail {
+std::atomic<const Kernels*> g_active{nullptr};  // constant-initialised
+
+// The automatic choice (QUATCALC_DISPATCH or the CPU), unless select() came first.
+const Kernels& first_active() {
+    const Kernels* expected = nullptr;
+    g_active.compare_exchange_strong(expected, initial(), std::memory_order_acq_rel);
+    return *g_active.load(std::memory_order_acquire);
+}
+}  // namespace detail
 
 bool select(const char* name, bool* unknown) {
     bool ok = false;
     const Kernels* k = lookup(name, &ok);
     *unknown = k == nullptr;
     if (k == nullptr || !ok) return false;
-    slot().store(k, std::memory_order_release);
+    detail::g_active.store(k, std::memory_order_release);
     return true;
 }
 

@@ -21,10 +21,12 @@ namespace {
 #include "blocks.hpp"
 // clang-format on
 
+// The width-1 kernels of this path, for the single-element entry points.
+const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx2");
 }  // namespace
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx2 = make_table<Avx2>("avx2");
+const Kernels kAvx2 = make_table<Avx2>("avx2", &kSingle);
 }
 }  // namespace quatcalc

@@ -25,10 +25,12 @@ namespace {
 #include "blocks.hpp"
 // clang-format on
 
+// The width-1 kernels of this path, for the single-element entry points.
+const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx512");
 }  // namespace
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx512 = make_table<Avx512>("avx512");
+const Kernels kAvx512 = make_table<Avx512>("avx512", &kSingle);
 }
 }  // namespace quatcalc

@@ -8,6 +8,51 @@
 // The width-1 traits of this unit (their instantiations stay inside it).
 using Width1 = quatcalc::lanes::ScalarTraits<Avx2>;
 
+// Width 1 with the exact product in one FMA, like the unit's SIMD traits: the kernels
+// instantiated on it are the single-element forms of the batch kernels (Kernels::single), so a
+// single call runs the same lanes function as a batch element of this path, without Dekker's
+// splits (equal results: both products are exact in the kernels' range).
+struct Fma1Tag;
+struct Fma1 : quatcalc::lanes::ScalarTraits<Fma1Tag> {
+    static constexpr std::size_t W = 1;
+    static constexpr bool kSplitProducts = false;
+    static void two_prod(V a, V b, V& p, V& e) {
+        p = a * b;
+        e = __builtin_fma(a, b, -p);
+    }
+    // Every a_i and b_i in lanes::in_product_range (compose's acceptance).
+    static M product_range8(const V* a, const V* b) {
+        bool ok = true;
+        for (int k = 0; k < 4; ++k)
+            ok = ok && range(a[k], quatcalc::lanes::kProductMin, quatcalc::lanes::kProductMax) &&
+                 range(b[k], quatcalc::lanes::kProductMin, quatcalc::lanes::kProductMax);
+        return ok;
+    }
+    static void store(double* p, V x) { *p = x; }
+    static void load4(const double* p, V& w, V& x, V& y, V& z) {
+        w = p[0];
+        x = p[1];
+        y = p[2];
+        z = p[3];
+    }
+    static void store4(double* p, V w, V x, V y, V z) {
+        p[0] = w;
+        p[1] = x;
+        p[2] = y;
+        p[3] = z;
+    }
+    static void load3(const double* p, V& x, V& y, V& z) {
+        x = p[0];
+        y = p[1];
+        z = p[2];
+    }
+    static void store3(double* p, V x, V y, V z) {
+        p[0] = x;
+        p[1] = y;
+        p[2] = z;
+    }
+};
+
 // qc_compose: lane r is component r of eq. 3, a0 b0 + a1 b1 + a2 b2 + a3 b3 with the signs on a
 // (compose_dd's table):
 //   w: q0 p0 - q1 p1 - q2 p2 - q3 p3      x: q0 p1 + q1 p0 + q2 p3 - q3 p2

@@ -8,6 +8,7 @@
 // bitwise those of the single-element functions.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 
 namespace quatcalc {
@@ -47,15 +48,40 @@ struct Kernels {
     bool (*compose_one)(const double* a, const double* b, double* out) = nullptr;
     // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
     bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse) = nullptr;
+    // The same kernels at width 1 (the single-element entry points call them with i = 0,
+    // n = 1: 1 when stored, 0 when declined), or null (portable: the scalar core).
+    const Kernels* single = nullptr;
 };
 
+namespace detail {
+// The active table, null until the first use; inline so that every entry point reads it with
+// one load (no call, no guard of a function-local static).
+extern std::atomic<const Kernels*> g_active;
+const Kernels& first_active();
+}  // namespace detail
+
 // The active table (never null). Thread-safe; the first call makes the automatic choice.
-const Kernels& active();
+inline const Kernels& active() {
+    const Kernels* k = detail::g_active.load(std::memory_order_acquire);
+    return k != nullptr ? *k : detail::first_active();
+}
 // Selects by name ("portable", "avx2", "avx512", "auto"); returns false for an unknown name or
 // a path this CPU or build lacks (active table unchanged).
 bool select(const char* name, bool* unknown);
 // Whether a named path can run here; false with *unknown = true for an unknown name.
 bool supported(const char* name, bool* unknown);
+
+// The width-1 form of a kernel slot on the active path: true when it stored out (bitwise the
+// core's result), false (nothing written) for the caller's full checks and the scalar core.
+template <class K>
+inline bool one(K Kernels::*slot, const double* a, const double* b, double* out) {
+    const Kernels* s = active().single;
+    return s != nullptr && (s->*slot)(0, 1, a, b, out) == 1;
+}
+inline bool one_slerp(const double* q1, const double* q2, double eta, double* out) {
+    const Kernels* s = active().single;
+    return s != nullptr && s->slerp_n(0, 1, q1, q2, nullptr, eta, out) == 1;
+}
 
 #if defined(__x86_64__) || defined(_M_X64)
 extern const Kernels kAvx2;

@@ -26,7 +26,10 @@ QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4])
 QC_API qc_status qc_inverse(const double q[4], double out[4]) {
     return entry(__func__, [&](Args& a) {
         Quat x;
-        a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
+        a.ptr(q, "q").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::inverse_n, q, nullptr, out)) return QC_OK;
+        a.finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, inverse(x)));
     });
@@ -51,7 +54,10 @@ QC_API qc_status qc_norm(const double q[4], double* out) {
 QC_API qc_status qc_normalize(const double q[4], double out[4]) {
     return entry(__func__, [&](Args& a) {
         Quat x;
-        a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
+        a.ptr(q, "q").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::normalize_n, q, nullptr, out)) return QC_OK;
+        a.finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, normalized(x)));
     });

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of the circle operators, SLERP and the power of a rotation (section 3
 // of the notes): check, convert (as_rotation), call.
+#include "../batch/table.hpp"
 #include "../core/circle.hpp"
 #include "entry.hpp"
 
@@ -12,8 +13,10 @@ extern "C" {
 QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4]) {
     return entry(__func__, [&](Args& a) {
         Quat x;
-        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v");
-        a.unit(q, "q", x);
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::boxplus_n, q, v, out)) return QC_OK;
+        a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, boxplus(as_rotation(x), load3(v))));
     });
@@ -22,8 +25,10 @@ QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4])
 QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]) {
     return entry(__func__, [&](Args& a) {
         Quat x, y;
-        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
-        a.unit(q, "q", x).unit(p, "p", y);
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::boxminus_n, q, p, out)) return QC_OK;
+        a.finite(q, 4, "q").finite(p, 4, "p").unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
         return a.commit(Out(out, boxminus(as_rotation(x), as_rotation(y))));
     });
@@ -32,8 +37,10 @@ QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]
 QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4]) {
     return entry(__func__, [&](Args& a) {
         Quat x, y;
-        a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out").finite(q1, 4, "q1").finite(q2, 4, "q2");
-        a.unit(q1, "q1", x).unit(q2, "q2", y);
+        a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::between_nn, q1, q2, out)) return QC_OK;
+        a.finite(q1, 4, "q1").finite(q2, 4, "q2").unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;
         return a.commit(Out(out, between(as_rotation(x), as_rotation(y))));
     });
@@ -43,6 +50,8 @@ QC_API qc_status qc_slerp(const double q1[4], const double q2[4], double eta, do
     return entry(__func__, [&](Args& a) {
         Quat x, y;
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
+        if (!a) return a.status;
+        if (batch::one_slerp(q1, q2, eta, out)) return QC_OK;
         a.finite(q1, 4, "q1").finite(q2, 4, "q2").finite(eta, "eta");
         a.unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;

@@ -25,7 +25,10 @@ extern "C" {
 
 QC_API qc_status qc_expmap(const double v[3], double q[4]) {
     return entry(__func__, [&](Args& a) {
-        a.ptr(v, "v").ptr(q, "q").finite(v, 3, "v");
+        a.ptr(v, "v").ptr(q, "q");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::expmap_n, v, nullptr, q)) return QC_OK;
+        a.finite(v, 3, "v");
         if (!a) return a.status;
         return a.commit(Out(q, expmap(load3(v))));
     });
@@ -34,7 +37,10 @@ QC_API qc_status qc_expmap(const double v[3], double q[4]) {
 QC_API qc_status qc_logmap(const double q[4], double v[3]) {
     return entry(__func__, [&](Args& a) {
         Quat x;
-        a.ptr(q, "q").ptr(v, "v").finite(q, 4, "q").unit(q, "q", x);
+        a.ptr(q, "q").ptr(v, "v");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::logmap_n, q, nullptr, v)) return QC_OK;
+        a.finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(v, logmap(x)));
     });
@@ -66,7 +72,10 @@ QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* ang
 QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
     return entry(__func__, [&](Args& a) {
         Quat x;
-        a.ptr(q, "q").ptr(R, "R").finite(q, 4, "q").unit(q, "q", x);
+        a.ptr(q, "q").ptr(R, "R");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::to_matrix_n, q, nullptr, R)) return QC_OK;
+        a.finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(R, to_matrix(x)));
     });

@@ -341,55 +341,60 @@ START_TEST(test_all_paths_equal_single) {
 }
 END_TEST
 
-/* The single-element qc_compose, qc_rotate and qc_rotate_inverse take the dispatch path's
- * vector form when it has one: statuses and results must be those of the portable path (the
- * scalar core) bit for bit, and a failing call must leave its output untouched. */
+/* Single-element calls take the dispatch path's vector or width-1 form when it has one:
+ * statuses and results must be those of the portable path (the scalar core) bit for bit, for
+ * every operation with a single-element function, and a failing call must leave its output
+ * untouched. Inputs: each kind's generator with NaN, infinite and non-unit entries mixed in. */
 START_TEST(test_single_calls_equal_on_every_path) {
-    enum { M = 3000 };
-    static double a[M][4], b[M][4], v[M][3], ref[3][M][4];
-    static int st_ref[3][M];
+    enum { M = 1500 };
+    static double in[3][M][9], ref[M][9];
+    static int st_ref[M];
     const char *saved = qc_batch_dispatch_name();
-    tk_rng g = {4242u};
-    int i, p, f, n_run = 0;
-    for (i = 0; i < M; ++i) {
-        gen(&g, (i & 1) ? K_QUAT : K_UNIT, a[i]);
-        gen(&g, (i & 2) ? K_QUAT : K_UNIT, b[i]);
-        gen(&g, K_VEC, v[i]);
-        if (i % 97 == 0) a[i][i % 4] = nan("");
-        if (i % 89 == 0) v[i][i % 3] = HUGE_VAL;
-        if (i % 83 == 0) a[i][0] *= 1.5; /* not unit */
-    }
-    for (p = 0; p < 3; ++p) {
-        int32_t ok = 0;
-        ck_assert_int_eq(qc_batch_dispatch_supported(k_paths[p], &ok), QC_OK);
-        if (!ok) continue;
-        ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
-        for (i = 0; i < M; ++i) {
-            for (f = 0; f < 3; ++f) {
-                double o[4] = {-7.0, -7.0, -7.0, -7.0};
-                int st = f == 0   ? qc_compose(a[i], b[i], o)
-                         : f == 1 ? qc_rotate(a[i], v[i], o)
-                                  : qc_rotate_inverse(a[i], v[i], o);
-                if (st != QC_OK) {
-                    int k;
-                    for (k = 0; k < 4; ++k) ck_assert(o[k] == -7.0);
-                }
+    int k, n_run = 0, n_ops = 0;
+    for (k = 0; k < N_OPS; ++k) {
+        const op_t *op = &ops[k];
+        const int kinds[3] = {op->ka, op->kb, op->ke};
+        tk_rng g = {4242u + (unsigned)k};
+        int i, p, j;
+        if (op->bcast_a || op->bcast_b) continue; /* the same single function as its _n form */
+        for (i = 0; i < M; ++i)
+            for (j = 0; j < 3; ++j) {
+                double *x = in[j][i];
+                gen(&g, kinds[j], x);
+                if (kinds[j] == K_NONE) continue;
+                if (i % 97 == 3 * j) x[i % width(kinds[j])] = nan("");
+                if (i % 89 == 5 + j) x[i % width(kinds[j])] = (i & 1) ? HUGE_VAL : -HUGE_VAL;
+                if (i % 83 == 7 + j && kinds[j] == K_UNIT) x[0] *= 1.5; /* not unit */
+            }
+        for (p = 0; p < 3; ++p) {
+            int32_t ok = 0;
+            ck_assert_int_eq(qc_batch_dispatch_supported(k_paths[p], &ok), QC_OK);
+            if (!ok) continue;
+            ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
+            for (i = 0; i < M; ++i) {
+                double o[9];
+                int st;
+                for (j = 0; j < 9; ++j) o[j] = -7.0;
+                st = op->sf(in[0][i], in[1][i], in[2][i], o);
+                if (st != QC_OK)
+                    for (j = 0; j < op->nout; ++j) ck_assert(o[j] == -7.0);
                 if (p == 0) {
-                    st_ref[f][i] = st;
-                    memcpy(ref[f][i], o, sizeof o);
+                    st_ref[i] = st;
+                    memcpy(ref[i], o, sizeof o);
                 } else {
-                    ck_assert_msg(st == st_ref[f][i], "%s: fn %d element %d status %d vs %d",
-                                  k_paths[p], f, i, st, st_ref[f][i]);
-                    ck_assert_msg(memcmp(o, ref[f][i], sizeof o) == 0,
-                                  "%s: fn %d element %d differs from the portable path",
-                                  k_paths[p], f, i);
+                    ck_assert_msg(st == st_ref[i], "%s [%s] element %d: status %d vs %d",
+                                  op->name, k_paths[p], i, st, st_ref[i]);
+                    ck_assert_msg(memcmp(o, ref[i], sizeof o) == 0,
+                                  "%s [%s] element %d differs from the portable path", op->name,
+                                  k_paths[p], i);
                 }
             }
+            if (k == 0) ++n_run;
         }
-        ++n_run;
+        ++n_ops;
     }
     ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
-    printf("single calls (compose, rotate, rotate_inverse): %d paths agree bitwise\n", n_run);
+    printf("single calls of %d operations: %d paths agree bitwise\n", n_ops, n_run);
 }
 END_TEST
 
