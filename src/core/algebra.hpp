@@ -22,8 +22,8 @@ inline Quat compose_plain(const Quat& q, const Quat& p) {
 // i.e. ~0.5 ulp per component even under cancellation, so the vector part of a product of
 // small rotations keeps its relative accuracy (a plain product loses it: q0 pv + p0 qv with
 // q0, p0 ~ 1 rounds at O(u |pv|) per term). Components beyond 2^995 (where the split would
-// overflow) take the plain formula. Always inlined: qc_compose's portable path is this call.
-[[gnu::always_inline]] inline Quat compose(const Quat& q, const Quat& p) {
+// overflow) take the plain formula.
+inline Quat compose(const Quat& q, const Quat& p) {
     const double a[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     const double b[4] = {p.w, p.v.x(), p.v.y(), p.v.z()};
     if (!(max_abs(a, 4) < 0x1p995 && max_abs(b, 4) < 0x1p995)) return compose_plain(q, p);
