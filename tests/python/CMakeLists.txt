@@ -24,6 +24,9 @@ set_tests_properties(bindings_generated PROPERTIES LABELS "python;fortran")
 set(QC_PY_ENV "QUATCALC_LIBRARY=$<TARGET_FILE:quatcalc>"
   "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python:${PROJECT_SOURCE_DIR}/tools"
   "QC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+if(QC_PYTHON_EXT)  # quatcalc._ext from this build (bindings/CMakeLists.txt)
+  list(APPEND QC_PY_ENV "QUATCALC_EXTENSION=${QC_PYTHON_EXT}")
+endif()
 file(GLOB QC_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(t IN LISTS QC_PY_TESTS)
   get_filename_component(name ${t} NAME_WE)

@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: MIT
 """The hand-written part of the binding: finding and checking the library, the errors, the
 generic caller the generated wrappers fall back to (any argument form, batches), handles and
-callbacks. No math here: the C library does it."""
+callbacks, and the link to quatcalc._ext (element-wise calls with numpy semantics in C). No
+math here: the C library does it."""
 import builtins
 import ctypes
+import enum
+import importlib.machinery
+import importlib.util
 import os
 import threading
 import weakref
@@ -134,7 +138,77 @@ def load(functions, major, minor):
             fn.argtypes = argtypes
     _status_string = lib.qc_status_string
     _last_error = lib.qc_last_error_message
+    NAMES[:] = list(functions)
+    _load_ext(functions)
     return lib, plib
+
+
+# ----------------------------------------------------------------------------------------------
+# quatcalc._ext: the element-wise functions' numpy semantics in C
+# ----------------------------------------------------------------------------------------------
+
+NAMES = []   # the header's functions in order: index = the function's id in _ext
+ext = None   # the extension module, or None (then apply_py does the same through ctypes)
+
+
+def _load_ext(functions):
+    """Imports _ext (QUATCALC_EXTENSION names a built one, e.g. in a build tree; else the one
+    bundled in the package) and gives it the addresses of the loaded library's functions."""
+    global ext, apply
+    path = os.environ.get("QUATCALC_EXTENSION")
+    try:
+        if path:
+            loader = importlib.machinery.ExtensionFileLoader("quatcalc._ext", path)
+            spec = importlib.util.spec_from_file_location("quatcalc._ext", path, loader=loader)
+            mod = importlib.util.module_from_spec(spec)
+            loader.exec_module(mod)
+        else:
+            from . import _ext as mod
+    except ImportError:
+        if path:
+            raise
+        return
+    mod.bind(tuple(None if name in MISSING else ctypes.cast(getattr(lib, name), ctypes.c_void_p).value
+                   for name in functions))
+    mod.set_fail(fail)
+    ext = mod
+    apply = mod.apply
+
+
+def apply_py(fid, ins, outs, ints=(), labels=None):
+    """What _ext.apply does, through ctypes and the generic caller: single elements and the C
+    batch forms only (no broadcasting over several leading axes, no element loop)."""
+    spec = SPECS[NAMES[fid]]
+    ins, ints = list(ins), list(ints)
+    args = [ints.pop(0) if p[1] == "i" else ins.pop(0) for p in spec.inputs]
+    r = call(spec, args, {p[0]: o for p, o in zip(spec.outputs, outs)})
+    return r
+
+
+apply = apply_py
+
+
+def enum_arg(value, cls, name, fn):
+    """An enum argument as its int: a member of cls, its name in any case, or an int (the C
+    function checks the value)."""
+    if isinstance(value, str):
+        try:
+            return int(cls[value.upper()])
+        except KeyError:
+            raise ValueError("%s: %s=%r is not one of %s" % (
+                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__))) from None
+    if isinstance(value, enum.Enum) and not isinstance(value, cls):
+        raise TypeError("%s: %s must be a %s, not %r" % (fn, name, cls.__name__, value))
+    return int_arg(value, name, fn)
+
+
+def int_arg(value, name, fn):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError("%s: %s must be an int, not %s" % (fn, name, type(value).__name__))
+    value = int(value)
+    if not -2**31 <= value < 2**31:
+        raise ValueError("%s: %s=%d is out of the int32 range" % (fn, name, value))
+    return value
 
 
 # ----------------------------------------------------------------------------------------------
@@ -144,7 +218,7 @@ def load(functions, major, minor):
 SPECS = {}
 HANDLE_CLASSES = {}
 CALLBACKS = {}
-_DT = {"d": np.float64, "i": np.int32, "z": np.uintp, "u": np.uint32}
+_DT = {"d": np.float64, "i": np.int32, "z": np.uintp, "u": np.uint32, "b": np.bool_}
 
 
 class Spec:
@@ -163,9 +237,22 @@ class Spec:
         SPECS[name] = self
 
 
-def _array(x, dtype, name, fn):
-    a = np.ascontiguousarray(x, dtype=dtype)  # no copy for C-contiguous input of that dtype
-    return a
+def _array(x, dtype, name, fn, scalar=False):
+    """x as a C-contiguous array of dtype (no copy when it is one); TypeError naming the
+    argument for anything but real numbers (None, complex, strings, objects, bools)."""
+    if x is None:
+        raise TypeError("%s: argument %s is None (expected real numbers)" % (fn, name))
+    if not (isinstance(x, np.ndarray) and x.dtype == dtype):
+        try:
+            raw = np.asarray(x)
+        except (TypeError, ValueError) as e:
+            raise TypeError("%s: argument %s is not an array of real numbers (%s)"
+                            % (fn, name, e)) from None
+        if raw.dtype.kind not in "fiu":
+            raise TypeError("%s: argument %s must be real numbers, not dtype %s"
+                            % (fn, name, raw.dtype))
+        x = raw
+    return np.asarray(x, dtype=dtype) if scalar else np.ascontiguousarray(x, dtype=dtype)
 
 
 def _check_shape(a, shape, name, fn, n=None):
@@ -313,9 +400,13 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                 raise TypeError("%s: cannot tell the element count" % fn)
             cargs.append(n)
         elif kind == "f":
-            cargs.append(float(given[name]))
+            v = _array(given[name], _f8, name, fn, scalar=True)
+            if v.ndim:
+                raise ValueError("%s: argument %s must be a single number, not shape %s"
+                                 % (fn, name, v.shape))
+            cargs.append(float(v))
         elif kind == "i":
-            cargs.append(int(given[name]))
+            cargs.append(int_arg(given[name], name, fn))
         elif kind == "str":
             v = given[name]
             cargs.append(v.encode() if isinstance(v, str) else v)
@@ -337,7 +428,7 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             box = ctypes.c_void_p()
             keep.append(box)
             cargs.append(ctypes.addressof(box))
-            results.append(("h", box, shape))
+            results.append(("h", box, shape, None, None))
         elif kind in ("first_bad", "n_bad"):
             box = ctypes.c_size_t(0)
             extras[kind] = box
@@ -366,9 +457,12 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                 elif not kind.endswith("*"):
                     _check_shape(o, shape, label + "=", fn)
                 arrays_out.append((label, o, len(cargs)))
+            user = o
+            if kind[3] == "b":  # C writes an int32 1 / 0: copied into the bool result after
+                o = np.zeros(o.shape, dtype=np.int32)
             keep.append(o)
             cargs.append(o.ctypes.data)
-            results.append(("a", o, shape))
+            results.append(("a", o, shape, kind[3], user))
     if arrays_out:
         _separate(fn, cargs, keep, arrays_in, arrays_out)
     r = spec.cfunc(*cargs)
@@ -383,9 +477,15 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             fail(r, fn, fb.value if fb is not None else None, nb.value if nb is not None else None)
         fail(r, fn)
     vals = []
-    for typ, o, shape in results:
+    for typ, o, shape, code, user in results:
         if typ == "h":
             vals.append(HANDLE_CLASSES[shape](o.value))
+        elif code == "b":
+            if user is not o:
+                user[...] = o != 0
+                vals.append(user)
+            else:
+                vals.append(bool(o) if o.ndim == 0 else o != 0)
         elif o.ndim == 0:
             vals.append(o.item())
         else:
