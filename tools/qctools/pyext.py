@@ -298,7 +298,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
         sec += ["", "Raises", "------"]
         for cls, t in raises:
             sec.append(cls)
-            sec += ["    " + l for l in _wrap(t[:1].upper() + t[1:] + ".", 4)]
+            sec += ["    " + l for l in _wrap(t + ".", 4)]
         sec.append("TypeError")
         sec += ["    " + l for l in _wrap("An argument is None, complex, a string, an object "
                                          "array or otherwise not real numbers, or an out= is "

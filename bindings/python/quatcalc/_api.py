@@ -604,9 +604,9 @@ def compose(q, p, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     QuatcalcOverflowError
-        A component of the product overflows.
+        a component of the product overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -648,9 +648,9 @@ def inverse(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     ZeroQuaternionError
-        Q = 0.
+        q = 0.
     QuatcalcOverflowError
         |q| so small that 1/|q| overflows.
     TypeError
@@ -692,7 +692,7 @@ def conjugate(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -735,7 +735,7 @@ def norm(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     QuatcalcOverflowError
         |q| > DBL_MAX.
     TypeError
@@ -777,9 +777,9 @@ def normalize(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     ZeroQuaternionError
-        Q = 0.
+        q = 0.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -827,9 +827,9 @@ def log(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     ZeroQuaternionError
-        Q = 0 (log 0 does not exist).
+        q = 0 (log 0 does not exist).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -873,9 +873,9 @@ def exp(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     QuatcalcOverflowError
-        Q0 too large (exp(q0) overflows).
+        q0 too large (exp(q0) overflows).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -920,11 +920,11 @@ def pow(q, t, *, out=None):
     Raises
     ------
     NotFiniteError
-        Q or t is not finite.
+        q or t is not finite.
     ZeroQuaternionError
-        Q = 0 (log 0 does not exist).
+        q = 0 (log 0 does not exist).
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -968,9 +968,9 @@ def dot(q, p, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     QuatcalcOverflowError
-        The sum overflows.
+        the sum overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1016,7 +1016,7 @@ def expmap(v, *, q=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1062,9 +1062,9 @@ def logmap(q, *, v=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1110,7 +1110,7 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
     Raises
     ------
     NotFiniteError
-        Axis or angle is not finite.
+        axis or angle is not finite.
     ZeroAxisError
         |axis| = 0.
     TypeError
@@ -1164,9 +1164,9 @@ def to_axis_angle(q, *, axis=None, angle=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1208,9 +1208,9 @@ def to_matrix(q, *, R=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1258,7 +1258,7 @@ def from_matrix(R, *, q=None, out=None):
     Raises
     ------
     NotFiniteError
-        An entry of R is not finite.
+        an entry of R is not finite.
     NotRotationError
         R is not orthonormal within the tolerance, or a reflection.
     TypeError
@@ -1304,11 +1304,11 @@ def rotate(q, v, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1350,11 +1350,11 @@ def rotate_inverse(q, v, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1398,9 +1398,9 @@ def angular_distance(q, p, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1446,11 +1446,11 @@ def rotation_equal(q, p, tolerance, *, out=None):
     Raises
     ------
     NotFiniteError
-        Q, p or tolerance is not finite.
+        q, p or tolerance is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
-        Tolerance < 0.
+        tolerance < 0.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1493,9 +1493,9 @@ def canonicalize(q, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1539,9 +1539,9 @@ def boxplus(q, v, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1589,9 +1589,9 @@ def boxminus(q, p, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1635,9 +1635,9 @@ def between(q1, q2, *, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q1 or q2 is not finite.
+        a component of q1 or q2 is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1690,9 +1690,9 @@ def slerp(q1, q2, eta, *, out=None):
     Raises
     ------
     NotFiniteError
-        Q1, q2 or eta is not finite.
+        q1, q2 or eta is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1737,9 +1737,9 @@ def pow_unit(q, t, *, out=None):
     Raises
     ------
     NotFiniteError
-        Q or t is not finite.
+        q or t is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1779,7 +1779,7 @@ def hat(v, *, M=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1826,7 +1826,7 @@ def vee(M, *, v=None, out=None):
     Raises
     ------
     NotFiniteError
-        An entry of M is not finite.
+        an entry of M is not finite.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1870,9 +1870,9 @@ def adjoint(q, *, Ad=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1916,7 +1916,7 @@ def right_jacobian(v, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -1965,7 +1965,7 @@ def right_jacobian_inverse(v, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     DomainError
         |v| at (or too near) a singular point.
     QuatcalcOverflowError
@@ -2011,7 +2011,7 @@ def left_jacobian(v, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -2057,7 +2057,7 @@ def left_jacobian_inverse(v, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     DomainError
         |v| at (or too near) a singular point.
     QuatcalcOverflowError
@@ -2112,9 +2112,9 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     Raises
     ------
     NotFiniteError
-        A component of q1 or q2 is not finite.
+        a component of q1 or q2 is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q1 and J_q2 are both NULL.
     TypeError
@@ -2170,9 +2170,9 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Raises
     ------
     NotFiniteError
-        A component of q1 or q2 is not finite.
+        a component of q1 or q2 is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2212,9 +2212,9 @@ def jacobian_inverse(q, *, J_q=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q is NULL.
     TypeError
@@ -2265,9 +2265,9 @@ def inverse_j(q, *, out=None, J_q=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2316,9 +2316,9 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     Raises
     ------
     NotFiniteError
-        A component of q1 or q2 is not finite.
+        a component of q1 or q2 is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q1 and J_q2 are both NULL.
     TypeError
@@ -2374,9 +2374,9 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Raises
     ------
     NotFiniteError
-        A component of q1 or q2 is not finite.
+        a component of q1 or q2 is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2425,13 +2425,13 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q and J_v are both NULL.
     QuatcalcOverflowError
-        An entry of the result overflows (huge v).
+        an entry of the result overflows (huge v).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2485,11 +2485,11 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        An entry of the result overflows (huge v).
+        an entry of the result overflows (huge v).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2538,13 +2538,13 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q and J_v are both NULL.
     QuatcalcOverflowError
-        An entry of the result overflows (huge v).
+        an entry of the result overflows (huge v).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2598,11 +2598,11 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        An entry of the result overflows (huge v).
+        an entry of the result overflows (huge v).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2642,7 +2642,7 @@ def jacobian_expmap(v, *, J_v=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     InvalidArgumentError
         J_v is NULL.
     QuatcalcOverflowError
@@ -2695,7 +2695,7 @@ def expmap_j(v, *, q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of v is not finite.
+        a component of v is not finite.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -2739,9 +2739,9 @@ def jacobian_logmap(q, *, J_q=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q is NULL.
     TypeError
@@ -2792,9 +2792,9 @@ def logmap_j(q, *, v=None, J_q=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2843,9 +2843,9 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q and J_v are both NULL.
     QuatcalcOverflowError
@@ -2903,9 +2903,9 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     Raises
     ------
     NotFiniteError
-        A component of q or v is not finite.
+        a component of q or v is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -2956,9 +2956,9 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q and J_p are both NULL.
     TypeError
@@ -3014,9 +3014,9 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3076,13 +3076,13 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     Raises
     ------
     NotFiniteError
-        Q1, q2 or eta is not finite.
+        q1, q2 or eta is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q1, J_q2 and d_eta are all NULL.
     QuatcalcOverflowError
-        An entry overflows (huge eta).
+        an entry overflows (huge eta).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3143,11 +3143,11 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     Raises
     ------
     NotFiniteError
-        Q1, q2 or eta is not finite.
+        q1, q2 or eta is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        An entry overflows (huge eta).
+        an entry overflows (huge eta).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3197,13 +3197,13 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     Raises
     ------
     NotFiniteError
-        Q or t is not finite.
+        q or t is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
         J_q and d_t are both NULL.
     QuatcalcOverflowError
-        An entry overflows (huge t).
+        an entry overflows (huge t).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3257,11 +3257,11 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     Raises
     ------
     NotFiniteError
-        Q or t is not finite.
+        q or t is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        An entry overflows (huge t).
+        an entry overflows (huge t).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3308,9 +3308,9 @@ def plus_jacobian_raw(q, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3359,9 +3359,9 @@ def minus_jacobian_raw(q, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3418,7 +3418,7 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     Raises
     ------
     NotFiniteError
-        A component of q or p is not finite.
+        a component of q or p is not finite.
     InvalidArgumentError
         J_q and J_p are both NULL.
     TypeError
@@ -3470,13 +3470,13 @@ def jacobian_log_raw(q, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     ZeroQuaternionError
-        Q = 0.
+        q = 0.
     DomainError
-        Q on the negative real axis.
+        q on the negative real axis.
     QuatcalcOverflowError
-        An entry overflows (q near the negative real axis).
+        an entry overflows (q near the negative real axis).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3525,9 +3525,9 @@ def jacobian_exp_raw(q, *, J=None, out=None):
     Raises
     ------
     NotFiniteError
-        A component of q is not finite.
+        a component of q is not finite.
     QuatcalcOverflowError
-        Q0 > ~709 (e^q0 overflows).
+        q0 > ~709 (e^q0 overflows).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3585,15 +3585,15 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     Raises
     ------
     NotFiniteError
-        Q or t is not finite.
+        q or t is not finite.
     InvalidArgumentError
         J_q and d_t are both NULL.
     ZeroQuaternionError
-        Q = 0.
+        q = 0.
     DomainError
-        Q on the negative real axis.
+        q on the negative real axis.
     QuatcalcOverflowError
-        An entry overflows.
+        an entry overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3642,11 +3642,11 @@ def rate_compose(q2, omega1, omega2, *, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q2 is not within qc_unit_tolerance() of unit norm.
+        q2 is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3690,11 +3690,11 @@ def rate_inverse(q, omega, *, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3743,11 +3743,11 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3804,11 +3804,11 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3861,11 +3861,11 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3910,11 +3910,11 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3963,11 +3963,11 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4014,11 +4014,11 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4063,11 +4063,11 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     NotUnitError
-        Q is not within qc_unit_tolerance() of unit norm.
+        q is not within qc_unit_tolerance() of unit norm.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4118,21 +4118,21 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     Raises
     ------
     NotFiniteError
-        A component of t or q is not finite.
+        a component of t or q is not finite.
     InvalidArgumentError
-        Unknown method or frame.
+        unknown method or frame.
     TooFewSamplesError
-        N below the method's minimum.
+        n below the method's minimum.
     UnsortedError
-        T not strictly increasing.
+        t not strictly increasing.
     NotUnitError
-        A q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within qc_unit_tolerance() of unit norm.
     DomainError
-        Consecutive samples pi apart (within 2^-40 rad).
+        consecutive samples pi apart (within 2^-40 rad).
     NoMemoryError
-        Allocation failed.
+        allocation failed.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4183,21 +4183,21 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     Raises
     ------
     NotFiniteError
-        A component of t or q is not finite.
+        a component of t or q is not finite.
     InvalidArgumentError
-        Unknown method or frame.
+        unknown method or frame.
     TooFewSamplesError
-        N below the method's minimum.
+        n below the method's minimum.
     UnsortedError
-        T not strictly increasing.
+        t not strictly increasing.
     NotUnitError
-        A q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within qc_unit_tolerance() of unit norm.
     DomainError
-        Consecutive samples pi apart (within 2^-40 rad).
+        consecutive samples pi apart (within 2^-40 rad).
     NoMemoryError
-        Allocation failed.
+        allocation failed.
     QuatcalcOverflowError
-        A component of the result overflows.
+        a component of the result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4248,19 +4248,19 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     Raises
     ------
     NotFiniteError
-        An input component is not finite.
+        an input component is not finite.
     InvalidArgumentError
-        Unknown method.
+        unknown method.
     TooFewSamplesError
-        N = 0, or n < 4 for MAGNUS4.
+        n = 0, or n < 4 for MAGNUS4.
     UnsortedError
-        T not strictly increasing.
+        t not strictly increasing.
     NotUnitError
-        Q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within qc_unit_tolerance() of unit norm.
     NoMemoryError
-        Allocation failed.
+        allocation failed.
     QuatcalcOverflowError
-        A step's rotation vector is not finite.
+        a step's rotation vector is not finite.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4337,11 +4337,11 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
     Raises
     ------
     NotFiniteError
-        An input is not finite.
+        an input is not finite.
     NotUnitError
-        Q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
-        Unknown method, QC_INTEGRATE_MAGNUS4, or no output.
+        unknown method, QC_INTEGRATE_MAGNUS4, or no output.
     QuatcalcOverflowError
         Phi is not finite.
     TypeError
@@ -4415,17 +4415,17 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     Raises
     ------
     NotFiniteError
-        Q0, t0, t1, tolerance, or an omega returned by fn is not finite.
+        q0, t0, t1, tolerance, or an omega returned by fn is not finite.
     NotUnitError
-        Q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within qc_unit_tolerance() of unit norm.
     InvalidArgumentError
-        Both or neither of steps and tolerance given, negative tolerance.
+        both or neither of steps and tolerance given, negative tolerance.
     CallbackError
-        Fn returned non-zero or threw a C++ exception.
+        fn returned non-zero or threw a C++ exception.
     NotConvergedError
-        More than 10^7 steps, the step underflows, or the error estimate is not finite.
+        more than 10^7 steps, the step underflows, or the error estimate is not finite.
     QuatcalcOverflowError
-        A step's rotation vector is not finite (rates times step overflow).
+        a step's rotation vector is not finite (rates times step overflow).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4463,23 +4463,23 @@ def trajectory_create(t, q, kind='cubic_c2'):
     Raises
     ------
     InvalidArgumentError
-        Unknown kind; BSPLINE times not uniform.
+        unknown kind; BSPLINE times not uniform.
     TooFewSamplesError
-        N below the kind's minimum, n = 0.
+        n below the kind's minimum, n = 0.
     NotFiniteError
-        A component of t or q is not finite.
+        a component of t or q is not finite.
     UnsortedError
-        T not strictly increasing.
+        t not strictly increasing.
     NotUnitError
-        A q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within qc_unit_tolerance() of unit norm.
     NoMemoryError
-        Allocation failed (e.g. a huge n: checked before the arrays are read).
+        allocation failed (e.g. a huge n: checked before the arrays are read).
     NotConvergedError
         CUBIC_C2: Newton's method on the continuity conditions found no solution (the natural
         spline need not exist when rotations of radians lie between keyframes close in time;
         docs/time.md gives the measured rates).
     QuatcalcOverflowError
-        Derivatives not representable (e.g. intervals of 1e-310).
+        derivatives not representable (e.g. intervals of 1e-310).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4523,21 +4523,21 @@ def trajectory_create_ex(t, q, kind='cubic_c2', policy='error'):
     Raises
     ------
     InvalidArgumentError
-        Unknown kind or policy; BSPLINE times not uniform.
+        unknown kind or policy; BSPLINE times not uniform.
     TooFewSamplesError
-        N below the kind's minimum, n = 0.
+        n below the kind's minimum, n = 0.
     NotFiniteError
-        A component of t or q is not finite.
+        a component of t or q is not finite.
     UnsortedError
-        T not strictly increasing.
+        t not strictly increasing.
     NotUnitError
-        A q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within qc_unit_tolerance() of unit norm.
     NoMemoryError
-        Allocation failed.
+        allocation failed.
     NotConvergedError
         CUBIC_C2: its fixed-point solve did not converge.
     QuatcalcOverflowError
-        Derivatives not representable.
+        derivatives not representable.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4615,13 +4615,13 @@ def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
     Raises
     ------
     NotFiniteError
-        T is not finite.
+        t is not finite.
     InvalidArgumentError
-        Q, omega and alpha are all NULL.
+        q, omega and alpha are all NULL.
     OutOfRangeError
-        T outside the range under QC_RANGE_ERROR.
+        t outside the range under QC_RANGE_ERROR.
     QuatcalcOverflowError
-        E.g. extrapolating so far that (t - t_e) omega_e overflows.
+        e.g. extrapolating so far that (t - t_e) omega_e overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4669,15 +4669,15 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
     Raises
     ------
     NotFiniteError
-        A t_j is not finite.
+        a t_j is not finite.
     InvalidArgumentError
-        Q, omega and alpha are all NULL.
+        q, omega and alpha are all NULL.
     OutOfRangeError
-        A t_j outside the range under QC_RANGE_ERROR.
+        a t_j outside the range under QC_RANGE_ERROR.
     NoMemoryError
-        Allocation failed.
+        allocation failed.
     QuatcalcOverflowError
-        A result overflows.
+        a result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4792,7 +4792,7 @@ def trajectory_info(traj, *, kind=None, policy=None):
     Raises
     ------
     InvalidArgumentError
-        Kind and policy are both NULL.
+        kind and policy are both NULL.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -4843,13 +4843,13 @@ def trajectory_control_jacobians(traj, t, *, first=None, J=None):
     Raises
     ------
     NotFiniteError
-        T is not finite.
+        t is not finite.
     InvalidArgumentError
-        Not a B-spline.
+        not a B-spline.
     OutOfRangeError
-        T outside the range, except under QC_RANGE_CLAMP.
+        t outside the range, except under QC_RANGE_CLAMP.
     QuatcalcOverflowError
-        A result overflows.
+        a result overflows.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -5860,7 +5860,7 @@ def batch_set_dispatch(name):
     Raises
     ------
     InvalidArgumentError
-        Unknown name, or a path that this CPU or this build does not support: the active path is
+        unknown name, or a path that this CPU or this build does not support: the active path is
         then unchanged.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
@@ -5906,7 +5906,7 @@ def batch_dispatch_supported(name, *, out=None):
     Raises
     ------
     InvalidArgumentError
-        Unknown name.
+        unknown name.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
