@@ -35,6 +35,9 @@ foreach(t IN LISTS QC_PY_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${QC_PY_ENV}" LABELS python TIMEOUT 120)
 endforeach()
+# the pip install builds in this build tree (incrementally: quatcalc and quatcalc_pyext)
+set_tests_properties(python_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK build_tree_install
+  ENVIRONMENT "${QC_PY_ENV};QC_BUILD_DIR=${PROJECT_BINARY_DIR}")
 
 # The Python versions of the examples run (smoke tests: they print, the test checks exit 0)
 file(GLOB QC_PY_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)

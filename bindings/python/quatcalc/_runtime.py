@@ -83,12 +83,15 @@ def fail(status, function, index=None, count=None):
 # ----------------------------------------------------------------------------------------------
 
 def _candidates(major):
+    """QUATCALC_LIBRARY alone when set; else the installed SONAME (the loader's search, then
+    /usr/local), and last the copy pip install bundled in the package (quatcalc/_lib)."""
     env = os.environ.get("QUATCALC_LIBRARY")
     if env:
         return [env]
     soname = "libquatcalc.so.%d" % major
     return [soname] + [os.path.join(d, soname) for d in
-                       ("/usr/local/lib", "/usr/local/lib64", "/usr/local/lib/x86_64-linux-gnu")]
+                       ("/usr/local/lib", "/usr/local/lib64", "/usr/local/lib/x86_64-linux-gnu")] + \
+        [os.path.join(os.path.dirname(os.path.abspath(__file__)), "_lib", soname)]
 
 
 MISSING = []  # functions of the header the loaded library does not export
