@@ -38,6 +38,8 @@ endforeach()
 # the pip install builds in this build tree (incrementally: quatcalc and quatcalc_pyext)
 set_tests_properties(python_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK build_tree_install
   ENVIRONMENT "${QC_PY_ENV};QC_BUILD_DIR=${PROJECT_BINARY_DIR}")
+# two worker processes on 1e7 rotations: about 15 s on a quiet 2-core machine, more when busy
+set_tests_properties(python_dask PROPERTIES TIMEOUT 300)
 
 # The Python versions of the examples run (smoke tests: they print, the test checks exit 0)
 file(GLOB QC_PY_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)

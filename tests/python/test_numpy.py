@@ -190,3 +190,10 @@ def test_a_worker_that_raises_reaches_the_parent():
         with pytest.raises(qc.NotUnitError) as info:
             r.get(timeout=60)
     assert info.value.status == qc.QC_ERR_NOT_UNIT
+
+
+def test_trajectory_repr_says_what_it_holds():
+    tr = qc.trajectory_create(np.arange(4.0), np.tile([1.0, 0, 0, 0], (4, 1)), "slerp")
+    assert repr(tr) == "<quatcalc.Trajectory kind=slerp, policy=error, 4 samples, t in [0.0, 3.0]>"
+    tr.close()
+    assert repr(tr) == "<quatcalc.Trajectory, closed>"

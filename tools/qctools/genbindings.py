@@ -631,7 +631,13 @@ def gen_python(api):
                  '(any case) or the int."""' % prefix)
         for m, v in members:
             L.append("    %s = %d" % (m, v))
-        L.append("")
+        argfam = {}
+    for f in api.functions:
+        for n, fam in py_enums(api, f).items():
+            argfam.setdefault(n, fam[0])
+    L.append("_rt.ENUMS.update({%s})  # for reprs" % ", ".join(
+        "%r: %s" % (n, c) for n, c in sorted(argfam.items())))
+    L.append("")
     L.append("")
     L.append("STATUS_CODES = {%s}" % ", ".join("%r: %s" % (n, n) for n, v in api.constants
                                                if n == "QC_OK" or n.startswith("QC_ERR_")))

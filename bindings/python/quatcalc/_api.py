@@ -60,12 +60,10 @@ class Diff(_enum.IntEnum):
     CENTRAL = 2
     FOURTH = 3
 
-
 class Frame(_enum.IntEnum):
     """The QC_FRAME_* constants; functions take a member, its name as a string (any case) or the int."""
     BODY = 0
     WORLD = 1
-
 
 class Integrate(_enum.IntEnum):
     """The QC_INTEGRATE_* constants; functions take a member, its name as a string (any case) or the int."""
@@ -74,13 +72,11 @@ class Integrate(_enum.IntEnum):
     CONING = 2
     MAGNUS4 = 3
 
-
 class Range(_enum.IntEnum):
     """The QC_RANGE_* constants; functions take a member, its name as a string (any case) or the int."""
     ERROR = 0
     CLAMP = 1
     EXTRAPOLATE = 2
-
 
 class Traj(_enum.IntEnum):
     """The QC_TRAJ_* constants; functions take a member, its name as a string (any case) or the int."""
@@ -88,6 +84,7 @@ class Traj(_enum.IntEnum):
     SQUAD = 1
     CUBIC_C2 = 2
     BSPLINE = 3
+_rt.ENUMS.update({'frame': Frame, 'kind': Traj, 'method': Diff, 'policy': Range})  # for reprs
 
 
 STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL, 'QC_ERR_CALLBACK': QC_ERR_CALLBACK}

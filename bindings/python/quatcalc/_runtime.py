@@ -627,5 +627,34 @@ class Handle:
         return False
 
     def __repr__(self):
-        h = self._h
-        return "<quatcalc.%s %s>" % (type(self).__name__, "closed" if h is None else hex(h))
+        """What the handle holds, from its own query methods (a Trajectory: its kind, sample
+        count, time range and range policy), or that it is closed."""
+        name = type(self).__name__
+        if self._h is None:
+            return "<quatcalc.%s, closed>" % name
+        try:
+            return "<quatcalc.%s %s>" % (name, self._describe())
+        except Exception:  # a query failing (closed meanwhile) must not break repr
+            return "<quatcalc.%s at %s>" % (name, hex(self._h or 0))
+
+    def _describe(self):
+        """The handle's contents in words, from its query methods when it has them."""
+        words = []
+        if hasattr(self, "info"):
+            words += [_enum_name(k, v) for k, v in zip(("kind", "policy"), self.info())]
+        if hasattr(self, "sample_count"):
+            words.append("%d samples" % self.sample_count())
+        if hasattr(self, "range"):
+            words.append("t in [%r, %r]" % tuple(self.range()))
+        return ", ".join(words)
+
+
+ENUMS = {}  # argument name -> IntEnum class, for reprs (filled by the generated module)
+
+
+def _enum_name(arg, value):
+    cls = ENUMS.get(arg)
+    try:
+        return "%s=%s" % (arg, cls(value).name.lower()) if cls else "%s=%d" % (arg, value)
+    except ValueError:
+        return "%s=%d" % (arg, value)
