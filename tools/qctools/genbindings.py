@@ -674,8 +674,8 @@ def gen_python(api):
                                           tuple(p.name for p in f.params))]
     L.append("}")
     L.append("")
-    L.append("# _lib releases the GIL during calls (batches, callbacks); _plib keeps it")
-    L.append("_lib, _plib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)")
+    L.append("# the ctypes calls release the GIL (batches, callbacks, handles)")
+    L.append("_lib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)")
     L.append("_ap = _rt.apply  # quatcalc._ext.apply, or its ctypes counterpart without _ext")
     for f in api.functions:
         L.append("_c_%s = _lib.%s" % (f.name, f.name))

@@ -233,8 +233,8 @@ FUNCTIONS = {
     'qc_batch_dispatch_supported': (c_int32, (c_char_p, c_void_p), ('name', 'out')),
 }
 
-# _lib releases the GIL during calls (batches, callbacks); _plib keeps it
-_lib, _plib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)
+# the ctypes calls release the GIL (batches, callbacks, handles)
+_lib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)
 _ap = _rt.apply  # quatcalc._ext.apply, or its ctypes counterpart without _ext
 _c_qc_version_number = _lib.qc_version_number
 _c_qc_version_string = _lib.qc_version_string

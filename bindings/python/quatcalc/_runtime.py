@@ -126,24 +126,21 @@ def load(functions, major, minor):
         raise ImportError("quatcalc: the loaded library %s is version %d.%d.%d; these bindings "
                           "need %d.x with x >= %d" % (lib._name, v // 10000, (v // 100) % 100,
                                                        v % 100, major, minor))
-    plib = ctypes.PyDLL(lib._name)  # the same loaded object, called without releasing the GIL
     for name, (restype, argtypes, _names) in functions.items():
-        for handle in (lib, plib):
-            try:
-                fn = getattr(handle, name)
-            except AttributeError:
-                # a development build older than the header: calling it raises
-                if handle is lib:
-                    MISSING.append(name)
-                setattr(handle, name, _missing(name, lib._name))
-                continue
-            fn.restype = restype
-            fn.argtypes = argtypes
+        try:
+            fn = getattr(lib, name)
+        except AttributeError:
+            # a development build older than the header: calling it raises
+            MISSING.append(name)
+            setattr(lib, name, _missing(name, lib._name))
+            continue
+        fn.restype = restype
+        fn.argtypes = argtypes
     _status_string = lib.qc_status_string
     _last_error = lib.qc_last_error_message
     NAMES[:] = list(functions)
     _load_ext(functions)
-    return lib, plib
+    return lib
 
 
 # ----------------------------------------------------------------------------------------------
@@ -353,19 +350,6 @@ def _check_out(o, dt, name, fn):
         raise ValueError("%s: %s= must be C-contiguous" % (fn, name))
     if not flags.writeable:
         raise ValueError("%s: %s= is read-only" % (fn, name))
-
-
-def check_outs(fn, outs):
-    """The out= rules on the single-element fast paths: outs holds (array or None, name, shape,
-    dtype code) per output; the inputs there are copies, so only outputs can overlap."""
-    given = []
-    for o, name, shape, code in outs:
-        if o is not None:
-            _check_out(o, _DT[code], name, fn)
-            _check_shape(o, shape, name + "=", fn)
-            given.append((name, o, None))
-    if len(given) > 1:
-        _outputs_apart(fn, given)
 
 
 def _outputs_apart(fn, arrays_out):
