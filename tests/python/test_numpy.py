@@ -197,3 +197,13 @@ def test_trajectory_repr_says_what_it_holds():
     assert repr(tr) == "<quatcalc.Trajectory kind=slerp, policy=error, 4 samples, t in [0.0, 3.0]>"
     tr.close()
     assert repr(tr) == "<quatcalc.Trajectory, closed>"
+
+
+def test_no_ctypes_error_reaches_the_user():
+    import ctypes
+    for call in (lambda: qc.batch_set_dispatch(123), lambda: qc.status_string("x"),
+                 lambda: qc.integrate_step([1.0, 0, 0, 0], [0, 0, 1.0], [0, 0, 1.0], None),
+                 lambda: qc.trajectory_create(np.arange(4.0), None)):
+        with pytest.raises(TypeError) as info:
+            call()
+        assert not isinstance(info.value, ctypes.ArgumentError)

@@ -396,6 +396,8 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             cargs.append(int_arg(given[name], name, fn))
         elif kind == "str":
             v = given[name]
+            if not isinstance(v, (str, bytes)):  # else ctypes' ArgumentError would escape
+                raise TypeError("%s: %s must be a str, not %s" % (fn, name, type(v).__name__))
             cargs.append(v.encode() if isinstance(v, str) else v)
         elif kind == "user":
             cargs.append(None)
