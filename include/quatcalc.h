@@ -2469,6 +2469,286 @@ QC_API qc_status qc_batch_dispatch_supported(const char *name, int32_t *out);
 /** @} */
 /** @} */
 
+/**
+ * \defgroup quatcalc_fast Fast tier
+ * \brief `qc_fast_<op>`: the hot operations in plain double arithmetic, a few u instead of
+ *        about 1 u, for point clouds, particle filters and animation.
+ *
+ * Every `qc_fast_<op>` has the conventions, argument checks, statuses, aliasing rules and
+ * batch contract of `qc_<op>` (a bad argument gets the same status and leaves the outputs
+ * untouched; the batch forms report failing elements as \ref quatcalc_batch_forms do; an
+ * accepted rotation that is not unit to rounding is used as q/|q|). What differs is the
+ * arithmetic: plain IEEE double operations in a fixed order instead of compensated
+ * (double-double) sums, so each result carries a few roundings instead of one. The measured
+ * error (113-bit reference, every angle regime of \ref accuracy "Accuracy") is tabulated in
+ * \ref fast "The fast tier"; the bound each function's test asserts, in units u = 2^-53,
+ * normwise (rotations: |r - ref| / |v|; matrices: Frobenius norm), with the worst measured:
+ * \verbatim
+   function                                        bound   measured
+   compose (and _n, _1n, _n1)                      2.5 u   2.3 u
+   between                                         3.5 u   3.0 u
+   to_matrix                                       3 u     2.5 u
+   rotate, rotate_inverse (and _n, _1n)            4 u     3.9 u
+   normalize                                       3.5 u   2.9 u
+   \endverbatim
+ * Unit-norm defect of the outputs: | |out| - 1 | <= 3.5 u for between and normalize, 4.5 u for
+ * compose of two rotations (their own defects included); matrices have entries of R^T R - I
+ * up to 7.5 u. (The accurate functions: about 1 u.)
+ *
+ * What the fast tier does not promise: the relative accuracy of small results under
+ * cancellation. The vector part of the compose of q and nearly q^-1 (relative poses of nearby
+ * frames, small-angle differences) gets an absolute error of about 1 u, which relative to a
+ * vector part of size theta/2 is about 2 u / theta: 1.8e6 u (2e-10 relative) measured at
+ * theta = 1e-6, 2e12 u (2e-4) at theta = 1e-12, where the accurate qc_compose() stays within
+ * 2 u. Long products accumulate the per-product error, and their drift from unit norm,
+ * linearly. Use the accurate functions there.
+ *
+ * Results are bitwise the same on every dispatch path (portable, AVX2, AVX-512) and between
+ * a batch form and its single-element function: the operations are IEEE additions,
+ * multiplications, divisions and square roots, never contracted into FMAs. They are not the
+ * same bits as the accurate tier's. qc_fast_rotate() and the other rotations go through the
+ * matrix of eq. 16 (built once per call by the broadcast forms), whose scale 2/|q|^2 is
+ * corrected for q's rounding off the unit sphere. Components beyond about 1e307 may overflow
+ * an intermediate sum where the accurate tier scales: ::QC_ERR_OVERFLOW, nothing written.
+ * @{
+ */
+
+/**
+ * \brief The Hamilton product out = q p (eq. 3) in plain arithmetic (qc_compose()'s contract).
+ * \param[in]  q   \qc{4} left factor
+ * \param[in]  p   \qc{4} right factor
+ * \param[out] out \qc{4} the product
+ * \retval ::QC_OK                success
+ * \retval ::QC_ERR_NULL_POINTER  a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE    a component of q or p is not finite
+ * \retval ::QC_ERR_OVERFLOW      a component of the product overflows
+ */
+QC_API qc_status qc_fast_compose(const double q[4], const double p[4], double out[4]);
+
+/**
+ * \brief The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (qc_between()'s
+ *        contract, eq. 57), in plain arithmetic.
+ * \param[in]  q1  \qc{4,unit} the start rotation
+ * \param[in]  q2  \qc{4,unit} the end rotation
+ * \param[out] out \qc{4,unit} q1^-1 q2
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4]);
+
+/**
+ * \brief The vector v rotated by q, out = R(q) v (qc_rotate()'s contract), through the matrix
+ *        of qc_fast_to_matrix().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} the rotated vector
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
+QC_API qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3]);
+
+/**
+ * \brief The vector v rotated by the inverse of q, out = R(q)^T v (qc_rotate_inverse()'s
+ *        contract), through the matrix of qc_fast_to_matrix().
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} the rotated vector
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     a component of the result overflows
+ */
+QC_API qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3]);
+
+/**
+ * \brief The rotation matrix R(q) of eq. 16, row-major (qc_to_matrix()'s contract), in plain
+ *        arithmetic.
+ *
+ * The scale 2/|q|^2 of eq. 16 is taken as 2 - 2 (|q|^2 - 1), exact to O(u^2) for the q (or
+ * q/|q|) a rotation is computed from: R is the matrix of q/|q|, not of q taken as unit.
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] R \qc{3x3,rot} its matrix
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_to_matrix(const double q[4], double R[9]);
+
+/**
+ * \brief The unit quaternion out = q / |q| (qc_normalize()'s contract) as q times 1/|q|.
+ *
+ * For a q whose largest component is outside (2^-450, 2^450) the result is qc_normalize()'s
+ * (its squares would overflow or underflow).
+ * \param[in]  q   \qc{4} a non-zero quaternion
+ * \param[out] out \qc{4,unit} q scaled to unit norm
+ * \retval ::QC_OK                  success
+ * \retval ::QC_ERR_NULL_POINTER    a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE      a component of q is not finite
+ * \retval ::QC_ERR_ZERO_QUATERNION q = 0
+ */
+QC_API qc_status qc_fast_normalize(const double q[4], double out[4]);
+
+/**
+ * \brief out_i = q_i p_i (qc_fast_compose()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} left factors
+ * \param[in]  p         \qc{n*4} right factors
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_compose())
+ */
+QC_API qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out,
+                                   size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q p_i (qc_fast_compose()) for one q.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4} the left factor of every product
+ * \param[in]  p         \qc{n*4} right factors
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_compose())
+ */
+QC_API qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out,
+                                    size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i p (qc_fast_compose()) for one p.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} left factors
+ * \param[in]  p         \qc{4} the right factor of every product
+ * \param[out] out       \qc{n*4} products
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_compose())
+ */
+QC_API qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out,
+                                    size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q1_i^-1 q2_i (qc_fast_between()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} start rotations
+ * \param[in]  q2        \qc{n*4,unit} end rotations
+ * \param[out] out       \qc{n*4,unit} relative rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_between())
+ */
+QC_API qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out,
+                                   size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q_i) v_i (qc_fast_rotate()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_rotate())
+ */
+QC_API qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out,
+                                  size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
+ *
+ * R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4,unit} the rotation
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_rotate())
+ */
+QC_API qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out,
+                                   size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_rotate_inverse())
+ */
+QC_API qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v,
+                                          double *out, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
+ *
+ * R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{4,unit} the rotation
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_rotate_inverse())
+ */
+QC_API qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v,
+                                           double *out, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief R_i = R(q_i) (qc_fast_to_matrix()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] R         \qc{n*3x3,rot} their matrices
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_to_matrix())
+ */
+QC_API qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad,
+                                     size_t *n_bad);
+
+/**
+ * \brief out_i = q_i / |q_i| (qc_fast_normalize()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4} quaternions
+ * \param[out] out       \qc{n*4,unit} unit quaternions
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_normalize())
+ */
+QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad,
+                                     size_t *n_bad);
+
+/** @} */
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

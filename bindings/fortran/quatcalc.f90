@@ -1069,6 +1069,160 @@ module quatcalc
       integer(c_int32_t), intent(inout), optional :: out
       integer(c_int32_t) :: qc_res_
     end function qc_batch_dispatch_supported_c
+    function qc_fast_compose_c(q, p, out) &
+        bind(c, name="qc_fast_compose") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: p(4)
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_c
+    function qc_fast_between_c(q1, q2, out) &
+        bind(c, name="qc_fast_between") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q1(4)
+      real(c_double), intent(in), optional :: q2(4)
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_between_c
+    function qc_fast_rotate_c(q, v, out) &
+        bind(c, name="qc_fast_rotate") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: out(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_c
+    function qc_fast_rotate_inverse_c(q, v, out) &
+        bind(c, name="qc_fast_rotate_inverse") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: out(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_inverse_c
+    function qc_fast_to_matrix_c(q, R) &
+        bind(c, name="qc_fast_to_matrix") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: R(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_to_matrix_c
+    function qc_fast_normalize_c(q, out) &
+        bind(c, name="qc_fast_normalize") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_normalize_c
+    function qc_fast_compose_n_c(n, q, p, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_compose_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: p(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_n_c
+    function qc_fast_compose_1n_c(n, q, p, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_compose_1n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: p(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_1n_c
+    function qc_fast_compose_n1_c(n, q, p, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_compose_n1") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: p(4)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_n1_c
+    function qc_fast_between_n_c(n, q1, q2, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_between_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_between_n_c
+    function qc_fast_rotate_n_c(n, q, v, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_rotate_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_n_c
+    function qc_fast_rotate_1n_c(n, q, v, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_rotate_1n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_1n_c
+    function qc_fast_rotate_inverse_n_c(n, q, v, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_rotate_inverse_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_inverse_n_c
+    function qc_fast_rotate_inverse_1n_c(n, q, v, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_rotate_inverse_1n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_inverse_1n_c
+    function qc_fast_to_matrix_n_c(n, q, R, first_bad, n_bad) &
+        bind(c, name="qc_fast_to_matrix_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: R(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_to_matrix_n_c
+    function qc_fast_normalize_n_c(n, q, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_normalize_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_normalize_n_c
   end interface
 
   public :: qc_version_number, qc_version_number_c
@@ -1185,6 +1339,22 @@ module quatcalc
   public :: qc_batch_set_dispatch, qc_batch_set_dispatch_c
   public :: qc_batch_dispatch_name, qc_batch_dispatch_name_c
   public :: qc_batch_dispatch_supported, qc_batch_dispatch_supported_c
+  public :: qc_fast_compose, qc_fast_compose_c
+  public :: qc_fast_between, qc_fast_between_c
+  public :: qc_fast_rotate, qc_fast_rotate_c
+  public :: qc_fast_rotate_inverse, qc_fast_rotate_inverse_c
+  public :: qc_fast_to_matrix, qc_fast_to_matrix_c
+  public :: qc_fast_normalize, qc_fast_normalize_c
+  public :: qc_fast_compose_n, qc_fast_compose_n_c
+  public :: qc_fast_compose_1n, qc_fast_compose_1n_c
+  public :: qc_fast_compose_n1, qc_fast_compose_n1_c
+  public :: qc_fast_between_n, qc_fast_between_n_c
+  public :: qc_fast_rotate_n, qc_fast_rotate_n_c
+  public :: qc_fast_rotate_1n, qc_fast_rotate_1n_c
+  public :: qc_fast_rotate_inverse_n, qc_fast_rotate_inverse_n_c
+  public :: qc_fast_rotate_inverse_1n, qc_fast_rotate_inverse_1n_c
+  public :: qc_fast_to_matrix_n, qc_fast_to_matrix_n_c
+  public :: qc_fast_normalize_n, qc_fast_normalize_n_c
 
 contains
 
@@ -2864,5 +3034,229 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_batch_dispatch_supported
+
+  subroutine qc_fast_compose(q, p, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: p(4)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_compose_c(q, p, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose
+
+  subroutine qc_fast_between(q1, q2, out, stat, errmsg)
+    real(c_double), intent(in) :: q1(4)
+    real(c_double), intent(in) :: q2(4)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_between_c(q1, q2, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_between
+
+  subroutine qc_fast_rotate(q, v, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout) :: out(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_c(q, v, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate
+
+  subroutine qc_fast_rotate_inverse(q, v, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout) :: out(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_inverse_c(q, v, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_inverse
+
+  subroutine qc_fast_to_matrix(q, R, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: R(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: R_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    R_t = transpose(R)
+    qc_s_ = qc_fast_to_matrix_c(q, R_t)
+    R = transpose(R_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_to_matrix
+
+  subroutine qc_fast_normalize(q, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_normalize_c(q, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_normalize
+
+  subroutine qc_fast_compose_n(n, q, p, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: p(4,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_compose_n_c(n, q, p, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose_n
+
+  subroutine qc_fast_compose_1n(n, q, p, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: p(4,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_compose_1n_c(n, q, p, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose_1n
+
+  subroutine qc_fast_compose_n1(n, q, p, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: p(4)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_compose_n1_c(n, q, p, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose_n1
+
+  subroutine qc_fast_between_n(n, q1, q2, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_between_n_c(n, q1, q2, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_between_n
+
+  subroutine qc_fast_rotate_n(n, q, v, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_n_c(n, q, v, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_n
+
+  subroutine qc_fast_rotate_1n(n, q, v, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_1n_c(n, q, v, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_1n
+
+  subroutine qc_fast_rotate_inverse_n(n, q, v, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_inverse_n_c(n, q, v, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_inverse_n
+
+  subroutine qc_fast_rotate_inverse_1n(n, q, v, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_rotate_inverse_1n_c(n, q, v, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_inverse_1n
+
+  subroutine qc_fast_to_matrix_n(n, q, R, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: R(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: R_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    R_t = qc_transpose_each_(R)
+    qc_s_ = qc_fast_to_matrix_n_c(n, q, R_t, first_bad, n_bad)
+    R = qc_transpose_each_(R_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_to_matrix_n
+
+  subroutine qc_fast_normalize_n(n, q, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_normalize_n_c(n, q, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_normalize_n
 
 end module quatcalc

@@ -8,7 +8,9 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/fast.hpp"
 #include "../lanes/rotation.hpp"
+#include "fast_table.hpp"
 #include "table.hpp"
 
 namespace {
@@ -19,6 +21,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "fast_blocks.hpp"
 // clang-format on
 
 }  // namespace
@@ -26,5 +29,6 @@ namespace {
 namespace quatcalc {
 namespace batch {
 const Kernels kAvx2 = make_table<Avx2>("avx2");
-}
+const fast::Kernels fast::kAvx2 = make_fast_table<Avx2>("avx2");
+}  // namespace batch
 }  // namespace quatcalc

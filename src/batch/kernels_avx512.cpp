@@ -11,7 +11,9 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/fast.hpp"
 #include "../lanes/rotation.hpp"
+#include "fast_table.hpp"
 #include "table.hpp"
 
 namespace {
@@ -23,6 +25,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "fast_blocks.hpp"
 // clang-format on
 
 }  // namespace
@@ -30,5 +33,6 @@ namespace {
 namespace quatcalc {
 namespace batch {
 const Kernels kAvx512 = make_table<Avx512>("avx512");
-}
+const fast::Kernels fast::kAvx512 = make_fast_table<Avx512>("avx512");
+}  // namespace batch
 }  // namespace quatcalc

@@ -2,151 +2,16 @@
 // extern "C" batch entry points (qc_*_n): per element the checks and the core call of the
 // single-element function; whole valid blocks go through the SIMD kernel of the active
 // dispatch path, the rest through the scalar core.
-#include <algorithm>
-#include <cstdint>
-#include <cstdio>
-
 #include "../batch/table.hpp"
 #include "../core/rotation.hpp"
+#include "batch_entry.hpp"
 #include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
 using quatcalc::batch::Kernel;
 
-namespace {
-
-// Bookkeeping of failing elements: the first one's status and message, and the count.
-struct Failures {
-    const char* fn;
-    std::size_t first = 0, count = 0;
-    qc_status status = QC_OK;
-    char msg[640];
-
-    explicit Failures(const char* f) : fn(f) { msg[0] = '\0'; }
-    [[gnu::cold]] void record(std::size_t i, qc_status st) {
-        if (count++ != 0) return;
-        first = i;
-        status = st;
-        // the element's message without its function's name
-        std::snprintf(msg, sizeof msg, "%s", last_message_body());
-    }
-    qc_status finish(std::size_t n, std::size_t* first_bad, std::size_t* n_bad) const {
-        if (first_bad != nullptr) *first_bad = count != 0 ? first : n;
-        if (n_bad != nullptr) *n_bad = count;
-        if (count == 0) return QC_OK;
-        return fail(fn, status, "element %zu (first of %zu failing): %s", first, count, msg);
-    }
-};
-
-// The common argument checks: n = 0 succeeds at once; a NULL array with n > 0 fails before
-// anything is computed. Returns true when the call is over (*st says how).
-bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-              std::initializer_list<std::pair<const void*, const char*>> arrays, qc_status* st) {
-    *st = QC_OK;
-    if (n == 0) {
-        if (first_bad != nullptr) *first_bad = 0;
-        if (n_bad != nullptr) *n_bad = 0;
-        return true;
-    }
-    Args a(fn);
-    for (const auto& p : arrays) a.ptr(p.first, p.second);
-    if (a) return false;
-    if (first_bad != nullptr) *first_bad = 0;
-    if (n_bad != nullptr) *n_bad = n;
-    *st = a.status;
-    return true;
-}
-
-// An array argument for the overlap test: k doubles, per element (n k in all) when per_n.
-struct Span {
-    const void* p;
-    const char* name;
-    std::size_t k;
-    bool per_n, out;
-};
-
-// Partially overlapping arrays (header: BATCH) fail before any element is computed: an output
-// and another array whose byte ranges intersect, unless both are exactly the same memory of
-// the same shape (in-place use). Returns true when the call is over (*st says how).
-Span in_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, false}; }
-Span in_1(const void* p, const char* name, std::size_t k) { return {p, name, k, false, false}; }
-Span out_n(const void* p, const char* name, std::size_t k) { return {p, name, k, true, true}; }
-
-bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                 std::initializer_list<Span> arrays, qc_status* st) {
-    const auto end = [n](const Span& s) {
-        const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(s.p);
-        const std::size_t m = s.per_n ? n : 1, most = (UINTPTR_MAX - b) / (sizeof(double) * s.k);
-        return m >= most ? UINTPTR_MAX : b + m * sizeof(double) * s.k;
-    };
-    for (const Span* x = arrays.begin(); x != arrays.end(); ++x) {
-        for (const Span* y = x + 1; y != arrays.end(); ++y) {
-            if ((!x->out && !y->out) || x->p == nullptr || y->p == nullptr) continue;
-            const std::uintptr_t xb = reinterpret_cast<std::uintptr_t>(x->p),
-                                 yb = reinterpret_cast<std::uintptr_t>(y->p);
-            if (xb == yb && x->k == y->k && x->per_n == y->per_n) continue;
-            if (xb < end(*y) && yb < end(*x)) {
-                if (first_bad != nullptr) *first_bad = 0;
-                if (n_bad != nullptr) *n_bad = n;
-                *st = fail(fn, QC_ERR_INVALID_ARGUMENT,
-                           "arguments '%s' and '%s' overlap partially (an output may only be "
-                           "exactly the same memory as an input of the same shape)",
-                           x->name, y->name);
-                return true;
-            }
-        }
-    }
-    return false;
-}
-
-// Runs elem(i) -> qc_status for every i in [0, n), letting the kernel (if has_kernel: step(i)
-// runs it from i and returns the first index it did not store) take whole valid blocks first;
-// the scalar core then does one block of `width` elements and the kernel resumes.
-template <class Step, class Elem>
-qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                     bool has_kernel, std::size_t width, Step&& step, Elem&& elem) {
-    Failures f(fn);
-    std::size_t i = 0;
-    while (i < n) {
-        if (has_kernel) i = step(i);
-        const std::size_t end = has_kernel ? std::min(n, i + width) : n;
-        for (; i < end; ++i) {
-            const qc_status s = elem(i);
-            if (s != QC_OK) f.record(i, s);
-        }
-    }
-    return f.finish(n, first_bad, n_bad);
-}
-
-// run_blocks with a Kernel k (may be null) on arrays a, b -> out.
-template <class Elem>
-qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad, Kernel k,
-              std::size_t width, const double* a, const double* b, double* out, Elem&& elem) {
-    return run_blocks(
-        fn, n, first_bad, n_bad, k != nullptr, width,
-        [&](std::size_t i) { return k(i, n, a, b, out); }, elem);
-}
-
-template <class Elem>
-qc_status run_scalar(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                     Elem&& elem) {
-    return run(fn, n, first_bad, n_bad, nullptr, 1, nullptr, nullptr, nullptr, elem);
-}
-
-// Jacobian pairs need at least one output; fails with Args' message otherwise.
-bool no_output(const char* fn, const void* a, const void* b, const char* names, qc_status* st,
-               std::size_t n, std::size_t* first_bad, std::size_t* n_bad) {
-    Args g(fn);
-    g.any_output(a != nullptr || b != nullptr, names);
-    if (g) return false;
-    if (first_bad != nullptr) *first_bad = 0;
-    if (n_bad != nullptr) *n_bad = n;
-    *st = g.status;
-    return true;
-}
-
-}  // namespace
+using namespace quatcalc::capi::batch_entry;
 
 extern "C" {
 

@@ -193,6 +193,22 @@ FUNCTIONS = {
     'qc_batch_set_dispatch': (c_int32, (c_char_p,), ('name',)),
     'qc_batch_dispatch_name': (c_char_p, (), ()),
     'qc_batch_dispatch_supported': (c_int32, (c_char_p, c_void_p), ('name', 'out')),
+    'qc_fast_compose': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'p', 'out')),
+    'qc_fast_between': (c_int32, (c_void_p, c_void_p, c_void_p), ('q1', 'q2', 'out')),
+    'qc_fast_rotate': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
+    'qc_fast_rotate_inverse': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
+    'qc_fast_to_matrix': (c_int32, (c_void_p, c_void_p), ('q', 'R')),
+    'qc_fast_normalize': (c_int32, (c_void_p, c_void_p), ('q', 'out')),
+    'qc_fast_compose_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_compose_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_compose_n1': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_between_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_inverse_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_inverse_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_to_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'R', 'first_bad', 'n_bad')),
+    'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
 }
 
 # _lib releases the GIL during calls (batches, callbacks); _plib keeps it, which is
@@ -313,6 +329,22 @@ _c_qc_jacobian_boxminus_n = _lib.qc_jacobian_boxminus_n
 _c_qc_batch_set_dispatch = _lib.qc_batch_set_dispatch
 _c_qc_batch_dispatch_name = _lib.qc_batch_dispatch_name
 _c_qc_batch_dispatch_supported = _lib.qc_batch_dispatch_supported
+_c_qc_fast_compose = _lib.qc_fast_compose
+_c_qc_fast_between = _lib.qc_fast_between
+_c_qc_fast_rotate = _lib.qc_fast_rotate
+_c_qc_fast_rotate_inverse = _lib.qc_fast_rotate_inverse
+_c_qc_fast_to_matrix = _lib.qc_fast_to_matrix
+_c_qc_fast_normalize = _lib.qc_fast_normalize
+_c_qc_fast_compose_n = _lib.qc_fast_compose_n
+_c_qc_fast_compose_1n = _lib.qc_fast_compose_1n
+_c_qc_fast_compose_n1 = _lib.qc_fast_compose_n1
+_c_qc_fast_between_n = _lib.qc_fast_between_n
+_c_qc_fast_rotate_n = _lib.qc_fast_rotate_n
+_c_qc_fast_rotate_1n = _lib.qc_fast_rotate_1n
+_c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
+_c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
+_c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
+_c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
 _p_qc_compose = _plib.qc_compose
 _p_qc_inverse = _plib.qc_inverse
 _p_qc_conjugate = _plib.qc_conjugate
@@ -383,6 +415,12 @@ _p_qc_body_rate_from_qdot = _plib.qc_body_rate_from_qdot
 _p_qc_world_rate_from_body = _plib.qc_world_rate_from_body
 _p_qc_body_rate_from_world = _plib.qc_body_rate_from_world
 _p_qc_integrate_step = _plib.qc_integrate_step
+_p_qc_fast_compose = _plib.qc_fast_compose
+_p_qc_fast_between = _plib.qc_fast_between
+_p_qc_fast_rotate = _plib.qc_fast_rotate
+_p_qc_fast_rotate_inverse = _plib.qc_fast_rotate_inverse
+_p_qc_fast_to_matrix = _plib.qc_fast_to_matrix
+_p_qc_fast_normalize = _plib.qc_fast_normalize
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -498,6 +536,22 @@ _S_qc_jacobian_boxminus_n = _rt.Spec('qc_jacobian_boxminus_n', _c_qc_jacobian_bo
 _S_qc_batch_set_dispatch = _rt.Spec('qc_batch_set_dispatch', _c_qc_batch_set_dispatch, [('name', 'str', None)], 'c_int32', True, [])
 _S_qc_batch_dispatch_name = _rt.Spec('qc_batch_dispatch_name', _c_qc_batch_dispatch_name, [], 'c_char_p', False, [])
 _S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outi', ())], 'c_int32', True, [])
+_S_qc_fast_compose = _rt.Spec('qc_fast_compose', _c_qc_fast_compose, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_compose_n'), ((False, True), 'qc_fast_compose_1n'), ((True, False), 'qc_fast_compose_n1')])
+_S_qc_fast_between = _rt.Spec('qc_fast_between', _c_qc_fast_between, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_between_n')])
+_S_qc_fast_rotate = _rt.Spec('qc_fast_rotate', _c_qc_fast_rotate, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_fast_rotate_n'), ((False, True), 'qc_fast_rotate_1n')])
+_S_qc_fast_rotate_inverse = _rt.Spec('qc_fast_rotate_inverse', _c_qc_fast_rotate_inverse, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_fast_rotate_inverse_n'), ((False, True), 'qc_fast_rotate_inverse_1n')])
+_S_qc_fast_to_matrix = _rt.Spec('qc_fast_to_matrix', _c_qc_fast_to_matrix, [('q', 'ind', (4,)), ('R', 'outd', (3, 3))], 'c_int32', True, [((True,), 'qc_fast_to_matrix_n')])
+_S_qc_fast_normalize = _rt.Spec('qc_fast_normalize', _c_qc_fast_normalize, [('q', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_normalize_n')])
+_S_qc_fast_compose_n = _rt.Spec('qc_fast_compose_n', _c_qc_fast_compose_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose_1n = _rt.Spec('qc_fast_compose_1n', _c_qc_fast_compose_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose_n1 = _rt.Spec('qc_fast_compose_n1', _c_qc_fast_compose_n1, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'ind', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_between_n = _rt.Spec('qc_fast_between_n', _c_qc_fast_between_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_n = _rt.Spec('qc_fast_rotate_n', _c_qc_fast_rotate_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_1n = _rt.Spec('qc_fast_rotate_1n', _c_qc_fast_rotate_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_inverse_n = _rt.Spec('qc_fast_rotate_inverse_n', _c_qc_fast_rotate_inverse_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_rotate_inverse_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 # Output buffers of the single-element fast paths
 _frombuffer = _rt.np.frombuffer
@@ -3429,6 +3483,7 @@ def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
         QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
         QC_ERR_UNSORTED: t not strictly increasing
         QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
+        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
         QC_ERR_NOMEM: allocation failed
         QC_ERR_OVERFLOW: a component of the result overflows
 
@@ -4370,6 +4425,446 @@ def batch_dispatch_supported(name, *, out=None):
     return _rt.call(_S_qc_batch_dispatch_supported, (name,), {'out': out})
 
 
+def fast_compose(q, p, *, out=None):
+    """The Hamilton product out = q p (eq. 3) in plain arithmetic (qc_compose()'s contract).
+    
+    Parameters (C):
+        q (in): [4] left factor
+        p (in): [4] right factor
+        out (out): [4] the product
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or p is not finite
+        QC_ERR_OVERFLOW: a component of the product overflows
+
+    C: qc_status qc_fast_compose(const double q[4], const double p[4], double out[4])"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if out is not None:
+            _rt.check_outs('qc_fast_compose', ((out, 'out', (4,), 'd'),))
+        r0 = _D4()
+        s = _p_qc_fast_compose(q.tobytes(), p.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_compose')
+        if out is None:
+            out = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_fast_compose, (q, p), {'out': out})
+
+
+def fast_between(q1, q2, *, out=None):
+    """The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (qc_between()'s contract, eq.
+    57), in plain arithmetic.
+    
+    Parameters (C):
+        q1 (in): [4; unit quaternion] the start rotation
+        q2 (in): [4; unit quaternion] the end rotation
+        out (out): [4; unit quaternion] q1^-1 q2
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
+        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
+
+    C: qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4])"""
+    try:
+        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if out is not None:
+            _rt.check_outs('qc_fast_between', ((out, 'out', (4,), 'd'),))
+        r0 = _D4()
+        s = _p_qc_fast_between(q1.tobytes(), q2.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_between')
+        if out is None:
+            out = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_fast_between, (q1, q2), {'out': out})
+
+
+def fast_rotate(q, v, *, out=None):
+    """The vector v rotated by q, out = R(q) v (qc_rotate()'s contract), through the matrix of
+    qc_fast_to_matrix().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] the rotated vector
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
+
+    C: qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3])"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if out is not None:
+            _rt.check_outs('qc_fast_rotate', ((out, 'out', (3,), 'd'),))
+        r0 = _D3()
+        s = _p_qc_fast_rotate(q.tobytes(), v.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_rotate')
+        if out is None:
+            out = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_fast_rotate, (q, v), {'out': out})
+
+
+def fast_rotate_inverse(q, v, *, out=None):
+    """The vector v rotated by the inverse of q, out = R(q)^T v (qc_rotate_inverse()'s contract),
+    through the matrix of qc_fast_to_matrix().
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        v (in): [3] the vector
+        out (out): [3] the rotated vector
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q or v is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+        QC_ERR_OVERFLOW: a component of the result overflows
+
+    C: qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3])"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if out is not None:
+            _rt.check_outs('qc_fast_rotate_inverse', ((out, 'out', (3,), 'd'),))
+        r0 = _D3()
+        s = _p_qc_fast_rotate_inverse(q.tobytes(), v.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_rotate_inverse')
+        if out is None:
+            out = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_fast_rotate_inverse, (q, v), {'out': out})
+
+
+def fast_to_matrix(q, *, R=None, out=None):
+    """The rotation matrix R(q) of eq. 16, row-major (qc_to_matrix()'s contract), in plain
+    arithmetic.
+    
+    The scale 2/|q|^2 of eq. 16 is taken as 2 - 2 (|q|^2 - 1), exact to O(u^2) for the q (or
+    q/|q|) a rotation is computed from: R is the matrix of q/|q|, not of q taken as unit.
+    
+    Parameters (C):
+        q (in): [4; unit quaternion] the rotation
+        R (out): [3x3 row-major; rotation matrix] its matrix
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
+
+    C: qc_status qc_fast_to_matrix(const double q[4], double R[9])"""
+    if out is not None:
+        R = out
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if R is not None:
+            _rt.check_outs('qc_fast_to_matrix', ((R, 'R', (3, 3), 'd'),))
+        r0 = _D9()
+        s = _p_qc_fast_to_matrix(q.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_to_matrix')
+        if R is None:
+            R = _frombuffer(r0).reshape((3, 3))
+        else:  # a view of the checked C-contiguous out= (also flat)
+            R.reshape(-1)[...] = _frombuffer(r0)
+        return R
+    return _rt.call(_S_qc_fast_to_matrix, (q,), {'R': R})
+
+
+def fast_normalize(q, *, out=None):
+    """The unit quaternion out = q / |q| (qc_normalize()'s contract) as q times 1/|q|.
+    
+    For a q whose largest component is outside (2^-450, 2^450) the result is qc_normalize()'s
+    (its squares would overflow or underflow).
+    
+    Parameters (C):
+        q (in): [4] a non-zero quaternion
+        out (out): [4; unit quaternion] q scaled to unit norm
+    
+    Statuses (C):
+        QC_OK: success
+        QC_ERR_NULL_POINTER: a pointer argument is NULL
+        QC_ERR_NOT_FINITE: a component of q is not finite
+        QC_ERR_ZERO_QUATERNION: q = 0
+
+    C: qc_status qc_fast_normalize(const double q[4], double out[4])"""
+    try:
+        fast = q.shape == (4,) and q.dtype is _F8
+    except AttributeError:
+        fast = False
+    if fast:
+        if out is not None:
+            _rt.check_outs('qc_fast_normalize', ((out, 'out', (4,), 'd'),))
+        r0 = _D4()
+        s = _p_qc_fast_normalize(q.tobytes(), r0)
+        if s:
+            _rt.fail(s, 'qc_fast_normalize')
+        if out is None:
+            out = _frombuffer(r0)
+        else:  # a view of the checked C-contiguous out= (also flat)
+            out.reshape(-1)[...] = _frombuffer(r0)
+        return out
+    return _rt.call(_S_qc_fast_normalize, (q,), {'out': out})
+
+
+def fast_compose_n(q, p, *, out=None):
+    """out_i = q_i p_i (qc_fast_compose()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] left factors
+        p (in): [n x 4] right factors
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_compose())
+
+    C: qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_compose_n, (q, p), {'out': out})
+
+
+def fast_compose_1n(q, p, *, out=None):
+    """out_i = q p_i (qc_fast_compose()) for one q.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4] the left factor of every product
+        p (in): [n x 4] right factors
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_compose())
+
+    C: qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_compose_1n, (q, p), {'out': out})
+
+
+def fast_compose_n1(q, p, *, out=None):
+    """out_i = q_i p (qc_fast_compose()) for one p.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] left factors
+        p (in): [4] the right factor of every product
+        out (out): [n x 4] products
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_compose())
+
+    C: qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_compose_n1, (q, p), {'out': out})
+
+
+def fast_between_n(q1, q2, *, out=None):
+    """out_i = q1_i^-1 q2_i (qc_fast_between()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q1 (in): [n x 4; unit quaternions] start rotations
+        q2 (in): [n x 4; unit quaternions] end rotations
+        out (out): [n x 4; unit quaternions] relative rotations
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_between())
+
+    C: qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_between_n, (q1, q2), {'out': out})
+
+
+def fast_rotate_n(q, v, *, out=None):
+    """out_i = R(q_i) v_i (qc_fast_rotate()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_rotate())
+
+    C: qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_rotate_n, (q, v), {'out': out})
+
+
+def fast_rotate_1n(q, v, *, out=None):
+    """out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
+    
+    R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4; unit quaternion] the rotation
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_rotate())
+
+    C: qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_rotate_1n, (q, v), {'out': out})
+
+
+def fast_rotate_inverse_n(q, v, *, out=None):
+    """out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_rotate_inverse())
+
+    C: qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_rotate_inverse_n, (q, v), {'out': out})
+
+
+def fast_rotate_inverse_1n(q, v, *, out=None):
+    """out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
+    
+    R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [4; unit quaternion] the rotation
+        v (in): [n x 3] vectors
+        out (out): [n x 3] rotated vectors
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_rotate_inverse())
+
+    C: qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_rotate_inverse_1n, (q, v), {'out': out})
+
+
+def fast_to_matrix_n(q, *, R=None, out=None):
+    """R_i = R(q_i) (qc_fast_to_matrix()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4; unit quaternions] rotations
+        R (out): [n x 3x3 row-major; rotation matrixs] their matrices
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_to_matrix())
+
+    C: qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        R = out
+    return _rt.call(_S_qc_fast_to_matrix_n, (q,), {'R': R})
+
+
+def fast_normalize_n(q, *, out=None):
+    """out_i = q_i / |q_i| (qc_fast_normalize()).
+    
+    Parameters (C):
+        n (in): [element count] number of elements
+        q (in): [n x 4] quaternions
+        out (out): [n x 4; unit quaternions] unit quaternions
+        first_bad (out): [index of the first failing element, n if none; optional; optional:
+            NULL when not wanted] first failing element
+        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
+            number of failing elements
+    
+    Statuses (C):
+        QC_OK: every element succeeded
+        QC_ERR_NULL_POINTER: an array is NULL with n > 0
+        other: the status of the first failing element (qc_fast_normalize())
+
+    C: qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_fast_normalize_n, (q,), {'out': out})
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -4400,4 +4895,4 @@ class Trajectory(_rt.Handle):
 
 _rt.HANDLE_CLASSES['qc_trajectory'] = Trajectory
 
-__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported']
+__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported', 'fast_compose', 'fast_between', 'fast_rotate', 'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_compose_n', 'fast_compose_1n', 'fast_compose_n1', 'fast_between_n', 'fast_rotate_n', 'fast_rotate_1n', 'fast_rotate_inverse_n', 'fast_rotate_inverse_1n', 'fast_to_matrix_n', 'fast_normalize_n']

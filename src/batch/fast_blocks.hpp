@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// The fast tier's kernels of one ISA: its operations over blocks.hpp's block loop and layouts,
+// and its table filled by name. Included by the ISA units after blocks.hpp, inside the
+// anonymous namespace. No arithmetic here: every lane value comes from src/lanes/fast.hpp.
+
+// An operation of blocks.hpp's kernel(): Fn::run<L>(a, b, o) -> mask, one block at a time.
+struct FastOp {
+    static constexpr bool pairs = false, flatten = false;
+};
+struct FastComposeOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o) {
+        return L_::fast_compose_checked<L>(a, b, o);
+    }
+};
+struct FastBetweenOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o) {
+        return L_::fast_between_checked<L>(a, b, o);
+    }
+};
+template <bool INV>
+struct FastRotateOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o) {
+        return L_::fast_rotate_checked<L, INV>(a, b, o);
+    }
+};
+template <bool INV>
+struct FastApplyOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o) {
+        return L_::fast_apply_checked<L, INV>(a, b, o);
+    }
+};
+struct FastToMatrixOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V*, typename L::V* o) {
+        return L_::fast_to_matrix_checked<L>(a, o);
+    }
+};
+struct FastNormalizeOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V*, typename L::V* o) {
+        return L_::fast_normalize_checked<L>(a, o);
+    }
+};
+
+template <class T>
+constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
+    quatcalc::batch::fast::Kernels k{name, T::W};
+    using Q = Rows<4>;
+    using V3 = Rows<3>;
+    k.compose_nn = kernel<T, Q, Q, Q, FastComposeOp>;
+    k.compose_1n = kernel<T, One<4>, Q, Q, FastComposeOp>;
+    k.compose_n1 = kernel<T, Q, One<4>, Q, FastComposeOp>;
+    k.between_nn = kernel<T, Q, Q, Q, FastBetweenOp>;
+    k.rotate_nn = kernel<T, Q, V3, V3, FastRotateOp<false>>;
+    k.apply_1n = kernel<T, One<9>, V3, V3, FastApplyOp<false>>;
+    k.rotinv_nn = kernel<T, Q, V3, V3, FastRotateOp<true>>;
+    k.applyt_1n = kernel<T, One<9>, V3, V3, FastApplyOp<true>>;
+    k.to_matrix_n = kernel<T, Q, None, Rows<9>, FastToMatrixOp>;
+    k.normalize_n = kernel<T, Q, None, Q, FastNormalizeOp>;
+    return k;
+}

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// The kernel table of the fast tier (qc_fast_*_n), one per code path like the accurate table
+// (table.hpp) and chosen with it: fast::active() is the table of the path batch::active() runs.
+// The same contract as the accurate kernels: a kernel stores whole blocks whose every element
+// it reproduces and returns the index of the first element it did not store; a null kernel
+// means "all scalar". The lanes functions of the fast tier use IEEE operations only, so a
+// kernel's results are bitwise those of the single-element functions.
+#pragma once
+
+#include "table.hpp"
+
+namespace quatcalc {
+namespace batch {
+namespace fast {
+
+struct Kernels {
+    const char* name;
+    std::size_t width;             // elements per block
+    Kernel compose_nn = nullptr;   // out_i = a_i b_i
+    Kernel compose_1n = nullptr;   // out_i = a b_i
+    Kernel compose_n1 = nullptr;   // out_i = a_i b
+    Kernel between_nn = nullptr;   // out_i = a_i^* b_i
+    Kernel rotate_nn = nullptr;    // out_i = R(a_i) b_i
+    Kernel apply_1n = nullptr;     // out_i = R b_i, a = R (9 doubles, row-major)
+    Kernel rotinv_nn = nullptr;    // out_i = R(a_i)^T b_i
+    Kernel applyt_1n = nullptr;    // out_i = R^T b_i, a = R
+    Kernel to_matrix_n = nullptr;  // out_i = R(a_i) (n x 9), b unused
+    Kernel normalize_n = nullptr;  // out_i = a_i / |a_i| (direct range), b unused
+};
+
+// The table of the active dispatch path (never null).
+const Kernels& active();
+
+#if defined(__x86_64__) || defined(_M_X64)
+extern const Kernels kAvx2;
+extern const Kernels kAvx512;
+#endif
+
+}  // namespace fast
+}  // namespace batch
+}  // namespace quatcalc

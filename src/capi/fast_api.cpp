@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: MIT
+// extern "C" entry points of the fast tier (qc_fast_*): the same checks, statuses and batch
+// contract as the accurate functions, the plain-double formulas of src/lanes/fast.hpp at
+// width 1, and the fast kernel table for whole blocks. Each single-element function first
+// tries the lanes form's own mask (what a kernel would store) and only runs the argument
+// checks, for their status and message, when it declines: valid calls pay for the checks
+// of that mask alone.
+#include "../batch/fast_table.hpp"
+#include "../core/algebra.hpp"
+#include "../lanes/fast.hpp"
+#include "batch_entry.hpp"
+#include "entry.hpp"
+
+using namespace quatcalc;
+using namespace quatcalc::capi;
+using namespace quatcalc::capi::batch_entry;
+using quatcalc::lanes::Scalar;
+
+namespace {
+
+// Writes the n values of o to dst when all are finite, else QC_ERR_OVERFLOW and nothing
+// written.
+qc_status put(Args& a, double* dst, const double* o, int n) {
+    if (n == 3) return a.commit(Out(dst, Vec3(o[0], o[1], o[2])));
+    if (n == 4) return a.commit(Out(dst, Quat::load(o)));
+    return a.commit(Out(dst, Mat3(Eigen::Map<const Mat3>(o))));
+}
+
+inline void copy(double* dst, const double* o, int n) {
+    for (int i = 0; i < n; ++i) dst[i] = o[i];
+}
+
+template <bool INV>
+qc_status fast_rotate_one(const char* fn, const double* q, const double* v, double* out) {
+    return entry(fn, [&](Args& a) {
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
+        if (!a) return a.status;
+        double o[3];
+        if (lanes::fast_rotate_checked<Scalar, INV>(q, v, o)) {
+            copy(out, o, 3);
+            return QC_OK;
+        }
+        Quat x;
+        a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
+        if (!a) return a.status;
+        lanes::fast_rotate<Scalar, INV>(q, v, o);
+        return put(a, out, o, 3);
+    });
+}
+
+// The rotate family's batch forms; BQ: one q for every element, applied through its matrix.
+template <bool BQ, bool INV>
+qc_status fast_rotate_common(const char* fn, size_t n, const double* q, const double* v,
+                             double* out, size_t* first_bad, size_t* n_bad) {
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {v, "v"}, {out, "out"}}, &st)) return st;
+        if (overlapping(
+                fn, n, first_bad, n_bad,
+                {BQ ? in_1(q, "q", 4) : in_n(q, "q", 4), in_n(v, "v", 3), out_n(out, "out", 3)},
+                &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        auto single = [&](std::size_t i) {
+            return fast_rotate_one<INV>(fn, BQ ? q : q + 4 * i, v + 3 * i, out + 3 * i);
+        };
+        if (!BQ) {
+            return run(fn, n, first_bad, n_bad, INV ? K.rotinv_nn : K.rotate_nn, K.width, q, v, out,
+                       single);
+        }
+        Args c(fn);
+        Quat x;
+        c.finite(q, 4, "q").unit(q, "q", x);
+        if (!c) return run_scalar(fn, n, first_bad, n_bad, single);  // every element fails
+        double R[9];
+        lanes::fast_to_matrix<Scalar>(q, R);
+        return run(fn, n, first_bad, n_bad, INV ? K.applyt_1n : K.apply_1n, K.width, R, v, out,
+                   [&](std::size_t i) {
+                       Args a(fn);
+                       a.finite(v + 3 * i, 3, "v");
+                       if (!a) return a.status;
+                       double o[3];
+                       lanes::fast_apply<Scalar, INV>(R, v + 3 * i, o);
+                       return put(a, out + 3 * i, o, 3);
+                   });
+    });
+}
+
+}  // namespace
+
+extern "C" {
+
+// ---- single elements ------------------------------------------------------------------------
+
+QC_API qc_status qc_fast_compose(const double q[4], const double p[4], double out[4]) {
+    return entry(__func__, [&](Args& a) {
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
+        if (!a) return a.status;
+        double o[4];
+        if (lanes::fast_compose_checked<Scalar>(q, p, o)) {
+            copy(out, o, 4);
+            return QC_OK;
+        }
+        a.finite(q, 4, "q").finite(p, 4, "p");
+        if (!a) return a.status;
+        return put(a, out, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4]) {
+    return entry(__func__, [&](Args& a) {
+        a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
+        if (!a) return a.status;
+        double o[4];
+        if (lanes::fast_between_checked<Scalar>(q1, q2, o)) {
+            copy(out, o, 4);
+            return QC_OK;
+        }
+        Quat x, y;
+        a.finite(q1, 4, "q1").finite(q2, 4, "q2").unit(q1, "q1", x).unit(q2, "q2", y);
+        if (!a) return a.status;
+        lanes::fast_between<Scalar>(q1, q2, o);
+        return put(a, out, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3]) {
+    return fast_rotate_one<false>(__func__, q, v, out);
+}
+
+QC_API qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3]) {
+    return fast_rotate_one<true>(__func__, q, v, out);
+}
+
+QC_API qc_status qc_fast_to_matrix(const double q[4], double R[9]) {
+    return entry(__func__, [&](Args& a) {
+        a.ptr(q, "q").ptr(R, "R");
+        if (!a) return a.status;
+        double o[9];
+        if (lanes::fast_to_matrix_checked<Scalar>(q, o)) {
+            copy(R, o, 9);
+            return QC_OK;
+        }
+        Quat x;
+        a.finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        lanes::fast_to_matrix<Scalar>(q, o);
+        return put(a, R, o, 9);
+    });
+}
+
+QC_API qc_status qc_fast_normalize(const double q[4], double out[4]) {
+    return entry(__func__, [&](Args& a) {
+        Quat x;
+        a.ptr(q, "q").ptr(out, "out").finite(q, 4, "q").nonzero(q, "q", x);
+        if (!a) return a.status;
+        if (!lanes::fast_normalize_direct<Scalar>(q)) return a.commit(Out(out, normalized(x)));
+        double o[4];
+        lanes::fast_normalize<Scalar>(q, o);
+        return put(a, out, o, 4);
+    });
+}
+
+// ---- batch forms ----------------------------------------------------------------------------
+
+QC_API qc_status qc_fast_compose_n(size_t n, const double* q, const double* p, double* out,
+                                   size_t* first_bad, size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad,
+                        {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.compose_nn, K.width, q, p, out, [&](std::size_t i) {
+            return qc_fast_compose(q + 4 * i, p + 4 * i, out + 4 * i);
+        });
+    });
+}
+
+QC_API qc_status qc_fast_compose_1n(size_t n, const double q[4], const double* p, double* out,
+                                    size_t* first_bad, size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad,
+                        {in_1(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.compose_1n, K.width, q, p, out,
+                   [&](std::size_t i) { return qc_fast_compose(q, p + 4 * i, out + 4 * i); });
+    });
+}
+
+QC_API qc_status qc_fast_compose_n1(size_t n, const double* q, const double p[4], double* out,
+                                    size_t* first_bad, size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad,
+                        {in_n(q, "q", 4), in_1(p, "p", 4), out_n(out, "out", 4)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.compose_n1, K.width, q, p, out,
+                   [&](std::size_t i) { return qc_fast_compose(q + 4 * i, p, out + 4 * i); });
+    });
+}
+
+QC_API qc_status qc_fast_between_n(size_t n, const double* q1, const double* q2, double* out,
+                                   size_t* first_bad, size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st))
+            return st;
+        if (overlapping(fn, n, first_bad, n_bad,
+                        {in_n(q1, "q1", 4), in_n(q2, "q2", 4), out_n(out, "out", 4)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.between_nn, K.width, q1, q2, out, [&](std::size_t i) {
+            return qc_fast_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i);
+        });
+    });
+}
+
+QC_API qc_status qc_fast_rotate_n(size_t n, const double* q, const double* v, double* out,
+                                  size_t* first_bad, size_t* n_bad) {
+    return fast_rotate_common<false, false>(__func__, n, q, v, out, first_bad, n_bad);
+}
+QC_API qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double* v, double* out,
+                                   size_t* first_bad, size_t* n_bad) {
+    return fast_rotate_common<true, false>(__func__, n, q, v, out, first_bad, n_bad);
+}
+QC_API qc_status qc_fast_rotate_inverse_n(size_t n, const double* q, const double* v, double* out,
+                                          size_t* first_bad, size_t* n_bad) {
+    return fast_rotate_common<false, true>(__func__, n, q, v, out, first_bad, n_bad);
+}
+QC_API qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double* v,
+                                           double* out, size_t* first_bad, size_t* n_bad) {
+    return fast_rotate_common<true, true>(__func__, n, q, v, out, first_bad, n_bad);
+}
+
+QC_API qc_status qc_fast_to_matrix_n(size_t n, const double* q, double* R, size_t* first_bad,
+                                     size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {R, "R"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(R, "R", 9)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.to_matrix_n, K.width, q, nullptr, R,
+                   [&](std::size_t i) { return qc_fast_to_matrix(q + 4 * i, R + 9 * i); });
+    });
+}
+
+QC_API qc_status qc_fast_normalize_n(size_t n, const double* q, double* out, size_t* first_bad,
+                                     size_t* n_bad) {
+    const char* const fn = __func__;
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)}, &st))
+            return st;
+        const batch::fast::Kernels& K = batch::fast::active();
+        return run(fn, n, first_bad, n_bad, K.normalize_n, K.width, q, nullptr, out,
+                   [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,193 @@
+/* SPDX-License-Identifier: MIT */
+/* Accuracy of the fast tier (qc_fast_*) against a __float128 reference (ref128.h) from the exact
+ * double inputs, over the angle regimes of the accurate tier's test (regimes128.h). Error
+ * measures in u = 2^-53: normwise relative |x - ref| / |ref| (matrices: Frobenius norm);
+ * rotate: |r - ref| / |v|. Rotations are quad rotations rounded to double (not exactly unit),
+ * the reference that of q/|q|; half the quaternions have their sign flipped. Also measured:
+ * the unit-norm defect of the outputs, and the relative error of the vector part of
+ * compose(q, ~q^-1), which the fast tier does not promise (header: Fast tier). Prints the
+ * table and asserts the bounds the header documents. */
+#include <check.h>
+#include <stdio.h>
+
+#include "ref128.h"
+#include "regimes128.h"
+#include "testkit.h"
+#include "check_main.h"
+
+#define N_SAMPLES 4000
+
+enum { F_COMPOSE, F_BETWEEN, F_TOMAT, F_ROTATE, F_ROTINV, F_NORMALIZE, D_COMPOSE, D_BETWEEN,
+       D_NORMALIZE, D_TOMAT, C_VEC, N_F };
+static const char *const f_name[N_F] = {"compose", "between", "to_mat", "rotate", "rot_inv",
+                                        "normlz", "|cmp|-1", "|btw|-1", "|nrm|-1", "RtR-I",
+                                        "cancel"};
+/* The bounds the header documents (u; defects: u of | |out| - 1 |, u per entry of R^T R - I). */
+static const double k_bound[N_F] = {2.5, 3.5, 3.0, 4.0, 4.0, 3.5, 4.5, 3.5, 3.5, 7.5, 0.0};
+
+/* The cancellation regimes: angles 1e-12 to 1e-2 (below, p rounds to q^-1 itself). */
+static int reg_cancel(int r) { return r >= 2 && reg_small(r); }
+
+static double err_max[N_REG][N_F];
+static int n_call_failures;
+
+static double maxd(double a, double b) { return a > b ? a : b; }
+
+/* | |x| - 1 | in u, in quad */
+static double unit_defect(const double *x) {
+    r128 X[4];
+    r128_load(X, x, 4);
+    return (double)(fabsq(r128_norm(X, 4) - 1) / R128_U);
+}
+/* max |R^T R - I| over the entries, in u */
+static double orth_defect(const double *R) {
+    r128 M[9];
+    double m = 0.0;
+    int i, j, k;
+    r128_load(M, R, 9);
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            r128 s = i == j ? -1 : 0;
+            for (k = 0; k < 3; ++k) s += M[3 * k + i] * M[3 * k + j];
+            m = maxd(m, (double)(fabsq(s) / R128_U));
+        }
+    return m;
+}
+
+static void measure(void) {
+    tk_rng g = {20261217};
+    int r, k, i;
+    for (r = 0; r < N_REG; ++r) {
+        r128 th = reg_angle(r);
+        for (k = 0; k < N_SAMPLES; ++k) {
+            int flip = k & 1;
+            double q[4], p[4], v[3], out[4], R[9], a[4];
+            r128 qr[4], pr[4], Q[4], P[4], Qn[4], Pn[4], ref[9], vr[3], t[4], dr[4];
+            double sc;
+
+            rand_rotation(&g, th, flip, qr, q);
+            rand_rotation(&g, th, !flip, pr, p);
+            r128_load(Q, q, 4);
+            r128_load(P, p, 4);
+            r128_normalize4(Q, Qn);
+            r128_normalize4(P, Pn);
+
+            /* compose: the general product of the double inputs */
+            r128_compose(Q, P, ref);
+            if (qc_fast_compose(q, p, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_COMPOSE] = maxd(err_max[r][F_COMPOSE], r128_err_rel(out, ref, 4));
+            err_max[r][D_COMPOSE] = maxd(err_max[r][D_COMPOSE], unit_defect(out));
+
+            /* between: of the rotations q/|q| and p/|p| */
+            r128_conjugate(Qn, t);
+            r128_compose(t, Pn, ref);
+            if (qc_fast_between(q, p, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_BETWEEN] = maxd(err_max[r][F_BETWEEN], r128_err_rel(out, ref, 4));
+            err_max[r][D_BETWEEN] = maxd(err_max[r][D_BETWEEN], unit_defect(out));
+
+            r128_to_matrix(Q, ref);
+            if (qc_fast_to_matrix(q, R) != QC_OK) ++n_call_failures;
+            err_max[r][F_TOMAT] = maxd(err_max[r][F_TOMAT], r128_err_rel(R, ref, 9));
+            err_max[r][D_TOMAT] = maxd(err_max[r][D_TOMAT], orth_defect(R));
+
+            for (i = 0; i < 3; ++i) v[i] = tk_normal(&g) * 4.0;
+            r128_load(vr, v, 3);
+            r128_rotate(Q, vr, ref);
+            if (qc_fast_rotate(q, v, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_ROTATE] =
+                maxd(err_max[r][F_ROTATE], r128_err(out, ref, 3, r128_norm(vr, 3)));
+            r128_rotate_inverse(Q, vr, ref);
+            if (qc_fast_rotate_inverse(q, v, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_ROTINV] =
+                maxd(err_max[r][F_ROTINV], r128_err(out, ref, 3, r128_norm(vr, 3)));
+
+            /* normalize: q scaled by a factor in [1/4, 4] */
+            sc = exp2(tk_range(&g, -2.0, 2.0));
+            for (i = 0; i < 4; ++i) a[i] = q[i] * sc;
+            r128_load(t, a, 4);
+            r128_normalize4(t, ref);
+            if (qc_fast_normalize(a, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_NORMALIZE] = maxd(err_max[r][F_NORMALIZE], r128_err_rel(out, ref, 4));
+            err_max[r][D_NORMALIZE] = maxd(err_max[r][D_NORMALIZE], unit_defect(out));
+
+            /* cancellation: q composed with p ~ q^-1 d, d a rotation by the regime's angle; the
+             * product's vector part (size ~ theta / 2) measured on its own; q turns by 2 radians */
+            if (reg_cancel(r)) {
+                rand_rotation(&g, th, 0, dr, a);
+                rand_rotation(&g, 2.0Q, flip, qr, q);
+                r128_load(Q, q, 4);
+                r128_conjugate(qr, t);
+                r128_compose(t, dr, pr);
+                r128_store(p, pr, 4);
+                r128_load(P, p, 4);
+                r128_compose(Q, P, ref);
+                if (qc_fast_compose(q, p, out) != QC_OK) ++n_call_failures;
+                err_max[r][C_VEC] = maxd(err_max[r][C_VEC], r128_err_rel(out + 1, ref + 1, 3));
+            }
+        }
+    }
+}
+
+static void print_table(void) {
+    int r, i;
+    printf("fast tier: max error in u = 2^-53 (%d samples per regime, half with q -> -q)\n",
+           N_SAMPLES);
+    printf("%-9s", "angle");
+    for (i = 0; i < N_F; ++i) printf(" %8s", f_name[i]);
+    printf("\n");
+    for (r = 0; r < N_REG; ++r) {
+        printf("%-9s", reg_name[r]);
+        for (i = 0; i < N_F; ++i) {
+            if (i == C_VEC && !reg_cancel(r)) printf(" %8s", "-");
+            else if (i == C_VEC) printf(" %8.2g", err_max[r][i]);
+            else printf(" %8.3f", err_max[r][i]);
+        }
+        printf("\n");
+    }
+    fflush(stdout);
+}
+
+static double worst(int f) {
+    double m = 0.0;
+    int r;
+    for (r = 0; r < N_REG; ++r) m = maxd(m, err_max[r][f]);
+    return m;
+}
+
+START_TEST(test_all_calls_ok) { ck_assert_int_eq(n_call_failures, 0); }
+END_TEST
+START_TEST(test_bounds) {
+    int f;
+    for (f = 0; f < C_VEC; ++f)
+        ck_assert_msg(worst(f) <= k_bound[f], "%s: %.3f u > the documented %.1f u", f_name[f],
+                      worst(f), k_bound[f]);
+}
+END_TEST
+/* What the header states about cancellation: the vector part's error stays absolute (within
+ * the compose bound times |out| = 1), so relative to a vector part of size theta/2 it is at
+ * most 2 k_bound / theta: documented, not hidden, and large (the accurate tier keeps 2 u). */
+START_TEST(test_cancellation_absolute) {
+    int r;
+    for (r = 0; r < N_REG; ++r) {
+        double half = (double)(reg_angle(r) / 2);
+        if (!reg_cancel(r)) continue;
+        ck_assert_msg(err_max[r][C_VEC] * half <= k_bound[F_COMPOSE], "regime %s: %g u",
+                      reg_name[r], err_max[r][C_VEC]);
+    }
+    /* the loss is real: at theta = 1e-6 over 1e5 u, the header's figure (1e-10 relative) */
+    ck_assert_double_gt(err_max[4][C_VEC], 1e5);
+    ck_assert_double_le(err_max[4][C_VEC] * 0x1p-53, 1e-9);
+}
+END_TEST
+
+int main(void) {
+    Suite *s = suite_create("fast_accuracy");
+    TCase *tc = tcase_create("bounds");
+    measure();
+    print_table();
+    tcase_add_test(tc, test_all_calls_ok);
+    tcase_add_test(tc, test_bounds);
+    tcase_add_test(tc, test_cancellation_absolute);
+    suite_add_tcase(s, tc);
+    return tk_run_suite(s, 0);
+}

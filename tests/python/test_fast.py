@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: MIT
+"""quatcalc.fast: the qc_fast_* functions under the accurate names. Each name reaches its C
+function (single and batch shapes), results stay within the tier's bounds of the accurate
+functions' (which are within about 1 u of the truth), errors raise like the accurate ones."""
+import numpy as np
+import pytest
+
+import quatcalc as qc
+from quatcalc import fast
+from conftest import unit
+
+U = 2.0 ** -53
+
+
+def test_names_are_the_fast_functions():
+    assert set(fast.__all__) == {k[5:] for k in qc.__all__ if k.startswith("fast_")}
+    assert fast.compose is qc.fast_compose
+    assert fast.rotate_n is qc.fast_rotate_n
+    assert "slerp_j" not in fast.__all__  # only what the tier has
+
+
+@pytest.mark.parametrize("name,args,bound", [
+    ("compose", lambda q, p, v: (q, p), 4),
+    ("between", lambda q, p, v: (q, p), 5),
+    ("rotate", lambda q, p, v: (q, v), 6),
+    ("rotate_inverse", lambda q, p, v: (q, v), 6),
+    ("to_matrix", lambda q, p, v: (q,), 5),
+    ("normalize", lambda q, p, v: (3.0 * q,), 5),
+])
+def test_close_to_the_accurate_tier(rng, name, args, bound):
+    q, p, v = unit(rng, 200), unit(rng, 200), rng.normal(size=(200, 3))
+    a = args(q, p, v)
+    got, ref = getattr(fast, name)(*a), getattr(qc, name)(*a)
+    assert got.shape == ref.shape
+    scale = np.linalg.norm(v, axis=1) if name.startswith("rotate") else 1.0
+    err = np.linalg.norm((got - ref).reshape(200, -1), axis=1) / scale
+    assert err.max() <= bound * U
+    # the batch call gives the single calls' bits
+    single = np.array([getattr(fast, name)(*[x[i] for x in a]) for i in range(200)])
+    assert np.array_equal(single, got)
+
+
+def test_errors_like_the_accurate_tier():
+    with pytest.raises(qc.QuatcalcError) as e_fast:
+        fast.rotate(np.array([2.0, 0, 0, 0]), np.array([1.0, 0, 0]))
+    with pytest.raises(qc.QuatcalcError) as e_acc:
+        qc.rotate(np.array([2.0, 0, 0, 0]), np.array([1.0, 0, 0]))
+    assert type(e_fast.value) is type(e_acc.value)
+    assert "qc_fast_rotate" in str(e_fast.value)
