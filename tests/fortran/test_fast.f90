@@ -1,0 +1,55 @@
+! SPDX-License-Identifier: MIT
+! The fast tier's wrappers (qc_fast_*): within a few u of the accurate calls, the batch forms
+! equal to the single calls column by column, and the accurate tier's statuses.
+program test_fast
+  use quatcalc
+  use checks
+  implicit none
+  integer, parameter :: n = 9
+  integer(c_size_t), parameter :: nn = n
+  real(c_double), parameter :: u = 2d0**(-53)
+  real(c_double) :: q(4, n), p(4, n), v(3, n), o4(4, n), o3(3, n), M(3, 3, n)
+  real(c_double) :: r4(4), a4(4), r3(3), a3(3), R(3, 3), A(3, 3)
+  logical :: ok
+  integer :: k
+  integer(c_int32_t) :: st
+
+  do k = 1, n
+    call qc_expmap([0.3d0 * k, -0.1d0 * k, 0.7d0], q(:, k))
+    call qc_expmap([-0.2d0, 0.4d0, 0.1d0 * k], p(:, k))
+    v(:, k) = [0.5d0 * k, -1d0, 0.25d0]
+  end do
+
+  call qc_fast_compose(q(:, 1), p(:, 1), r4)
+  call qc_compose(q(:, 1), p(:, 1), a4)
+  call check_close(r4, a4, 4 * u, 'fast_compose ~ compose')
+  call qc_fast_rotate(q(:, 2), v(:, 2), r3)
+  call qc_rotate(q(:, 2), v(:, 2), a3)
+  call check_close(r3, a3, 6 * u * norm2(v(:, 2)), 'fast_rotate ~ rotate')
+  call qc_fast_to_matrix(q(:, 3), R)
+  call qc_to_matrix(q(:, 3), A)
+  call check_close(R, A, 4 * u, 'fast_to_matrix ~ to_matrix')
+
+  call qc_fast_compose_n(nn, q, p, o4)
+  ok = .true.
+  do k = 1, n
+    call qc_fast_compose(q(:, k), p(:, k), r4)
+    ok = ok .and. all(o4(:, k) == r4)
+  end do
+  call check(ok, 'fast_compose_n = fast_compose')
+  call qc_fast_rotate_1n(nn, q(:, 1), v, o3)
+  ok = .true.
+  do k = 1, n
+    call qc_fast_rotate(q(:, 1), v(:, k), r3)
+    ok = ok .and. all(o3(:, k) == r3)
+  end do
+  call check(ok, 'fast_rotate_1n = fast_rotate(q, v_k)')
+  call qc_fast_to_matrix_n(nn, q, M)
+  call qc_fast_to_matrix(q(:, 4), R)
+  call check(all(M(:, :, 4) == R), 'fast_to_matrix_n column = fast_to_matrix')
+
+  call qc_fast_rotate([2d0, 0d0, 0d0, 0d0], v(:, 1), r3, stat=st)
+  call check(st == QC_ERR_NOT_UNIT, 'fast_rotate: QC_ERR_NOT_UNIT')
+
+  call check_summary('fortran fast')
+end program test_fast
