@@ -42,26 +42,6 @@ struct Failures {
     }
 };
 
-// The common argument checks: n = 0 succeeds at once; a NULL array with n > 0 fails before
-// anything is computed. Returns true when the call is over (*st says how).
-inline bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                     std::initializer_list<std::pair<const void*, const char*>> arrays,
-                     qc_status* st) {
-    *st = QC_OK;
-    if (n == 0) {
-        if (first_bad != nullptr) *first_bad = 0;
-        if (n_bad != nullptr) *n_bad = 0;
-        return true;
-    }
-    Args a(fn);
-    for (const auto& p : arrays) a.ptr(p.first, p.second);
-    if (a) return false;
-    if (first_bad != nullptr) *first_bad = 0;
-    if (n_bad != nullptr) *n_bad = n;
-    *st = a.status;
-    return true;
-}
-
 // An array argument for the overlap test: k doubles, per element (n k in all) when per_n.
 struct Span {
     const void* p;
@@ -81,6 +61,33 @@ inline Span in_1(const void* p, const char* name, std::size_t k) {
 }
 inline Span out_n(const void* p, const char* name, std::size_t k) {
     return {p, name, k, true, true};
+}
+
+// The common argument checks: n = 0 succeeds at once; a NULL array with n > 0 fails before
+// anything is computed. Returns true when the call is over (*st says how).
+inline bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                     const Span* begin, const Span* end, qc_status* st) {
+    *st = QC_OK;
+    if (n == 0) {
+        if (first_bad != nullptr) *first_bad = 0;
+        if (n_bad != nullptr) *n_bad = 0;
+        return true;
+    }
+    Args a(fn);
+    for (const Span* s = begin; s != end; ++s) a.ptr(s->p, s->name);
+    if (a) return false;
+    if (first_bad != nullptr) *first_bad = 0;
+    if (n_bad != nullptr) *n_bad = n;
+    *st = a.status;
+    return true;
+}
+inline bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                     std::initializer_list<std::pair<const void*, const char*>> arrays,
+                     qc_status* st) {
+    Span s[8];
+    std::size_t k = 0;
+    for (const auto& p : arrays) s[k++] = {p.first, p.second, 0, false, false};
+    return precheck(fn, n, first_bad, n_bad, s, s + k, st);
 }
 
 inline bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
@@ -144,6 +151,21 @@ template <class Elem>
 inline qc_status run_scalar(const char* fn, std::size_t n, std::size_t* first_bad,
                             std::size_t* n_bad, Elem&& elem) {
     return run(fn, n, first_bad, n_bad, nullptr, 1, nullptr, nullptr, nullptr, elem);
+}
+
+// A whole batch entry point whose arrays are all required: under guard, precheck and the
+// overlap test of `arrays` (in order; they name the arguments in messages), then run().
+template <class Elem>
+inline qc_status batch_call(const char* fn, std::size_t n, std::size_t* first_bad,
+                            std::size_t* n_bad, std::initializer_list<Span> arrays, Kernel k,
+                            std::size_t width, const double* a, const double* b, double* out,
+                            Elem&& elem) {
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad, arrays.begin(), arrays.end(), &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, arrays, &st)) return st;
+        return run(fn, n, first_bad, n_bad, k, width, a, b, out, elem);
+    });
 }
 
 // Jacobian pairs need at least one output; fails with Args' message otherwise.

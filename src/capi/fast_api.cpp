@@ -165,65 +165,38 @@ QC_API qc_status qc_fast_normalize(const double q[4], double out[4]) {
 
 QC_API qc_status qc_fast_compose_n(size_t n, const double* q, const double* p, double* out,
                                    size_t* first_bad, size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
-        if (overlapping(fn, n, first_bad, n_bad,
-                        {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.compose_nn, K.width, q, p, out, [&](std::size_t i) {
-            return qc_fast_compose(q + 4 * i, p + 4 * i, out + 4 * i);
-        });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(
+        __func__, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)},
+        K.compose_nn, K.width, q, p, out,
+        [&](std::size_t i) { return qc_fast_compose(q + 4 * i, p + 4 * i, out + 4 * i); });
 }
 
 QC_API qc_status qc_fast_compose_1n(size_t n, const double q[4], const double* p, double* out,
                                     size_t* first_bad, size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
-        if (overlapping(fn, n, first_bad, n_bad,
-                        {in_1(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.compose_1n, K.width, q, p, out,
-                   [&](std::size_t i) { return qc_fast_compose(q, p + 4 * i, out + 4 * i); });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad,
+                      {in_1(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 4)}, K.compose_1n,
+                      K.width, q, p, out,
+                      [&](std::size_t i) { return qc_fast_compose(q, p + 4 * i, out + 4 * i); });
 }
 
 QC_API qc_status qc_fast_compose_n1(size_t n, const double* q, const double p[4], double* out,
                                     size_t* first_bad, size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {p, "p"}, {out, "out"}}, &st)) return st;
-        if (overlapping(fn, n, first_bad, n_bad,
-                        {in_n(q, "q", 4), in_1(p, "p", 4), out_n(out, "out", 4)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.compose_n1, K.width, q, p, out,
-                   [&](std::size_t i) { return qc_fast_compose(q + 4 * i, p, out + 4 * i); });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad,
+                      {in_n(q, "q", 4), in_1(p, "p", 4), out_n(out, "out", 4)}, K.compose_n1,
+                      K.width, q, p, out,
+                      [&](std::size_t i) { return qc_fast_compose(q + 4 * i, p, out + 4 * i); });
 }
 
 QC_API qc_status qc_fast_between_n(size_t n, const double* q1, const double* q2, double* out,
                                    size_t* first_bad, size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q1, "q1"}, {q2, "q2"}, {out, "out"}}, &st))
-            return st;
-        if (overlapping(fn, n, first_bad, n_bad,
-                        {in_n(q1, "q1", 4), in_n(q2, "q2", 4), out_n(out, "out", 4)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.between_nn, K.width, q1, q2, out, [&](std::size_t i) {
-            return qc_fast_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i);
-        });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(
+        __func__, n, first_bad, n_bad, {in_n(q1, "q1", 4), in_n(q2, "q2", 4), out_n(out, "out", 4)},
+        K.between_nn, K.width, q1, q2, out,
+        [&](std::size_t i) { return qc_fast_between(q1 + 4 * i, q2 + 4 * i, out + 4 * i); });
 }
 
 QC_API qc_status qc_fast_rotate_n(size_t n, const double* q, const double* v, double* out,
@@ -245,30 +218,18 @@ QC_API qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const do
 
 QC_API qc_status qc_fast_to_matrix_n(size_t n, const double* q, double* R, size_t* first_bad,
                                      size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {R, "R"}}, &st)) return st;
-        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(R, "R", 9)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.to_matrix_n, K.width, q, nullptr, R,
-                   [&](std::size_t i) { return qc_fast_to_matrix(q + 4 * i, R + 9 * i); });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(R, "R", 9)},
+                      K.to_matrix_n, K.width, q, nullptr, R,
+                      [&](std::size_t i) { return qc_fast_to_matrix(q + 4 * i, R + 9 * i); });
 }
 
 QC_API qc_status qc_fast_normalize_n(size_t n, const double* q, double* out, size_t* first_bad,
                                      size_t* n_bad) {
-    const char* const fn = __func__;
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad, {{q, "q"}, {out, "out"}}, &st)) return st;
-        if (overlapping(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)}, &st))
-            return st;
-        const batch::fast::Kernels& K = batch::fast::active();
-        return run(fn, n, first_bad, n_bad, K.normalize_n, K.width, q, nullptr, out,
-                   [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
-    });
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)},
+                      K.normalize_n, K.width, q, nullptr, out,
+                      [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
 }
 
 }  // extern "C"
