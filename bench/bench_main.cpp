@@ -133,9 +133,32 @@ const QcRow qc_rows[] = {
     {"boxminus_j", "qc_single",
      QC_LOOP(
          must(qc_boxminus_j(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    // the fast tier (qc_fast_*) and the single-call baseline it is measured against
+    {"compose", "fast_n", QC_N(must(qc_fast_compose_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
+    {"compose", "fast_single",
+     QC_LOOP(must(qc_fast_compose(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i)))},
+    {"rotate", "fast_n", QC_N(must(qc_fast_rotate_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"rotate", "fast_single",
+     QC_LOOP(must(qc_fast_rotate(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
+    {"rotate", "fast_1n", QC_N(must(qc_fast_rotate_1n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"rotate_inverse", "fast_n",
+     QC_N(must(qc_fast_rotate_inverse_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"rotate_inverse", "fast_single",
+     QC_LOOP(must(qc_fast_rotate_inverse(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
+    {"to_matrix", "fast_n", QC_N(must(qc_fast_to_matrix_n(n, a.q, a.out, nullptr, nullptr)))},
+    {"to_matrix", "fast_single", QC_LOOP(must(qc_fast_to_matrix(a.q + 4 * i, a.out + 9 * i)))},
 };
 #undef QC_LOOP
 #undef QC_N
+// Plain C functions without checks (plain_abi.c), called like the qc_ single functions.
+extern "C" int qcb_plain_compose(const double q[4], const double p[4], double o[4]);
+extern "C" int qcb_plain_rotate(const double q[4], const double v[3], double o[3]);
+void plain_abi_compose(const Arrays& a, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) qcb_plain_compose(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i);
+}
+void plain_abi_rotate(const Arrays& a, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) qcb_plain_rotate(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i);
+}
 
 // Doubles a streaming copy reads (and writes) per 2 elements to move an operation's bytes.
 struct CopyRow {
@@ -214,6 +237,8 @@ void register_all() {
     const qcbench::Peer* c = qcbench::clang::peers(&count);
     peers("clang", c, count);
 #endif
+    add("compose/plain_abi", "compose", plain_abi_compose);
+    add("rotate/plain_abi", "rotate", plain_abi_rotate);
     for (const CopyRow& r : copy_rows)
         benchmark::RegisterBenchmark((std::string(r.op) + "/copy").c_str(), copy, r.doubles_per_2)
             ->Arg(kSmall)

@@ -3,8 +3,8 @@
 """Turns qc_bench's JSON (--benchmark_out, repetitions) into Markdown: per operation and size,
 every contender's ns per element (minimum and median over the repetitions), its ratio to
 Eigen-clang and to the fastest peer of the same run, to the streaming copy moving the same
-bytes (op/copy), single calls against the batch call on the same path; then the goals of the
-performance issue, measured on the minima. Usage: make_table.py bench.json"""
+bytes (op/copy), single calls against the batch call on the same path; then the performance goals
+(docs/batch.md, docs/fast.md), measured on the minima. Usage: make_table.py bench.json"""
 import json
 import statistics
 import sys
@@ -116,6 +116,32 @@ def goals(runs):
             if w in c:
                 rows.append(("%s %s faster than manif and Sophus (%s)" % (op, w, who), c[w][0],
                              best, c[w][0] < best))
+    # the fast tier (qc_fast_*_n, qc_fast_*): every batch function at least as fast as the
+    # fastest peer and, for these four, 1.3x faster than the faster plain loop; within 1.1x of
+    # the copy at n = 1e6; single calls within 1.5x of a plain function behind the C ABI
+    for op in ("compose", "rotate", "rotate_inverse", "to_matrix"):
+        c = runs.get((op, 1000), {})
+        for path in ("avx512", "avx2"):
+            f = t(op, "fast_n@" + path)
+            if f != f:
+                continue
+            best, who = fastest_peer(c)
+            rows.append(("fast %s batch <= fastest peer (%s), %s" % (op, who, path), f, best,
+                         f <= best))
+            plain = min(t(op, "plain-gcc"), t(op, "plain-clang"))
+            rows.append(("fast %s batch <= plain loop / 1.3, %s" % (op, path), f, plain / 1.3,
+                         f <= plain / 1.3))
+        f5, f2 = t(op, "fast_n@avx512"), t(op, "fast_n@avx2")
+        if f5 == f5 and f2 == f2:
+            rows.append(("fast %s avx2 batch <= 2.2 x avx512" % op, f2, 2.2 * f5, f2 <= 2.2 * f5))
+        c = t(op, "copy", 1000000)
+        f = t(op, "fast_n@avx512", 1000000)
+        if c == c and f == f:
+            rows.append(("fast %s batch <= 1.1 x copy, n = 1e6" % op, f, 1.1 * c, f <= 1.1 * c))
+    for op in ("compose", "rotate"):
+        s, b = t(op, "fast_single@avx512"), t(op, "plain_abi")
+        rows.append(("qc_fast_%s single <= 1.5 x plain C function" % op, s, 1.5 * b,
+                     s <= 1.5 * b))
     print("\n## Goals (minima, ns per element)\n")
     print("| goal | measured | bound | met |")
     print("| --- | ---: | ---: | :---: |")

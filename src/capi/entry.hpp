@@ -153,6 +153,23 @@ inline qc_status entry(const char* fn, F&& body) noexcept {
     });
 }
 
+// An entry point with a quick path (the fast tier's single calls): quick() either completes a
+// valid call and returns true, or returns false having written nothing, and the entry point
+// then runs as entry(fn, body), whose checks give the status and message. quick() is plain
+// arithmetic on the arguments (nothing that throws or allocates) and runs only in the default
+// floating-point environment; it saves the Args machinery's cost on valid calls.
+// body is taken by value and the checked path kept out of line, so that a valid call does not
+// build body's closure (capture the arguments by value: [=]).
+template <class F>
+[[gnu::noinline, gnu::cold]] qc_status entry_cold(const char* fn, F body) noexcept {
+    return entry(fn, body);
+}
+template <class Q, class F>
+inline qc_status quick_entry(const char* fn, Q&& quick, F body) noexcept {
+    if (__builtin_expect(fpenv::is_default(fpenv::current()), 1) && quick()) return QC_OK;
+    return entry_cold(fn, body);
+}
+
 inline Vec3 load3(const double* p) { return Vec3(p[0], p[1], p[2]); }
 
 // The header's contract for rotations: an accepted q that is unit to rounding is used as it

@@ -2,9 +2,9 @@
 // extern "C" entry points of the fast tier (qc_fast_*): the same checks, statuses and batch
 // contract as the accurate functions, the plain-double formulas of src/lanes/fast.hpp at
 // width 1, and the fast kernel table for whole blocks. Each single-element function first
-// tries the lanes form's own mask (what a kernel would store) and only runs the argument
-// checks, for their status and message, when it declines: valid calls pay for the checks
-// of that mask alone.
+// tries the lanes form's own mask (what a kernel would store) on a quick path (quick_entry)
+// and only runs the argument checks, for their status and message, when it declines: valid
+// calls pay for the checks of that mask alone.
 #include "../batch/fast_table.hpp"
 #include "../core/algebra.hpp"
 #include "../lanes/fast.hpp"
@@ -32,14 +32,18 @@ inline void copy(double* dst, const double* o, int n) {
 
 template <bool INV>
 qc_status fast_rotate_one(const char* fn, const double* q, const double* v, double* out) {
-    return entry(fn, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        double o[3];
+        if (q == nullptr || v == nullptr || out == nullptr ||
+            !lanes::fast_rotate_checked<Scalar, INV>(q, v, o))
+            return false;
+        copy(out, o, 3);
+        return true;
+    };
+    return quick_entry(fn, quick, [=](Args& a) {
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
         double o[3];
-        if (lanes::fast_rotate_checked<Scalar, INV>(q, v, o)) {
-            copy(out, o, 3);
-            return QC_OK;
-        }
         Quat x;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
@@ -93,29 +97,36 @@ extern "C" {
 // ---- single elements ------------------------------------------------------------------------
 
 QC_API qc_status qc_fast_compose(const double q[4], const double p[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
-        a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (q == nullptr || p == nullptr || out == nullptr ||
+            !lanes::fast_compose_checked<Scalar>(q, p, o))
+            return false;
+        copy(out, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
         if (!a) return a.status;
         double o[4];
-        if (lanes::fast_compose_checked<Scalar>(q, p, o)) {
-            copy(out, o, 4);
-            return QC_OK;
-        }
-        a.finite(q, 4, "q").finite(p, 4, "p");
-        if (!a) return a.status;
+        lanes::fast_compose<Scalar>(q, p, o);
         return put(a, out, o, 4);
     });
 }
 
 QC_API qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (q1 == nullptr || q2 == nullptr || out == nullptr ||
+            !lanes::fast_between_checked<Scalar>(q1, q2, o))
+            return false;
+        copy(out, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
         if (!a) return a.status;
         double o[4];
-        if (lanes::fast_between_checked<Scalar>(q1, q2, o)) {
-            copy(out, o, 4);
-            return QC_OK;
-        }
         Quat x, y;
         a.finite(q1, 4, "q1").finite(q2, 4, "q2").unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;
@@ -133,14 +144,17 @@ QC_API qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], do
 }
 
 QC_API qc_status qc_fast_to_matrix(const double q[4], double R[9]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        double o[9];
+        if (q == nullptr || R == nullptr || !lanes::fast_to_matrix_checked<Scalar>(q, o))
+            return false;
+        copy(R, o, 9);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         a.ptr(q, "q").ptr(R, "R");
         if (!a) return a.status;
         double o[9];
-        if (lanes::fast_to_matrix_checked<Scalar>(q, o)) {
-            copy(R, o, 9);
-            return QC_OK;
-        }
         Quat x;
         a.finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
