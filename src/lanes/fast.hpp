@@ -71,6 +71,8 @@ template <class T, bool INV>
 }
 
 // ---- the operations and their kernels' masks -------------------------------------------------
+// A non-finite q fails clearly_unit (NaN compares false, inf squares to inf), and a non-finite
+// component of v reaches every component of R v: the masks need no finiteness test of inputs.
 
 // qc_fast_compose: the single-element call succeeds exactly when the product is finite (a
 // non-finite input reaches every component through a product with each component of the
@@ -102,9 +104,8 @@ inline typename T::M fast_between(const typename T::V* a, const typename T::V* b
 template <class T>
 inline typename T::M fast_between_checked(const typename T::V* a, const typename T::V* b,
                                           typename T::V* o) {
-    const typename T::M ok = T::mand(finite<T, 4>(a), finite<T, 4>(b));
     const typename T::M unit = fast_between<T>(a, b, o);
-    return T::mand(T::mand(ok, unit), finite<T, 4>(o));
+    return T::mand(unit, finite<T, 4>(o));
 }
 
 // qc_fast_to_matrix.
@@ -118,7 +119,7 @@ inline typename T::M fast_to_matrix(const typename T::V* q, typename T::V* R) {
 template <class T>
 inline typename T::M fast_to_matrix_checked(const typename T::V* q, typename T::V* R) {
     const typename T::M unit = fast_to_matrix<T>(q, R);
-    return T::mand(T::mand(finite<T, 4>(q), unit), finite<T, 9>(R));
+    return T::mand(unit, finite<T, 9>(R));
 }
 
 // qc_fast_rotate / qc_fast_rotate_inverse: through the matrix, so that the broadcast forms,
@@ -133,9 +134,8 @@ inline typename T::M fast_rotate(const typename T::V* q, const typename T::V* v,
 template <class T, bool INV>
 inline typename T::M fast_rotate_checked(const typename T::V* q, const typename T::V* v,
                                          typename T::V* o) {
-    const typename T::M ok = T::mand(finite<T, 4>(q), finite<T, 3>(v));
     const typename T::M unit = fast_rotate<T, INV>(q, v, o);
-    return T::mand(T::mand(ok, unit), finite<T, 3>(o));
+    return T::mand(unit, finite<T, 3>(o));
 }
 // The broadcast forms: R from fast_to_matrix of the one q, built before the loop.
 template <class T, bool INV>
