@@ -8,8 +8,10 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/fast.hpp"
 #include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
+#include "fast_table.hpp"
 #include "table.hpp"
 
 namespace {
@@ -20,6 +22,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "fast_blocks.hpp"
 // clang-format on
 
 // The width-1 kernels of this path, for the single-element entry points.
@@ -29,5 +32,6 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx2");
 namespace quatcalc {
 namespace batch {
 const Kernels kAvx2 = make_table<Avx2>("avx2", &kSingle);
-}
+const fast::Kernels fast::kAvx2 = make_fast_table<Avx2>("avx2");
+}  // namespace batch
 }  // namespace quatcalc

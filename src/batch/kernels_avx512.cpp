@@ -11,8 +11,10 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/fast.hpp"
 #include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
+#include "fast_table.hpp"
 #include "table.hpp"
 
 namespace {
@@ -24,6 +26,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "fast_blocks.hpp"
 // clang-format on
 
 // The width-1 kernels of this path, for the single-element entry points.
@@ -33,5 +36,6 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx512");
 namespace quatcalc {
 namespace batch {
 const Kernels kAvx512 = make_table<Avx512>("avx512", &kSingle);
-}
+const fast::Kernels fast::kAvx512 = make_fast_table<Avx512>("avx512");
+}  // namespace batch
 }  // namespace quatcalc

@@ -338,6 +338,22 @@ FUNCTIONS = {
     'qc_random_rotation_near_n': (c_int32, (c_size_t, c_uint64, c_uint64, c_void_p, c_double, c_void_p), ('n', 'seed', 'first', 'mean', 'sigma', 'q')),
     'qc_swing_twist': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'axis', 'swing', 'twist')),
     'qc_swing_twist_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'axis', 'swing', 'twist', 'first_bad', 'n_bad')),
+    'qc_fast_compose': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'p', 'out')),
+    'qc_fast_between': (c_int32, (c_void_p, c_void_p, c_void_p), ('q1', 'q2', 'out')),
+    'qc_fast_rotate': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
+    'qc_fast_rotate_inverse': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
+    'qc_fast_to_matrix': (c_int32, (c_void_p, c_void_p), ('q', 'R')),
+    'qc_fast_normalize': (c_int32, (c_void_p, c_void_p), ('q', 'out')),
+    'qc_fast_compose_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_compose_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_compose_n1': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_between_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_inverse_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_inverse_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_to_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'R', 'first_bad', 'n_bad')),
+    'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
 }
 
 # the ctypes calls release the GIL (batches, callbacks, handles)
@@ -506,6 +522,22 @@ _c_qc_random_rotation_near = _lib.qc_random_rotation_near
 _c_qc_random_rotation_near_n = _lib.qc_random_rotation_near_n
 _c_qc_swing_twist = _lib.qc_swing_twist
 _c_qc_swing_twist_n = _lib.qc_swing_twist_n
+_c_qc_fast_compose = _lib.qc_fast_compose
+_c_qc_fast_between = _lib.qc_fast_between
+_c_qc_fast_rotate = _lib.qc_fast_rotate
+_c_qc_fast_rotate_inverse = _lib.qc_fast_rotate_inverse
+_c_qc_fast_to_matrix = _lib.qc_fast_to_matrix
+_c_qc_fast_normalize = _lib.qc_fast_normalize
+_c_qc_fast_compose_n = _lib.qc_fast_compose_n
+_c_qc_fast_compose_1n = _lib.qc_fast_compose_1n
+_c_qc_fast_compose_n1 = _lib.qc_fast_compose_n1
+_c_qc_fast_between_n = _lib.qc_fast_between_n
+_c_qc_fast_rotate_n = _lib.qc_fast_rotate_n
+_c_qc_fast_rotate_1n = _lib.qc_fast_rotate_1n
+_c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
+_c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
+_c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
+_c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -670,6 +702,22 @@ _S_qc_random_rotation_near = _rt.Spec('qc_random_rotation_near', _c_qc_random_ro
 _S_qc_random_rotation_near_n = _rt.Spec('qc_random_rotation_near_n', _c_qc_random_rotation_near_n, [('n', 'nin', None), ('seed', 'i', None), ('first', 'i', None), ('mean', 'ind', (4,)), ('sigma', 'f', None), ('q', 'outdn', (4,))], 'c_int32', True, [])
 _S_qc_swing_twist = _rt.Spec('qc_swing_twist', _c_qc_swing_twist, [('q', 'ind', (4,)), ('axis', 'ind', (3,)), ('swing', 'outd', (4,)), ('twist', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_swing_twist_n')])
 _S_qc_swing_twist_n = _rt.Spec('qc_swing_twist_n', _c_qc_swing_twist_n, [('n', 'n', None), ('q', 'indn', (4,)), ('axis', 'indn', (3,)), ('swing', 'outdn', (4,)), ('twist', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose = _rt.Spec('qc_fast_compose', _c_qc_fast_compose, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_compose_n'), ((False, True), 'qc_fast_compose_1n'), ((True, False), 'qc_fast_compose_n1')])
+_S_qc_fast_between = _rt.Spec('qc_fast_between', _c_qc_fast_between, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_between_n')])
+_S_qc_fast_rotate = _rt.Spec('qc_fast_rotate', _c_qc_fast_rotate, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_fast_rotate_n'), ((False, True), 'qc_fast_rotate_1n')])
+_S_qc_fast_rotate_inverse = _rt.Spec('qc_fast_rotate_inverse', _c_qc_fast_rotate_inverse, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_fast_rotate_inverse_n'), ((False, True), 'qc_fast_rotate_inverse_1n')])
+_S_qc_fast_to_matrix = _rt.Spec('qc_fast_to_matrix', _c_qc_fast_to_matrix, [('q', 'ind', (4,)), ('R', 'outd', (3, 3))], 'c_int32', True, [((True,), 'qc_fast_to_matrix_n')])
+_S_qc_fast_normalize = _rt.Spec('qc_fast_normalize', _c_qc_fast_normalize, [('q', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_normalize_n')])
+_S_qc_fast_compose_n = _rt.Spec('qc_fast_compose_n', _c_qc_fast_compose_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose_1n = _rt.Spec('qc_fast_compose_1n', _c_qc_fast_compose_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose_n1 = _rt.Spec('qc_fast_compose_n1', _c_qc_fast_compose_n1, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'ind', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_between_n = _rt.Spec('qc_fast_between_n', _c_qc_fast_between_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_n = _rt.Spec('qc_fast_rotate_n', _c_qc_fast_rotate_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_1n = _rt.Spec('qc_fast_rotate_1n', _c_qc_fast_rotate_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_inverse_n = _rt.Spec('qc_fast_rotate_inverse_n', _c_qc_fast_rotate_inverse_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_rotate_inverse_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 
 def version_number():
@@ -8689,6 +8737,704 @@ def swing_twist_n(q, axis, *, swing=None, twist=None):
     return _ap(161, (q, axis), (swing, twist), (), ('swing', 'twist',))
 
 
+def fast_compose(q, p, *, out=None):
+    """The Hamilton product out = q p (eq. 3) in plain arithmetic (qc_compose()'s contract).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        left factor [4]
+    p : array_like of real numbers, shape (..., 4)
+        right factor [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the product [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    QuatcalcOverflowError
+        a component of the product overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose(const double q[4], const double p[4], double out[4])"""
+    return _ap(163, (q, p), (out,))
+
+
+def fast_between(q1, q2, *, out=None):
+    """The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (qc_between()'s contract, eq.
+    57), in plain arithmetic.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1^-1 q2 [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4])"""
+    return _ap(164, (q1, q2), (out,))
+
+
+def fast_rotate(q, v, *, out=None):
+    """The vector v rotated by q, out = R(q) v (qc_rotate()'s contract), through the matrix of
+    qc_fast_to_matrix().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3])"""
+    return _ap(165, (q, v), (out,))
+
+
+def fast_rotate_inverse(q, v, *, out=None):
+    """The vector v rotated by the inverse of q, out = R(q)^T v (qc_rotate_inverse()'s contract),
+    through the matrix of qc_fast_to_matrix().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3])"""
+    return _ap(166, (q, v), (out,))
+
+
+def fast_to_matrix(q, *, R=None, out=None):
+    """The rotation matrix R(q) of eq. 16, row-major (qc_to_matrix()'s contract), in plain
+    arithmetic.
+
+    The scale 2/|q|^2 of eq. 16 is taken as 2 - 2 (|q|^2 - 1), exact to O(u^2) for the q (or
+    q/|q|) a rotation is computed from: R is the matrix of q/|q|, not of q taken as unit.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        its matrix [3x3 row-major; rotation matrix]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_to_matrix(const double q[4], double R[9])"""
+    if out is not None:
+        R = out
+    return _ap(167, (q,), (R,))
+
+
+def fast_normalize(q, *, out=None):
+    """The unit quaternion out = q / |q| (qc_normalize()'s contract) as q times 1/|q|.
+
+    For a q whose largest component is outside (2^-450, 2^450) the result is qc_normalize()'s
+    (its squares would overflow or underflow).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q scaled to unit norm [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_normalize(const double q[4], double out[4])"""
+    return _ap(168, (q,), (out,))
+
+
+def fast_compose_n(q, p, *, out=None):
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i p_i (qc_fast_compose()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
+
+
+def fast_compose_1n(q, p, *, out=None):
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q p_i (qc_fast_compose()) for one q.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the left factor of every product [4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
+
+
+def fast_compose_n1(q, p, *, out=None):
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i p (qc_fast_compose()) for one p.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (..., 4)
+        the right factor of every product [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
+
+
+def fast_between_n(q1, q2, *, out=None):
+    """The batch form of fast_between: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q1_i^-1 q2_i (qc_fast_between()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        relative rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(164, (q1, q2), (out,), (), ('out',))
+
+
+def fast_rotate_n(q, v, *, out=None):
+    """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q_i) v_i (qc_fast_rotate()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(165, (q, v), (out,), (), ('out',))
+
+
+def fast_rotate_1n(q, v, *, out=None):
+    """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
+
+    R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(165, (q, v), (out,), (), ('out',))
+
+
+def fast_rotate_inverse_n(q, v, *, out=None):
+    """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(166, (q, v), (out,), (), ('out',))
+
+
+def fast_rotate_inverse_1n(q, v, *, out=None):
+    """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
+
+    R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(166, (q, v), (out,), (), ('out',))
+
+
+def fast_to_matrix_n(q, *, R=None, out=None):
+    """The batch form of fast_to_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    R_i = R(q_i) (qc_fast_to_matrix()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        their matrices [n x 3x3 row-major; rotation matrixs]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        R = out
+    return _ap(167, (q,), (R,), (), ('R',))
+
+
+def fast_normalize_n(q, *, out=None):
+    """The batch form of fast_normalize: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i / |q_i| (qc_fast_normalize()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        quaternions [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        unit quaternions [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(168, (q,), (out,), (), ('out',))
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -8746,10 +9492,12 @@ __all__ = [
     'euler_rates_from_angular_velocity', 'to_mrp', 'from_mrp', 'mrp_shadow', 'jacobian_to_mrp',
     'jacobian_from_mrp', 'mrp_rate_from_body_rate', 'body_rate_from_mrp_rate', 'to_gibbs',
     'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
-    'uniform_rotation', 'random_rotation', 'random_rotation_near', 'swing_twist', 'Diff',
-    'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError',
-    'NotFiniteError', 'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError',
-    'NotRotationError', 'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError',
-    'TooFewSamplesError', 'UnsortedError', 'OutOfRangeError', 'NoMemoryError',
-    'NotConvergedError', 'InternalError', 'CallbackError', 'Trajectory',
+    'uniform_rotation', 'random_rotation', 'random_rotation_near', 'swing_twist',
+    'fast_compose', 'fast_between', 'fast_rotate', 'fast_rotate_inverse', 'fast_to_matrix',
+    'fast_normalize', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj',
+    'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
+    'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
+    'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
+    'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
+    'Trajectory',
 ]
