@@ -44,7 +44,7 @@ struct Failures {
 // The common argument checks: n = 0 succeeds at once; a NULL array with n > 0 fails before
 // anything is computed. Returns true when the call is over (*st says how).
 inline bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-              std::initializer_list<Span> arrays, qc_status* st) {
+                     std::initializer_list<Span> arrays, qc_status* st) {
     *st = QC_OK;
     if (n == 0) {
         if (first_bad != nullptr) *first_bad = 0;
@@ -65,7 +65,7 @@ inline bool precheck(const char* fn, std::size_t n, std::size_t* first_bad, std:
 // and another array whose byte ranges intersect, unless both are exactly the same memory of
 // the same shape (in-place use). Returns true when the call is over (*st says how).
 inline bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                 std::initializer_list<Span> arrays, qc_status* st) {
+                        std::initializer_list<Span> arrays, qc_status* st) {
     const auto end = [n](const Span& s) {
         const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(s.p);
         const std::size_t m = s.per_n ? n : 1, most = (UINTPTR_MAX - b) / (sizeof(double) * s.k);
@@ -95,8 +95,9 @@ inline bool overlapping(const char* fn, std::size_t n, std::size_t* first_bad, s
 // runs it from i and returns the first index it did not store) take whole valid blocks first;
 // the scalar core then does one block of `width` elements and the kernel resumes.
 template <class Step, class Elem>
-inline qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                     bool has_kernel, std::size_t width, Step&& step, Elem&& elem) {
+inline qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_bad,
+                            std::size_t* n_bad, bool has_kernel, std::size_t width, Step&& step,
+                            Elem&& elem) {
     Failures f(fn);
     std::size_t i = 0;
     while (i < n) {
@@ -112,22 +113,23 @@ inline qc_status run_blocks(const char* fn, std::size_t n, std::size_t* first_ba
 
 // run_blocks with a Kernel k (may be null) on arrays a, b -> out.
 template <class Elem>
-inline qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad, Kernel k,
-              std::size_t width, const double* a, const double* b, double* out, Elem&& elem) {
+inline qc_status run(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
+                     Kernel k, std::size_t width, const double* a, const double* b, double* out,
+                     Elem&& elem) {
     return run_blocks(
         fn, n, first_bad, n_bad, k != nullptr, width,
         [&](std::size_t i) { return k(i, n, a, b, out); }, elem);
 }
 
 template <class Elem>
-inline qc_status run_scalar(const char* fn, std::size_t n, std::size_t* first_bad, std::size_t* n_bad,
-                     Elem&& elem) {
+inline qc_status run_scalar(const char* fn, std::size_t n, std::size_t* first_bad,
+                            std::size_t* n_bad, Elem&& elem) {
     return run(fn, n, first_bad, n_bad, nullptr, 1, nullptr, nullptr, nullptr, elem);
 }
 
 // Jacobian pairs need at least one output; fails with Args' message otherwise.
-inline bool no_output(const char* fn, const void* a, const void* b, const char* names, qc_status* st,
-               std::size_t n, std::size_t* first_bad, std::size_t* n_bad) {
+inline bool no_output(const char* fn, const void* a, const void* b, const char* names,
+                      qc_status* st, std::size_t n, std::size_t* first_bad, std::size_t* n_bad) {
     Args g(fn);
     g.any_output(a != nullptr || b != nullptr, names);
     if (g) return false;

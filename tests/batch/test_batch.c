@@ -427,7 +427,8 @@ END_TEST
  * untouched. Inputs: each kind's generator with NaN, infinite and non-unit entries mixed in. */
 START_TEST(test_single_calls_equal_on_every_path) {
     enum { M = 1500 };
-    static double in[3][M][9], ref[M][9];
+    enum { OUT_MAX = 32 }; /* the widest output element: value + two 3x3 Jacobians */
+    static double in[3][M][9], ref[M][OUT_MAX];
     static int st_ref[M];
     const char *saved = qc_batch_dispatch_name();
     int k, n_run = 0, n_ops = 0;
@@ -437,6 +438,7 @@ START_TEST(test_single_calls_equal_on_every_path) {
         tk_rng g = {4242u + (unsigned)k};
         int i, p, j;
         if (op->bcast_a || op->bcast_b) continue; /* the same single function as its _n form */
+        ck_assert_int_le(op->nout, OUT_MAX);
         for (i = 0; i < M; ++i)
             for (j = 0; j < 3; ++j) {
                 double *x = in[j][i];
@@ -452,12 +454,14 @@ START_TEST(test_single_calls_equal_on_every_path) {
             if (!ok) continue;
             ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
             for (i = 0; i < M; ++i) {
-                double o[9];
+                double o[OUT_MAX];
                 int st;
-                for (j = 0; j < 9; ++j) o[j] = -7.0;
+                for (j = 0; j < OUT_MAX; ++j) o[j] = -7.0;
                 st = op->sf(in[0][i], in[1][i], in[2][i], o);
                 if (st != QC_OK)
-                    for (j = 0; j < op->nout; ++j) ck_assert(o[j] == -7.0);
+                    for (j = 0; j < op->nout; ++j)
+                        ck_assert_msg(o[j] == -7.0, "%s [%s] element %d: status %d wrote output %d",
+                                      op->name, k_paths[p], i, st, j);
                 if (p == 0) {
                     st_ref[i] = st;
                     memcpy(ref[i], o, sizeof o);
