@@ -1,7 +1,37 @@
 # SPDX-License-Identifier: MIT
-# Bindings: the Fortran module (when a Fortran compiler was found) and the documentation target.
-# The Python package (bindings/python) is pure Python: nothing to build; its tests are in
+# Bindings: the Fortran module (when a Fortran compiler was found), the Python package's C
+# extension quatcalc._ext (when Python's and numpy's headers are found) and the documentation
+# target. The rest of the Python package (bindings/python) is Python; its tests are in
 # tests/python. qctools.genbindings (tools/) regenerates the thin layers from the header.
+
+# quatcalc._ext: numpy semantics of the element-wise functions in C. It is not linked to
+# libquatcalc: the package hands it the addresses of the library ctypes loaded.
+set(QC_BUILD_PYTHON_EXT AUTO CACHE STRING "Build the Python extension quatcalc._ext: AUTO, ON or OFF")
+if(NOT QC_BUILD_PYTHON_EXT STREQUAL "OFF" AND QC_LIBRARY_TYPE STREQUAL "SHARED")
+  if(QC_BUILD_PYTHON_EXT STREQUAL "ON")
+    set(_req REQUIRED)
+  else()
+    set(_req QUIET)
+  endif()
+  # the interpreter the package runs on (Debian's, with its numpy), unless Python3_EXECUTABLE says
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy ${_req})
+  if(Python3_Development.Module_FOUND AND Python3_NumPy_FOUND)
+    Python3_add_library(quatcalc_pyext MODULE WITH_SOABI python/quatcalc/_ext.c)
+    set_target_properties(quatcalc_pyext PROPERTIES OUTPUT_NAME _ext C_STANDARD 11
+      C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+    target_include_directories(quatcalc_pyext PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/python/quatcalc
+      $<TARGET_PROPERTY:quatcalc,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_link_libraries(quatcalc_pyext PRIVATE Python3::NumPy)
+    target_compile_options(quatcalc_pyext PRIVATE $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+    add_dependencies(quatcalc_pyext quatcalc)
+    set(QC_PYTHON_EXT $<TARGET_FILE:quatcalc_pyext> PARENT_SCOPE)
+  else()
+    message(STATUS "quatcalc: Python or numpy headers not found (Debian: python3-dev python3-numpy): quatcalc._ext not built")
+  endif()
+endif()
 
 if(QC_HAVE_FORTRAN)
   # libquatcalc_fortran: module quatcalc (bind(c) interfaces + idiomatic wrappers) over libquatcalc

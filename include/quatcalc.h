@@ -540,7 +540,7 @@ QC_API qc_status qc_angular_distance(const double q[4], const double p[4], doubl
  * \param[in]  q         \qc{4,unit} first rotation
  * \param[in]  p         \qc{4,unit} second rotation
  * \param[in]  tolerance \qc{range:0:inf} radians
- * \param[out] out       \qc{1} 1 or 0
+ * \param[out] out       \qc{1,bool} 1 or 0
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
  * \retval ::QC_ERR_NOT_FINITE       q, p or tolerance is not finite
@@ -1577,8 +1577,8 @@ QC_API qc_status qc_body_rate_from_world(const double q[4], const double omega_w
  * \param[in]  t      \qc{n*1,times} sample times
  * \param[in]  q      \qc{n*4,unit} sample rotations, quaternion i at q + 4*i
  * \param[in]  n      \qc{count} number of samples
- * \param[in]  method \qc{enum:QC_DIFF_*} the difference scheme
- * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of the result
+ * \param[in]  method \qc{enum:QC_DIFF_*,default:QC_DIFF_CENTRAL} the difference scheme
+ * \param[in]  frame  \qc{enum:QC_FRAME_*,default:QC_FRAME_BODY} the frame of the result
  * \param[out] omega  \qc{n*3} angular velocity at each sample
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
@@ -1603,8 +1603,8 @@ QC_API qc_status qc_angular_velocity(const double *t, const double *q, size_t n,
  * \param[in]  t      \qc{n*1,times} sample times
  * \param[in]  q      \qc{n*4,unit} sample rotations, quaternion i at q + 4*i
  * \param[in]  n      \qc{count} number of samples
- * \param[in]  method \qc{enum:QC_DIFF_*} the difference scheme
- * \param[in]  frame  \qc{enum:QC_FRAME_*} the frame of the result
+ * \param[in]  method \qc{enum:QC_DIFF_*,default:QC_DIFF_CENTRAL} the difference scheme
+ * \param[in]  frame  \qc{enum:QC_FRAME_*,default:QC_FRAME_BODY} the frame of the result
  * \param[out] alpha  \qc{n*3} angular acceleration at each sample
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
@@ -1661,7 +1661,7 @@ QC_API qc_status qc_angular_acceleration(const double *t, const double *q, size_
  * \param[in]  omega  \qc{n*3} body rates at the samples
  * \param[in]  n      \qc{count} number of samples
  * \param[in]  q0     \qc{4,unit} attitude at t[0]
- * \param[in]  method \qc{enum:QC_INTEGRATE_*} the integration rule
+ * \param[in]  method \qc{enum:QC_INTEGRATE_*,default:QC_INTEGRATE_CONING} the integration rule
  * \param[out] q      \qc{n*4,unit} attitudes at the samples
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
@@ -1692,7 +1692,7 @@ QC_API qc_status qc_integrate_samples(const double *t, const double *omega, size
  * \param[in]  w0     \qc{3} body rate at the start
  * \param[in]  w1     \qc{3} body rate at the end
  * \param[in]  dt     the step, in units of t
- * \param[in]  method \qc{enum:QC_INTEGRATE_ZOH|QC_INTEGRATE_TRAPEZOID|QC_INTEGRATE_CONING}
+ * \param[in]  method \qc{enum:QC_INTEGRATE_ZOH|QC_INTEGRATE_TRAPEZOID|QC_INTEGRATE_CONING,default:QC_INTEGRATE_CONING}
  *                    the integration rule
  * \param[out] q1     \qc{4,unit,opt} attitude at the end
  * \param[out] J_q0   \qc{3x3,opt} dq1/dq0
@@ -1846,7 +1846,7 @@ typedef struct qc_trajectory qc_trajectory;
  * \param[in]  t    \qc{n*1,times} keyframe times
  * \param[in]  q    \qc{n*4,unit} keyframe rotations
  * \param[in]  n    \qc{count} number of keyframes
- * \param[in]  kind \qc{enum:QC_TRAJ_*} the interpolation
+ * \param[in]  kind \qc{enum:QC_TRAJ_*,default:QC_TRAJ_CUBIC_C2} the interpolation
  * \param[out] out  \qc{handle} receives the new trajectory
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
@@ -1872,8 +1872,8 @@ QC_API qc_status qc_trajectory_create(const double *t, const double *q, size_t n
  * \param[in]  t      \qc{n*1,times} keyframe times
  * \param[in]  q      \qc{n*4,unit} keyframe rotations
  * \param[in]  n      \qc{count} number of keyframes
- * \param[in]  kind   \qc{enum:QC_TRAJ_*} the interpolation
- * \param[in]  policy \qc{enum:QC_RANGE_*} what evaluation outside the range does
+ * \param[in]  kind   \qc{enum:QC_TRAJ_*,default:QC_TRAJ_CUBIC_C2} the interpolation
+ * \param[in]  policy \qc{enum:QC_RANGE_*,default:QC_RANGE_ERROR} what evaluation outside the range does
  * \param[out] out    \qc{handle} receives the new trajectory
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
@@ -2648,7 +2648,7 @@ QC_API const char *qc_batch_dispatch_name(void);
 /**
  * \brief Whether a code path can run on this CPU and build.
  * \param[in]  name \qc{string} "portable", "avx2" or "avx512"
- * \param[out] out  \qc{1} 1 if it can, else 0
+ * \param[out] out  \qc{1,bool} 1 if it can, else 0
  * \retval ::QC_OK                   success
  * \retval ::QC_ERR_NULL_POINTER     a pointer argument is NULL
  * \retval ::QC_ERR_INVALID_ARGUMENT unknown name

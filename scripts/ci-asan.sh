@@ -19,10 +19,11 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 log=$dir/ci-asan.log
 rc=0
 ctest --test-dir "$dir" -j"$jobs" -LE python --output-on-failure >"$log" 2>&1 || rc=1
-npy=$(ctest --test-dir "$dir" -N -L python | sed -n 's/^Total Tests: //p')
+# python_heavy (pip install, a Dask cluster) runs in the test stage only
+npy=$(ctest --test-dir "$dir" -N -L python -LE python_heavy | sed -n 's/^Total Tests: //p')
 if [ "${npy:-0}" -gt 0 ]; then
   LD_PRELOAD="$(gcc -print-file-name=libasan.so)" ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
-    ctest --test-dir "$dir" -j"$jobs" -L python --output-on-failure >>"$log" 2>&1 || rc=1
+    ctest --test-dir "$dir" -j"$jobs" -L python -LE python_heavy --output-on-failure >>"$log" 2>&1 || rc=1
 fi
 findings=$(grep -cE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$log" || true)
 grep -E "tests passed|tests failed|The following tests FAILED|^\s+[0-9]+ - " "$log" || true

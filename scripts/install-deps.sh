@@ -12,12 +12,14 @@ profile=${1:-test}
 pkgs=(cmake make g++ gcc pkgconf libeigen3-dev)
 case "$profile" in
   build) ;;
-  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy python3-hypothesis libmpfr-dev doxygen man-db
+  test) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev doxygen man-db
+             python3-dev python3-venv python3-pip python3-hypothesis python3-dask python3-distributed
              clang-format) ;;
-  ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy python3-hypothesis libmpfr-dev
+  ci) pkgs+=(check libsubunit-dev gfortran python3 python3-numpy python3-pytest python3-scipy libmpfr-dev
+             python3-dev python3-venv python3-pip python3-hypothesis python3-dask python3-distributed
              abigail-tools valgrind clang libclang-rt-14-dev libbenchmark-dev doxygen man-db clang-format
              dpkg-dev file lintian debootstrap) ;;
-  bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy libbenchmark-dev clang valgrind) ;;
+  bench) pkgs+=(check libsubunit-dev python3 python3-numpy python3-scipy python3-dev libbenchmark-dev clang valgrind) ;;
   *) echo "usage: $0 build|test|ci|bench" >&2; exit 2 ;;
 esac
 missing=()

@@ -24,6 +24,9 @@ set_tests_properties(bindings_generated PROPERTIES LABELS "python;fortran")
 set(QC_PY_ENV "QUATCALC_LIBRARY=$<TARGET_FILE:quatcalc>"
   "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python:${PROJECT_SOURCE_DIR}/tools"
   "QC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+if(QC_PYTHON_EXT)  # quatcalc._ext from this build (bindings/CMakeLists.txt)
+  list(APPEND QC_PY_ENV "QUATCALC_EXTENSION=${QC_PYTHON_EXT}")
+endif()
 file(GLOB QC_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(t IN LISTS QC_PY_TESTS)
   get_filename_component(name ${t} NAME_WE)
@@ -32,6 +35,12 @@ foreach(t IN LISTS QC_PY_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${QC_PY_ENV}" LABELS python TIMEOUT 120)
 endforeach()
+# the pip install builds in this build tree (incrementally: quatcalc and quatcalc_pyext)
+# python_heavy: left out of the sanitizer stages (a pip build, a cluster of processes)
+set_tests_properties(python_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK build_tree_install
+  ENVIRONMENT "${QC_PY_ENV};QC_BUILD_DIR=${PROJECT_BINARY_DIR}" LABELS "python;python_heavy")
+# two worker processes on 1e7 rotations: about 15 s on a quiet 2-core machine, more when busy
+set_tests_properties(python_dask PROPERTIES TIMEOUT 300 LABELS "python;python_heavy")
 
 # The Python versions of the examples run (smoke tests: they print, the test checks exit 0)
 file(GLOB QC_PY_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)

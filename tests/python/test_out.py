@@ -14,7 +14,7 @@ import quatcalc as qc
 from quatcalc import _runtime
 
 N = 3
-_DT = {"d": np.float64, "i": np.int32, "z": np.uintp}
+_DT = {"d": np.float64, "i": np.int32, "z": np.uintp, "b": np.bool_}
 _keep = []
 
 

@@ -372,6 +372,10 @@ def lint_tags(f, p, constants, handles, callbacks):
             qctags.enum_values(t, constants)
         except qctags.TagError as e:
             out.append("%s: %s" % (where, e))
+        if t.default and t.default not in [n for n, _ in qctags.enum_values(t, constants)]:
+            out.append("%s: default %s is not in the enum set" % (where, t.default))
+    if "bool" in fl and (p.type != "int32_t" or not output or t.dims != (1,)):
+        out.append("%s: bool is for one int32_t output" % where)
     if "any" in fl and (p.type != "uint64_t" or p.pointer):
         out.append("%s: any is for uint64_t values" % where)
     if t.range and not ((p.type == "double" and (p.pointer == 0 or p.const)) or

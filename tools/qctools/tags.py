@@ -29,6 +29,7 @@ FLAGS = {
     "string": "NUL-terminated string",
     "traj_time": "a time in the trajectory's range",
     "any": "every value valid",
+    "bool": "1 or 0: true or false",
 }
 # words of a function tag
 FN_FLAGS = {
@@ -56,6 +57,7 @@ class Tag:
         self.text = text
         self.dims, self.count, self.flags, self.enum, self.open, self.range = \
             (), None, set(), [], False, None
+        self.default = None
         has_shape = False
         for item in [w.strip() for w in text.split(",")]:
             m = SHAPE_RE.match(item)
@@ -78,6 +80,10 @@ class Tag:
                 self.range = (float(m.group(1)), float(m.group(2)))
                 if not self.range[0] < self.range[1]:
                     raise TagError("range %r: LO < HI" % item)
+            elif item.startswith("default:"):
+                self.default = item[8:]
+                if not re.match(r"^[A-Z][A-Z0-9_]*$", self.default):
+                    raise TagError("default %r: a macro name" % item)
             elif item == "open":
                 self.open = True
             elif item in FLAGS:
@@ -87,6 +93,8 @@ class Tag:
         self.has_shape = has_shape
         if self.open and not self.enum:
             raise TagError("'open' without an enum set in \\qc{%s}" % text)
+        if self.default and not self.enum:
+            raise TagError("'default' without an enum set in \\qc{%s}" % text)
 
     @property
     def size(self):
@@ -157,7 +165,7 @@ def render(tag, constants=(), link=True):
     if s and s != "1":
         words.append(s)
     for f in ("unit", "rot", "times", "traj_time", "count", "first_bad", "n_bad", "handle",
-              "callback", "user", "string", "any", "opt"):
+              "callback", "user", "string", "any", "bool", "opt"):
         if f in tag.flags:
             w = FLAGS[f]
             if f in ("unit", "rot") and tag.count:
@@ -167,6 +175,8 @@ def render(tag, constants=(), link=True):
         names = [n for n, _ in enum_values(tag, constants)] if constants else tag.enum
         names = [("::" + n if link else n) for n in names]
         words.append("one of " + ", ".join(names) + (" (other values accepted)" if tag.open else ""))
+        if tag.default:
+            words.append("bindings' default " + ("::" if link else "") + tag.default)
     if tag.range:
         lo, hi = (("-inf" if math.isinf(x) and x < 0 else "inf" if math.isinf(x) else "%g" % x)
                   for x in tag.range)

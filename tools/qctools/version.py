@@ -57,12 +57,22 @@ def _assigned(path, names):
 
 def python_metadata_version():
     """The version pip would write into the package's metadata: pyproject.toml's static version,
-    or its dynamic attr (setuptools reads a literal attr statically, as done here)."""
+    the in-tree backend's (which it reads from the package), or a setuptools dynamic attr
+    (setuptools reads a literal attr statically, as done here)."""
+    import importlib.util
     import tomllib
     conf = tomllib.load(open(os.path.join(PY_PACKAGE, "pyproject.toml"), "rb"))
     project = conf["project"]
     if "version" in project:
         return project["version"], "static"
+    system = conf.get("build-system", {})
+    if "backend-path" in system:  # the in-tree backend: ask it
+        name = system["build-backend"]
+        path = os.path.join(PY_PACKAGE, system["backend-path"][0], name + ".py")
+        spec = importlib.util.spec_from_file_location(name, path)
+        backend = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(backend)
+        return backend._version(), "backend " + name
     attr = conf["tool"]["setuptools"]["dynamic"]["version"]["attr"]
     module, name = attr.rsplit(".", 1)
     path = os.path.join(PY_PACKAGE, *module.split(".")) + ".py"

@@ -3,10 +3,12 @@
 
 Every C function of include/quatcalc.h: FUNCTIONS holds its restype and argtypes (bound
 explicitly in _runtime.load) and a function of the same name without the qc_ prefix
-converts numpy arrays and calls it. Pointers travel as integer addresses (c_void_p),
-the cheapest conversion ctypes offers."""
-from ctypes import (CFUNCTYPE, POINTER, c_char_p, c_double, c_int, c_int8, c_int16, c_int32,
-                    c_int64, c_size_t, c_uint8, c_uint16, c_uint32, c_uint64, c_void_p)
+converts numpy arrays and calls it: the element-wise ones through quatcalc._ext (numpy
+broadcasting in C), the others through _runtime's generic caller."""
+import enum as _enum
+from ctypes import CFUNCTYPE as _CFUNCTYPE, POINTER as _POINTER
+from ctypes import (c_char_p, c_double, c_int, c_int8, c_int16, c_int32, c_int64,  # noqa: F401
+                    c_size_t, c_uint8, c_uint16, c_uint32, c_uint64, c_void_p)
 
 from . import _runtime as _rt
 
@@ -76,6 +78,73 @@ QC_EULER_EXTRINSIC_ZYZ = 23
 QC_MRP_SHORTEST = 0
 QC_MRP_AS_GIVEN = 1
 
+
+class Diff(_enum.IntEnum):
+    """The QC_DIFF_* constants; functions take a member, its name as a string (any case) or the int."""
+    FORWARD = 0
+    BACKWARD = 1
+    CENTRAL = 2
+    FOURTH = 3
+
+class Euler(_enum.IntEnum):
+    """The QC_EULER_* constants; functions take a member, its name as a string (any case) or the int."""
+    INTRINSIC_XYZ = 0
+    INTRINSIC_XZY = 1
+    INTRINSIC_YXZ = 2
+    INTRINSIC_YZX = 3
+    INTRINSIC_ZXY = 4
+    INTRINSIC_ZYX = 5
+    INTRINSIC_XYX = 6
+    INTRINSIC_XZX = 7
+    INTRINSIC_YXY = 8
+    INTRINSIC_YZY = 9
+    INTRINSIC_ZXZ = 10
+    INTRINSIC_ZYZ = 11
+    EXTRINSIC_XYZ = 12
+    EXTRINSIC_XZY = 13
+    EXTRINSIC_YXZ = 14
+    EXTRINSIC_YZX = 15
+    EXTRINSIC_ZXY = 16
+    EXTRINSIC_ZYX = 17
+    EXTRINSIC_XYX = 18
+    EXTRINSIC_XZX = 19
+    EXTRINSIC_YXY = 20
+    EXTRINSIC_YZY = 21
+    EXTRINSIC_ZXZ = 22
+    EXTRINSIC_ZYZ = 23
+
+class Frame(_enum.IntEnum):
+    """The QC_FRAME_* constants; functions take a member, its name as a string (any case) or the int."""
+    BODY = 0
+    WORLD = 1
+
+class Integrate(_enum.IntEnum):
+    """The QC_INTEGRATE_* constants; functions take a member, its name as a string (any case) or the int."""
+    ZOH = 0
+    TRAPEZOID = 1
+    CONING = 2
+    MAGNUS4 = 3
+
+class Mrp(_enum.IntEnum):
+    """The QC_MRP_* constants; functions take a member, its name as a string (any case) or the int."""
+    SHORTEST = 0
+    AS_GIVEN = 1
+
+class Range(_enum.IntEnum):
+    """The QC_RANGE_* constants; functions take a member, its name as a string (any case) or the int."""
+    ERROR = 0
+    CLAMP = 1
+    EXTRAPOLATE = 2
+
+class Traj(_enum.IntEnum):
+    """The QC_TRAJ_* constants; functions take a member, its name as a string (any case) or the int."""
+    SLERP = 0
+    SQUAD = 1
+    CUBIC_C2 = 2
+    BSPLINE = 3
+_rt.ENUMS.update({'frame': Frame, 'kind': Traj, 'method': Diff, 'mode': Mrp, 'policy': Range, 'seq': Euler})  # for reprs
+
+
 STATUS_CODES = {'QC_OK': QC_OK, 'QC_ERR_NULL_POINTER': QC_ERR_NULL_POINTER, 'QC_ERR_NOT_FINITE': QC_ERR_NOT_FINITE, 'QC_ERR_ZERO_QUATERNION': QC_ERR_ZERO_QUATERNION, 'QC_ERR_NOT_UNIT': QC_ERR_NOT_UNIT, 'QC_ERR_ZERO_AXIS': QC_ERR_ZERO_AXIS, 'QC_ERR_NOT_ROTATION': QC_ERR_NOT_ROTATION, 'QC_ERR_OVERFLOW': QC_ERR_OVERFLOW, 'QC_ERR_INVALID_ARGUMENT': QC_ERR_INVALID_ARGUMENT, 'QC_ERR_DOMAIN': QC_ERR_DOMAIN, 'QC_ERR_TOO_FEW_SAMPLES': QC_ERR_TOO_FEW_SAMPLES, 'QC_ERR_UNSORTED': QC_ERR_UNSORTED, 'QC_ERR_OUT_OF_RANGE': QC_ERR_OUT_OF_RANGE, 'QC_ERR_NOMEM': QC_ERR_NOMEM, 'QC_ERR_NOT_CONVERGED': QC_ERR_NOT_CONVERGED, 'QC_ERR_INTERNAL': QC_ERR_INTERNAL, 'QC_ERR_CALLBACK': QC_ERR_CALLBACK}
 
 # One QuatcalcError subclass per status code
@@ -99,11 +168,12 @@ CallbackError = _errors['CallbackError']
 QuatcalcError = _rt.QuatcalcError
 
 # Callback types (pass a Python callable to the functions that take one)
-qc_rate_fn = CFUNCTYPE(c_int32, c_double, c_void_p, POINTER(c_double))
+qc_rate_fn = _CFUNCTYPE(c_int32, c_double, c_void_p, _POINTER(c_double))
 CALLBACKS = {'qc_rate_fn': (qc_rate_fn, [('t', 'double', 0, False, None), ('user', 'void', 1, False, None), ('omega', 'double', 1, False, 3)])}
 _rt.CALLBACKS.update(CALLBACKS)
 
-# name: (restype, argtypes, parameter names)
+# name: (restype, argtypes, parameter names), in the header's order (the index is
+# the function's id in quatcalc._ext)
 FUNCTIONS = {
     'qc_version_number': (c_uint32, (), ()),
     'qc_version_string': (c_char_p, (), ()),
@@ -286,10 +356,9 @@ FUNCTIONS = {
     'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
 }
 
-# _lib releases the GIL during calls (batches, callbacks); _plib keeps it, which is
-# cheaper for the single-element fast paths (pure C, microseconds or less)
-_lib, _plib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)
-_F8 = _rt.F8
+# the ctypes calls release the GIL (batches, callbacks, handles)
+_lib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)
+_ap = _rt.apply  # quatcalc._ext.apply, or its ctypes counterpart without _ext
 _c_qc_version_number = _lib.qc_version_number
 _c_qc_version_string = _lib.qc_version_string
 _c_qc_status_string = _lib.qc_status_string
@@ -469,104 +538,6 @@ _c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
 _c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
 _c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
 _c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
-_p_qc_compose = _plib.qc_compose
-_p_qc_inverse = _plib.qc_inverse
-_p_qc_conjugate = _plib.qc_conjugate
-_p_qc_norm = _plib.qc_norm
-_p_qc_normalize = _plib.qc_normalize
-_p_qc_log = _plib.qc_log
-_p_qc_exp = _plib.qc_exp
-_p_qc_pow = _plib.qc_pow
-_p_qc_dot = _plib.qc_dot
-_p_qc_expmap = _plib.qc_expmap
-_p_qc_logmap = _plib.qc_logmap
-_p_qc_from_axis_angle = _plib.qc_from_axis_angle
-_p_qc_to_axis_angle = _plib.qc_to_axis_angle
-_p_qc_to_matrix = _plib.qc_to_matrix
-_p_qc_from_matrix = _plib.qc_from_matrix
-_p_qc_rotate = _plib.qc_rotate
-_p_qc_rotate_inverse = _plib.qc_rotate_inverse
-_p_qc_angular_distance = _plib.qc_angular_distance
-_p_qc_rotation_equal = _plib.qc_rotation_equal
-_p_qc_canonicalize = _plib.qc_canonicalize
-_p_qc_boxplus = _plib.qc_boxplus
-_p_qc_boxminus = _plib.qc_boxminus
-_p_qc_between = _plib.qc_between
-_p_qc_slerp = _plib.qc_slerp
-_p_qc_pow_unit = _plib.qc_pow_unit
-_p_qc_hat = _plib.qc_hat
-_p_qc_vee = _plib.qc_vee
-_p_qc_adjoint = _plib.qc_adjoint
-_p_qc_right_jacobian = _plib.qc_right_jacobian
-_p_qc_right_jacobian_inverse = _plib.qc_right_jacobian_inverse
-_p_qc_left_jacobian = _plib.qc_left_jacobian
-_p_qc_left_jacobian_inverse = _plib.qc_left_jacobian_inverse
-_p_qc_jacobian_compose = _plib.qc_jacobian_compose
-_p_qc_compose_j = _plib.qc_compose_j
-_p_qc_jacobian_inverse = _plib.qc_jacobian_inverse
-_p_qc_inverse_j = _plib.qc_inverse_j
-_p_qc_jacobian_between = _plib.qc_jacobian_between
-_p_qc_between_j = _plib.qc_between_j
-_p_qc_jacobian_rotate = _plib.qc_jacobian_rotate
-_p_qc_rotate_j = _plib.qc_rotate_j
-_p_qc_jacobian_rotate_inverse = _plib.qc_jacobian_rotate_inverse
-_p_qc_rotate_inverse_j = _plib.qc_rotate_inverse_j
-_p_qc_jacobian_expmap = _plib.qc_jacobian_expmap
-_p_qc_expmap_j = _plib.qc_expmap_j
-_p_qc_jacobian_logmap = _plib.qc_jacobian_logmap
-_p_qc_logmap_j = _plib.qc_logmap_j
-_p_qc_jacobian_boxplus = _plib.qc_jacobian_boxplus
-_p_qc_boxplus_j = _plib.qc_boxplus_j
-_p_qc_jacobian_boxminus = _plib.qc_jacobian_boxminus
-_p_qc_boxminus_j = _plib.qc_boxminus_j
-_p_qc_jacobian_slerp = _plib.qc_jacobian_slerp
-_p_qc_slerp_j = _plib.qc_slerp_j
-_p_qc_jacobian_pow_unit = _plib.qc_jacobian_pow_unit
-_p_qc_pow_unit_j = _plib.qc_pow_unit_j
-_p_qc_plus_jacobian_raw = _plib.qc_plus_jacobian_raw
-_p_qc_minus_jacobian_raw = _plib.qc_minus_jacobian_raw
-_p_qc_jacobian_compose_raw = _plib.qc_jacobian_compose_raw
-_p_qc_jacobian_log_raw = _plib.qc_jacobian_log_raw
-_p_qc_jacobian_exp_raw = _plib.qc_jacobian_exp_raw
-_p_qc_jacobian_pow_raw = _plib.qc_jacobian_pow_raw
-_p_qc_rate_compose = _plib.qc_rate_compose
-_p_qc_rate_inverse = _plib.qc_rate_inverse
-_p_qc_rate_between = _plib.qc_rate_between
-_p_qc_rate_boxminus = _plib.qc_rate_boxminus
-_p_qc_rate_boxminus_group = _plib.qc_rate_boxminus_group
-_p_qc_qdot_from_body_rate = _plib.qc_qdot_from_body_rate
-_p_qc_body_rate_from_qdot = _plib.qc_body_rate_from_qdot
-_p_qc_world_rate_from_body = _plib.qc_world_rate_from_body
-_p_qc_body_rate_from_world = _plib.qc_body_rate_from_world
-_p_qc_integrate_step = _plib.qc_integrate_step
-_p_qc_from_euler = _plib.qc_from_euler
-_p_qc_to_euler = _plib.qc_to_euler
-_p_qc_matrix_from_euler = _plib.qc_matrix_from_euler
-_p_qc_matrix_to_euler = _plib.qc_matrix_to_euler
-_p_qc_jacobian_from_euler = _plib.qc_jacobian_from_euler
-_p_qc_jacobian_to_euler = _plib.qc_jacobian_to_euler
-_p_qc_angular_velocity_from_euler_rates = _plib.qc_angular_velocity_from_euler_rates
-_p_qc_euler_rates_from_angular_velocity = _plib.qc_euler_rates_from_angular_velocity
-_p_qc_to_mrp = _plib.qc_to_mrp
-_p_qc_from_mrp = _plib.qc_from_mrp
-_p_qc_mrp_shadow = _plib.qc_mrp_shadow
-_p_qc_jacobian_to_mrp = _plib.qc_jacobian_to_mrp
-_p_qc_jacobian_from_mrp = _plib.qc_jacobian_from_mrp
-_p_qc_mrp_rate_from_body_rate = _plib.qc_mrp_rate_from_body_rate
-_p_qc_body_rate_from_mrp_rate = _plib.qc_body_rate_from_mrp_rate
-_p_qc_to_gibbs = _plib.qc_to_gibbs
-_p_qc_from_gibbs = _plib.qc_from_gibbs
-_p_qc_rotation_between_vectors = _plib.qc_rotation_between_vectors
-_p_qc_uniform_rotation = _plib.qc_uniform_rotation
-_p_qc_random_rotation = _plib.qc_random_rotation
-_p_qc_random_rotation_near = _plib.qc_random_rotation_near
-_p_qc_swing_twist = _plib.qc_swing_twist
-_p_qc_fast_compose = _plib.qc_fast_compose
-_p_qc_fast_between = _plib.qc_fast_between
-_p_qc_fast_rotate = _plib.qc_fast_rotate
-_p_qc_fast_rotate_inverse = _plib.qc_fast_rotate_inverse
-_p_qc_fast_to_matrix = _plib.qc_fast_to_matrix
-_p_qc_fast_normalize = _plib.qc_fast_normalize
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -592,7 +563,7 @@ _S_qc_from_matrix = _rt.Spec('qc_from_matrix', _c_qc_from_matrix, [('R', 'ind', 
 _S_qc_rotate = _rt.Spec('qc_rotate', _c_qc_rotate, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_rotate_n'), ((False, True), 'qc_rotate_1n')])
 _S_qc_rotate_inverse = _rt.Spec('qc_rotate_inverse', _c_qc_rotate_inverse, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_rotate_inverse_n'), ((False, True), 'qc_rotate_inverse_1n')])
 _S_qc_angular_distance = _rt.Spec('qc_angular_distance', _c_qc_angular_distance, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', ())], 'c_int32', True, [])
-_S_qc_rotation_equal = _rt.Spec('qc_rotation_equal', _c_qc_rotation_equal, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('tolerance', 'f', None), ('out', 'outi', ())], 'c_int32', True, [])
+_S_qc_rotation_equal = _rt.Spec('qc_rotation_equal', _c_qc_rotation_equal, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('tolerance', 'f', None), ('out', 'outb', ())], 'c_int32', True, [])
 _S_qc_canonicalize = _rt.Spec('qc_canonicalize', _c_qc_canonicalize, [('q', 'ind', (4,)), ('out', 'outd', (4,))], 'c_int32', True, [])
 _S_qc_boxplus = _rt.Spec('qc_boxplus', _c_qc_boxplus, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_boxplus_n')])
 _S_qc_boxminus = _rt.Spec('qc_boxminus', _c_qc_boxminus, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_boxminus_n')])
@@ -690,7 +661,7 @@ _S_qc_expmap_j_n = _rt.Spec('qc_expmap_j_n', _c_qc_expmap_j_n, [('n', 'n', None)
 _S_qc_logmap_j_n = _rt.Spec('qc_logmap_j_n', _c_qc_logmap_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_batch_set_dispatch = _rt.Spec('qc_batch_set_dispatch', _c_qc_batch_set_dispatch, [('name', 'str', None)], 'c_int32', True, [])
 _S_qc_batch_dispatch_name = _rt.Spec('qc_batch_dispatch_name', _c_qc_batch_dispatch_name, [], 'c_char_p', False, [])
-_S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outi', ())], 'c_int32', True, [])
+_S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outb', ())], 'c_int32', True, [])
 _S_qc_euler_gimbal_tolerance = _rt.Spec('qc_euler_gimbal_tolerance', _c_qc_euler_gimbal_tolerance, [], 'c_double', False, [])
 _S_qc_from_euler = _rt.Spec('qc_from_euler', _c_qc_from_euler, [('seq', 'i', None), ('angles', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((False, True), 'qc_from_euler_n')])
 _S_qc_to_euler = _rt.Spec('qc_to_euler', _c_qc_to_euler, [('seq', 'i', None), ('q', 'ind', (4,)), ('angles', 'outd', (3,)), ('gimbal', 'outi', ())], 'c_int32', True, [((False, True), 'qc_to_euler_n')])
@@ -748,2624 +719,3300 @@ _S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_
 _S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
-# Output buffers of the single-element fast paths
-_frombuffer = _rt.np.frombuffer
-_D1 = c_double * 1
-_D3 = c_double * 3
-_D4 = c_double * 4
-_D9 = c_double * 9
-_D12 = c_double * 12
-_D16 = c_double * 16
-_I1 = c_int32 * 1
-
 
 def version_number():
     """The version of the library loaded at run time, in QC_VERSION_NUMBER's encoding.
-    
+
     Compare it with QC_VERSION_NUMBER to detect a header/library mismatch: the library is
     compatible when the majors agree and its minor is not smaller. Never fails.
-    
-    Returns (C): MAJOR * 10000 + MINOR * 100 + PATCH
 
-    C: uint32_t qc_version_number()"""
+    Returns
+    -------
+    object
+        MAJOR * 10000 + MINOR * 100 + PATCH
+
+    C function: uint32_t qc_version_number()"""
     return _rt.call(_S_qc_version_number, (), None)
 
 
 def version_string():
     """The version of the library loaded at run time as `"MAJOR.MINOR.PATCH"`.
-    
-    Returns (C): a string in static storage; never NULL. Never fails.
 
-    C: const char * qc_version_string()"""
+    Returns
+    -------
+    object
+        a string in static storage; never NULL. Never fails.
+
+    C function: const char * qc_version_string()"""
     return _rt.call(_S_qc_version_string, (), None)
 
 
 def status_string(code):
     """A constant English name of a status code.
-    
+
     For example `"QC_ERR_NOT_UNIT: quaternion is not unit"`; an unknown code gives `"unknown
     status code"`. Never fails.
-    
-    Parameters (C):
-        code (in): [one of QC_OK, QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE,
-            QC_ERR_ZERO_QUATERNION, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS, QC_ERR_NOT_ROTATION,
-            QC_ERR_OVERFLOW, QC_ERR_INVALID_ARGUMENT, QC_ERR_DOMAIN, QC_ERR_TOO_FEW_SAMPLES,
-            QC_ERR_UNSORTED, QC_ERR_OUT_OF_RANGE, QC_ERR_NOMEM, QC_ERR_NOT_CONVERGED,
-            QC_ERR_INTERNAL, QC_ERR_CALLBACK (other values accepted)] the status
-    
-    Returns (C): a string in static storage; never NULL
 
-    C: const char * qc_status_string(qc_status code)"""
-    return _rt.call(_S_qc_status_string, (code,), None)
+    Parameters
+    ----------
+    code : int
+        the status [one of QC_OK, QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE,
+        QC_ERR_ZERO_QUATERNION, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS, QC_ERR_NOT_ROTATION,
+        QC_ERR_OVERFLOW, QC_ERR_INVALID_ARGUMENT, QC_ERR_DOMAIN, QC_ERR_TOO_FEW_SAMPLES,
+        QC_ERR_UNSORTED, QC_ERR_OUT_OF_RANGE, QC_ERR_NOMEM, QC_ERR_NOT_CONVERGED,
+        QC_ERR_INTERNAL, QC_ERR_CALLBACK (other values accepted)]
+
+    Returns
+    -------
+    object
+        a string in static storage; never NULL
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: const char * qc_status_string(qc_status code)"""
+    return _rt.call(_S_qc_status_string, (_rt.int_arg(code, 'code', 'qc_status_string'),), None)
 
 
 def last_error_message():
     """A sentence about the last failure on the calling thread.
-    
+
     It names the function, the argument and the value at fault, e.g. `qc_logmap: argument 'q' =
     [0.5, 0, 0, 0] has norm 0.5, not within 1e-05 of 1`, or is `""` when no call on this thread
     has failed yet. Never fails.
-    
-    Returns (C): a string that stays valid until the next quatcalc call on the same thread; never NULL
 
-    C: const char * qc_last_error_message()"""
+    Returns
+    -------
+    object
+        a string that stays valid until the next quatcalc call on the same thread; never NULL
+
+    C function: const char * qc_last_error_message()"""
     return _rt.call(_S_qc_last_error_message, (), None)
 
 
 def unit_tolerance():
     """The accepted distance of a rotation quaternion's norm from 1: 1e-5.
-    
+
     A q with | |q| - 1 | <= this value is treated as q/|q|; one further away is QC_ERR_NOT_UNIT.
     Loose enough for data normalised in single precision, tight enough to catch a general
     quaternion passed by mistake. Never fails.
-    
-    Returns (C): 1e-5
 
-    C: double qc_unit_tolerance()"""
+    Returns
+    -------
+    object
+        1e-5
+
+    C function: double qc_unit_tolerance()"""
     return _rt.call(_S_qc_unit_tolerance, (), None)
 
 
 def rotation_matrix_tolerance():
     """The accepted departure of a matrix from a rotation in qc_from_matrix(): 1e-5.
-    
-    Every entry of R^T R - I must be within this value and det R > 0. Never fails.
-    
-    Returns (C): 1e-5
 
-    C: double qc_rotation_matrix_tolerance()"""
+    Every entry of R^T R - I must be within this value and det R > 0. Never fails.
+
+    Returns
+    -------
+    object
+        1e-5
+
+    C function: double qc_rotation_matrix_tolerance()"""
     return _rt.call(_S_qc_rotation_matrix_tolerance, (), None)
 
 
 def compose(q, p, *, out=None):
     """The Hamilton product out = q p (eq. 3).
-    
-           q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv]
-    
-    As rotations, q p applies p first, then q: R(q p) = R(q) R(p) (eq. 17).
-    
-    Parameters (C):
-        q (in): [4] left factor
-        p (in): [4] right factor
-        out (out): [4] the product
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_OVERFLOW: a component of the product overflows
 
-    C: qc_status qc_compose(const double q[4], const double p[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_compose', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_compose(q.tobytes(), p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_compose')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_compose, (q, p), {'out': out})
+           q p = [q0 p0 - qv.pv, q0 pv + p0 qv + qv x pv]
+
+    As rotations, q p applies p first, then q: R(q p) = R(q) R(p) (eq. 17).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        left factor [4]
+    p : array_like of real numbers, shape (..., 4)
+        right factor [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the product [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    QuatcalcOverflowError
+        a component of the product overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose(const double q[4], const double p[4], double out[4])"""
+    return _ap(6, (q, p), (out,))
 
 
 def inverse(q, *, out=None):
     """The inverse out = q^-1 = [q0, -qv] / |q|^2 (eq. 4).
-    
-    For a unit q this is the conjugate (eq. 11).
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion
-        out (out): [4] its inverse
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0
-        QC_ERR_OVERFLOW: |q| so small that 1/|q| overflows
 
-    C: qc_status qc_inverse(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_inverse', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_inverse(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_inverse')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_inverse, (q,), {'out': out})
+    For a unit q this is the conjugate (eq. 11).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        its inverse [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0.
+    QuatcalcOverflowError
+        |q| so small that 1/|q| overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_inverse(const double q[4], double out[4])"""
+    return _ap(7, (q,), (out,))
 
 
 def conjugate(q, *, out=None):
     """The conjugate out = [q0, -qv].
-    
-    Parameters (C):
-        q (in): [4] any quaternion
-        out (out): [4] its conjugate
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
 
-    C: qc_status qc_conjugate(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_conjugate', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_conjugate(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_conjugate')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_conjugate, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        any quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        its conjugate [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_conjugate(const double q[4], double out[4])"""
+    return _ap(8, (q,), (out,))
 
 
 def norm(q, *, out=None):
     """The norm *out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2).
-    
+
     Without overflow or underflow in the squares: |q| is exact to about 1 ulp for any finite q
     whose norm is representable.
-    
-    Parameters (C):
-        q (in): [4] any quaternion
-        out (out): its norm
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_OVERFLOW: |q| > DBL_MAX
 
-    C: qc_status qc_norm(const double q[4], double *out)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_norm', ((out, 'out', (), 'd'),))
-        r0 = _D1()
-        s = _p_qc_norm(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_norm')
-        if out is not None:
-            out[...] = r0[0]
-        return r0[0]
-    return _rt.call(_S_qc_norm, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        any quaternion [4]
+    out : ndarray of float64, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : float or ndarray of float64, shape (...)
+        its norm
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    QuatcalcOverflowError
+        |q| > DBL_MAX.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_norm(const double q[4], double *out)"""
+    return _ap(9, (q,), (out,))
 
 
 def normalize(q, *, out=None):
     """The unit quaternion out = q / |q|, of the same sign as q.
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion
-        out (out): [4; unit quaternion] q scaled to unit norm
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0
 
-    C: qc_status qc_normalize(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_normalize', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_normalize(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_normalize')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_normalize, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q scaled to unit norm [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_normalize(const double q[4], double out[4])"""
+    return _ap(10, (q,), (out,))
 
 
 def log(q, *, out=None):
     """The logarithm out = log q of a general quaternion (eq. 5).
-    
+
            log q = [log |q|, qv/|qv| theta],   theta = atan2(|qv|, q0) in [0, pi]
-    
+
     eq. 5's acos(q0/|q|), computed through atan2 for accuracy. Eq. 5 divides by |qv|; at qv = 0
     the library takes the limit: for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0 the
     logarithm is not unique (any axis works) and the library returns [log |q0|, pi, 0, 0], the x
     axis. A unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the
     rotation. No sign flip: log(-q) differs from log(q) (use qc_logmap() for rotations).
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion
-        out (out): [4] its logarithm
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0 (log 0 does not exist)
 
-    C: qc_status qc_log(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_log', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_log(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_log')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_log, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        its logarithm [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0 (log 0 does not exist).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_log(const double q[4], double out[4])"""
+    return _ap(11, (q,), (out,))
 
 
 def exp(q, *, out=None):
     """The exponential out = exp q of a general quaternion (eq. 6).
-    
-           exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|]      (limit [exp q0, 0, 0, 0] at qv = 0)
-    
-    exp(log q) = q for every non-zero q; log(exp q) = q while |qv| < pi.
-    
-    Parameters (C):
-        q (in): [4] any quaternion
-        out (out): [4] its exponential
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_OVERFLOW: q0 too large (exp(q0) overflows)
 
-    C: qc_status qc_exp(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_exp', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_exp(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_exp')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_exp, (q,), {'out': out})
+           exp q = exp(q0) [cos |qv|, sin |qv| qv/|qv|]      (limit [exp q0, 0, 0, 0] at qv = 0)
+
+    exp(log q) = q for every non-zero q; log(exp q) = q while |qv| < pi.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        any quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        its exponential [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    QuatcalcOverflowError
+        q0 too large (exp(q0) overflows).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_exp(const double q[4], double out[4])"""
+    return _ap(12, (q,), (out,))
 
 
 def pow(q, t, *, out=None):
     """The power out = q^t = exp(t log q) of a general quaternion, any real t (eq. 7).
-    
+
     On the branch of qc_log() (for a negative real q, the x axis). qc_pow_unit() is the rotation
     power on the shortest branch.
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion
-        t (in): the exponent
-        out (out): [4] q^t
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: q or t is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0 (log 0 does not exist)
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_pow(const double q[4], double t, double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_pow', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_pow(q.tobytes(), t, r0)
-        if s:
-            _rt.fail(s, 'qc_pow')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_pow, (q, t), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    t : float or array_like, shape (...)
+        the exponent
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q^t [4]
+
+    Raises
+    ------
+    NotFiniteError
+        q or t is not finite.
+    ZeroQuaternionError
+        q = 0 (log 0 does not exist).
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_pow(const double q[4], double t, double out[4])"""
+    return _ap(13, (q, t), (out,))
 
 
 def dot(q, p, *, out=None):
     """The 4-vector dot product *out = q . p = q0 p0 + q1 p1 + q2 p2 + q3 p3.
-    
-    For unit quaternions, the cosine of half the angle between the rotations, up to sign.
-    
-    Parameters (C):
-        q (in): [4] first quaternion
-        p (in): [4] second quaternion
-        out (out): q . p
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_OVERFLOW: the sum overflows
 
-    C: qc_status qc_dot(const double q[4], const double p[4], double *out)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_dot', ((out, 'out', (), 'd'),))
-        r0 = _D1()
-        s = _p_qc_dot(q.tobytes(), p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_dot')
-        if out is not None:
-            out[...] = r0[0]
-        return r0[0]
-    return _rt.call(_S_qc_dot, (q, p), {'out': out})
+    For unit quaternions, the cosine of half the angle between the rotations, up to sign.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        first quaternion [4]
+    p : array_like of real numbers, shape (..., 4)
+        second quaternion [4]
+    out : ndarray of float64, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : float or ndarray of float64, shape (...)
+        q . p
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    QuatcalcOverflowError
+        the sum overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_dot(const double q[4], const double p[4], double *out)"""
+    return _ap(14, (q, p), (out,))
 
 
 def expmap(v, *, q=None, out=None):
     """The unit quaternion of a rotation vector, q = Exp(v) (eq. 13, 15).
-    
+
            Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta],   theta = |v|
-    
+
     The rotation by |v| radians about v/|v|. Any finite v is accepted (no overflow for |v| up to
     DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps full relative
     accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
 
-    C: qc_status qc_expmap(const double v[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_expmap(const double v[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_expmap', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_expmap(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_expmap')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_expmap, (v,), {'q': q})
+    return _ap(15, (v,), (q,))
 
 
 def logmap(q, *, v=None, out=None):
     """The rotation vector of a rotation, v = Log(q), on the shortest branch.
-    
+
     theta = |v| = 2 atan2(|qv|, |q0|) in [0, pi]; q and -q give the same v. At exactly theta =
     pi (q0 = 0) both v and -v are valid; the library returns the one whose first non-zero
     component is positive, so the result does not depend on the sign of q.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (out): [3] its rotation vector, radians, |v| in [0, pi]
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_logmap(const double q[4], double v[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        its rotation vector, radians, |v| in [0, pi] [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_logmap(const double q[4], double v[3])"""
     if out is not None:
         v = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if v is not None:
-            _rt.check_outs('qc_logmap', ((v, 'v', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_logmap(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_logmap')
-        if v is None:
-            v = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            v.reshape(-1)[...] = _frombuffer(r0)
-        return v
-    return _rt.call(_S_qc_logmap, (q,), {'v': v})
+    return _ap(16, (q,), (v,))
 
 
 def from_axis_angle(axis, angle, *, q=None, out=None):
     """The rotation by `angle` radians (right-handed) about `axis` (eq. 15).
-    
-    q = [cos(angle/2), sin(angle/2) axis/|axis|]; the axis need not have unit length.
-    
-    Parameters (C):
-        axis (in): [3] rotation axis, any non-zero length
-        angle (in): rotation angle, radians
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: axis or angle is not finite
-        QC_ERR_ZERO_AXIS: |axis| = 0
 
-    C: qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4])"""
+    q = [cos(angle/2), sin(angle/2) axis/|axis|]; the axis need not have unit length.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    axis : array_like of real numbers, shape (..., 3)
+        rotation axis, any non-zero length [3]
+    angle : float or array_like, shape (...)
+        rotation angle, radians
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        axis or angle is not finite.
+    ZeroAxisError
+        |axis| = 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_axis_angle(const double axis[3], double angle, double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = axis.shape == (3,) and axis.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_from_axis_angle', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_from_axis_angle(axis.tobytes(), angle, r0)
-        if s:
-            _rt.fail(s, 'qc_from_axis_angle')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_from_axis_angle, (axis, angle), {'q': q})
+    return _ap(17, (axis, angle), (q,))
 
 
 def to_axis_angle(q, *, axis=None, angle=None):
     """The axis and angle of a rotation, on the shortest branch as in qc_logmap().
-    
+
     For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows qc_logmap()'s
     sign rule.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        axis (out): [3] unit rotation axis
-        angle (out): rotation angle, radians, in [0, pi]
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_to_axis_angle(const double q[4], double axis[3], double *angle)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if axis is not None or angle is not None:
-            _rt.check_outs('qc_to_axis_angle', ((axis, 'axis', (3,), 'd'), (angle, 'angle', (), 'd'),))
-        r0 = _D3()
-        r1 = _D1()
-        s = _p_qc_to_axis_angle(q.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_to_axis_angle')
-        if axis is None:
-            axis = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            axis.reshape(-1)[...] = _frombuffer(r0)
-        if angle is not None:
-            angle[...] = r1[0]
-        return axis, r1[0]
-    return _rt.call(_S_qc_to_axis_angle, (q,), {'axis': axis, 'angle': angle})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    axis : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    angle : ndarray of float64, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    axis : ndarray of float64, shape (..., 3)
+        unit rotation axis [3]
+    angle : float or ndarray of float64, shape (...)
+        rotation angle, radians, in [0, pi]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_axis_angle(const double q[4], double axis[3], double *angle)"""
+    return _ap(18, (q,), (axis, angle))
 
 
 def to_matrix(q, *, R=None, out=None):
     """The rotation matrix R = R(q) of eq. 16, row-major: R(q) v = q v q^-1.
-    
-    R(q) = R(-q).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        R (out): [3x3 row-major; rotation matrix] its matrix
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_to_matrix(const double q[4], double R[9])"""
+    R(q) = R(-q).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        its matrix [3x3 row-major; rotation matrix]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_matrix(const double q[4], double R[9])"""
     if out is not None:
         R = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if R is not None:
-            _rt.check_outs('qc_to_matrix', ((R, 'R', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_to_matrix(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_to_matrix')
-        if R is None:
-            R = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            R.reshape(-1)[...] = _frombuffer(r0)
-        return R
-    return _rt.call(_S_qc_to_matrix, (q,), {'R': R})
+    return _ap(19, (q,), (R,))
 
 
 def from_matrix(R, *, q=None, out=None):
     """The quaternion q with R(q) = R of a rotation matrix.
-    
+
     Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined by
     one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
     quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
     orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then the
     quaternion of the rotation nearest to R (within ~1 u, Rotations).
-    
-    Parameters (C):
-        R (in): [3x3 row-major; rotation matrix] the rotation matrix
-        q (out): [4; unit quaternion] its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s
-            rule)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an entry of R is not finite
-        QC_ERR_NOT_ROTATION: R is not orthonormal within the tolerance, or a reflection
 
-    C: qc_status qc_from_matrix(const double R[9], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (..., 3, 3)
+        the rotation matrix [3x3 row-major; rotation matrix]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule) [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        an entry of R is not finite.
+    NotRotationError
+        R is not orthonormal within the tolerance, or a reflection.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_matrix(const double R[9], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = R.shape == (3, 3) and R.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_from_matrix', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_from_matrix(R.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_from_matrix')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_from_matrix, (R,), {'q': q})
+    return _ap(20, (R,), (q,))
 
 
 def rotate(q, v, *, out=None):
     """The vector v rotated by q: out = R(q) v = q v q^-1 (eq. 17).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] the rotated vector
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rotate(const double q[4], const double v[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rotate', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rotate(q.tobytes(), v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rotate')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rotate, (q, v), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate(const double q[4], const double v[3], double out[3])"""
+    return _ap(21, (q, v), (out,))
 
 
 def rotate_inverse(q, v, *, out=None):
     """The vector v rotated by the inverse of q: out = R(q)^T v = q^-1 v q.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] the rotated vector
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rotate_inverse', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rotate_inverse(q.tobytes(), v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rotate_inverse')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rotate_inverse, (q, v), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3])"""
+    return _ap(22, (q, v), (out,))
 
 
 def angular_distance(q, p, *, out=None):
     """The angle of the rotation that takes q to p: |Log(q^-1 p)|.
-    
-    Computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|); the same for q and -q, p and -p.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] first rotation
-        p (in): [4; unit quaternion] second rotation
-        out (out): the angle, radians, in [0, pi]
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_angular_distance(const double q[4], const double p[4], double *out)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_angular_distance', ((out, 'out', (), 'd'),))
-        r0 = _D1()
-        s = _p_qc_angular_distance(q.tobytes(), p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_angular_distance')
-        if out is not None:
-            out[...] = r0[0]
-        return r0[0]
-    return _rt.call(_S_qc_angular_distance, (q, p), {'out': out})
+    Computed as 2 atan2(|(q^-1 p)_v|, |(q^-1 p)_0|); the same for q and -q, p and -p.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        first rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        second rotation [4; unit quaternion]
+    out : ndarray of float64, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : float or ndarray of float64, shape (...)
+        the angle, radians, in [0, pi]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_angular_distance(const double q[4], const double p[4], double *out)"""
+    return _ap(23, (q, p), (out,))
 
 
 def rotation_equal(q, p, tolerance, *, out=None):
     """Whether q and p are the same rotation within `tolerance` radians.
-    
-    *out = 1 when qc_angular_distance(q, p) <= tolerance, whatever the signs of q and p, else 0.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] first rotation
-        p (in): [4; unit quaternion] second rotation
-        tolerance (in): [in [0, inf]] radians
-        out (out): 1 or 0
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: q, p or tolerance is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: tolerance < 0
 
-    C: qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance, int32_t *out)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rotation_equal', ((out, 'out', (), 'i'),))
-        r0 = _I1()
-        s = _p_qc_rotation_equal(q.tobytes(), p.tobytes(), tolerance, r0)
-        if s:
-            _rt.fail(s, 'qc_rotation_equal')
-        if out is not None:
-            out[...] = r0[0]
-        return r0[0]
-    return _rt.call(_S_qc_rotation_equal, (q, p, tolerance), {'out': out})
+    *out = 1 when qc_angular_distance(q, p) <= tolerance, whatever the signs of q and p, else 0.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        first rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        second rotation [4; unit quaternion]
+    tolerance : float or array_like, shape (...)
+        radians [in [0, inf]]
+    out : ndarray of bool, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : bool or ndarray of bool, shape (...)
+        1 or 0 [1 or 0: true or false]
+
+    Raises
+    ------
+    NotFiniteError
+        q, p or tolerance is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        tolerance < 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotation_equal(const double q[4], const double p[4], double tolerance, int32_t *out)"""
+    return _ap(24, (q, p, tolerance), (out,))
 
 
 def canonicalize(q, *, out=None):
     """The canonical representative of the rotation q: the sign with q0 > 0.
-    
+
     When q0 = 0, the one whose first non-zero vector component is positive. The same rotation,
     sign fixed, not renormalised.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        out (out): [4; unit quaternion] +q or -q
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_canonicalize(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_canonicalize', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_canonicalize(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_canonicalize')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_canonicalize, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        +q or -q [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_canonicalize(const double q[4], double out[4])"""
+    return _ap(25, (q,), (out,))
 
 
 def boxplus(q, v, *, out=None):
     """q perturbed in its body frame: out = q (+) v = q Exp(v) (eq. 32).
-    
-    Any finite v (|v| > pi wraps around).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the perturbation, a rotation vector in q's body (local, right) frame,
-            radians
-        out (out): [4; unit quaternion] q Exp(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_boxplus(const double q[4], const double v[3], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_boxplus', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_boxplus(q.tobytes(), v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_boxplus')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_boxplus, (q, v), {'out': out})
+    Any finite v (|v| > pi wraps around).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the perturbation, a rotation vector in q's body (local, right) frame, radians [3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q Exp(v) [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxplus(const double q[4], const double v[3], double out[4])"""
+    return _ap(26, (q, v), (out,))
 
 
 def boxminus(q, p, *, out=None):
     """The rotation vector from p to q: out = q (-) p = Log(p^-1 q) (eq. 33).
-    
+
     The rotation vector, in p's body frame, that takes p to q on the shortest path (|out| in [0,
     pi]); p (+) (q (-) p) = +-q. Same result for either sign of q and p. At exactly pi apart (q
     . p = 0) both out and -out are valid; the one of qc_logmap()'s sign rule is returned (the
     first non-zero component of the vector part of the sign-fixed p^-1 q positive),
     deterministically.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the end rotation
-        p (in): [4; unit quaternion] the start rotation
-        out (out): [3] q (-) p, radians, |out| in [0, pi]
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_boxminus(const double q[4], const double p[4], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_boxminus', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_boxminus(q.tobytes(), p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_boxminus')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_boxminus, (q, p), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        q (-) p, radians, |out| in [0, pi] [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxminus(const double q[4], const double p[4], double out[3])"""
+    return _ap(27, (q, p), (out,))
 
 
 def between(q1, q2, *, out=None):
     """The rotation from q1 to q2 in q1's body frame: out = q1^-1 q2 (eq. 57).
-    
-    q1^-1 is the conjugate for a unit q1.
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the start rotation
-        q2 (in): [4; unit quaternion] the end rotation
-        out (out): [4; unit quaternion] q1^-1 q2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_between(const double q1[4], const double q2[4], double out[4])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_between', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_between(q1.tobytes(), q2.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_between')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_between, (q1, q2), {'out': out})
+    q1^-1 is the conjugate for a unit q1.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1^-1 q2 [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_between(const double q1[4], const double q2[4], double out[4])"""
+    return _ap(28, (q1, q2), (out,))
 
 
 def slerp(q1, q2, eta, *, out=None):
     """SLERP on the shortest geodesic (eq. 35-37).
-    
+
            out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta
-    
+
     Eq. 37 alone does not take the shortest geodesic (erratum); this function does. Any finite
     eta: outside [0, 1] the same geodesic is extrapolated (constant body rate q2 (-) q1). eta =
     0 returns q1 and eta = 1 returns the geodesic's end, which is q2 or -q2 (the one nearer q1),
     bit for bit. At exactly 180 degrees apart (q1 . q2 = 0) two geodesics exist: the one of
     qc_boxminus()'s sign rule is taken, deterministically (and eta = 1 then returns the matching
     sign of q2).
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the rotation at eta = 0
-        q2 (in): [4; unit quaternion] the rotation at eta = 1
-        eta (in): the interpolation parameter, any finite value
-        out (out): [4; unit quaternion] the interpolated rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_slerp(const double q1[4], const double q2[4], double eta, double out[4])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_slerp', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_slerp(q1.tobytes(), q2.tobytes(), eta, r0)
-        if s:
-            _rt.fail(s, 'qc_slerp')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_slerp, (q1, q2, eta), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 0 [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 1 [4; unit quaternion]
+    eta : float or array_like, shape (...)
+        the interpolation parameter, any finite value
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the interpolated rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        q1, q2 or eta is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_slerp(const double q1[4], const double q2[4], double eta, double out[4])"""
+    return _ap(29, (q1, q2, eta), (out,))
 
 
 def pow_unit(q, t, *, out=None):
     """The rotation power out = q^t = Exp(t Log(q)) on the shortest branch (eq. 14).
-    
+
     The rotation about q's axis by t times its angle in [0, pi]. Same result for q and -q. Any
     finite t. (qc_pow() is the general-quaternion power, eq. 7, without the sign rule.)
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        t (in): the exponent
-        out (out): [4; unit quaternion] q^t
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: q or t is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_pow_unit(const double q[4], double t, double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_pow_unit', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_pow_unit(q.tobytes(), t, r0)
-        if s:
-            _rt.fail(s, 'qc_pow_unit')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_pow_unit, (q, t), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    t : float or array_like, shape (...)
+        the exponent
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q^t [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        q or t is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_pow_unit(const double q[4], double t, double out[4])"""
+    return _ap(30, (q, t), (out,))
 
 
 def hat(v, *, M=None, out=None):
     """The skew (cross-product) matrix M = [v x], row-major: M u = v x u.
-    
-    Parameters (C):
-        v (in): [3] the vector
-        M (out): [3x3 row-major] [v x]
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
 
-    C: qc_status qc_hat(const double v[3], double M[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    M : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    M : ndarray of float64, shape (..., 3, 3)
+        [v x] [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_hat(const double v[3], double M[9])"""
     if out is not None:
         M = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if M is not None:
-            _rt.check_outs('qc_hat', ((M, 'M', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_hat(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_hat')
-        if M is None:
-            M = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            M.reshape(-1)[...] = _frombuffer(r0)
-        return M
-    return _rt.call(_S_qc_hat, (v,), {'M': M})
+    return _ap(31, (v,), (M,))
 
 
 def vee(M, *, v=None, out=None):
     """The vector v = vee(M) of the skew part (M - M^T)/2 of M.
-    
+
            v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2)
-    
+
     The exact inverse of qc_hat() on skew matrices and, for any other M, the vector of the
     nearest skew matrix (no error for a non-skew M, by design).
-    
-    Parameters (C):
-        M (in): [3x3 row-major] any matrix
-        v (out): [3] vee of its skew part
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an entry of M is not finite
 
-    C: qc_status qc_vee(const double M[9], double v[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    M : array_like of real numbers, shape (..., 3, 3)
+        any matrix [3x3 row-major]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        vee of its skew part [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an entry of M is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_vee(const double M[9], double v[3])"""
     if out is not None:
         v = out
-    try:
-        fast = M.shape == (3, 3) and M.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if v is not None:
-            _rt.check_outs('qc_vee', ((v, 'v', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_vee(M.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_vee')
-        if v is None:
-            v = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            v.reshape(-1)[...] = _frombuffer(r0)
-        return v
-    return _rt.call(_S_qc_vee, (M,), {'v': v})
+    return _ap(32, (M,), (v,))
 
 
 def adjoint(q, *, Ad=None, out=None):
     """The adjoint of SO(3), Ad(q) = R(q): q Exp(v) q^-1 = Exp(Ad v).
-    
-    It takes body-frame vectors to the world frame (R(q) of eq. 16, as qc_to_matrix()).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        Ad (out): [3x3 row-major; rotation matrix] Ad(q)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_adjoint(const double q[4], double Ad[9])"""
+    It takes body-frame vectors to the world frame (R(q) of eq. 16, as qc_to_matrix()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    Ad : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    Ad : ndarray of float64, shape (..., 3, 3)
+        Ad(q) [3x3 row-major; rotation matrix]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_adjoint(const double q[4], double Ad[9])"""
     if out is not None:
         Ad = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if Ad is not None:
-            _rt.check_outs('qc_adjoint', ((Ad, 'Ad', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_adjoint(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_adjoint')
-        if Ad is None:
-            Ad = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            Ad.reshape(-1)[...] = _frombuffer(r0)
-        return Ad
-    return _rt.call(_S_qc_adjoint, (q,), {'Ad': Ad})
+    return _ap(33, (q,), (Ad,))
 
 
 def right_jacobian(v, *, J=None, out=None):
     """The right Jacobian of Exp, J = J_r(v).
-    
-    Any finite v (the entries stay bounded by ~1 for any |v|).
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        J (out): [3x3 row-major] J_r(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_right_jacobian(const double v[3], double J[9])"""
+    Any finite v (the entries stay bounded by ~1 for any |v|).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        J_r(v) [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_right_jacobian(const double v[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_right_jacobian', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_right_jacobian(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_right_jacobian')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_right_jacobian, (v,), {'J': J})
+    return _ap(34, (v,), (J,))
 
 
 def right_jacobian_inverse(v, *, J=None, out=None):
     """The inverse of the right Jacobian, J = J_r(v)^-1.
-    
+
     Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there): |v| within a
     relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed ~1e12 and carry
     no meaningful digits). So does every |v| > ~3e12, where the multiples of 2 pi lie closer
     together than that.
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        J (out): [3x3 row-major] J_r^-1(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_DOMAIN: |v| at (or too near) a singular point
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_right_jacobian_inverse(const double v[3], double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        J_r^-1(v) [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    DomainError
+        |v| at (or too near) a singular point.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_right_jacobian_inverse(const double v[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_right_jacobian_inverse', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_right_jacobian_inverse(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_right_jacobian_inverse')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_right_jacobian_inverse, (v,), {'J': J})
+    return _ap(35, (v,), (J,))
 
 
 def left_jacobian(v, *, J=None, out=None):
     """The left Jacobian of Exp, J = J_l(v) = J_r(-v).
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        J (out): [3x3 row-major] J_l(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_left_jacobian(const double v[3], double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        J_l(v) [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_left_jacobian(const double v[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_left_jacobian', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_left_jacobian(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_left_jacobian')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_left_jacobian, (v,), {'J': J})
+    return _ap(36, (v,), (J,))
 
 
 def left_jacobian_inverse(v, *, J=None, out=None):
     """The inverse of the left Jacobian, J = J_l(v)^-1 = J_r^-1(-v).
-    
-    Singular at the points of qc_right_jacobian_inverse().
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        J (out): [3x3 row-major] J_l^-1(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_DOMAIN: |v| at (or too near) a singular point
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_left_jacobian_inverse(const double v[3], double J[9])"""
+    Singular at the points of qc_right_jacobian_inverse().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        J_l^-1(v) [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    DomainError
+        |v| at (or too near) a singular point.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_left_jacobian_inverse(const double v[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_left_jacobian_inverse', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_left_jacobian_inverse(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_left_jacobian_inverse')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_left_jacobian_inverse, (v,), {'J': J})
+    return _ap(37, (v,), (J,))
 
 
 def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     """Jacobians of f = q1 q2 (rotations): J_q1 = R(q2)^T (eq. 74), J_q2 = I (eq. 75).
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] left factor
-        q2 (in): [4; unit quaternion] right factor
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1 or q2 is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q1 and J_q2 are both NULL
 
-    C: qc_status qc_jacobian_compose(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q1 is not None or J_q2 is not None:
-            _rt.check_outs('qc_jacobian_compose', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_compose(q1.tobytes(), q2.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_compose')
-        if J_q1 is None:
-            J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r0)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r1)
-        return J_q1, J_q2
-    return _rt.call(_S_qc_jacobian_compose, (q1, q2), {'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        left factor [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        right factor [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q1 and J_q2 are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_compose(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
+    return _ap(38, (q1, q2), (J_q1, J_q2))
 
 
 def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     """out = q1 q2 (qc_compose()) and the Jacobians of qc_jacobian_compose().
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] left factor
-        q2 (in): [4; unit quaternion] right factor
-        out (out): [4; unit quaternion] q1 q2
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] R(q2)^T
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] I
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_compose_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q1 is not None or J_q2 is not None:
-            _rt.check_outs('qc_compose_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_compose_j(q1.tobytes(), q2.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_compose_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q1 is None:
-            J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r1)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q1, J_q2
-    return _rt.call(_S_qc_compose_j, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        left factor [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        right factor [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1 q2 [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        R(q2)^T [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        I [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
+    return _ap(39, (q1, q2), (out, J_q1, J_q2))
 
 
 def jacobian_inverse(q, *, J_q=None, out=None):
     """Jacobian of f = q^-1 (a unit q: the conjugate): J_q = -R(q) (eq. 80).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q is NULL
 
-    C: qc_status qc_jacobian_inverse(const double q[4], double J_q[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        -R(q) [3x3 row-major; optional: NULL when not wanted]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q is NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_inverse(const double q[4], double J_q[9])"""
     if out is not None:
         J_q = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None:
-            _rt.check_outs('qc_jacobian_inverse', ((J_q, 'J_q', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_inverse(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_inverse')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        return J_q
-    return _rt.call(_S_qc_jacobian_inverse, (q,), {'J_q': J_q})
+    return _ap(40, (q,), (J_q,))
 
 
 def inverse_j(q, *, out=None, J_q=None):
     """out = q^-1 (qc_inverse()) and the Jacobian of qc_jacobian_inverse().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        out (out): [4; unit quaternion] q^-1
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or out is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_inverse_j(const double q[4], double out[4], double J_q[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None:
-            _rt.check_outs('qc_inverse_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        s = _p_qc_inverse_j(q.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_inverse_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        return out, J_q
-    return _rt.call(_S_qc_inverse_j, (q,), {'out': out, 'J_q': J_q})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q^-1 [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        -R(q) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_inverse_j(const double q[4], double out[4], double J_q[9])"""
+    return _ap(41, (q,), (out, J_q))
 
 
 def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     """Jacobians of f = q1^-1 q2 (qc_between()): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the start rotation
-        q2 (in): [4; unit quaternion] the end rotation
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1 or q2 is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q1 and J_q2 are both NULL
 
-    C: qc_status qc_jacobian_between(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q1 is not None or J_q2 is not None:
-            _rt.check_outs('qc_jacobian_between', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_between(q1.tobytes(), q2.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_between')
-        if J_q1 is None:
-            J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r0)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r1)
-        return J_q1, J_q2
-    return _rt.call(_S_qc_jacobian_between, (q1, q2), {'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q1 and J_q2 are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_between(const double q1[4], const double q2[4], double J_q1[9], double J_q2[9])"""
+    return _ap(42, (q1, q2), (J_q1, J_q2))
 
 
 def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     """out = q1^-1 q2 (qc_between()) and the Jacobians of qc_jacobian_between().
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the start rotation
-        q2 (in): [4; unit quaternion] the end rotation
-        out (out): [4; unit quaternion] q1^-1 q2
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] -R(q1^-1 q2)^T
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] I
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_between_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q1 is not None or J_q2 is not None:
-            _rt.check_outs('qc_between_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_between_j(q1.tobytes(), q2.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_between_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q1 is None:
-            J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r1)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q1, J_q2
-    return _rt.call(_S_qc_between_j, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1^-1 q2 [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        -R(q1^-1 q2)^T [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        I [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_between_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
+    return _ap(43, (q1, q2), (out, J_q1, J_q2))
 
 
 def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     """Jacobians of f = R(q) v (qc_rotate()): J_q = -R(q) [v x], J_v = R(q).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or v is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
-        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
-    C: qc_status qc_jacobian_rotate(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or J_v is not None:
-            _rt.check_outs('qc_jacobian_rotate', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_rotate(q.tobytes(), v.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_rotate')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if J_v is None:
-            J_v = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, J_v
-    return _rt.call(_S_qc_jacobian_rotate, (q, v), {'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        df/dq [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        df/dv [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q and J_v are both NULL.
+    QuatcalcOverflowError
+        an entry of the result overflows (huge v).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_rotate(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
+    return _ap(44, (q, v), (J_q, J_v))
 
 
 def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     """out = R(q) v (qc_rotate()) and the Jacobians of qc_jacobian_rotate().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] R(q) v
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] -R(q) [v x]
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] R(q)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q, v or out is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
-    C: qc_status qc_rotate_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None or J_v is not None:
-            _rt.check_outs('qc_rotate_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D3()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_rotate_j(q.tobytes(), v.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_rotate_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        if J_v is None:
-            J_v = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q, J_v
-    return _rt.call(_S_qc_rotate_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        R(q) v [3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        -R(q) [v x] [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        R(q) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        an entry of the result overflows (huge v).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
+    return _ap(45, (q, v), (out, J_q, J_v))
 
 
 def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     """Jacobians of f = R(q)^T v (qc_rotate_inverse()): J_q = [(R(q)^T v) x], J_v = R(q)^T.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or v is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
-        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
-    C: qc_status qc_jacobian_rotate_inverse(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or J_v is not None:
-            _rt.check_outs('qc_jacobian_rotate_inverse', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_rotate_inverse(q.tobytes(), v.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_rotate_inverse')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if J_v is None:
-            J_v = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, J_v
-    return _rt.call(_S_qc_jacobian_rotate_inverse, (q, v), {'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        df/dq [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        df/dv [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q and J_v are both NULL.
+    QuatcalcOverflowError
+        an entry of the result overflows (huge v).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_rotate_inverse(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
+    return _ap(46, (q, v), (J_q, J_v))
 
 
 def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     """out = R(q)^T v (qc_rotate_inverse()) and the Jacobians of qc_jacobian_rotate_inverse().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] R(q)^T v
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] [(R(q)^T v) x]
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] R(q)^T
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q, v or out is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: an entry of the result overflows (huge v)
 
-    C: qc_status qc_rotate_inverse_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None or J_v is not None:
-            _rt.check_outs('qc_rotate_inverse_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D3()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_rotate_inverse_j(q.tobytes(), v.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_rotate_inverse_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        if J_v is None:
-            J_v = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q, J_v
-    return _rt.call(_S_qc_rotate_inverse_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        R(q)^T v [3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        [(R(q)^T v) x] [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        R(q)^T [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        an entry of the result overflows (huge v).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_inverse_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
+    return _ap(47, (q, v), (out, J_q, J_v))
 
 
 def jacobian_expmap(v, *, J_v=None, out=None):
     """Jacobian of f = Exp(v) (qc_expmap()): J_v = J_r(v).
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: v is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_INVALID_ARGUMENT: J_v is NULL
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_jacobian_expmap(const double v[3], double J_v[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_v : ndarray of float64, shape (..., 3, 3)
+        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    InvalidArgumentError
+        J_v is NULL.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_expmap(const double v[3], double J_v[9])"""
     if out is not None:
         J_v = out
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_v is not None:
-            _rt.check_outs('qc_jacobian_expmap', ((J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_expmap(v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_expmap')
-        if J_v is None:
-            J_v = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r0)
-        return J_v
-    return _rt.call(_S_qc_jacobian_expmap, (v,), {'J_v': J_v})
+    return _ap(48, (v,), (J_v,))
 
 
 def expmap_j(v, *, q=None, J_v=None):
     """q = Exp(v) (qc_expmap()) and the Jacobian of qc_jacobian_expmap().
-    
-    Parameters (C):
-        v (in): [3] rotation vector, radians
-        q (out): [4; unit quaternion] Exp(v)
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: v or q is NULL
-        QC_ERR_NOT_FINITE: a component of v is not finite
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9])"""
-    try:
-        fast = v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None or J_v is not None:
-            _rt.check_outs('qc_expmap_j', ((q, 'q', (4,), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        s = _p_qc_expmap_j(v.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_expmap_j')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        if J_v is None:
-            J_v = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r1)
-        return q, J_v
-    return _rt.call(_S_qc_expmap_j, (v,), {'q': q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        Exp(v) [4; unit quaternion]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_expmap_j(const double v[3], double q[4], double J_v[9])"""
+    return _ap(49, (v,), (q, J_v))
 
 
 def jacobian_logmap(q, *, J_q=None, out=None):
     """Jacobian of f = Log(q) (qc_logmap()): J_q = J_r^-1(Log q).
-    
-    |Log q| <= pi: never singular.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(Log q)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q is NULL
 
-    C: qc_status qc_jacobian_logmap(const double q[4], double J_q[9])"""
+    |Log q| <= pi: never singular.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        J_r^-1(Log q) [3x3 row-major; optional: NULL when not wanted]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q is NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_logmap(const double q[4], double J_q[9])"""
     if out is not None:
         J_q = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None:
-            _rt.check_outs('qc_jacobian_logmap', ((J_q, 'J_q', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_logmap(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_logmap')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        return J_q
-    return _rt.call(_S_qc_jacobian_logmap, (q,), {'J_q': J_q})
+    return _ap(50, (q,), (J_q,))
 
 
 def logmap_j(q, *, v=None, J_q=None):
     """v = Log(q) (qc_logmap()) and the Jacobian of qc_jacobian_logmap().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (out): [3] Log(q), radians
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or v is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_logmap_j(const double q[4], double v[3], double J_q[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if v is not None or J_q is not None:
-            _rt.check_outs('qc_logmap_j', ((v, 'v', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'),))
-        r0 = _D3()
-        r1 = _D9()
-        s = _p_qc_logmap_j(q.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_logmap_j')
-        if v is None:
-            v = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            v.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        return v, J_q
-    return _rt.call(_S_qc_logmap_j, (q,), {'v': v, 'J_q': J_q})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        Log(q), radians [3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        J_r^-1(v) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_logmap_j(const double q[4], double v[3], double J_q[9])"""
+    return _ap(51, (q,), (v, J_q))
 
 
 def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     """Jacobians of f = q (+) v (qc_boxplus()): J_q = R(Exp v)^T, J_v = J_r(v).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the perturbation, radians
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] df/dv
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or v is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q and J_v are both NULL
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_jacobian_boxplus(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or J_v is not None:
-            _rt.check_outs('qc_jacobian_boxplus', ((J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_boxplus(q.tobytes(), v.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_boxplus')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if J_v is None:
-            J_v = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, J_v
-    return _rt.call(_S_qc_jacobian_boxplus, (q, v), {'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the perturbation, radians [3]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        df/dq [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        df/dv [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q and J_v are both NULL.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_boxplus(const double q[4], const double v[3], double J_q[9], double J_v[9])"""
+    return _ap(52, (q, v), (J_q, J_v))
 
 
 def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     """out = q (+) v (qc_boxplus()) and the Jacobians of qc_jacobian_boxplus().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the perturbation, radians
-        out (out): [4; unit quaternion] q Exp(v)
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] R(Exp v)^T
-        J_v (out): [3x3 row-major; optional: NULL when not wanted] J_r(v)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q, v or out is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: |v| itself overflows (> DBL_MAX)
 
-    C: qc_status qc_boxplus_j(const double q[4], const double v[3], double out[4], double J_q[9], double J_v[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None or J_v is not None:
-            _rt.check_outs('qc_boxplus_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_v, 'J_v', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_boxplus_j(q.tobytes(), v.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_boxplus_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        if J_v is None:
-            J_v = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_v.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q, J_v
-    return _rt.call(_S_qc_boxplus_j, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the perturbation, radians [3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q Exp(v) [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        R(Exp v)^T [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxplus_j(const double q[4], const double v[3], double out[4], double J_q[9], double J_v[9])"""
+    return _ap(53, (q, v), (out, J_q, J_v))
 
 
 def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     """Jacobians of f = d = q (-) p (qc_boxminus()): J_q = J_r^-1(d), J_p = -J_l^-1(d).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the end rotation
-        p (in): [4; unit quaternion] the start rotation
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
-        J_p (out): [3x3 row-major; optional: NULL when not wanted] df/dp
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or p is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q and J_p are both NULL
 
-    C: qc_status qc_jacobian_boxminus(const double q[4], const double p[4], double J_q[9], double J_p[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or J_p is not None:
-            _rt.check_outs('qc_jacobian_boxminus', ((J_q, 'J_q', (3, 3), 'd'), (J_p, 'J_p', (3, 3), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        s = _p_qc_jacobian_boxminus(q.tobytes(), p.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_boxminus')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if J_p is None:
-            J_p = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_p.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, J_p
-    return _rt.call(_S_qc_jacobian_boxminus, (q, p), {'J_q': J_q, 'J_p': J_p})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_p : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        df/dq [3x3 row-major; optional: NULL when not wanted]
+    J_p : ndarray of float64, shape (..., 3, 3)
+        df/dp [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q and J_p are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_boxminus(const double q[4], const double p[4], double J_q[9], double J_p[9])"""
+    return _ap(54, (q, p), (J_q, J_p))
 
 
 def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     """out = q (-) p (qc_boxminus()) and the Jacobians of qc_jacobian_boxminus().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the end rotation
-        p (in): [4; unit quaternion] the start rotation
-        out (out): [3] d = q (-) p, radians
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] J_r^-1(d)
-        J_p (out): [3x3 row-major; optional: NULL when not wanted] -J_l^-1(d)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q, p or out is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_boxminus_j(const double q[4], const double p[4], double out[3], double J_q[9], double J_p[9])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None or J_p is not None:
-            _rt.check_outs('qc_boxminus_j', ((out, 'out', (3,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (J_p, 'J_p', (3, 3), 'd'),))
-        r0 = _D3()
-        r1 = _D9()
-        r2 = _D9()
-        s = _p_qc_boxminus_j(q.tobytes(), p.tobytes(), r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_boxminus_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        if J_p is None:
-            J_p = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_p.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q, J_p
-    return _rt.call(_S_qc_boxminus_j, (q, p), {'out': out, 'J_q': J_q, 'J_p': J_p})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_p : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        d = q (-) p, radians [3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        J_r^-1(d) [3x3 row-major; optional: NULL when not wanted]
+    J_p : ndarray of float64, shape (..., 3, 3)
+        -J_l^-1(d) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxminus_j(const double q[4], const double p[4], double out[3], double J_q[9], double J_p[9])"""
+    return _ap(55, (q, p), (out, J_q, J_p))
 
 
 def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     """Jacobians of SLERP, f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp()).
-    
+
            J_q1  = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d)
            J_q2  = eta J_r(eta d) J_r^-1(d)
            d_eta = d                          (the geodesic's constant body rate)
-    
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the rotation at eta = 0
-        q2 (in): [4; unit quaternion] the rotation at eta = 1
-        eta (in): the interpolation parameter
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
-        d_eta (out): [3; optional: NULL when not wanted] df/deta
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1 or q2 is NULL
-        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q1, J_q2 and d_eta are all NULL
-        QC_ERR_OVERFLOW: an entry overflows (huge eta)
 
-    C: qc_status qc_jacobian_slerp(const double q1[4], const double q2[4], double eta, double J_q1[9], double J_q2[9], double d_eta[3])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q1 is not None or J_q2 is not None or d_eta is not None:
-            _rt.check_outs('qc_jacobian_slerp', ((J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'), (d_eta, 'd_eta', (3,), 'd'),))
-        r0 = _D9()
-        r1 = _D9()
-        r2 = _D3()
-        s = _p_qc_jacobian_slerp(q1.tobytes(), q2.tobytes(), eta, r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_jacobian_slerp')
-        if J_q1 is None:
-            J_q1 = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r0)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r1)
-        if d_eta is None:
-            d_eta = _frombuffer(r2)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            d_eta.reshape(-1)[...] = _frombuffer(r2)
-        return J_q1, J_q2, d_eta
-    return _rt.call(_S_qc_jacobian_slerp, (q1, q2, eta), {'J_q1': J_q1, 'J_q2': J_q2, 'd_eta': d_eta})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 0 [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 1 [4; unit quaternion]
+    eta : float or array_like, shape (...)
+        the interpolation parameter
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    d_eta : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+    d_eta : ndarray of float64, shape (..., 3)
+        df/deta [3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q1, q2 or eta is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q1, J_q2 and d_eta are all NULL.
+    QuatcalcOverflowError
+        an entry overflows (huge eta).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_slerp(const double q1[4], const double q2[4], double eta, double J_q1[9], double J_q2[9], double d_eta[3])"""
+    return _ap(56, (q1, q2, eta), (J_q1, J_q2, d_eta))
 
 
 def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     """out = slerp(q1, q2, eta) (qc_slerp()) and the Jacobians of qc_jacobian_slerp().
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the rotation at eta = 0
-        q2 (in): [4; unit quaternion] the rotation at eta = 1
-        eta (in): the interpolation parameter
-        out (out): [4; unit quaternion] the interpolated rotation
-        J_q1 (out): [3x3 row-major; optional: NULL when not wanted] df/dq1
-        J_q2 (out): [3x3 row-major; optional: NULL when not wanted] df/dq2
-        d_eta (out): [3; optional: NULL when not wanted] df/deta = q2 (-) q1
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q1, q2 or out is NULL
-        QC_ERR_NOT_FINITE: q1, q2 or eta is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: an entry overflows (huge eta)
 
-    C: qc_status qc_slerp_j(const double q1[4], const double q2[4], double eta, double out[4], double J_q1[9], double J_q2[9], double d_eta[3])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q1 is not None or J_q2 is not None or d_eta is not None:
-            _rt.check_outs('qc_slerp_j', ((out, 'out', (4,), 'd'), (J_q1, 'J_q1', (3, 3), 'd'), (J_q2, 'J_q2', (3, 3), 'd'), (d_eta, 'd_eta', (3,), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D9()
-        r3 = _D3()
-        s = _p_qc_slerp_j(q1.tobytes(), q2.tobytes(), eta, r0, r1, r2, r3)
-        if s:
-            _rt.fail(s, 'qc_slerp_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q1 is None:
-            J_q1 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q1.reshape(-1)[...] = _frombuffer(r1)
-        if J_q2 is None:
-            J_q2 = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q2.reshape(-1)[...] = _frombuffer(r2)
-        if d_eta is None:
-            d_eta = _frombuffer(r3)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            d_eta.reshape(-1)[...] = _frombuffer(r3)
-        return out, J_q1, J_q2, d_eta
-    return _rt.call(_S_qc_slerp_j, (q1, q2, eta), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2, 'd_eta': d_eta})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 0 [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 1 [4; unit quaternion]
+    eta : float or array_like, shape (...)
+        the interpolation parameter
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    d_eta : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the interpolated rotation [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+    d_eta : ndarray of float64, shape (..., 3)
+        df/deta = q2 (-) q1 [3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q1, q2 or eta is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        an entry overflows (huge eta).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_slerp_j(const double q1[4], const double q2[4], double eta, double out[4], double J_q1[9], double J_q2[9], double d_eta[3])"""
+    return _ap(57, (q1, q2, eta), (out, J_q1, J_q2, d_eta))
 
 
 def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     """Jacobians of the rotation power f = q^t = Exp(t v), v = Log q (qc_pow_unit()): J_q = t J_r(t
     v) J_r^-1(v), d_t = v.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        t (in): the exponent
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] df/dq
-        d_t (out): [3; optional: NULL when not wanted] df/dt = Log q
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL
-        QC_ERR_NOT_FINITE: q or t is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: J_q and d_t are both NULL
-        QC_ERR_OVERFLOW: an entry overflows (huge t)
 
-    C: qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9], double d_t[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or d_t is not None:
-            _rt.check_outs('qc_jacobian_pow_unit', ((J_q, 'J_q', (3, 3), 'd'), (d_t, 'd_t', (3,), 'd'),))
-        r0 = _D9()
-        r1 = _D3()
-        s = _p_qc_jacobian_pow_unit(q.tobytes(), t, r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_pow_unit')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if d_t is None:
-            d_t = _frombuffer(r1)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            d_t.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, d_t
-    return _rt.call(_S_qc_jacobian_pow_unit, (q, t), {'J_q': J_q, 'd_t': d_t})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    t : float or array_like, shape (...)
+        the exponent
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    d_t : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 3, 3)
+        df/dq [3x3 row-major; optional: NULL when not wanted]
+    d_t : ndarray of float64, shape (..., 3)
+        df/dt = Log q [3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q or t is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        J_q and d_t are both NULL.
+    QuatcalcOverflowError
+        an entry overflows (huge t).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_pow_unit(const double q[4], double t, double J_q[9], double d_t[3])"""
+    return _ap(58, (q, t), (J_q, d_t))
 
 
 def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     """out = q^t (qc_pow_unit()) and the Jacobians of qc_jacobian_pow_unit().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        t (in): the exponent
-        out (out): [4; unit quaternion] q^t
-        J_q (out): [3x3 row-major; optional: NULL when not wanted] t J_r(t v) J_r^-1(v)
-        d_t (out): [3; optional: NULL when not wanted] Log q
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or out is NULL
-        QC_ERR_NOT_FINITE: q or t is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: an entry overflows (huge t)
 
-    C: qc_status qc_pow_unit_j(const double q[4], double t, double out[4], double J_q[9], double d_t[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None or J_q is not None or d_t is not None:
-            _rt.check_outs('qc_pow_unit_j', ((out, 'out', (4,), 'd'), (J_q, 'J_q', (3, 3), 'd'), (d_t, 'd_t', (3,), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D3()
-        s = _p_qc_pow_unit_j(q.tobytes(), t, r0, r1, r2)
-        if s:
-            _rt.fail(s, 'qc_pow_unit_j')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        if J_q is None:
-            J_q = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r1)
-        if d_t is None:
-            d_t = _frombuffer(r2)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            d_t.reshape(-1)[...] = _frombuffer(r2)
-        return out, J_q, d_t
-    return _rt.call(_S_qc_pow_unit_j, (q, t), {'out': out, 'J_q': J_q, 'd_t': d_t})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    t : float or array_like, shape (...)
+        the exponent
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    d_t : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q^t [4; unit quaternion]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        t J_r(t v) J_r^-1(v) [3x3 row-major; optional: NULL when not wanted]
+    d_t : ndarray of float64, shape (..., 3)
+        Log q [3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q or t is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        an entry overflows (huge t).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_pow_unit_j(const double q[4], double t, double out[4], double J_q[9], double d_t[3])"""
+    return _ap(59, (q, t), (out, J_q, d_t))
 
 
 def plus_jacobian_raw(q, *, J=None, out=None):
     """J = d/dd (q (+) d) at d = 0 (eq. 32): the derivative of the four components of q Exp(d) with
     respect to the rotation vector d, for a unit q.
-    
+
            q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
-    
+
     This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (Ceres' own
     QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the angle, so its
     matrix differs).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        J (out): [4x3 row-major] dq/dd, per radian
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_plus_jacobian_raw(const double q[4], double J[12])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    J : ndarray of float64, shape (..., 4, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 4, 3)
+        dq/dd, per radian [4x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_plus_jacobian_raw(const double q[4], double J[12])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_plus_jacobian_raw', ((J, 'J', (4, 3), 'd'),))
-        r0 = _D12()
-        s = _p_qc_plus_jacobian_raw(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_plus_jacobian_raw')
-        if J is None:
-            J = _frombuffer(r0).reshape((4, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_plus_jacobian_raw, (q,), {'J': J})
+    return _ap(60, (q,), (J,))
 
 
 def minus_jacobian_raw(q, *, J=None, out=None):
     """J = d/dx (x (-) q) = d/dx Log(q^-1 x) at x = q (eq. 33): the derivative of the rotation
     vector with respect to the four raw components of x, for a unit q.
-    
+
            J = 2 [-qv | q0 I - [qv x]]
-    
+
     A Manifold::MinusJacobian for quatcalc's (-). Log is scale invariant, so J q = 0 (the radial
     direction is ignored), and J is a left inverse of qc_plus_jacobian_raw(): J_minus J_plus = I
     (3x3).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        J (out): [3x4 row-major] d(x (-) q)/dx at x = q
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_minus_jacobian_raw(const double q[4], double J[12])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    J : ndarray of float64, shape (..., 3, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 4)
+        d(x (-) q)/dx at x = q [3x4 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_minus_jacobian_raw(const double q[4], double J[12])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_minus_jacobian_raw', ((J, 'J', (3, 4), 'd'),))
-        r0 = _D12()
-        s = _p_qc_minus_jacobian_raw(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_minus_jacobian_raw')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_minus_jacobian_raw, (q,), {'J': J})
+    return _ap(61, (q,), (J,))
 
 
 def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     """J_q = d(q p)/dq and J_p = d(q p)/dp for general quaternions (eq. 3).
     The product is bilinear, q p = L(q) p = Rm(p) q, so
-    
+
            J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]]
            J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]]
-    
-    The entries are the inputs' components: no overflow.
-    
-    Parameters (C):
-        q (in): [4] left factor
-        p (in): [4] right factor
-        J_q (out): [4x4 row-major; optional: NULL when not wanted] d(q p)/dq
-        J_p (out): [4x4 row-major; optional: NULL when not wanted] d(q p)/dp
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or p is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_INVALID_ARGUMENT: J_q and J_p are both NULL
 
-    C: qc_status qc_jacobian_compose_raw(const double q[4], const double p[4], double J_q[16], double J_p[16])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or J_p is not None:
-            _rt.check_outs('qc_jacobian_compose_raw', ((J_q, 'J_q', (4, 4), 'd'), (J_p, 'J_p', (4, 4), 'd'),))
-        r0 = _D16()
-        r1 = _D16()
-        s = _p_qc_jacobian_compose_raw(q.tobytes(), p.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_compose_raw')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((4, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if J_p is None:
-            J_p = _frombuffer(r1).reshape((4, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_p.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, J_p
-    return _rt.call(_S_qc_jacobian_compose_raw, (q, p), {'J_q': J_q, 'J_p': J_p})
+    The entries are the inputs' components: no overflow.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        left factor [4]
+    p : array_like of real numbers, shape (..., 4)
+        right factor [4]
+    J_q : ndarray of float64, shape (..., 4, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_p : ndarray of float64, shape (..., 4, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 4, 4)
+        d(q p)/dq [4x4 row-major; optional: NULL when not wanted]
+    J_p : ndarray of float64, shape (..., 4, 4)
+        d(q p)/dp [4x4 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    InvalidArgumentError
+        J_q and J_p are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_compose_raw(const double q[4], const double p[4], double J_q[16], double J_p[16])"""
+    return _ap(62, (q, p), (J_q, J_p))
 
 
 def jacobian_log_raw(q, *, J=None, out=None):
     """J = d(log q)/dq for a general non-zero quaternion, on the branch of qc_log() (eq. 5).
     With n = |q|, s = |qv|, u = qv/s, theta = atan2(s, q0) and g = theta/s:
-    
+
            row 0      = q^T / n^2                                 (d log|q| / dq)
            rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
-    
+
     (the vector part grows by q0/n^2 along qv and by g across it). At qv = 0 with q0 > 0 the
     limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0, q0
     < 0) log is discontinuous (eq. 5's branch cut: qc_log()'s x-axis choice) and has no
     derivative: QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too large
     to represent is QC_ERR_OVERFLOW.
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion off the negative real axis
-        J (out): [4x4 row-major] d(log q)/dq
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0
-        QC_ERR_DOMAIN: q on the negative real axis
-        QC_ERR_OVERFLOW: an entry overflows (q near the negative real axis)
 
-    C: qc_status qc_jacobian_log_raw(const double q[4], double J[16])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion off the negative real axis [4]
+    J : ndarray of float64, shape (..., 4, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 4, 4)
+        d(log q)/dq [4x4 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0.
+    DomainError
+        q on the negative real axis.
+    QuatcalcOverflowError
+        an entry overflows (q near the negative real axis).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_log_raw(const double q[4], double J[16])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_log_raw', ((J, 'J', (4, 4), 'd'),))
-        r0 = _D16()
-        s = _p_qc_jacobian_log_raw(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_log_raw')
-        if J is None:
-            J = _frombuffer(r0).reshape((4, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_log_raw, (q,), {'J': J})
+    return _ap(63, (q,), (J,))
 
 
 def jacobian_exp_raw(q, *, J=None, out=None):
     """J = d(exp q)/dq for a general quaternion (eq. 6).
     With s = |qv|, u = qv/s and sinc(s) = sin(s)/s:
-    
+
            column 0                  = exp q
            row 0, columns 1..3       = -e^q0 sinc(s) qv^T
            rows 1..3, columns 1..3   = e^q0 (sinc(s) I + (cos s - sinc s) u u^T)
-    
-    exp is entire: at qv = 0 the limit is J = e^q0 I (small s by series, full accuracy).
-    
-    Parameters (C):
-        q (in): [4] any quaternion
-        J (out): [4x4 row-major] d(exp q)/dq
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_OVERFLOW: q0 > ~709 (e^q0 overflows)
 
-    C: qc_status qc_jacobian_exp_raw(const double q[4], double J[16])"""
+    exp is entire: at qv = 0 the limit is J = e^q0 I (small s by series, full accuracy).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        any quaternion [4]
+    J : ndarray of float64, shape (..., 4, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 4, 4)
+        d(exp q)/dq [4x4 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    QuatcalcOverflowError
+        q0 > ~709 (e^q0 overflows).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_exp_raw(const double q[4], double J[16])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_exp_raw', ((J, 'J', (4, 4), 'd'),))
-        r0 = _D16()
-        s = _p_qc_jacobian_exp_raw(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_exp_raw')
-        if J is None:
-            J = _frombuffer(r0).reshape((4, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_exp_raw, (q,), {'J': J})
+    return _ap(64, (q,), (J,))
 
 
 def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     """J_q = d(q^t)/dq and d_t = d(q^t)/dt for a general non-zero quaternion and real t, q^t =
     exp(t log q) (eq. 7), on qc_pow()'s branch.
     By the chain rule, with l = log q:
-    
+
            J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
-    
+
     (J_exp, J_log: qc_jacobian_exp_raw(), qc_jacobian_log_raw()). Same domain as
     qc_jacobian_log_raw(): the negative real axis is QC_ERR_DOMAIN, even for integer t.
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion off the negative real axis
-        t (in): the exponent
-        J_q (out): [4x4 row-major; optional: NULL when not wanted] d(q^t)/dq
-        d_t (out): [4; optional: NULL when not wanted] d(q^t)/dt
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL
-        QC_ERR_NOT_FINITE: q or t is not finite
-        QC_ERR_INVALID_ARGUMENT: J_q and d_t are both NULL
-        QC_ERR_ZERO_QUATERNION: q = 0
-        QC_ERR_DOMAIN: q on the negative real axis
-        QC_ERR_OVERFLOW: an entry overflows
 
-    C: qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16], double d_t[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J_q is not None or d_t is not None:
-            _rt.check_outs('qc_jacobian_pow_raw', ((J_q, 'J_q', (4, 4), 'd'), (d_t, 'd_t', (4,), 'd'),))
-        r0 = _D16()
-        r1 = _D4()
-        s = _p_qc_jacobian_pow_raw(q.tobytes(), t, r0, r1)
-        if s:
-            _rt.fail(s, 'qc_jacobian_pow_raw')
-        if J_q is None:
-            J_q = _frombuffer(r0).reshape((4, 4))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q.reshape(-1)[...] = _frombuffer(r0)
-        if d_t is None:
-            d_t = _frombuffer(r1)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            d_t.reshape(-1)[...] = _frombuffer(r1)
-        return J_q, d_t
-    return _rt.call(_S_qc_jacobian_pow_raw, (q, t), {'J_q': J_q, 'd_t': d_t})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion off the negative real axis [4]
+    t : float or array_like, shape (...)
+        the exponent
+    J_q : ndarray of float64, shape (..., 4, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    d_t : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J_q : ndarray of float64, shape (..., 4, 4)
+        d(q^t)/dq [4x4 row-major; optional: NULL when not wanted]
+    d_t : ndarray of float64, shape (..., 4)
+        d(q^t)/dt [4; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q or t is not finite.
+    InvalidArgumentError
+        J_q and d_t are both NULL.
+    ZeroQuaternionError
+        q = 0.
+    DomainError
+        q on the negative real axis.
+    QuatcalcOverflowError
+        an entry overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_pow_raw(const double q[4], double t, double J_q[16], double d_t[4])"""
+    return _ap(65, (q, t), (J_q, d_t))
 
 
 def rate_compose(q2, omega1, omega2, *, out=None):
     """The body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of q2 (eq.
     52).
-    
-           d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2
-    
-    q1 does not enter the rule and is not an argument.
-    
-    Parameters (C):
-        q2 (in): [4; unit quaternion] the right factor
-        omega1 (in): [3] body rate of q1
-        omega2 (in): [3] body rate of q2
-        out (out): [3] body rate of q1 q2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rate_compose(const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
-    try:
-        fast = q2.shape == (4,) and q2.dtype is _F8 and omega1.shape == (3,) and omega1.dtype is _F8 and omega2.shape == (3,) and omega2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rate_compose', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rate_compose(q2.tobytes(), omega1.tobytes(), omega2.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rate_compose')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rate_compose, (q2, omega1, omega2), {'out': out})
+           d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2
+
+    q1 does not enter the rule and is not an argument.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q2 : array_like of real numbers, shape (..., 4)
+        the right factor [4; unit quaternion]
+    omega1 : array_like of real numbers, shape (..., 3)
+        body rate of q1 [3]
+    omega2 : array_like of real numbers, shape (..., 3)
+        body rate of q2 [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        body rate of q1 q2 [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q2 is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rate_compose(const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
+    return _ap(66, (q2, omega1, omega2), (out,))
 
 
 def rate_inverse(q, omega, *, out=None):
     """The body rate of q(t)^-1, given q and its body rate omega (eq. 56).
-    
-           d/dt (q^-1) = -q omega q^-1 = -R(q) omega
-    
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        omega (in): [3] body rate of q
-        out (out): [3] body rate of q^-1
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rate_inverse(const double q[4], const double omega[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rate_inverse', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rate_inverse(q.tobytes(), omega.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rate_inverse')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rate_inverse, (q, omega), {'out': out})
+           d/dt (q^-1) = -q omega q^-1 = -R(q) omega
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    omega : array_like of real numbers, shape (..., 3)
+        body rate of q [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        body rate of q^-1 [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rate_inverse(const double q[4], const double omega[3], double out[3])"""
+    return _ap(67, (q, omega), (out,))
 
 
 def rate_between(q1, q2, omega1, omega2, *, out=None):
     """The body rate of q1(t)^-1 q2(t) (qc_between()'s quaternion), given q1, q2 and their body
     rates (eq. 58).
-    
-           d/dt (q1^-1 q2) = omega2 - R(q1^-1 q2)^T omega1
-    
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the start rotation
-        q2 (in): [4; unit quaternion] the end rotation
-        omega1 (in): [3] body rate of q1
-        omega2 (in): [3] body rate of q2
-        out (out): [3] body rate of q1^-1 q2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rate_between(const double q1[4], const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8 and omega1.shape == (3,) and omega1.dtype is _F8 and omega2.shape == (3,) and omega2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rate_between', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rate_between(q1.tobytes(), q2.tobytes(), omega1.tobytes(), omega2.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rate_between')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rate_between, (q1, q2, omega1, omega2), {'out': out})
+           d/dt (q1^-1 q2) = omega2 - R(q1^-1 q2)^T omega1
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    omega1 : array_like of real numbers, shape (..., 3)
+        body rate of q1 [3]
+    omega2 : array_like of real numbers, shape (..., 3)
+        body rate of q2 [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        body rate of q1^-1 q2 [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rate_between(const double q1[4], const double q2[4], const double omega1[3], const double omega2[3], double out[3])"""
+    return _ap(68, (q1, q2, omega1, omega2), (out,))
 
 
 def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
@@ -3373,47 +4020,60 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     59), given q, p and their body rates.
     Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is J_r(d) d/dt d
     (eq. 67) and Exp(d) = +-p^-1 q,
-    
+
            d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
-    
+
     (omega_rel: eq. 58 with q1 = p, q2 = q). This is not the quantity of eq. 65, omega_rel
     itself (qc_rate_boxminus_group()): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
     only at d = 0. J_r^-1 is finite on the whole branch |d| <= pi; at exactly |d| = pi (two
     shortest branches) d itself jumps, and the result is the derivative of the branch
     qc_boxminus() returns.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the end rotation
-        p (in): [4; unit quaternion] the start rotation
-        omega_q (in): [3] body rate of q
-        omega_p (in): [3] body rate of p
-        out (out): [3] d/dt (q (-) p), rad/s
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rate_boxminus(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8 and omega_q.shape == (3,) and omega_q.dtype is _F8 and omega_p.shape == (3,) and omega_p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rate_boxminus', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rate_boxminus(q.tobytes(), p.tobytes(), omega_q.tobytes(), omega_p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rate_boxminus')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rate_boxminus, (q, p, omega_q, omega_p), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    omega_q : array_like of real numbers, shape (..., 3)
+        body rate of q [3]
+    omega_p : array_like of real numbers, shape (..., 3)
+        body rate of p [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        d/dt (q (-) p), rad/s [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rate_boxminus(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
+    return _ap(69, (q, p, omega_q, omega_p), (out,))
 
 
 def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
@@ -3421,378 +4081,540 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
     in eq. 60-65, given q, p and their body rates.
     It is +-p^-1 q, so the rate equals eq. 58's / eq. 64's (qc_rate_between(p, q, omega_p,
     omega_q)):
-    
-           omega_q - R(p^-1 q)^T omega_p
-    
-    Use qc_rate_boxminus() for the derivative of the tangent vector itself.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the end rotation
-        p (in): [4; unit quaternion] the start rotation
-        omega_q (in): [3] body rate of q
-        omega_p (in): [3] body rate of p
-        out (out): [3] body rate of Exp(q (-) p)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q or p is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_rate_boxminus_group(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8 and omega_q.shape == (3,) and omega_q.dtype is _F8 and omega_p.shape == (3,) and omega_p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_rate_boxminus_group', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_rate_boxminus_group(q.tobytes(), p.tobytes(), omega_q.tobytes(), omega_p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rate_boxminus_group')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_rate_boxminus_group, (q, p, omega_q, omega_p), {'out': out})
+           omega_q - R(p^-1 q)^T omega_p
+
+    Use qc_rate_boxminus() for the derivative of the tangent vector itself.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    omega_q : array_like of real numbers, shape (..., 3)
+        body rate of q [3]
+    omega_p : array_like of real numbers, shape (..., 3)
+        body rate of p [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        body rate of Exp(q (-) p) [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rate_boxminus_group(const double q[4], const double p[4], const double omega_q[3], const double omega_p[3], double out[3])"""
+    return _ap(70, (q, p, omega_q, omega_p), (out,))
 
 
 def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
     """The raw derivative qdot = 1/2 q [0, omega] of the four components of q(t), per unit time,
     for the body rate omega (eq. 39-41).
-    
-    From q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        omega (in): [3] body rate
-        qdot (out): [4] dq/dt
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_qdot_from_body_rate(const double q[4], const double omega[3], double qdot[4])"""
+    From q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    omega : array_like of real numbers, shape (..., 3)
+        body rate [3]
+    qdot : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    qdot : ndarray of float64, shape (..., 4)
+        dq/dt [4]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_qdot_from_body_rate(const double q[4], const double omega[3], double qdot[4])"""
     if out is not None:
         qdot = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if qdot is not None:
-            _rt.check_outs('qc_qdot_from_body_rate', ((qdot, 'qdot', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_qdot_from_body_rate(q.tobytes(), omega.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_qdot_from_body_rate')
-        if qdot is None:
-            qdot = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            qdot.reshape(-1)[...] = _frombuffer(r0)
-        return qdot
-    return _rt.call(_S_qc_qdot_from_body_rate, (q, omega), {'qdot': qdot})
+    return _ap(71, (q, omega), (qdot,))
 
 
 def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
     """The body rate omega = 2 vec(q^-1 qdot) of a trajectory through q with raw derivative qdot.
-    
+
     The dropped scalar part of q^-1 qdot is q . qdot, the norm-changing part of qdot (zero for
     an exact unit trajectory): qdot is projected on the tangent space of the unit sphere at q,
     so qc_body_rate_from_qdot(q, qc_qdot_from_body_rate(q, omega)) = omega, and adding any
     multiple of q to qdot does not change the result.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        qdot (in): [4] dq/dt, any finite 4-vector
-        omega (out): [3] body rate
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_body_rate_from_qdot(const double q[4], const double qdot[4], double omega[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    qdot : array_like of real numbers, shape (..., 4)
+        dq/dt, any finite 4-vector [4]
+    omega : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega : ndarray of float64, shape (..., 3)
+        body rate [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_body_rate_from_qdot(const double q[4], const double qdot[4], double omega[3])"""
     if out is not None:
         omega = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and qdot.shape == (4,) and qdot.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if omega is not None:
-            _rt.check_outs('qc_body_rate_from_qdot', ((omega, 'omega', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_body_rate_from_qdot(q.tobytes(), qdot.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_body_rate_from_qdot')
-        if omega is None:
-            omega = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            omega.reshape(-1)[...] = _frombuffer(r0)
-        return omega
-    return _rt.call(_S_qc_body_rate_from_qdot, (q, qdot), {'omega': omega})
+    return _ap(72, (q, qdot), (omega,))
 
 
 def world_rate_from_body(q, omega, *, omega_world=None, out=None):
     """The world-frame (spatial) angular velocity omega_world = R(q) omega of q(t) with body rate
     omega.
-    
-    q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        omega (in): [3] body rate
-        omega_world (out): [3] world rate
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_world_rate_from_body(const double q[4], const double omega[3], double omega_world[3])"""
+    q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    omega : array_like of real numbers, shape (..., 3)
+        body rate [3]
+    omega_world : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega_world : ndarray of float64, shape (..., 3)
+        world rate [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_world_rate_from_body(const double q[4], const double omega[3], double omega_world[3])"""
     if out is not None:
         omega_world = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if omega_world is not None:
-            _rt.check_outs('qc_world_rate_from_body', ((omega_world, 'omega_world', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_world_rate_from_body(q.tobytes(), omega.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_world_rate_from_body')
-        if omega_world is None:
-            omega_world = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            omega_world.reshape(-1)[...] = _frombuffer(r0)
-        return omega_world
-    return _rt.call(_S_qc_world_rate_from_body, (q, omega), {'omega_world': omega_world})
+    return _ap(73, (q, omega), (omega_world,))
 
 
 def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     """The body rate omega = R(q)^T omega_world from the world-frame rate (the inverse of
     qc_world_rate_from_body()).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        omega_world (in): [3] world rate
-        omega (out): [3] body rate
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_body_rate_from_world(const double q[4], const double omega_world[3], double omega[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    omega_world : array_like of real numbers, shape (..., 3)
+        world rate [3]
+    omega : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega : ndarray of float64, shape (..., 3)
+        body rate [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_body_rate_from_world(const double q[4], const double omega_world[3], double omega[3])"""
     if out is not None:
         omega = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and omega_world.shape == (3,) and omega_world.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if omega is not None:
-            _rt.check_outs('qc_body_rate_from_world', ((omega, 'omega', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_body_rate_from_world(q.tobytes(), omega_world.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_body_rate_from_world')
-        if omega is None:
-            omega = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            omega.reshape(-1)[...] = _frombuffer(r0)
-        return omega
-    return _rt.call(_S_qc_body_rate_from_world, (q, omega_world), {'omega': omega})
+    return _ap(74, (q, omega_world), (omega,))
 
 
-def angular_velocity(t, q, method, frame, *, omega=None, out=None):
+def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=None):
     """The angular velocity at every sample of (t_i, q_i).
-    
+
     omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, in the
     frame `frame`, by `method` (the table of quatcalc_differentiation). The output may overlap
     the inputs.
-    
-    Parameters (C):
-        t (in): [n values; strictly increasing] sample times
-        q (in): [n x 4; unit quaternions] sample rotations, quaternion i at q + 4*i
-        n (in): [element count] number of samples
-        method (in): [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL, QC_DIFF_FOURTH]
-            the difference scheme
-        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of the result
-        omega (out): [n x 3] angular velocity at each sample
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of t or q is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown method or frame
-        QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
-        QC_ERR_UNSORTED: t not strictly increasing
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
-        QC_ERR_NOMEM: allocation failed
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *omega)"""
+    Parameters
+    ----------
+    t : array_like of real numbers, shape (n,)
+        sample times [n values; strictly increasing]
+    q : array_like of real numbers, shape (n, 4)
+        sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
+    method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
+        the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
+        QC_DIFF_FOURTH; bindings' default QC_DIFF_CENTRAL]
+    frame : {'body', 'world'} or Frame or int, default 'body'
+        the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
+        QC_FRAME_BODY]
+    omega : ndarray of float64, shape (n, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega : ndarray of float64, shape (n, 3)
+        angular velocity at each sample [n x 3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of t or q is not finite.
+    InvalidArgumentError
+        unknown method or frame.
+    TooFewSamplesError
+        n below the method's minimum.
+    UnsortedError
+        t not strictly increasing.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    DomainError
+        consecutive samples pi apart (within 2^-40 rad).
+    NoMemoryError
+        allocation failed.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *omega)"""
     if out is not None:
         omega = out
-    return _rt.call(_S_qc_angular_velocity, (t, q, method, frame), {'omega': omega})
+    return _rt.call(_S_qc_angular_velocity, (t, q, _rt.enum_arg(method, Diff, 'method', 'qc_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity')), {'omega': omega})
 
 
-def angular_acceleration(t, q, method, frame, *, alpha=None, out=None):
+def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, out=None):
     """The angular acceleration at every sample of (t_i, q_i): as qc_angular_velocity(), second
     derivative.
-    
+
     alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
     sample i.
-    
-    Parameters (C):
-        t (in): [n values; strictly increasing] sample times
-        q (in): [n x 4; unit quaternions] sample rotations, quaternion i at q + 4*i
-        n (in): [element count] number of samples
-        method (in): [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL, QC_DIFF_FOURTH]
-            the difference scheme
-        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of the result
-        alpha (out): [n x 3] angular acceleration at each sample
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of t or q is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown method or frame
-        QC_ERR_TOO_FEW_SAMPLES: n below the method's minimum
-        QC_ERR_UNSORTED: t not strictly increasing
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_DOMAIN: consecutive samples pi apart (within 2^-40 rad)
-        QC_ERR_NOMEM: allocation failed
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_angular_acceleration(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *alpha)"""
+    Parameters
+    ----------
+    t : array_like of real numbers, shape (n,)
+        sample times [n values; strictly increasing]
+    q : array_like of real numbers, shape (n, 4)
+        sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
+    method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
+        the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
+        QC_DIFF_FOURTH; bindings' default QC_DIFF_CENTRAL]
+    frame : {'body', 'world'} or Frame or int, default 'body'
+        the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
+        QC_FRAME_BODY]
+    alpha : ndarray of float64, shape (n, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    alpha : ndarray of float64, shape (n, 3)
+        angular acceleration at each sample [n x 3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of t or q is not finite.
+    InvalidArgumentError
+        unknown method or frame.
+    TooFewSamplesError
+        n below the method's minimum.
+    UnsortedError
+        t not strictly increasing.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    DomainError
+        consecutive samples pi apart (within 2^-40 rad).
+    NoMemoryError
+        allocation failed.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_angular_acceleration(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *alpha)"""
     if out is not None:
         alpha = out
-    return _rt.call(_S_qc_angular_acceleration, (t, q, method, frame), {'alpha': alpha})
+    return _rt.call(_S_qc_angular_acceleration, (t, q, _rt.enum_arg(method, Diff, 'method', 'qc_angular_acceleration'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_acceleration')), {'alpha': alpha})
 
 
-def integrate_samples(t, omega, q0, method, *, q=None, out=None):
+def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     """The attitudes at t[i] from body rates sampled at t[i] and a start attitude.
-    
+
     q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
     of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (the table of
     quatcalc_integration). t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID,
     CONING to do anything; MAGNUS4 needs n >= 4). The output may overlap the inputs.
-    
-    Parameters (C):
-        t (in): [n values; strictly increasing] sample times
-        omega (in): [n x 3] body rates at the samples
-        n (in): [element count] number of samples
-        q0 (in): [4; unit quaternion] attitude at t[0]
-        method (in): [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID, QC_INTEGRATE_CONING,
-            QC_INTEGRATE_MAGNUS4] the integration rule
-        q (out): [n x 4; unit quaternions] attitudes at the samples
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown method
-        QC_ERR_TOO_FEW_SAMPLES: n = 0, or n < 4 for MAGNUS4
-        QC_ERR_UNSORTED: t not strictly increasing
-        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_NOMEM: allocation failed
-        QC_ERR_OVERFLOW: a step's rotation vector is not finite
 
-    C: qc_status qc_integrate_samples(const double *t, const double *omega, size_t n, const double q0[4], int32_t method, double *q)"""
+    Parameters
+    ----------
+    t : array_like of real numbers, shape (n,)
+        sample times [n values; strictly increasing]
+    omega : array_like of real numbers, shape (n, 3)
+        body rates at the samples [n x 3]
+    q0 : array_like of real numbers, shape (4),
+        attitude at t[0] [4; unit quaternion]
+    method : {'zoh', 'trapezoid', 'coning', 'magnus4'} or Integrate or int, default 'coning'
+        the integration rule [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID,
+        QC_INTEGRATE_CONING, QC_INTEGRATE_MAGNUS4; bindings' default QC_INTEGRATE_CONING]
+    q : ndarray of float64, shape (n, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (n, 4)
+        attitudes at the samples [n x 4; unit quaternions]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    InvalidArgumentError
+        unknown method.
+    TooFewSamplesError
+        n = 0, or n < 4 for MAGNUS4.
+    UnsortedError
+        t not strictly increasing.
+    NotUnitError
+        q0 is not within qc_unit_tolerance() of unit norm.
+    NoMemoryError
+        allocation failed.
+    QuatcalcOverflowError
+        a step's rotation vector is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_integrate_samples(const double *t, const double *omega, size_t n, const double q0[4], int32_t method, double *q)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_integrate_samples, (t, omega, q0, method), {'q': q})
+    return _rt.call(_S_qc_integrate_samples, (t, omega, q0, _rt.enum_arg(method, Integrate, 'method', 'qc_integrate_samples')), {'q': q})
 
 
-def integrate_step(q0, w0, w1, dt, method, *, q1=None, J_q0=None, J_w0=None, J_w1=None):
+def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=None, J_w1=None):
     """One step q1 = q0 (+) Phi(w0, w1, dt) of ZOH, TRAPEZOID or CONING, and the Jacobians an
     error-state Kalman filter propagates.
     In the eq. 67 convention, q1(q0 (+) d) (-) q1 = J_q0 d; plain derivatives for the rates:
-    
+
            J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1
            dPhi/dw0 = dt I (ZOH),  dt/2 I (TRAPEZOID),  dt/2 I - dt^2/12 [w1 x] (CONING)
            dPhi/dw1 = 0,           dt/2 I,              dt/2 I + dt^2/12 [w0 x]
-    
+
     J_r is qc_right_jacobian(). Any of q1, J_q0, J_w0, J_w1 may be NULL (not computed), not all.
     dt may be negative (a backward step).
-    
-    Parameters (C):
-        q0 (in): [4; unit quaternion] attitude at the start of the step
-        w0 (in): [3] body rate at the start
-        w1 (in): [3] body rate at the end
-        dt (in): the step, in units of t
-        method (in): [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID, QC_INTEGRATE_CONING] the
-            integration rule
-        q1 (out): [4; unit quaternion; optional: NULL when not wanted] attitude at the end
-        J_q0 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dq0
-        J_w0 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dw0
-        J_w1 (out): [3x3 row-major; optional: NULL when not wanted] dq1/dw1
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q0, w0 or w1 is NULL
-        QC_ERR_NOT_FINITE: an input is not finite
-        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: unknown method, QC_INTEGRATE_MAGNUS4, or no output
-        QC_ERR_OVERFLOW: Phi is not finite
 
-    C: qc_status qc_integrate_step(const double q0[4], const double w0[3], const double w1[3], double dt, int32_t method, double q1[4], double J_q0[9], double J_w0[9], double J_w1[9])"""
-    try:
-        fast = q0.shape == (4,) and q0.dtype is _F8 and w0.shape == (3,) and w0.dtype is _F8 and w1.shape == (3,) and w1.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q1 is not None or J_q0 is not None or J_w0 is not None or J_w1 is not None:
-            _rt.check_outs('qc_integrate_step', ((q1, 'q1', (4,), 'd'), (J_q0, 'J_q0', (3, 3), 'd'), (J_w0, 'J_w0', (3, 3), 'd'), (J_w1, 'J_w1', (3, 3), 'd'),))
-        r0 = _D4()
-        r1 = _D9()
-        r2 = _D9()
-        r3 = _D9()
-        s = _p_qc_integrate_step(q0.tobytes(), w0.tobytes(), w1.tobytes(), dt, method, r0, r1, r2, r3)
-        if s:
-            _rt.fail(s, 'qc_integrate_step')
-        if q1 is None:
-            q1 = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q1.reshape(-1)[...] = _frombuffer(r0)
-        if J_q0 is None:
-            J_q0 = _frombuffer(r1).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_q0.reshape(-1)[...] = _frombuffer(r1)
-        if J_w0 is None:
-            J_w0 = _frombuffer(r2).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_w0.reshape(-1)[...] = _frombuffer(r2)
-        if J_w1 is None:
-            J_w1 = _frombuffer(r3).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J_w1.reshape(-1)[...] = _frombuffer(r3)
-        return q1, J_q0, J_w0, J_w1
-    return _rt.call(_S_qc_integrate_step, (q0, w0, w1, dt, method), {'q1': q1, 'J_q0': J_q0, 'J_w0': J_w0, 'J_w1': J_w1})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q0 : array_like of real numbers, shape (..., 4)
+        attitude at the start of the step [4; unit quaternion]
+    w0 : array_like of real numbers, shape (..., 3)
+        body rate at the start [3]
+    w1 : array_like of real numbers, shape (..., 3)
+        body rate at the end [3]
+    dt : float or array_like, shape (...)
+        the step, in units of t
+    method : {'zoh', 'trapezoid', 'coning', 'magnus4'} or Integrate or int, default 'coning'
+        the integration rule [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID,
+        QC_INTEGRATE_CONING; bindings' default QC_INTEGRATE_CONING]
+    q1 : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q0 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_w0 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_w1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q1 : ndarray of float64, shape (..., 4)
+        attitude at the end [4; unit quaternion; optional: NULL when not wanted]
+    J_q0 : ndarray of float64, shape (..., 3, 3)
+        dq1/dq0 [3x3 row-major; optional: NULL when not wanted]
+    J_w0 : ndarray of float64, shape (..., 3, 3)
+        dq1/dw0 [3x3 row-major; optional: NULL when not wanted]
+    J_w1 : ndarray of float64, shape (..., 3, 3)
+        dq1/dw1 [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        an input is not finite.
+    NotUnitError
+        q0 is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        unknown method, QC_INTEGRATE_MAGNUS4, or no output.
+    QuatcalcOverflowError
+        Phi is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_integrate_step(const double q0[4], const double w0[3], const double w1[3], double dt, int32_t method, double q1[4], double J_q0[9], double J_w0[9], double J_w1[9])"""
+    return _ap(78, (q0, w0, w1, dt), (q1, J_q0, J_w0, J_w1), (_rt.enum_arg(method, Integrate, 'method', 'qc_integrate_step'),))
 
 
 def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=None):
     """q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
     Gauss points.
-    
+
     fn is called twice per step, never at t0 or t1 themselves: - steps > 0, tolerance = 0:
     `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps, h <= |t1 - t0|/16
     (at least 16 steps). A step is accepted when its error estimate, the larger of |(two half
@@ -3803,200 +4625,390 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     10^7 accepted steps. A discontinuity of omega (seen at a step's end) cannot meet a per-
     length tolerance: QC_ERR_NOT_CONVERGED; integrate piecewise between discontinuities.
     Features of omega narrower than about h/10 that fall between all nodes are not seen.
-    
+
     Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a finite t
     inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a double).
-    
+
     t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
     called from several threads. On failure q1 is untouched.
-    
-    Parameters (C):
-        fn (in): [callback] the body rate
-        user (in): [passed to the callback unchanged; may be NULL] passed to fn
-        q0 (in): [4; unit quaternion] attitude at t0
-        t0 (in): start time
-        t1 (in): end time
-        steps (in): number of equal steps, or 0 for adaptive steps
-        tolerance (in): [in [0, inf]] attitude error at t1 in radians (adaptive), or 0
-        q1 (out): [4; unit quaternion] attitude at t1
-        steps_taken (out): [optional: NULL when not wanted] the number of accepted steps, also
-            on failure
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: fn, q0 or q1 is NULL
-        QC_ERR_NOT_FINITE: q0, t0, t1, tolerance, or an omega returned by fn is not finite
-        QC_ERR_NOT_UNIT: q0 is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: both or neither of steps and tolerance given, negative
-            tolerance
-        QC_ERR_CALLBACK: fn returned non-zero or threw a C++ exception
-        QC_ERR_NOT_CONVERGED: more than 10^7 steps, the step underflows, or the error estimate
-            is not finite
-        QC_ERR_OVERFLOW: a step's rotation vector is not finite (rates times step overflow)
 
-    C: qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0[4], double t0, double t1, size_t steps, double tolerance, double q1[4], size_t *steps_taken)"""
-    return _rt.call(_S_qc_integrate_rate_fn, (fn, q0, t0, t1, steps, tolerance), {'q1': q1, 'steps_taken': steps_taken})
+    Parameters
+    ----------
+    fn : callable
+        the body rate [callback]
+    q0 : array_like of real numbers, shape (4),
+        attitude at t0 [4; unit quaternion]
+    t0 : float
+        start time
+    t1 : float
+        end time
+    steps : int
+        number of equal steps, or 0 for adaptive steps
+    tolerance : float
+        attitude error at t1 in radians (adaptive), or 0 [in [0, inf]]
+    q1 : ndarray of float64, shape (4),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    steps_taken : ndarray of uintp, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q1 : ndarray of float64, shape (4),
+        attitude at t1 [4; unit quaternion]
+    steps_taken : int
+        the number of accepted steps, also on failure [optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        q0, t0, t1, tolerance, or an omega returned by fn is not finite.
+    NotUnitError
+        q0 is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        both or neither of steps and tolerance given, negative tolerance.
+    CallbackError
+        fn returned non-zero or threw a C++ exception.
+    NotConvergedError
+        more than 10^7 steps, the step underflows, or the error estimate is not finite.
+    QuatcalcOverflowError
+        a step's rotation vector is not finite (rates times step overflow).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0[4], double t0, double t1, size_t steps, double tolerance, double q1[4], size_t *steps_taken)"""
+    return _rt.call(_S_qc_integrate_rate_fn, (fn, q0, t0, t1, _rt.int_arg(steps, 'steps', 'qc_integrate_rate_fn'), tolerance), {'q1': q1, 'steps_taken': steps_taken})
 
 
-def trajectory_create(t, q, kind):
+def trajectory_create(t, q, kind='cubic_c2'):
     """A new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
     QC_RANGE_ERROR.
-    
+
     Free it with qc_trajectory_destroy(). On failure *out is untouched and nothing is allocated.
-    
+
     A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
-    
-    Parameters (C):
-        t (in): [n values; strictly increasing] keyframe times
-        q (in): [n x 4; unit quaternions] keyframe rotations
-        n (in): [element count] number of keyframes
-        kind (in): [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2, QC_TRAJ_BSPLINE] the
-            interpolation
-        out (out): [handle] receives the new trajectory
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_INVALID_ARGUMENT: unknown kind; BSPLINE times not uniform
-        QC_ERR_TOO_FEW_SAMPLES: n below the kind's minimum, n = 0
-        QC_ERR_NOT_FINITE: a component of t or q is not finite
-        QC_ERR_UNSORTED: t not strictly increasing
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_NOMEM: allocation failed (e.g. a huge n: checked before the arrays are read)
-        QC_ERR_NOT_CONVERGED: CUBIC_C2: Newton's method on the continuity conditions found no
-            solution (the natural spline need not exist when rotations of radians lie between
-            keyframes close in time; docs/time.md gives the measured rates)
-        QC_ERR_OVERFLOW: derivatives not representable (e.g. intervals of 1e-310)
 
-    C: qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind, qc_trajectory **out)"""
-    return _rt.call(_S_qc_trajectory_create, (t, q, kind), None)
+    Parameters
+    ----------
+    t : array_like of real numbers, shape (n,)
+        keyframe times [n values; strictly increasing]
+    q : array_like of real numbers, shape (n, 4)
+        keyframe rotations [n x 4; unit quaternions]
+    kind : {'slerp', 'squad', 'cubic_c2', 'bspline'} or Traj or int, default 'cubic_c2'
+        the interpolation [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2,
+        QC_TRAJ_BSPLINE; bindings' default QC_TRAJ_CUBIC_C2]
+
+    Returns
+    -------
+    out : Trajectory
+        receives the new trajectory
+
+    Raises
+    ------
+    InvalidArgumentError
+        unknown kind; BSPLINE times not uniform.
+    TooFewSamplesError
+        n below the kind's minimum, n = 0.
+    NotFiniteError
+        a component of t or q is not finite.
+    UnsortedError
+        t not strictly increasing.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    NoMemoryError
+        allocation failed (e.g. a huge n: checked before the arrays are read).
+    NotConvergedError
+        CUBIC_C2: Newton's method on the continuity conditions found no solution (the natural
+        spline need not exist when rotations of radians lie between keyframes close in time;
+        docs/time.md gives the measured rates).
+    QuatcalcOverflowError
+        derivatives not representable (e.g. intervals of 1e-310).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_trajectory_create(const double *t, const double *q, size_t n, int32_t kind, qc_trajectory **out)"""
+    return _rt.call(_S_qc_trajectory_create, (t, q, _rt.enum_arg(kind, Traj, 'kind', 'qc_trajectory_create')), None)
 
 
-def trajectory_create_ex(t, q, kind, policy):
+def trajectory_create_ex(t, q, kind='cubic_c2', policy='error'):
     """As qc_trajectory_create(), with an out-of-range policy.
-    
-    A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
-    
-    Parameters (C):
-        t (in): [n values; strictly increasing] keyframe times
-        q (in): [n x 4; unit quaternions] keyframe rotations
-        n (in): [element count] number of keyframes
-        kind (in): [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2, QC_TRAJ_BSPLINE] the
-            interpolation
-        policy (in): [one of QC_RANGE_ERROR, QC_RANGE_CLAMP, QC_RANGE_EXTRAPOLATE] what
-            evaluation outside the range does
-        out (out): [handle] receives the new trajectory
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_INVALID_ARGUMENT: unknown kind or policy; BSPLINE times not uniform
-        QC_ERR_TOO_FEW_SAMPLES: n below the kind's minimum, n = 0
-        QC_ERR_NOT_FINITE: a component of t or q is not finite
-        QC_ERR_UNSORTED: t not strictly increasing
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_NOMEM: allocation failed
-        QC_ERR_NOT_CONVERGED: CUBIC_C2: its fixed-point solve did not converge
-        QC_ERR_OVERFLOW: derivatives not representable
 
-    C: qc_status qc_trajectory_create_ex(const double *t, const double *q, size_t n, int32_t kind, int32_t policy, qc_trajectory **out)"""
-    return _rt.call(_S_qc_trajectory_create_ex, (t, q, kind, policy), None)
+    A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
+
+    Parameters
+    ----------
+    t : array_like of real numbers, shape (n,)
+        keyframe times [n values; strictly increasing]
+    q : array_like of real numbers, shape (n, 4)
+        keyframe rotations [n x 4; unit quaternions]
+    kind : {'slerp', 'squad', 'cubic_c2', 'bspline'} or Traj or int, default 'cubic_c2'
+        the interpolation [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2,
+        QC_TRAJ_BSPLINE; bindings' default QC_TRAJ_CUBIC_C2]
+    policy : {'error', 'clamp', 'extrapolate'} or Range or int, default 'error'
+        what evaluation outside the range does [one of QC_RANGE_ERROR, QC_RANGE_CLAMP,
+        QC_RANGE_EXTRAPOLATE; bindings' default QC_RANGE_ERROR]
+
+    Returns
+    -------
+    out : Trajectory
+        receives the new trajectory
+
+    Raises
+    ------
+    InvalidArgumentError
+        unknown kind or policy; BSPLINE times not uniform.
+    TooFewSamplesError
+        n below the kind's minimum, n = 0.
+    NotFiniteError
+        a component of t or q is not finite.
+    UnsortedError
+        t not strictly increasing.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    NoMemoryError
+        allocation failed.
+    NotConvergedError
+        CUBIC_C2: its fixed-point solve did not converge.
+    QuatcalcOverflowError
+        derivatives not representable.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_trajectory_create_ex(const double *t, const double *q, size_t n, int32_t kind, int32_t policy, qc_trajectory **out)"""
+    return _rt.call(_S_qc_trajectory_create_ex, (t, q, _rt.enum_arg(kind, Traj, 'kind', 'qc_trajectory_create_ex'), _rt.enum_arg(policy, Range, 'policy', 'qc_trajectory_create_ex')), None)
 
 
 def trajectory_destroy(traj):
     """Frees a trajectory. NULL is a no-op.
     
-    Parameters (C):
-        traj (in): [handle] the trajectory, or NULL
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory, or NULL [handle]
+    
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+    
+    C function: void qc_trajectory_destroy(qc_trajectory *traj)
 
-    Python: closes the handle object (same as traj.close()); None is a no-op.
-    C: void qc_trajectory_destroy(qc_trajectory *traj)"""
+    Python: closes the handle object (same as traj.close()); None is a no-op."""
     if traj is not None:
         traj.close()
 
 
 def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
     """The attitude q(t), body angular velocity omega(t) and acceleration alpha(t).
-    
+
     Any of q, omega, alpha may be NULL (not computed), not all three. On a keyframe t_i the
     interval starting at t_i is used (the last one at t_end).
-    
-    Parameters (C):
-        traj (in): [handle] the trajectory
-        t (in): [a time in the trajectory's range] the time
-        q (out): [4; unit quaternion; optional: NULL when not wanted] q(t)
-        omega (out): [3; optional: NULL when not wanted] omega(t)
-        alpha (out): [3; optional: NULL when not wanted] alpha(t)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: traj is NULL
-        QC_ERR_NOT_FINITE: t is not finite
-        QC_ERR_INVALID_ARGUMENT: q, omega and alpha are all NULL
-        QC_ERR_OUT_OF_RANGE: t outside the range under QC_RANGE_ERROR
-        QC_ERR_OVERFLOW: e.g. extrapolating so far that (t - t_e) omega_e overflows
 
-    C: qc_status qc_trajectory_eval(const qc_trajectory *traj, double t, double q[4], double omega[3], double alpha[3])"""
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory [handle]
+    t : float
+        the time [a time in the trajectory's range]
+    q : ndarray of float64, shape (4),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    omega : ndarray of float64, shape (3),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    alpha : ndarray of float64, shape (3),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (4),
+        q(t) [4; unit quaternion; optional: NULL when not wanted]
+    omega : ndarray of float64, shape (3),
+        omega(t) [3; optional: NULL when not wanted]
+    alpha : ndarray of float64, shape (3),
+        alpha(t) [3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        t is not finite.
+    InvalidArgumentError
+        q, omega and alpha are all NULL.
+    OutOfRangeError
+        t outside the range under QC_RANGE_ERROR.
+    QuatcalcOverflowError
+        e.g. extrapolating so far that (t - t_e) omega_e overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_trajectory_eval(const qc_trajectory *traj, double t, double q[4], double omega[3], double alpha[3])"""
     return _rt.call(_S_qc_trajectory_eval, (traj, t), {'q': q, 'omega': omega, 'alpha': alpha})
 
 
 def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
     """qc_trajectory_eval() at t[j], j < m.
-    
+
     Into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may be NULL, not all). All times are
     checked first: on failure nothing is written. m = 0 is a no-op.
-    
-    Parameters (C):
-        traj (in): [handle] the trajectory
-        t (in): [m values; a time in the trajectory's range] the times
-        m (in): [element count] number of times
-        q (out): [m x 4; unit quaternions; optional: NULL when not wanted] q(t_j)
-        omega (out): [m x 3; optional: NULL when not wanted] omega(t_j)
-        alpha (out): [m x 3; optional: NULL when not wanted] alpha(t_j)
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: traj or t is NULL
-        QC_ERR_NOT_FINITE: a t_j is not finite
-        QC_ERR_INVALID_ARGUMENT: q, omega and alpha are all NULL
-        QC_ERR_OUT_OF_RANGE: a t_j outside the range under QC_RANGE_ERROR
-        QC_ERR_NOMEM: allocation failed
-        QC_ERR_OVERFLOW: a result overflows
 
-    C: qc_status qc_trajectory_eval_many(const qc_trajectory *traj, const double *t, size_t m, double *q, double *omega, double *alpha)"""
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory [handle]
+    t : array_like of real numbers, shape (n,)
+        the times [m values; a time in the trajectory's range]
+    q : ndarray of float64, shape (n, 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    omega : ndarray of float64, shape (n, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    alpha : ndarray of float64, shape (n, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (n, 4)
+        q(t_j) [m x 4; unit quaternions; optional: NULL when not wanted]
+    omega : ndarray of float64, shape (n, 3)
+        omega(t_j) [m x 3; optional: NULL when not wanted]
+    alpha : ndarray of float64, shape (n, 3)
+        alpha(t_j) [m x 3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a t_j is not finite.
+    InvalidArgumentError
+        q, omega and alpha are all NULL.
+    OutOfRangeError
+        a t_j outside the range under QC_RANGE_ERROR.
+    NoMemoryError
+        allocation failed.
+    QuatcalcOverflowError
+        a result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_trajectory_eval_many(const qc_trajectory *traj, const double *t, size_t m, double *q, double *omega, double *alpha)"""
     return _rt.call(_S_qc_trajectory_eval_many, (traj, t), {'q': q, 'omega': omega, 'alpha': alpha})
 
 
 def trajectory_range(traj, *, t_begin=None, t_end=None):
     """The range [t_begin, t_end] of the trajectory: [t_0, t_n-1], or [t_1, t_n-2] for
     QC_TRAJ_BSPLINE.
-    
-    Parameters (C):
-        traj (in): [handle] the trajectory
-        t_begin (out): start of the range
-        t_end (out): end of the range
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
 
-    C: qc_status qc_trajectory_range(const qc_trajectory *traj, double *t_begin, double *t_end)"""
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory [handle]
+    t_begin : ndarray of float64, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    t_end : ndarray of float64, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    t_begin : float
+        start of the range
+    t_end : float
+        end of the range
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_trajectory_range(const qc_trajectory *traj, double *t_begin, double *t_end)"""
     return _rt.call(_S_qc_trajectory_range, (traj,), {'t_begin': t_begin, 't_end': t_end})
 
 
 def trajectory_sample_count(traj, *, n=None, out=None):
     """The number of keyframes (control rotations for QC_TRAJ_BSPLINE) the trajectory was created
     with.
-    
-    Parameters (C):
-        traj (in): [handle] the trajectory
-        n (out): number of keyframes
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
 
-    C: qc_status qc_trajectory_sample_count(const qc_trajectory *traj, size_t *n)"""
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory [handle]
+    n : ndarray of uintp, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    n : int
+        number of keyframes
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_trajectory_sample_count(const qc_trajectory *traj, size_t *n)"""
     if out is not None:
         n = out
     return _rt.call(_S_qc_trajectory_sample_count, (traj,), {'n': n})
@@ -4004,20 +5016,41 @@ def trajectory_sample_count(traj, *, n=None, out=None):
 
 def trajectory_info(traj, *, kind=None, policy=None):
     """The kind and the out-of-range policy of a trajectory.
-    
-    Either pointer may be NULL, not both.
-    
-    Parameters (C):
-        traj (in): [handle] the trajectory
-        kind (out): [optional: NULL when not wanted] its `QC_TRAJ_*` kind
-        policy (out): [optional: NULL when not wanted] its `QC_RANGE_*` policy
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: traj is NULL
-        QC_ERR_INVALID_ARGUMENT: kind and policy are both NULL
 
-    C: qc_status qc_trajectory_info(const qc_trajectory *traj, int32_t *kind, int32_t *policy)"""
+    Either pointer may be NULL, not both.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        the trajectory [handle]
+    kind : ndarray of int32, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    policy : ndarray of int32, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    kind : int
+        its `QC_TRAJ_*` kind [optional: NULL when not wanted]
+    policy : int
+        its `QC_RANGE_*` policy [optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    InvalidArgumentError
+        kind and policy are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_trajectory_info(const qc_trajectory *traj, int32_t *kind, int32_t *policy)"""
     return _rt.call(_S_qc_trajectory_info, (traj,), {'kind': kind, 'policy': policy})
 
 
@@ -4028,1146 +5061,1989 @@ def trajectory_control_jacobians(traj, t, *, first=None, J=None):
     (row-major) is the Jacobian of q(t) with respect to control first + k in the eq. 67
     convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With p_j = q_first+j, A_j =
     Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
-    
+
            J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
                  - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
-    
+
     by the rules for (+) and (-) and the chain rule (eq. 83-85, The mathematics). Outside the
     range: the end's Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
-    
-    Parameters (C):
-        traj (in): [handle] a QC_TRAJ_BSPLINE trajectory
-        t (in): [a time in the trajectory's range] the time
-        first (out): index of the first control q(t) depends on
-        J (out): [4 x 3x3 row-major] J_0 .. J_3, each 3x3 row-major
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: t is not finite
-        QC_ERR_INVALID_ARGUMENT: not a B-spline
-        QC_ERR_OUT_OF_RANGE: t outside the range, except under QC_RANGE_CLAMP
-        QC_ERR_OVERFLOW: a result overflows
 
-    C: qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, double t, size_t *first, double J[36])"""
+    Parameters
+    ----------
+    traj : Trajectory
+        a QC_TRAJ_BSPLINE trajectory [handle]
+    t : float
+        the time [a time in the trajectory's range]
+    first : ndarray of uintp, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J : ndarray of float64, shape (4, 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    first : int
+        index of the first control q(t) depends on
+    J : ndarray of float64, shape (4, 3, 3)
+        J_0 .. J_3, each 3x3 row-major [4 x 3x3 row-major]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        t is not finite.
+    InvalidArgumentError
+        not a B-spline.
+    OutOfRangeError
+        t outside the range, except under QC_RANGE_CLAMP.
+    QuatcalcOverflowError
+        a result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_trajectory_control_jacobians(const qc_trajectory *traj, double t, size_t *first, double J[36])"""
     return _rt.call(_S_qc_trajectory_control_jacobians, (traj, t), {'first': first, 'J': J})
 
 
 def compose_n(q, p, *, out=None):
-    """out_i = q_i p_i (qc_compose(), eq. 3).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] left factors
-        p (in): [n x 4] right factors
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_compose())
+    """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_compose_n, (q, p), {'out': out})
+    out_i = q_i p_i (qc_compose(), eq. 3).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(6, (q, p), (out,), (), ('out',))
 
 
 def compose_1n(q, p, *, out=None):
-    """out_i = q p_i (qc_compose(), eq. 3) for one q: one rotation applied after many.
-    
-    With unit quaternions, R(out_i) = R(q) R(p_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4] the left factor of every product
-        p (in): [n x 4] right factors
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_compose())
+    """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_compose_1n, (q, p), {'out': out})
+    out_i = q p_i (qc_compose(), eq. 3) for one q: one rotation applied after many.
+
+    With unit quaternions, R(out_i) = R(q) R(p_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the left factor of every product [4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(6, (q, p), (out,), (), ('out',))
 
 
 def compose_n1(q, p, *, out=None):
-    """out_i = q_i p (qc_compose(), eq. 3) for one p: many rotations composed with one applied
-    first.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] left factors
-        p (in): [4] the right factor of every product
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_compose())
+    """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_compose_n1, (q, p), {'out': out})
+    out_i = q_i p (qc_compose(), eq. 3) for one p: many rotations composed with one applied
+    first.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (..., 4)
+        the right factor of every product [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(6, (q, p), (out,), (), ('out',))
 
 
 def inverse_n(q, *, out=None):
-    """out_i = q_i^-1 (qc_inverse(), eq. 4).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] quaternions
-        out (out): [n x 4] inverses
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_inverse())
+    """The batch form of inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_inverse_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_inverse_n, (q,), {'out': out})
+    out_i = q_i^-1 (qc_inverse(), eq. 4).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        quaternions [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        inverses [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_inverse_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(7, (q,), (out,), (), ('out',))
 
 
 def normalize_n(q, *, out=None):
-    """out_i = q_i / |q_i| (qc_normalize()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] quaternions
-        out (out): [n x 4; unit quaternions] unit quaternions
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_normalize())
+    """The batch form of normalize: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_normalize_n, (q,), {'out': out})
+    out_i = q_i / |q_i| (qc_normalize()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        quaternions [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        unit quaternions [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(10, (q,), (out,), (), ('out',))
 
 
 def rotate_n(q, v, *, out=None):
-    """out_i = R(q_i) v_i (qc_rotate(), eq. 17).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_rotate())
+    """The batch form of rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_n, (q, v), {'out': out})
+    out_i = R(q_i) v_i (qc_rotate(), eq. 17).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(21, (q, v), (out,), (), ('out',))
 
 
 def rotate_1n(q, v, *, out=None):
-    """out_i = R(q) v_i (qc_rotate(), eq. 17): one rotation applied to n vectors.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4; unit quaternion] the rotation
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_rotate())
+    """The batch form of rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_1n, (q, v), {'out': out})
+    out_i = R(q) v_i (qc_rotate(), eq. 17): one rotation applied to n vectors.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(21, (q, v), (out,), (), ('out',))
 
 
 def rotate_inverse_n(q, v, *, out=None):
-    """out_i = R(q_i)^T v_i (qc_rotate_inverse()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_rotate_inverse())
+    """The batch form of rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_inverse_n, (q, v), {'out': out})
+    out_i = R(q_i)^T v_i (qc_rotate_inverse()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(22, (q, v), (out,), (), ('out',))
 
 
 def rotate_inverse_1n(q, v, *, out=None):
-    """out_i = R(q)^T v_i (qc_rotate_inverse()) for one q.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4; unit quaternion] the rotation
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_rotate_inverse())
+    """The batch form of rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_inverse_1n, (q, v), {'out': out})
+    out_i = R(q)^T v_i (qc_rotate_inverse()) for one q.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(22, (q, v), (out,), (), ('out',))
 
 
 def expmap_n(v, *, q=None, out=None):
-    """q_i = Exp(v_i) (qc_expmap(), eq. 13, 15).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        v (in): [n x 3] rotation vectors, radians
-        q (out): [n x 4; unit quaternions] rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_expmap())
+    """The batch form of expmap: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_expmap_n(size_t n, const double *v, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = Exp(v_i) (qc_expmap(), eq. 13, 15).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (n, 3)
+        rotation vectors, radians [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_expmap_n(size_t n, const double *v, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_expmap_n, (v,), {'q': q})
+    return _ap(15, (v,), (q,), (), ('q',))
 
 
 def logmap_n(q, *, v=None, out=None):
-    """v_i = Log(q_i) (qc_logmap()), shortest branch.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (out): [n x 3] rotation vectors, radians
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_logmap())
+    """The batch form of logmap: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_logmap_n(size_t n, const double *q, double *v, size_t *first_bad, size_t *n_bad)"""
+    v_i = Log(q_i) (qc_logmap()), shortest branch.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        rotation vectors, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_logmap_n(size_t n, const double *q, double *v, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         v = out
-    return _rt.call(_S_qc_logmap_n, (q,), {'v': v})
+    return _ap(16, (q,), (v,), (), ('v',))
 
 
 def to_matrix_n(q, *, R=None, out=None):
-    """R_i = R(q_i) (qc_to_matrix(), eq. 16), row-major.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        R (out): [n x 3x3 row-major; rotation matrixs] their matrices
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_to_matrix())
+    """The batch form of to_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
+    R_i = R(q_i) (qc_to_matrix(), eq. 16), row-major.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        their matrices [n x 3x3 row-major; rotation matrixs]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         R = out
-    return _rt.call(_S_qc_to_matrix_n, (q,), {'R': R})
+    return _ap(19, (q,), (R,), (), ('R',))
 
 
 def from_matrix_n(R, *, q=None, out=None):
-    """q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the same
-    orthonormality test).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        R (in): [n x 3x3 row-major; rotation matrixs] rotation matrices
-        q (out): [n x 4; unit quaternions] their quaternions
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_from_matrix())
+    """The batch form of from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the same
+    orthonormality test).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (n, 3, 3)
+        rotation matrices [n x 3x3 row-major; rotation matrixs]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        their quaternions [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_from_matrix_n, (R,), {'q': q})
+    return _ap(20, (R,), (q,), (), ('q',))
 
 
 def boxplus_n(q, v, *, out=None):
-    """out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus(), eq. 32).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] perturbations, radians
-        out (out): [n x 4; unit quaternions] perturbed rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_boxplus())
+    """The batch form of boxplus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_boxplus_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_boxplus_n, (q, v), {'out': out})
+    out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus(), eq. 32).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        perturbations, radians [n x 3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        perturbed rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxplus_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(26, (q, v), (out,), (), ('out',))
 
 
 def boxminus_n(q, p, *, out=None):
-    """out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus(), eq. 33), shortest branch.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] end rotations
-        p (in): [n x 4; unit quaternions] start rotations
-        out (out): [n x 3] differences, radians
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_boxminus())
+    """The batch form of boxminus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_boxminus_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_boxminus_n, (q, p), {'out': out})
+    out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus(), eq. 33), shortest branch.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    p : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        differences, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxminus_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(27, (q, p), (out,), (), ('out',))
 
 
 def between_n(q1, q2, *, out=None):
-    """out_i = q1_i^-1 q2_i (qc_between(), eq. 57).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] start rotations
-        q2 (in): [n x 4; unit quaternions] end rotations
-        out (out): [n x 4; unit quaternions] q1_i^-1 q2_i
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_between())
+    """The batch form of between: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_between_n, (q1, q2), {'out': out})
+    out_i = q1_i^-1 q2_i (qc_between(), eq. 57).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1_i^-1 q2_i [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(28, (q1, q2), (out,), (), ('out',))
 
 
 def slerp_n(q1, q2, eta, *, out=None):
-    """out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp(), eq. 35),
-    shortest path, any finite eta_i.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] rotations at eta = 0
-        q2 (in): [n x 4; unit quaternions] rotations at eta = 1
-        eta (in): [n values] interpolation parameters
-        out (out): [n x 4; unit quaternions] interpolated rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_slerp())
+    """The batch form of slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_slerp_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_slerp_n, (q1, q2, eta), {'out': out})
+    out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp(), eq. 35),
+    shortest path, any finite eta_i.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 0 [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 1 [n x 4; unit quaternions]
+    eta : array_like of real numbers, shape (n,)
+        interpolation parameters [n values]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        interpolated rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_slerp_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(29, (q1, q2, eta), (out,), (), ('out',))
 
 
 def slerp_n_scalar(q1, q2, eta, *, out=None):
-    """As qc_slerp_n() with the same eta for every element.
-    
-    A non-finite eta fails every element (QC_ERR_NOT_FINITE, *n_bad = n).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] rotations at eta = 0
-        q2 (in): [n x 4; unit quaternions] rotations at eta = 1
-        eta (in): the interpolation parameter of every element
-        out (out): [n x 4; unit quaternions] interpolated rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_slerp())
+    """The batch form of slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_slerp_n_scalar, (q1, q2, eta), {'out': out})
+    As qc_slerp_n() with the same eta for every element.
+
+    A non-finite eta fails every element (QC_ERR_NOT_FINITE, *n_bad = n).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 0 [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 1 [n x 4; unit quaternions]
+    eta : float or array_like, shape (...)
+        the interpolation parameter of every element
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        interpolated rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(29, (q1, q2, eta), (out,), (), ('out',))
 
 
 def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
-    """Jacobians of q1_i q2_i, element by element qc_jacobian_compose() (eq. 74-75): J1_i =
+    """The batch form of jacobian_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    Jacobians of q1_i q2_i, element by element qc_jacobian_compose() (eq. 74-75): J1_i =
     R(q2_i)^T, J2_i = I.
-    
+
     Either Jacobian may be NULL (not computed) but not both (QC_ERR_INVALID_ARGUMENT before any
     element, *first_bad = 0, *n_bad = n).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] left factors
-        q2 (in): [n x 4; unit quaternions] right factors
-        J1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq1
-        J2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq2
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
-        QC_ERR_INVALID_ARGUMENT: J1 and J2 are both NULL
-        other: the status of the first failing element (qc_jacobian_compose())
 
-    C: qc_status qc_jacobian_compose_n(size_t n, const double *q1, const double *q2, double *J1, double *J2, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_jacobian_compose_n, (q1, q2), {'J1': J1, 'J2': J2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        left factors [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        right factors [n x 4; unit quaternions]
+    J1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J1 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+    J2 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    InvalidArgumentError
+        J1 and J2 are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_compose_n(size_t n, const double *q1, const double *q2, double *J1, double *J2, size_t *first_bad, size_t *n_bad)"""
+    return _ap(38, (q1, q2), (J1, J2), (), ('J1', 'J2',))
 
 
 def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
-    """Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(): Jq_i = -R(q_i) [v_i x],
+    """The batch form of jacobian_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(): Jq_i = -R(q_i) [v_i x],
     Jv_i = R(q_i).
-    
+
     Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
     qc_jacobian_compose_n()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dq
-        Jv (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
-        QC_ERR_INVALID_ARGUMENT: Jq and Jv are both NULL
-        other: the status of the first failing element (qc_jacobian_rotate())
 
-    C: qc_status qc_jacobian_rotate_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_jacobian_rotate_n, (q, v), {'Jq': Jq, 'Jv': Jv})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    Jq : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    Jv : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    Jq : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    Jv : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    InvalidArgumentError
+        Jq and Jv are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_rotate_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
+    return _ap(44, (q, v), (Jq, Jv), (), ('Jq', 'Jv',))
 
 
 def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
-    """Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(): Jq_i = R(Exp(v_i))^T,
+    """The batch form of jacobian_boxplus: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(): Jq_i = R(Exp(v_i))^T,
     Jv_i = J_r(v_i).
-    
+
     Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
     qc_jacobian_compose_n()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] perturbations, radians
-        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dq
-        Jv (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
-        QC_ERR_INVALID_ARGUMENT: Jq and Jv are both NULL
-        other: the status of the first failing element (qc_jacobian_boxplus())
 
-    C: qc_status qc_jacobian_boxplus_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_jacobian_boxplus_n, (q, v), {'Jq': Jq, 'Jv': Jv})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        perturbations, radians [n x 3]
+    Jq : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    Jv : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    Jq : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    Jv : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    InvalidArgumentError
+        Jq and Jv are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_boxplus_n(size_t n, const double *q, const double *v, double *Jq, double *Jv, size_t *first_bad, size_t *n_bad)"""
+    return _ap(52, (q, v), (Jq, Jv), (), ('Jq', 'Jv',))
 
 
 def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
-    """Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(): Jq_i =
+    """The batch form of jacobian_boxminus: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(): Jq_i =
     J_r^-1(d_i), Jp_i = -J_l^-1(d_i).
-    
+
     Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
     qc_jacobian_compose_n()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] end rotations
-        p (in): [n x 4; unit quaternions] start rotations
-        Jq (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dq
-        Jp (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dp
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array is NULL with n > 0
-        QC_ERR_INVALID_ARGUMENT: Jq and Jp are both NULL
-        other: the status of the first failing element (qc_jacobian_boxminus())
 
-    C: qc_status qc_jacobian_boxminus_n(size_t n, const double *q, const double *p, double *Jq, double *Jp, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_jacobian_boxminus_n, (q, p), {'Jq': Jq, 'Jp': Jp})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    p : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    Jq : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    Jp : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    Jq : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    Jp : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dp [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    InvalidArgumentError
+        Jq and Jp are both NULL.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_boxminus_n(size_t n, const double *q, const double *p, double *Jq, double *Jp, size_t *first_bad, size_t *n_bad)"""
+    return _ap(54, (q, p), (Jq, Jp), (), ('Jq', 'Jp',))
 
 
 def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_compose_j(), eq. 74-75).
-    
+    """The batch form of compose_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_compose_j(), eq. 74-75).
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_compose_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] left factors
-        q2 (in): [n x 4; unit quaternions] right factors
-        out (out): [n x 4; unit quaternions] products
-        J_q1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq1
-        J_q2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1 q2)/dq2
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_compose_j())
 
-    C: qc_status qc_compose_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_compose_j_n, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        left factors [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        right factors [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4; unit quaternions]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_compose_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
+    return _ap(39, (q1, q2), (out, J_q1, J_q2), (), ('out', 'J_q1', 'J_q2',))
 
 
 def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (qc_between_j(), eq. 82, 85).
-    
+    """The batch form of between_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (qc_between_j(), eq. 82, 85).
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_between_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] reference rotations
-        q2 (in): [n x 4; unit quaternions] rotations
-        out (out): [n x 4; unit quaternions] q1^-1 q2
-        J_q1 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1^-1 q2)/dq1
-        J_q2 (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q1^-1 q2)/dq2
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_between_j())
 
-    C: qc_status qc_between_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_between_j_n, (q1, q2), {'out': out, 'J_q1': J_q1, 'J_q2': J_q2})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        reference rotations [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1^-1 q2 [n x 4; unit quaternions]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        d(q1^-1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        d(q1^-1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_between_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
+    return _ap(43, (q1, q2), (out, J_q1, J_q2), (), ('out', 'J_q1', 'J_q2',))
 
 
 def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
-    """out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_rotate_j()).
-    
+    """The batch form of rotate_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_rotate_j()).
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_rotate_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dq
-        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q) v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_rotate_j())
 
-    C: qc_status qc_rotate_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(45, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
 
 
 def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
-    """out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (qc_rotate_inverse_j()).
-    
+    """The batch form of rotate_inverse_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (qc_rotate_inverse_j()).
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_rotate_inverse_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] vectors rotated by q^-1
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q)^T v)/dq
-        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(R(q)^T v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_rotate_inverse_j())
 
-    C: qc_status qc_rotate_inverse_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_rotate_inverse_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        vectors rotated by q^-1 [n x 3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(R(q)^T v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        d(R(q)^T v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotate_inverse_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(47, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
 
 
 def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
-    """out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (qc_boxplus_j(), eq. 32).
-    
+    """The batch form of boxplus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (qc_boxplus_j(), eq. 32).
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_boxplus_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] perturbations, radians
-        out (out): [n x 4; unit quaternions] perturbed rotations
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dq
-        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (+) v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_boxplus_j())
 
-    C: qc_status qc_boxplus_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_boxplus_j_n, (q, v), {'out': out, 'J_q': J_q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        perturbations, radians [n x 3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        perturbed rotations [n x 4; unit quaternions]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxplus_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(53, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
 
 
 def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
-    """out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (qc_boxminus_j(), eq.
+    """The batch form of boxminus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (qc_boxminus_j(), eq.
     33).
-    
+
     The value is required; either Jacobian may be NULL (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
     paths); every output is bitwise that of qc_boxminus_j() on every dispatch path.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] end rotations
-        p (in): [n x 4; unit quaternions] start rotations
-        out (out): [n x 3] rotation vectors, radians
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dq
-        J_p (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q (-) p)/dp
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_boxminus_j())
 
-    C: qc_status qc_boxminus_j_n(size_t n, const double *q, const double *p, double *out, double *J_q, double *J_p, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_boxminus_j_n, (q, p), {'out': out, 'J_q': J_q, 'J_p': J_p})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    p : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_p : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotation vectors, radians [n x 3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    J_p : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dp [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_boxminus_j_n(size_t n, const double *q, const double *p, double *out, double *J_q, double *J_p, size_t *first_bad, size_t *n_bad)"""
+    return _ap(55, (q, p), (out, J_q, J_p), (), ('out', 'J_q', 'J_p',))
 
 
 def inverse_j_n(q, *, out=None, J_q=None):
-    """out_i = q_i^-1 with J_q_i = -R(q_i) (qc_inverse_j(), eq. 80).
-    
+    """The batch form of inverse_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i^-1 with J_q_i = -R(q_i) (qc_inverse_j(), eq. 80).
+
     The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
     of qc_inverse_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        out (out): [n x 4; unit quaternions] inverse rotations
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] d(q^-1)/dq
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or out is NULL with n > 0
-        other: the status of the first failing element (qc_inverse_j())
 
-    C: qc_status qc_inverse_j_n(size_t n, const double *q, double *out, double *J_q, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_inverse_j_n, (q,), {'out': out, 'J_q': J_q})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        inverse rotations [n x 4; unit quaternions]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q^-1)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_inverse_j_n(size_t n, const double *q, double *out, double *J_q, size_t *first_bad, size_t *n_bad)"""
+    return _ap(41, (q,), (out, J_q), (), ('out', 'J_q',))
 
 
 def expmap_j_n(v, *, q=None, J_v=None):
-    """q_i = Exp(v_i) with J_v_i = J_r(v_i) (qc_expmap_j(), eq. 13).
-    
+    """The batch form of expmap_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    q_i = Exp(v_i) with J_v_i = J_r(v_i) (qc_expmap_j(), eq. 13).
+
     The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
     of qc_expmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        v (in): [n x 3] rotation vectors, radians
-        q (out): [n x 4; unit quaternions] rotations
-        J_v (out): [n x 3x3 row-major; optional: NULL when not wanted] dExp(v)/dv
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or q is NULL with n > 0
-        other: the status of the first failing element (qc_expmap_j())
 
-    C: qc_status qc_expmap_j_n(size_t n, const double *v, double *q, double *J_v, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_expmap_j_n, (v,), {'q': q, 'J_v': J_v})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (n, 3)
+        rotation vectors, radians [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        rotations [n x 4; unit quaternions]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        dExp(v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_expmap_j_n(size_t n, const double *v, double *q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(49, (v,), (q, J_v), (), ('q', 'J_v',))
 
 
 def logmap_j_n(q, *, v=None, J_q=None):
-    """v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (qc_logmap_j(), shortest branch).
-    
+    """The batch form of logmap_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (qc_logmap_j(), shortest branch).
+
     The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
     of qc_logmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (out): [n x 3] rotation vectors, radians
-        J_q (out): [n x 3x3 row-major; optional: NULL when not wanted] dLog(q)/dq
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an input array or v is NULL with n > 0
-        other: the status of the first failing element (qc_logmap_j())
 
-    C: qc_status qc_logmap_j_n(size_t n, const double *q, double *v, double *J_q, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_logmap_j_n, (q,), {'v': v, 'J_q': J_q})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        rotation vectors, radians [n x 3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        dLog(q)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_logmap_j_n(size_t n, const double *q, double *v, double *J_q, size_t *first_bad, size_t *n_bad)"""
+    return _ap(51, (q,), (v, J_q), (), ('v', 'J_q',))
 
 
 def batch_set_dispatch(name):
     """Forces a code path for all threads from now on, or returns to the automatic choice.
-    
+
     "auto" returns to CPU detection (the environment variable is not re-read). Calls running
     concurrently finish on the path they started with.
-    
-    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
-    
-    Parameters (C):
-        name (in): [NUL-terminated string] "portable", "avx2", "avx512" or "auto"
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: name is NULL
-        QC_ERR_INVALID_ARGUMENT: unknown name, or a path that this CPU or this build does not
-            support: the active path is then unchanged
 
-    C: qc_status qc_batch_set_dispatch(const char *name)"""
+    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+
+    Parameters
+    ----------
+    name : str
+        "portable", "avx2", "avx512" or "auto" [NUL-terminated string]
+
+    Raises
+    ------
+    InvalidArgumentError
+        unknown name, or a path that this CPU or this build does not support: the active path is
+        then unchanged.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_batch_set_dispatch(const char *name)"""
     return _rt.call(_S_qc_batch_set_dispatch, (name,), None)
 
 
 def batch_dispatch_name():
     """The name of the active path: "portable", "avx2" or "avx512".
-    
-    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
-    
-    Returns (C): a string in static storage; never NULL. Never fails.
 
-    C: const char * qc_batch_dispatch_name()"""
+    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+
+    Returns
+    -------
+    object
+        a string in static storage; never NULL. Never fails.
+
+    C function: const char * qc_batch_dispatch_name()"""
     return _rt.call(_S_qc_batch_dispatch_name, (), None)
 
 
 def batch_dispatch_supported(name, *, out=None):
     """Whether a code path can run on this CPU and build.
-    
-    Parameters (C):
-        name (in): [NUL-terminated string] "portable", "avx2" or "avx512"
-        out (out): 1 if it can, else 0
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_INVALID_ARGUMENT: unknown name
 
-    C: qc_status qc_batch_dispatch_supported(const char *name, int32_t *out)"""
+    Parameters
+    ----------
+    name : str
+        "portable", "avx2" or "avx512" [NUL-terminated string]
+    out : ndarray of bool, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : bool
+        1 if it can, else 0 [1 or 0: true or false]
+
+    Raises
+    ------
+    InvalidArgumentError
+        unknown name.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_batch_dispatch_supported(const char *name, int32_t *out)"""
     return _rt.call(_S_qc_batch_dispatch_supported, (name,), {'out': out})
 
 
 def euler_gimbal_tolerance():
     """The gimbal-lock tolerance of the Euler functions: 1e-6 rad. Never fails.
-    
-    Returns (C): 1e-6
 
-    C: double qc_euler_gimbal_tolerance()"""
+    Returns
+    -------
+    object
+        1e-6
+
+    C function: double qc_euler_gimbal_tolerance()"""
     return _rt.call(_S_qc_euler_gimbal_tolerance, (), None)
 
 
 def from_euler(seq, angles, *, q=None, out=None):
     """q = the rotation of the angles `angles` in sequence `seq`.
-    
+
     The three axis quaternions multiplied in double-double, each component rounded once. Any
     finite angles; the sign of q is that of the product (q0 may be negative).
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        angles (in): [3] the angles, radians, in the order of the sequence
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an angle is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq
 
-    C: qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    angles : array_like of real numbers, shape (..., 3)
+        the angles, radians, in the order of the sequence [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        an angle is not finite.
+    InvalidArgumentError
+        unknown seq.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = angles.shape == (3,) and angles.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_from_euler', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_from_euler(seq, angles.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_from_euler')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_from_euler, (seq, angles), {'q': q})
+    return _ap(124, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler'),))
 
 
 def to_euler(seq, q, *, angles=None, gimbal=None):
     """angles = the angles of the rotation q in sequence seq, in the ranges of the group.
-    
+
     By the direct quaternion method of Bernardes and Viollet (2022, the general algorithm SciPy
     uses) with the steps that decide the first and third angles in double-double. q and -q give
     the same angles.
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        q (in): [4; unit quaternion] the rotation
-        angles (out): [3] its angles, radians
-        gimbal (out): [optional: NULL when not wanted] 1 at gimbal lock (angles[2] may then be 0
-            by convention), else 0
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q or angles is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: unknown seq
 
-    C: qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal)"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if angles is not None or gimbal is not None:
-            _rt.check_outs('qc_to_euler', ((angles, 'angles', (3,), 'd'), (gimbal, 'gimbal', (), 'i'),))
-        r0 = _D3()
-        r1 = _I1()
-        s = _p_qc_to_euler(seq, q.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_to_euler')
-        if angles is None:
-            angles = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            angles.reshape(-1)[...] = _frombuffer(r0)
-        if gimbal is not None:
-            gimbal[...] = r1[0]
-        return angles, r1[0]
-    return _rt.call(_S_qc_to_euler, (seq, q), {'angles': angles, 'gimbal': gimbal})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    angles : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    gimbal : ndarray of int32, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    angles : ndarray of float64, shape (..., 3)
+        its angles, radians [3]
+    gimbal : int or ndarray of int32, shape (...)
+        1 at gimbal lock (angles[2] may then be 0 by convention), else 0 [optional: NULL when
+        not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        unknown seq.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal)"""
+    return _ap(125, (q,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler'),))
 
 
 def matrix_from_euler(seq, angles, *, R=None, out=None):
     """R = the rotation matrix (R(q) of eq. 16) of the angles in sequence seq.
-    
-    The three axis matrices multiplied in double-double, each entry rounded once.
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        angles (in): [3] the angles, radians
-        R (out): [3x3 row-major; rotation matrix] the rotation matrix
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an angle is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq
 
-    C: qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9])"""
+    The three axis matrices multiplied in double-double, each entry rounded once.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    angles : array_like of real numbers, shape (..., 3)
+        the angles, radians [3]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        the rotation matrix [3x3 row-major; rotation matrix]
+
+    Raises
+    ------
+    NotFiniteError
+        an angle is not finite.
+    InvalidArgumentError
+        unknown seq.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9])"""
     if out is not None:
         R = out
-    try:
-        fast = angles.shape == (3,) and angles.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if R is not None:
-            _rt.check_outs('qc_matrix_from_euler', ((R, 'R', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_matrix_from_euler(seq, angles.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_matrix_from_euler')
-        if R is None:
-            R = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            R.reshape(-1)[...] = _frombuffer(r0)
-        return R
-    return _rt.call(_S_qc_matrix_from_euler, (seq, angles), {'R': R})
+    return _ap(126, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler'),))
 
 
 def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     """angles = the angles of the rotation matrix R in sequence seq.
-    
-    qc_from_matrix()'s quaternion (the rotation nearest to R), then qc_to_euler().
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        R (in): [3x3 row-major; rotation matrix] the rotation matrix
-        angles (out): [3] its angles, radians
-        gimbal (out): [optional: NULL when not wanted] 1 at gimbal lock, else 0
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: R or angles is NULL
-        QC_ERR_NOT_FINITE: an entry of R is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq
-        QC_ERR_NOT_ROTATION: R is not a rotation within the tolerance (as qc_from_matrix())
 
-    C: qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3], int32_t *gimbal)"""
-    try:
-        fast = R.shape == (3, 3) and R.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if angles is not None or gimbal is not None:
-            _rt.check_outs('qc_matrix_to_euler', ((angles, 'angles', (3,), 'd'), (gimbal, 'gimbal', (), 'i'),))
-        r0 = _D3()
-        r1 = _I1()
-        s = _p_qc_matrix_to_euler(seq, R.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_matrix_to_euler')
-        if angles is None:
-            angles = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            angles.reshape(-1)[...] = _frombuffer(r0)
-        if gimbal is not None:
-            gimbal[...] = r1[0]
-        return angles, r1[0]
-    return _rt.call(_S_qc_matrix_to_euler, (seq, R), {'angles': angles, 'gimbal': gimbal})
+    qc_from_matrix()'s quaternion (the rotation nearest to R), then qc_to_euler().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    R : array_like of real numbers, shape (..., 3, 3)
+        the rotation matrix [3x3 row-major; rotation matrix]
+    angles : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    gimbal : ndarray of int32, shape (...), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    angles : ndarray of float64, shape (..., 3)
+        its angles, radians [3]
+    gimbal : int or ndarray of int32, shape (...)
+        1 at gimbal lock, else 0 [optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        an entry of R is not finite.
+    InvalidArgumentError
+        unknown seq.
+    NotRotationError
+        R is not a rotation within the tolerance (as qc_from_matrix()).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3], int32_t *gimbal)"""
+    return _ap(127, (R,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler'),))
 
 
 def jacobian_from_euler(seq, angles, *, J=None, out=None):
     """J = the Jacobian of qc_from_euler() in eq. 67's convention.
-    
+
     q(angles + d) (-) q(angles) = J d + O(|d|^2): column n is the axis of angle n in the body
     frame, for an intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A, R_C(angles[2])^T
     e_B, e_C. It is the body-frame matrix M of qc_angular_velocity_from_euler_rates(). Defined
     everywhere; its rank is 2 at exact gimbal lock.
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        angles (in): [3] the angles, radians
-        J (out): [3x3 row-major] the Jacobian
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an angle is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq
 
-    C: qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    angles : array_like of real numbers, shape (..., 3)
+        the angles, radians [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        the Jacobian [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        an angle is not finite.
+    InvalidArgumentError
+        unknown seq.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = angles.shape == (3,) and angles.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_from_euler', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_from_euler(seq, angles.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_from_euler')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_from_euler, (seq, angles), {'J': J})
+    return _ap(128, (angles,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_from_euler'),))
 
 
 def jacobian_to_euler(seq, q, *, J=None, out=None):
     """J = the Jacobian of qc_to_euler(): angles(q (+) d) - angles(q) = J d + O(|d|^2).
-    
+
     The plain difference of the angles, away from the +-pi wrap; the inverse of
     qc_jacobian_from_euler() at angles(q). Its entries grow like 1/distance near gimbal lock.
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        q (in): [4; unit quaternion] the rotation
-        J (out): [3x3 row-major] the Jacobian
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: unknown seq
-        QC_ERR_DOMAIN: q at gimbal lock
 
-    C: qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        the Jacobian [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        unknown seq.
+    DomainError
+        q at gimbal lock.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_to_euler', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_to_euler(seq, q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_to_euler')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_to_euler, (seq, q), {'J': J})
+    return _ap(129, (q,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_to_euler'),))
 
 
 def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, out=None):
     """omega = M rates: the angular velocity of Euler angles changing at `rates`.
-    
+
     The angular velocity of q(t) = qc_from_euler(seq, angles(t)) when the angles change at rates
     = d angles / dt (rad per unit of time), in the body frame (QC_FRAME_BODY, eq. 41's omega) or
     the world frame (QC_FRAME_WORLD: R(q) times it). M's columns are the angles' axes in that
@@ -5175,763 +7051,1087 @@ def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, 
     R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC sequence. For yaw-pitch-roll
     (QC_EULER_INTRINSIC_ZYX, p = pitch, r = roll) the body frame's M is the aerospace 3-2-1
     matrix [[-sin p, 0, 1], [cos p sin r, cos r, 0], [cos p cos r, -sin r, 0]].
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of omega
-        angles (in): [3] the angles, radians
-        rates (in): [3] their rates, rad per unit of time
-        omega (out): [3] the angular velocity
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq or frame
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame, const double angles[3], const double rates[3], double omega[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    frame : {'body', 'world'} or Frame or int
+        the frame of omega [one of QC_FRAME_BODY, QC_FRAME_WORLD]
+    angles : array_like of real numbers, shape (..., 3)
+        the angles, radians [3]
+    rates : array_like of real numbers, shape (..., 3)
+        their rates, rad per unit of time [3]
+    omega : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega : ndarray of float64, shape (..., 3)
+        the angular velocity [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    InvalidArgumentError
+        unknown seq or frame.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame, const double angles[3], const double rates[3], double omega[3])"""
     if out is not None:
         omega = out
-    try:
-        fast = angles.shape == (3,) and angles.dtype is _F8 and rates.shape == (3,) and rates.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if omega is not None:
-            _rt.check_outs('qc_angular_velocity_from_euler_rates', ((omega, 'omega', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_angular_velocity_from_euler_rates(seq, frame, angles.tobytes(), rates.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_angular_velocity_from_euler_rates')
-        if omega is None:
-            omega = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            omega.reshape(-1)[...] = _frombuffer(r0)
-        return omega
-    return _rt.call(_S_qc_angular_velocity_from_euler_rates, (seq, frame, angles, rates), {'omega': omega})
+    return _ap(130, (angles, rates), (omega,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_angular_velocity_from_euler_rates'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity_from_euler_rates'),))
 
 
 def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, out=None):
     """rates = M^-1 omega, the Euler angle rates that give the angular velocity omega.
-    
+
     omega in frame `frame`, M as in qc_angular_velocity_from_euler_rates(), at the angles
     `angles`. Singular at gimbal lock: |sin angles[1]| (proper) or |cos angles[1]| (Tait-Bryan)
     <= qc_euler_gimbal_tolerance() gives QC_ERR_DOMAIN.
-    
-    Parameters (C):
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        frame (in): [one of QC_FRAME_BODY, QC_FRAME_WORLD] the frame of omega
-        angles (in): [3] the angles, radians
-        omega (in): [3] the angular velocity
-        rates (out): [3] the angle rates, rad per unit of time
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_INVALID_ARGUMENT: unknown seq or frame
-        QC_ERR_DOMAIN: gimbal lock
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame, const double angles[3], const double omega[3], double rates[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    frame : {'body', 'world'} or Frame or int
+        the frame of omega [one of QC_FRAME_BODY, QC_FRAME_WORLD]
+    angles : array_like of real numbers, shape (..., 3)
+        the angles, radians [3]
+    omega : array_like of real numbers, shape (..., 3)
+        the angular velocity [3]
+    rates : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    rates : ndarray of float64, shape (..., 3)
+        the angle rates, rad per unit of time [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    InvalidArgumentError
+        unknown seq or frame.
+    DomainError
+        gimbal lock.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame, const double angles[3], const double omega[3], double rates[3])"""
     if out is not None:
         rates = out
-    try:
-        fast = angles.shape == (3,) and angles.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if rates is not None:
-            _rt.check_outs('qc_euler_rates_from_angular_velocity', ((rates, 'rates', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_euler_rates_from_angular_velocity(seq, frame, angles.tobytes(), omega.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_euler_rates_from_angular_velocity')
-        if rates is None:
-            rates = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            rates.reshape(-1)[...] = _frombuffer(r0)
-        return rates
-    return _rt.call(_S_qc_euler_rates_from_angular_velocity, (seq, frame, angles, omega), {'rates': rates})
+    return _ap(131, (angles, omega), (rates,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_euler_rates_from_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_euler_rates_from_angular_velocity'),))
 
 
 def from_euler_n(seq, angles, *, q=None, out=None):
-    """q_i = qc_from_euler(seq, angles_i) (batch conventions of quatcalc_batch_forms).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        angles (in): [n x 3] angles, radians
-        q (out): [n x 4; unit quaternions] rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_from_euler())
+    """The batch form of from_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = qc_from_euler(seq, angles_i) (batch conventions of quatcalc_batch_forms).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    angles : array_like of real numbers, shape (n, 3)
+        angles, radians [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_from_euler_n, (seq, angles), {'q': q})
+    return _ap(124, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler_n'),), ('q',))
 
 
 def to_euler_n(seq, q, *, angles=None, out=None):
-    """angles_i = qc_to_euler(seq, q_i) without the gimbal flags.
-    
+    """The batch form of to_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    angles_i = qc_to_euler(seq, q_i) without the gimbal flags.
+
     Element i is at gimbal lock when its angles[1] is within qc_euler_gimbal_tolerance() of the
     singular value.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        q (in): [n x 4; unit quaternions] rotations
-        angles (out): [n x 3] their angles, radians
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_to_euler())
 
-    C: qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles, size_t *first_bad, size_t *n_bad)"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    angles : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    angles : ndarray of float64, shape (..., 3)
+        their angles, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _rt.call(_S_qc_to_euler_n, (seq, q), {'angles': angles})
+    return _ap(125, (q,), (angles,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler_n'),), ('angles',))
 
 
 def matrix_from_euler_n(seq, angles, *, R=None, out=None):
-    """R_i = qc_matrix_from_euler(seq, angles_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        angles (in): [n x 3] angles, radians
-        R (out): [n x 3x3 row-major; rotation matrixs] rotation matrices
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_matrix_from_euler())
+    """The batch form of matrix_from_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R, size_t *first_bad, size_t *n_bad)"""
+    R_i = qc_matrix_from_euler(seq, angles_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    angles : array_like of real numbers, shape (n, 3)
+        angles, radians [n x 3]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        rotation matrices [n x 3x3 row-major; rotation matrixs]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         R = out
-    return _rt.call(_S_qc_matrix_from_euler_n, (seq, angles), {'R': R})
+    return _ap(126, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler_n'),), ('R',))
 
 
 def matrix_to_euler_n(seq, R, *, angles=None, out=None):
-    """angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seq (in): [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-            QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-            QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-            QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-            QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-            QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-            QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-            QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-            QC_EULER_EXTRINSIC_ZYZ] the axis sequence
-        R (in): [n x 3x3 row-major; rotation matrixs] rotation matrices
-        angles (out): [n x 3] their angles, radians
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_matrix_to_euler())
+    """The batch form of matrix_to_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles, size_t *first_bad, size_t *n_bad)"""
+    angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
+        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
+        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
+        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
+        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
+        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
+        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
+        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
+        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
+        QC_EULER_EXTRINSIC_ZYZ]
+    R : array_like of real numbers, shape (n, 3, 3)
+        rotation matrices [n x 3x3 row-major; rotation matrixs]
+    angles : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    angles : ndarray of float64, shape (..., 3)
+        their angles, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _rt.call(_S_qc_matrix_to_euler_n, (seq, R), {'angles': angles})
+    return _ap(127, (R,), (angles,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler_n'),), ('angles',))
 
 
 def to_mrp(q, mode, *, sigma=None, out=None):
     """sigma = the MRP of the rotation q in the set `mode`.
-    
+
     qv/(|q| + q0), and for q0 < 0 (QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value without
     the cancellation of |q| + q0).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        mode (in): [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN] the set
-        sigma (out): [3] its MRP
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: unknown mode
-        QC_ERR_DOMAIN: QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP
-        QC_ERR_OVERFLOW: QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX
 
-    C: qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    mode : {'shortest', 'as_given'} or Mrp or int
+        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+    sigma : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    sigma : ndarray of float64, shape (..., 3)
+        its MRP [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        unknown mode.
+    DomainError
+        QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP.
+    QuatcalcOverflowError
+        QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3])"""
     if out is not None:
         sigma = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if sigma is not None:
-            _rt.check_outs('qc_to_mrp', ((sigma, 'sigma', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_to_mrp(q.tobytes(), mode, r0)
-        if s:
-            _rt.fail(s, 'qc_to_mrp')
-        if sigma is None:
-            sigma = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            sigma.reshape(-1)[...] = _frombuffer(r0)
-        return sigma
-    return _rt.call(_S_qc_to_mrp, (q, mode), {'sigma': sigma})
+    return _ap(136, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp'),))
 
 
 def from_mrp(sigma, *, q=None, out=None):
     """q = [1 - |sigma|^2, 2 sigma] / (1 + |sigma|^2), the unit quaternion of the MRP sigma.
-    
+
     Any finite sigma; |sigma| > 1 gives q0 < 0, computed from -shadow(sigma) there, so nothing
     overflows.
-    
-    Parameters (C):
-        sigma (in): [3] the MRP
-        q (out): [4; unit quaternion] its rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of sigma is not finite
 
-    C: qc_status qc_from_mrp(const double sigma[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (..., 3)
+        the MRP [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        its rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of sigma is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_mrp(const double sigma[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = sigma.shape == (3,) and sigma.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_from_mrp', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_from_mrp(sigma.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_from_mrp')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_from_mrp, (sigma,), {'q': q})
+    return _ap(137, (sigma,), (q,))
 
 
 def mrp_shadow(sigma, *, out=None):
     """out = the shadow MRP -sigma/|sigma|^2 (the same rotation, the other set).
-    
-    Parameters (C):
-        sigma (in): [3] the MRP
-        out (out): [3] its shadow
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of sigma is not finite
-        QC_ERR_DOMAIN: sigma = 0: the shadow of the identity is at infinity
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_mrp_shadow(const double sigma[3], double out[3])"""
-    try:
-        fast = sigma.shape == (3,) and sigma.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_mrp_shadow', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_mrp_shadow(sigma.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_mrp_shadow')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_mrp_shadow, (sigma,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (..., 3)
+        the MRP [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        its shadow [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of sigma is not finite.
+    DomainError
+        sigma = 0: the shadow of the identity is at infinity.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_mrp_shadow(const double sigma[3], double out[3])"""
+    return _ap(138, (sigma,), (out,))
 
 
 def jacobian_to_mrp(q, mode, *, J=None, out=None):
     """J = the Jacobian of qc_to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2).
-    
+
     J = B(sigma)/4 with B(sigma) = (1 - |sigma|^2) I + 2 [sigma x] + 2 sigma sigma^T.
     QC_MRP_SHORTEST switches sets at theta = pi, where sigma jumps: J is that of the set
     returned.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        mode (in): [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN] the set
-        J (out): [3x3 row-major] the Jacobian
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: unknown mode
-        QC_ERR_DOMAIN: QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP
-        QC_ERR_OVERFLOW: QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX
 
-    C: qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    mode : {'shortest', 'as_given'} or Mrp or int
+        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        the Jacobian [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        unknown mode.
+    DomainError
+        QC_MRP_AS_GIVEN with qv = 0 and q0 < 0: no MRP.
+    QuatcalcOverflowError
+        QC_MRP_AS_GIVEN, |sigma| beyond DBL_MAX.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_to_mrp', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_to_mrp(q.tobytes(), mode, r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_to_mrp')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_to_mrp, (q, mode), {'J': J})
+    return _ap(139, (q,), (J,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_jacobian_to_mrp'),))
 
 
 def jacobian_from_mrp(sigma, *, J=None, out=None):
     """J = the Jacobian of qc_from_mrp() in eq. 67's convention.
-    
+
     q(sigma + d) (-) q(sigma) = J d + O(|d|^2): J = 4 B(sigma)^T / (1 + |sigma|^2)^2 = 4
     B(sigma)^-1, evaluated as 2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with q = qc_from_mrp(sigma)
     (bounded for any sigma).
-    
-    Parameters (C):
-        sigma (in): [3] the MRP
-        J (out): [3x3 row-major] the Jacobian
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of sigma is not finite
 
-    C: qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (..., 3)
+        the MRP [3]
+    J : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    J : ndarray of float64, shape (..., 3, 3)
+        the Jacobian [3x3 row-major]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of sigma is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9])"""
     if out is not None:
         J = out
-    try:
-        fast = sigma.shape == (3,) and sigma.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if J is not None:
-            _rt.check_outs('qc_jacobian_from_mrp', ((J, 'J', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_jacobian_from_mrp(sigma.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_jacobian_from_mrp')
-        if J is None:
-            J = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            J.reshape(-1)[...] = _frombuffer(r0)
-        return J
-    return _rt.call(_S_qc_jacobian_from_mrp, (sigma,), {'J': J})
+    return _ap(140, (sigma,), (J,))
 
 
 def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
     """sigma_dot = B(sigma) omega / 4: the rate of the MRP of q(t) whose body rate is omega.
-    
-    omega as in eq. 41, rad per unit of time.
-    
-    Parameters (C):
-        sigma (in): [3] the MRP
-        omega (in): [3] the body angular velocity
-        sigma_dot (out): [3] the MRP rate
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3], double sigma_dot[3])"""
+    omega as in eq. 41, rad per unit of time.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (..., 3)
+        the MRP [3]
+    omega : array_like of real numbers, shape (..., 3)
+        the body angular velocity [3]
+    sigma_dot : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    sigma_dot : ndarray of float64, shape (..., 3)
+        the MRP rate [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3], double sigma_dot[3])"""
     if out is not None:
         sigma_dot = out
-    try:
-        fast = sigma.shape == (3,) and sigma.dtype is _F8 and omega.shape == (3,) and omega.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if sigma_dot is not None:
-            _rt.check_outs('qc_mrp_rate_from_body_rate', ((sigma_dot, 'sigma_dot', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_mrp_rate_from_body_rate(sigma.tobytes(), omega.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_mrp_rate_from_body_rate')
-        if sigma_dot is None:
-            sigma_dot = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            sigma_dot.reshape(-1)[...] = _frombuffer(r0)
-        return sigma_dot
-    return _rt.call(_S_qc_mrp_rate_from_body_rate, (sigma, omega), {'sigma_dot': sigma_dot})
+    return _ap(141, (sigma, omega), (sigma_dot,))
 
 
 def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
     """omega = 4 B(sigma)^T sigma_dot / (1 + |sigma|^2)^2, the body rate from an MRP rate.
-    
-    qc_jacobian_from_mrp() times sigma_dot: the body rate of q(t) = qc_from_mrp(sigma(t)).
-    
-    Parameters (C):
-        sigma (in): [3] the MRP
-        sigma_dot (in): [3] its rate
-        omega (out): [3] the body angular velocity
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: an input component is not finite
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3], double omega[3])"""
+    qc_jacobian_from_mrp() times sigma_dot: the body rate of q(t) = qc_from_mrp(sigma(t)).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (..., 3)
+        the MRP [3]
+    sigma_dot : array_like of real numbers, shape (..., 3)
+        its rate [3]
+    omega : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    omega : ndarray of float64, shape (..., 3)
+        the body angular velocity [3]
+
+    Raises
+    ------
+    NotFiniteError
+        an input component is not finite.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3], double omega[3])"""
     if out is not None:
         omega = out
-    try:
-        fast = sigma.shape == (3,) and sigma.dtype is _F8 and sigma_dot.shape == (3,) and sigma_dot.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if omega is not None:
-            _rt.check_outs('qc_body_rate_from_mrp_rate', ((omega, 'omega', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_body_rate_from_mrp_rate(sigma.tobytes(), sigma_dot.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_body_rate_from_mrp_rate')
-        if omega is None:
-            omega = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            omega.reshape(-1)[...] = _frombuffer(r0)
-        return omega
-    return _rt.call(_S_qc_body_rate_from_mrp_rate, (sigma, sigma_dot), {'omega': omega})
+    return _ap(142, (sigma, sigma_dot), (omega,))
 
 
 def to_gibbs(q, *, g=None, out=None):
     """g = qv/q0, the Gibbs vector of the rotation q (the same for q and -q).
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        g (out): [3] its Gibbs vector
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_DOMAIN: q0 = 0: a rotation by 180 degrees has no Gibbs vector
-        QC_ERR_OVERFLOW: |g| beyond DBL_MAX (within ~1e-308 of 180 degrees)
 
-    C: qc_status qc_to_gibbs(const double q[4], double g[3])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    g : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    g : ndarray of float64, shape (..., 3)
+        its Gibbs vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    DomainError
+        q0 = 0: a rotation by 180 degrees has no Gibbs vector.
+    QuatcalcOverflowError
+        |g| beyond DBL_MAX (within ~1e-308 of 180 degrees).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_gibbs(const double q[4], double g[3])"""
     if out is not None:
         g = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if g is not None:
-            _rt.check_outs('qc_to_gibbs', ((g, 'g', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_to_gibbs(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_to_gibbs')
-        if g is None:
-            g = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            g.reshape(-1)[...] = _frombuffer(r0)
-        return g
-    return _rt.call(_S_qc_to_gibbs, (q,), {'g': g})
+    return _ap(143, (q,), (g,))
 
 
 def from_gibbs(g, *, q=None, out=None):
     """q = [1, g]/sqrt(1 + |g|^2), the rotation of the Gibbs vector g (q0 > 0; any finite g).
-    
-    Parameters (C):
-        g (in): [3] the Gibbs vector
-        q (out): [4; unit quaternion] its rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of g is not finite
 
-    C: qc_status qc_from_gibbs(const double g[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    g : array_like of real numbers, shape (..., 3)
+        the Gibbs vector [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        its rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of g is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_gibbs(const double g[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = g.shape == (3,) and g.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_from_gibbs', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_from_gibbs(g.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_from_gibbs')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_from_gibbs, (g,), {'q': q})
+    return _ap(144, (g,), (q,))
 
 
 def to_mrp_n(q, mode, *, sigma=None, out=None):
-    """sigma_i = qc_to_mrp(q_i, mode).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        mode (in): [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN] the set
-        sigma (out): [n x 3] their MRP
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_to_mrp())
+    """The batch form of to_mrp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma, size_t *first_bad, size_t *n_bad)"""
+    sigma_i = qc_to_mrp(q_i, mode).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    mode : {'shortest', 'as_given'} or Mrp or int
+        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+    sigma : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    sigma : ndarray of float64, shape (..., 3)
+        their MRP [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         sigma = out
-    return _rt.call(_S_qc_to_mrp_n, (q, mode), {'sigma': sigma})
+    return _ap(136, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp_n'),), ('sigma',))
 
 
 def from_mrp_n(sigma, *, q=None, out=None):
-    """q_i = qc_from_mrp(sigma_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        sigma (in): [n x 3] MRP
-        q (out): [n x 4; unit quaternions] their rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_from_mrp())
+    """The batch form of from_mrp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = qc_from_mrp(sigma_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (n, 3)
+        MRP [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        their rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_from_mrp_n, (sigma,), {'q': q})
+    return _ap(137, (sigma,), (q,), (), ('q',))
 
 
 def mrp_shadow_n(sigma, *, out=None):
-    """out_i = qc_mrp_shadow(sigma_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        sigma (in): [n x 3] MRP
-        out (out): [n x 3] their shadows
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_mrp_shadow())
+    """The batch form of mrp_shadow: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_mrp_shadow_n, (sigma,), {'out': out})
+    out_i = qc_mrp_shadow(sigma_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    sigma : array_like of real numbers, shape (n, 3)
+        MRP [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        their shadows [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(138, (sigma,), (out,), (), ('out',))
 
 
 def to_gibbs_n(q, *, g=None, out=None):
-    """g_i = qc_to_gibbs(q_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        g (out): [n x 3] their Gibbs vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_to_gibbs())
+    """The batch form of to_gibbs: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad, size_t *n_bad)"""
+    g_i = qc_to_gibbs(q_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    g : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    g : ndarray of float64, shape (..., 3)
+        their Gibbs vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         g = out
-    return _rt.call(_S_qc_to_gibbs_n, (q,), {'g': g})
+    return _ap(143, (q,), (g,), (), ('g',))
 
 
 def from_gibbs_n(g, *, q=None, out=None):
-    """q_i = qc_from_gibbs(g_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        g (in): [n x 3] Gibbs vectors
-        q (out): [n x 4; unit quaternions] their rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_from_gibbs())
+    """The batch form of from_gibbs: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = qc_from_gibbs(g_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    g : array_like of real numbers, shape (n, 3)
+        Gibbs vectors [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        their rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_from_gibbs_n, (g,), {'q': q})
+    return _ap(144, (g,), (q,), (), ('q',))
 
 
 def rotation_between_vectors(a, b, *, q=None, out=None):
     """q = the shortest-arc rotation taking the direction of a to the direction of b.
-    
+
     Any non-zero lengths: R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0. The
     cross and dot products are exact products summed in double-double (within 2 u normwise for
     nearly parallel vectors, 2.5 u for any pair; no cancellation for nearly opposite ones).
     Exactly parallel: the identity. Exactly opposite: the half turn about a x e_m / |a x e_m|,
     e_m the coordinate axis of a's smallest component in magnitude (the first of equal ones), a
     deterministic perpendicular axis.
-    
-    Parameters (C):
-        a (in): [3] the first direction
-        b (in): [3] the second direction
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of a or b is not finite
-        QC_ERR_ZERO_AXIS: a or b is zero
 
-    C: qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    a : array_like of real numbers, shape (..., 3)
+        the first direction [3]
+    b : array_like of real numbers, shape (..., 3)
+        the second direction [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of a or b is not finite.
+    ZeroAxisError
+        a or b is zero.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = a.shape == (3,) and a.dtype is _F8 and b.shape == (3,) and b.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_rotation_between_vectors', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_rotation_between_vectors(a.tobytes(), b.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_rotation_between_vectors')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_rotation_between_vectors, (a, b), {'q': q})
+    return _ap(150, (a, b), (q,))
 
 
 def rotation_between_vectors_n(a, b, *, q=None, out=None):
-    """q_i = qc_rotation_between_vectors(a_i, b_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        a (in): [n x 3] first directions
-        b (in): [n x 3] second directions
-        q (out): [n x 4; unit quaternions] the rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_rotation_between_vectors())
+    """The batch form of rotation_between_vectors: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = qc_rotation_between_vectors(a_i, b_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    a : array_like of real numbers, shape (n, 3)
+        first directions [n x 3]
+    b : array_like of real numbers, shape (n, 3)
+        second directions [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_rotation_between_vectors_n, (a, b), {'q': q})
+    return _ap(150, (a, b), (q,), (), ('q',))
 
 
 def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     """Wahba's problem: q = the rotation minimising L(q) = 1/2 sum_i w_i |b_i - R(q) a_i|^2.
-    
+
     Over n pairs (a_i, b_i) (any lengths) with weights w_i >= 0: R(q) maps the a_i onto the b_i
     (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same problem is
     Rotation.align_vectors(b, a)). q0 >= 0.
-    
+
     Method: B = sum w_i b_i a_i^T in double-double, its SVD by two-sided Jacobi rotations
     (backward stable; the small singular values that fix the rotation about the dominant
     direction of a nearly collinear set are accurate to u sigma1 absolute, where QUEST's
@@ -5939,310 +8139,497 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in double-
     double, which remove the SVD's own rounding (of order u sigma1/gap for nearly degenerate
     sets).
-    
+
     cov is the covariance of d in q_true = q (+) d (eq. 32's tangent, in the frame of the a_i):
     cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and Crassidis
     2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~ N(0, s_i^2 I)
     and w_i = 1/s_i^2 it is the estimate's covariance to first order.
-    
+
     Degenerate sets (*unique = 0): a single pair with w > 0 and non-zero vectors gives
     qc_rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
     all b_i on one line; detected as sigma2 + d sigma3 <= 2^-45 sigma1) give the minimal
     solution, the shortest arc between the dominant directions; the rotation about that line is
     then free, so cov requested gives QC_ERR_DOMAIN.
-    
+
     Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative weight)
     are reported as in the batch API (*first_bad, *n_bad); the call then fails and writes
     nothing else.
-    
-    Parameters (C):
-        n (in): [element count] number of pairs
-        a (in): [n x 3] the vectors a_i
-        b (in): [n x 3] the vectors b_i
-        w (in): [n values; in [0.5, 2]] the weights, w_i >= 0
-        q (out): [4; unit quaternion] the rotation
-        loss (out): [optional: NULL when not wanted] L(q), summed directly
-        cov (out): [3x3 row-major; optional: NULL when not wanted] the covariance of the
-            estimate, rad^2
-        unique (out): [optional: NULL when not wanted] 1 when the minimiser is unique, else 0
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first bad pair
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of bad pairs
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a required pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of a pair or a weight is not finite
-        QC_ERR_INVALID_ARGUMENT: a negative weight
-        QC_ERR_TOO_FEW_SAMPLES: no pair with w > 0 and non-zero vectors (n = 0 included)
-        QC_ERR_DOMAIN: cov requested for a degenerate set
-        QC_ERR_OVERFLOW: loss or cov not representable
 
-    C: qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w, double q[4], double *loss, double cov[9], int32_t *unique, size_t *first_bad, size_t *n_bad)"""
+    Parameters
+    ----------
+    a : array_like of real numbers, shape (n, 3)
+        the vectors a_i [n x 3]
+    b : array_like of real numbers, shape (n, 3)
+        the vectors b_i [n x 3]
+    w : array_like of real numbers, shape (n,)
+        the weights, w_i >= 0 [n values; in [0.5, 2]]
+    q : ndarray of float64, shape (4),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    loss : ndarray of float64, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    cov : ndarray of float64, shape (3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    unique : ndarray of int32, shape (), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (4),
+        the rotation [4; unit quaternion]
+    loss : float
+        L(q), summed directly [optional: NULL when not wanted]
+    cov : ndarray of float64, shape (3, 3)
+        the covariance of the estimate, rad^2 [3x3 row-major; optional: NULL when not wanted]
+    unique : int
+        1 when the minimiser is unique, else 0 [optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of a pair or a weight is not finite.
+    InvalidArgumentError
+        a negative weight.
+    TooFewSamplesError
+        no pair with w > 0 and non-zero vectors (n = 0 included).
+    DomainError
+        cov requested for a degenerate set.
+    QuatcalcOverflowError
+        loss or cov not representable.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w, double q[4], double *loss, double cov[9], int32_t *unique, size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_align_vectors, (a, b, w), {'q': q, 'loss': loss, 'cov': cov, 'unique': unique})
 
 
 def mean_chordal(q, w, *, out=None):
     """out = the weighted chordal mean, minimising sum_i w_i ||R(out) - R(q_i)||_F^2.
-    
+
     The unit eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T (Markley, Cheng,
     Crassidis and Oshman 2007); q_i and -q_i count alike (sign invariant).
-    
-    Parameters (C):
-        n (in): [element count] number of rotations
-        q (in): [n x 4; unit quaternions] the rotations
-        w (in): [n values; in [0.5, 2]] the weights, w_i >= 0
-        out (out): [4; unit quaternion] the mean
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first bad element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of bad elements
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a required pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component or a weight is not finite
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: a negative weight
-        QC_ERR_TOO_FEW_SAMPLES: n = 0 or no positive weight
-        QC_ERR_DOMAIN: the two largest eigenvalues of M agree within 2^-40 relative: no unique
-            mean
 
-    C: qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4], size_t *first_bad, size_t *n_bad)"""
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        the rotations [n x 4; unit quaternions]
+    w : array_like of real numbers, shape (n,)
+        the weights, w_i >= 0 [n values; in [0.5, 2]]
+    out : ndarray of float64, shape (4),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (4),
+        the mean [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component or a weight is not finite.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        a negative weight.
+    TooFewSamplesError
+        n = 0 or no positive weight.
+    DomainError
+        the two largest eigenvalues of M agree within 2^-40 relative: no unique mean.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4], size_t *first_bad, size_t *n_bad)"""
     return _rt.call(_S_qc_mean_chordal, (q, w), {'out': out})
 
 
 def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     """out = the weighted geodesic (Karcher) mean, minimising sum_i w_i |q_i (-) m|^2.
-    
+
     By Gauss-Newton from the chordal mean: with r_i = q_i (-) m and J_i = J_l^-1(r_i) (the
     Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r, m <- m
     (+) d, until |d| <= tolerance or max_iterations steps have been made. The minimiser is
     unique when the rotations lie within a ball of radius pi/2; for wider sets this finds a
     local one.
-    
-    Parameters (C):
-        n (in): [element count] number of rotations
-        q (in): [n x 4; unit quaternions] the rotations
-        w (in): [n values; in [0.5, 2]] the weights, w_i >= 0
-        tolerance (in): [in [0, inf]] the step length that stops, radians, > 0
-        max_iterations (in): [in [1, 1e+06]] the most steps made
-        out (out): [4; unit quaternion] the mean
-        cov (out): [3x3 row-major; optional: NULL when not wanted] the dispersion sum w_i r_i
-            r_i^T / sum w_i at the mean, rad^2, in m's body frame (q_i = m (+) r_i)
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first bad element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of bad elements
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a required pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component, a weight or the tolerance is not finite
-        QC_ERR_NOT_UNIT: a q_i is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: a negative weight, tolerance <= 0, max_iterations out of range
-        QC_ERR_TOO_FEW_SAMPLES: n = 0 or no positive weight
-        QC_ERR_DOMAIN: as qc_mean_chordal(): no unique chordal mean to start from
-        QC_ERR_NOT_CONVERGED: |d| > tolerance after max_iterations steps (out untouched)
 
-    C: qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance, int32_t max_iterations, double out[4], double cov[9], size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_mean_karcher, (q, w, tolerance, max_iterations), {'out': out, 'cov': cov})
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        the rotations [n x 4; unit quaternions]
+    w : array_like of real numbers, shape (n,)
+        the weights, w_i >= 0 [n values; in [0.5, 2]]
+    tolerance : float
+        the step length that stops, radians, > 0 [in [0, inf]]
+    max_iterations : int
+        the most steps made [in [1, 1e+06]]
+    out : ndarray of float64, shape (4),, optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    cov : ndarray of float64, shape (3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (4),
+        the mean [4; unit quaternion]
+    cov : ndarray of float64, shape (3, 3)
+        the dispersion sum w_i r_i r_i^T / sum w_i at the mean, rad^2, in m's body frame (q_i =
+        m (+) r_i) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component, a weight or the tolerance is not finite.
+    NotUnitError
+        a q_i is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        a negative weight, tolerance <= 0, max_iterations out of range.
+    TooFewSamplesError
+        n = 0 or no positive weight.
+    DomainError
+        as qc_mean_chordal(): no unique chordal mean to start from.
+    NotConvergedError
+        |d| > tolerance after max_iterations steps (out untouched).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance, int32_t max_iterations, double out[4], double cov[9], size_t *first_bad, size_t *n_bad)"""
+    return _rt.call(_S_qc_mean_karcher, (q, w, tolerance, _rt.int_arg(max_iterations, 'max_iterations', 'qc_mean_karcher')), {'out': out, 'cov': cov})
 
 
 def uniform_rotation(u, *, q=None, out=None):
     """q = Shoemake's uniform rotation of three numbers u in [0, 1].
-    
+
     Uniform and independent u give a uniform rotation: r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]), a1
     = 2 pi u[1], a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2] (Graphics Gems
     III, 1992). For users with their own generator.
-    
-    Parameters (C):
-        u (in): [3; in [0, 1]] the three numbers
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a u[k] is not finite
-        QC_ERR_DOMAIN: a u[k] outside [0, 1]
 
-    C: qc_status qc_uniform_rotation(const double u[3], double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    u : array_like of real numbers, shape (..., 3)
+        the three numbers [3; in [0, 1]]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a u[k] is not finite.
+    DomainError
+        a u[k] outside [0, 1].
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_uniform_rotation(const double u[3], double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = u.shape == (3,) and u.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_uniform_rotation', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_uniform_rotation(u.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_uniform_rotation')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_uniform_rotation, (u,), {'q': q})
+    return _ap(155, (u,), (q,))
 
 
 def uniform_rotation_n(u, *, q=None, out=None):
-    """q_i = qc_uniform_rotation(u_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        u (in): [n x 3; in [0, 1]] the numbers
-        q (out): [n x 4; unit quaternions] the rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_uniform_rotation())
+    """The batch form of uniform_rotation: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad, size_t *n_bad)"""
+    q_i = qc_uniform_rotation(u_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    u : array_like of real numbers, shape (n, 3)
+        the numbers [n x 3; in [0, 1]]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_uniform_rotation_n, (u,), {'q': q})
+    return _ap(155, (u,), (q,), (), ('q',))
 
 
 def random_rotation(seed, index, *, q=None, out=None):
     """q = element `index` of the uniform stream `seed`.
-    
+
     qc_uniform_rotation(u) with u[0], u[1] from Philox block 0 and u[2] from block 1
     (docs/random.md), each the top 53 bits of a 64-bit word times 2^-53.
-    
-    Parameters (C):
-        seed (in): [every value valid] the stream
-        index (in): [every value valid] the element
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL
 
-    C: qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seed : int
+        the stream [every value valid]
+    index : int
+        the element [every value valid]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    C function: qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = True
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_random_rotation', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_random_rotation(seed, index, r0)
-        if s:
-            _rt.fail(s, 'qc_random_rotation')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_random_rotation, (seed, index), {'q': q})
+    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation'), _rt.int_arg(index, 'index', 'qc_random_rotation'),))
 
 
 def random_rotation_n(n, seed, first, *, q=None, out=None):
-    """q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
-    
+    """The batch form of random_rotation: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
+
     Element i does not depend on n, so a stream is the same however it is split into calls. n =
     0 does nothing.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seed (in): [every value valid] the stream
-        first (in): [every value valid] the index of element 0
-        q (out): [n x 4; unit quaternions] the rotations
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: q is NULL with n > 0
 
-    C: qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q)"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    n : object
+        number of elements [element count]
+    seed : int
+        the stream [every value valid]
+    first : int
+        the index of element 0 [every value valid]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_random_rotation_n, (n, seed, first), {'q': q})
+    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_n'), _rt.int_arg(first, 'first', 'qc_random_rotation_n'),), ('q',))
 
 
 def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     """q = element `index` of the concentrated stream `seed` around the rotation `mean`.
-    
+
     q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on Philox
     blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed as N(0,
     sigma^2 I) while sigma |n| < pi, the test distribution of filters.
-    
-    Parameters (C):
-        seed (in): [every value valid] the stream
-        index (in): [every value valid] the element
-        mean (in): [4; unit quaternion] the mean rotation
-        sigma (in): [in [0, inf]] the standard deviation, radians (0 gives mean/|mean|)
-        q (out): [4; unit quaternion] the rotation
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of mean or sigma is not finite
-        QC_ERR_NOT_UNIT: mean is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: sigma < 0
 
-    C: qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4], double sigma, double q[4])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    seed : int
+        the stream [every value valid]
+    index : int
+        the element [every value valid]
+    mean : array_like of real numbers, shape (..., 4)
+        the mean rotation [4; unit quaternion]
+    sigma : float or array_like, shape (...)
+        the standard deviation, radians (0 gives mean/|mean|) [in [0, inf]]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of mean or sigma is not finite.
+    NotUnitError
+        mean is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        sigma < 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4], double sigma, double q[4])"""
     if out is not None:
         q = out
-    try:
-        fast = mean.shape == (4,) and mean.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if q is not None:
-            _rt.check_outs('qc_random_rotation_near', ((q, 'q', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_random_rotation_near(seed, index, mean.tobytes(), sigma, r0)
-        if s:
-            _rt.fail(s, 'qc_random_rotation_near')
-        if q is None:
-            q = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            q.reshape(-1)[...] = _frombuffer(r0)
-        return q
-    return _rt.call(_S_qc_random_rotation_near, (seed, index, mean, sigma), {'q': q})
+    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near'), _rt.int_arg(index, 'index', 'qc_random_rotation_near'),))
 
 
 def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
-    """q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
-    
-    Element i does not depend on n. n = 0 does nothing.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        seed (in): [every value valid] the stream
-        first (in): [every value valid] the index of element 0
-        mean (in): [4; unit quaternion] the mean rotation
-        sigma (in): [in [0, inf]] the standard deviation, radians
-        q (out): [n x 4; unit quaternions] the rotations
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL (q with n > 0)
-        QC_ERR_NOT_FINITE: a component of mean or sigma is not finite
-        QC_ERR_NOT_UNIT: mean is not within qc_unit_tolerance() of unit norm
-        QC_ERR_INVALID_ARGUMENT: sigma < 0
+    """The batch form of random_rotation_near: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first, const double mean[4], double sigma, double *q)"""
+    q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
+
+    Element i does not depend on n. n = 0 does nothing.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    n : object
+        number of elements [element count]
+    seed : int
+        the stream [every value valid]
+    first : int
+        the index of element 0 [every value valid]
+    mean : array_like of real numbers, shape (..., 4)
+        the mean rotation [4; unit quaternion]
+    sigma : float or array_like, shape (...)
+        the standard deviation, radians [in [0, inf]]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of mean or sigma is not finite.
+    NotUnitError
+        mean is not within qc_unit_tolerance() of unit norm.
+    InvalidArgumentError
+        sigma < 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first, const double mean[4], double sigma, double *q)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_random_rotation_near_n, (n, seed, first, mean, sigma), {'q': q})
+    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near_n'), _rt.int_arg(first, 'first', 'qc_random_rotation_near_n'),), ('q',))
 
 
 def swing_twist(q, axis, *, swing=None, twist=None):
     """q = swing twist: twist is the rotation about `axis` nearest to q.
-    
+
     twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis| (any non-zero length), with
     twist0 >= 0 (canonical), and swing = q twist^-1 is a rotation about an axis perpendicular to
     u (R(swing) u = R(q) u: the twist turns about u first, in the body frame, then the swing
@@ -6250,506 +8637,802 @@ def swing_twist(q, axis, *, swing=None, twist=None):
     exactly (q a half turn about an axis perpendicular to u): every twist about u fits and the
     convention is twist = [1, 0, 0, 0], swing = q; near it the twist angle is ill-conditioned,
     as the decomposition itself.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        axis (in): [3] the twist axis
-        swing (out): [4; unit quaternion] the swing
-        twist (out): [4; unit quaternion] the twist
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or axis is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_ZERO_AXIS: axis is zero
 
-    C: qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4], double twist[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and axis.shape == (3,) and axis.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if swing is not None or twist is not None:
-            _rt.check_outs('qc_swing_twist', ((swing, 'swing', (4,), 'd'), (twist, 'twist', (4,), 'd'),))
-        r0 = _D4()
-        r1 = _D4()
-        s = _p_qc_swing_twist(q.tobytes(), axis.tobytes(), r0, r1)
-        if s:
-            _rt.fail(s, 'qc_swing_twist')
-        if swing is None:
-            swing = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            swing.reshape(-1)[...] = _frombuffer(r0)
-        if twist is None:
-            twist = _frombuffer(r1)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            twist.reshape(-1)[...] = _frombuffer(r1)
-        return swing, twist
-    return _rt.call(_S_qc_swing_twist, (q, axis), {'swing': swing, 'twist': twist})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    axis : array_like of real numbers, shape (..., 3)
+        the twist axis [3]
+    swing : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    twist : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    swing : ndarray of float64, shape (..., 4)
+        the swing [4; unit quaternion]
+    twist : ndarray of float64, shape (..., 4)
+        the twist [4; unit quaternion]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or axis is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    ZeroAxisError
+        axis is zero.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4], double twist[4])"""
+    return _ap(161, (q, axis), (swing, twist))
 
 
 def swing_twist_n(q, axis, *, swing=None, twist=None):
-    """(swing_i, twist_i) = qc_swing_twist(q_i, axis_i).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        axis (in): [n x 3] twist axes
-        swing (out): [n x 4; unit quaternions] the swings
-        twist (out): [n x 4; unit quaternions] the twists
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_swing_twist())
+    """The batch form of swing_twist: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing, double *twist, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_swing_twist_n, (q, axis), {'swing': swing, 'twist': twist})
+    (swing_i, twist_i) = qc_swing_twist(q_i, axis_i).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    axis : array_like of real numbers, shape (n, 3)
+        twist axes [n x 3]
+    swing : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    twist : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    swing : ndarray of float64, shape (..., 4)
+        the swings [n x 4; unit quaternions]
+    twist : ndarray of float64, shape (..., 4)
+        the twists [n x 4; unit quaternions]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing, double *twist, size_t *first_bad, size_t *n_bad)"""
+    return _ap(161, (q, axis), (swing, twist), (), ('swing', 'twist',))
 
 
 def fast_compose(q, p, *, out=None):
     """The Hamilton product out = q p (eq. 3) in plain arithmetic (qc_compose()'s contract).
-    
-    Parameters (C):
-        q (in): [4] left factor
-        p (in): [4] right factor
-        out (out): [4] the product
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or p is not finite
-        QC_ERR_OVERFLOW: a component of the product overflows
 
-    C: qc_status qc_fast_compose(const double q[4], const double p[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and p.shape == (4,) and p.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_fast_compose', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_fast_compose(q.tobytes(), p.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_compose')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_fast_compose, (q, p), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        left factor [4]
+    p : array_like of real numbers, shape (..., 4)
+        right factor [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the product [4]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    QuatcalcOverflowError
+        a component of the product overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose(const double q[4], const double p[4], double out[4])"""
+    return _ap(163, (q, p), (out,))
 
 
 def fast_between(q1, q2, *, out=None):
     """The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (qc_between()'s contract, eq.
     57), in plain arithmetic.
-    
-    Parameters (C):
-        q1 (in): [4; unit quaternion] the start rotation
-        q2 (in): [4; unit quaternion] the end rotation
-        out (out): [4; unit quaternion] q1^-1 q2
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q1 or q2 is not finite
-        QC_ERR_NOT_UNIT: q1 or q2 is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4])"""
-    try:
-        fast = q1.shape == (4,) and q1.dtype is _F8 and q2.shape == (4,) and q2.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_fast_between', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_fast_between(q1.tobytes(), q2.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_between')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_fast_between, (q1, q2), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1^-1 q2 [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4])"""
+    return _ap(164, (q1, q2), (out,))
 
 
 def fast_rotate(q, v, *, out=None):
     """The vector v rotated by q, out = R(q) v (qc_rotate()'s contract), through the matrix of
     qc_fast_to_matrix().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] the rotated vector
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_fast_rotate', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_fast_rotate(q.tobytes(), v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_rotate')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_fast_rotate, (q, v), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3])"""
+    return _ap(165, (q, v), (out,))
 
 
 def fast_rotate_inverse(q, v, *, out=None):
     """The vector v rotated by the inverse of q, out = R(q)^T v (qc_rotate_inverse()'s contract),
     through the matrix of qc_fast_to_matrix().
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        v (in): [3] the vector
-        out (out): [3] the rotated vector
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q or v is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
-        QC_ERR_OVERFLOW: a component of the result overflows
 
-    C: qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8 and v.shape == (3,) and v.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_fast_rotate_inverse', ((out, 'out', (3,), 'd'),))
-        r0 = _D3()
-        s = _p_qc_fast_rotate_inverse(q.tobytes(), v.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_rotate_inverse')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_fast_rotate_inverse, (q, v), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        the rotated vector [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        a component of the result overflows.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3])"""
+    return _ap(166, (q, v), (out,))
 
 
 def fast_to_matrix(q, *, R=None, out=None):
     """The rotation matrix R(q) of eq. 16, row-major (qc_to_matrix()'s contract), in plain
     arithmetic.
-    
+
     The scale 2/|q|^2 of eq. 16 is taken as 2 - 2 (|q|^2 - 1), exact to O(u^2) for the q (or
     q/|q|) a rotation is computed from: R is the matrix of q/|q|, not of q taken as unit.
-    
-    Parameters (C):
-        q (in): [4; unit quaternion] the rotation
-        R (out): [3x3 row-major; rotation matrix] its matrix
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_NOT_UNIT: q is not within qc_unit_tolerance() of unit norm
 
-    C: qc_status qc_fast_to_matrix(const double q[4], double R[9])"""
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        its matrix [3x3 row-major; rotation matrix]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_to_matrix(const double q[4], double R[9])"""
     if out is not None:
         R = out
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if R is not None:
-            _rt.check_outs('qc_fast_to_matrix', ((R, 'R', (3, 3), 'd'),))
-        r0 = _D9()
-        s = _p_qc_fast_to_matrix(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_to_matrix')
-        if R is None:
-            R = _frombuffer(r0).reshape((3, 3))
-        else:  # a view of the checked C-contiguous out= (also flat)
-            R.reshape(-1)[...] = _frombuffer(r0)
-        return R
-    return _rt.call(_S_qc_fast_to_matrix, (q,), {'R': R})
+    return _ap(167, (q,), (R,))
 
 
 def fast_normalize(q, *, out=None):
     """The unit quaternion out = q / |q| (qc_normalize()'s contract) as q times 1/|q|.
-    
+
     For a q whose largest component is outside (2^-450, 2^450) the result is qc_normalize()'s
     (its squares would overflow or underflow).
-    
-    Parameters (C):
-        q (in): [4] a non-zero quaternion
-        out (out): [4; unit quaternion] q scaled to unit norm
-    
-    Statuses (C):
-        QC_OK: success
-        QC_ERR_NULL_POINTER: a pointer argument is NULL
-        QC_ERR_NOT_FINITE: a component of q is not finite
-        QC_ERR_ZERO_QUATERNION: q = 0
 
-    C: qc_status qc_fast_normalize(const double q[4], double out[4])"""
-    try:
-        fast = q.shape == (4,) and q.dtype is _F8
-    except AttributeError:
-        fast = False
-    if fast:
-        if out is not None:
-            _rt.check_outs('qc_fast_normalize', ((out, 'out', (4,), 'd'),))
-        r0 = _D4()
-        s = _p_qc_fast_normalize(q.tobytes(), r0)
-        if s:
-            _rt.fail(s, 'qc_fast_normalize')
-        if out is None:
-            out = _frombuffer(r0)
-        else:  # a view of the checked C-contiguous out= (also flat)
-            out.reshape(-1)[...] = _frombuffer(r0)
-        return out
-    return _rt.call(_S_qc_fast_normalize, (q,), {'out': out})
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        a non-zero quaternion [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q scaled to unit norm [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    ZeroQuaternionError
+        q = 0.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_normalize(const double q[4], double out[4])"""
+    return _ap(168, (q,), (out,))
 
 
 def fast_compose_n(q, p, *, out=None):
-    """out_i = q_i p_i (qc_fast_compose()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] left factors
-        p (in): [n x 4] right factors
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_compose())
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_compose_n, (q, p), {'out': out})
+    out_i = q_i p_i (qc_fast_compose()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
 
 
 def fast_compose_1n(q, p, *, out=None):
-    """out_i = q p_i (qc_fast_compose()) for one q.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4] the left factor of every product
-        p (in): [n x 4] right factors
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_compose())
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_compose_1n, (q, p), {'out': out})
+    out_i = q p_i (qc_fast_compose()) for one q.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the left factor of every product [4]
+    p : array_like of real numbers, shape (n, 4)
+        right factors [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
 
 
 def fast_compose_n1(q, p, *, out=None):
-    """out_i = q_i p (qc_fast_compose()) for one p.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] left factors
-        p (in): [4] the right factor of every product
-        out (out): [n x 4] products
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_compose())
+    """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_compose_n1, (q, p), {'out': out})
+    out_i = q_i p (qc_fast_compose()) for one p.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        left factors [n x 4]
+    p : array_like of real numbers, shape (..., 4)
+        the right factor of every product [4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(163, (q, p), (out,), (), ('out',))
 
 
 def fast_between_n(q1, q2, *, out=None):
-    """out_i = q1_i^-1 q2_i (qc_fast_between()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q1 (in): [n x 4; unit quaternions] start rotations
-        q2 (in): [n x 4; unit quaternions] end rotations
-        out (out): [n x 4; unit quaternions] relative rotations
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_between())
+    """The batch form of fast_between: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_between_n, (q1, q2), {'out': out})
+    out_i = q1_i^-1 q2_i (qc_fast_between()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        relative rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(164, (q1, q2), (out,), (), ('out',))
 
 
 def fast_rotate_n(q, v, *, out=None):
-    """out_i = R(q_i) v_i (qc_fast_rotate()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_rotate())
+    """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_rotate_n, (q, v), {'out': out})
+    out_i = R(q_i) v_i (qc_fast_rotate()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(165, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_1n(q, v, *, out=None):
-    """out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
-    
-    R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4; unit quaternion] the rotation
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_rotate())
+    """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_rotate_1n, (q, v), {'out': out})
+    out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
+
+    R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(165, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_inverse_n(q, v, *, out=None):
-    """out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_rotate_inverse())
+    """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_rotate_inverse_n, (q, v), {'out': out})
+    out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(166, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_inverse_1n(q, v, *, out=None):
-    """out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
-    
-    R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [4; unit quaternion] the rotation
-        v (in): [n x 3] vectors
-        out (out): [n x 3] rotated vectors
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_rotate_inverse())
+    """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_rotate_inverse_1n, (q, v), {'out': out})
+    out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
+
+    R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(166, (q, v), (out,), (), ('out',))
 
 
 def fast_to_matrix_n(q, *, R=None, out=None):
-    """R_i = R(q_i) (qc_fast_to_matrix()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4; unit quaternions] rotations
-        R (out): [n x 3x3 row-major; rotation matrixs] their matrices
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_to_matrix())
+    """The batch form of fast_to_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
+    R_i = R(q_i) (qc_fast_to_matrix()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    R : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    R : ndarray of float64, shape (..., 3, 3)
+        their matrices [n x 3x3 row-major; rotation matrixs]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         R = out
-    return _rt.call(_S_qc_fast_to_matrix_n, (q,), {'R': R})
+    return _ap(167, (q,), (R,), (), ('R',))
 
 
 def fast_normalize_n(q, *, out=None):
-    """out_i = q_i / |q_i| (qc_fast_normalize()).
-    
-    Parameters (C):
-        n (in): [element count] number of elements
-        q (in): [n x 4] quaternions
-        out (out): [n x 4; unit quaternions] unit quaternions
-        first_bad (out): [index of the first failing element, n if none; optional; optional:
-            NULL when not wanted] first failing element
-        n_bad (out): [number of failing elements; optional; optional: NULL when not wanted]
-            number of failing elements
-    
-    Statuses (C):
-        QC_OK: every element succeeded
-        QC_ERR_NULL_POINTER: an array is NULL with n > 0
-        other: the status of the first failing element (qc_fast_normalize())
+    """The batch form of fast_normalize: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    C: qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_fast_normalize_n, (q,), {'out': out})
+    out_i = q_i / |q_i| (qc_fast_normalize()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        quaternions [n x 4]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        unit quaternions [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(168, (q,), (out,), (), ('out',))
 
 
 class Trajectory(_rt.Handle):
@@ -6782,4 +9465,39 @@ class Trajectory(_rt.Handle):
 
 _rt.HANDLE_CLASSES['qc_trajectory'] = Trajectory
 
-__all__ = ['version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance', 'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log', 'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix', 'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal', 'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee', 'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian', 'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j', 'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse', 'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j', 'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp', 'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw', 'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw', 'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group', 'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body', 'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples', 'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex', 'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range', 'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians', 'compose_n', 'compose_1n', 'compose_n1', 'inverse_n', 'normalize_n', 'rotate_n', 'rotate_1n', 'rotate_inverse_n', 'rotate_inverse_1n', 'expmap_n', 'logmap_n', 'to_matrix_n', 'from_matrix_n', 'boxplus_n', 'boxminus_n', 'between_n', 'slerp_n', 'slerp_n_scalar', 'jacobian_compose_n', 'jacobian_rotate_n', 'jacobian_boxplus_n', 'jacobian_boxminus_n', 'compose_j_n', 'between_j_n', 'rotate_j_n', 'rotate_inverse_j_n', 'boxplus_j_n', 'boxminus_j_n', 'inverse_j_n', 'expmap_j_n', 'logmap_j_n', 'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported', 'euler_gimbal_tolerance', 'from_euler', 'to_euler', 'matrix_from_euler', 'matrix_to_euler', 'jacobian_from_euler', 'jacobian_to_euler', 'angular_velocity_from_euler_rates', 'euler_rates_from_angular_velocity', 'from_euler_n', 'to_euler_n', 'matrix_from_euler_n', 'matrix_to_euler_n', 'to_mrp', 'from_mrp', 'mrp_shadow', 'jacobian_to_mrp', 'jacobian_from_mrp', 'mrp_rate_from_body_rate', 'body_rate_from_mrp_rate', 'to_gibbs', 'from_gibbs', 'to_mrp_n', 'from_mrp_n', 'mrp_shadow_n', 'to_gibbs_n', 'from_gibbs_n', 'rotation_between_vectors', 'rotation_between_vectors_n', 'align_vectors', 'mean_chordal', 'mean_karcher', 'uniform_rotation', 'uniform_rotation_n', 'random_rotation', 'random_rotation_n', 'random_rotation_near', 'random_rotation_near_n', 'swing_twist', 'swing_twist_n', 'fast_compose', 'fast_between', 'fast_rotate', 'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_compose_n', 'fast_compose_1n', 'fast_compose_n1', 'fast_between_n', 'fast_rotate_n', 'fast_rotate_1n', 'fast_rotate_inverse_n', 'fast_rotate_inverse_1n', 'fast_to_matrix_n', 'fast_normalize_n']
+# the public names: functions (the C batch forms of element-wise functions are
+# the same functions under their C names, left out), enums, errors, handle classes
+__all__ = [
+    'version_number', 'version_string', 'status_string', 'last_error_message', 'unit_tolerance',
+    'rotation_matrix_tolerance', 'compose', 'inverse', 'conjugate', 'norm', 'normalize', 'log',
+    'exp', 'pow', 'dot', 'expmap', 'logmap', 'from_axis_angle', 'to_axis_angle', 'to_matrix',
+    'from_matrix', 'rotate', 'rotate_inverse', 'angular_distance', 'rotation_equal',
+    'canonicalize', 'boxplus', 'boxminus', 'between', 'slerp', 'pow_unit', 'hat', 'vee',
+    'adjoint', 'right_jacobian', 'right_jacobian_inverse', 'left_jacobian',
+    'left_jacobian_inverse', 'jacobian_compose', 'compose_j', 'jacobian_inverse', 'inverse_j',
+    'jacobian_between', 'between_j', 'jacobian_rotate', 'rotate_j', 'jacobian_rotate_inverse',
+    'rotate_inverse_j', 'jacobian_expmap', 'expmap_j', 'jacobian_logmap', 'logmap_j',
+    'jacobian_boxplus', 'boxplus_j', 'jacobian_boxminus', 'boxminus_j', 'jacobian_slerp',
+    'slerp_j', 'jacobian_pow_unit', 'pow_unit_j', 'plus_jacobian_raw', 'minus_jacobian_raw',
+    'jacobian_compose_raw', 'jacobian_log_raw', 'jacobian_exp_raw', 'jacobian_pow_raw',
+    'rate_compose', 'rate_inverse', 'rate_between', 'rate_boxminus', 'rate_boxminus_group',
+    'qdot_from_body_rate', 'body_rate_from_qdot', 'world_rate_from_body',
+    'body_rate_from_world', 'angular_velocity', 'angular_acceleration', 'integrate_samples',
+    'integrate_step', 'integrate_rate_fn', 'trajectory_create', 'trajectory_create_ex',
+    'trajectory_destroy', 'trajectory_eval', 'trajectory_eval_many', 'trajectory_range',
+    'trajectory_sample_count', 'trajectory_info', 'trajectory_control_jacobians',
+    'batch_set_dispatch', 'batch_dispatch_name', 'batch_dispatch_supported',
+    'euler_gimbal_tolerance', 'from_euler', 'to_euler', 'matrix_from_euler', 'matrix_to_euler',
+    'jacobian_from_euler', 'jacobian_to_euler', 'angular_velocity_from_euler_rates',
+    'euler_rates_from_angular_velocity', 'to_mrp', 'from_mrp', 'mrp_shadow', 'jacobian_to_mrp',
+    'jacobian_from_mrp', 'mrp_rate_from_body_rate', 'body_rate_from_mrp_rate', 'to_gibbs',
+    'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
+    'uniform_rotation', 'random_rotation', 'random_rotation_near', 'swing_twist',
+    'fast_compose', 'fast_between', 'fast_rotate', 'fast_rotate_inverse', 'fast_to_matrix',
+    'fast_normalize', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj',
+    'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
+    'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
+    'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
+    'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
+    'Trajectory',
+]

@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: MIT
 """The hand-written part of the binding: finding and checking the library, the errors, the
 generic caller the generated wrappers fall back to (any argument form, batches), handles and
-callbacks. No math here: the C library does it."""
+callbacks, and the link to quatcalc._ext (element-wise calls with numpy semantics in C). No
+math here: the C library does it."""
 import builtins
 import ctypes
+import enum
+import importlib.machinery
+import importlib.util
 import os
 import threading
 import weakref
@@ -79,12 +83,15 @@ def fail(status, function, index=None, count=None):
 # ----------------------------------------------------------------------------------------------
 
 def _candidates(major):
+    """QUATCALC_LIBRARY alone when set; else the installed SONAME (the loader's search, then
+    /usr/local), and last the copy pip install bundled in the package (quatcalc/_lib)."""
     env = os.environ.get("QUATCALC_LIBRARY")
     if env:
         return [env]
     soname = "libquatcalc.so.%d" % major
     return [soname] + [os.path.join(d, soname) for d in
-                       ("/usr/local/lib", "/usr/local/lib64", "/usr/local/lib/x86_64-linux-gnu")]
+                       ("/usr/local/lib", "/usr/local/lib64", "/usr/local/lib/x86_64-linux-gnu")] + \
+        [os.path.join(os.path.dirname(os.path.abspath(__file__)), "_lib", soname)]
 
 
 MISSING = []  # functions of the header the loaded library does not export
@@ -119,22 +126,89 @@ def load(functions, major, minor):
         raise ImportError("quatcalc: the loaded library %s is version %d.%d.%d; these bindings "
                           "need %d.x with x >= %d" % (lib._name, v // 10000, (v // 100) % 100,
                                                        v % 100, major, minor))
-    plib = ctypes.PyDLL(lib._name)  # the same loaded object, called without releasing the GIL
     for name, (restype, argtypes, _names) in functions.items():
-        for handle in (lib, plib):
-            try:
-                fn = getattr(handle, name)
-            except AttributeError:
-                # a development build older than the header: calling it raises
-                if handle is lib:
-                    MISSING.append(name)
-                setattr(handle, name, _missing(name, lib._name))
-                continue
-            fn.restype = restype
-            fn.argtypes = argtypes
+        try:
+            fn = getattr(lib, name)
+        except AttributeError:
+            # a development build older than the header: calling it raises
+            MISSING.append(name)
+            setattr(lib, name, _missing(name, lib._name))
+            continue
+        fn.restype = restype
+        fn.argtypes = argtypes
     _status_string = lib.qc_status_string
     _last_error = lib.qc_last_error_message
-    return lib, plib
+    NAMES[:] = list(functions)
+    _load_ext(functions)
+    return lib
+
+
+# ----------------------------------------------------------------------------------------------
+# quatcalc._ext: the element-wise functions' numpy semantics in C
+# ----------------------------------------------------------------------------------------------
+
+NAMES = []   # the header's functions in order: index = the function's id in _ext
+ext = None   # the extension module, or None (then apply_py does the same through ctypes)
+
+
+def _load_ext(functions):
+    """Imports _ext (QUATCALC_EXTENSION names a built one, e.g. in a build tree; else the one
+    bundled in the package) and gives it the addresses of the loaded library's functions."""
+    global ext, apply
+    path = os.environ.get("QUATCALC_EXTENSION")
+    try:
+        if path:
+            loader = importlib.machinery.ExtensionFileLoader("quatcalc._ext", path)
+            spec = importlib.util.spec_from_file_location("quatcalc._ext", path, loader=loader)
+            mod = importlib.util.module_from_spec(spec)
+            loader.exec_module(mod)
+        else:
+            from . import _ext as mod
+    except ImportError:
+        if path:
+            raise
+        return
+    mod.bind(tuple(None if name in MISSING else ctypes.cast(getattr(lib, name), ctypes.c_void_p).value
+                   for name in functions))
+    mod.set_fail(fail)
+    ext = mod
+    apply = mod.apply
+
+
+def apply_py(fid, ins, outs, ints=(), labels=None):
+    """What _ext.apply does, through ctypes and the generic caller: single elements and the C
+    batch forms only (no broadcasting over several leading axes, no element loop)."""
+    spec = SPECS[NAMES[fid]]
+    ins, ints = list(ins), list(ints)
+    args = [ints.pop(0) if p[1] == "i" else ins.pop(0) for p in spec.inputs]
+    r = call(spec, args, {p[0]: o for p, o in zip(spec.outputs, outs)})
+    return r
+
+
+apply = apply_py
+
+
+def enum_arg(value, cls, name, fn):
+    """An enum argument as its int: a member of cls, its name in any case, or an int (the C
+    function checks the value)."""
+    if isinstance(value, str):
+        try:
+            return int(cls[value.upper()])
+        except KeyError:
+            raise ValueError("%s: %s=%r is not one of %s" % (
+                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__))) from None
+    if isinstance(value, enum.Enum) and not isinstance(value, cls):
+        raise TypeError("%s: %s must be a %s, not %r" % (fn, name, cls.__name__, value))
+    return int_arg(value, name, fn)
+
+
+def int_arg(value, name, fn):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError("%s: %s must be an int, not %s" % (fn, name, type(value).__name__))
+    value = int(value)
+    if not -2**31 <= value < 2**31:
+        raise ValueError("%s: %s=%d is out of the int32 range" % (fn, name, value))
+    return value
 
 
 # ----------------------------------------------------------------------------------------------
@@ -144,7 +218,7 @@ def load(functions, major, minor):
 SPECS = {}
 HANDLE_CLASSES = {}
 CALLBACKS = {}
-_DT = {"d": np.float64, "i": np.int32, "z": np.uintp, "u": np.uint32}
+_DT = {"d": np.float64, "i": np.int32, "z": np.uintp, "u": np.uint32, "b": np.bool_}
 
 
 class Spec:
@@ -164,9 +238,22 @@ class Spec:
         SPECS[name] = self
 
 
-def _array(x, dtype, name, fn):
-    a = np.ascontiguousarray(x, dtype=dtype)  # no copy for C-contiguous input of that dtype
-    return a
+def _array(x, dtype, name, fn, scalar=False):
+    """x as a C-contiguous array of dtype (no copy when it is one); TypeError naming the
+    argument for anything but real numbers (None, complex, strings, objects, bools)."""
+    if x is None:
+        raise TypeError("%s: argument %s is None (expected real numbers)" % (fn, name))
+    if not (isinstance(x, np.ndarray) and x.dtype == dtype):
+        try:
+            raw = np.asarray(x)
+        except (TypeError, ValueError) as e:
+            raise TypeError("%s: argument %s is not an array of real numbers (%s)"
+                            % (fn, name, e)) from None
+        if raw.dtype.kind not in "fiu":
+            raise TypeError("%s: argument %s must be real numbers, not dtype %s"
+                            % (fn, name, raw.dtype))
+        x = raw
+    return np.asarray(x, dtype=dtype) if scalar else np.ascontiguousarray(x, dtype=dtype)
 
 
 def _check_shape(a, shape, name, fn, n=None):
@@ -270,19 +357,6 @@ def _check_out(o, dt, name, fn):
         raise ValueError("%s: %s= is read-only" % (fn, name))
 
 
-def check_outs(fn, outs):
-    """The out= rules on the single-element fast paths: outs holds (array or None, name, shape,
-    dtype code) per output; the inputs there are copies, so only outputs can overlap."""
-    given = []
-    for o, name, shape, code in outs:
-        if o is not None:
-            _check_out(o, _DT[code], name, fn)
-            _check_shape(o, shape, name + "=", fn)
-            given.append((name, o, None))
-    if len(given) > 1:
-        _outputs_apart(fn, given)
-
-
 def _outputs_apart(fn, arrays_out):
     """Outputs overlapping each other cannot all be honoured: refused."""
     for i, (oname, o, _) in enumerate(arrays_out):
@@ -318,11 +392,17 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                 raise TypeError("%s: cannot tell the element count" % fn)
             cargs.append(n)
         elif kind == "f":
-            cargs.append(float(given[name]))
+            v = _array(given[name], _f8, name, fn, scalar=True)
+            if v.ndim:
+                raise ValueError("%s: argument %s must be a single number, not shape %s"
+                                 % (fn, name, v.shape))
+            cargs.append(float(v))
         elif kind == "i":
-            cargs.append(int(given[name]))
+            cargs.append(int_arg(given[name], name, fn))
         elif kind == "str":
             v = given[name]
+            if not isinstance(v, (str, bytes)):  # else ctypes' ArgumentError would escape
+                raise TypeError("%s: %s must be a str, not %s" % (fn, name, type(v).__name__))
             cargs.append(v.encode() if isinstance(v, str) else v)
         elif kind == "user":
             cargs.append(None)
@@ -342,7 +422,7 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             box = ctypes.c_void_p()
             keep.append(box)
             cargs.append(ctypes.addressof(box))
-            results.append(("h", box, shape))
+            results.append(("h", box, shape, None, None))
         elif kind in ("first_bad", "n_bad"):
             box = ctypes.c_size_t(0)
             extras[kind] = box
@@ -374,9 +454,12 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                 elif not kind.endswith("*"):
                     _check_shape(o, shape, label + "=", fn)
                 arrays_out.append((label, o, len(cargs)))
+            user = o
+            if kind[3] == "b":  # C writes an int32 1 / 0: copied into the bool result after
+                o = np.zeros(o.shape, dtype=np.int32)
             keep.append(o)
             cargs.append(o.ctypes.data)
-            results.append(("a", o, shape))
+            results.append(("a", o, shape, kind[3], user))
     if arrays_out:
         _separate(fn, cargs, keep, arrays_in, arrays_out)
     r = spec.cfunc(*cargs)
@@ -391,9 +474,15 @@ def _call_c(spec, fn, n, given, outs, labels, held):
             fail(r, fn, fb.value if fb is not None else None, nb.value if nb is not None else None)
         fail(r, fn)
     vals = []
-    for typ, o, shape in results:
+    for typ, o, shape, code, user in results:
         if typ == "h":
             vals.append(HANDLE_CLASSES[shape](o.value))
+        elif code == "b":
+            if user is not o:
+                user[...] = o != 0
+                vals.append(user)
+            else:
+                vals.append(bool(o) if o.ndim == 0 else o != 0)
         elif o.ndim == 0:
             vals.append(o.item())
         else:
@@ -532,5 +621,34 @@ class Handle:
         return False
 
     def __repr__(self):
-        h = self._h
-        return "<quatcalc.%s %s>" % (type(self).__name__, "closed" if h is None else hex(h))
+        """What the handle holds, from its own query methods (a Trajectory: its kind, sample
+        count, time range and range policy), or that it is closed."""
+        name = type(self).__name__
+        if self._h is None:
+            return "<quatcalc.%s, closed>" % name
+        try:
+            return "<quatcalc.%s %s>" % (name, self._describe())
+        except Exception:  # a query failing (closed meanwhile) must not break repr
+            return "<quatcalc.%s at %s>" % (name, hex(self._h or 0))
+
+    def _describe(self):
+        """The handle's contents in words, from its query methods when it has them."""
+        words = []
+        if hasattr(self, "info"):
+            words += [_enum_name(k, v) for k, v in zip(("kind", "policy"), self.info())]
+        if hasattr(self, "sample_count"):
+            words.append("%d samples" % self.sample_count())
+        if hasattr(self, "range"):
+            words.append("t in [%r, %r]" % tuple(self.range()))
+        return ", ".join(words)
+
+
+ENUMS = {}  # argument name -> IntEnum class, for reprs (filled by the generated module)
+
+
+def _enum_name(arg, value):
+    cls = ENUMS.get(arg)
+    try:
+        return "%s=%s" % (arg, cls(value).name.lower()) if cls else "%s=%d" % (arg, value)
+    except ValueError:
+        return "%s=%d" % (arg, value)

@@ -1,0 +1,509 @@
+/* SPDX-License-Identifier: MIT */
+/* quatcalc._ext: the numpy semantics of the element-wise functions in C, so that a call costs
+ * a fraction of a microsecond and no Python code runs per element.
+ *
+ * apply(fid, inputs, outs[, ints]) converts the inputs (real numbers -> float64, TypeError
+ * naming the argument otherwise), broadcasts their leading axes by numpy's rules, allocates
+ * or checks the outputs, copies an input whose memory overlaps an output (unless it is exactly
+ * that output: in-place use), and runs either the function's C batch form (when every input
+ * is either one element or a C-contiguous array of the full leading shape, and the library has
+ * that form) or its element kernel over the leading axes. The C functions are not linked: bind()
+ * receives their addresses from the ctypes-loaded library, so QUATCALC_LIBRARY decides which
+ * library runs. A failing status calls the hook set by set_fail(), which raises the package's
+ * exception. The per-function parts (signatures, kernels, shapes) are _ext_table.h, generated
+ * from include/quatcalc.h. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "quatcalc.h"
+
+#define QCX_MAX 8
+#if defined(__GNUC__)
+/* a signature in the table that differs from the header's declaration does not compile */
+#define QCX_CHECK_TYPE(t, fn) \
+    _Static_assert(__builtin_types_compatible_p(t, __typeof__(&fn)), #fn " signature");
+#else
+#define QCX_CHECK_TYPE(t, fn)
+#endif
+
+typedef int32_t (*qcx_elem)(char* const* in, const long* iv, char* const* out);
+typedef int32_t (*qcx_batch)(size_t n, char* const* in, char* const* out, size_t* first_bad,
+                             size_t* n_bad);
+typedef struct {
+    unsigned mask; /* bit k: input k is batched (n elements), else one element */
+    int fid;       /* the batch function's index (its address must be bound) */
+    qcx_batch call;
+} qcx_variant;
+typedef struct {
+    const char* name;
+    int nin, nint, nout;
+    const char* in_names[QCX_MAX];
+    int in_nd[QCX_MAX];
+    npy_intp in_dims[QCX_MAX][3];
+    const char* out_names[QCX_MAX];
+    int out_nd[QCX_MAX];
+    npy_intp out_dims[QCX_MAX][3];
+    const char* out_types; /* per output: d float64, i int32, b bool */
+    qcx_elem elem;
+    int nvar;
+    qcx_variant var[4];
+} qcx_entry;
+
+static PyObject* qcx_fail_hook;
+
+#include "_ext_table.h"
+
+static int qcx_is_real_kind(char k) { return k == 'f' || k == 'i' || k == 'u'; }
+
+/* The input as an aligned float64 array whose element (its last nd axes) is contiguous. */
+static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
+    int nd = e->in_nd[k];
+    PyArrayObject* a;
+    if (PyArray_CheckExact(obj) && PyArray_TYPE((PyArrayObject*)obj) == NPY_DOUBLE &&
+        PyArray_ISALIGNED((PyArrayObject*)obj) && PyArray_ISNOTSWAPPED((PyArrayObject*)obj)) {
+        Py_INCREF(obj);
+        a = (PyArrayObject*)obj;
+    } else if (PyFloat_CheckExact(obj)) {
+        a = (PyArrayObject*)PyArray_SimpleNew(0, NULL, NPY_DOUBLE);
+        if (!a) return NULL;
+        *(double*)PyArray_DATA(a) = PyFloat_AS_DOUBLE(obj);
+    } else {
+        if (obj == Py_None) {
+            PyErr_Format(PyExc_TypeError, "%s: argument %s is None (expected real numbers)",
+                         e->name, e->in_names[k]);
+            return NULL;
+        }
+        PyArrayObject* raw = (PyArrayObject*)PyArray_FROM_O(obj);
+        if (!raw) {
+            if (PyErr_ExceptionMatches(PyExc_ValueError) ||
+                PyErr_ExceptionMatches(PyExc_TypeError)) {
+                PyObject *t, *v, *tb;
+                PyErr_Fetch(&t, &v, &tb);
+                PyErr_Format(PyExc_TypeError,
+                             "%s: argument %s is not an array of real numbers (%S)", e->name,
+                             e->in_names[k], v ? v : Py_None);
+                Py_XDECREF(t);
+                Py_XDECREF(v);
+                Py_XDECREF(tb);
+            }
+            return NULL;
+        }
+        char kind = PyArray_DESCR(raw)->kind;
+        if (!qcx_is_real_kind(kind)) {
+            PyErr_Format(PyExc_TypeError, "%s: argument %s must be real numbers, not dtype %S",
+                         e->name, e->in_names[k], (PyObject*)PyArray_DESCR(raw));
+            Py_DECREF(raw);
+            return NULL;
+        }
+        a = (PyArrayObject*)PyArray_FromAny((PyObject*)raw, PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
+                                            NPY_ARRAY_ALIGNED | NPY_ARRAY_FORCECAST, NULL);
+        Py_DECREF(raw);
+        if (!a) return NULL;
+    }
+    int ndim = PyArray_NDIM(a);
+    npy_intp* dims = PyArray_DIMS(a);
+    int ok = ndim >= nd;
+    for (int j = 0; ok && j < nd; ++j) ok = dims[ndim - nd + j] == e->in_dims[k][j];
+    if (!ok && nd == 2 && ndim >= 1 && dims[ndim - 1] == e->in_dims[k][0] * e->in_dims[k][1]) {
+        /* a matrix may come flat: (..., 9) for (..., 3, 3) */
+        npy_intp nd2[NPY_MAXDIMS + 1];
+        memcpy(nd2, dims, (size_t)(ndim - 1) * sizeof(npy_intp));
+        nd2[ndim - 1] = e->in_dims[k][0];
+        nd2[ndim] = e->in_dims[k][1];
+        PyArray_Dims shape = {nd2, ndim + 1};
+        PyArrayObject* r = (PyArrayObject*)PyArray_Newshape(a, &shape, NPY_CORDER);
+        Py_DECREF(a);
+        if (!r) return NULL;
+        a = r;
+        ndim += 1;
+        dims = PyArray_DIMS(a);
+        ok = 1;
+    }
+    if (!ok) {
+        PyObject* shape = PyObject_GetAttrString((PyObject*)a, "shape");
+        char want[64] = "";
+        for (int j = 0; j < nd; ++j)
+            snprintf(want + strlen(want), sizeof want - strlen(want), "%s%ld", j ? ", " : "",
+                     (long)e->in_dims[k][j]);
+        PyErr_Format(PyExc_ValueError, "%s: argument %s has shape %S, expected (..., %s)%s",
+                     e->name, e->in_names[k], shape, want, nd ? "" : " (a number per element)");
+        Py_XDECREF(shape);
+        Py_DECREF(a);
+        return NULL;
+    }
+    /* the element's own axes must be contiguous: the kernels read it with memcpy */
+    npy_intp want = sizeof(double);
+    for (int j = nd - 1; j >= 0; --j) {
+        if (PyArray_STRIDES(a)[ndim - nd + j] != want && dims[ndim - nd + j] > 1) {
+            PyArrayObject* c = (PyArrayObject*)PyArray_NewCopy(a, NPY_CORDER);
+            Py_DECREF(a);
+            return c;
+        }
+        want *= dims[ndim - nd + j];
+    }
+    return a;
+}
+
+/* [lo, hi) of the bytes an array touches */
+static void qcx_extent(PyArrayObject* a, char** lo, char** hi) {
+    char *l = PyArray_BYTES(a), *h = l;
+    for (int j = 0; j < PyArray_NDIM(a); ++j) {
+        npy_intp d = PyArray_DIMS(a)[j], s = PyArray_STRIDES(a)[j];
+        if (d == 0) {
+            *lo = *hi = l;
+            return;
+        }
+        if (s < 0)
+            l += (d - 1) * s;
+        else
+            h += (d - 1) * s;
+    }
+    *lo = l;
+    *hi = h + PyArray_ITEMSIZE(a);
+}
+
+static int qcx_overlap(PyArrayObject* a, PyArrayObject* b) {
+    char *al, *ah, *bl, *bh;
+    qcx_extent(a, &al, &ah);
+    qcx_extent(b, &bl, &bh);
+    return al < bh && bl < ah;
+}
+
+/* An output as returned: a plain Python number (float, bool, int) for a single element
+   without out=, else the array. */
+static PyObject* qcx_value(const qcx_entry* e, int k, int L, int given, PyArrayObject* o) {
+    if (L == 0 && e->out_nd[k] == 0 && !given) {
+        char t = e->out_types[k];
+        return t == 'b'   ? PyBool_FromLong(*(npy_bool*)PyArray_DATA(o))
+               : t == 'd' ? PyFloat_FromDouble(*(double*)PyArray_DATA(o))
+                          : PyLong_FromLong(*(int32_t*)PyArray_DATA(o));
+    }
+    Py_INCREF(o);
+    return (PyObject*)o;
+}
+
+static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs < 3 || nargs > 5 || !PyTuple_Check(args[1]) || !PyTuple_Check(args[2])) {
+        PyErr_SetString(PyExc_TypeError, "apply(fid, inputs, outs[, ints[, out_names]])");
+        return NULL;
+    }
+    long fid = PyLong_AsLong(args[0]);
+    if (fid < 0 || fid >= QCX_NFUNCTIONS || !qcx_table[fid].elem) {
+        if (!PyErr_Occurred())
+            PyErr_SetString(PyExc_ValueError, "apply: not an element-wise function");
+        return NULL;
+    }
+    const qcx_entry* e = &qcx_table[fid];
+    if (!qcx_fn[fid]) {
+        PyErr_Format(PyExc_NotImplementedError, "quatcalc: %s is not in the loaded library",
+                     e->name);
+        return NULL;
+    }
+    PyObject *ins = args[1], *outs = args[2];
+    if (PyTuple_GET_SIZE(ins) != e->nin || PyTuple_GET_SIZE(outs) != e->nout) {
+        PyErr_Format(PyExc_TypeError, "%s: %d inputs and %d outputs expected", e->name, e->nin,
+                     e->nout);
+        return NULL;
+    }
+    /* the names errors give the outputs: the caller's keywords (a batch form's), else the C names
+     */
+    const char* onames[QCX_MAX];
+    for (int k = 0; k < e->nout; ++k) {
+        onames[k] = e->out_names[k];
+        if (nargs == 5 && PyTuple_Check(args[4]) && PyTuple_GET_SIZE(args[4]) == e->nout) {
+            onames[k] = PyUnicode_AsUTF8(PyTuple_GET_ITEM(args[4], k));
+            if (!onames[k]) return NULL;
+        }
+    }
+    long iv[QCX_MAX] = {0};
+    if (e->nint) {
+        if (nargs < 4 || !PyTuple_Check(args[3]) || PyTuple_GET_SIZE(args[3]) != e->nint) {
+            PyErr_Format(PyExc_TypeError, "%s: %d integer arguments expected", e->name, e->nint);
+            return NULL;
+        }
+        for (int j = 0; j < e->nint; ++j) {
+            iv[j] = PyLong_AsLong(PyTuple_GET_ITEM(args[3], j));
+            if (iv[j] == -1 && PyErr_Occurred()) return NULL;
+            if (iv[j] < INT32_MIN || iv[j] > INT32_MAX) {
+                PyErr_Format(PyExc_ValueError, "%s: integer argument %ld out of range", e->name,
+                             iv[j]);
+                return NULL;
+            }
+        }
+    }
+    PyArrayObject *a[QCX_MAX] = {0}, *o[QCX_MAX] = {0};
+    int given[QCX_MAX] = {0};
+    PyObject* result = NULL;
+    int lnd[QCX_MAX];
+    int L = 0;
+    npy_intp lead[NPY_MAXDIMS];
+    for (int k = 0; k < e->nin; ++k) {
+        a[k] = qcx_input(PyTuple_GET_ITEM(ins, k), e, k);
+        if (!a[k]) goto done;
+        lnd[k] = PyArray_NDIM(a[k]) - e->in_nd[k];
+        if (lnd[k] > L) L = lnd[k];
+    }
+    if (L > NPY_MAXDIMS - 3) {
+        PyErr_Format(PyExc_ValueError, "%s: too many leading axes", e->name);
+        goto done;
+    }
+    /* numpy's broadcasting over the leading axes, aligned at the right */
+    for (int j = 0; j < L; ++j) lead[j] = 1;
+    for (int k = 0; k < e->nin; ++k) {
+        for (int j = 0; j < lnd[k]; ++j) {
+            npy_intp d = PyArray_DIMS(a[k])[j];
+            npy_intp* t = &lead[L - lnd[k] + j];
+            if (d == *t || d == 1) continue;
+            if (*t == 1) {
+                *t = d;
+                continue;
+            }
+            PyObject* shape = PyObject_GetAttrString((PyObject*)a[k], "shape");
+            PyErr_Format(PyExc_ValueError,
+                         "%s: the leading axes of argument %s (shape %S) do not "
+                         "broadcast with the others'",
+                         e->name, e->in_names[k], shape);
+            Py_XDECREF(shape);
+            goto done;
+        }
+    }
+    npy_intp N = 1;
+    for (int j = 0; j < L; ++j) N *= lead[j];
+    /* outputs: fresh, or the caller's checked out= */
+    for (int k = 0; k < e->nout; ++k) {
+        PyObject* ob = PyTuple_GET_ITEM(outs, k);
+        int nd = e->out_nd[k];
+        char t = e->out_types[k];
+        int typenum = t == 'd' ? NPY_DOUBLE : t == 'b' ? NPY_BOOL : NPY_INT32;
+        npy_intp dims[NPY_MAXDIMS];
+        memcpy(dims, lead, (size_t)L * sizeof(npy_intp));
+        for (int j = 0; j < nd; ++j) dims[L + j] = e->out_dims[k][j];
+        if (ob == Py_None) {
+            o[k] = (PyArrayObject*)PyArray_SimpleNew(L + nd, dims, typenum);
+            if (!o[k]) goto done;
+            continue;
+        }
+        const char* nm = onames[k];
+        if (!PyArray_Check(ob)) {
+            PyErr_Format(PyExc_TypeError, "%s: %s= must be a numpy array, not %s", e->name, nm,
+                         Py_TYPE(ob)->tp_name);
+            goto done;
+        }
+        PyArrayObject* oa = (PyArrayObject*)ob;
+        if (PyArray_TYPE(oa) != typenum || !PyArray_ISNOTSWAPPED(oa)) {
+            PyErr_Format(PyExc_ValueError,
+                         "%s: %s= has dtype %S, expected %s (no conversion: the "
+                         "result is written in place)",
+                         e->name, nm, (PyObject*)PyArray_DESCR(oa),
+                         t == 'd'   ? "float64"
+                         : t == 'b' ? "bool"
+                                    : "int32");
+            goto done;
+        }
+        if (!PyArray_IS_C_CONTIGUOUS(oa)) {
+            PyErr_Format(PyExc_ValueError, "%s: %s= must be C-contiguous", e->name, nm);
+            goto done;
+        }
+        if (!PyArray_ISWRITEABLE(oa)) {
+            PyErr_Format(PyExc_ValueError, "%s: %s= is read-only", e->name, nm);
+            goto done;
+        }
+        int same = PyArray_NDIM(oa) == L + nd;
+        for (int j = 0; same && j < L + nd; ++j) same = PyArray_DIMS(oa)[j] == dims[j];
+        /* matrices may also come flat: (..., 9) for (..., 3, 3) */
+        int flat = !same && nd == 2 && PyArray_NDIM(oa) == L + 1 &&
+                   PyArray_DIMS(oa)[L] == dims[L] * dims[L + 1];
+        for (int j = 0; flat && j < L; ++j) flat = PyArray_DIMS(oa)[j] == dims[j];
+        if (!same && !flat) {
+            PyObject* have = PyObject_GetAttrString(ob, "shape");
+            PyObject* want = PyTuple_New(L + nd);
+            for (int j = 0; want && j < L + nd; ++j)
+                PyTuple_SET_ITEM(want, j, PyLong_FromSsize_t(dims[j]));
+            PyErr_Format(PyExc_ValueError, "%s: %s= has shape %S, expected %S", e->name, nm, have,
+                         want);
+            Py_XDECREF(have);
+            Py_XDECREF(want);
+            goto done;
+        }
+        for (int j = 0; j < k; ++j) {
+            if (given[j] && qcx_overlap(oa, o[j])) {
+                PyErr_Format(PyExc_ValueError, "%s: outputs %s= and %s= overlap", e->name,
+                             onames[j], nm);
+                goto done;
+            }
+        }
+        Py_INCREF(ob);
+        o[k] = oa;
+        given[k] = 1;
+    }
+    /* an input sharing memory with an out= is copied first, unless it is that very array
+       (same bytes, same layout: in-place use, element by element) */
+    for (int k = 0; k < e->nout; ++k) {
+        if (!given[k]) continue;
+        for (int j = 0; j < e->nin; ++j) {
+            if (!qcx_overlap(o[k], a[j])) continue;
+            int inplace = PyArray_BYTES(o[k]) == PyArray_BYTES(a[j]) && lnd[j] == L &&
+                          PyArray_IS_C_CONTIGUOUS(a[j]) &&
+                          PyArray_NBYTES(a[j]) == PyArray_NBYTES(o[k]) && e->out_types[k] == 'd';
+            for (int d = 0; inplace && d < L; ++d) inplace = PyArray_DIMS(a[j])[d] == lead[d];
+            if (inplace) continue;
+            PyArrayObject* c = (PyArrayObject*)PyArray_NewCopy(a[j], NPY_CORDER);
+            if (!c) goto done;
+            Py_DECREF(a[j]);
+            a[j] = c;
+        }
+    }
+    int32_t status = 0;
+    size_t first_bad = 0, n_bad = 0;
+    if (N > 0) {
+        char *ip[QCX_MAX], *op[QCX_MAX];
+        for (int k = 0; k < e->nin; ++k) ip[k] = PyArray_BYTES(a[k]);
+        for (int k = 0; k < e->nout; ++k) op[k] = PyArray_BYTES(o[k]);
+        /* a C batch form when the inputs are whole batches or single elements */
+        const qcx_variant* v = NULL;
+        if (L > 0 && e->nvar) {
+            unsigned mask = 0;
+            int fits = 1;
+            for (int k = 0; fits && k < e->nin; ++k) {
+                if (lnd[k] == 0) continue;
+                fits = lnd[k] == L && PyArray_IS_C_CONTIGUOUS(a[k]);
+                for (int d = 0; fits && d < L; ++d) fits = PyArray_DIMS(a[k])[d] == lead[d];
+                mask |= 1u << k;
+            }
+            for (int i = 0; fits && i < e->nvar; ++i)
+                if (e->var[i].mask == mask && qcx_fn[e->var[i].fid]) v = &e->var[i];
+        }
+        if (v) {
+            Py_BEGIN_ALLOW_THREADS status = v->call((size_t)N, ip, op, &first_bad, &n_bad);
+            Py_END_ALLOW_THREADS
+        } else if (L == 0) {
+            status = e->elem(ip, iv, op);
+            n_bad = status != 0;
+        } else {
+            /* the element kernel over the leading axes: an odometer over lead, with stride 0 on a
+               broadcast axis; outputs are C-contiguous */
+            npy_intp st[QCX_MAX][NPY_MAXDIMS], osz[QCX_MAX];
+            for (int k = 0; k < e->nin; ++k)
+                for (int d = 0; d < L; ++d) {
+                    int j = d - (L - lnd[k]);
+                    st[k][d] = j < 0 || PyArray_DIMS(a[k])[j] == 1 ? 0 : PyArray_STRIDES(a[k])[j];
+                }
+            for (int k = 0; k < e->nout; ++k) {
+                osz[k] = e->out_types[k] == 'd' ? 8 : e->out_types[k] == 'b' ? 1 : 4;
+                for (int j = 0; j < e->out_nd[k]; ++j) osz[k] *= e->out_dims[k][j];
+            }
+            npy_intp idx[NPY_MAXDIMS] = {0};
+            Py_BEGIN_ALLOW_THREADS for (npy_intp i = 0; i < N; ++i) {
+                char *ep[QCX_MAX], *eo[QCX_MAX];
+                for (int k = 0; k < e->nin; ++k) ep[k] = ip[k];
+                for (int k = 0; k < e->nout; ++k) eo[k] = op[k] + i * osz[k];
+                int32_t s = e->elem(ep, iv, eo);
+                if (s) {
+                    if (!n_bad) {
+                        status = s;
+                        first_bad = (size_t)i;
+                    }
+                    ++n_bad;
+                }
+                for (int d = L - 1; d >= 0; --d) {
+                    for (int k = 0; k < e->nin; ++k) ip[k] += st[k][d];
+                    if (++idx[d] < lead[d]) break;
+                    for (int k = 0; k < e->nin; ++k) ip[k] -= st[k][d] * lead[d];
+                    idx[d] = 0;
+                }
+            }
+            Py_END_ALLOW_THREADS
+        }
+    }
+    if (status) {
+        PyObject* r = L == 0 ? PyObject_CallFunction(qcx_fail_hook, "is", (int)status, e->name)
+                             : PyObject_CallFunction(qcx_fail_hook, "isnn", (int)status, e->name,
+                                                     (Py_ssize_t)first_bad, (Py_ssize_t)n_bad);
+        Py_XDECREF(r);
+        if (!PyErr_Occurred())
+            PyErr_Format(PyExc_RuntimeError, "%s failed: %d", e->name, (int)status);
+        goto done;
+    }
+    if (e->nout == 1) {
+        result = qcx_value(e, 0, L, given[0], o[0]);
+    } else {
+        result = PyTuple_New(e->nout);
+        for (int k = 0; result && k < e->nout; ++k) {
+            PyObject* x = qcx_value(e, k, L, given[k], o[k]);
+            if (!x) {
+                Py_CLEAR(result);
+                break;
+            }
+            PyTuple_SET_ITEM(result, k, x);
+        }
+    }
+done:
+    for (int k = 0; k < QCX_MAX; ++k) {
+        Py_XDECREF(a[k]);
+        Py_XDECREF(o[k]);
+    }
+    return result;
+}
+
+static PyObject* qcx_bind(PyObject* self, PyObject* arg) {
+    (void)self;
+    if (!PyTuple_Check(arg) || PyTuple_GET_SIZE(arg) != QCX_NFUNCTIONS) {
+        PyErr_Format(PyExc_ValueError, "bind: a tuple of %d addresses", QCX_NFUNCTIONS);
+        return NULL;
+    }
+    for (int i = 0; i < QCX_NFUNCTIONS; ++i) {
+        PyObject* x = PyTuple_GET_ITEM(arg, i);
+        qcx_fn[i] = x == Py_None ? NULL : PyLong_AsVoidPtr(x);
+        if (PyErr_Occurred()) return NULL;
+    }
+    Py_RETURN_NONE;
+}
+
+static PyObject* qcx_set_fail(PyObject* self, PyObject* fn) {
+    (void)self;
+    Py_XDECREF(qcx_fail_hook);
+    Py_INCREF(fn);
+    qcx_fail_hook = fn;
+    Py_RETURN_NONE;
+}
+
+static PyObject* qcx_elementwise(PyObject* self, PyObject* noargs) {
+    (void)self;
+    (void)noargs;
+    PyObject* r = PyList_New(0);
+    for (int i = 0; r && i < QCX_NFUNCTIONS; ++i)
+        if (qcx_table[i].elem) {
+            PyObject* s = PyUnicode_FromString(qcx_table[i].name);
+            PyList_Append(r, s);
+            Py_XDECREF(s);
+        }
+    return r;
+}
+
+static PyMethodDef qcx_methods[] = {
+    {"apply", (PyCFunction)(void (*)(void))qcx_apply, METH_FASTCALL,
+     "apply(fid, inputs, outs[, ints]): one element-wise call with numpy semantics."},
+    {"bind", qcx_bind, METH_O, "bind(addresses): the C functions' addresses, by function index."},
+    {"set_fail", qcx_set_fail, METH_O, "set_fail(fn): fn(status, name[, index, count]) raises."},
+    {"elementwise", qcx_elementwise, METH_NOARGS, "The C names of the element-wise functions."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef qcx_module = {PyModuleDef_HEAD_INIT,
+                                        "_ext",
+                                        "quatcalc's element-wise calls in C (see _ext.c).",
+                                        -1,
+                                        qcx_methods,
+                                        NULL,
+                                        NULL,
+                                        NULL,
+                                        NULL};
+
+PyMODINIT_FUNC PyInit__ext(void) {
+    import_array();
+    return PyModule_Create(&qcx_module);
+}
