@@ -27,7 +27,7 @@ def wrap(x):
 @pytest.mark.parametrize("code", range(24))
 def test_against_scipy(code, rng):
     q = unit(rng, 300)
-    ours = qc.to_euler(code, q)                      # dispatched to qc_to_euler_n
+    ours = qc.to_euler(code, q, gimbal=False)        # gimbal flags not wanted: NULL
     theirs = qc.to_scipy(q).as_euler(scipy_seq(code))
     assert np.max(np.abs(wrap(ours - theirs))) < 1e-12
     back = qc.from_euler(code, ours)
@@ -36,7 +36,7 @@ def test_against_scipy(code, rng):
     assert d.max() < 1e-15
     R = qc.matrix_from_euler(code, ours)
     assert np.max(np.abs(R - Rotation.from_euler(scipy_seq(code), ours).as_matrix())) < 1e-15
-    assert np.max(np.abs(wrap(qc.matrix_to_euler(code, R) - ours))) < 1e-12
+    assert np.max(np.abs(wrap(qc.matrix_to_euler(code, R, gimbal=False) - ours))) < 1e-12
     angles, gimbal = qc.to_euler(code, q[0])
     assert gimbal in (0, 1) and np.allclose(angles, ours[0])
 
@@ -88,7 +88,7 @@ def test_batch_forms(rng):
     t = rng.uniform(-1, 1, size=(50, 3))
     q = qc.from_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, t)
     assert q.shape == (50, 4)
-    assert np.array_equal(qc.to_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, q), qc.to_euler(qc.QC_EULER_EXTRINSIC_ZXZ, q))
+    assert np.array_equal(qc.to_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, q), qc.to_euler(qc.QC_EULER_EXTRINSIC_ZXZ, q)[0])
     R = qc.matrix_from_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, t)
     assert np.allclose(qc.matrix_to_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, R),
                        qc.to_euler_n(qc.QC_EULER_EXTRINSIC_ZXZ, q), atol=1e-12)

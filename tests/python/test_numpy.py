@@ -151,7 +151,11 @@ def test_public_names_are_curated():
     import ctypes
     for name in qc.__all__:
         obj = getattr(qc, name)
-        assert not name.endswith(("_n", "_1n", "_n1", "_n_scalar")), name
+        # a batch form is the element-wise function under another name, except the generators,
+        # which take the count n and the first index instead of one index
+        if name.endswith(("_n", "_1n", "_n1", "_n_scalar")):
+            assert name in ("random_rotation_n", "random_rotation_near_n"), name
+            assert obj.__code__.co_varnames[0] == "n", name
         assert not (isinstance(obj, type) and issubclass(obj, ctypes._SimpleCData)), name
     assert "CFUNCTYPE" not in dir(qc) and "POINTER" not in dir(qc)
     assert qc.compose_n is not None  # the C names stay attributes

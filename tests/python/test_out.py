@@ -199,3 +199,57 @@ def test_outputs_overlapping_each_other_are_refused(rng):
         qc.jacobian_compose(q, p, J_q1=J, J_q2=J)
     with pytest.raises(ValueError, match="overlap"):
         qc.compose_j(q[0], p[0], J_q1=J[0], J_q2=J[0])
+
+
+@pytest.fixture(params=["ext", "ctypes"])
+def path(request, monkeypatch):
+    """The element-wise wrappers through quatcalc._ext, or through its ctypes counterpart."""
+    if request.param == "ctypes":
+        monkeypatch.setattr(qc._api, "_ap", _runtime.apply_py)
+    elif _runtime.ext is None:
+        pytest.skip("quatcalc._ext not loaded")
+    return request.param
+
+
+def test_optional_output_false_is_left_out(path, rng):
+    q = rng.normal(size=(5, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    seq = qc.Euler.INTRINSIC_ZYX
+    angles, gimbal = qc.to_euler(seq, q[0])
+    alone = qc.to_euler(seq, q[0], gimbal=False)
+    assert isinstance(alone, np.ndarray) and np.array_equal(alone, angles)
+    batch = qc.to_euler(seq, q, gimbal=False)
+    assert batch.shape == (5, 3)
+    assert np.array_equal(batch, qc.to_euler_n(seq, q))  # the batch form has no gimbal flags
+    for i in range(5):
+        assert np.array_equal(batch[i], qc.to_euler(seq, q[i])[0])
+    if path == "ctypes":  # batched input runs qc_to_euler_n, which cannot give the flags
+        with pytest.raises(ValueError, match="gimbal=False"):
+            qc.to_euler(seq, q)
+    else:
+        assert np.array_equal(qc.to_euler(seq, q)[0], batch)
+
+
+def test_optional_output_false_on_a_required_output_is_refused():
+    if _runtime.ext is None:
+        pytest.skip("quatcalc._ext not loaded")
+    with pytest.raises(TypeError, match="not optional"):
+        qc.to_euler(qc.Euler.INTRINSIC_ZYX, [1.0, 0, 0, 0], angles=False)
+
+
+def test_generators_take_the_count_and_uint64_indices(path):
+    top = 2**64 - 1
+    q = qc.random_rotation_n(3, top, top - 1)
+    assert q.shape == (3, 4)
+    # element i is index first + i modulo 2^64
+    for i, index in enumerate((top - 1, top, 0)):
+        assert np.array_equal(q[i], qc.random_rotation(top, index))
+    assert qc.random_rotation_n(0, 1, 2).shape == (0, 4)
+    with pytest.raises(ValueError, match="uint64"):
+        qc.random_rotation(2**64, 0)
+    with pytest.raises(ValueError, match="uint64"):
+        qc.random_rotation_n(2, -1, 0)
+    with pytest.raises(ValueError, match="negative"):
+        qc.random_rotation_n(-1, 1, 0)
+    with pytest.raises(TypeError):
+        qc.random_rotation_n(True, 1, 0)

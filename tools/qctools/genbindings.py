@@ -549,6 +549,35 @@ def error_names(api):
     return out
 
 
+def _is_opt(p):
+    return p.tag is not None and "opt" in p.tag.flags
+
+
+def py_opt_outputs(api, f, spec):
+    """The names of f's outputs the C function allows to be NULL (name=False in Python)."""
+    pby = {p.name: p for p in f.params}
+    return [n for n, k, sh in spec if k.startswith("out") and _is_opt(pby[n])]
+
+
+def py_elem_of_batch(api, f, specs):
+    """The name of the element-wise function the batch form f is (then f is that function
+    under f's output names), or None. Not one: a generator taking its count as an argument
+    (no input array holds the elements), or a batch form whose outputs are not the element
+    function's first outputs followed by optional ones (those the batch form leaves out are
+    passed as NULL)."""
+    s = qcapi.single_of(api, f)
+    if s is None or not pyext.is_elementwise(specs[s.name], s):
+        return None
+    if any(k == "nin" for _, k, _ in specs[f.name]):
+        return None
+    nb = len([x for x in specs[f.name] if x[1].startswith("out")])
+    souts = [x[0] for x in specs[s.name] if x[1].startswith("out")]
+    opt = py_opt_outputs(api, s, specs[s.name])
+    if nb > len(souts) or any(n not in opt for n in souts[nb:]):
+        return None
+    return s.name
+
+
 def py_function(api, f, fid, elem_of_batch, specs):
     """The Python function of f. elem_of_batch: f is a batch form whose single-element
     function (that name) is element-wise: then f is that function under the batch form's
@@ -589,17 +618,24 @@ def py_function(api, f, fid, elem_of_batch, specs):
             if n in enums:
                 conv[n] = "_rt.enum_arg(%s, %s, %r, %r)" % (n, enums[n][0], n, f.name)
             else:
-                conv[n] = "_rt.int_arg(%s, %r, %r)" % (n, n, f.name)
+                t = {p.name: p.type for p in f.params}[n]
+                conv[n] = "_rt.int_arg(%s, %r, %r%s)" % (n, n, f.name,
+                                                        "" if t == "int32_t" else ", %r" % t)
     if elementwise:
         target = elem_of_batch or f.name
         ins = [n for n, k, sh, d in params if k in ("ind", "f") or k.startswith("ind")]
         ints = [conv[n] for n, k, sh, d in params if k == "i"]
         extra = (", (%s,)" % ", ".join(ints)) if ints else ""
-        if elem_of_batch:  # errors name this function's output keywords
-            extra = (extra or ", ()") + ", (%s,)" % ", ".join(repr(k) for k in kw)
+        outv = list(kw)
+        if elem_of_batch:
+            # the element function's outputs this batch form lacks: NULL (they are optional)
+            rest = [x[0] for x in specs[elem_of_batch] if x[1].startswith("out")][len(kw):]
+            outv += ["False"] * len(rest)
+            # errors name this function's output keywords
+            extra = (extra or ", ()") + ", (%s,)" % ", ".join(repr(k) for k in kw + rest)
         L.append("    return _ap(%d, (%s%s), (%s%s)%s)" % (
-            fid[target], ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(kw),
-            "," if len(kw) == 1 else "", extra))
+            fid[target], ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(outv),
+            "," if len(outv) == 1 else "", extra))
         return L
     args = ", ".join(conv.get(n, n) for n, k, sh, d in params)
     kws = "{%s}" % ", ".join("%r: %s" % (k, k) for k in kw) if kw else "None"
@@ -699,8 +735,7 @@ def gen_python(api):
     L.append("")
     public = []
     for f in api.functions:
-        s = qcapi.single_of(api, f)
-        elem_of = s.name if s is not None and pyext.is_elementwise(specs[s.name], s) else None
+        elem_of = py_elem_of_batch(api, f, specs)
         L += py_function(api, f, fid, elem_of, specs)
         L.append("")
         L.append("")
@@ -818,9 +853,11 @@ def gen_stub(api, names, fams):
             args.append("%s: %s%s" % (n, pyext.stub_type(k, sh, elementwise), " = ..." if d else ""))
         if f.name.endswith("_destroy"):
             args = ["%s: Optional[%s]" % (params[0][0], pyext.stub_type("hin", params[0][2], False))]
+        opt = py_opt_outputs(api, f, spec)
         if kw:
             args.append("*")
-            args += ["%s: Optional[NDArray[Any]] = ..." % x[0] for x in kw]
+            args += ["%s: %s = ..." % (x[0], "Union[NDArray[Any], bool, None]" if x[0] in opt
+                                       else "Optional[NDArray[Any]]") for x in kw]
             if len(kw) == 1 and kw[0][0] != "out":
                 args.append("out: Optional[NDArray[Any]] = ...")
         rets = [pyext.stub_result(x[1], x[2], elementwise) for x in outs]
@@ -829,7 +866,8 @@ def gen_stub(api, names, fams):
             ret = "None" if r in ("void", "qc_status") else "str" if r == "char *" else \
                 "float" if r == "double" else "int"
         else:
-            ret = rets[0] if len(rets) == 1 else "Tuple[%s]" % ", ".join(rets)
+            # name=False leaves an optional output out of the result: no fixed tuple then
+            ret = rets[0] if len(rets) == 1 else "Any" if opt else "Tuple[%s]" % ", ".join(rets)
         L.append("def %s(%s) -> %s: ..." % (py_pyname(f.name), ", ".join(args), ret))
     L.append("")
     L.append("__all__: List[str]")

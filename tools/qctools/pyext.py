@@ -78,14 +78,18 @@ def c_table(api, specs, variants):
             else:
                 ct = "double" if kind == "outd" else "int32_t"
                 body.append("%s r%d[%d];" % (ct, k_out, size))
-                cargs.append("r%d" % k_out)
+                # out[k] is NULL for an optional output not wanted: NULL to C as well
+                cargs.append("out[%d] ? r%d : NULL" % (k_out, k_out) if p.tag is not None and
+                             "opt" in p.tag.flags else "r%d" % k_out)
                 if kind == "outb":
-                    post.append("*(unsigned char *)out[%d] = (unsigned char)(r%d[0] != 0);"
-                                % (k_out, k_out))
+                    post.append("if (out[%d]) *(unsigned char *)out[%d] = (unsigned char)(r%d[0] "
+                                "!= 0);" % (k_out, k_out, k_out))
                 else:
-                    post.append("memcpy(out[%d], r%d, sizeof r%d);" % (k_out, k_out, k_out))
+                    post.append("if (out[%d]) memcpy(out[%d], r%d, sizeof r%d);"
+                                % (k_out, k_out, k_out, k_out))
                 k_out += 1
         L.append("static int32_t qcx_e%d(char *const *in, const long *iv, char *const *out) {" % i)
+        L.append("  (void)in;")
         L.append("  (void)iv;")
         L += ["  " + b for b in body]
         L.append("  int32_t s = ((qcx_t%d)qcx_fn[%d])(%s);" % (i, i, ", ".join(cargs)))
@@ -97,10 +101,17 @@ def c_table(api, specs, variants):
         # the C batch forms over n elements: arguments in[k] batched (pointer to n elements)
         # or single (one element, or a double by value)
         vs = []
+        nouts = len([s for s in spec if s[1].startswith("out")])
         for pattern, bname in variants.get(f.name, []):
             b = api.by_name[bname]
             j = fid[bname]
             bspec = specs[bname]
+            # the batch call passes arrays and doubles only, and every output of the element
+            # function: forms with integer arguments (enums, generators' counts) or fewer
+            # outputs run as the element loop
+            if any(k in ("i", "nin") for _, k, _ in bspec) or \
+                    len([x for x in bspec if x[1].startswith("out")]) != nouts:
+                continue
             L.append("typedef %s (*qcx_t%d)(%s);" % (b.ret, j, ", ".join(_ctype(p) for p in b.params)))
             L.append("QCX_CHECK_TYPE(qcx_t%d, %s)" % (j, bname))
             args, ki, ko = [], 0, 0
@@ -129,19 +140,22 @@ def c_table(api, specs, variants):
         ins = [s for s in spec if s[1] in ("ind", "f")]
         ints = [s for s in spec if s[1] == "i"]
         outs = [s for s in spec if s[1].startswith("out")]
+        pby = {p.name: p for p in f.params}
 
         def dims(shape):
             shape = tuple(shape or ())
             return "{%s}" % ", ".join(str(d) for d in shape + (0,) * (3 - len(shape)))
         entries.append(
             "  [%d] = {%r, %d, %d, %d,\n    {%s},\n    {%s},\n    {%s},\n    {%s},\n    {%s},\n"
-            "    {%s},\n    \"%s\", qcx_e%d, %d, {%s}}," % (
+            "    {%s},\n    \"%s\", \"%s\", qcx_e%d, %d, {%s}}," % (
                 i, f.name, len(ins), len(ints), len(outs),
                 ", ".join('"%s"' % s[0] for s in ins), ", ".join(str(len(s[2] or ())) for s in ins),
                 ", ".join(dims(s[2]) for s in ins),
                 ", ".join('"%s"' % s[0] for s in outs), ", ".join(str(len(s[2] or ())) for s in outs),
                 ", ".join(dims(s[2]) for s in outs),
-                "".join(s[1][3] for s in outs), i, len(vs), ", ".join(vs)))
+                "".join(s[1][3] for s in outs),
+                "".join("1" if pby[s[0]].tag is not None and "opt" in pby[s[0]].tag.flags
+                        else "0" for s in outs), i, len(vs), ", ".join(vs)))
         L.append("")
     L.append("static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {")
     L += [e.replace("'", '"') for e in entries]
@@ -224,6 +238,8 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
             typ = "array_like of real numbers, shape %s" % shape_text(shape, elementwise, False)
         elif kind.startswith("in") and kind.endswith("n"):
             typ = "array_like of real numbers, shape %s" % shape_text(shape, False, True)
+        elif kind == "nin":
+            typ = "int"
         elif kind == "f":
             typ = "float or array_like" if elementwise else "float"
             if elementwise:
@@ -257,9 +273,11 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
         per_n = kind.endswith("n")
         sec.append("%s : ndarray of %s, shape %s, optional" % (
             name, dt, shape_text(shape, elementwise, per_n)))
-        sec += ["    " + l for l in _wrap("Written in place and returned instead of a new "
-                                         "array (keyword only; see the out= rules in the "
-                                         "package docstring).", 4)]
+        text = ("Written in place and returned instead of a new array (keyword only; see the "
+                "out= rules in the package docstring).")
+        if p.tag is not None and "opt" in p.tag.flags:
+            text += " False: not computed (NULL to C) and left out of the result."
+        sec += ["    " + l for l in _wrap(text, 4)]
     if outs:
         sec += ["", "Returns", "-------"]
         for name, kind, shape in outs:
@@ -324,6 +342,8 @@ def stub_type(kind, shape, elementwise):
         return "ArrayLike" if elementwise else "float"
     if kind == "i":
         return "Union[int, str, IntEnum]"
+    if kind == "nin":
+        return "int"
     if kind == "str":
         return "str"
     if kind == "cb":

@@ -777,7 +777,7 @@ def status_string(code):
         C-contiguous.
 
     C function: const char * qc_status_string(qc_status code)"""
-    return _rt.call(_S_qc_status_string, (_rt.int_arg(code, 'code', 'qc_status_string'),), None)
+    return _rt.call(_S_qc_status_string, (_rt.int_arg(code, 'code', 'qc_status_string', 'qc_status'),), None)
 
 
 def last_error_message():
@@ -2345,10 +2345,10 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
         right factor [4; unit quaternion]
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2401,10 +2401,10 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
         in the package docstring).
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2452,7 +2452,7 @@ def jacobian_inverse(q, *, J_q=None, out=None):
         the rotation [4; unit quaternion]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2501,7 +2501,7 @@ def inverse_j(q, *, out=None, J_q=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2549,10 +2549,10 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
         the end rotation [4; unit quaternion]
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2605,10 +2605,10 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
         in the package docstring).
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2658,10 +2658,10 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
         the vector [3]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2716,10 +2716,10 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2771,10 +2771,10 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
         the vector [3]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2829,10 +2829,10 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2882,7 +2882,7 @@ def jacobian_expmap(v, *, J_v=None, out=None):
         rotation vector, radians [3]
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2931,7 +2931,7 @@ def expmap_j(v, *, q=None, J_v=None):
         in the package docstring).
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -2979,7 +2979,7 @@ def jacobian_logmap(q, *, J_q=None, out=None):
         the rotation [4; unit quaternion]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3028,7 +3028,7 @@ def logmap_j(q, *, v=None, J_q=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3076,10 +3076,10 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
         the perturbation, radians [3]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3134,10 +3134,10 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3189,10 +3189,10 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
         the start rotation [4; unit quaternion]
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_p : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3245,10 +3245,10 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_p : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3304,13 +3304,13 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
         the interpolation parameter
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     d_eta : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3369,13 +3369,13 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
         in the package docstring).
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     d_eta : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3430,10 +3430,10 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
         the exponent
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     d_t : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3488,10 +3488,10 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     d_t : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3651,10 +3651,10 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
         right factor [4]
     J_q : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_p : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -3818,10 +3818,10 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
         the exponent
     J_q : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     d_t : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -4560,16 +4560,16 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
         QC_INTEGRATE_CONING; bindings' default QC_INTEGRATE_CONING]
     q1 : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q0 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_w0 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_w1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -4651,7 +4651,7 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
         in the package docstring).
     steps_taken : ndarray of uintp, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -4684,7 +4684,7 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
         C-contiguous.
 
     C function: qc_status qc_integrate_rate_fn(qc_rate_fn fn, void *user, const double q0[4], double t0, double t1, size_t steps, double tolerance, double q1[4], size_t *steps_taken)"""
-    return _rt.call(_S_qc_integrate_rate_fn, (fn, q0, t0, t1, _rt.int_arg(steps, 'steps', 'qc_integrate_rate_fn'), tolerance), {'q1': q1, 'steps_taken': steps_taken})
+    return _rt.call(_S_qc_integrate_rate_fn, (fn, q0, t0, t1, _rt.int_arg(steps, 'steps', 'qc_integrate_rate_fn', 'size_t'), tolerance), {'q1': q1, 'steps_taken': steps_taken})
 
 
 def trajectory_create(t, q, kind='cubic_c2'):
@@ -4843,13 +4843,13 @@ def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
         the time [a time in the trajectory's range]
     q : ndarray of float64, shape (4),, optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     omega : ndarray of float64, shape (3),, optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     alpha : ndarray of float64, shape (3),, optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -4897,13 +4897,13 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
         the times [m values; a time in the trajectory's range]
     q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     omega : ndarray of float64, shape (n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     alpha : ndarray of float64, shape (n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -5025,10 +5025,10 @@ def trajectory_info(traj, *, kind=None, policy=None):
         the trajectory [handle]
     kind : ndarray of int32, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     policy : ndarray of int32, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -5894,10 +5894,10 @@ def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
         right factors [n x 4; unit quaternions]
     J1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -5949,10 +5949,10 @@ def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
         vectors [n x 3]
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     Jv : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6004,10 +6004,10 @@ def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
         perturbations, radians [n x 3]
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     Jv : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6059,10 +6059,10 @@ def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
         start rotations [n x 4; unit quaternions]
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     Jp : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6117,10 +6117,10 @@ def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
         in the package docstring).
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6175,10 +6175,10 @@ def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
         in the package docstring).
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_q2 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6233,10 +6233,10 @@ def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6291,10 +6291,10 @@ def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6349,10 +6349,10 @@ def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6408,10 +6408,10 @@ def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     J_p : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6463,7 +6463,7 @@ def inverse_j_n(q, *, out=None, J_q=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6513,7 +6513,7 @@ def expmap_j_n(v, *, q=None, J_v=None):
         in the package docstring).
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6563,7 +6563,7 @@ def logmap_j_n(q, *, v=None, J_q=None):
         in the package docstring).
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6765,7 +6765,7 @@ def to_euler(seq, q, *, angles=None, gimbal=None):
         in the package docstring).
     gimbal : ndarray of int32, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -6885,7 +6885,7 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
         in the package docstring).
     gimbal : ndarray of int32, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -7279,7 +7279,7 @@ def to_euler_n(seq, q, *, angles=None, out=None):
     C function: qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _ap(125, (q,), (angles,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler_n'),), ('angles',))
+    return _ap(125, (q,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler_n'),), ('angles', 'gimbal',))
 
 
 def matrix_from_euler_n(seq, angles, *, R=None, out=None):
@@ -7383,7 +7383,7 @@ def matrix_to_euler_n(seq, R, *, angles=None, out=None):
     C function: qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _ap(127, (R,), (angles,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler_n'),), ('angles',))
+    return _ap(127, (R,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler_n'),), ('angles', 'gimbal',))
 
 
 def to_mrp(q, mode, *, sigma=None, out=None):
@@ -8168,13 +8168,13 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
         in the package docstring).
     loss : ndarray of float64, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     cov : ndarray of float64, shape (3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
     unique : ndarray of int32, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -8292,7 +8292,7 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
         in the package docstring).
     cov : ndarray of float64, shape (3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
-        in the package docstring).
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
@@ -8461,35 +8461,30 @@ def random_rotation(seed, index, *, q=None, out=None):
     C function: qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4])"""
     if out is not None:
         q = out
-    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation'), _rt.int_arg(index, 'index', 'qc_random_rotation'),))
+    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation', 'uint64_t'),))
 
 
 def random_rotation_n(n, seed, first, *, q=None, out=None):
-    """The batch form of random_rotation: the same function (any leading shape broadcasts), kept under this name and these output names.
-
-    q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
+    """q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
 
     Element i does not depend on n, so a stream is the same however it is split into calls. n =
     0 does nothing.
 
-    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
-    of leading axes, the result has the broadcast leading shape.
-
     Parameters
     ----------
-    n : object
+    n : int
         number of elements [element count]
     seed : int
         the stream [every value valid]
     first : int
         the index of element 0 [every value valid]
-    q : ndarray of float64, shape (..., 4), optional
+    q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    q : ndarray of float64, shape (..., 4)
+    q : ndarray of float64, shape (n, 4)
         the rotations [n x 4; unit quaternions]
 
     Raises
@@ -8510,7 +8505,7 @@ def random_rotation_n(n, seed, first, *, q=None, out=None):
     C function: qc_status qc_random_rotation_n(size_t n, uint64_t seed, uint64_t first, double *q)"""
     if out is not None:
         q = out
-    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_n'), _rt.int_arg(first, 'first', 'qc_random_rotation_n'),), ('q',))
+    return _rt.call(_S_qc_random_rotation_n, (n, _rt.int_arg(seed, 'seed', 'qc_random_rotation_n', 'uint64_t'), _rt.int_arg(first, 'first', 'qc_random_rotation_n', 'uint64_t')), {'q': q})
 
 
 def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
@@ -8566,38 +8561,33 @@ def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     C function: qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4], double sigma, double q[4])"""
     if out is not None:
         q = out
-    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near'), _rt.int_arg(index, 'index', 'qc_random_rotation_near'),))
+    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation_near', 'uint64_t'),))
 
 
 def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
-    """The batch form of random_rotation_near: the same function (any leading shape broadcasts), kept under this name and these output names.
-
-    q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
+    """q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
 
     Element i does not depend on n. n = 0 does nothing.
 
-    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
-    of leading axes, the result has the broadcast leading shape.
-
     Parameters
     ----------
-    n : object
+    n : int
         number of elements [element count]
     seed : int
         the stream [every value valid]
     first : int
         the index of element 0 [every value valid]
-    mean : array_like of real numbers, shape (..., 4)
+    mean : array_like of real numbers, shape (4),
         the mean rotation [4; unit quaternion]
-    sigma : float or array_like, shape (...)
+    sigma : float
         the standard deviation, radians [in [0, inf]]
-    q : ndarray of float64, shape (..., 4), optional
+    q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    q : ndarray of float64, shape (..., 4)
+    q : ndarray of float64, shape (n, 4)
         the rotations [n x 4; unit quaternions]
 
     Raises
@@ -8624,7 +8614,7 @@ def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
     C function: qc_status qc_random_rotation_near_n(size_t n, uint64_t seed, uint64_t first, const double mean[4], double sigma, double *q)"""
     if out is not None:
         q = out
-    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near_n'), _rt.int_arg(first, 'first', 'qc_random_rotation_near_n'),), ('q',))
+    return _rt.call(_S_qc_random_rotation_near_n, (n, _rt.int_arg(seed, 'seed', 'qc_random_rotation_near_n', 'uint64_t'), _rt.int_arg(first, 'first', 'qc_random_rotation_near_n', 'uint64_t'), mean, sigma), {'q': q})
 
 
 def swing_twist(q, axis, *, swing=None, twist=None):
@@ -9492,12 +9482,12 @@ __all__ = [
     'euler_rates_from_angular_velocity', 'to_mrp', 'from_mrp', 'mrp_shadow', 'jacobian_to_mrp',
     'jacobian_from_mrp', 'mrp_rate_from_body_rate', 'body_rate_from_mrp_rate', 'to_gibbs',
     'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
-    'uniform_rotation', 'random_rotation', 'random_rotation_near', 'swing_twist',
-    'fast_compose', 'fast_between', 'fast_rotate', 'fast_rotate_inverse', 'fast_to_matrix',
-    'fast_normalize', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj',
-    'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
-    'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
-    'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
-    'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
-    'Trajectory',
+    'uniform_rotation', 'random_rotation', 'random_rotation_n', 'random_rotation_near',
+    'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
+    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'Diff', 'Euler', 'Frame',
+    'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
+    'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError', 'NotRotationError',
+    'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError', 'TooFewSamplesError',
+    'UnsortedError', 'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError',
+    'CallbackError', 'Trajectory',
 ]

@@ -3,7 +3,8 @@
  * a fraction of a microsecond and no Python code runs per element.
  *
  * apply(fid, inputs, outs[, ints]) converts the inputs (real numbers -> float64, TypeError
- * naming the argument otherwise), broadcasts their leading axes by numpy's rules, allocates
+ * naming the argument otherwise), passes NULL for an optional output given as False (and
+ * leaves it out of the result), broadcasts their leading axes by numpy's rules, allocates
  * or checks the outputs, copies an input whose memory overlaps an output (unless it is exactly
  * that output: in-place use), and runs either the function's C batch form (when every input
  * is either one element or a C-contiguous array of the full leading shape, and the library has
@@ -48,6 +49,7 @@ typedef struct {
     int out_nd[QCX_MAX];
     npy_intp out_dims[QCX_MAX][3];
     const char* out_types; /* per output: d float64, i int32, b bool */
+    const char* out_opt;   /* per output: 1 when the C function takes NULL for it */
     qcx_elem elem;
     int nvar;
     qcx_variant var[4];
@@ -226,18 +228,16 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
             PyErr_Format(PyExc_TypeError, "%s: %d integer arguments expected", e->name, e->nint);
             return NULL;
         }
+        /* the wrappers checked each against its C type's range (int32, uint64, ...): the low
+           64 bits carry it, and the kernel casts to the C type */
         for (int j = 0; j < e->nint; ++j) {
-            iv[j] = PyLong_AsLong(PyTuple_GET_ITEM(args[3], j));
-            if (iv[j] == -1 && PyErr_Occurred()) return NULL;
-            if (iv[j] < INT32_MIN || iv[j] > INT32_MAX) {
-                PyErr_Format(PyExc_ValueError, "%s: integer argument %ld out of range", e->name,
-                             iv[j]);
-                return NULL;
-            }
+            unsigned long long u = PyLong_AsUnsignedLongLongMask(PyTuple_GET_ITEM(args[3], j));
+            if (u == (unsigned long long)-1 && PyErr_Occurred()) return NULL;
+            iv[j] = (long)u;
         }
     }
     PyArrayObject *a[QCX_MAX] = {0}, *o[QCX_MAX] = {0};
-    int given[QCX_MAX] = {0};
+    int given[QCX_MAX] = {0}, skip[QCX_MAX] = {0}, nskip = 0;
     PyObject* result = NULL;
     int lnd[QCX_MAX];
     int L = 0;
@@ -283,6 +283,17 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
         npy_intp dims[NPY_MAXDIMS];
         memcpy(dims, lead, (size_t)L * sizeof(npy_intp));
         for (int j = 0; j < nd; ++j) dims[L + j] = e->out_dims[k][j];
+        if (ob == Py_False) {
+            /* an optional output not wanted: NULL to C, left out of the result */
+            if (e->out_opt[k] != '1') {
+                PyErr_Format(PyExc_TypeError, "%s: %s=False: this output is not optional", e->name,
+                             onames[k]);
+                goto done;
+            }
+            skip[k] = 1;
+            ++nskip;
+            continue;
+        }
         if (ob == Py_None) {
             o[k] = (PyArrayObject*)PyArray_SimpleNew(L + nd, dims, typenum);
             if (!o[k]) goto done;
@@ -363,10 +374,10 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
     if (N > 0) {
         char *ip[QCX_MAX], *op[QCX_MAX];
         for (int k = 0; k < e->nin; ++k) ip[k] = PyArray_BYTES(a[k]);
-        for (int k = 0; k < e->nout; ++k) op[k] = PyArray_BYTES(o[k]);
+        for (int k = 0; k < e->nout; ++k) op[k] = skip[k] ? NULL : PyArray_BYTES(o[k]);
         /* a C batch form when the inputs are whole batches or single elements */
         const qcx_variant* v = NULL;
-        if (L > 0 && e->nvar) {
+        if (L > 0 && e->nvar && !nskip) { /* the batch forms write every output */
             unsigned mask = 0;
             int fits = 1;
             for (int k = 0; fits && k < e->nin; ++k) {
@@ -401,7 +412,7 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
             Py_BEGIN_ALLOW_THREADS for (npy_intp i = 0; i < N; ++i) {
                 char *ep[QCX_MAX], *eo[QCX_MAX];
                 for (int k = 0; k < e->nin; ++k) ep[k] = ip[k];
-                for (int k = 0; k < e->nout; ++k) eo[k] = op[k] + i * osz[k];
+                for (int k = 0; k < e->nout; ++k) eo[k] = op[k] ? op[k] + i * osz[k] : NULL;
                 int32_t s = e->elem(ep, iv, eo);
                 if (s) {
                     if (!n_bad) {
@@ -429,17 +440,24 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
             PyErr_Format(PyExc_RuntimeError, "%s failed: %d", e->name, (int)status);
         goto done;
     }
-    if (e->nout == 1) {
-        result = qcx_value(e, 0, L, given[0], o[0]);
+    int nres = e->nout - nskip;
+    if (nres == 0) {
+        Py_INCREF(Py_None);
+        result = Py_None;
+    } else if (nres == 1) {
+        int k = 0;
+        while (skip[k]) ++k;
+        result = qcx_value(e, k, L, given[k], o[k]);
     } else {
-        result = PyTuple_New(e->nout);
-        for (int k = 0; result && k < e->nout; ++k) {
+        result = PyTuple_New(nres);
+        for (int k = 0, r = 0; result && k < e->nout; ++k) {
+            if (skip[k]) continue;
             PyObject* x = qcx_value(e, k, L, given[k], o[k]);
             if (!x) {
                 Py_CLEAR(result);
                 break;
             }
-            PyTuple_SET_ITEM(result, k, x);
+            PyTuple_SET_ITEM(result, r++, x);
         }
     }
 done:

@@ -8,6 +8,7 @@ static void *qcx_fn[QCX_NFUNCTIONS]; /* the C functions' addresses, bound at imp
 typedef qc_status (*qcx_t6)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t6, qc_compose)
 static int32_t qcx_e6(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -16,7 +17,7 @@ static int32_t qcx_e6(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t6)qcx_fn[6])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -39,13 +40,14 @@ static int32_t qcx_b91(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t7)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t7, qc_inverse)
 static int32_t qcx_e7(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t7)qcx_fn[7])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -58,13 +60,14 @@ static int32_t qcx_b92(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t8)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t8, qc_conjugate)
 static int32_t qcx_e8(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t8)qcx_fn[8])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -72,13 +75,14 @@ static int32_t qcx_e8(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t9)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t9, qc_norm)
 static int32_t qcx_e9(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[1];
   int32_t s = ((qcx_t9)qcx_fn[9])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -86,13 +90,14 @@ static int32_t qcx_e9(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t10)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t10, qc_normalize)
 static int32_t qcx_e10(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t10)qcx_fn[10])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -105,13 +110,14 @@ static int32_t qcx_b93(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t11)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t11, qc_log)
 static int32_t qcx_e11(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t11)qcx_fn[11])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -119,13 +125,14 @@ static int32_t qcx_e11(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t12)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t12, qc_exp)
 static int32_t qcx_e12(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t12)qcx_fn[12])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -133,6 +140,7 @@ static int32_t qcx_e12(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t13)(const double *, double, double *);
 QCX_CHECK_TYPE(qcx_t13, qc_pow)
 static int32_t qcx_e13(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -141,7 +149,7 @@ static int32_t qcx_e13(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t13)qcx_fn[13])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -149,6 +157,7 @@ static int32_t qcx_e13(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t14)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t14, qc_dot)
 static int32_t qcx_e14(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -157,7 +166,7 @@ static int32_t qcx_e14(char *const *in, const long *iv, char *const *out) {
   double r0[1];
   int32_t s = ((qcx_t14)qcx_fn[14])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -165,13 +174,14 @@ static int32_t qcx_e14(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t15)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t15, qc_expmap)
 static int32_t qcx_e15(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t15)qcx_fn[15])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -184,13 +194,14 @@ static int32_t qcx_b98(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t16)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t16, qc_logmap)
 static int32_t qcx_e16(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t s = ((qcx_t16)qcx_fn[16])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -203,6 +214,7 @@ static int32_t qcx_b99(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t17)(const double *, double, double *);
 QCX_CHECK_TYPE(qcx_t17, qc_from_axis_angle)
 static int32_t qcx_e17(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -211,7 +223,7 @@ static int32_t qcx_e17(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t17)qcx_fn[17])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -219,6 +231,7 @@ static int32_t qcx_e17(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t18)(const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t18, qc_to_axis_angle)
 static int32_t qcx_e18(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -226,8 +239,8 @@ static int32_t qcx_e18(char *const *in, const long *iv, char *const *out) {
   double r1[1];
   int32_t s = ((qcx_t18)qcx_fn[18])(a0, r0, r1);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -235,13 +248,14 @@ static int32_t qcx_e18(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t19)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t19, qc_to_matrix)
 static int32_t qcx_e19(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t19)qcx_fn[19])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -254,13 +268,14 @@ static int32_t qcx_b100(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t20)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t20, qc_from_matrix)
 static int32_t qcx_e20(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[9];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t20)qcx_fn[20])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -273,6 +288,7 @@ static int32_t qcx_b101(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t21)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t21, qc_rotate)
 static int32_t qcx_e21(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -281,7 +297,7 @@ static int32_t qcx_e21(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t21)qcx_fn[21])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -299,6 +315,7 @@ static int32_t qcx_b95(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t22)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t22, qc_rotate_inverse)
 static int32_t qcx_e22(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -307,7 +324,7 @@ static int32_t qcx_e22(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t22)qcx_fn[22])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -325,6 +342,7 @@ static int32_t qcx_b97(size_t n, char *const *in, char *const *out, size_t *firs
 typedef qc_status (*qcx_t23)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t23, qc_angular_distance)
 static int32_t qcx_e23(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -333,7 +351,7 @@ static int32_t qcx_e23(char *const *in, const long *iv, char *const *out) {
   double r0[1];
   int32_t s = ((qcx_t23)qcx_fn[23])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -341,6 +359,7 @@ static int32_t qcx_e23(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t24)(const double *, const double *, double, int32_t *);
 QCX_CHECK_TYPE(qcx_t24, qc_rotation_equal)
 static int32_t qcx_e24(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -351,7 +370,7 @@ static int32_t qcx_e24(char *const *in, const long *iv, char *const *out) {
   int32_t r0[1];
   int32_t s = ((qcx_t24)qcx_fn[24])(a0, a1, a2, r0);
   if (s == 0) {
-    *(unsigned char *)out[0] = (unsigned char)(r0[0] != 0);
+    if (out[0]) *(unsigned char *)out[0] = (unsigned char)(r0[0] != 0);
   }
   return s;
 }
@@ -359,13 +378,14 @@ static int32_t qcx_e24(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t25)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t25, qc_canonicalize)
 static int32_t qcx_e25(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t25)qcx_fn[25])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -373,6 +393,7 @@ static int32_t qcx_e25(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t26)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t26, qc_boxplus)
 static int32_t qcx_e26(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -381,7 +402,7 @@ static int32_t qcx_e26(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t26)qcx_fn[26])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -394,6 +415,7 @@ static int32_t qcx_b102(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t27)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t27, qc_boxminus)
 static int32_t qcx_e27(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -402,7 +424,7 @@ static int32_t qcx_e27(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t27)qcx_fn[27])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -415,6 +437,7 @@ static int32_t qcx_b103(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t28)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t28, qc_between)
 static int32_t qcx_e28(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -423,7 +446,7 @@ static int32_t qcx_e28(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t28)qcx_fn[28])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -436,6 +459,7 @@ static int32_t qcx_b104(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t29)(const double *, const double *, double, double *);
 QCX_CHECK_TYPE(qcx_t29, qc_slerp)
 static int32_t qcx_e29(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -446,7 +470,7 @@ static int32_t qcx_e29(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t29)qcx_fn[29])(a0, a1, a2, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -464,6 +488,7 @@ static int32_t qcx_b106(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t30)(const double *, double, double *);
 QCX_CHECK_TYPE(qcx_t30, qc_pow_unit)
 static int32_t qcx_e30(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -472,7 +497,7 @@ static int32_t qcx_e30(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t30)qcx_fn[30])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -480,13 +505,14 @@ static int32_t qcx_e30(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t31)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t31, qc_hat)
 static int32_t qcx_e31(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t31)qcx_fn[31])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -494,13 +520,14 @@ static int32_t qcx_e31(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t32)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t32, qc_vee)
 static int32_t qcx_e32(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[9];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t s = ((qcx_t32)qcx_fn[32])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -508,13 +535,14 @@ static int32_t qcx_e32(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t33)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t33, qc_adjoint)
 static int32_t qcx_e33(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t33)qcx_fn[33])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -522,13 +550,14 @@ static int32_t qcx_e33(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t34)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t34, qc_right_jacobian)
 static int32_t qcx_e34(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t34)qcx_fn[34])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -536,13 +565,14 @@ static int32_t qcx_e34(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t35)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t35, qc_right_jacobian_inverse)
 static int32_t qcx_e35(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t35)qcx_fn[35])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -550,13 +580,14 @@ static int32_t qcx_e35(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t36)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t36, qc_left_jacobian)
 static int32_t qcx_e36(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t36)qcx_fn[36])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -564,13 +595,14 @@ static int32_t qcx_e36(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t37)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t37, qc_left_jacobian_inverse)
 static int32_t qcx_e37(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t37)qcx_fn[37])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -578,6 +610,7 @@ static int32_t qcx_e37(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t38)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t38, qc_jacobian_compose)
 static int32_t qcx_e38(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -585,10 +618,10 @@ static int32_t qcx_e38(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t38)qcx_fn[38])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t38)qcx_fn[38])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -601,6 +634,7 @@ static int32_t qcx_b107(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t39)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t39, qc_compose_j)
 static int32_t qcx_e39(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -609,11 +643,11 @@ static int32_t qcx_e39(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t39)qcx_fn[39])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t39)qcx_fn[39])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -626,13 +660,14 @@ static int32_t qcx_b111(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t40)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t40, qc_jacobian_inverse)
 static int32_t qcx_e40(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
-  int32_t s = ((qcx_t40)qcx_fn[40])(a0, r0);
+  int32_t s = ((qcx_t40)qcx_fn[40])(a0, out[0] ? r0 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -640,15 +675,16 @@ static int32_t qcx_e40(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t41)(const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t41, qc_inverse_j)
 static int32_t qcx_e41(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   double r1[9];
-  int32_t s = ((qcx_t41)qcx_fn[41])(a0, r0, r1);
+  int32_t s = ((qcx_t41)qcx_fn[41])(a0, r0, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -661,6 +697,7 @@ static int32_t qcx_b117(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t42)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t42, qc_jacobian_between)
 static int32_t qcx_e42(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -668,10 +705,10 @@ static int32_t qcx_e42(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t42)qcx_fn[42])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t42)qcx_fn[42])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -679,6 +716,7 @@ static int32_t qcx_e42(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t43)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t43, qc_between_j)
 static int32_t qcx_e43(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -687,11 +725,11 @@ static int32_t qcx_e43(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t43)qcx_fn[43])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t43)qcx_fn[43])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -704,6 +742,7 @@ static int32_t qcx_b112(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t44)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t44, qc_jacobian_rotate)
 static int32_t qcx_e44(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -711,10 +750,10 @@ static int32_t qcx_e44(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t44)qcx_fn[44])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t44)qcx_fn[44])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -727,6 +766,7 @@ static int32_t qcx_b108(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t45)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t45, qc_rotate_j)
 static int32_t qcx_e45(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -735,11 +775,11 @@ static int32_t qcx_e45(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t45)qcx_fn[45])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t45)qcx_fn[45])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -752,6 +792,7 @@ static int32_t qcx_b113(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t46)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t46, qc_jacobian_rotate_inverse)
 static int32_t qcx_e46(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -759,10 +800,10 @@ static int32_t qcx_e46(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t46)qcx_fn[46])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t46)qcx_fn[46])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -770,6 +811,7 @@ static int32_t qcx_e46(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t47)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t47, qc_rotate_inverse_j)
 static int32_t qcx_e47(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -778,11 +820,11 @@ static int32_t qcx_e47(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t47)qcx_fn[47])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t47)qcx_fn[47])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -795,13 +837,14 @@ static int32_t qcx_b114(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t48)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t48, qc_jacobian_expmap)
 static int32_t qcx_e48(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
-  int32_t s = ((qcx_t48)qcx_fn[48])(a0, r0);
+  int32_t s = ((qcx_t48)qcx_fn[48])(a0, out[0] ? r0 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -809,15 +852,16 @@ static int32_t qcx_e48(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t49)(const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t49, qc_expmap_j)
 static int32_t qcx_e49(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   double r1[9];
-  int32_t s = ((qcx_t49)qcx_fn[49])(a0, r0, r1);
+  int32_t s = ((qcx_t49)qcx_fn[49])(a0, r0, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -830,13 +874,14 @@ static int32_t qcx_b118(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t50)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t50, qc_jacobian_logmap)
 static int32_t qcx_e50(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
-  int32_t s = ((qcx_t50)qcx_fn[50])(a0, r0);
+  int32_t s = ((qcx_t50)qcx_fn[50])(a0, out[0] ? r0 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -844,15 +889,16 @@ static int32_t qcx_e50(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t51)(const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t51, qc_logmap_j)
 static int32_t qcx_e51(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   double r1[9];
-  int32_t s = ((qcx_t51)qcx_fn[51])(a0, r0, r1);
+  int32_t s = ((qcx_t51)qcx_fn[51])(a0, r0, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -865,6 +911,7 @@ static int32_t qcx_b119(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t52)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t52, qc_jacobian_boxplus)
 static int32_t qcx_e52(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -872,10 +919,10 @@ static int32_t qcx_e52(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t52)qcx_fn[52])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t52)qcx_fn[52])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -888,6 +935,7 @@ static int32_t qcx_b109(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t53)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t53, qc_boxplus_j)
 static int32_t qcx_e53(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -896,11 +944,11 @@ static int32_t qcx_e53(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t53)qcx_fn[53])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t53)qcx_fn[53])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -913,6 +961,7 @@ static int32_t qcx_b115(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t54)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t54, qc_jacobian_boxminus)
 static int32_t qcx_e54(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -920,10 +969,10 @@ static int32_t qcx_e54(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[9];
   double r1[9];
-  int32_t s = ((qcx_t54)qcx_fn[54])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t54)qcx_fn[54])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -936,6 +985,7 @@ static int32_t qcx_b110(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t55)(const double *, const double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t55, qc_boxminus_j)
 static int32_t qcx_e55(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -944,11 +994,11 @@ static int32_t qcx_e55(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   double r1[9];
   double r2[9];
-  int32_t s = ((qcx_t55)qcx_fn[55])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t55)qcx_fn[55])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -961,6 +1011,7 @@ static int32_t qcx_b116(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t56)(const double *, const double *, double, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t56, qc_jacobian_slerp)
 static int32_t qcx_e56(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -971,11 +1022,11 @@ static int32_t qcx_e56(char *const *in, const long *iv, char *const *out) {
   double r0[9];
   double r1[9];
   double r2[3];
-  int32_t s = ((qcx_t56)qcx_fn[56])(a0, a1, a2, r0, r1, r2);
+  int32_t s = ((qcx_t56)qcx_fn[56])(a0, a1, a2, out[0] ? r0 : NULL, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -983,6 +1034,7 @@ static int32_t qcx_e56(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t57)(const double *, const double *, double, double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t57, qc_slerp_j)
 static int32_t qcx_e57(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -994,12 +1046,12 @@ static int32_t qcx_e57(char *const *in, const long *iv, char *const *out) {
   double r1[9];
   double r2[9];
   double r3[3];
-  int32_t s = ((qcx_t57)qcx_fn[57])(a0, a1, a2, r0, r1, r2, r3);
+  int32_t s = ((qcx_t57)qcx_fn[57])(a0, a1, a2, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL, out[3] ? r3 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
-    memcpy(out[3], r3, sizeof r3);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
+    if (out[3]) memcpy(out[3], r3, sizeof r3);
   }
   return s;
 }
@@ -1007,6 +1059,7 @@ static int32_t qcx_e57(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t58)(const double *, double, double *, double *);
 QCX_CHECK_TYPE(qcx_t58, qc_jacobian_pow_unit)
 static int32_t qcx_e58(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1014,10 +1067,10 @@ static int32_t qcx_e58(char *const *in, const long *iv, char *const *out) {
   memcpy(&a1, in[1], sizeof a1);
   double r0[9];
   double r1[3];
-  int32_t s = ((qcx_t58)qcx_fn[58])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t58)qcx_fn[58])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -1025,6 +1078,7 @@ static int32_t qcx_e58(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t59)(const double *, double, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t59, qc_pow_unit_j)
 static int32_t qcx_e59(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1033,11 +1087,11 @@ static int32_t qcx_e59(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   double r1[9];
   double r2[3];
-  int32_t s = ((qcx_t59)qcx_fn[59])(a0, a1, r0, r1, r2);
+  int32_t s = ((qcx_t59)qcx_fn[59])(a0, a1, r0, out[1] ? r1 : NULL, out[2] ? r2 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
   }
   return s;
 }
@@ -1045,13 +1099,14 @@ static int32_t qcx_e59(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t60)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t60, qc_plus_jacobian_raw)
 static int32_t qcx_e60(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[12];
   int32_t s = ((qcx_t60)qcx_fn[60])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1059,13 +1114,14 @@ static int32_t qcx_e60(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t61)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t61, qc_minus_jacobian_raw)
 static int32_t qcx_e61(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[12];
   int32_t s = ((qcx_t61)qcx_fn[61])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1073,6 +1129,7 @@ static int32_t qcx_e61(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t62)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t62, qc_jacobian_compose_raw)
 static int32_t qcx_e62(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1080,10 +1137,10 @@ static int32_t qcx_e62(char *const *in, const long *iv, char *const *out) {
   memcpy(a1, in[1], sizeof a1);
   double r0[16];
   double r1[16];
-  int32_t s = ((qcx_t62)qcx_fn[62])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t62)qcx_fn[62])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -1091,13 +1148,14 @@ static int32_t qcx_e62(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t63)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t63, qc_jacobian_log_raw)
 static int32_t qcx_e63(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[16];
   int32_t s = ((qcx_t63)qcx_fn[63])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1105,13 +1163,14 @@ static int32_t qcx_e63(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t64)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t64, qc_jacobian_exp_raw)
 static int32_t qcx_e64(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[16];
   int32_t s = ((qcx_t64)qcx_fn[64])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1119,6 +1178,7 @@ static int32_t qcx_e64(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t65)(const double *, double, double *, double *);
 QCX_CHECK_TYPE(qcx_t65, qc_jacobian_pow_raw)
 static int32_t qcx_e65(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1126,10 +1186,10 @@ static int32_t qcx_e65(char *const *in, const long *iv, char *const *out) {
   memcpy(&a1, in[1], sizeof a1);
   double r0[16];
   double r1[4];
-  int32_t s = ((qcx_t65)qcx_fn[65])(a0, a1, r0, r1);
+  int32_t s = ((qcx_t65)qcx_fn[65])(a0, a1, out[0] ? r0 : NULL, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -1137,6 +1197,7 @@ static int32_t qcx_e65(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t66)(const double *, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t66, qc_rate_compose)
 static int32_t qcx_e66(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1147,7 +1208,7 @@ static int32_t qcx_e66(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t66)qcx_fn[66])(a0, a1, a2, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1155,6 +1216,7 @@ static int32_t qcx_e66(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t67)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t67, qc_rate_inverse)
 static int32_t qcx_e67(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1163,7 +1225,7 @@ static int32_t qcx_e67(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t67)qcx_fn[67])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1171,6 +1233,7 @@ static int32_t qcx_e67(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t68)(const double *, const double *, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t68, qc_rate_between)
 static int32_t qcx_e68(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1183,7 +1246,7 @@ static int32_t qcx_e68(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t68)qcx_fn[68])(a0, a1, a2, a3, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1191,6 +1254,7 @@ static int32_t qcx_e68(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t69)(const double *, const double *, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t69, qc_rate_boxminus)
 static int32_t qcx_e69(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1203,7 +1267,7 @@ static int32_t qcx_e69(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t69)qcx_fn[69])(a0, a1, a2, a3, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1211,6 +1275,7 @@ static int32_t qcx_e69(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t70)(const double *, const double *, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t70, qc_rate_boxminus_group)
 static int32_t qcx_e70(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1223,7 +1288,7 @@ static int32_t qcx_e70(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t70)qcx_fn[70])(a0, a1, a2, a3, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1231,6 +1296,7 @@ static int32_t qcx_e70(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t71)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t71, qc_qdot_from_body_rate)
 static int32_t qcx_e71(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1239,7 +1305,7 @@ static int32_t qcx_e71(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t71)qcx_fn[71])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1247,6 +1313,7 @@ static int32_t qcx_e71(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t72)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t72, qc_body_rate_from_qdot)
 static int32_t qcx_e72(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1255,7 +1322,7 @@ static int32_t qcx_e72(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t72)qcx_fn[72])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1263,6 +1330,7 @@ static int32_t qcx_e72(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t73)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t73, qc_world_rate_from_body)
 static int32_t qcx_e73(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1271,7 +1339,7 @@ static int32_t qcx_e73(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t73)qcx_fn[73])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1279,6 +1347,7 @@ static int32_t qcx_e73(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t74)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t74, qc_body_rate_from_world)
 static int32_t qcx_e74(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1287,7 +1356,7 @@ static int32_t qcx_e74(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t74)qcx_fn[74])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1295,6 +1364,7 @@ static int32_t qcx_e74(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t78)(const double *, const double *, const double *, double, int32_t, double *, double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t78, qc_integrate_step)
 static int32_t qcx_e78(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1308,12 +1378,12 @@ static int32_t qcx_e78(char *const *in, const long *iv, char *const *out) {
   double r1[9];
   double r2[9];
   double r3[9];
-  int32_t s = ((qcx_t78)qcx_fn[78])(a0, a1, a2, a3, (int32_t)iv[0], r0, r1, r2, r3);
+  int32_t s = ((qcx_t78)qcx_fn[78])(a0, a1, a2, a3, (int32_t)iv[0], out[0] ? r0 : NULL, out[1] ? r1 : NULL, out[2] ? r2 : NULL, out[3] ? r3 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
-    memcpy(out[2], r2, sizeof r2);
-    memcpy(out[3], r3, sizeof r3);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
+    if (out[2]) memcpy(out[2], r2, sizeof r2);
+    if (out[3]) memcpy(out[3], r3, sizeof r3);
   }
   return s;
 }
@@ -1321,93 +1391,78 @@ static int32_t qcx_e78(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t124)(int32_t, const double *, double *);
 QCX_CHECK_TYPE(qcx_t124, qc_from_euler)
 static int32_t qcx_e124(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t124)qcx_fn[124])((int32_t)iv[0], a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
-}
-typedef qc_status (*qcx_t132)(size_t, int32_t, const double *, double *, size_t *, size_t *);
-QCX_CHECK_TYPE(qcx_t132, qc_from_euler_n)
-static int32_t qcx_b132(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t132)qcx_fn[132])(n, (double *)out[0], (const double *)in[0], (double *)out[1], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t125)(int32_t, const double *, double *, int32_t *);
 QCX_CHECK_TYPE(qcx_t125, qc_to_euler)
 static int32_t qcx_e125(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t r1[1];
-  int32_t s = ((qcx_t125)qcx_fn[125])((int32_t)iv[0], a0, r0, r1);
+  int32_t s = ((qcx_t125)qcx_fn[125])((int32_t)iv[0], a0, r0, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
-}
-typedef qc_status (*qcx_t133)(size_t, int32_t, const double *, double *, size_t *, size_t *);
-QCX_CHECK_TYPE(qcx_t133, qc_to_euler_n)
-static int32_t qcx_b133(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t133)qcx_fn[133])(n, (double *)out[0], (const double *)in[0], (double *)out[1], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t126)(int32_t, const double *, double *);
 QCX_CHECK_TYPE(qcx_t126, qc_matrix_from_euler)
 static int32_t qcx_e126(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t126)qcx_fn[126])((int32_t)iv[0], a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
-}
-typedef qc_status (*qcx_t134)(size_t, int32_t, const double *, double *, size_t *, size_t *);
-QCX_CHECK_TYPE(qcx_t134, qc_matrix_from_euler_n)
-static int32_t qcx_b134(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t134)qcx_fn[134])(n, (double *)out[0], (const double *)in[0], (double *)out[1], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t127)(int32_t, const double *, double *, int32_t *);
 QCX_CHECK_TYPE(qcx_t127, qc_matrix_to_euler)
 static int32_t qcx_e127(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[9];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t r1[1];
-  int32_t s = ((qcx_t127)qcx_fn[127])((int32_t)iv[0], a0, r0, r1);
+  int32_t s = ((qcx_t127)qcx_fn[127])((int32_t)iv[0], a0, r0, out[1] ? r1 : NULL);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
-}
-typedef qc_status (*qcx_t135)(size_t, int32_t, const double *, double *, size_t *, size_t *);
-QCX_CHECK_TYPE(qcx_t135, qc_matrix_to_euler_n)
-static int32_t qcx_b135(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t135)qcx_fn[135])(n, (double *)out[0], (const double *)in[0], (double *)out[1], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t128)(int32_t, const double *, double *);
 QCX_CHECK_TYPE(qcx_t128, qc_jacobian_from_euler)
 static int32_t qcx_e128(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t128)qcx_fn[128])((int32_t)iv[0], a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1415,13 +1470,14 @@ static int32_t qcx_e128(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t129)(int32_t, const double *, double *);
 QCX_CHECK_TYPE(qcx_t129, qc_jacobian_to_euler)
 static int32_t qcx_e129(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t129)qcx_fn[129])((int32_t)iv[0], a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1429,6 +1485,7 @@ static int32_t qcx_e129(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t130)(int32_t, int32_t, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t130, qc_angular_velocity_from_euler_rates)
 static int32_t qcx_e130(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -1437,7 +1494,7 @@ static int32_t qcx_e130(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t130)qcx_fn[130])((int32_t)iv[0], (int32_t)iv[1], a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1445,6 +1502,7 @@ static int32_t qcx_e130(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t131)(int32_t, int32_t, const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t131, qc_euler_rates_from_angular_velocity)
 static int32_t qcx_e131(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -1453,7 +1511,7 @@ static int32_t qcx_e131(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t131)qcx_fn[131])((int32_t)iv[0], (int32_t)iv[1], a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1461,32 +1519,29 @@ static int32_t qcx_e131(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t136)(const double *, int32_t, double *);
 QCX_CHECK_TYPE(qcx_t136, qc_to_mrp)
 static int32_t qcx_e136(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t s = ((qcx_t136)qcx_fn[136])(a0, (int32_t)iv[0], r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
-}
-typedef qc_status (*qcx_t145)(size_t, const double *, int32_t, double *, size_t *, size_t *);
-QCX_CHECK_TYPE(qcx_t145, qc_to_mrp_n)
-static int32_t qcx_b145(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t145)qcx_fn[145])(n, (const double *)in[0], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t137)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t137, qc_from_mrp)
 static int32_t qcx_e137(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t137)qcx_fn[137])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1499,13 +1554,14 @@ static int32_t qcx_b146(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t138)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t138, qc_mrp_shadow)
 static int32_t qcx_e138(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t s = ((qcx_t138)qcx_fn[138])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1518,13 +1574,14 @@ static int32_t qcx_b147(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t139)(const double *, int32_t, double *);
 QCX_CHECK_TYPE(qcx_t139, qc_jacobian_to_mrp)
 static int32_t qcx_e139(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t139)qcx_fn[139])(a0, (int32_t)iv[0], r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1532,13 +1589,14 @@ static int32_t qcx_e139(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t140)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t140, qc_jacobian_from_mrp)
 static int32_t qcx_e140(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t140)qcx_fn[140])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1546,6 +1604,7 @@ static int32_t qcx_e140(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t141)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t141, qc_mrp_rate_from_body_rate)
 static int32_t qcx_e141(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -1554,7 +1613,7 @@ static int32_t qcx_e141(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t141)qcx_fn[141])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1562,6 +1621,7 @@ static int32_t qcx_e141(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t142)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t142, qc_body_rate_from_mrp_rate)
 static int32_t qcx_e142(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -1570,7 +1630,7 @@ static int32_t qcx_e142(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t142)qcx_fn[142])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1578,13 +1638,14 @@ static int32_t qcx_e142(char *const *in, const long *iv, char *const *out) {
 typedef qc_status (*qcx_t143)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t143, qc_to_gibbs)
 static int32_t qcx_e143(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[3];
   int32_t s = ((qcx_t143)qcx_fn[143])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1597,13 +1658,14 @@ static int32_t qcx_b148(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t144)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t144, qc_from_gibbs)
 static int32_t qcx_e144(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t144)qcx_fn[144])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1616,6 +1678,7 @@ static int32_t qcx_b149(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t150)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t150, qc_rotation_between_vectors)
 static int32_t qcx_e150(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
@@ -1624,7 +1687,7 @@ static int32_t qcx_e150(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t150)qcx_fn[150])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1637,13 +1700,14 @@ static int32_t qcx_b151(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t155)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t155, qc_uniform_rotation)
 static int32_t qcx_e155(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[3];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t155)qcx_fn[155])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1656,23 +1720,20 @@ static int32_t qcx_b156(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t157)(uint64_t, uint64_t, double *);
 QCX_CHECK_TYPE(qcx_t157, qc_random_rotation)
 static int32_t qcx_e157(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double r0[4];
   int32_t s = ((qcx_t157)qcx_fn[157])((uint64_t)iv[0], (uint64_t)iv[1], r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
-}
-typedef qc_status (*qcx_t158)(size_t, uint64_t, uint64_t, double *);
-QCX_CHECK_TYPE(qcx_t158, qc_random_rotation_n)
-static int32_t qcx_b158(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t158)qcx_fn[158])((double *)out[0], (double *)out[1], (double *)out[2], (double *)out[3]);
 }
 
 typedef qc_status (*qcx_t159)(uint64_t, uint64_t, const double *, double, double *);
 QCX_CHECK_TYPE(qcx_t159, qc_random_rotation_near)
 static int32_t qcx_e159(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1681,19 +1742,15 @@ static int32_t qcx_e159(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t159)qcx_fn[159])((uint64_t)iv[0], (uint64_t)iv[1], a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
-}
-typedef qc_status (*qcx_t160)(size_t, uint64_t, uint64_t, const double *, double, double *);
-QCX_CHECK_TYPE(qcx_t160, qc_random_rotation_near_n)
-static int32_t qcx_b160(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
-  return ((qcx_t160)qcx_fn[160])((double *)out[0], (double *)out[1], (double *)out[2], (const double *)in[0], *(const double *)in[1], (double *)out[3]);
 }
 
 typedef qc_status (*qcx_t161)(const double *, const double *, double *, double *);
 QCX_CHECK_TYPE(qcx_t161, qc_swing_twist)
 static int32_t qcx_e161(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1703,8 +1760,8 @@ static int32_t qcx_e161(char *const *in, const long *iv, char *const *out) {
   double r1[4];
   int32_t s = ((qcx_t161)qcx_fn[161])(a0, a1, r0, r1);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
-    memcpy(out[1], r1, sizeof r1);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
+    if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
 }
@@ -1717,6 +1774,7 @@ static int32_t qcx_b162(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t163)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t163, qc_fast_compose)
 static int32_t qcx_e163(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1725,7 +1783,7 @@ static int32_t qcx_e163(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t163)qcx_fn[163])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1748,6 +1806,7 @@ static int32_t qcx_b171(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t164)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t164, qc_fast_between)
 static int32_t qcx_e164(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1756,7 +1815,7 @@ static int32_t qcx_e164(char *const *in, const long *iv, char *const *out) {
   double r0[4];
   int32_t s = ((qcx_t164)qcx_fn[164])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1769,6 +1828,7 @@ static int32_t qcx_b172(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t165)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t165, qc_fast_rotate)
 static int32_t qcx_e165(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1777,7 +1837,7 @@ static int32_t qcx_e165(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t165)qcx_fn[165])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1795,6 +1855,7 @@ static int32_t qcx_b174(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t166)(const double *, const double *, double *);
 QCX_CHECK_TYPE(qcx_t166, qc_fast_rotate_inverse)
 static int32_t qcx_e166(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
@@ -1803,7 +1864,7 @@ static int32_t qcx_e166(char *const *in, const long *iv, char *const *out) {
   double r0[3];
   int32_t s = ((qcx_t166)qcx_fn[166])(a0, a1, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1821,13 +1882,14 @@ static int32_t qcx_b176(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t167)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t167, qc_fast_to_matrix)
 static int32_t qcx_e167(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[9];
   int32_t s = ((qcx_t167)qcx_fn[167])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1840,13 +1902,14 @@ static int32_t qcx_b177(size_t n, char *const *in, char *const *out, size_t *fir
 typedef qc_status (*qcx_t168)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t168, qc_fast_normalize)
 static int32_t qcx_e168(char *const *in, const long *iv, char *const *out) {
+  (void)in;
   (void)iv;
   double a0[4];
   memcpy(a0, in[0], sizeof a0);
   double r0[4];
   int32_t s = ((qcx_t168)qcx_fn[168])(a0, r0);
   if (s == 0) {
-    memcpy(out[0], r0, sizeof r0);
+    if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
 }
@@ -1864,7 +1927,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e6, 3, {{3, 89, qcx_b89}, {2, 90, qcx_b90}, {1, 91, qcx_b91}}},
+    "d", "0", qcx_e6, 3, {{3, 89, qcx_b89}, {2, 90, qcx_b90}, {1, 91, qcx_b91}}},
   [7] = {"qc_inverse", 1, 0, 1,
     {"q"},
     {1},
@@ -1872,7 +1935,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e7, 1, {{1, 92, qcx_b92}}},
+    "d", "0", qcx_e7, 1, {{1, 92, qcx_b92}}},
   [8] = {"qc_conjugate", 1, 0, 1,
     {"q"},
     {1},
@@ -1880,7 +1943,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e8, 0, {}},
+    "d", "0", qcx_e8, 0, {}},
   [9] = {"qc_norm", 1, 0, 1,
     {"q"},
     {1},
@@ -1888,7 +1951,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {0},
     {{0, 0, 0}},
-    "d", qcx_e9, 0, {}},
+    "d", "0", qcx_e9, 0, {}},
   [10] = {"qc_normalize", 1, 0, 1,
     {"q"},
     {1},
@@ -1896,7 +1959,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e10, 1, {{1, 93, qcx_b93}}},
+    "d", "0", qcx_e10, 1, {{1, 93, qcx_b93}}},
   [11] = {"qc_log", 1, 0, 1,
     {"q"},
     {1},
@@ -1904,7 +1967,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e11, 0, {}},
+    "d", "0", qcx_e11, 0, {}},
   [12] = {"qc_exp", 1, 0, 1,
     {"q"},
     {1},
@@ -1912,7 +1975,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e12, 0, {}},
+    "d", "0", qcx_e12, 0, {}},
   [13] = {"qc_pow", 2, 0, 1,
     {"q", "t"},
     {1, 0},
@@ -1920,7 +1983,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e13, 0, {}},
+    "d", "0", qcx_e13, 0, {}},
   [14] = {"qc_dot", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -1928,7 +1991,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {0},
     {{0, 0, 0}},
-    "d", qcx_e14, 0, {}},
+    "d", "0", qcx_e14, 0, {}},
   [15] = {"qc_expmap", 1, 0, 1,
     {"v"},
     {1},
@@ -1936,7 +1999,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e15, 1, {{1, 98, qcx_b98}}},
+    "d", "0", qcx_e15, 1, {{1, 98, qcx_b98}}},
   [16] = {"qc_logmap", 1, 0, 1,
     {"q"},
     {1},
@@ -1944,7 +2007,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"v"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e16, 1, {{1, 99, qcx_b99}}},
+    "d", "0", qcx_e16, 1, {{1, 99, qcx_b99}}},
   [17] = {"qc_from_axis_angle", 2, 0, 1,
     {"axis", "angle"},
     {1, 0},
@@ -1952,7 +2015,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e17, 0, {}},
+    "d", "0", qcx_e17, 0, {}},
   [18] = {"qc_to_axis_angle", 1, 0, 2,
     {"q"},
     {1},
@@ -1960,7 +2023,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"axis", "angle"},
     {1, 0},
     {{3, 0, 0}, {0, 0, 0}},
-    "dd", qcx_e18, 0, {}},
+    "dd", "00", qcx_e18, 0, {}},
   [19] = {"qc_to_matrix", 1, 0, 1,
     {"q"},
     {1},
@@ -1968,7 +2031,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e19, 1, {{1, 100, qcx_b100}}},
+    "d", "0", qcx_e19, 1, {{1, 100, qcx_b100}}},
   [20] = {"qc_from_matrix", 1, 0, 1,
     {"R"},
     {2},
@@ -1976,7 +2039,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e20, 1, {{1, 101, qcx_b101}}},
+    "d", "0", qcx_e20, 1, {{1, 101, qcx_b101}}},
   [21] = {"qc_rotate", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -1984,7 +2047,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e21, 2, {{3, 94, qcx_b94}, {2, 95, qcx_b95}}},
+    "d", "0", qcx_e21, 2, {{3, 94, qcx_b94}, {2, 95, qcx_b95}}},
   [22] = {"qc_rotate_inverse", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -1992,7 +2055,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e22, 2, {{3, 96, qcx_b96}, {2, 97, qcx_b97}}},
+    "d", "0", qcx_e22, 2, {{3, 96, qcx_b96}, {2, 97, qcx_b97}}},
   [23] = {"qc_angular_distance", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2000,7 +2063,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {0},
     {{0, 0, 0}},
-    "d", qcx_e23, 0, {}},
+    "d", "0", qcx_e23, 0, {}},
   [24] = {"qc_rotation_equal", 3, 0, 1,
     {"q", "p", "tolerance"},
     {1, 1, 0},
@@ -2008,7 +2071,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {0},
     {{0, 0, 0}},
-    "b", qcx_e24, 0, {}},
+    "b", "0", qcx_e24, 0, {}},
   [25] = {"qc_canonicalize", 1, 0, 1,
     {"q"},
     {1},
@@ -2016,7 +2079,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e25, 0, {}},
+    "d", "0", qcx_e25, 0, {}},
   [26] = {"qc_boxplus", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2024,7 +2087,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e26, 1, {{3, 102, qcx_b102}}},
+    "d", "0", qcx_e26, 1, {{3, 102, qcx_b102}}},
   [27] = {"qc_boxminus", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2032,7 +2095,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e27, 1, {{3, 103, qcx_b103}}},
+    "d", "0", qcx_e27, 1, {{3, 103, qcx_b103}}},
   [28] = {"qc_between", 2, 0, 1,
     {"q1", "q2"},
     {1, 1},
@@ -2040,7 +2103,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e28, 1, {{3, 104, qcx_b104}}},
+    "d", "0", qcx_e28, 1, {{3, 104, qcx_b104}}},
   [29] = {"qc_slerp", 3, 0, 1,
     {"q1", "q2", "eta"},
     {1, 1, 0},
@@ -2048,7 +2111,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e29, 2, {{7, 105, qcx_b105}, {3, 106, qcx_b106}}},
+    "d", "0", qcx_e29, 2, {{7, 105, qcx_b105}, {3, 106, qcx_b106}}},
   [30] = {"qc_pow_unit", 2, 0, 1,
     {"q", "t"},
     {1, 0},
@@ -2056,7 +2119,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e30, 0, {}},
+    "d", "0", qcx_e30, 0, {}},
   [31] = {"qc_hat", 1, 0, 1,
     {"v"},
     {1},
@@ -2064,7 +2127,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"M"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e31, 0, {}},
+    "d", "0", qcx_e31, 0, {}},
   [32] = {"qc_vee", 1, 0, 1,
     {"M"},
     {2},
@@ -2072,7 +2135,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"v"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e32, 0, {}},
+    "d", "0", qcx_e32, 0, {}},
   [33] = {"qc_adjoint", 1, 0, 1,
     {"q"},
     {1},
@@ -2080,7 +2143,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"Ad"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e33, 0, {}},
+    "d", "0", qcx_e33, 0, {}},
   [34] = {"qc_right_jacobian", 1, 0, 1,
     {"v"},
     {1},
@@ -2088,7 +2151,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e34, 0, {}},
+    "d", "0", qcx_e34, 0, {}},
   [35] = {"qc_right_jacobian_inverse", 1, 0, 1,
     {"v"},
     {1},
@@ -2096,7 +2159,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e35, 0, {}},
+    "d", "0", qcx_e35, 0, {}},
   [36] = {"qc_left_jacobian", 1, 0, 1,
     {"v"},
     {1},
@@ -2104,7 +2167,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e36, 0, {}},
+    "d", "0", qcx_e36, 0, {}},
   [37] = {"qc_left_jacobian_inverse", 1, 0, 1,
     {"v"},
     {1},
@@ -2112,7 +2175,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e37, 0, {}},
+    "d", "0", qcx_e37, 0, {}},
   [38] = {"qc_jacobian_compose", 2, 0, 2,
     {"q1", "q2"},
     {1, 1},
@@ -2120,7 +2183,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q1", "J_q2"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e38, 1, {{3, 107, qcx_b107}}},
+    "dd", "11", qcx_e38, 1, {{3, 107, qcx_b107}}},
   [39] = {"qc_compose_j", 2, 0, 3,
     {"q1", "q2"},
     {1, 1},
@@ -2128,7 +2191,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q1", "J_q2"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e39, 1, {{3, 111, qcx_b111}}},
+    "ddd", "011", qcx_e39, 1, {{3, 111, qcx_b111}}},
   [40] = {"qc_jacobian_inverse", 1, 0, 1,
     {"q"},
     {1},
@@ -2136,7 +2199,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e40, 0, {}},
+    "d", "1", qcx_e40, 0, {}},
   [41] = {"qc_inverse_j", 1, 0, 2,
     {"q"},
     {1},
@@ -2144,7 +2207,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q"},
     {1, 2},
     {{4, 0, 0}, {3, 3, 0}},
-    "dd", qcx_e41, 1, {{1, 117, qcx_b117}}},
+    "dd", "01", qcx_e41, 1, {{1, 117, qcx_b117}}},
   [42] = {"qc_jacobian_between", 2, 0, 2,
     {"q1", "q2"},
     {1, 1},
@@ -2152,7 +2215,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q1", "J_q2"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e42, 0, {}},
+    "dd", "11", qcx_e42, 0, {}},
   [43] = {"qc_between_j", 2, 0, 3,
     {"q1", "q2"},
     {1, 1},
@@ -2160,7 +2223,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q1", "J_q2"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e43, 1, {{3, 112, qcx_b112}}},
+    "ddd", "011", qcx_e43, 1, {{3, 112, qcx_b112}}},
   [44] = {"qc_jacobian_rotate", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2168,7 +2231,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_v"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e44, 1, {{3, 108, qcx_b108}}},
+    "dd", "11", qcx_e44, 1, {{3, 108, qcx_b108}}},
   [45] = {"qc_rotate_j", 2, 0, 3,
     {"q", "v"},
     {1, 1},
@@ -2176,7 +2239,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e45, 1, {{3, 113, qcx_b113}}},
+    "ddd", "011", qcx_e45, 1, {{3, 113, qcx_b113}}},
   [46] = {"qc_jacobian_rotate_inverse", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2184,7 +2247,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_v"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e46, 0, {}},
+    "dd", "11", qcx_e46, 0, {}},
   [47] = {"qc_rotate_inverse_j", 2, 0, 3,
     {"q", "v"},
     {1, 1},
@@ -2192,7 +2255,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e47, 1, {{3, 114, qcx_b114}}},
+    "ddd", "011", qcx_e47, 1, {{3, 114, qcx_b114}}},
   [48] = {"qc_jacobian_expmap", 1, 0, 1,
     {"v"},
     {1},
@@ -2200,7 +2263,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_v"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e48, 0, {}},
+    "d", "1", qcx_e48, 0, {}},
   [49] = {"qc_expmap_j", 1, 0, 2,
     {"v"},
     {1},
@@ -2208,7 +2271,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q", "J_v"},
     {1, 2},
     {{4, 0, 0}, {3, 3, 0}},
-    "dd", qcx_e49, 1, {{1, 118, qcx_b118}}},
+    "dd", "01", qcx_e49, 1, {{1, 118, qcx_b118}}},
   [50] = {"qc_jacobian_logmap", 1, 0, 1,
     {"q"},
     {1},
@@ -2216,7 +2279,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e50, 0, {}},
+    "d", "1", qcx_e50, 0, {}},
   [51] = {"qc_logmap_j", 1, 0, 2,
     {"q"},
     {1},
@@ -2224,7 +2287,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"v", "J_q"},
     {1, 2},
     {{3, 0, 0}, {3, 3, 0}},
-    "dd", qcx_e51, 1, {{1, 119, qcx_b119}}},
+    "dd", "01", qcx_e51, 1, {{1, 119, qcx_b119}}},
   [52] = {"qc_jacobian_boxplus", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2232,7 +2295,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_v"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e52, 1, {{3, 109, qcx_b109}}},
+    "dd", "11", qcx_e52, 1, {{3, 109, qcx_b109}}},
   [53] = {"qc_boxplus_j", 2, 0, 3,
     {"q", "v"},
     {1, 1},
@@ -2240,7 +2303,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e53, 1, {{3, 115, qcx_b115}}},
+    "ddd", "011", qcx_e53, 1, {{3, 115, qcx_b115}}},
   [54] = {"qc_jacobian_boxminus", 2, 0, 2,
     {"q", "p"},
     {1, 1},
@@ -2248,7 +2311,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_p"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", qcx_e54, 1, {{3, 110, qcx_b110}}},
+    "dd", "11", qcx_e54, 1, {{3, 110, qcx_b110}}},
   [55] = {"qc_boxminus_j", 2, 0, 3,
     {"q", "p"},
     {1, 1},
@@ -2256,7 +2319,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_p"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", qcx_e55, 1, {{3, 116, qcx_b116}}},
+    "ddd", "011", qcx_e55, 1, {{3, 116, qcx_b116}}},
   [56] = {"qc_jacobian_slerp", 3, 0, 3,
     {"q1", "q2", "eta"},
     {1, 1, 0},
@@ -2264,7 +2327,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q1", "J_q2", "d_eta"},
     {2, 2, 1},
     {{3, 3, 0}, {3, 3, 0}, {3, 0, 0}},
-    "ddd", qcx_e56, 0, {}},
+    "ddd", "111", qcx_e56, 0, {}},
   [57] = {"qc_slerp_j", 3, 0, 4,
     {"q1", "q2", "eta"},
     {1, 1, 0},
@@ -2272,7 +2335,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q1", "J_q2", "d_eta"},
     {1, 2, 2, 1},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}, {3, 0, 0}},
-    "dddd", qcx_e57, 0, {}},
+    "dddd", "0111", qcx_e57, 0, {}},
   [58] = {"qc_jacobian_pow_unit", 2, 0, 2,
     {"q", "t"},
     {1, 0},
@@ -2280,7 +2343,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "d_t"},
     {2, 1},
     {{3, 3, 0}, {3, 0, 0}},
-    "dd", qcx_e58, 0, {}},
+    "dd", "11", qcx_e58, 0, {}},
   [59] = {"qc_pow_unit_j", 2, 0, 3,
     {"q", "t"},
     {1, 0},
@@ -2288,7 +2351,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "d_t"},
     {1, 2, 1},
     {{4, 0, 0}, {3, 3, 0}, {3, 0, 0}},
-    "ddd", qcx_e59, 0, {}},
+    "ddd", "011", qcx_e59, 0, {}},
   [60] = {"qc_plus_jacobian_raw", 1, 0, 1,
     {"q"},
     {1},
@@ -2296,7 +2359,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{4, 3, 0}},
-    "d", qcx_e60, 0, {}},
+    "d", "0", qcx_e60, 0, {}},
   [61] = {"qc_minus_jacobian_raw", 1, 0, 1,
     {"q"},
     {1},
@@ -2304,7 +2367,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 4, 0}},
-    "d", qcx_e61, 0, {}},
+    "d", "0", qcx_e61, 0, {}},
   [62] = {"qc_jacobian_compose_raw", 2, 0, 2,
     {"q", "p"},
     {1, 1},
@@ -2312,7 +2375,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_p"},
     {2, 2},
     {{4, 4, 0}, {4, 4, 0}},
-    "dd", qcx_e62, 0, {}},
+    "dd", "11", qcx_e62, 0, {}},
   [63] = {"qc_jacobian_log_raw", 1, 0, 1,
     {"q"},
     {1},
@@ -2320,7 +2383,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{4, 4, 0}},
-    "d", qcx_e63, 0, {}},
+    "d", "0", qcx_e63, 0, {}},
   [64] = {"qc_jacobian_exp_raw", 1, 0, 1,
     {"q"},
     {1},
@@ -2328,7 +2391,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{4, 4, 0}},
-    "d", qcx_e64, 0, {}},
+    "d", "0", qcx_e64, 0, {}},
   [65] = {"qc_jacobian_pow_raw", 2, 0, 2,
     {"q", "t"},
     {1, 0},
@@ -2336,7 +2399,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "d_t"},
     {2, 1},
     {{4, 4, 0}, {4, 0, 0}},
-    "dd", qcx_e65, 0, {}},
+    "dd", "11", qcx_e65, 0, {}},
   [66] = {"qc_rate_compose", 3, 0, 1,
     {"q2", "omega1", "omega2"},
     {1, 1, 1},
@@ -2344,7 +2407,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e66, 0, {}},
+    "d", "0", qcx_e66, 0, {}},
   [67] = {"qc_rate_inverse", 2, 0, 1,
     {"q", "omega"},
     {1, 1},
@@ -2352,7 +2415,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e67, 0, {}},
+    "d", "0", qcx_e67, 0, {}},
   [68] = {"qc_rate_between", 4, 0, 1,
     {"q1", "q2", "omega1", "omega2"},
     {1, 1, 1, 1},
@@ -2360,7 +2423,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e68, 0, {}},
+    "d", "0", qcx_e68, 0, {}},
   [69] = {"qc_rate_boxminus", 4, 0, 1,
     {"q", "p", "omega_q", "omega_p"},
     {1, 1, 1, 1},
@@ -2368,7 +2431,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e69, 0, {}},
+    "d", "0", qcx_e69, 0, {}},
   [70] = {"qc_rate_boxminus_group", 4, 0, 1,
     {"q", "p", "omega_q", "omega_p"},
     {1, 1, 1, 1},
@@ -2376,7 +2439,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e70, 0, {}},
+    "d", "0", qcx_e70, 0, {}},
   [71] = {"qc_qdot_from_body_rate", 2, 0, 1,
     {"q", "omega"},
     {1, 1},
@@ -2384,7 +2447,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"qdot"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e71, 0, {}},
+    "d", "0", qcx_e71, 0, {}},
   [72] = {"qc_body_rate_from_qdot", 2, 0, 1,
     {"q", "qdot"},
     {1, 1},
@@ -2392,7 +2455,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"omega"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e72, 0, {}},
+    "d", "0", qcx_e72, 0, {}},
   [73] = {"qc_world_rate_from_body", 2, 0, 1,
     {"q", "omega"},
     {1, 1},
@@ -2400,7 +2463,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"omega_world"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e73, 0, {}},
+    "d", "0", qcx_e73, 0, {}},
   [74] = {"qc_body_rate_from_world", 2, 0, 1,
     {"q", "omega_world"},
     {1, 1},
@@ -2408,7 +2471,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"omega"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e74, 0, {}},
+    "d", "0", qcx_e74, 0, {}},
   [78] = {"qc_integrate_step", 4, 1, 4,
     {"q0", "w0", "w1", "dt"},
     {1, 1, 1, 0},
@@ -2416,7 +2479,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q1", "J_q0", "J_w0", "J_w1"},
     {1, 2, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}, {3, 3, 0}},
-    "dddd", qcx_e78, 0, {}},
+    "dddd", "1111", qcx_e78, 0, {}},
   [124] = {"qc_from_euler", 1, 1, 1,
     {"angles"},
     {1},
@@ -2424,7 +2487,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e124, 1, {{2, 132, qcx_b132}}},
+    "d", "0", qcx_e124, 0, {}},
   [125] = {"qc_to_euler", 1, 1, 2,
     {"q"},
     {1},
@@ -2432,7 +2495,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"angles", "gimbal"},
     {1, 0},
     {{3, 0, 0}, {0, 0, 0}},
-    "di", qcx_e125, 1, {{2, 133, qcx_b133}}},
+    "di", "01", qcx_e125, 0, {}},
   [126] = {"qc_matrix_from_euler", 1, 1, 1,
     {"angles"},
     {1},
@@ -2440,7 +2503,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e126, 1, {{2, 134, qcx_b134}}},
+    "d", "0", qcx_e126, 0, {}},
   [127] = {"qc_matrix_to_euler", 1, 1, 2,
     {"R"},
     {2},
@@ -2448,7 +2511,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"angles", "gimbal"},
     {1, 0},
     {{3, 0, 0}, {0, 0, 0}},
-    "di", qcx_e127, 1, {{2, 135, qcx_b135}}},
+    "di", "01", qcx_e127, 0, {}},
   [128] = {"qc_jacobian_from_euler", 1, 1, 1,
     {"angles"},
     {1},
@@ -2456,7 +2519,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e128, 0, {}},
+    "d", "0", qcx_e128, 0, {}},
   [129] = {"qc_jacobian_to_euler", 1, 1, 1,
     {"q"},
     {1},
@@ -2464,7 +2527,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e129, 0, {}},
+    "d", "0", qcx_e129, 0, {}},
   [130] = {"qc_angular_velocity_from_euler_rates", 2, 2, 1,
     {"angles", "rates"},
     {1, 1},
@@ -2472,7 +2535,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"omega"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e130, 0, {}},
+    "d", "0", qcx_e130, 0, {}},
   [131] = {"qc_euler_rates_from_angular_velocity", 2, 2, 1,
     {"angles", "omega"},
     {1, 1},
@@ -2480,7 +2543,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"rates"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e131, 0, {}},
+    "d", "0", qcx_e131, 0, {}},
   [136] = {"qc_to_mrp", 1, 1, 1,
     {"q"},
     {1},
@@ -2488,7 +2551,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"sigma"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e136, 1, {{1, 145, qcx_b145}}},
+    "d", "0", qcx_e136, 0, {}},
   [137] = {"qc_from_mrp", 1, 0, 1,
     {"sigma"},
     {1},
@@ -2496,7 +2559,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e137, 1, {{1, 146, qcx_b146}}},
+    "d", "0", qcx_e137, 1, {{1, 146, qcx_b146}}},
   [138] = {"qc_mrp_shadow", 1, 0, 1,
     {"sigma"},
     {1},
@@ -2504,7 +2567,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e138, 1, {{1, 147, qcx_b147}}},
+    "d", "0", qcx_e138, 1, {{1, 147, qcx_b147}}},
   [139] = {"qc_jacobian_to_mrp", 1, 1, 1,
     {"q"},
     {1},
@@ -2512,7 +2575,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e139, 0, {}},
+    "d", "0", qcx_e139, 0, {}},
   [140] = {"qc_jacobian_from_mrp", 1, 0, 1,
     {"sigma"},
     {1},
@@ -2520,7 +2583,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e140, 0, {}},
+    "d", "0", qcx_e140, 0, {}},
   [141] = {"qc_mrp_rate_from_body_rate", 2, 0, 1,
     {"sigma", "omega"},
     {1, 1},
@@ -2528,7 +2591,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"sigma_dot"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e141, 0, {}},
+    "d", "0", qcx_e141, 0, {}},
   [142] = {"qc_body_rate_from_mrp_rate", 2, 0, 1,
     {"sigma", "sigma_dot"},
     {1, 1},
@@ -2536,7 +2599,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"omega"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e142, 0, {}},
+    "d", "0", qcx_e142, 0, {}},
   [143] = {"qc_to_gibbs", 1, 0, 1,
     {"q"},
     {1},
@@ -2544,7 +2607,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"g"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e143, 1, {{1, 148, qcx_b148}}},
+    "d", "0", qcx_e143, 1, {{1, 148, qcx_b148}}},
   [144] = {"qc_from_gibbs", 1, 0, 1,
     {"g"},
     {1},
@@ -2552,7 +2615,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e144, 1, {{1, 149, qcx_b149}}},
+    "d", "0", qcx_e144, 1, {{1, 149, qcx_b149}}},
   [150] = {"qc_rotation_between_vectors", 2, 0, 1,
     {"a", "b"},
     {1, 1},
@@ -2560,7 +2623,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e150, 1, {{3, 151, qcx_b151}}},
+    "d", "0", qcx_e150, 1, {{3, 151, qcx_b151}}},
   [155] = {"qc_uniform_rotation", 1, 0, 1,
     {"u"},
     {1},
@@ -2568,7 +2631,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e155, 1, {{1, 156, qcx_b156}}},
+    "d", "0", qcx_e155, 1, {{1, 156, qcx_b156}}},
   [157] = {"qc_random_rotation", 0, 2, 1,
     {},
     {},
@@ -2576,7 +2639,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e157, 1, {{0, 158, qcx_b158}}},
+    "d", "0", qcx_e157, 0, {}},
   [159] = {"qc_random_rotation_near", 2, 2, 1,
     {"mean", "sigma"},
     {1, 0},
@@ -2584,7 +2647,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e159, 1, {{0, 160, qcx_b160}}},
+    "d", "0", qcx_e159, 0, {}},
   [161] = {"qc_swing_twist", 2, 0, 2,
     {"q", "axis"},
     {1, 1},
@@ -2592,7 +2655,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"swing", "twist"},
     {1, 1},
     {{4, 0, 0}, {4, 0, 0}},
-    "dd", qcx_e161, 1, {{3, 162, qcx_b162}}},
+    "dd", "00", qcx_e161, 1, {{3, 162, qcx_b162}}},
   [163] = {"qc_fast_compose", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2600,7 +2663,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e163, 3, {{3, 169, qcx_b169}, {2, 170, qcx_b170}, {1, 171, qcx_b171}}},
+    "d", "0", qcx_e163, 3, {{3, 169, qcx_b169}, {2, 170, qcx_b170}, {1, 171, qcx_b171}}},
   [164] = {"qc_fast_between", 2, 0, 1,
     {"q1", "q2"},
     {1, 1},
@@ -2608,7 +2671,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e164, 1, {{3, 172, qcx_b172}}},
+    "d", "0", qcx_e164, 1, {{3, 172, qcx_b172}}},
   [165] = {"qc_fast_rotate", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2616,7 +2679,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e165, 2, {{3, 173, qcx_b173}, {2, 174, qcx_b174}}},
+    "d", "0", qcx_e165, 2, {{3, 173, qcx_b173}, {2, 174, qcx_b174}}},
   [166] = {"qc_fast_rotate_inverse", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2624,7 +2687,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", qcx_e166, 2, {{3, 175, qcx_b175}, {2, 176, qcx_b176}}},
+    "d", "0", qcx_e166, 2, {{3, 175, qcx_b175}, {2, 176, qcx_b176}}},
   [167] = {"qc_fast_to_matrix", 1, 0, 1,
     {"q"},
     {1},
@@ -2632,7 +2695,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", qcx_e167, 1, {{1, 177, qcx_b177}}},
+    "d", "0", qcx_e167, 1, {{1, 177, qcx_b177}}},
   [168] = {"qc_fast_normalize", 1, 0, 1,
     {"q"},
     {1},
@@ -2640,5 +2703,5 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", qcx_e168, 1, {{1, 178, qcx_b178}}},
+    "d", "0", qcx_e168, 1, {{1, 178, qcx_b178}}},
 };

@@ -202,12 +202,30 @@ def enum_arg(value, cls, name, fn):
     return int_arg(value, name, fn)
 
 
-def int_arg(value, name, fn):
+def count_arg(value, name, fn):
+    """An element count (size_t) passed as an argument: a non-negative int."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError("%s: %s must be an int, not %s" % (fn, name, type(value).__name__))
+    if value < 0:
+        raise ValueError("%s: %s=%d is negative" % (fn, name, value))
+    return int(value)
+
+
+_INT_BITS = {"int8_t": (8, True), "uint8_t": (8, False), "int16_t": (16, True),
+             "uint16_t": (16, False), "int32_t": (32, True), "uint32_t": (32, False),
+             "int64_t": (64, True), "uint64_t": (64, False), "int": (32, True),
+             "qc_status": (32, True), "size_t": (64, False)}
+
+
+def int_arg(value, name, fn, ctype="int32_t"):
+    """An integer argument of C type ctype, checked against that type's range."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
         raise TypeError("%s: %s must be an int, not %s" % (fn, name, type(value).__name__))
     value = int(value)
-    if not -2**31 <= value < 2**31:
-        raise ValueError("%s: %s=%d is out of the int32 range" % (fn, name, value))
+    bits, signed = _INT_BITS[ctype]
+    lo, hi = (-2**(bits - 1), 2**(bits - 1)) if signed else (0, 2**bits)
+    if not lo <= value < hi:
+        raise ValueError("%s: %s=%d is out of the range of %s" % (fn, name, value, ctype))
     return value
 
 
@@ -305,9 +323,14 @@ def _call_variant(spec, pattern, args, outs):
         args = [a if b else np.broadcast_to(np.asarray(a, dtype=_f8), (n,) + np.shape(a))
                 for a, b in zip(args, pattern)]
     bouts = labels = None
+    names = [p[0] for p in spec.outputs]
+    bnames = [p[0] for p in chosen.outputs]
+    lacking = [n for n in names[len(bnames):] if (outs or {}).get(n) is not False]
+    if lacking:  # the batch form has no such output (qc_to_euler_n: no gimbal flags)
+        raise ValueError("%s: without quatcalc._ext, batched input needs %s, which has no "
+                         "output %s (pass %s)" % (spec.name, chosen.name, ", ".join(lacking),
+                                                  ", ".join(n + "=False" for n in lacking)))
     if outs:
-        names = [p[0] for p in spec.outputs]
-        bnames = [p[0] for p in chosen.outputs]
         bouts = {bn: outs.get(sn) for sn, bn in zip(names, bnames)}
         labels = dict(zip(bnames, names))  # errors name the keyword the caller used
     return _call(chosen, args, bouts, labels)
@@ -334,7 +357,7 @@ def _call(spec, args, outs, labels=None):
                 break
     for name, kind, shape in spec.params:
         if kind == "nin":  # a count no input array gives (generators): an argument
-            n = int(given[name])
+            n = count_arg(given[name], name, fn)
     held = []  # the handles this call holds (counted in flight) until it returns
     try:
         return _call_c(spec, fn, n, given, outs, labels or {}, held)
@@ -398,7 +421,7 @@ def _call_c(spec, fn, n, given, outs, labels, held):
                                  % (fn, name, v.shape))
             cargs.append(float(v))
         elif kind == "i":
-            cargs.append(int_arg(given[name], name, fn))
+            cargs.append(given[name])  # checked by the wrapper (int_arg); ctypes converts
         elif kind == "str":
             v = given[name]
             if not isinstance(v, (str, bytes)):  # else ctypes' ArgumentError would escape
