@@ -549,14 +549,10 @@ def error_names(api):
     return out
 
 
-def _is_opt(p):
-    return p.tag is not None and "opt" in p.tag.flags
-
-
 def py_opt_outputs(api, f, spec):
     """The names of f's outputs the C function allows to be NULL (name=False in Python)."""
     pby = {p.name: p for p in f.params}
-    return [n for n, k, sh in spec if k.startswith("out") and _is_opt(pby[n])]
+    return [n for n, k, sh in spec if k.startswith("out") and pyext.is_opt(pby[n])]
 
 
 def py_elem_of_batch(api, f, specs):

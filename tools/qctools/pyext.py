@@ -21,6 +21,11 @@ ELEMENT_KINDS = ("ind", "f", "i", "outd", "outi", "outb")
 MAX_ARGS = 8  # _ext.c's QCX_MAX
 
 
+def is_opt(p):
+    """The C function takes NULL for the output p (tag opt): name=False in Python."""
+    return p.tag is not None and "opt" in p.tag.flags
+
+
 def is_elementwise(spec, f):
     if not f.returns_status or f.is_batch:
         return False
@@ -79,8 +84,8 @@ def c_table(api, specs, variants):
                 ct = "double" if kind == "outd" else "int32_t"
                 body.append("%s r%d[%d];" % (ct, k_out, size))
                 # out[k] is NULL for an optional output not wanted: NULL to C as well
-                cargs.append("out[%d] ? r%d : NULL" % (k_out, k_out) if p.tag is not None and
-                             "opt" in p.tag.flags else "r%d" % k_out)
+                cargs.append("out[%d] ? r%d : NULL" % (k_out, k_out) if is_opt(p)
+                             else "r%d" % k_out)
                 if kind == "outb":
                     post.append("if (out[%d]) *(unsigned char *)out[%d] = (unsigned char)(r%d[0] "
                                 "!= 0);" % (k_out, k_out, k_out))
@@ -154,8 +159,8 @@ def c_table(api, specs, variants):
                 ", ".join('"%s"' % s[0] for s in outs), ", ".join(str(len(s[2] or ())) for s in outs),
                 ", ".join(dims(s[2]) for s in outs),
                 "".join(s[1][3] for s in outs),
-                "".join("1" if pby[s[0]].tag is not None and "opt" in pby[s[0]].tag.flags
-                        else "0" for s in outs), i, len(vs), ", ".join(vs)))
+                "".join("1" if is_opt(pby[s[0]]) else "0" for s in outs), i, len(vs),
+                ", ".join(vs)))
         L.append("")
     L.append("static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {")
     L += [e.replace("'", '"') for e in entries]
@@ -275,7 +280,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
             name, dt, shape_text(shape, elementwise, per_n)))
         text = ("Written in place and returned instead of a new array (keyword only; see the "
                 "out= rules in the package docstring).")
-        if p.tag is not None and "opt" in p.tag.flags:
+        if is_opt(p):
             text += " False: not computed (NULL to C) and left out of the result."
         sec += ["    " + l for l in _wrap(text, 4)]
     if outs:
