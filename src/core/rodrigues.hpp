@@ -78,7 +78,8 @@ inline Vec3 to_gibbs(const Quat& q) { return q.v / q.w; }
 
 // q = [1, g]/sqrt(1 + |g|^2) (q0 > 0): 1 + |g|^2 from exact squares, its square root and
 // reciprocal in double-double, each component rounded once, while |g| <= 2^500; beyond, as
-// [1/|g|, g/|g|]/sqrt(1 + 1/|g|^2).
+// [1/|g|, g/|g|]/sqrt(1 + 1/|g|^2) with |g| = m |g/m| (m = max |g_i|), so that a |g| beyond
+// DBL_MAX still gives the unit direction (and 1/|g| = 0).
 inline Quat from_gibbs(const Vec3& g) {
     const double m = max_abs(g.data(), 3);
     if (m <= 0x1p500) {
@@ -90,9 +91,10 @@ inline Quat from_gibbs(const Vec3& g) {
         };
         return Quat(k.hi + k.lo, comp(g.x()), comp(g.y()), comp(g.z()));
     }
-    const double n = norm(g);
-    const double r = 1.0 / n, d = std::sqrt(1.0 + r * r);
-    return Quat(r / d, (g / n) / d);
+    const Vec3 s = g / m;
+    const double n = norm(s);
+    const double r = 1.0 / (m * n), d = std::sqrt(1.0 + r * r);
+    return Quat(r / d, (s / n) / d);
 }
 
 }  // namespace rodrigues

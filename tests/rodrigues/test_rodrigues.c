@@ -3,6 +3,7 @@
  * axis-angle definitions and a quad reference, the shadow set, Jacobians and MRP kinematics
  * against finite differences and against each other, extreme magnitudes, batches. */
 #include <check.h>
+#include <float.h>
 #include <stdio.h>
 
 #include "check_main.h"
@@ -111,6 +112,10 @@ START_TEST(test_extremes_and_domain) {
     ck_assert(fabs(g[1] / 1e300 - 1.0) < 1e-15);
     ck_assert_int_eq(qc_from_gibbs((const double[3]){0, 1e300, 0}, q), QC_OK);
     ck_assert(fabs(q[0] / 1e-300 - 1.0) < 1e-15 && q[2] == 1.0);
+    /* |g| beyond DBL_MAX (every component finite): the half turn about g's direction */
+    ck_assert_int_eq(qc_from_gibbs((const double[3]){-DBL_MAX, -DBL_MAX, 1.0}, q), QC_OK);
+    ck_assert(q[0] == 0.0 && fabs(q[3]) < 1e-300);
+    ck_assert(fabs(q[1] + sqrt(0.5)) < 0x1p-52 && fabs(q[2] + sqrt(0.5)) < 0x1p-52); /* 2 u */
 }
 END_TEST
 
