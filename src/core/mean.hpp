@@ -89,6 +89,7 @@ inline Karcher karcher(std::size_t n, const double* q, const double* w, const Qu
             g.noalias() += (w[i] / wm) * (J.transpose() * ri);
         }
         const Vec3 d = A.inverse() * g;
+        const Quat prev = r.q;
         r.q = boxplus(r.q, d);
         r.iterations = it;
         r.last_step = norm(d);
@@ -96,6 +97,9 @@ inline Karcher karcher(std::size_t n, const double* q, const double* w, const Qu
             r.converged = true;
             break;
         }
+        // A step that leaves m unchanged repeats forever (the iteration is deterministic): the
+        // remaining iterations would end as this one, not converged.
+        if (r.q.w == prev.w && r.q.v == prev.v) break;
     }
     double W = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
