@@ -3305,7 +3305,9 @@ QC_API qc_status qc_mean_chordal(size_t n, const double *q, const double *w, dou
  *
  * By Gauss-Newton from the chordal mean: with r_i = q_i (-) m and J_i = J_l^-1(r_i) (the
  * Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r,
- * m <- m (+) d, until |d| <= tolerance or max_iterations steps have been made. The minimiser
+ * m <- m (+) d, until |d| <= tolerance or max_iterations steps have been made, or rounding
+ * has stopped the descent (a step that leaves m unchanged, or 64 steps in a row without a
+ * smaller |d| than the smallest so far: then QC_ERR_NOT_CONVERGED at once). The minimiser
  * is unique when the rotations lie within a ball of radius pi/2; for wider sets this finds a
  * local one.
  * \param[in]  n              \qc{count} number of rotations
@@ -3326,7 +3328,8 @@ QC_API qc_status qc_mean_chordal(size_t n, const double *q, const double *w, dou
  *                                   range
  * \retval ::QC_ERR_TOO_FEW_SAMPLES  n = 0 or no positive weight
  * \retval ::QC_ERR_DOMAIN           as qc_mean_chordal(): no unique chordal mean to start from
- * \retval ::QC_ERR_NOT_CONVERGED    |d| > tolerance after max_iterations steps (out untouched)
+ * \retval ::QC_ERR_NOT_CONVERGED    |d| > tolerance after max_iterations steps or when rounding
+ *                                   stops the descent (out untouched)
  */
 QC_API qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance,
                                  int32_t max_iterations, double out[4], double cov[9],

@@ -76,8 +76,11 @@ struct Karcher {
 inline Karcher karcher(std::size_t n, const double* q, const double* w, const Quat& m0, double tol,
                        int max_iterations) {
     const double wm = weight_max(n, w);
+    constexpr int kStall = 64;
     Karcher r;
     r.q = m0;
+    double smallest = HUGE_VAL;
+    int since = 0;
     for (int it = 1; it <= max_iterations; ++it) {
         Mat3 A = Mat3::Zero();
         Vec3 g = Vec3::Zero();
@@ -97,9 +100,16 @@ inline Karcher karcher(std::size_t n, const double* q, const double* w, const Qu
             r.converged = true;
             break;
         }
-        // A step that leaves m unchanged repeats forever (the iteration is deterministic): the
-        // remaining iterations would end as this one, not converged.
+        // A step that leaves m unchanged repeats forever (the iteration is deterministic), and
+        // near the minimum the steps shrink quadratically: kStall steps without a new smallest
+        // step mean rounding has stopped the descent above tol. Either way: not converged.
         if (r.q.w == prev.w && r.q.v == prev.v) break;
+        if (r.last_step < smallest) {
+            smallest = r.last_step;
+            since = 0;
+        } else if (++since >= kStall) {
+            break;
+        }
     }
     double W = 0.0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -8273,9 +8273,10 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
 
     By Gauss-Newton from the chordal mean: with r_i = q_i (-) m and J_i = J_l^-1(r_i) (the
     Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r, m <- m
-    (+) d, until |d| <= tolerance or max_iterations steps have been made. The minimiser is
-    unique when the rotations lie within a ball of radius pi/2; for wider sets this finds a
-    local one.
+    (+) d, until |d| <= tolerance or max_iterations steps have been made, or rounding has
+    stopped the descent (a step that leaves m unchanged, or 64 steps in a row without a smaller
+    |d| than the smallest so far: then QC_ERR_NOT_CONVERGED at once). The minimiser is unique
+    when the rotations lie within a ball of radius pi/2; for wider sets this finds a local one.
 
     Parameters
     ----------
@@ -8317,7 +8318,8 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     DomainError
         as qc_mean_chordal(): no unique chordal mean to start from.
     NotConvergedError
-        |d| > tolerance after max_iterations steps (out untouched).
+        |d| > tolerance after max_iterations steps or when rounding stops the descent (out
+        untouched).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
