@@ -497,7 +497,7 @@ def outcome(f, *args):
     return "ok", np.shape(r.as_quat()), r.single
 
 
-@settings(max_examples=150, deadline=None, database=None)
+@settings(max_examples=150, deadline=None, database=None, derandomize=True)
 @given(hnp.arrays(np.float64, hnp.array_shapes(min_dims=0, max_dims=3, min_side=0, max_side=5),
                   elements=st.floats(0.1, 1)), st.sampled_from(["quat", "rotvec", "matrix",
                                                                "apply1", "applyN"]))

@@ -71,13 +71,16 @@ def _real(x, name):
     return np.asarray(a, dtype=_F8, order="C")  # keeps 0-d input 0-d
 
 
-def _stack(x, name, width, label):
+def _stack(x, name, width, label, empty=False):
     """(width,) -> ((1, width), single=True); (n, width) -> ((n, width), False); else the
-    ValueError SciPy raises for that argument."""
+    ValueError SciPy raises for that argument (SciPy 1.10 also refuses n = 0 except for
+    quaternions: empty=True accepts it)."""
     a = _real(x, name)
     if a.ndim == 1 and a.shape[0] == width:
         return a.reshape(1, width), True
     if a.ndim == 2 and a.shape[1] == width:
+        if a.shape[0] == 0 and not empty:
+            raise ValueError("Invalid shape in axis 0: 0.")
         return a, False
     raise ValueError("Expected `%s` to have shape %s, got %s" % (name, label, a.shape))
 
@@ -167,7 +170,7 @@ class Rotation:
     __slots__ = ("_q", "_single", "__weakref__")
 
     def __init__(self, quat, normalize=True, copy=True, *, scalar_first=False):
-        q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)")
+        q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)", empty=True)
         q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
         if normalize:
             _normalize(q.shape[0], q, q)
@@ -267,6 +270,8 @@ class Rotation:
         if m.shape == (3, 3):
             m, single = m.reshape(1, 3, 3), True
         elif m.ndim == 3 and m.shape[1:] == (3, 3):
+            if m.shape[0] == 0:
+                raise ValueError("Invalid shape in axis 0: 0.")
             single = False
         else:
             raise ValueError("Expected `matrix` to have shape (3, 3) or (N, 3, 3), got %s"
@@ -432,6 +437,8 @@ class Rotation:
                              "to number of axes specified, got %s for shape" % (a.shape,))
         elif a.ndim == 1:
             a, single = a.reshape(1, k), True
+        if a.shape[0] == 0:
+            raise ValueError("Invalid shape in axis 0: 0.")  # SciPy 1.10's refusal of N = 0
         full = np.zeros((a.shape[0], 3))
         full[:, :k] = np.deg2rad(a) if degrees else a
         q = np.empty((a.shape[0], 4))
@@ -522,7 +529,7 @@ class Rotation:
 
     def _vec_pair(self, v, name):
         """(this stack, a (n, 3) C-contiguous vector stack) paired by SciPy's rule."""
-        v, single_v = _stack(v, name, 3, "(3,) or (N, 3)")
+        v, single_v = _stack(v, name, 3, "(3,) or (N, 3)", empty=True)
         n, p = self._q.shape[0], v.shape[0]
         if not _pair_count(n, p):
             raise ValueError("Expected equal numbers of rotations and `%s`, or one of either, "
