@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# CI stage: every C test (CTest label "c") under valgrind memcheck, --error-exitcode=1,
-# --leak-check=full, Check in no-fork mode (CK_FORK=no) so that the tests run in the process
-# valgrind watches. Uses the normal build (build-test/, from scripts/test.sh; BUILD_DIR
-# overrides) and builds it if needed. Local use: scripts/ci-valgrind.sh
+# CI stage: every C test (CTest label "c") under valgrind memcheck, --leak-check=full, Check in
+# no-fork mode (CK_FORK=no) so that the tests run in the process valgrind watches, with the
+# reduced workload QC_TEST_SCALE (default 0.05 here: memcheck is ~50 times slower; the tests
+# draw fewer random samples and assert the same things, tests/common/testkit.h). Each test runs
+# with the command, environment and working directory CTest gives it (read from
+# `ctest --show-only=json-v1`); a test passes when it exits 0 and its memcheck log has an
+# "ERROR SUMMARY: 0 errors" line (which also proves that it ran under memcheck). Logs:
+# <build>/valgrind/<test>.vg (memcheck) and <test>.log (the test's output). Uses the normal
+# build (build-test/, from scripts/test.sh; BUILD_DIR overrides) and builds it if needed.
+# Local use: scripts/ci-valgrind.sh; one test: VG_TESTS=test_mean scripts/ci-valgrind.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh ci
@@ -12,30 +18,52 @@ jobs=${JOBS:-$(nproc)}
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$dir" -j"$jobs" >/dev/null
 mkdir -p "$dir/valgrind"
-rm -f "$dir"/valgrind/*.log
-# The test commands as CTest knows them (name, then argv), one per line, tab-separated.
-ctest --test-dir "$dir" -L '^c$' --show-only=json-v1 | /usr/bin/python3 -c '
-import json, sys
-for t in json.load(sys.stdin)["tests"]:
-    env = [e for p in t.get("properties", []) if p["name"] == "ENVIRONMENT" for e in p["value"]]
-    print("\t".join([t["name"], " ".join(env)] + t["command"]))
-' > "$dir/valgrind/tests.tsv"
-export CK_FORK=no CK_DEFAULT_TIMEOUT=0
-run_one() {
-  IFS=$'\t' read -r -a f <<<"$1"
-  local name=${f[0]} env=${f[1]} log="$VG_DIR/${f[0]}.log"
-  if env $env valgrind --tool=memcheck --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect \
-      --show-leak-kinds=definite,indirect --track-origins=yes --quiet --log-file="$log.vg" "${f[@]:2}" >"$log" 2>&1; then
-    echo "  ok    $name"
-  else
-    echo "  FAIL  $name (see $log.vg, $log)"; return 1
-  fi
-}
-export -f run_one
-export VG_DIR=$dir/valgrind
-rc=0
-n=$(wc -l <"$dir/valgrind/tests.tsv")
-tr '\n' '\0' <"$dir/valgrind/tests.tsv" | xargs -0 -P"$jobs" -I{} bash -c 'run_one "$@"' _ {} || rc=1
-errors=$(cat "$dir"/valgrind/*.vg 2>/dev/null | grep -cE "ERROR SUMMARY: [1-9]|definitely lost|Invalid (read|write)|uninitialised" || true)
-echo "ci-valgrind: $([ $rc -eq 0 ] && echo PASS || echo FAIL) ($n C tests under memcheck, findings: $errors)"
-exit $rc
+rm -f "$dir"/valgrind/*.log "$dir"/valgrind/*.vg
+ctest --test-dir "$dir" -L '^c$' ${VG_TESTS:+-R "$VG_TESTS"} --show-only=json-v1 >"$dir/valgrind/tests.json"
+export QC_TEST_SCALE=${QC_TEST_SCALE:-0.05}
+/usr/bin/python3 - "$dir/valgrind" "$jobs" <<'EOF'
+import concurrent.futures, json, os, re, subprocess, sys, time
+out, jobs = os.path.abspath(sys.argv[1]), int(sys.argv[2])
+tests = json.load(open(os.path.join(out, "tests.json")))["tests"]
+vg = ["valgrind", "--tool=memcheck", "--error-exitcode=101", "--leak-check=full",
+      "--errors-for-leak-kinds=definite,indirect", "--show-leak-kinds=definite,indirect",
+      "--track-origins=yes"]
+def run(t):
+    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    env = dict(os.environ, CK_FORK="no", CK_DEFAULT_TIMEOUT="0")
+    env.update(e.split("=", 1) for e in props.get("ENVIRONMENT", []))
+    name = t["name"]
+    log = os.path.join(out, name)
+    t0 = time.monotonic()
+    with open(log + ".log", "w") as f:
+        rc = subprocess.call(vg + ["--log-file=" + log + ".vg"] + t["command"], env=env, stdout=f,
+                             stderr=subprocess.STDOUT, cwd=props.get("WORKING_DIRECTORY"))
+    vglog = open(log + ".vg", errors="replace").read()
+    m = re.search(r"ERROR SUMMARY: (\d+) errors", vglog)
+    errors = int(m.group(1)) if m else None
+    ok = rc == 0 and errors == 0
+    why = "" if ok else " (exit %d, memcheck errors %s: see %s.vg, %s.log)" % (
+        rc, "none reported" if errors is None else errors, log, log)
+    return ok, errors or 0, "  %-4s %-28s %6.1fs%s" % ("ok" if ok else "FAIL", name, time.monotonic() - t0, why)
+# the slowest first (CTest's timings of the last native run, when there is one), so that the
+# workers end together
+cost = {}
+try:
+    for line in open(os.path.join(out, "..", "Testing", "Temporary", "CTestCostData.txt")):
+        f = line.split()
+        if len(f) == 3:
+            cost[f[0]] = float(f[2])
+except OSError:
+    pass
+tests.sort(key=lambda t: -cost.get(t["name"], 0.0))
+fails = errors = 0
+with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+    for fut in concurrent.futures.as_completed([pool.submit(run, t) for t in tests]):
+        ok, e, line = fut.result()
+        print(line, flush=True)
+        fails += not ok
+        errors += e
+print("ci-valgrind: %s (%d C tests under memcheck, QC_TEST_SCALE=%s, memcheck errors: %d)"
+      % ("PASS" if fails == 0 and tests else "FAIL", len(tests), os.environ["QC_TEST_SCALE"], errors))
+sys.exit(1 if fails or not tests else 0)
+EOF

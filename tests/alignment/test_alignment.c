@@ -28,7 +28,7 @@ static void ref_arc(const double *a, const double *b, r128 *q) {
     nb = r128_norm(B, 3);
     d = r128_dot(A, B, 3);
     w = d >= 0 ? na * nb + d : r128_dot(c, c, 3) / (na * nb - d);
-    n = sqrtq(w * w + r128_dot(c, c, 3));
+    n = r128_sqrt(w * w + r128_dot(c, c, 3));
     q[0] = w / n;
     for (i = 0; i < 3; ++i) q[1 + i] = c[i] / n;
 }

@@ -33,9 +33,20 @@ static inline r128 r128_dot(const r128 *a, const r128 *b, int n) {
     for (i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
 }
+/* Square root. libquadmath's sqrtq starts its Newton step from the x87 sqrtl when the argument
+ * lies outside double's range, and valgrind computes x87 arithmetic in double precision (inf
+ * or 0 there). Scaling by an exact power of 4 into [1, 4) keeps sqrtq on its double-start
+ * path, as accurate, under valgrind too. */
+static inline r128 r128_sqrt(r128 x) {
+    int e;
+    if (!(x > 0) || isinfq(x)) return sqrtq(x);
+    (void)frexpq(x, &e);  /* x = m 2^e, m in [0.5, 1) */
+    e = (e - 1) & ~1;     /* even, x 2^-e in [1, 4) */
+    return ldexpq(sqrtq(ldexpq(x, -e)), e / 2);
+}
 /* Euclidean norm; the test inputs stay far inside quad's exponent range (|x| >= 1e-330 squares
  * to >= 1e-660, quad's minimum is ~1e-4932), so no scaling is needed. */
-static inline r128 r128_norm(const r128 *a, int n) { return sqrtq(r128_dot(a, a, n)); }
+static inline r128 r128_norm(const r128 *a, int n) { return r128_sqrt(r128_dot(a, a, n)); }
 static inline void r128_normalize4(const r128 *q, r128 *out) {
     r128 n = r128_norm(q, 4);
     int i;
@@ -179,7 +190,7 @@ static inline double r128_err(const double *x, const r128 *ref, int n, r128 scal
         d = (r128)x[i] - ref[i];
         s += d * d;
     }
-    return (double)(sqrtq(s) / scale / R128_U);
+    return (double)(r128_sqrt(s) / scale / R128_U);
 }
 static inline double r128_err_rel(const double *x, const r128 *ref, int n) {
     return r128_err(x, ref, n, r128_norm(ref, n));

@@ -32,7 +32,7 @@ static inline void rand_axis(tk_rng *g, double u[3]) {
     if ((r & 7) == 0) {
         u[j] = 0.0;
         {
-            r128 n = sqrtq((r128)u[0] * u[0] + (r128)u[1] * u[1] + (r128)u[2] * u[2]);
+            r128 n = r128_sqrt((r128)u[0] * u[0] + (r128)u[1] * u[1] + (r128)u[2] * u[2]);
             for (i = 0; i < 3; ++i) u[i] = (double)(u[i] / n);
         }
     } else if ((r & 7) == 1) {

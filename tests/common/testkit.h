@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "quatcalc.h"
@@ -87,6 +88,21 @@ static inline double tk_qdist_sign(const double *a, const double *b) {
     double m[4]; int i;
     for (i = 0; i < 4; ++i) m[i] = -b[i];
     return fmin(tk_dist(a, b, 4), tk_dist(a, m, 4));
+}
+/* The number of random samples a loop draws: n, scaled by the environment variable
+ * QC_TEST_SCALE (a number in (0, 1]; unset, empty or invalid: 1). The reduced workload is for
+ * checkers that slow a test down 20-100 times (valgrind in CI, docs/reliability.md): fewer
+ * samples, the same assertions on each. Never below min(n, 64), so that a loop cycling through
+ * regimes or families (k % 4, ...) still meets each of them many times. */
+static inline long tk_samples(long n) {
+    const char *s = getenv("QC_TEST_SCALE");
+    char *end;
+    double f = s && *s ? strtod(s, &end) : 1.0;
+    const long lo = n < 64 ? n : 64;
+    long m;
+    if (!s || !*s || *end != '\0' || !(f > 0.0 && f <= 1.0)) f = 1.0;
+    m = (long)ceil(f * (double)n);
+    return m < lo ? lo : m;
 }
 /* fills with a recognisable canary to check that outputs are left untouched */
 #define TK_CANARY (-12345.678)
