@@ -56,7 +56,7 @@ START_TEST(test_lemma1) {
     tk_rng g = {1001};
     int f, k, i;
     for (f = 0; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], p[4], lhs[4], pv[4], rhs[4], qn[4], r[3];
             gen(f, &g, k, q);
             gen(GENERAL, &g, k, p);
@@ -81,7 +81,7 @@ START_TEST(test_theorem2) {
     tk_rng g = {1002};
     int f, k;
     for (f = 0; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], p[4], a[4], lhs[4], lp[4], rhs[4];
             gen(f, &g, k, q);
             gen(GENERAL, &g, k + 1, p);
@@ -103,7 +103,7 @@ START_TEST(test_corollary3) {
     tk_rng g = {1003};
     int f, k, i;
     for (f = 0; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], p[4], a[4], lhs[4], ep[4], rhs[4], u[3], th;
             gen(f, &g, k, q);
             tk_unit_vector(&g, u);
@@ -129,7 +129,7 @@ START_TEST(test_homomorphism) {
     int f1, f2, k, i, j, l;
     for (f1 = UNIT; f1 < N_FAMILIES; ++f1)
         for (f2 = UNIT; f2 < N_FAMILIES; ++f2)
-            for (k = 0; k < N_PER_FAMILY / 3; ++k) {
+            for (k = 0; k < tk_samples(N_PER_FAMILY / 3); ++k) {
                 double q1[4], q2[4], q12[4], R1[9], R2[9], R12[9], v[3], a[3], b[3], c[3];
                 r128 P[9];
                 gen(f1, &g, k, q1);
@@ -163,7 +163,7 @@ END_TEST
 START_TEST(test_collinear_rule) {
     tk_rng g = {1005};
     int k, i;
-    for (k = 0; k < 4 * N_PER_FAMILY; ++k) {
+    for (k = 0; k < tk_samples(4 * N_PER_FAMILY); ++k) {
         double q[4], p[4], s[4], eq[4], ep[4], lhs[4], rhs[4], u[3];
         double a = tk_range(&g, -4.0, 4.0), b = tk_range(&g, -4.0, 4.0), bound;
         if (k % 4 == 1) b *= 1e-9;  /* small p (eq. 31's regime, but exact here) */
@@ -195,7 +195,7 @@ START_TEST(test_exp_log_and_inverse) {
     tk_rng g = {1006};
     int f, k;
     for (f = 0; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], l[4], e[4], qi[4], one[4], n;
             const double id[4] = {1, 0, 0, 0};
             gen(f, &g, k, q);
@@ -218,7 +218,7 @@ START_TEST(test_pow_half_squared) {
     tk_rng g = {1007};
     int f, k;
     for (f = 0; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], h[4], s[4], n;
             gen(f, &g, k, q);
             ck_assert_int_eq(qc_pow(q, 0.5, h), QC_OK);
@@ -236,7 +236,7 @@ START_TEST(test_matrix_properties) {
     tk_rng g = {1008};
     int f, k, i, j, l;
     for (f = UNIT; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], R[9], p[4], qn[4];
             r128 M[9], det, Q[4];
             gen(f, &g, k, q);
@@ -268,7 +268,7 @@ START_TEST(test_expmap_logmap_round_trip) {
     tk_rng g = {1009};
     int f, k;
     for (f = UNIT; f < N_FAMILIES; ++f)
-        for (k = 0; k < N_PER_FAMILY; ++k) {
+        for (k = 0; k < tk_samples(N_PER_FAMILY); ++k) {
             double q[4], v[3], e[4], w[3], qn[4];
             r128 Q[4];
             gen(f, &g, k, q);

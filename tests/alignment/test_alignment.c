@@ -40,7 +40,7 @@ START_TEST(test_shortest_arc) {
     long cnt[4] = {0, 0, 0, 0};
     tk_rng r = {41};
     int k, i;
-    for (k = 0; k < 40000; ++k) {
+    for (k = 0; k < tk_samples(40000); ++k) {
         double a[3], b[3], q[4], sa, sb, th, ra[3], nb[3], v[3], e;
         r128 Q[4];
         int g;

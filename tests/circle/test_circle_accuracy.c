@@ -71,7 +71,7 @@ START_TEST(test_accuracy_table) {
     int k, n, c, fails = 0;
     for (k = 0; k < NREG; ++k) {
         tk_rng r = {(uint64_t)(9000 + k)};
-        for (n = 0; n < PER_REGIME; ++n) {
+        for (n = 0; n < tk_samples(PER_REGIME); ++n) {
             double ang = regime_angle(&r, k), v[3], J[9], q[4], p[4], o[4], d[3], eta;
             r128 vr[3], t, a, b, cc, Jr[9], qr[4], pr[4], er[4], ref[4], inv[4], bt[4], dr[3];
             r128 w[3];
@@ -115,8 +115,8 @@ START_TEST(test_accuracy_table) {
             worst[k][4] = fmax(worst[k][4], r128_err_rel(o, ref, 4));
         }
     }
-    printf("max normwise relative error in u = 2^-53 (%d points per regime; bound %.0f u)\n",
-           PER_REGIME, BOUND);
+    printf("max normwise relative error in u = 2^-53 (%ld points per regime; bound %.0f u)\n",
+           tk_samples(PER_REGIME), BOUND);
     printf("%-20s %8s %8s %8s %8s %8s\n", "|v| or angle", "J_r", "J_r^-1", "boxplus", "boxminus",
            "slerp");
     for (k = 0; k < NREG; ++k) {
@@ -180,7 +180,7 @@ START_TEST(test_operation_jacobians_table) {
     int k, n, c, i, fails = 0;
     for (k = 0; k < NREG; ++k) {
         tk_rng r = {(uint64_t)(9000 + k)};
-        for (n = 0; n < PER_REGIME; ++n) {
+        for (n = 0; n < tk_samples(PER_REGIME); ++n) {
             double ang = regime_angle(&r, k), v[3], q[4], p[4], o[4], d[3], eta, J1[9], J2[9];
             r128 vr[3], qr[4], pr[4], er[4], inv[4], bt[4], dr[3], R1[9], R2[9], A[9], B[9];
             r128 w[3], s2;
@@ -246,8 +246,8 @@ START_TEST(test_operation_jacobians_table) {
             worst[k][7] = fmax(worst[k][7], r128_err(J2, R2, 9, s2));
         }
     }
-    printf("Jacobians of the operations: max normwise relative error in u = 2^-53 (%d points "
-           "per regime; slerp: relative to |(J_q1, J_q2)|)\n", PER_REGIME);
+    printf("Jacobians of the operations: max normwise relative error in u = 2^-53 (%ld points "
+           "per regime; slerp: relative to |(J_q1, J_q2)|)\n", tk_samples(PER_REGIME));
     printf("%-20s", "|v| or angle");
     for (c = 0; c < NJCOL; ++c) printf(" %9s", COLS[c]);
     printf("\n%-20s", "bound");

@@ -200,7 +200,7 @@ START_TEST(test_fd_all) {
     for (oi = 0; oi < NOPS; ++oi)
         for (set = 0; set < 4; ++set) {
             tk_rng r = {(uint64_t)(1000 + 17 * oi + set)};
-            for (n = 0; n < PER_SET; ++n) {
+            for (n = 0; n < tk_samples(PER_SET); ++n) {
                 double a[3][4];
                 make_point(&r, &OPS[oi], set, a);
                 check_point(&OPS[oi], oi, set, a);
@@ -236,7 +236,7 @@ static double maxdiff(const double *a, const double *b, int n) {
 START_TEST(test_chain_rule_between) {
     tk_rng r = {77};
     int n;
-    for (n = 0; n < 2000; ++n) {
+    for (n = 0; n < tk_samples(2000); ++n) {
         double q1[4], q2[4], qi[4], Jb1[9], Jb2[9], Jc1[9], Jc2[9], Ji[9], P[9];
         tk_unit_quat(&r, q1);
         tk_unit_quat(&r, q2);
@@ -256,7 +256,7 @@ END_TEST
 START_TEST(test_chain_rule_slerp) {
     tk_rng r = {78};
     int n, i;
-    for (n = 0; n < 2000; ++n) {
+    for (n = 0; n < tk_samples(2000); ++n) {
         double q1[4], q2[4], g[4], v[3], eta = tk_range(&r, -0.5, 1.5), d[3], w[3];
         double Js1[9], Js2[9], de[3], Jpq[9], Jpv[9], Jmq[9], Jmp[9], A[9], B[9], C[9], dd[3];
         double scale;

@@ -6,10 +6,12 @@ add_test(NAME layout_areas COMMAND ${QC_TOOL} qctools.layout)
 set_tests_properties(layout_areas PROPERTIES LABELS "layout")
 
 # The two ISA units at -O0 with their instruction-set flags (read from the library's own
-# source properties), and a test that they share no weak function (weak_symbols.sh).
+# source properties), and a test that they share no weak function (weak_symbols.sh). Not in the
+# sanitizer builds: the same sources, two more instrumented compilations, nothing new to see.
 set(qc_isa_units ${PROJECT_SOURCE_DIR}/src/batch/kernels_avx2.cpp
                  ${PROJECT_SOURCE_DIR}/src/batch/kernels_avx512.cpp)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT CMAKE_VERSION VERSION_LESS 3.18)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND NOT CMAKE_VERSION VERSION_LESS 3.18
+   AND NOT QC_SANITIZE)
   add_library(qc_isa_o0 OBJECT ${qc_isa_units})
   foreach(src IN LISTS qc_isa_units)
     get_source_file_property(opts ${src} DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* Random rotations (header section RANDOM).
- * Statistics of 1e6 samples at a fixed seed, each against its theoretical law with the
- * statistic and p-value printed: the rotation angle ((theta - sin theta)/pi uniform:
+ * Statistics of 1e6 samples (fewer under QC_TEST_SCALE) at a fixed seed, each against its
+ * theoretical law with the statistic and p-value printed: the rotation angle ((theta - sin theta)/pi uniform:
  * Kolmogorov-Smirnov), the axis direction (uniform on the sphere: chi-square over 120
  * equal-area cells), the chordal mean (the mean rotation matrix, 0 for the uniform law:
  * 3 n sum M_ij^2 ~ chi-square(9)); the concentrated variant's error angle (|q (-) mean|/sigma
@@ -188,7 +188,8 @@ static double chi2_p(double x, double k) {
 }
 
 START_TEST(test_uniform_statistics) {
-    enum { N = 1000000, NZ = 10, NPHI = 12 };
+    enum { NZ = 10, NPHI = 12 };
+    const size_t N = (size_t)tk_samples(1000000);
     double *q = (double *)malloc(sizeof(double) * 4 * N), *x = (double *)malloc(sizeof(double) * N);
     double D, p, chi = 0, T = 0, M[9] = {0};
     long cells[NZ * NPHI] = {0};
@@ -212,7 +213,7 @@ START_TEST(test_uniform_statistics) {
         for (c = 0; c < 9; ++c) M[c] += R[c];
     }
     p = ks(x, N, &D);
-    printf("uniform rotations, 1e6 samples, seed 20261213:\n");
+    printf("uniform rotations, %zu samples, seed 20261213:\n", N);
     printf(
         "  angle law (theta - sin theta)/pi ~ U(0, 1): Kolmogorov-Smirnov D = %.3e, sqrt(n) D = "
         "%.4f, p = %.4f\n",
@@ -235,7 +236,7 @@ START_TEST(test_uniform_statistics) {
     ck_assert_msg(p > 0.001, "mean rejected");
     /* Shoemake's map of the caller's uniforms */
     {
-        enum { NU = 100000 };
+        const size_t NU = (size_t)tk_samples(100000);
         tk_rng r = {61};
         double *u = (double *)malloc(sizeof(double) * 3 * NU);
         size_t fb, nb;
@@ -247,8 +248,8 @@ START_TEST(test_uniform_statistics) {
             x[i] = (th - sin(th)) / PI;
         }
         p = ks(x, NU, &D);
-        printf("  qc_uniform_rotation of 1e5 caller uniforms: angle law D = %.3e, p = %.4f\n", D,
-               p);
+        printf("  qc_uniform_rotation of %zu caller uniforms: angle law D = %.3e, p = %.4f\n", NU,
+               D, p);
         ck_assert(p > 0.001);
         u[3] = 1.5;
         ck_assert_int_eq(qc_uniform_rotation_n(NU, u, q, &fb, &nb), QC_ERR_DOMAIN);
@@ -262,7 +263,7 @@ START_TEST(test_uniform_statistics) {
 END_TEST
 
 START_TEST(test_concentrated_statistics) {
-    enum { N = 1000000 };
+    const size_t N = (size_t)tk_samples(1000000);
     const double sigma = 0.1;
     double mean[4], *q = (double *)malloc(sizeof(double) * 4 * N),
                     *x = (double *)malloc(sizeof(double) * N);
@@ -279,7 +280,7 @@ START_TEST(test_concentrated_statistics) {
         x[i] = erf(s / sqrt(2.0)) - sqrt(2.0 / PI) * s * exp(-s * s / 2); /* chi(3) CDF */
     }
     p = ks(x, N, &D);
-    printf("concentrated rotations mean (+) N(0, sigma^2 I), sigma = %g, 1e6 samples:\n", sigma);
+    printf("concentrated rotations mean (+) N(0, sigma^2 I), sigma = %g, %zu samples:\n", sigma, N);
     printf("  |q (-) mean| / sigma ~ chi(3): Kolmogorov-Smirnov D = %.3e, p = %.4f\n", D, p);
     ck_assert(p > 0.001);
     T = (double)N * (m[0] / N * m[0] / N + m[1] / N * m[1] / N + m[2] / N * m[2] / N) /

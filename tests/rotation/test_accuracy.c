@@ -36,7 +36,7 @@ static void measure(void) {
     for (r = 0; r < N_REG; ++r) {
         r128 th = reg_angle(r);
         for (i = 0; i < N_F; ++i) err_max[r][i] = 0.0;
-        for (k = 0; k < N_SAMPLES; ++k) {
+        for (k = 0; k < tk_samples(N_SAMPLES); ++k) {
             int flip = k & 1;
             double q[4], p[4], v[3], out[4], R[9], w[3];
             r128 qr[4], pr[4], Q[4], P[4], ref[9], vr[3], Rr[9];
@@ -106,7 +106,7 @@ static void measure(void) {
 
 static void print_table(void) {
     int r, i;
-    printf("max error in u = 2^-53 (%d samples per regime, half with q -> -q)\n", N_SAMPLES);
+    printf("max error in u = 2^-53 (%ld samples per regime, half with q -> -q)\n", tk_samples(N_SAMPLES));
     printf("%-9s", "angle");
     for (i = 0; i < N_F; ++i) printf(" %8s", f_name[i]);
     printf("\n");

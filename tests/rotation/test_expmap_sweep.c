@@ -45,7 +45,7 @@ static void make_inputs(void) {
     int i, d;
     double k;
     /* log-uniform |v| in [1/8, 2^25], i.e. h in [1/16, 2^24] */
-    for (i = 0; i < 60000; ++i) add_len(&g, exp2(tk_range(&g, -3.0, 25.0)), (i & 7) == 0);
+    for (i = 0; i < tk_samples(60000); ++i) add_len(&g, exp2(tk_range(&g, -3.0, 25.0)), (i & 7) == 0);
     /* |v| next to k pi/2: every k up to 4000, then geometric up to |v| = 2^25 */
     for (k = 1; k * M_PI_2 < 0x1p25; k = k < 4000 ? k + 1 : floor(k * 1.01)) {
         const double t = (double)((r128)k * (R128_PI / 2));
@@ -78,7 +78,7 @@ static void make_inputs(void) {
 static void add_extra_regimes(void) {
     tk_rng g = {77};
     int i;
-    for (i = 0; i < 4000; ++i) {
+    for (i = 0; i < tk_samples(4000); ++i) {
         const uint64_t r = tk_next(&g) % 8;
         double v[3] = {0.0, 0.0, 0.0};
         if (r == 0) {

@@ -80,17 +80,17 @@ static void build_inputs(void) {
     tk_rng g = {20261214};
     int k, j;
     g_n = 0;
-    for (k = 0; k < 20000; ++k) add_rotation(&g, R128_PI * tk_uniform(&g), 1, G_UNIFORM);
+    for (k = 0; k < tk_samples(20000); ++k) add_rotation(&g, R128_PI * tk_uniform(&g), 1, G_UNIFORM);
     for (j = 0; j <= 8; ++j) {
         add_ratio(&g, ldexpq(M_SQRT1_2q, -j), G_BOUNDARY);
         add_ratio(&g, ldexpq(1, -j), G_EXACT_POW);
     }
-    for (k = 0; k < 4000; ++k) {
+    for (k = 0; k < tk_samples(4000); ++k) {
         r128 d = powq(10, -16 + 14 * tk_uniform(&g)) * (k & 1 ? 1 : -1);
         add_rotation(&g, R128_PI / 2 + d, 1, G_PIO2);
     }
     add_rotation(&g, R128_PI / 2, 1, G_PIO2);
-    for (k = 0; k < 4000; ++k)
+    for (k = 0; k < tk_samples(4000); ++k)
         add_rotation(&g, R128_PI - powq(10, -17 + 16 * tk_uniform(&g)), 1, G_PI);
     for (k = 0; k < 64; ++k) {
         /* exactly w = +-0, and pi rounded (w ~ 6e-17) */
@@ -99,10 +99,10 @@ static void build_inputs(void) {
         if (k & 1) q[0] = k & 2 ? -0.0 : 0.0;
     }
     add_ratio(&g, 0x1p-7Q, G_SERIES);
-    for (k = 0; k < 6000; ++k)
+    for (k = 0; k < tk_samples(6000); ++k)
         add_rotation(&g, powq(10, -300 + 298 * tk_uniform(&g)), 1, G_TINY);
     add_rotation(&g, 0, 1, G_TINY);
-    for (k = 0; k < 4000; ++k) {
+    for (k = 0; k < tk_samples(4000); ++k) {
         /* | |q| - 1 | up to 9e-6: the batch kernel takes | |q|^2 - 1 | <= 1e-5 itself and
          * leaves the rest to the scalar core */
         r128 s = 1 + 9e-6Q * (2 * tk_uniform(&g) - 1);

@@ -279,6 +279,7 @@ static void make_wide_keyframes(tk_rng *r, int n, int spacing, double *t, double
 }
 
 START_TEST(test_continuity_wide_keyframes) {
+    const long nstep = tk_samples(2000); /* evaluations per interval */
     tk_rng r = {31};
     int kind, spacing, trial, created = 0, refused[3] = {0, 0, 0};
     double worst = 0.0;
@@ -323,8 +324,8 @@ START_TEST(test_continuity_wide_keyframes) {
                             ck_abort_msg("kind %d, spacing %d, trial %d: jump of %g rad at knot %d (allowed %g)", kind,
                                          spacing, trial, d, i, allowed);
                     }
-                    for (j = 1; j <= 2000; ++j) {
-                        const double tt = j == 2000 ? nextafter(b, -INFINITY) : a + (b - a) * j / 2000.0;
+                    for (j = 1; j <= nstep; ++j) {
+                        const double tt = j == nstep ? nextafter(b, -INFINITY) : a + (b - a) * j / (double)nstep;
                         double qq[4], ww[3], d, allowed;
                         if (!(tt > tp)) continue;
                         ck_assert_int_eq(qc_trajectory_eval(tr, tt, qq, ww, NULL), QC_OK);
@@ -378,14 +379,15 @@ END_TEST
 START_TEST(test_c2_solvable) {
     static const double lo[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 0.05, 2.5};
     static const double hi[7] = {0.5, 1.0, 1.5, 2.0, 2.5, M_PI * (1 - 0x1p-20), M_PI * (1 - 0x1p-20)};
+    const long nsets = tk_samples(300);
     tk_rng r = {5};
     int sp, band, fails[3] = {0, 0, 0};
-    printf("CUBIC_C2 not converged, of 300 sets: steps  0-0.5 0.5-1  1-1.5 1.5-2  2-2.5 0.05-pi 2.5-pi\n");
+    printf("CUBIC_C2 not converged, of %ld sets: steps  0-0.5 0.5-1  1-1.5 1.5-2  2-2.5 0.05-pi 2.5-pi\n", nsets);
     for (sp = 0; sp < 3; ++sp) {
         printf("  %-40s", sp == 0 ? "even spacing" : (sp == 1 ? "random spacing" : "clustered (ns pairs)"));
         for (band = 0; band < 7; ++band) {
             int trial, fail = 0;
-            for (trial = 0; trial < 300; ++trial) {
+            for (trial = 0; trial < nsets; ++trial) {
                 double t[7], q[28], cur[4];
                 qc_trajectory *tr = NULL;
                 int i, s;
@@ -411,7 +413,7 @@ START_TEST(test_c2_solvable) {
         printf("\n");
     }
     ck_assert_int_eq(fails[0], 0);
-    ck_assert_int_le(fails[1], 21);
+    ck_assert_int_le(fails[1], 7 * nsets / 100); /* 1 % of the 7 bands' sets */
 }
 END_TEST
 
