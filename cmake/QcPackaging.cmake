@@ -97,6 +97,34 @@ foreach(comp runtime fortran_runtime)
   set(CPACK_DEBIAN_${COMP}_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/packaging/deb/triggers)
 endforeach()
 
+# --- the symbols file of libquatcalc1 (deb-symbols(5)), from the version script: each symbol
+# with the version that first provides it, so that a program using only QUATCALC_1.0 depends
+# on libquatcalc1 (>= 1.0.0) and one using a newer node on the version that brought it. A
+# released node QUATCALC_X.Y gives X.Y.0; the node in development (newer than
+# project(VERSION)) the version being built.
+file(STRINGS ${QC_VERSION_SCRIPT} _map)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QC_VERSION_SCRIPT})
+set(_syms "")
+set(_node "")
+foreach(line IN LISTS _map)
+  if(line MATCHES "^(QUATCALC_([0-9]+)\\.([0-9]+)) *{")
+    set(_node ${CMAKE_MATCH_1})
+    set(_minver "${CMAKE_MATCH_2}.${CMAKE_MATCH_3}.0")
+    if(_minver VERSION_GREATER PROJECT_VERSION)
+      set(_minver ${PROJECT_VERSION})
+    endif()
+    string(APPEND _syms " ${_node}@${_node} ${_minver}\n")
+  elseif(_node AND line MATCHES "^ *(qc_[a-z0-9_]+) *;")
+    string(APPEND _syms " ${CMAKE_MATCH_1}@${_node} ${_minver}\n")
+  endif()
+endforeach()
+if(NOT _syms MATCHES "qc_")
+  message(FATAL_ERROR "QcPackaging.cmake: no qc_ symbol read from ${QC_VERSION_SCRIPT}")
+endif()
+file(WRITE ${PROJECT_BINARY_DIR}/packaging/deb/runtime/symbols
+  "libquatcalc.so.${QC_SOVERSION} ${QC_PKG_RUNTIME} #MINVER#\n* Build-Depends-Package: ${QC_PKG_DEV}\n${_syms}")
+list(APPEND CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA ${PROJECT_BINARY_DIR}/packaging/deb/runtime/symbols)
+
 # --- per-package copyright and changelog (/usr/share/doc/<package>/), Debian packages only:
 # EXCLUDE_FROM_ALL keeps them out of a plain `cmake --install`.
 file(STRINGS ${PROJECT_SOURCE_DIR}/LICENSE _lic)
@@ -139,6 +167,13 @@ foreach(comp IN LISTS CPACK_COMPONENTS_ALL)
   if(QC_GZIP)
     install(FILES ${_debdoc}/changelog.Debian.gz DESTINATION ${_dir} COMPONENT ${comp} EXCLUDE_FROM_ALL)
   endif()
+  # lintian's overrides (what dh_lintian installs), with the reason as their comment
+  file(READ ${PROJECT_SOURCE_DIR}/packaging/deb/lintian-overrides.in _t)
+  string(REGEX REPLACE "^# SPDX-License-Identifier: [^\n]*\n" "" _t "${_t}")
+  string(REGEX REPLACE "\n([a-z])" "\n${QC_PKG_OF_${comp}}: \\1" _t "${_t}")
+  file(WRITE ${_debdoc}/${comp}/lintian/${QC_PKG_OF_${comp}} "${_t}")
+  install(FILES ${_debdoc}/${comp}/lintian/${QC_PKG_OF_${comp}} DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/lintian/overrides
+    COMPONENT ${comp} EXCLUDE_FROM_ALL)
 endforeach()
 
 # --- stripped as Debian's dh_strip does: CPACK_STRIP_FILES runs a plain strip, which keeps
