@@ -12,7 +12,12 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh ci
 dir=${BUILD_DIR:-build-ci-asan}
 jobs=${JOBS:-$(nproc)}
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQC_SANITIZE=address,undefined >/dev/null
+# -O1 -g1 (line tables: enough for the reports' stack traces) compiles the library in about half
+# the CPU time of -O2 -g (docs/reliability.md); the manual is the test stage's.
+opt="-O1 -g1 -DNDEBUG"
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQC_SANITIZE=address,undefined -DQC_BUILD_DOCS=OFF \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$opt" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$opt" \
+  -DCMAKE_Fortran_FLAGS_RELWITHDEBINFO="$opt" >/dev/null
 cmake --build "$dir" -j"$jobs" >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

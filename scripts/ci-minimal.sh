@@ -8,6 +8,11 @@
 # Then: Check, a Fortran compiler and Python are absent, the configure step said in one line how
 # to enable the tests, and a C program built with pkg-config against the installed library runs.
 # Needs root and the Debian mirror (QC_DEBIAN_MIRROR, default http://deb.debian.org/debian).
+# Package files are shared with this machine's apt cache (/var/cache/apt/archives, APT_CACHE
+# overrides): debootstrap takes the ones found there (checksums verified against the mirror's
+# indices, else downloaded, and kept there for the next run) and the chroot's apt-get gets a
+# copy of those it would download (apt checks their hashes too); what is installed does not
+# change. The build runs with CMAKE_BUILD_PARALLEL_LEVEL=$(nproc): the commands stay plain.
 # The root file system goes to build-ci-minimal/ (BUILD_DIR overrides) and is deleted at the
 # end unless KEEP=1. Nothing is mounted into it.
 set -euo pipefail
@@ -38,8 +43,20 @@ times=()
 rm -rf "$dir"
 mkdir -p "$dir"
 
-step debootstrap "$dir/debootstrap.log" debootstrap --variant=minbase bookworm "$root" "$mirror"
-step apt-get "$dir/apt.log" in_root sh -c 'apt-get update -qq && apt-get install -y -qq g++ cmake libeigen3-dev'
+cache=${APT_CACHE:-/var/cache/apt/archives}
+cache_opt=()
+[ -d "$cache" ] && [ -w "$cache" ] && cache_opt=(--cache-dir="$(readlink -f "$cache")")
+step debootstrap "$dir/debootstrap.log" debootstrap --variant=minbase "${cache_opt[@]}" bookworm "$root" "$mirror"
+pkgs="g++ cmake libeigen3-dev"
+seed_cache() { # the chroot's apt-get takes what this machine's cache already holds
+  in_root apt-get update -qq
+  in_root apt-get install -y -qq --print-uris $pkgs | sed -n "s/^'[^']*' \([^ ]*\.deb\) .*/\1/p" |
+    while read -r f; do
+      if [ -f "$cache/$f" ]; then cp "$cache/$f" "$root/var/cache/apt/archives/" && echo "cached $f"; else echo "download $f"; fi
+    done
+}
+step apt-cache "$dir/apt-cache.log" seed_cache
+step apt-get "$dir/apt.log" in_root sh -c "apt-get install -y -qq $pkgs"
 for p in check libcheck0 gfortran python3 libpython3-stdlib; do
   ! in_root dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed' ||
     fail "$p is installed in the minimal system"
@@ -49,7 +66,7 @@ npkg=$(in_root dpkg-query -W -f='${Status}\n' | grep -c 'ok installed')
 mkdir -p "$root/src/quatcalc"
 git ls-files -z --cached --others --exclude-standard | while IFS= read -r -d '' f; do [ -e "$f" ] && printf '%s\0' "$f"; done |
   tar --null -T - -cf - | tar -xf - -C "$root/src/quatcalc"
-step build "$dir/build.log" in_root sh -c \
+step build "$dir/build.log" in_root env CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" sh -c \
   'cd /src/quatcalc && cmake -S . -B build && cmake --build build && cmake --install build'
 grep -q 'quatcalc: tests not built (Check not found): .*-DQC_BUILD_TESTS=ON' "$dir/build.log" ||
   fail "the configure step did not say how to enable the tests"
@@ -59,4 +76,6 @@ done
 step consumer "$dir/consumer.log" in_root sh -c \
   'ldconfig && cp -r /src/quatcalc/tests/abi/consumers/pkgconfig /tmp/pc && make -s -C /tmp/pc && /tmp/pc/consumer'
 cat "$dir/consumer.log"
-echo "ci-minimal: Debian 12 minbase + g++ cmake libeigen3-dev ($npkg packages): configure, build, install, consumer OK (${times[*]})"
+ncached=$(grep -c '^cached ' "$dir/apt-cache.log" || true)
+ndl=$(grep -c '^download ' "$dir/apt-cache.log" || true)
+echo "ci-minimal: Debian 12 minbase + g++ cmake libeigen3-dev ($npkg packages; apt-get: $ncached from this machine's cache, $ndl downloaded): configure, build, install, consumer OK (${times[*]})"

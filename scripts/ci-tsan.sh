@@ -8,7 +8,9 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh ci
 dir=${BUILD_DIR:-build-ci-tsan}
 jobs=${JOBS:-$(nproc)}
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQC_SANITIZE=thread -DQC_BUILD_EXAMPLES=OFF >/dev/null
+opt="-O1 -g1 -DNDEBUG" # as in ci-asan.sh: half the compile time, line tables for the reports
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQC_SANITIZE=thread -DQC_BUILD_EXAMPLES=OFF -DQC_BUILD_DOCS=OFF \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$opt" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$opt" >/dev/null
 cmake --build "$dir" -j"$jobs" --target test_concurrency >/dev/null
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:exitcode=66"
 log=$dir/ci-tsan.log
