@@ -193,8 +193,15 @@ def test_outputs_are_fresh_and_objects_immutable():
     b = a[1:3]
     a[1] = Rotation.identity()
     assert not np.array_equal(b.as_quat(), a[1:3].as_quat())  # the view kept its values
-    with pytest.raises(ValueError):
-        a._q[0, 0] = 2.0
+    # the object's array is never handed out: no output shares its memory
+    for out in (a.as_quat(), a.as_quat(scalar_first=True), a[2].as_quat(scalar_first=True),
+                a.as_matrix(), a.as_rotvec(), a.inv().as_quat(scalar_first=True)):
+        assert not np.shares_memory(out, a._q)
+    c = Rotation.from_quat(a.as_quat(scalar_first=True), scalar_first=True)
+    before = c.as_quat()
+    q = c.as_quat(scalar_first=True)
+    q[:] = 0
+    assert np.array_equal(c.as_quat(), before)
 
 
 def test_pickle_and_repr():

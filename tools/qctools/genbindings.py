@@ -574,6 +574,15 @@ def py_elem_of_batch(api, f, specs):
     return s.name
 
 
+def py_series(api, specs):
+    """The functions _ext.series calls (pyext.is_series), except the batch forms of element-wise
+    functions (those go through _ext.apply). The wrappers of those taking a handle keep the
+    generic caller, which holds the handle object while the C call runs; the Rotation module
+    passes a handle's address to _ext.series itself."""
+    return [f.name for f in api.functions if pyext.is_series(specs[f.name], f) and
+            py_elem_of_batch(api, f, specs) is None]
+
+
 def py_function(api, f, fid, elem_of_batch, specs):
     """The Python function of f. elem_of_batch: f is a batch form whose single-element
     function (that name) is element-wise: then f is that function under the batch form's
@@ -600,7 +609,10 @@ def py_function(api, f, fid, elem_of_batch, specs):
                     (["*"] if kw else []) + ["%s=None" % k for k in kw] +
                     (["out=None"] if alias else []))
     L = ["def %s(%s):" % (pyn, sig)]
-    doc = pyext.numpydoc(api, f, spec, elementwise, params, enums, errs)
+    # a series function over any leading axes (_ext.series); with a handle: the generic caller
+    series = not elementwise and f.name in py_series(api, specs) and \
+        not any(k == "hin" for _, k, _ in spec)
+    doc = pyext.numpydoc(api, f, spec, elementwise, params, enums, errs, series)
     if elem_of_batch:
         doc = ("The batch form of %s: the same function (any leading shape broadcasts), kept "
                "under this name and these output names.\n\n" % py_pyname(elem_of_batch)) + doc
@@ -632,6 +644,13 @@ def py_function(api, f, fid, elem_of_batch, specs):
         L.append("    return _ap(%d, (%s%s), (%s%s)%s)" % (
             fid[target], ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(outv),
             "," if len(outv) == 1 else "", extra))
+        return L
+    if series:
+        ins = [n for n, k, sh, d in params if k in ("indn", "ind", "f")]
+        ints = [conv[n] for n, k, sh, d in params if k == "i"]
+        L.append("    return _sr(%d, (%s%s), (%s%s), (%s%s))" % (
+            fid[f.name], ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(kw),
+            "," if len(kw) == 1 else "", ", ".join(ints), "," if len(ints) == 1 else ""))
         return L
     args = ", ".join(conv.get(n, n) for n, k, sh, d in params)
     kws = "{%s}" % ", ".join("%r: %s" % (k, k) for k in kw) if kw else "None"
@@ -717,6 +736,7 @@ def gen_python(api):
     L.append("# the ctypes calls release the GIL (batches, callbacks, handles)")
     L.append("_lib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)")
     L.append("_ap = _rt.apply  # quatcalc._ext.apply, or its ctypes counterpart without _ext")
+    L.append("_sr = _rt.series  # quatcalc._ext.series, or the same ctypes counterpart")
     for f in api.functions:
         L.append("_c_%s = _lib.%s" % (f.name, f.name))
     L.append("")
@@ -887,7 +907,7 @@ def main(argv):
     pyapi, names, fams = gen_python(api)
     specs = {f.name: py_spec(api, f) for f in api.functions}
     outputs = {F90: gen_fortran(api), PYAPI: pyapi, PYSTUB: gen_stub(api, names, fams),
-               PYEXT: pyext.c_table(api, specs, py_variants(api)), PYVERSION: gen_version()}
+               PYEXT: pyext.c_table(api, specs, py_variants(api), py_series(api, specs)), PYVERSION: gen_version()}
     check = "--check" in argv
     bad = 0
     for path, text in outputs.items():

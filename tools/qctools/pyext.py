@@ -36,15 +36,85 @@ def is_elementwise(spec, f):
     return bool(outs) and len(ins) <= MAX_ARGS and len(outs) <= MAX_ARGS
 
 
+SERIES_KINDS = ("n", "indn", "ind", "f", "i", "hin", "outdn", "outd", "outi", "first_bad", "n_bad")
+
+
+def is_series(spec, f):
+    """A series function: arrays of n elements (at least one input, so n is known), fixed-shape
+    arguments, integers, at most one handle; _ext.series calls it once per series over any
+    leading axes."""
+    if not f.returns_status or not all(k in SERIES_KINDS for _, k, _ in spec):
+        return False
+    ins = [s for s in spec if s[1] in ("indn", "ind", "f")]
+    outs = [s for s in spec if s[1].startswith("out")]
+    ints = [s for s in spec if s[1] in ("i", "hin")]
+    return any(s[1] == "indn" for s in spec) and bool(outs) and len(ins) <= MAX_ARGS and \
+        len(outs) <= MAX_ARGS and len(ints) <= MAX_ARGS
+
+
+def _series_entry(f, spec, i):
+    """The caller and the table entry of the series function f (index i)."""
+    L = ["typedef %s (*qcx_t%d)(%s);" % (f.ret, i, ", ".join(_ctype(p) for p in f.params)),
+         "QCX_CHECK_TYPE(qcx_t%d, %s)" % (i, f.name)]
+    args, ki, ko, kv = [], 0, 0, 0
+    for (name, kind, shape), p in zip(spec, f.params):
+        if kind in ("n", "first_bad", "n_bad"):
+            args.append(kind)
+        elif kind == "i":
+            args.append("(%s)iv[%d]" % (p.type, kv))
+            kv += 1
+        elif kind == "hin":
+            args.append("(%s)(void *)iv[%d]" % (_ctype(p), kv))
+            kv += 1
+        elif kind == "f":
+            args.append("*(const double *)in[%d]" % ki)
+            ki += 1
+        elif kind.startswith("in"):
+            args.append("(const double *)in[%d]" % ki)
+            ki += 1
+        else:
+            args.append("(%s *)out[%d]" % ("double" if kind[3] == "d" else "int32_t", ko))
+            ko += 1
+    L.append("static int32_t qcx_s%d(size_t n, char *const *in, const long *iv, "
+             "char *const *out, size_t *first_bad, size_t *n_bad) {" % i)
+    L += ["  (void)in;", "  (void)iv;", "  (void)first_bad;", "  (void)n_bad;"]
+    L.append("  return ((qcx_t%d)qcx_fn[%d])(%s);" % (i, i, ", ".join(args)))
+    L.append("}")
+    ins = [s for s in spec if s[1] in ("indn", "ind", "f")]
+    outs = [s for s in spec if s[1].startswith("out")]
+    nint = len([s for s in spec if s[1] in ("i", "hin")])
+    pby = {p.name: p for p in f.params}
+
+    def dims(shape):
+        shape = tuple(shape or ())
+        return "{%s}" % ", ".join(str(d) for d in shape + (0,) * (3 - len(shape)))
+    entry = ("  [%d] = {\"%s\", %d, %d, %d,\n    {%s},\n    {%s},\n    {%s},\n    \"%s\",\n"
+             "    {%s},\n    {%s},\n    {%s},\n    \"%s\", \"%s\", \"%s\", %d, qcx_s%d}," % (
+                 i, f.name, len(ins), nint, len(outs),
+                 ", ".join('"%s"' % s[0] for s in ins),
+                 ", ".join(str(len(s[2] or ())) for s in ins),
+                 ", ".join(dims(s[2]) for s in ins),
+                 "".join("1" if s[1] == "indn" else "0" for s in ins),
+                 ", ".join('"%s"' % s[0] for s in outs),
+                 ", ".join(str(len(s[2] or ())) for s in outs),
+                 ", ".join(dims(s[2]) for s in outs),
+                 "".join(s[1][3] for s in outs),
+                 "".join("1" if s[1].endswith("n") else "0" for s in outs),
+                 "".join("1" if is_opt(pby[s[0]]) else "0" for s in outs),
+                 int(any(s[1] == "first_bad" for s in spec)), i))
+    return L, entry
+
+
 def _ctype(p):
     if p.pointer == 0:
         return p.type
     return ("const " if p.const else "") + p.type + " *"
 
 
-def c_table(api, specs, variants):
+def c_table(api, specs, variants, series):
     """_ext_table.h: specs[f.name] is py_spec; variants[f.name] the batch forms
-    [(pattern, name)] whose element function f is."""
+    [(pattern, name)] whose element function f is; series: the names of the series functions
+    (is_series, and not a batch form that the element-wise path already serves)."""
     fid = {f.name: i for i, f in enumerate(api.functions)}
     L = ["/* SPDX-License-Identifier: MIT */", "/* " + BANNER + " */",
          "/* Included by _ext.c only: QCX_* come from there. */", "",
@@ -111,17 +181,25 @@ def c_table(api, specs, variants):
             b = api.by_name[bname]
             j = fid[bname]
             bspec = specs[bname]
-            # the batch call passes arrays and doubles only, and every output of the element
-            # function: forms with integer arguments (enums, generators' counts) or fewer
-            # outputs run as the element loop
-            if any(k in ("i", "nin") for _, k, _ in bspec) or \
-                    len([x for x in bspec if x[1].startswith("out")]) != nouts:
+            # the batch call passes the element function's integers (enums) in the same order
+            # and its first outputs; the outputs it lacks must be optional ones (then used only
+            # when they are not wanted). Generators taking their count run as the element loop.
+            bnout = len([x for x in bspec if x[1].startswith("out")])
+            souts = [p for (n_, k_, _), p in zip(spec, f.params) if k_.startswith("out")]
+            if any(k == "nin" for _, k, _ in bspec) or bnout > nouts or \
+                    not all(is_opt(p) for p in souts[bnout:]) or \
+                    [n_ for n_, k_, _ in bspec if k_ == "i"] != \
+                    [n_ for n_, k_, _ in spec if k_ == "i"]:
                 continue
             L.append("typedef %s (*qcx_t%d)(%s);" % (b.ret, j, ", ".join(_ctype(p) for p in b.params)))
             L.append("QCX_CHECK_TYPE(qcx_t%d, %s)" % (j, bname))
-            args, ki, ko = [], 0, 0
+            args, ki, ko, kv = [], 0, 0, 0
+            bpar = {p.name: p for p in b.params}
             for name, kind, shape in bspec:
-                if kind == "n":
+                if kind == "i":
+                    args.append("(%s)iv[%d]" % (bpar[name].type, kv))
+                    kv += 1
+                elif kind == "n":
                     args.append("n")
                 elif kind == "first_bad":
                     args.append("first_bad")
@@ -136,12 +214,13 @@ def c_table(api, specs, variants):
                 else:
                     args.append("(double *)out[%d]" % ko)
                     ko += 1
-            L.append("static int32_t qcx_b%d(size_t n, char *const *in, char *const *out, "
-                     "size_t *first_bad, size_t *n_bad) {" % j)
+            L.append("static int32_t qcx_b%d(size_t n, char *const *in, const long *iv, "
+                     "char *const *out, size_t *first_bad, size_t *n_bad) {" % j)
+            L.append("  (void)iv;")
             L.append("  return ((qcx_t%d)qcx_fn[%d])(%s);" % (j, j, ", ".join(args)))
             L.append("}")
             mask = sum(1 << k for k, bit in enumerate(pattern) if bit)
-            vs.append("{%d, %d, qcx_b%d}" % (mask, j, j))
+            vs.append("{%d, %d, %d, qcx_b%d}" % (mask, j, bnout, j))
         ins = [s for s in spec if s[1] in ("ind", "f")]
         ints = [s for s in spec if s[1] == "i"]
         outs = [s for s in spec if s[1].startswith("out")]
@@ -164,6 +243,16 @@ def c_table(api, specs, variants):
         L.append("")
     L.append("static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {")
     L += [e.replace("'", '"') for e in entries]
+    L.append("};")
+    L.append("")
+    sentries = []
+    for f in api.functions:
+        if f.name in series:
+            code, entry = _series_entry(f, specs[f.name], fid[f.name])
+            L += code + [""]
+            sentries.append(entry)
+    L.append("static const qcx_sentry qcx_series_table[QCX_NFUNCTIONS] = {")
+    L += sentries
     L.append("};")
     return "\n".join(L) + "\n"
 
@@ -202,18 +291,21 @@ def _wrap(text, indent):
     return textwrap.wrap(text, WIDTH - indent, initial_indent="", subsequent_indent="") or [""]
 
 
-def shape_text(shape, elementwise, per_n):
+def shape_text(shape, elementwise, per_n, series=False):
     shape = tuple(shape or ())
-    if elementwise:
+    if elementwise or (series and not per_n):
         return "(..., %s)" % ", ".join(str(d) for d in shape) if shape else "(...)"
     if per_n:
-        return "(n, %s)" % ", ".join(str(d) for d in shape) if shape else "(n,)"
+        lead = "..., " if series else ""
+        return "(%sn, %s)" % (lead, ", ".join(str(d) for d in shape)) if shape else \
+            "(%sn%s)" % (lead, "" if series else ",")
     return "(%s)" % ", ".join(str(d) for d in shape) + ("," if len(shape) == 1 else "") \
         if shape else "()"
 
 
-def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
-    """The docstring of f's Python function. py_params: [(name, kind, shape, default)]."""
+def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=False):
+    """The docstring of f's Python function. py_params: [(name, kind, shape, default)];
+    series: f runs once per series over leading axes (_ext.series)."""
     d = f.docs
     consts = api.constants
     pby = {p.name: p for p in f.params}
@@ -231,6 +323,12 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
                   "follow any number of leading axes, the result has the broadcast leading "
                   "shape."]
         lines = lines[:-1] + _wrap(lines[-1], 4)
+    if series:
+        lines += ["", "Leading axes before the n axis are a batch of series: they broadcast by "
+                  "numpy's rules (a fixed-shape argument may have them too), every series has the "
+                  "same n, and the C function runs once per series, in C. The outputs get the "
+                  "broadcast leading shape."]
+        lines = lines[:-1] + _wrap(lines[-1], 4)
     ins = [s for s in py_params if not s[1].startswith("out") and s[1] != "hout"]
     outs = [s for s in spec if s[1].startswith("out") or s[1] == "hout"]
     sec = []
@@ -240,14 +338,15 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
         p = pby[name]
         note = qcapi.plain(qctags.render(p.tag, consts, link=False)) if p.tag else ""
         if kind == "ind":
-            typ = "array_like of real numbers, shape %s" % shape_text(shape, elementwise, False)
+            typ = "array_like of real numbers, shape %s" % shape_text(shape, elementwise, False,
+                                                                      series)
         elif kind.startswith("in") and kind.endswith("n"):
-            typ = "array_like of real numbers, shape %s" % shape_text(shape, False, True)
+            typ = "array_like of real numbers, shape %s" % shape_text(shape, False, True, series)
         elif kind == "nin":
             typ = "int"
         elif kind == "f":
-            typ = "float or array_like" if elementwise else "float"
-            if elementwise:
+            typ = "float or array_like" if elementwise or series else "float"
+            if elementwise or series:
                 typ += ", shape (...)"
         elif kind == "i":
             fam = enums.get(name)
@@ -277,7 +376,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
             "int32" if kind[3] == "i" else "uintp"
         per_n = kind.endswith("n")
         sec.append("%s : ndarray of %s, shape %s, optional" % (
-            name, dt, shape_text(shape, elementwise, per_n)))
+            name, dt, shape_text(shape, elementwise, per_n, series)))
         text = ("Written in place and returned instead of a new array (keyword only; see the "
                 "out= rules in the package docstring).")
         if is_opt(p):
@@ -297,10 +396,10 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
             scalar = not shape and not kind.endswith("n")
             typ = ("%s or ndarray of %s, shape (...)" % ("bool" if kind == "outb" else "float"
                                                          if kind[3] == "d" else "int", dt)
-                   if scalar and elementwise else
+                   if scalar and (elementwise or series) else
                    ("bool" if kind == "outb" else "float" if kind[3] == "d" else "int")
                    if scalar else "ndarray of %s, shape %s" % (
-                       dt, shape_text(shape, elementwise, kind.endswith("n"))))
+                       dt, shape_text(shape, elementwise, kind.endswith("n"), series)))
             sec.append("%s : %s" % (name, typ))
             note = qcapi.plain(qctags.render(p.tag, consts, link=False)) if p.tag else ""
             text = " ".join(x for x in (qcapi.plain(p.doc), note) if x)
@@ -330,7 +429,14 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of):
         sec += ["    " + l for l in _wrap("Shapes that do not broadcast, or an out= of the "
                                          "wrong shape or dtype, read-only or not C-contiguous.",
                                          4)]
-    if f.is_batch or (elementwise and raises):
+    if series:
+        sec += ["", "Notes", "-----"]
+        sec += _wrap("On a failure in a single series the exception's index and count are the C "
+                     "function's (first failing element, number of failures) where it reports "
+                     "them; with leading axes the index is the first failing series (flat, C "
+                     "order) and count the number of failing series, and the other series' "
+                     "outputs are written.", 0)
+    elif f.is_batch or (elementwise and raises):
         sec += ["", "Notes", "-----"]
         sec += _wrap("On a failure in a batch the exception's index is the first failing "
                      "element (flat, C order over the leading axes) and count the number of "

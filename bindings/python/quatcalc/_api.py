@@ -359,6 +359,7 @@ FUNCTIONS = {
 # the ctypes calls release the GIL (batches, callbacks, handles)
 _lib = _rt.load(FUNCTIONS, QC_VERSION_MAJOR, QC_VERSION_MINOR)
 _ap = _rt.apply  # quatcalc._ext.apply, or its ctypes counterpart without _ext
+_sr = _rt.series  # quatcalc._ext.series, or the same ctypes counterpart
 _c_qc_version_number = _lib.qc_version_number
 _c_qc_version_string = _lib.qc_version_string
 _c_qc_status_string = _lib.qc_status_string
@@ -4344,11 +4345,15 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     frame `frame`, by `method` (the table of quatcalc_differentiation). The output may overlap
     the inputs.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    t : array_like of real numbers, shape (n,)
+    t : array_like of real numbers, shape (..., n)
         sample times [n values; strictly increasing]
-    q : array_like of real numbers, shape (n, 4)
+    q : array_like of real numbers, shape (..., n, 4)
         sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
     method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
         the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
@@ -4356,13 +4361,13 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     frame : {'body', 'world'} or Frame or int, default 'body'
         the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
         QC_FRAME_BODY]
-    omega : ndarray of float64, shape (n, 3), optional
+    omega : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    omega : ndarray of float64, shape (n, 3)
+    omega : ndarray of float64, shape (..., n, 3)
         angular velocity at each sample [n x 3]
 
     Raises
@@ -4392,14 +4397,15 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_angular_velocity(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *omega)"""
     if out is not None:
         omega = out
-    return _rt.call(_S_qc_angular_velocity, (t, q, _rt.enum_arg(method, Diff, 'method', 'qc_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity')), {'omega': omega})
+    return _sr(75, (t, q), (omega,), (_rt.enum_arg(method, Diff, 'method', 'qc_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity')))
 
 
 def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, out=None):
@@ -4409,11 +4415,15 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
     sample i.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    t : array_like of real numbers, shape (n,)
+    t : array_like of real numbers, shape (..., n)
         sample times [n values; strictly increasing]
-    q : array_like of real numbers, shape (n, 4)
+    q : array_like of real numbers, shape (..., n, 4)
         sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
     method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
         the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
@@ -4421,13 +4431,13 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     frame : {'body', 'world'} or Frame or int, default 'body'
         the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
         QC_FRAME_BODY]
-    alpha : ndarray of float64, shape (n, 3), optional
+    alpha : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    alpha : ndarray of float64, shape (n, 3)
+    alpha : ndarray of float64, shape (..., n, 3)
         angular acceleration at each sample [n x 3]
 
     Raises
@@ -4457,14 +4467,15 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_angular_acceleration(const double *t, const double *q, size_t n, int32_t method, int32_t frame, double *alpha)"""
     if out is not None:
         alpha = out
-    return _rt.call(_S_qc_angular_acceleration, (t, q, _rt.enum_arg(method, Diff, 'method', 'qc_angular_acceleration'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_acceleration')), {'alpha': alpha})
+    return _sr(76, (t, q), (alpha,), (_rt.enum_arg(method, Diff, 'method', 'qc_angular_acceleration'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_acceleration')))
 
 
 def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
@@ -4475,24 +4486,28 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     quatcalc_integration). t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID,
     CONING to do anything; MAGNUS4 needs n >= 4). The output may overlap the inputs.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    t : array_like of real numbers, shape (n,)
+    t : array_like of real numbers, shape (..., n)
         sample times [n values; strictly increasing]
-    omega : array_like of real numbers, shape (n, 3)
+    omega : array_like of real numbers, shape (..., n, 3)
         body rates at the samples [n x 3]
-    q0 : array_like of real numbers, shape (4),
+    q0 : array_like of real numbers, shape (..., 4)
         attitude at t[0] [4; unit quaternion]
     method : {'zoh', 'trapezoid', 'coning', 'magnus4'} or Integrate or int, default 'coning'
         the integration rule [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID,
         QC_INTEGRATE_CONING, QC_INTEGRATE_MAGNUS4; bindings' default QC_INTEGRATE_CONING]
-    q : ndarray of float64, shape (n, 4), optional
+    q : ndarray of float64, shape (..., n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    q : ndarray of float64, shape (n, 4)
+    q : ndarray of float64, shape (..., n, 4)
         attitudes at the samples [n x 4; unit quaternions]
 
     Raises
@@ -4520,14 +4535,15 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_integrate_samples(const double *t, const double *omega, size_t n, const double q0[4], int32_t method, double *q)"""
     if out is not None:
         q = out
-    return _rt.call(_S_qc_integrate_samples, (t, omega, q0, _rt.enum_arg(method, Integrate, 'method', 'qc_integrate_samples')), {'q': q})
+    return _sr(77, (t, omega, q0), (q,), (_rt.enum_arg(method, Integrate, 'method', 'qc_integrate_samples'),))
 
 
 def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=None, J_w1=None):
@@ -8155,36 +8171,40 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     are reported as in the batch API (*first_bad, *n_bad); the call then fails and writes
     nothing else.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    a : array_like of real numbers, shape (n, 3)
+    a : array_like of real numbers, shape (..., n, 3)
         the vectors a_i [n x 3]
-    b : array_like of real numbers, shape (n, 3)
+    b : array_like of real numbers, shape (..., n, 3)
         the vectors b_i [n x 3]
-    w : array_like of real numbers, shape (n,)
+    w : array_like of real numbers, shape (..., n)
         the weights, w_i >= 0 [n values; in [0.5, 2]]
-    q : ndarray of float64, shape (4),, optional
+    q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
-    loss : ndarray of float64, shape (), optional
+    loss : ndarray of float64, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
-    cov : ndarray of float64, shape (3, 3), optional
+    cov : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
-    unique : ndarray of int32, shape (), optional
+    unique : ndarray of int32, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
-    q : ndarray of float64, shape (4),
+    q : ndarray of float64, shape (..., 4)
         the rotation [4; unit quaternion]
-    loss : float
+    loss : float or ndarray of float64, shape (...)
         L(q), summed directly [optional: NULL when not wanted]
-    cov : ndarray of float64, shape (3, 3)
+    cov : ndarray of float64, shape (..., 3, 3)
         the covariance of the estimate, rad^2 [3x3 row-major; optional: NULL when not wanted]
-    unique : int
+    unique : int or ndarray of int32, shape (...)
         1 when the minimiser is unique, else 0 [optional: NULL when not wanted]
 
     The outputs come as a tuple in this order.
@@ -8210,12 +8230,13 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_align_vectors(size_t n, const double *a, const double *b, const double *w, double q[4], double *loss, double cov[9], int32_t *unique, size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_align_vectors, (a, b, w), {'q': q, 'loss': loss, 'cov': cov, 'unique': unique})
+    return _sr(152, (a, b, w), (q, loss, cov, unique), ())
 
 
 def mean_chordal(q, w, *, out=None):
@@ -8224,19 +8245,23 @@ def mean_chordal(q, w, *, out=None):
     The unit eigenvector of the largest eigenvalue of M = sum w_i q_i q_i^T (Markley, Cheng,
     Crassidis and Oshman 2007); q_i and -q_i count alike (sign invariant).
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    q : array_like of real numbers, shape (n, 4)
+    q : array_like of real numbers, shape (..., n, 4)
         the rotations [n x 4; unit quaternions]
-    w : array_like of real numbers, shape (n,)
+    w : array_like of real numbers, shape (..., n)
         the weights, w_i >= 0 [n values; in [0.5, 2]]
-    out : ndarray of float64, shape (4),, optional
+    out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
 
     Returns
     -------
-    out : ndarray of float64, shape (4),
+    out : ndarray of float64, shape (..., 4)
         the mean [4; unit quaternion]
 
     Raises
@@ -8260,12 +8285,13 @@ def mean_chordal(q, w, *, out=None):
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_mean_chordal(size_t n, const double *q, const double *w, double out[4], size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_mean_chordal, (q, w), {'out': out})
+    return _sr(153, (q, w), (out,), ())
 
 
 def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
@@ -8278,28 +8304,32 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     |d| than the smallest so far: then QC_ERR_NOT_CONVERGED at once). The minimiser is unique
     when the rotations lie within a ball of radius pi/2; for wider sets this finds a local one.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
-    q : array_like of real numbers, shape (n, 4)
+    q : array_like of real numbers, shape (..., n, 4)
         the rotations [n x 4; unit quaternions]
-    w : array_like of real numbers, shape (n,)
+    w : array_like of real numbers, shape (..., n)
         the weights, w_i >= 0 [n values; in [0.5, 2]]
-    tolerance : float
+    tolerance : float or array_like, shape (...)
         the step length that stops, radians, > 0 [in [0, inf]]
     max_iterations : int
         the most steps made [in [1, 1e+06]]
-    out : ndarray of float64, shape (4),, optional
+    out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
-    cov : ndarray of float64, shape (3, 3), optional
+    cov : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
-    out : ndarray of float64, shape (4),
+    out : ndarray of float64, shape (..., 4)
         the mean [4; unit quaternion]
-    cov : ndarray of float64, shape (3, 3)
+    cov : ndarray of float64, shape (..., 3, 3)
         the dispersion sum w_i r_i r_i^T / sum w_i at the mean, rad^2, in m's body frame (q_i =
         m (+) r_i) [3x3 row-major; optional: NULL when not wanted]
 
@@ -8329,12 +8359,13 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_mean_karcher(size_t n, const double *q, const double *w, double tolerance, int32_t max_iterations, double out[4], double cov[9], size_t *first_bad, size_t *n_bad)"""
-    return _rt.call(_S_qc_mean_karcher, (q, w, tolerance, _rt.int_arg(max_iterations, 'max_iterations', 'qc_mean_karcher')), {'out': out, 'cov': cov})
+    return _sr(154, (q, w, tolerance), (out, cov), (_rt.int_arg(max_iterations, 'max_iterations', 'qc_mean_karcher'),))
 
 
 def uniform_rotation(u, *, q=None, out=None):

@@ -32,11 +32,12 @@
 #endif
 
 typedef int32_t (*qcx_elem)(char* const* in, const long* iv, char* const* out);
-typedef int32_t (*qcx_batch)(size_t n, char* const* in, char* const* out, size_t* first_bad,
-                             size_t* n_bad);
+typedef int32_t (*qcx_batch)(size_t n, char* const* in, const long* iv, char* const* out,
+                             size_t* first_bad, size_t* n_bad);
 typedef struct {
     unsigned mask; /* bit k: input k is batched (n elements), else one element */
     int fid;       /* the batch function's index (its address must be bound) */
+    int nout; /* the outputs it writes: the element function's first nout (the rest optional) */
     qcx_batch call;
 } qcx_variant;
 typedef struct {
@@ -55,6 +56,27 @@ typedef struct {
     qcx_variant var[4];
 } qcx_entry;
 
+/* A series function: arrays of n elements (t, q, ...) plus fixed-shape arguments, called once
+   per series over any leading axes. */
+typedef int32_t (*qcx_scall)(size_t n, char* const* in, const long* iv, char* const* out,
+                             size_t* first_bad, size_t* n_bad);
+typedef struct {
+    const char* name;
+    int nin, nint, nout;
+    const char* in_names[QCX_MAX];
+    int in_nd[QCX_MAX];
+    npy_intp in_dims[QCX_MAX][3];
+    const char* in_n; /* per input: 1 when it holds n elements, 0 for one element */
+    const char* out_names[QCX_MAX];
+    int out_nd[QCX_MAX];
+    npy_intp out_dims[QCX_MAX][3];
+    const char* out_types; /* per output: d float64, i int32 */
+    const char* out_n;
+    const char* out_opt;
+    int report; /* the C function reports first_bad / n_bad */
+    qcx_scall call;
+} qcx_sentry;
+
 static PyObject* qcx_fail_hook;
 
 #include "_ext_table.h"
@@ -62,8 +84,8 @@ static PyObject* qcx_fail_hook;
 static int qcx_is_real_kind(char k) { return k == 'f' || k == 'i' || k == 'u'; }
 
 /* The input as an aligned float64 array whose element (its last nd axes) is contiguous. */
-static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
-    int nd = e->in_nd[k];
+static PyArrayObject* qcx_input(PyObject* obj, const char* fname, const char* argname, int nd,
+                                const npy_intp* edims, int extra) {
     PyArrayObject* a;
     if (PyArray_CheckExact(obj) && PyArray_TYPE((PyArrayObject*)obj) == NPY_DOUBLE &&
         PyArray_ISALIGNED((PyArrayObject*)obj) && PyArray_ISNOTSWAPPED((PyArrayObject*)obj)) {
@@ -75,8 +97,8 @@ static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
         *(double*)PyArray_DATA(a) = PyFloat_AS_DOUBLE(obj);
     } else {
         if (obj == Py_None) {
-            PyErr_Format(PyExc_TypeError, "%s: argument %s is None (expected real numbers)",
-                         e->name, e->in_names[k]);
+            PyErr_Format(PyExc_TypeError, "%s: argument %s is None (expected real numbers)", fname,
+                         argname);
             return NULL;
         }
         PyArrayObject* raw = (PyArrayObject*)PyArray_FROM_O(obj);
@@ -86,8 +108,8 @@ static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
                 PyObject *t, *v, *tb;
                 PyErr_Fetch(&t, &v, &tb);
                 PyErr_Format(PyExc_TypeError,
-                             "%s: argument %s is not an array of real numbers (%S)", e->name,
-                             e->in_names[k], v ? v : Py_None);
+                             "%s: argument %s is not an array of real numbers (%S)", fname, argname,
+                             v ? v : Py_None);
                 Py_XDECREF(t);
                 Py_XDECREF(v);
                 Py_XDECREF(tb);
@@ -97,7 +119,7 @@ static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
         char kind = PyArray_DESCR(raw)->kind;
         if (!qcx_is_real_kind(kind)) {
             PyErr_Format(PyExc_TypeError, "%s: argument %s must be real numbers, not dtype %S",
-                         e->name, e->in_names[k], (PyObject*)PyArray_DESCR(raw));
+                         fname, argname, (PyObject*)PyArray_DESCR(raw));
             Py_DECREF(raw);
             return NULL;
         }
@@ -108,14 +130,14 @@ static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
     }
     int ndim = PyArray_NDIM(a);
     npy_intp* dims = PyArray_DIMS(a);
-    int ok = ndim >= nd;
-    for (int j = 0; ok && j < nd; ++j) ok = dims[ndim - nd + j] == e->in_dims[k][j];
-    if (!ok && nd == 2 && ndim >= 1 && dims[ndim - 1] == e->in_dims[k][0] * e->in_dims[k][1]) {
+    int ok = ndim >= nd + extra;
+    for (int j = 0; ok && j < nd; ++j) ok = dims[ndim - nd + j] == edims[j];
+    if (!ok && nd == 2 && ndim >= 1 + extra && dims[ndim - 1] == edims[0] * edims[1]) {
         /* a matrix may come flat: (..., 9) for (..., 3, 3) */
         npy_intp nd2[NPY_MAXDIMS + 1];
         memcpy(nd2, dims, (size_t)(ndim - 1) * sizeof(npy_intp));
-        nd2[ndim - 1] = e->in_dims[k][0];
-        nd2[ndim] = e->in_dims[k][1];
+        nd2[ndim - 1] = edims[0];
+        nd2[ndim] = edims[1];
         PyArray_Dims shape = {nd2, ndim + 1};
         PyArrayObject* r = (PyArrayObject*)PyArray_Newshape(a, &shape, NPY_CORDER);
         Py_DECREF(a);
@@ -130,9 +152,10 @@ static PyArrayObject* qcx_input(PyObject* obj, const qcx_entry* e, int k) {
         char want[64] = "";
         for (int j = 0; j < nd; ++j)
             snprintf(want + strlen(want), sizeof want - strlen(want), "%s%ld", j ? ", " : "",
-                     (long)e->in_dims[k][j]);
-        PyErr_Format(PyExc_ValueError, "%s: argument %s has shape %S, expected (..., %s)%s",
-                     e->name, e->in_names[k], shape, want, nd ? "" : " (a number per element)");
+                     (long)edims[j]);
+        PyErr_Format(PyExc_ValueError, "%s: argument %s has shape %S, expected (..., %s%s%s)%s",
+                     fname, argname, shape, extra ? "n" : "", extra && nd ? ", " : "", want,
+                     nd || extra ? "" : " (a number per element)");
         Py_XDECREF(shape);
         Py_DECREF(a);
         return NULL;
@@ -243,7 +266,8 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
     int L = 0;
     npy_intp lead[NPY_MAXDIMS];
     for (int k = 0; k < e->nin; ++k) {
-        a[k] = qcx_input(PyTuple_GET_ITEM(ins, k), e, k);
+        a[k] = qcx_input(PyTuple_GET_ITEM(ins, k), e->name, e->in_names[k], e->in_nd[k],
+                         e->in_dims[k], 0);
         if (!a[k]) goto done;
         lnd[k] = PyArray_NDIM(a[k]) - e->in_nd[k];
         if (lnd[k] > L) L = lnd[k];
@@ -377,20 +401,28 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
         for (int k = 0; k < e->nout; ++k) op[k] = skip[k] ? NULL : PyArray_BYTES(o[k]);
         /* a C batch form when the inputs are whole batches or single elements */
         const qcx_variant* v = NULL;
-        if (L > 0 && e->nvar && !nskip) { /* the batch forms write every output */
+        if (L > 0 && e->nvar) {
             unsigned mask = 0;
             int fits = 1;
             for (int k = 0; fits && k < e->nin; ++k) {
-                if (lnd[k] == 0) continue;
+                /* leading axes all of length 1 (a (1, 4) against (n, 4)): one element */
+                npy_intp cnt = 1;
+                for (int d = 0; d < lnd[k]; ++d) cnt *= PyArray_DIMS(a[k])[d];
+                if (lnd[k] == 0 || (cnt == 1 && N > 1)) continue;
                 fits = lnd[k] == L && PyArray_IS_C_CONTIGUOUS(a[k]);
                 for (int d = 0; fits && d < L; ++d) fits = PyArray_DIMS(a[k])[d] == lead[d];
                 mask |= 1u << k;
             }
-            for (int i = 0; fits && i < e->nvar; ++i)
-                if (e->var[i].mask == mask && qcx_fn[e->var[i].fid]) v = &e->var[i];
+            /* a batch form writes its nout outputs, all of them: the element function's
+               others must be the ones not wanted */
+            for (int i = 0; fits && i < e->nvar; ++i) {
+                int outs_ok = 1;
+                for (int k = 0; k < e->nout; ++k) outs_ok &= skip[k] == (k >= e->var[i].nout);
+                if (e->var[i].mask == mask && outs_ok && qcx_fn[e->var[i].fid]) v = &e->var[i];
+            }
         }
         if (v) {
-            Py_BEGIN_ALLOW_THREADS status = v->call((size_t)N, ip, op, &first_bad, &n_bad);
+            Py_BEGIN_ALLOW_THREADS status = v->call((size_t)N, ip, iv, op, &first_bad, &n_bad);
             Py_END_ALLOW_THREADS
         } else if (L == 0) {
             status = e->elem(ip, iv, op);
@@ -468,6 +500,254 @@ done:
     return result;
 }
 
+/* series(fid, inputs, outs, ints): a series function (qcx_series_table) over any leading axes.
+   An input of n elements has shape (..., n) + element, a fixed one (...) + element; the leading
+   axes broadcast (numpy's rules) and every series has the same n. Outputs of n elements get
+   (lead..., n) + element, fixed ones (lead...) + element. The C function runs once per series,
+   without the GIL. ints: the integers in C order (a handle as its address). An input sharing
+   memory with an out= is copied first. A failure raises through the hook: with the C
+   function's first_bad / n_bad for one series, else the first failing series (flat index over
+   the leading axes) and the number of failing series; the other series' outputs are written. */
+static PyObject* qcx_series(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 4 || !PyTuple_Check(args[1]) || !PyTuple_Check(args[2]) ||
+        !PyTuple_Check(args[3])) {
+        PyErr_SetString(PyExc_TypeError, "series(fid, inputs, outs, ints)");
+        return NULL;
+    }
+    long fid = PyLong_AsLong(args[0]);
+    if (fid < 0 || fid >= QCX_NFUNCTIONS || !qcx_series_table[fid].call) {
+        if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "series: not a series function");
+        return NULL;
+    }
+    const qcx_sentry* e = &qcx_series_table[fid];
+    if (!qcx_fn[fid]) {
+        PyErr_Format(PyExc_NotImplementedError, "quatcalc: %s is not in the loaded library",
+                     e->name);
+        return NULL;
+    }
+    PyObject *ins = args[1], *outs = args[2], *ints = args[3];
+    if (PyTuple_GET_SIZE(ins) != e->nin || PyTuple_GET_SIZE(outs) != e->nout ||
+        PyTuple_GET_SIZE(ints) != e->nint) {
+        PyErr_Format(PyExc_TypeError, "%s: %d inputs, %d outputs and %d integers expected", e->name,
+                     e->nin, e->nout, e->nint);
+        return NULL;
+    }
+    long iv[QCX_MAX] = {0};
+    for (int j = 0; j < e->nint; ++j) {
+        unsigned long long u = PyLong_AsUnsignedLongLongMask(PyTuple_GET_ITEM(ints, j));
+        if (u == (unsigned long long)-1 && PyErr_Occurred()) return NULL;
+        iv[j] = (long)u;
+    }
+    PyArrayObject *a[QCX_MAX] = {0}, *o[QCX_MAX] = {0};
+    int given[QCX_MAX] = {0}, lnd[QCX_MAX];
+    PyObject* result = NULL;
+    int L = 0;
+    npy_intp n = -1, lead[NPY_MAXDIMS];
+    for (int k = 0; k < e->nin; ++k) {
+        int isn = e->in_n[k] == '1';
+        PyArrayObject* x = qcx_input(PyTuple_GET_ITEM(ins, k), e->name, e->in_names[k], e->in_nd[k],
+                                     e->in_dims[k], isn);
+        if (!x) goto done;
+        /* whole series are read as blocks: C order */
+        a[k] = (PyArrayObject*)PyArray_GETCONTIGUOUS(x);
+        Py_DECREF(x);
+        if (!a[k]) goto done;
+        lnd[k] = PyArray_NDIM(a[k]) - e->in_nd[k] - isn;
+        if (isn) {
+            npy_intp m = PyArray_DIMS(a[k])[lnd[k]];
+            if (n >= 0 && m != n) {
+                PyErr_Format(PyExc_ValueError, "%s: argument %s has %zd elements, the others %zd",
+                             e->name, e->in_names[k], (Py_ssize_t)m, (Py_ssize_t)n);
+                goto done;
+            }
+            n = m;
+        }
+        if (lnd[k] > L) L = lnd[k];
+    }
+    if (L > NPY_MAXDIMS - 4) {
+        PyErr_Format(PyExc_ValueError, "%s: too many leading axes", e->name);
+        goto done;
+    }
+    for (int j = 0; j < L; ++j) lead[j] = 1;
+    for (int k = 0; k < e->nin; ++k)
+        for (int j = 0; j < lnd[k]; ++j) {
+            npy_intp d = PyArray_DIMS(a[k])[j], *t = &lead[L - lnd[k] + j];
+            if (d == *t || d == 1) continue;
+            if (*t == 1) {
+                *t = d;
+                continue;
+            }
+            PyObject* shape = PyObject_GetAttrString((PyObject*)a[k], "shape");
+            PyErr_Format(PyExc_ValueError,
+                         "%s: the leading axes of argument %s (shape %S) do not broadcast with "
+                         "the others'",
+                         e->name, e->in_names[k], shape);
+            Py_XDECREF(shape);
+            goto done;
+        }
+    npy_intp S = 1;
+    for (int j = 0; j < L; ++j) S *= lead[j];
+    for (int k = 0; k < e->nout; ++k) {
+        PyObject* ob = PyTuple_GET_ITEM(outs, k);
+        char t = e->out_types[k];
+        int typenum = t == 'd' ? NPY_DOUBLE : NPY_INT32, isn = e->out_n[k] == '1';
+        int nd = L + isn + e->out_nd[k];
+        npy_intp dims[NPY_MAXDIMS];
+        memcpy(dims, lead, (size_t)L * sizeof(npy_intp));
+        if (isn) dims[L] = n;
+        for (int j = 0; j < e->out_nd[k]; ++j) dims[L + isn + j] = e->out_dims[k][j];
+        if (ob == Py_False) {
+            if (e->out_opt[k] != '1') {
+                PyErr_Format(PyExc_TypeError, "%s: %s=False: this output is not optional", e->name,
+                             e->out_names[k]);
+                goto done;
+            }
+            continue;
+        }
+        if (ob == Py_None) {
+            o[k] = (PyArrayObject*)PyArray_SimpleNew(nd, dims, typenum);
+            if (!o[k]) goto done;
+            continue;
+        }
+        const char* nm = e->out_names[k];
+        if (!PyArray_Check(ob)) {
+            PyErr_Format(PyExc_TypeError, "%s: %s= must be a numpy array, not %s", e->name, nm,
+                         Py_TYPE(ob)->tp_name);
+            goto done;
+        }
+        PyArrayObject* oa = (PyArrayObject*)ob;
+        if (PyArray_TYPE(oa) != typenum || !PyArray_ISNOTSWAPPED(oa)) {
+            PyErr_Format(PyExc_ValueError,
+                         "%s: %s= has dtype %S, expected %s (no conversion: the result is "
+                         "written in place)",
+                         e->name, nm, (PyObject*)PyArray_DESCR(oa), t == 'd' ? "float64" : "int32");
+            goto done;
+        }
+        if (!PyArray_IS_C_CONTIGUOUS(oa)) {
+            PyErr_Format(PyExc_ValueError, "%s: %s= must be C-contiguous", e->name, nm);
+            goto done;
+        }
+        if (!PyArray_ISWRITEABLE(oa)) {
+            PyErr_Format(PyExc_ValueError, "%s: %s= is read-only", e->name, nm);
+            goto done;
+        }
+        int same = PyArray_NDIM(oa) == nd;
+        for (int j = 0; same && j < nd; ++j) same = PyArray_DIMS(oa)[j] == dims[j];
+        if (!same) {
+            PyObject* have = PyObject_GetAttrString(ob, "shape");
+            PyObject* want = PyTuple_New(nd);
+            for (int j = 0; want && j < nd; ++j)
+                PyTuple_SET_ITEM(want, j, PyLong_FromSsize_t(dims[j]));
+            PyErr_Format(PyExc_ValueError, "%s: %s= has shape %S, expected %S", e->name, nm, have,
+                         want);
+            Py_XDECREF(have);
+            Py_XDECREF(want);
+            goto done;
+        }
+        for (int j = 0; j < k; ++j)
+            if (given[j] && qcx_overlap(oa, o[j])) {
+                PyErr_Format(PyExc_ValueError, "%s: outputs %s= and %s= overlap", e->name,
+                             e->out_names[j], nm);
+                goto done;
+            }
+        Py_INCREF(ob);
+        o[k] = oa;
+        given[k] = 1;
+    }
+    for (int k = 0; k < e->nout; ++k) {
+        if (!given[k]) continue;
+        for (int j = 0; j < e->nin; ++j) {
+            if (!qcx_overlap(o[k], a[j])) continue;
+            PyArrayObject* c = (PyArrayObject*)PyArray_NewCopy(a[j], NPY_CORDER);
+            if (!c) goto done;
+            Py_DECREF(a[j]);
+            a[j] = c;
+        }
+    }
+    int32_t status = 0;
+    size_t first_bad = 0, n_bad = 0;
+    if (S > 0) {
+        /* per input, the byte stride of each leading axis (0 where it broadcasts); outputs
+           advance by one series' block */
+        npy_intp st[QCX_MAX][NPY_MAXDIMS], ob[QCX_MAX];
+        char *ip[QCX_MAX], *op[QCX_MAX];
+        for (int k = 0; k < e->nin; ++k) {
+            ip[k] = PyArray_BYTES(a[k]);
+            for (int d = 0; d < L; ++d) {
+                int j = d - (L - lnd[k]);
+                st[k][d] = j < 0 || PyArray_DIMS(a[k])[j] == 1 ? 0 : PyArray_STRIDES(a[k])[j];
+            }
+        }
+        for (int k = 0; k < e->nout; ++k) {
+            op[k] = o[k] ? PyArray_BYTES(o[k]) : NULL;
+            ob[k] = o[k] && S ? PyArray_NBYTES(o[k]) / S : 0;
+        }
+        npy_intp idx[NPY_MAXDIMS] = {0};
+        Py_BEGIN_ALLOW_THREADS for (npy_intp i = 0; i < S; ++i) {
+            char* eo[QCX_MAX];
+            for (int k = 0; k < e->nout; ++k) eo[k] = op[k] ? op[k] + i * ob[k] : NULL;
+            size_t fb = 0, nb = 0;
+            int32_t s = e->call((size_t)n, ip, iv, eo, &fb, &nb);
+            if (s) {
+                if (!status) {
+                    status = s;
+                    first_bad = L ? (size_t)i : fb;
+                    n_bad = L ? 0 : nb;
+                }
+                if (L) ++n_bad;
+            }
+            for (int d = L - 1; d >= 0; --d) {
+                for (int k = 0; k < e->nin; ++k) ip[k] += st[k][d];
+                if (++idx[d] < lead[d]) break;
+                for (int k = 0; k < e->nin; ++k) ip[k] -= st[k][d] * lead[d];
+                idx[d] = 0;
+            }
+        }
+        Py_END_ALLOW_THREADS
+    }
+    if (status) {
+        PyObject* r = L == 0 && !e->report
+                          ? PyObject_CallFunction(qcx_fail_hook, "is", (int)status, e->name)
+                          : PyObject_CallFunction(qcx_fail_hook, "isnn", (int)status, e->name,
+                                                  (Py_ssize_t)first_bad, (Py_ssize_t)n_bad);
+        Py_XDECREF(r);
+        if (!PyErr_Occurred())
+            PyErr_Format(PyExc_RuntimeError, "%s failed: %d", e->name, (int)status);
+        goto done;
+    }
+    int nres = 0;
+    for (int k = 0; k < e->nout; ++k) nres += o[k] != NULL;
+    result = nres == 1 ? NULL : PyTuple_New(nres);
+    if (nres > 1 && !result) goto done;
+    for (int k = 0, r = 0; k < e->nout; ++k) {
+        if (!o[k]) continue;
+        PyObject* x;
+        if (PyArray_NDIM(o[k]) == 0 && !given[k])
+            x = e->out_types[k] == 'd' ? PyFloat_FromDouble(*(double*)PyArray_DATA(o[k]))
+                                       : PyLong_FromLong(*(int32_t*)PyArray_DATA(o[k]));
+        else {
+            Py_INCREF(o[k]);
+            x = (PyObject*)o[k];
+        }
+        if (!x) {
+            Py_CLEAR(result);
+            goto done;
+        }
+        if (nres == 1) {
+            result = x;
+            break;
+        }
+        PyTuple_SET_ITEM(result, r++, x);
+    }
+done:
+    for (int k = 0; k < QCX_MAX; ++k) {
+        Py_XDECREF(a[k]);
+        Py_XDECREF(o[k]);
+    }
+    return result;
+}
+
 static PyObject* qcx_bind(PyObject* self, PyObject* arg) {
     (void)self;
     if (!PyTuple_Check(arg) || PyTuple_GET_SIZE(arg) != QCX_NFUNCTIONS) {
@@ -495,8 +775,9 @@ static PyObject* qcx_elementwise(PyObject* self, PyObject* noargs) {
     (void)noargs;
     PyObject* r = PyList_New(0);
     for (int i = 0; r && i < QCX_NFUNCTIONS; ++i)
-        if (qcx_table[i].elem) {
-            PyObject* s = PyUnicode_FromString(qcx_table[i].name);
+        if (qcx_table[i].elem || qcx_series_table[i].call) {
+            PyObject* s = PyUnicode_FromString(qcx_table[i].elem ? qcx_table[i].name
+                                                                 : qcx_series_table[i].name);
             PyList_Append(r, s);
             Py_XDECREF(s);
         }
@@ -506,9 +787,12 @@ static PyObject* qcx_elementwise(PyObject* self, PyObject* noargs) {
 static PyMethodDef qcx_methods[] = {
     {"apply", (PyCFunction)(void (*)(void))qcx_apply, METH_FASTCALL,
      "apply(fid, inputs, outs[, ints]): one element-wise call with numpy semantics."},
+    {"series", (PyCFunction)(void (*)(void))qcx_series, METH_FASTCALL,
+     "series(fid, inputs, outs, ints): a series function over any leading axes."},
     {"bind", qcx_bind, METH_O, "bind(addresses): the C functions' addresses, by function index."},
     {"set_fail", qcx_set_fail, METH_O, "set_fail(fn): fn(status, name[, index, count]) raises."},
-    {"elementwise", qcx_elementwise, METH_NOARGS, "The C names of the element-wise functions."},
+    {"elementwise", qcx_elementwise, METH_NOARGS,
+     "The C names of the element-wise and series functions."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef qcx_module = {PyModuleDef_HEAD_INIT,

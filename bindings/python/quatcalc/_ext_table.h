@@ -23,17 +23,20 @@ static int32_t qcx_e6(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t89)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t89, qc_compose_n)
-static int32_t qcx_b89(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b89(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t89)qcx_fn[89])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t90)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t90, qc_compose_1n)
-static int32_t qcx_b90(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b90(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t90)qcx_fn[90])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t91)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t91, qc_compose_n1)
-static int32_t qcx_b91(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b91(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t91)qcx_fn[91])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -53,7 +56,8 @@ static int32_t qcx_e7(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t92)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t92, qc_inverse_n)
-static int32_t qcx_b92(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b92(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t92)qcx_fn[92])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -103,7 +107,8 @@ static int32_t qcx_e10(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t93)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t93, qc_normalize_n)
-static int32_t qcx_b93(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b93(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t93)qcx_fn[93])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -187,7 +192,8 @@ static int32_t qcx_e15(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t98)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t98, qc_expmap_n)
-static int32_t qcx_b98(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b98(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t98)qcx_fn[98])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -207,7 +213,8 @@ static int32_t qcx_e16(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t99)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t99, qc_logmap_n)
-static int32_t qcx_b99(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b99(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t99)qcx_fn[99])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -261,7 +268,8 @@ static int32_t qcx_e19(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t100)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t100, qc_to_matrix_n)
-static int32_t qcx_b100(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b100(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t100)qcx_fn[100])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -281,7 +289,8 @@ static int32_t qcx_e20(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t101)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t101, qc_from_matrix_n)
-static int32_t qcx_b101(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b101(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t101)qcx_fn[101])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -303,12 +312,14 @@ static int32_t qcx_e21(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t94)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t94, qc_rotate_n)
-static int32_t qcx_b94(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b94(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t94)qcx_fn[94])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t95)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t95, qc_rotate_1n)
-static int32_t qcx_b95(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b95(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t95)qcx_fn[95])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -330,12 +341,14 @@ static int32_t qcx_e22(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t96)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t96, qc_rotate_inverse_n)
-static int32_t qcx_b96(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b96(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t96)qcx_fn[96])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t97)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t97, qc_rotate_inverse_1n)
-static int32_t qcx_b97(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b97(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t97)qcx_fn[97])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -408,7 +421,8 @@ static int32_t qcx_e26(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t102)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t102, qc_boxplus_n)
-static int32_t qcx_b102(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b102(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t102)qcx_fn[102])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -430,7 +444,8 @@ static int32_t qcx_e27(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t103)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t103, qc_boxminus_n)
-static int32_t qcx_b103(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b103(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t103)qcx_fn[103])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -452,7 +467,8 @@ static int32_t qcx_e28(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t104)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t104, qc_between_n)
-static int32_t qcx_b104(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b104(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t104)qcx_fn[104])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -476,12 +492,14 @@ static int32_t qcx_e29(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t105)(size_t, const double *, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t105, qc_slerp_n)
-static int32_t qcx_b105(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b105(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t105)qcx_fn[105])(n, (const double *)in[0], (const double *)in[1], (const double *)in[2], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t106)(size_t, const double *, const double *, double, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t106, qc_slerp_n_scalar)
-static int32_t qcx_b106(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b106(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t106)qcx_fn[106])(n, (const double *)in[0], (const double *)in[1], *(const double *)in[2], (double *)out[0], first_bad, n_bad);
 }
 
@@ -627,7 +645,8 @@ static int32_t qcx_e38(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t107)(size_t, const double *, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t107, qc_jacobian_compose_n)
-static int32_t qcx_b107(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b107(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t107)qcx_fn[107])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -653,7 +672,8 @@ static int32_t qcx_e39(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t111)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t111, qc_compose_j_n)
-static int32_t qcx_b111(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b111(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t111)qcx_fn[111])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -690,7 +710,8 @@ static int32_t qcx_e41(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t117)(size_t, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t117, qc_inverse_j_n)
-static int32_t qcx_b117(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b117(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t117)qcx_fn[117])(n, (const double *)in[0], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -735,7 +756,8 @@ static int32_t qcx_e43(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t112)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t112, qc_between_j_n)
-static int32_t qcx_b112(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b112(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t112)qcx_fn[112])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -759,7 +781,8 @@ static int32_t qcx_e44(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t108)(size_t, const double *, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t108, qc_jacobian_rotate_n)
-static int32_t qcx_b108(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b108(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t108)qcx_fn[108])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -785,7 +808,8 @@ static int32_t qcx_e45(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t113)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t113, qc_rotate_j_n)
-static int32_t qcx_b113(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b113(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t113)qcx_fn[113])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -830,7 +854,8 @@ static int32_t qcx_e47(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t114)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t114, qc_rotate_inverse_j_n)
-static int32_t qcx_b114(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b114(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t114)qcx_fn[114])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -867,7 +892,8 @@ static int32_t qcx_e49(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t118)(size_t, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t118, qc_expmap_j_n)
-static int32_t qcx_b118(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b118(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t118)qcx_fn[118])(n, (const double *)in[0], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -904,7 +930,8 @@ static int32_t qcx_e51(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t119)(size_t, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t119, qc_logmap_j_n)
-static int32_t qcx_b119(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b119(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t119)qcx_fn[119])(n, (const double *)in[0], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -928,7 +955,8 @@ static int32_t qcx_e52(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t109)(size_t, const double *, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t109, qc_jacobian_boxplus_n)
-static int32_t qcx_b109(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b109(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t109)qcx_fn[109])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -954,7 +982,8 @@ static int32_t qcx_e53(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t115)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t115, qc_boxplus_j_n)
-static int32_t qcx_b115(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b115(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t115)qcx_fn[115])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -978,7 +1007,8 @@ static int32_t qcx_e54(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t110)(size_t, const double *, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t110, qc_jacobian_boxminus_n)
-static int32_t qcx_b110(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b110(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t110)qcx_fn[110])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -1004,7 +1034,8 @@ static int32_t qcx_e55(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t116)(size_t, const double *, const double *, double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t116, qc_boxminus_j_n)
-static int32_t qcx_b116(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b116(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t116)qcx_fn[116])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], (double *)out[2], first_bad, n_bad);
 }
 
@@ -1402,6 +1433,12 @@ static int32_t qcx_e124(char *const *in, const long *iv, char *const *out) {
   }
   return s;
 }
+typedef qc_status (*qcx_t132)(size_t, int32_t, const double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t132, qc_from_euler_n)
+static int32_t qcx_b132(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
+  return ((qcx_t132)qcx_fn[132])(n, (int32_t)iv[0], (const double *)in[0], (double *)out[0], first_bad, n_bad);
+}
 
 typedef qc_status (*qcx_t125)(int32_t, const double *, double *, int32_t *);
 QCX_CHECK_TYPE(qcx_t125, qc_to_euler)
@@ -1419,6 +1456,12 @@ static int32_t qcx_e125(char *const *in, const long *iv, char *const *out) {
   }
   return s;
 }
+typedef qc_status (*qcx_t133)(size_t, int32_t, const double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t133, qc_to_euler_n)
+static int32_t qcx_b133(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
+  return ((qcx_t133)qcx_fn[133])(n, (int32_t)iv[0], (const double *)in[0], (double *)out[0], first_bad, n_bad);
+}
 
 typedef qc_status (*qcx_t126)(int32_t, const double *, double *);
 QCX_CHECK_TYPE(qcx_t126, qc_matrix_from_euler)
@@ -1433,6 +1476,12 @@ static int32_t qcx_e126(char *const *in, const long *iv, char *const *out) {
     if (out[0]) memcpy(out[0], r0, sizeof r0);
   }
   return s;
+}
+typedef qc_status (*qcx_t134)(size_t, int32_t, const double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t134, qc_matrix_from_euler_n)
+static int32_t qcx_b134(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
+  return ((qcx_t134)qcx_fn[134])(n, (int32_t)iv[0], (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t127)(int32_t, const double *, double *, int32_t *);
@@ -1450,6 +1499,12 @@ static int32_t qcx_e127(char *const *in, const long *iv, char *const *out) {
     if (out[1]) memcpy(out[1], r1, sizeof r1);
   }
   return s;
+}
+typedef qc_status (*qcx_t135)(size_t, int32_t, const double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t135, qc_matrix_to_euler_n)
+static int32_t qcx_b135(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
+  return ((qcx_t135)qcx_fn[135])(n, (int32_t)iv[0], (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
 typedef qc_status (*qcx_t128)(int32_t, const double *, double *);
@@ -1530,6 +1585,12 @@ static int32_t qcx_e136(char *const *in, const long *iv, char *const *out) {
   }
   return s;
 }
+typedef qc_status (*qcx_t145)(size_t, const double *, int32_t, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t145, qc_to_mrp_n)
+static int32_t qcx_b145(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
+  return ((qcx_t145)qcx_fn[145])(n, (const double *)in[0], (int32_t)iv[0], (double *)out[0], first_bad, n_bad);
+}
 
 typedef qc_status (*qcx_t137)(const double *, double *);
 QCX_CHECK_TYPE(qcx_t137, qc_from_mrp)
@@ -1547,7 +1608,8 @@ static int32_t qcx_e137(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t146)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t146, qc_from_mrp_n)
-static int32_t qcx_b146(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b146(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t146)qcx_fn[146])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1567,7 +1629,8 @@ static int32_t qcx_e138(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t147)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t147, qc_mrp_shadow_n)
-static int32_t qcx_b147(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b147(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t147)qcx_fn[147])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1651,7 +1714,8 @@ static int32_t qcx_e143(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t148)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t148, qc_to_gibbs_n)
-static int32_t qcx_b148(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b148(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t148)qcx_fn[148])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1671,7 +1735,8 @@ static int32_t qcx_e144(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t149)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t149, qc_from_gibbs_n)
-static int32_t qcx_b149(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b149(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t149)qcx_fn[149])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1693,7 +1758,8 @@ static int32_t qcx_e150(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t151)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t151, qc_rotation_between_vectors_n)
-static int32_t qcx_b151(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b151(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t151)qcx_fn[151])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1713,7 +1779,8 @@ static int32_t qcx_e155(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t156)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t156, qc_uniform_rotation_n)
-static int32_t qcx_b156(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b156(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t156)qcx_fn[156])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1767,7 +1834,8 @@ static int32_t qcx_e161(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t162)(size_t, const double *, const double *, double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t162, qc_swing_twist_n)
-static int32_t qcx_b162(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b162(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t162)qcx_fn[162])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], (double *)out[1], first_bad, n_bad);
 }
 
@@ -1789,17 +1857,20 @@ static int32_t qcx_e163(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t169)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t169, qc_fast_compose_n)
-static int32_t qcx_b169(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b169(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t169)qcx_fn[169])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t170)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t170, qc_fast_compose_1n)
-static int32_t qcx_b170(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b170(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t170)qcx_fn[170])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t171)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t171, qc_fast_compose_n1)
-static int32_t qcx_b171(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b171(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t171)qcx_fn[171])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1821,7 +1892,8 @@ static int32_t qcx_e164(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t172)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t172, qc_fast_between_n)
-static int32_t qcx_b172(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b172(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t172)qcx_fn[172])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1843,12 +1915,14 @@ static int32_t qcx_e165(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t173)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t173, qc_fast_rotate_n)
-static int32_t qcx_b173(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b173(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t173)qcx_fn[173])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t174)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t174, qc_fast_rotate_1n)
-static int32_t qcx_b174(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b174(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t174)qcx_fn[174])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1870,12 +1944,14 @@ static int32_t qcx_e166(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t175)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t175, qc_fast_rotate_inverse_n)
-static int32_t qcx_b175(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b175(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t175)qcx_fn[175])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 typedef qc_status (*qcx_t176)(size_t, const double *, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t176, qc_fast_rotate_inverse_1n)
-static int32_t qcx_b176(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b176(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t176)qcx_fn[176])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1895,7 +1971,8 @@ static int32_t qcx_e167(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t177)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t177, qc_fast_to_matrix_n)
-static int32_t qcx_b177(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b177(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t177)qcx_fn[177])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1915,7 +1992,8 @@ static int32_t qcx_e168(char *const *in, const long *iv, char *const *out) {
 }
 typedef qc_status (*qcx_t178)(size_t, const double *, double *, size_t *, size_t *);
 QCX_CHECK_TYPE(qcx_t178, qc_fast_normalize_n)
-static int32_t qcx_b178(size_t n, char *const *in, char *const *out, size_t *first_bad, size_t *n_bad) {
+static int32_t qcx_b178(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)iv;
   return ((qcx_t178)qcx_fn[178])(n, (const double *)in[0], (double *)out[0], first_bad, n_bad);
 }
 
@@ -1927,7 +2005,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e6, 3, {{3, 89, qcx_b89}, {2, 90, qcx_b90}, {1, 91, qcx_b91}}},
+    "d", "0", qcx_e6, 3, {{3, 89, 1, qcx_b89}, {2, 90, 1, qcx_b90}, {1, 91, 1, qcx_b91}}},
   [7] = {"qc_inverse", 1, 0, 1,
     {"q"},
     {1},
@@ -1935,7 +2013,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e7, 1, {{1, 92, qcx_b92}}},
+    "d", "0", qcx_e7, 1, {{1, 92, 1, qcx_b92}}},
   [8] = {"qc_conjugate", 1, 0, 1,
     {"q"},
     {1},
@@ -1959,7 +2037,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e10, 1, {{1, 93, qcx_b93}}},
+    "d", "0", qcx_e10, 1, {{1, 93, 1, qcx_b93}}},
   [11] = {"qc_log", 1, 0, 1,
     {"q"},
     {1},
@@ -1999,7 +2077,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e15, 1, {{1, 98, qcx_b98}}},
+    "d", "0", qcx_e15, 1, {{1, 98, 1, qcx_b98}}},
   [16] = {"qc_logmap", 1, 0, 1,
     {"q"},
     {1},
@@ -2007,7 +2085,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"v"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e16, 1, {{1, 99, qcx_b99}}},
+    "d", "0", qcx_e16, 1, {{1, 99, 1, qcx_b99}}},
   [17] = {"qc_from_axis_angle", 2, 0, 1,
     {"axis", "angle"},
     {1, 0},
@@ -2031,7 +2109,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", "0", qcx_e19, 1, {{1, 100, qcx_b100}}},
+    "d", "0", qcx_e19, 1, {{1, 100, 1, qcx_b100}}},
   [20] = {"qc_from_matrix", 1, 0, 1,
     {"R"},
     {2},
@@ -2039,7 +2117,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e20, 1, {{1, 101, qcx_b101}}},
+    "d", "0", qcx_e20, 1, {{1, 101, 1, qcx_b101}}},
   [21] = {"qc_rotate", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2047,7 +2125,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e21, 2, {{3, 94, qcx_b94}, {2, 95, qcx_b95}}},
+    "d", "0", qcx_e21, 2, {{3, 94, 1, qcx_b94}, {2, 95, 1, qcx_b95}}},
   [22] = {"qc_rotate_inverse", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2055,7 +2133,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e22, 2, {{3, 96, qcx_b96}, {2, 97, qcx_b97}}},
+    "d", "0", qcx_e22, 2, {{3, 96, 1, qcx_b96}, {2, 97, 1, qcx_b97}}},
   [23] = {"qc_angular_distance", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2087,7 +2165,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e26, 1, {{3, 102, qcx_b102}}},
+    "d", "0", qcx_e26, 1, {{3, 102, 1, qcx_b102}}},
   [27] = {"qc_boxminus", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2095,7 +2173,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e27, 1, {{3, 103, qcx_b103}}},
+    "d", "0", qcx_e27, 1, {{3, 103, 1, qcx_b103}}},
   [28] = {"qc_between", 2, 0, 1,
     {"q1", "q2"},
     {1, 1},
@@ -2103,7 +2181,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e28, 1, {{3, 104, qcx_b104}}},
+    "d", "0", qcx_e28, 1, {{3, 104, 1, qcx_b104}}},
   [29] = {"qc_slerp", 3, 0, 1,
     {"q1", "q2", "eta"},
     {1, 1, 0},
@@ -2111,7 +2189,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e29, 2, {{7, 105, qcx_b105}, {3, 106, qcx_b106}}},
+    "d", "0", qcx_e29, 2, {{7, 105, 1, qcx_b105}, {3, 106, 1, qcx_b106}}},
   [30] = {"qc_pow_unit", 2, 0, 1,
     {"q", "t"},
     {1, 0},
@@ -2183,7 +2261,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q1", "J_q2"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", "11", qcx_e38, 1, {{3, 107, qcx_b107}}},
+    "dd", "11", qcx_e38, 1, {{3, 107, 2, qcx_b107}}},
   [39] = {"qc_compose_j", 2, 0, 3,
     {"q1", "q2"},
     {1, 1},
@@ -2191,7 +2269,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q1", "J_q2"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e39, 1, {{3, 111, qcx_b111}}},
+    "ddd", "011", qcx_e39, 1, {{3, 111, 3, qcx_b111}}},
   [40] = {"qc_jacobian_inverse", 1, 0, 1,
     {"q"},
     {1},
@@ -2207,7 +2285,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q"},
     {1, 2},
     {{4, 0, 0}, {3, 3, 0}},
-    "dd", "01", qcx_e41, 1, {{1, 117, qcx_b117}}},
+    "dd", "01", qcx_e41, 1, {{1, 117, 2, qcx_b117}}},
   [42] = {"qc_jacobian_between", 2, 0, 2,
     {"q1", "q2"},
     {1, 1},
@@ -2223,7 +2301,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q1", "J_q2"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e43, 1, {{3, 112, qcx_b112}}},
+    "ddd", "011", qcx_e43, 1, {{3, 112, 3, qcx_b112}}},
   [44] = {"qc_jacobian_rotate", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2231,7 +2309,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_v"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", "11", qcx_e44, 1, {{3, 108, qcx_b108}}},
+    "dd", "11", qcx_e44, 1, {{3, 108, 2, qcx_b108}}},
   [45] = {"qc_rotate_j", 2, 0, 3,
     {"q", "v"},
     {1, 1},
@@ -2239,7 +2317,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e45, 1, {{3, 113, qcx_b113}}},
+    "ddd", "011", qcx_e45, 1, {{3, 113, 3, qcx_b113}}},
   [46] = {"qc_jacobian_rotate_inverse", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2255,7 +2333,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e47, 1, {{3, 114, qcx_b114}}},
+    "ddd", "011", qcx_e47, 1, {{3, 114, 3, qcx_b114}}},
   [48] = {"qc_jacobian_expmap", 1, 0, 1,
     {"v"},
     {1},
@@ -2271,7 +2349,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q", "J_v"},
     {1, 2},
     {{4, 0, 0}, {3, 3, 0}},
-    "dd", "01", qcx_e49, 1, {{1, 118, qcx_b118}}},
+    "dd", "01", qcx_e49, 1, {{1, 118, 2, qcx_b118}}},
   [50] = {"qc_jacobian_logmap", 1, 0, 1,
     {"q"},
     {1},
@@ -2287,7 +2365,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"v", "J_q"},
     {1, 2},
     {{3, 0, 0}, {3, 3, 0}},
-    "dd", "01", qcx_e51, 1, {{1, 119, qcx_b119}}},
+    "dd", "01", qcx_e51, 1, {{1, 119, 2, qcx_b119}}},
   [52] = {"qc_jacobian_boxplus", 2, 0, 2,
     {"q", "v"},
     {1, 1},
@@ -2295,7 +2373,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_v"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", "11", qcx_e52, 1, {{3, 109, qcx_b109}}},
+    "dd", "11", qcx_e52, 1, {{3, 109, 2, qcx_b109}}},
   [53] = {"qc_boxplus_j", 2, 0, 3,
     {"q", "v"},
     {1, 1},
@@ -2303,7 +2381,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_v"},
     {1, 2, 2},
     {{4, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e53, 1, {{3, 115, qcx_b115}}},
+    "ddd", "011", qcx_e53, 1, {{3, 115, 3, qcx_b115}}},
   [54] = {"qc_jacobian_boxminus", 2, 0, 2,
     {"q", "p"},
     {1, 1},
@@ -2311,7 +2389,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"J_q", "J_p"},
     {2, 2},
     {{3, 3, 0}, {3, 3, 0}},
-    "dd", "11", qcx_e54, 1, {{3, 110, qcx_b110}}},
+    "dd", "11", qcx_e54, 1, {{3, 110, 2, qcx_b110}}},
   [55] = {"qc_boxminus_j", 2, 0, 3,
     {"q", "p"},
     {1, 1},
@@ -2319,7 +2397,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out", "J_q", "J_p"},
     {1, 2, 2},
     {{3, 0, 0}, {3, 3, 0}, {3, 3, 0}},
-    "ddd", "011", qcx_e55, 1, {{3, 116, qcx_b116}}},
+    "ddd", "011", qcx_e55, 1, {{3, 116, 3, qcx_b116}}},
   [56] = {"qc_jacobian_slerp", 3, 0, 3,
     {"q1", "q2", "eta"},
     {1, 1, 0},
@@ -2487,7 +2565,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e124, 0, {}},
+    "d", "0", qcx_e124, 1, {{2, 132, 1, qcx_b132}}},
   [125] = {"qc_to_euler", 1, 1, 2,
     {"q"},
     {1},
@@ -2495,7 +2573,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"angles", "gimbal"},
     {1, 0},
     {{3, 0, 0}, {0, 0, 0}},
-    "di", "01", qcx_e125, 0, {}},
+    "di", "01", qcx_e125, 1, {{2, 133, 1, qcx_b133}}},
   [126] = {"qc_matrix_from_euler", 1, 1, 1,
     {"angles"},
     {1},
@@ -2503,7 +2581,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", "0", qcx_e126, 0, {}},
+    "d", "0", qcx_e126, 1, {{2, 134, 1, qcx_b134}}},
   [127] = {"qc_matrix_to_euler", 1, 1, 2,
     {"R"},
     {2},
@@ -2511,7 +2589,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"angles", "gimbal"},
     {1, 0},
     {{3, 0, 0}, {0, 0, 0}},
-    "di", "01", qcx_e127, 0, {}},
+    "di", "01", qcx_e127, 1, {{2, 135, 1, qcx_b135}}},
   [128] = {"qc_jacobian_from_euler", 1, 1, 1,
     {"angles"},
     {1},
@@ -2551,7 +2629,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"sigma"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e136, 0, {}},
+    "d", "0", qcx_e136, 1, {{1, 145, 1, qcx_b145}}},
   [137] = {"qc_from_mrp", 1, 0, 1,
     {"sigma"},
     {1},
@@ -2559,7 +2637,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e137, 1, {{1, 146, qcx_b146}}},
+    "d", "0", qcx_e137, 1, {{1, 146, 1, qcx_b146}}},
   [138] = {"qc_mrp_shadow", 1, 0, 1,
     {"sigma"},
     {1},
@@ -2567,7 +2645,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e138, 1, {{1, 147, qcx_b147}}},
+    "d", "0", qcx_e138, 1, {{1, 147, 1, qcx_b147}}},
   [139] = {"qc_jacobian_to_mrp", 1, 1, 1,
     {"q"},
     {1},
@@ -2607,7 +2685,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"g"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e143, 1, {{1, 148, qcx_b148}}},
+    "d", "0", qcx_e143, 1, {{1, 148, 1, qcx_b148}}},
   [144] = {"qc_from_gibbs", 1, 0, 1,
     {"g"},
     {1},
@@ -2615,7 +2693,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e144, 1, {{1, 149, qcx_b149}}},
+    "d", "0", qcx_e144, 1, {{1, 149, 1, qcx_b149}}},
   [150] = {"qc_rotation_between_vectors", 2, 0, 1,
     {"a", "b"},
     {1, 1},
@@ -2623,7 +2701,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e150, 1, {{3, 151, qcx_b151}}},
+    "d", "0", qcx_e150, 1, {{3, 151, 1, qcx_b151}}},
   [155] = {"qc_uniform_rotation", 1, 0, 1,
     {"u"},
     {1},
@@ -2631,7 +2709,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"q"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e155, 1, {{1, 156, qcx_b156}}},
+    "d", "0", qcx_e155, 1, {{1, 156, 1, qcx_b156}}},
   [157] = {"qc_random_rotation", 0, 2, 1,
     {},
     {},
@@ -2655,7 +2733,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"swing", "twist"},
     {1, 1},
     {{4, 0, 0}, {4, 0, 0}},
-    "dd", "00", qcx_e161, 1, {{3, 162, qcx_b162}}},
+    "dd", "00", qcx_e161, 1, {{3, 162, 2, qcx_b162}}},
   [163] = {"qc_fast_compose", 2, 0, 1,
     {"q", "p"},
     {1, 1},
@@ -2663,7 +2741,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e163, 3, {{3, 169, qcx_b169}, {2, 170, qcx_b170}, {1, 171, qcx_b171}}},
+    "d", "0", qcx_e163, 3, {{3, 169, 1, qcx_b169}, {2, 170, 1, qcx_b170}, {1, 171, 1, qcx_b171}}},
   [164] = {"qc_fast_between", 2, 0, 1,
     {"q1", "q2"},
     {1, 1},
@@ -2671,7 +2749,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e164, 1, {{3, 172, qcx_b172}}},
+    "d", "0", qcx_e164, 1, {{3, 172, 1, qcx_b172}}},
   [165] = {"qc_fast_rotate", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2679,7 +2757,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e165, 2, {{3, 173, qcx_b173}, {2, 174, qcx_b174}}},
+    "d", "0", qcx_e165, 2, {{3, 173, 1, qcx_b173}, {2, 174, 1, qcx_b174}}},
   [166] = {"qc_fast_rotate_inverse", 2, 0, 1,
     {"q", "v"},
     {1, 1},
@@ -2687,7 +2765,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{3, 0, 0}},
-    "d", "0", qcx_e166, 2, {{3, 175, qcx_b175}, {2, 176, qcx_b176}}},
+    "d", "0", qcx_e166, 2, {{3, 175, 1, qcx_b175}, {2, 176, 1, qcx_b176}}},
   [167] = {"qc_fast_to_matrix", 1, 0, 1,
     {"q"},
     {1},
@@ -2695,7 +2773,7 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"R"},
     {2},
     {{3, 3, 0}},
-    "d", "0", qcx_e167, 1, {{1, 177, qcx_b177}}},
+    "d", "0", qcx_e167, 1, {{1, 177, 1, qcx_b177}}},
   [168] = {"qc_fast_normalize", 1, 0, 1,
     {"q"},
     {1},
@@ -2703,5 +2781,141 @@ static const qcx_entry qcx_table[QCX_NFUNCTIONS] = {
     {"out"},
     {1},
     {{4, 0, 0}},
-    "d", "0", qcx_e168, 1, {{1, 178, qcx_b178}}},
+    "d", "0", qcx_e168, 1, {{1, 178, 1, qcx_b178}}},
+};
+
+typedef qc_status (*qcx_t75)(const double *, const double *, size_t, int32_t, int32_t, double *);
+QCX_CHECK_TYPE(qcx_t75, qc_angular_velocity)
+static int32_t qcx_s75(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t75)qcx_fn[75])((const double *)in[0], (const double *)in[1], n, (int32_t)iv[0], (int32_t)iv[1], (double *)out[0]);
+}
+
+typedef qc_status (*qcx_t76)(const double *, const double *, size_t, int32_t, int32_t, double *);
+QCX_CHECK_TYPE(qcx_t76, qc_angular_acceleration)
+static int32_t qcx_s76(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t76)qcx_fn[76])((const double *)in[0], (const double *)in[1], n, (int32_t)iv[0], (int32_t)iv[1], (double *)out[0]);
+}
+
+typedef qc_status (*qcx_t77)(const double *, const double *, size_t, const double *, int32_t, double *);
+QCX_CHECK_TYPE(qcx_t77, qc_integrate_samples)
+static int32_t qcx_s77(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t77)qcx_fn[77])((const double *)in[0], (const double *)in[1], n, (const double *)in[2], (int32_t)iv[0], (double *)out[0]);
+}
+
+typedef qc_status (*qcx_t84)(const qc_trajectory *, const double *, size_t, double *, double *, double *);
+QCX_CHECK_TYPE(qcx_t84, qc_trajectory_eval_many)
+static int32_t qcx_s84(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t84)qcx_fn[84])((const qc_trajectory *)(void *)iv[0], (const double *)in[0], n, (double *)out[0], (double *)out[1], (double *)out[2]);
+}
+
+typedef qc_status (*qcx_t152)(size_t, const double *, const double *, const double *, double *, double *, double *, int32_t *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t152, qc_align_vectors)
+static int32_t qcx_s152(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t152)qcx_fn[152])(n, (const double *)in[0], (const double *)in[1], (const double *)in[2], (double *)out[0], (double *)out[1], (double *)out[2], (int32_t *)out[3], first_bad, n_bad);
+}
+
+typedef qc_status (*qcx_t153)(size_t, const double *, const double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t153, qc_mean_chordal)
+static int32_t qcx_s153(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t153)qcx_fn[153])(n, (const double *)in[0], (const double *)in[1], (double *)out[0], first_bad, n_bad);
+}
+
+typedef qc_status (*qcx_t154)(size_t, const double *, const double *, double, int32_t, double *, double *, size_t *, size_t *);
+QCX_CHECK_TYPE(qcx_t154, qc_mean_karcher)
+static int32_t qcx_s154(size_t n, char *const *in, const long *iv, char *const *out, size_t *first_bad, size_t *n_bad) {
+  (void)in;
+  (void)iv;
+  (void)first_bad;
+  (void)n_bad;
+  return ((qcx_t154)qcx_fn[154])(n, (const double *)in[0], (const double *)in[1], *(const double *)in[2], (int32_t)iv[0], (double *)out[0], (double *)out[1], first_bad, n_bad);
+}
+
+static const qcx_sentry qcx_series_table[QCX_NFUNCTIONS] = {
+  [75] = {"qc_angular_velocity", 2, 2, 1,
+    {"t", "q"},
+    {0, 1},
+    {{0, 0, 0}, {4, 0, 0}},
+    "11",
+    {"omega"},
+    {1},
+    {{3, 0, 0}},
+    "d", "1", "0", 0, qcx_s75},
+  [76] = {"qc_angular_acceleration", 2, 2, 1,
+    {"t", "q"},
+    {0, 1},
+    {{0, 0, 0}, {4, 0, 0}},
+    "11",
+    {"alpha"},
+    {1},
+    {{3, 0, 0}},
+    "d", "1", "0", 0, qcx_s76},
+  [77] = {"qc_integrate_samples", 3, 1, 1,
+    {"t", "omega", "q0"},
+    {0, 1, 1},
+    {{0, 0, 0}, {3, 0, 0}, {4, 0, 0}},
+    "110",
+    {"q"},
+    {1},
+    {{4, 0, 0}},
+    "d", "1", "0", 0, qcx_s77},
+  [84] = {"qc_trajectory_eval_many", 1, 1, 3,
+    {"t"},
+    {0},
+    {{0, 0, 0}},
+    "1",
+    {"q", "omega", "alpha"},
+    {1, 1, 1},
+    {{4, 0, 0}, {3, 0, 0}, {3, 0, 0}},
+    "ddd", "111", "111", 0, qcx_s84},
+  [152] = {"qc_align_vectors", 3, 0, 4,
+    {"a", "b", "w"},
+    {1, 1, 0},
+    {{3, 0, 0}, {3, 0, 0}, {0, 0, 0}},
+    "111",
+    {"q", "loss", "cov", "unique"},
+    {1, 0, 2, 0},
+    {{4, 0, 0}, {0, 0, 0}, {3, 3, 0}, {0, 0, 0}},
+    "dddi", "0000", "0111", 1, qcx_s152},
+  [153] = {"qc_mean_chordal", 2, 0, 1,
+    {"q", "w"},
+    {1, 0},
+    {{4, 0, 0}, {0, 0, 0}},
+    "11",
+    {"out"},
+    {1},
+    {{4, 0, 0}},
+    "d", "0", "0", 1, qcx_s153},
+  [154] = {"qc_mean_karcher", 3, 1, 2,
+    {"q", "w", "tolerance"},
+    {1, 0, 0},
+    {{4, 0, 0}, {0, 0, 0}, {0, 0, 0}},
+    "110",
+    {"out", "cov"},
+    {1, 2},
+    {{4, 0, 0}, {3, 3, 0}},
+    "dd", "00", "01", 1, qcx_s154},
 };

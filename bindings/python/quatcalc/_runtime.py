@@ -154,7 +154,7 @@ ext = None   # the extension module, or None (then apply_py does the same throug
 def _load_ext(functions):
     """Imports _ext (QUATCALC_EXTENSION names a built one, e.g. in a build tree; else the one
     bundled in the package) and gives it the addresses of the loaded library's functions."""
-    global ext, apply
+    global ext, apply, series
     path = os.environ.get("QUATCALC_EXTENSION")
     try:
         if path:
@@ -173,11 +173,13 @@ def _load_ext(functions):
     mod.set_fail(fail)
     ext = mod
     apply = mod.apply
+    series = mod.series
 
 
 def apply_py(fid, ins, outs, ints=(), labels=None):
-    """What _ext.apply does, through ctypes and the generic caller: single elements and the C
-    batch forms only (no broadcasting over several leading axes, no element loop)."""
+    """What _ext.apply and _ext.series do, through ctypes and the generic caller: single
+    elements and the C batch forms only (no broadcasting over several leading axes, no
+    element loop), one series (no leading axes)."""
     spec = SPECS[NAMES[fid]]
     ins, ints = list(ins), list(ints)
     args = [ints.pop(0) if p[1] == "i" else ins.pop(0) for p in spec.inputs]
@@ -185,7 +187,7 @@ def apply_py(fid, ins, outs, ints=(), labels=None):
     return r
 
 
-apply = apply_py
+apply = series = apply_py  # series_py would be the same: one series, through ctypes
 
 
 def enum_arg(value, cls, name, fn):

@@ -3,15 +3,14 @@
 that `from quatcalc import Rotation, Slerp` replaces the SciPy import in a program.
 
 A Rotation holds an (n, 4) C-contiguous float64 array of unit quaternions in quatcalc's order
-(w, x, y, z), never written after creation (copy on __setitem__), plus SciPy's `single` flag.
-Every operation is one C batch call (qc_*_n) on that array, with numpy only for reordering,
-scaling and reductions. The batch calls go straight to the library's ctypes functions (_c
-below): every array here is a C-contiguous float64 one this module allocated or checked, and
-every output is fresh, so the generated wrappers' conversions and overlap checks, which cost
-microseconds per call, have nothing to do. The differences from SciPy are listed
+(w, x, y, z), never written after creation (copy on __setitem__) and never handed out (as_quat
+returns a copy), so slices may share it, plus SciPy's `single` flag.
+Every operation is one call of quatcalc._ext on that array: apply() for the element-wise
+functions (it picks the C batch form, _1n / _n1 for a length-1 operand, and writes into the
+array it returns), series() for the means, Wahba's problem and the trajectories, with numpy
+only for reordering, scaling and reductions. No ctypes call in these paths: one Rotation
+operation costs what a batch call of the package does. The differences from SciPy are listed
 in docs/python_rotation.md."""
-import ctypes
-
 import numpy as np
 
 from . import _api
@@ -21,39 +20,56 @@ _F8 = np.float64
 
 __all__ = ["Rotation", "Slerp", "RotationSpline"]
 
+_new = object.__new__
+_FID = {name: i for i, name in enumerate(_api.FUNCTIONS)}
 
-def _c(name):
-    """The C batch function qc_<name>: call(n, *arrays) passes n and the arrays' addresses
-    (inputs, then outputs: C-contiguous float64, sized for n; None for NULL, an optional
-    output not wanted) and returns the last array. A
-    failure raises the library's error class with the first failing element and the count
-    (found by calling again with the two counters: failures are not the fast path)."""
-    fn = getattr(_api._lib, "qc_" + name)
 
-    def call(n, *arrays):
-        ptrs = [None if a is None else a.ctypes.data for a in arrays]
-        status = fn(n, *ptrs, None, None)
-        if status:
-            first, count = ctypes.c_size_t(), ctypes.c_size_t()
-            fn(n, *ptrs, ctypes.addressof(first), ctypes.addressof(count))
-            _rt.fail(status, "qc_" + name, first.value, count.value)
-        return arrays[-1]
+def _broadcast_py(fid, ins, outs, ints=()):
+    """Without quatcalc._ext: the leading axes broadcast here (contiguous copies), then the
+    generic ctypes caller makes the batch call."""
+    spec = _rt.SPECS[_rt.NAMES[fid]]
+    nds = [len(p[2] or ()) for p in spec.inputs if p[1] != "i"]
+    arrays = [np.asarray(a, dtype=_F8) for a in ins]
+    lead = np.broadcast_shapes(*(a.shape[:a.ndim - nd] for a, nd in zip(arrays, nds)))
+    if lead:
+        arrays = [np.ascontiguousarray(np.broadcast_to(a, lead + a.shape[a.ndim - nd:]))
+                  for a, nd in zip(arrays, nds)]
+    return _rt.apply_py(fid, arrays, outs, ints)
+
+
+if _rt.ext is not None:
+    _apply, _series = _rt.ext.apply, _rt.ext.series
+else:  # pragma: no cover - the package is built with its extension
+    _apply, _series = _broadcast_py, _rt.apply_py
+
+
+def _c(name, series=False):
+    """call(*inputs, outs=(None,), ints=()) of the C function qc_<name> through _ext: the
+    element-wise ones broadcast their leading axes (a length-1 stack pairs with any), and
+    return the new arrays (a tuple for several outputs); None in outs: a new array, False: an
+    optional output not wanted, an array: written in place. A failure raises the library's
+    error class with the first failing element and the count."""
+    fid = _FID["qc_" + name]
+    fn = _series if series else _apply
+
+    def call(*ins, outs=(None,), ints=()):
+        return fn(fid, ins, outs, ints)
 
     call.__name__ = name
     return call
 
 
-_normalize = _c("normalize_n")
-_inverse = _c("inverse_n")
-_compose, _compose_1n, _compose_n1 = _c("compose_n"), _c("compose_1n"), _c("compose_n1")
-_rotate, _rotate_1n = _c("rotate_n"), _c("rotate_1n")
-_rotate_inverse, _rotate_inverse_1n = _c("rotate_inverse_n"), _c("rotate_inverse_1n")
-_expmap, _logmap = _c("expmap_n"), _c("logmap_n")
-_to_matrix, _from_matrix = _c("to_matrix_n"), _c("from_matrix_n")
-_boxplus, _boxminus = _c("boxplus_n"), _c("boxminus_n")
-_jac_boxplus, _jac_boxminus = _c("jacobian_boxplus_n"), _c("jacobian_boxminus_n")
-_jac_compose, _jac_rotate = _c("jacobian_compose_n"), _c("jacobian_rotate_n")
-_mean, _align = _c("mean_chordal"), _c("align_vectors")
+_normalize, _inverse, _compose = _c("normalize"), _c("inverse"), _c("compose")
+_rotate, _rotate_inverse = _c("rotate"), _c("rotate_inverse")
+_expmap, _logmap = _c("expmap"), _c("logmap")
+_to_matrix, _from_matrix = _c("to_matrix"), _c("from_matrix")
+_boxplus, _boxminus = _c("boxplus"), _c("boxminus")
+_jac_boxplus, _jac_boxminus = _c("jacobian_boxplus"), _c("jacobian_boxminus")
+_jac_compose, _jac_rotate = _c("jacobian_compose"), _c("jacobian_rotate")
+_from_euler, _to_euler = _c("from_euler"), _c("to_euler")
+_from_mrp, _to_mrp = _c("from_mrp"), _c("to_mrp")
+_mean, _align = _c("mean_chordal", True), _c("align_vectors", True)
+_angular_velocity, _eval_many = _c("angular_velocity", True), _c("trajectory_eval_many", True)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -93,11 +109,6 @@ _TO_W_FIRST, _TO_W_LAST = np.array([3, 0, 1, 2]), np.array([1, 2, 3, 0])
 def _scalar_first(q, scalar_first):
     """(n, 4) quaternions in the caller's order -> a new (n, 4) array in w, x, y, z."""
     return q.copy() if scalar_first else q.take(_TO_W_FIRST, axis=1)
-
-
-def _frozen(q):
-    q.flags.writeable = False
-    return q
 
 
 def _pair_count(n1, n2):
@@ -173,15 +184,17 @@ class Rotation:
         q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)", empty=True)
         q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
         if normalize:
-            _normalize(q.shape[0], q, q)
-        self._q = _frozen(q)
+            _normalize(q, outs=(q,))
+        self._q = q
         self._single = single
 
     @classmethod
     def _wrap(cls, q, single):
-        """A Rotation over q ((n, 4) w-first unit quaternions, owned by the new object)."""
-        r = cls.__new__(cls)
-        r._q = _frozen(q)
+        """A Rotation over q ((n, 4) w-first unit quaternions, owned by the new object; not
+        marked read-only, which costs as much as the operation at n = 1: nothing writes it and
+        no method hands it out)."""
+        r = _new(cls)
+        r._q = q
         r._single = single
         return r
 
@@ -224,7 +237,7 @@ class Rotation:
             raise TypeError("value must be a Rotation object")
         q = self._q.copy()
         q[indexer] = value._q[0] if value._single else value._q
-        self._q = _frozen(q)
+        self._q = q
 
     def __repr__(self):
         n = self._q.shape[0]
@@ -276,11 +289,11 @@ class Rotation:
         else:
             raise ValueError("Expected `matrix` to have shape (3, 3) or (N, 3, 3), got %s"
                              % (m.shape,))
-        return cls._wrap(_from_matrix(m.shape[0], m, np.empty((m.shape[0], 4))), single)
+        return cls._wrap(_from_matrix(m), single)
 
     def as_matrix(self):
         """Rotation matrices R (R @ v rotates v), (3, 3) or (N, 3, 3)."""
-        m = _to_matrix(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3, 3)))
+        m = _to_matrix(self._q)  # written by qc_to_matrix_n into the array returned
         return m[0] if self._single else m
 
     @classmethod
@@ -290,11 +303,11 @@ class Rotation:
         v, single = _stack(rotvec, "rot_vec", 3, "(3,) or (N, 3)")
         if degrees:
             v = np.deg2rad(v)
-        return cls._wrap(_expmap(v.shape[0], v, np.empty((v.shape[0], 4))), single)
+        return cls._wrap(_expmap(v), single)
 
     def as_rotvec(self, degrees=False):
         """Rotation vectors, (3,) or (N, 3): the shortest one, angle in [0, pi]."""
-        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q)
         if degrees:
             np.rad2deg(v, out=v)
         return v[0] if self._single else v
@@ -322,7 +335,7 @@ class Rotation:
                              % (state,))
         sample = state.normal(size=(1 if num is None else num, 4))
         q = _scalar_first(sample, False)
-        _normalize(q.shape[0], q, q)
+        _normalize(q, outs=(q,))
         return cls._wrap(q, num is None)
 
     # ------------------------------------------------------------------------------------------
@@ -331,7 +344,7 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations (the conjugate quaternions)."""
-        return self._out(_inverse(self._q.shape[0], self._q, np.empty_like(self._q)))
+        return self._out(_inverse(self._q))
 
     def __mul__(self, other):
         """self * other: other first, then self (the quaternion product self other). Stacks of
@@ -343,14 +356,7 @@ class Rotation:
             raise ValueError("Expected equal number of rotations in both or a single rotation "
                              "in either object, got %d rotations in first and %d rotations in "
                              "second object." % (n1, n2))
-        out = np.empty((max(n1, n2), 4))
-        if n1 == n2:
-            _compose(n1, self._q, other._q, out)
-        elif n1 == 1:
-            _compose_1n(n2, self._q[0], other._q, out)
-        else:
-            _compose_n1(n1, self._q, other._q[0], out)
-        return type(self)._wrap(out, self._single and other._single)
+        return type(self)._wrap(_compose(self._q, other._q), self._single and other._single)
 
     def __pow__(self, n, modulus=None):
         """The rotation(s) raised to the real power n: angle times n about the same axis, from
@@ -363,15 +369,15 @@ class Rotation:
             return self.inv()
         if n == 1:
             return self._out(self._q.copy())
-        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q)
         v *= n
-        return self._out(_expmap(v.shape[0], v, np.empty_like(self._q)))
+        return self._out(_expmap(v))
 
     pow = __pow__
 
     def magnitude(self):
         """Rotation angles in radians, in [0, pi]: float for a single rotation, else (N,)."""
-        v = _logmap(self._q.shape[0], self._q, np.empty((self._q.shape[0], 3)))
+        v = _logmap(self._q)
         a = np.sqrt(np.einsum("ij,ij->i", v, v))
         return float(a[0]) if self._single else a
 
@@ -389,13 +395,7 @@ class Rotation:
             raise ValueError("Expected equal numbers of rotations and vectors , or a single "
                              "rotation, or a single vector, got %d rotations and %d vectors."
                              % (n, p))
-        out = np.empty((max(n, p), 3))
-        if n == 1:
-            (_rotate_inverse_1n if inverse else _rotate_1n)(p, self._q[0], v, out)
-        else:
-            if p == 1:
-                v = np.repeat(v, n, axis=0)
-            (_rotate_inverse if inverse else _rotate)(n, self._q, v, out)
+        out = (_rotate_inverse if inverse else _rotate)(self._q, v)  # _1n / _n / element loop
         return out[0] if self._single and single_v else out
 
     def approx_equal(self, other, atol=None, degrees=False):
@@ -441,9 +441,7 @@ class Rotation:
             raise ValueError("Invalid shape in axis 0: 0.")  # SciPy 1.10's refusal of N = 0
         full = np.zeros((a.shape[0], 3))
         full[:, :k] = np.deg2rad(a) if degrees else a
-        q = np.empty((a.shape[0], 4))
-        _api.from_euler_n(code, full, out=q)
-        return cls._wrap(q, single)
+        return cls._wrap(_from_euler(full, ints=(code,)), single)
 
     def as_euler(self, seq, degrees=False):
         """Euler angles about the axes of seq (3 characters, as from_euler), (3,) or (N, 3):
@@ -452,8 +450,7 @@ class Rotation:
         quatcalc.euler_gimbal_tolerance() of its singular value) a UserWarning, as SciPy's:
         only the sum or difference of the outer angles is determined there."""
         code, _ = _euler_seq(seq, complete=False)
-        a = np.empty((self._q.shape[0], 3))
-        _api.to_euler_n(code, self._q, out=a)
+        a = _to_euler(self._q, outs=(None, False), ints=(code,))  # qc_to_euler_n
         proper = seq[0].lower() == seq[2].lower()
         singular = (0.0, np.pi) if proper else (np.pi / 2,)
         mid = a[:, 1] if proper else np.abs(a[:, 1])
@@ -470,15 +467,12 @@ class Rotation:
     def from_mrp(cls, mrp):
         """From modified Rodrigues parameters (axis times tan(angle / 4)), (3,) or (N, 3)."""
         s, single = _stack(mrp, "mrp", 3, "(3,) or (N, 3)")
-        q = np.empty((s.shape[0], 4))
-        _api.from_mrp_n(s, out=q)
-        return cls._wrap(q, single)
+        return cls._wrap(_from_mrp(s), single)
 
     def as_mrp(self):
         """Modified Rodrigues parameters, (3,) or (N, 3): the shortest set (|mrp| <= 1,
         angle in [0, pi]), as SciPy."""
-        s = np.empty((self._q.shape[0], 3))
-        _api.to_mrp_n(self._q, _api.QC_MRP_SHORTEST, out=s)
+        s = _to_mrp(self._q, ints=(_api.QC_MRP_SHORTEST,))
         return s[0] if self._single else s
 
     def mean(self, weights=None):
@@ -486,7 +480,7 @@ class Rotation:
         weights: (N,) non-negative, default all 1. DomainError (a ValueError) when the mean is
         not unique."""
         w = _weights(weights, self._q.shape[0], "rotations")
-        return type(self)._wrap(_mean(self._q.shape[0], self._q, w, np.empty((1, 4))), True)
+        return type(self)._wrap(_mean(self._q, w).reshape(1, 4), True)
 
     @classmethod
     def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
@@ -507,17 +501,18 @@ class Rotation:
             raise ValueError("Expected inputs `a` and `b` to have same shapes, got %s and %s "
                              "respectively." % (a.shape, b.shape))
         w = _weights(weights, a.shape[0], "vectors")
-        q, loss, unique = np.empty((1, 4)), np.empty(1), np.zeros(1, dtype=np.int32)
-        cov = np.empty((3, 3)) if return_sensitivity else None  # NULL: no covariance wanted
-        # quatcalc's R maps its first argument onto its second: SciPy's b onto a
-        _align(a.shape[0], b, a, w, q, loss, cov, unique)
-        if not unique[0]:
+        # quatcalc's R maps its first argument onto its second: SciPy's b onto a; cov=False:
+        # NULL, no covariance wanted
+        res = _align(b, a, w, outs=(None, None, None if return_sensitivity else False, None))
+        q, loss, unique = res[0], res[1], res[-1]
+        cov = res[2] if return_sensitivity else None
+        if not unique:
             import warnings
             warnings.warn("Optimal rotation is not uniquely defined for the given sets of "
                           "vectors (one pair, or collinear sets): the shortest arc is "
                           "returned.", stacklevel=2)
-        r = cls._wrap(q, True)
-        rssd = float(np.sqrt(max(2.0 * loss[0], 0.0)))
+        r = cls._wrap(q.reshape(1, 4), True)
+        rssd = float(np.sqrt(max(2.0 * loss, 0.0)))
         if not return_sensitivity:
             return r, rssd
         m = r.as_matrix()
@@ -534,10 +529,7 @@ class Rotation:
         if not _pair_count(n, p):
             raise ValueError("Expected equal numbers of rotations and `%s`, or one of either, "
                              "got %d and %d" % (name, n, p))
-        m = max(n, p)
-        q = self._q if n == m else np.repeat(self._q, m, axis=0)
-        v = v if p == m else np.repeat(v, m, axis=0)
-        return q, v, self._single and single_v
+        return self._q, v, self._single and single_v  # _ext broadcasts a length-1 side
 
     def _rot_pair(self, other):
         if not isinstance(other, Rotation):
@@ -546,30 +538,25 @@ class Rotation:
         if not _pair_count(n, p):
             raise ValueError("Expected equal numbers of rotations in both objects, or one in "
                              "either, got %d and %d" % (n, p))
-        m = max(n, p)
-        a = self._q if n == m else np.repeat(self._q, m, axis=0)
-        b = other._q if p == m else np.repeat(other._q, m, axis=0)
-        return a, b, self._single and other._single
+        return self._q, other._q, self._single and other._single
 
     def boxplus(self, delta):
         """self (+) delta = self * Rotation.from_rotvec(delta): a body-frame perturbation by
         the rotation vector delta (radians), (3,) or (N, 3)."""
         q, v, single = self._vec_pair(delta, "delta")
-        return type(self)._wrap(_boxplus(q.shape[0], q, v, np.empty((q.shape[0], 4))), single)
+        return type(self)._wrap(_boxplus(q, v), single)
 
     def boxminus(self, other):
         """self (-) other = (other.inv() * self).as_rotvec(): the body-frame rotation vector
         from other to self, (3,) or (N, 3), radians."""
         a, b, single = self._rot_pair(other)
-        v = _boxminus(a.shape[0], a, b, np.empty((a.shape[0], 3)))
+        v = _boxminus(a, b)
         return v[0] if single else v
 
     @staticmethod
     def _jacobians(fn, x, y, single):
         """Both Jacobians from one C batch call on the paired stacks x and y."""
-        m = x.shape[0]
-        J1, J2 = np.empty((m, 3, 3)), np.empty((m, 3, 3))
-        fn(m, x, y, J1, J2)
+        J1, J2 = fn(x, y, outs=(None, None))
         return (J1[0], J2[0]) if single else (J1, J2)
 
     def jacobian_boxplus(self, delta):
@@ -601,8 +588,8 @@ class Rotation:
         if t.shape != (self._q.shape[0],):
             raise ValueError("Expected `times` of shape (%d,), got %s"
                              % (self._q.shape[0], t.shape))
-        return _api.angular_velocity(t, self._q, _choice(method, _DIFF, "method"),
-                                     _choice(frame, _FRAME, "frame"))
+        return _angular_velocity(t, self._q, ints=(_choice(method, _DIFF, "method"),
+                                                   _choice(frame, _FRAME, "frame")))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -642,16 +629,22 @@ class _Interpolant:
             type(self).__name__, self.times.shape[0], float(self.times[0]),
             float(self.times[-1]), self.out_of_range)
 
-    def _eval(self, times):
+    def _eval(self, times, order):
+        """(single, the rotations (order 0), angular velocities (1) or accelerations (2)):
+        only that output is computed (NULL for the others)."""
         t = _real(times, "times")
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
         t = t.reshape(-1)
-        m = t.shape[0]
-        q, w, a = np.empty((m, 4)), np.empty((m, 3)), np.empty((m, 3))
-        _api.trajectory_eval_many(self._traj, t, q=q, omega=w, alpha=a)
-        return single, q, w, a
+        # the handle stays open while the call runs (another thread may close it)
+        ptr = self._traj._enter("qc_trajectory_eval_many", "traj")
+        try:
+            r = _eval_many(t, outs=tuple(None if k == order else False for k in range(3)),
+                           ints=(ptr,))
+        finally:
+            self._traj._exit()
+        return single, r
 
 
 def _rebuild_interpolant(cls, times, rotations, out_of_range):
@@ -672,7 +665,7 @@ class Slerp(_Interpolant):
         super().__init__(times, rotations, out_of_range)
 
     def __call__(self, times):
-        single, q, _, _ = self._eval(times)
+        single, q = self._eval(times, 0)
         return Rotation._wrap(q, single)
 
 
@@ -696,8 +689,7 @@ class RotationSpline(_Interpolant):
     def __call__(self, times, order=0):
         if order not in (0, 1, 2):
             raise ValueError("`order` must be 0, 1 or 2.")
-        single, q, w, a = self._eval(times)
+        single, r = self._eval(times, order)
         if order == 0:
-            return Rotation._wrap(q, single)
-        r = w if order == 1 else a
+            return Rotation._wrap(r, single)
         return r[0] if single else r
