@@ -211,3 +211,18 @@ def test_no_ctypes_error_reaches_the_user():
         with pytest.raises(TypeError) as info:
             call()
         assert not isinstance(info.value, ctypes.ArgumentError)
+
+
+def test_small_sequences_convert_like_numpy():
+    """Lists and tuples of one element's numbers (the fast conversion in _ext) give what the
+    same numbers as a float64 array give; anything else takes numpy's conversion and rules."""
+    q, p = [0.5, -0.5, 0.5, 0.5], (1, 0, 0, 0)
+    want = qc.compose(np.array(q), np.array(p, dtype=float))
+    assert np.array_equal(qc.compose(q, p), want)
+    assert np.array_equal(qc.rotate(q, [1, 2.5, -3]), qc.rotate(np.array(q), np.array([1, 2.5, -3.0])))
+    with pytest.raises(TypeError, match="argument q"):
+        qc.compose([2**2000, 0, 0, 0], p)  # beyond double: numpy's object array, refused
+    with pytest.raises(TypeError, match="argument p"):
+        qc.compose(q, [1.0, 0.0, 0.0, "0"])
+    with pytest.raises(ValueError, match="shape"):
+        qc.compose(q, [1.0, 0.0, 0.0])

@@ -83,6 +83,35 @@ static PyObject* qcx_fail_hook;
 
 static int qcx_is_real_kind(char k) { return k == 'f' || k == 'i' || k == 'u'; }
 
+/* A list or tuple of exactly one vector element's Python floats or ints ([1.0, 0, 0, 0]) as a
+   new array, without numpy's conversion machinery (which costs several times the call); NULL
+   without an error for anything else (bools, strings, nested lists, ...), which takes the
+   general path. */
+static PyArrayObject* qcx_small_sequence(PyObject* obj, int nd, const npy_intp* edims, int extra) {
+    if (nd != 1 || extra || !(PyList_CheckExact(obj) || PyTuple_CheckExact(obj))) return NULL;
+    Py_ssize_t m = PySequence_Fast_GET_SIZE(obj);
+    if (m != edims[0] || m > 16) return NULL;
+    PyObject** items = PySequence_Fast_ITEMS(obj);
+    double v[16];
+    for (Py_ssize_t i = 0; i < m; ++i) {
+        if (PyFloat_CheckExact(items[i])) {
+            v[i] = PyFloat_AS_DOUBLE(items[i]);
+        } else if (PyLong_CheckExact(items[i])) { /* not bool: numpy makes those dtype bool */
+            v[i] = PyLong_AsDouble(items[i]);
+            if (v[i] == -1.0 && PyErr_Occurred()) { /* beyond double: numpy's path decides */
+                PyErr_Clear();
+                return NULL;
+            }
+        } else {
+            return NULL;
+        }
+    }
+    npy_intp dim = m;
+    PyArrayObject* a = (PyArrayObject*)PyArray_SimpleNew(1, &dim, NPY_DOUBLE);
+    if (a) memcpy(PyArray_DATA(a), v, (size_t)m * sizeof(double));
+    return a;
+}
+
 /* The input as an aligned float64 array whose element (its last nd axes) is contiguous. */
 static PyArrayObject* qcx_input(PyObject* obj, const char* fname, const char* argname, int nd,
                                 const npy_intp* edims, int extra) {
@@ -95,7 +124,10 @@ static PyArrayObject* qcx_input(PyObject* obj, const char* fname, const char* ar
         a = (PyArrayObject*)PyArray_SimpleNew(0, NULL, NPY_DOUBLE);
         if (!a) return NULL;
         *(double*)PyArray_DATA(a) = PyFloat_AS_DOUBLE(obj);
+    } else if ((a = qcx_small_sequence(obj, nd, edims, extra)) != NULL) {
+        return a; /* a list or tuple of one element's floats: already its shape, contiguous */
     } else {
+        if (PyErr_Occurred()) return NULL;
         if (obj == Py_None) {
             PyErr_Format(PyExc_TypeError, "%s: argument %s is None (expected real numbers)", fname,
                          argname);

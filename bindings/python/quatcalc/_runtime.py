@@ -190,15 +190,24 @@ def apply_py(fid, ins, outs, ints=(), labels=None):
 apply = series = apply_py  # series_py would be the same: one series, through ctypes
 
 
+_ENUM_VALUES = {}  # enum class -> {member name: int}: a dict lookup, not Enum's __getitem__
+
+
 def enum_arg(value, cls, name, fn):
     """An enum argument as its int: a member of cls, its name in any case, or an int (the C
     function checks the value)."""
-    if isinstance(value, str):
-        try:
-            return int(cls[value.upper()])
-        except KeyError:
+    t = type(value)
+    if t is str:
+        names = _ENUM_VALUES.get(cls)
+        if names is None:
+            names = _ENUM_VALUES[cls] = {k: int(v) for k, v in cls.__members__.items()}
+        r = names.get(value.upper())
+        if r is None:
             raise ValueError("%s: %s=%r is not one of %s" % (
-                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__))) from None
+                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__)))
+        return r
+    if t is cls or (t is int and -2147483648 <= value < 2147483648):
+        return int(value)
     if isinstance(value, enum.Enum) and not isinstance(value, cls):
         raise TypeError("%s: %s must be a %s, not %r" % (fn, name, cls.__name__, value))
     return int_arg(value, name, fn)
