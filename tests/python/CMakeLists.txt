@@ -39,6 +39,8 @@ endforeach()
 # python_heavy: left out of the sanitizer stages (a pip build, a cluster of processes)
 set_tests_properties(python_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK build_tree_install
   ENVIRONMENT "${QC_PY_ENV};QC_BUILD_DIR=${PROJECT_BINARY_DIR}" LABELS "python;python_heavy")
+# the sdist: an archive, a CMake configure of its sources (tens of seconds when the machine is busy)
+set_tests_properties(python_sdist PROPERTIES TIMEOUT 300 LABELS "python;python_heavy")
 # two worker processes on 1e7 rotations: about 15 s on a quiet 2-core machine, more when busy
 set_tests_properties(python_dask PROPERTIES TIMEOUT 300 LABELS "python;python_heavy")
 

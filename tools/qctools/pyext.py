@@ -11,6 +11,7 @@ writes them):
 An element-wise function returns a status, takes arrays of fixed shapes and doubles by value
 (which broadcast like arrays), integers by value (enum sets, never broadcast) and writes arrays
 of fixed shapes. Those get numpy broadcasting over any number of leading axes through _ext."""
+import re
 import textwrap
 
 from qctools import bindings_api as qcapi
@@ -286,6 +287,56 @@ def enum_family(tag, constants):
 
 WIDTH = 92
 
+# The header's C wording of array layouts, as numpy indexing: "q[4*i ..]" -> "q[i]",
+# "omega[3*i + k]" -> "omega[i, k]", "J[9*k ..]" -> "J[k]", "q + 4*i" -> "q[i]"; "*first" -> "first";
+# the C names of functions -> the Python ones; NULL -> False (or None)
+_PROSE = [(re.compile(r"(\w+)\[\d+\*(\w) \.\.\]"), r"\1[\2]"),
+          (re.compile(r"(\w+)\[(\d+) \.\.\]"), r"\1[\2]"),
+          (re.compile(r"\bqc_(\w+)\("), r"\1("),
+          (re.compile(r"(\w+)\[\d+\*(\w) \+ (\w)\]"), r"\1[\2, \3]"),
+          (re.compile(r"(\w+) \+ \d+\*(\w)\b"), r"\1[\2]"),
+          (re.compile(r"\(\*(\w+) = "), r"(\1 = "),
+          (re.compile(r"\s+\(the table of\s+\w+\)"), ""),
+          (re.compile(r"\bNULL\b"), "False")]
+# the flags of a tag that say something the numpydoc type line does not (shape, dtype and
+# optional outputs are there)
+_PY_FLAGS = {"unit": "unit quaternion", "rot": "rotation matrix", "times": "strictly increasing",
+             "traj_time": "a time in the trajectory's range", "any": "every value valid"}
+
+
+def py_prose(text, none="False"):
+    """Header prose in Python's terms (text of the header: \\brief, details, \\param, \\retval);
+    none: what a C NULL is on the Python side (False for an output, None for a result)."""
+    text = qcapi.plain(text)
+    for rx, rep in _PROSE:
+        text = rx.sub(rep if rep != "False" else none, text)
+    return text
+
+
+def py_note(tag, consts, enum_family=None):
+    """The Python reading of a parameter's \\qc{} tag: its constraints as a sentence ("Unit
+    quaternions."), without the shape, dtype and optional-output words of the C rendering
+    (the type line gives them); an enum with a class lists nothing (the type line names the
+    members)."""
+    if tag is None:
+        return ""
+    words = []
+    for f, w in _PY_FLAGS.items():
+        if f in tag.flags:
+            words.append(w + ("s" if f in ("unit", "rot") and tag.count else ""))
+    if tag.enum and not enum_family:
+        names = [n for n, _ in qctags.enum_values(tag, consts)]
+        words.append("one of " + ", ".join(names) + (" (other values accepted)" if tag.open
+                                                    else ""))
+    if tag.range:
+        lo, hi = (("-inf" if x == float("-inf") else "inf" if x == float("inf") else "%g" % x)
+                  for x in tag.range)
+        words.append("in [%s, %s]" % (lo, hi))
+    if not words:
+        return ""
+    text = "; ".join(words)
+    return text[0].upper() + text[1:] + "."
+
 
 def _wrap(text, indent):
     return textwrap.wrap(text, WIDTH - indent, initial_indent="", subsequent_indent="") or [""]
@@ -303,6 +354,15 @@ def shape_text(shape, elementwise, per_n, series=False):
         if shape else "()"
 
 
+def _sentence(text):
+    """A parameter's description as a sentence: a final full stop (the first letter stays: it
+    may be a symbol, df/dq)."""
+    text = text.strip()
+    if not text:
+        return ""
+    return text if text.endswith((".", "!", "?", ")")) else text + "."
+
+
 def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=False):
     """The docstring of f's Python function. py_params: [(name, kind, shape, default)];
     series: f runs once per series over leading axes (_ext.series)."""
@@ -311,11 +371,21 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=Fals
     pby = {p.name: p for p in f.params}
     lines = []
     full = qcapi.doc_text(f, consts).split("\n")
-    # the prose: doc_text up to its "Parameters (C):" block
+    # the prose: doc_text up to its "Parameters (C):" block, in Python's terms, its paragraphs
+    # wrapped again (formulas, indented, kept as they are)
+    prose = []
     for l in full:
         if l.startswith(("Parameters (C):", "Statuses (C):", "Returns (C):")):
             break
-        lines.append(l)
+        prose.append(l)
+    for para in py_prose("\n".join(prose)).split("\n\n"):
+        if lines:
+            lines.append("")
+        plines = para.split("\n")
+        if any(l.startswith(" ") for l in plines):
+            lines += plines
+        else:
+            lines += _wrap(" ".join(x.strip() for x in plines), 4)
     while lines and not lines[-1]:
         lines.pop()
     if elementwise:
@@ -336,7 +406,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=Fals
         sec += ["", "Parameters", "----------"]
     for name, kind, shape, default in ins:
         p = pby[name]
-        note = qcapi.plain(qctags.render(p.tag, consts, link=False)) if p.tag else ""
+        note = py_note(p.tag, consts, enums.get(name))
         if kind == "ind":
             typ = "array_like of real numbers, shape %s" % shape_text(shape, elementwise, False,
                                                                       series)
@@ -366,7 +436,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=Fals
         else:
             typ = "object"
         sec.append("%s : %s" % (name, typ))
-        text = " ".join(x for x in (qcapi.plain(p.doc), note) if x)
+        text = " ".join(x for x in (_sentence(py_prose(p.doc)), note) if x)
         sec += ["    " + l for l in _wrap(text, 4)]
     for name, kind, shape in outs:
         if kind == "hout":
@@ -389,7 +459,7 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=Fals
             if kind == "hout":
                 cls = "".join(w.capitalize() for w in shape[3:].split("_"))
                 sec.append("%s : %s" % (name, cls))
-                sec += ["    " + l for l in _wrap(qcapi.plain(p.doc), 4)]
+                sec += ["    " + l for l in _wrap(_sentence(py_prose(p.doc)), 4)]
                 continue
             dt = "bool" if kind == "outb" else "float64" if kind[3] == "d" else \
                 "int32" if kind[3] == "i" else "uintp"
@@ -401,21 +471,21 @@ def numpydoc(api, f, spec, elementwise, py_params, enums, errors_of, series=Fals
                    if scalar else "ndarray of %s, shape %s" % (
                        dt, shape_text(shape, elementwise, kind.endswith("n"), series)))
             sec.append("%s : %s" % (name, typ))
-            note = qcapi.plain(qctags.render(p.tag, consts, link=False)) if p.tag else ""
-            text = " ".join(x for x in (qcapi.plain(p.doc), note) if x)
+            note = py_note(p.tag, consts)
+            text = " ".join(x for x in (_sentence(py_prose(p.doc)), note) if x)
             sec += ["    " + l for l in _wrap(text, 4)]
         if len([o for o in outs if o[1] != "hout"]) > 1:
             sec += ["", "The outputs come as a tuple in this order."]
     elif d.returns:
         sec += ["", "Returns", "-------", "object"]
-        sec += ["    " + l for l in _wrap(qcapi.plain(d.returns), 4)]
+        sec += ["    " + l for l in _wrap(_sentence(py_prose(d.returns, "None")), 4)]
     raises = []
     for n, t in d.retvals:
         if n in ("QC_OK", "other") or n == "QC_ERR_NULL_POINTER":
             continue
         cls = errors_of.get(n)
         if cls:
-            raises.append((cls, qcapi.plain(t)))
+            raises.append((cls, py_prose(t)))
     if f.returns_status or ins:
         sec += ["", "Raises", "------"]
         for cls, t in raises:

@@ -3,10 +3,14 @@
 requires = []), so `python3 -m pip install ./bindings/python` works offline, build isolation
 included.
 
-build_wheel configures the quatcalc sources two directories up with CMake, builds the C
-library and the extension quatcalc._ext for the running interpreter, and writes a wheel with
-the package, the extension and libquatcalc.so.1 under quatcalc/_lib/ (the runtime's last
-resort: QUATCALC_LIBRARY and an installed system library come first). Environment:
+build_wheel configures the quatcalc sources with CMake (csrc/ of an unpacked sdist, else the
+source tree two directories up), builds the C library and the extension quatcalc._ext for the
+running interpreter, and writes a wheel with the package, the extension and libquatcalc.so.1
+under quatcalc/_lib/ (the runtime's last resort: QUATCALC_LIBRARY and an installed system
+library come first). build_sdist writes quatcalc-<version>.tar.gz: this directory's package
+files plus, under csrc/, the part of the source tree the library and the extension build from
+(CSOURCES), so that `pip install quatcalc-<version>.tar.gz` builds from the archive alone.
+Environment:
     QUATCALC_BUILD_DIR   an existing CMake build directory of these sources to build in (an
                          incremental build; default: a fresh temporary one)
     QUATCALC_BUILD_JOBS  parallel jobs (default 2)"""
@@ -21,8 +25,17 @@ import tempfile
 import zipfile
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+# the C sources: an unpacked sdist carries them in csrc/; in the source tree, two levels up
+ROOT = os.path.join(HERE, "csrc") if os.path.isdir(os.path.join(HERE, "csrc")) else \
+    os.path.dirname(os.path.dirname(HERE))
 NAME = "quatcalc"
+# What the sdist copies of the source tree (paths under ROOT; directories whole): what
+# configuring with the options of _cmake_build reads and what the two targets compile
+CSOURCES = ("CMakeLists.txt", "LICENSE", "THIRD_PARTY.md", "quatcalc.pc.in", "cmake", "include",
+            "src", "packaging", "bindings/CMakeLists.txt", "bindings/python/quatcalc/_ext.c",
+            "bindings/python/quatcalc/_ext_table.h", "docs/CMakeLists.txt", "docs/Doxyfile.in")
+# the Python project's own files (paths under HERE)
+PYFILES = ("pyproject.toml", "README.md", "_build/qc_backend.py")
 
 
 def _version():
@@ -65,6 +78,7 @@ def _cmake_build():
             subprocess.check_call(["cmake", "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=Release",
                                    "-DQC_BUILD_TESTS=OFF", "-DQC_BUILD_EXAMPLES=OFF",
                                    "-DQC_BUILD_FORTRAN=OFF", "-DQC_BUILD_PYTHON_EXT=ON",
+                                   "-DQC_BUILD_DOCS=OFF",
                                    "-DPython3_EXECUTABLE=" + sys.executable],
                                   stdout=sys.stderr, env=env)
         subprocess.check_call(["cmake", "--build", build, "-j" + jobs, "--target", "quatcalc",
@@ -146,6 +160,57 @@ def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     return name
 
 
+def _walk(base, rel):
+    """The files of base/rel (a file, or a directory's files in sorted order), as paths
+    relative to base; build directories and caches left out."""
+    path = os.path.join(base, rel)
+    if os.path.isfile(path):
+        return [rel]
+    if not os.path.isdir(path):
+        raise RuntimeError("quatcalc: %s is missing: the sdist needs it" % path)
+    out = []
+    for d, dirs, files in os.walk(path):
+        dirs[:] = sorted(x for x in dirs if not x.startswith(("build", "__pycache__", ".")))
+        out += [os.path.relpath(os.path.join(d, f), base) for f in sorted(files)
+                if not f.endswith((".pyc", ".so"))]
+    return out
+
+
+def sdist_members():
+    """[(name in the archive, source path)]: the package, its project files and csrc/."""
+    members = [(rel, os.path.join(HERE, rel)) for rel in PYFILES]
+    members += [(rel, os.path.join(HERE, rel)) for rel in _walk(HERE, NAME)]
+    for top in CSOURCES:
+        members += [("csrc/" + rel, os.path.join(ROOT, rel)) for rel in _walk(ROOT, top)]
+    return members
+
+
 def build_sdist(sdist_directory, config_settings=None):
-    raise RuntimeError("quatcalc: no sdist of the Python package alone (it needs the C sources); "
-                       "install from a quatcalc source tree: pip install ./bindings/python")
+    """quatcalc-<version>.tar.gz (PEP 517): PKG-INFO, the package and the C sources it builds
+    from; every member with the same time stamp and owner, so the archive depends only on the
+    files."""
+    import gzip
+    import io
+    import tarfile
+    version = _version()
+    base = "%s-%s" % (NAME, version)
+    name = base + ".tar.gz"
+    path = os.path.join(sdist_directory, name)
+
+    def add(tar, arc, data, mode):
+        info = tarfile.TarInfo("%s/%s" % (base, arc))
+        info.size, info.mtime, info.mode = len(data), 1577836800, mode
+        info.uid = info.gid = 0
+        info.uname = info.gname = "root"
+        tar.addfile(info, io.BytesIO(data))
+
+    # gzip's header without a time stamp or file name: the same files give the same bytes
+    with open(path, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw,
+                                                mtime=0) as gz, \
+            tarfile.open(fileobj=gz, mode="w", format=tarfile.PAX_FORMAT) as tar:
+        add(tar, "PKG-INFO", _metadata(version).encode(), 0o644)
+        for arc, src in sdist_members():
+            with open(src, "rb") as f:
+                data = f.read()
+            add(tar, arc, data, 0o755 if os.access(src, os.X_OK) else 0o644)
+    return name

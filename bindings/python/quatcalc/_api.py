@@ -730,7 +730,7 @@ def version_number():
     Returns
     -------
     object
-        MAJOR * 10000 + MINOR * 100 + PATCH
+        MAJOR * 10000 + MINOR * 100 + PATCH.
 
     C function: uint32_t qc_version_number()"""
     return _rt.call(_S_qc_version_number, (), None)
@@ -742,7 +742,7 @@ def version_string():
     Returns
     -------
     object
-        a string in static storage; never NULL. Never fails.
+        a string in static storage; never None. Never fails.
 
     C function: const char * qc_version_string()"""
     return _rt.call(_S_qc_version_string, (), None)
@@ -757,16 +757,16 @@ def status_string(code):
     Parameters
     ----------
     code : int
-        the status [one of QC_OK, QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE,
+        the status. One of QC_OK, QC_ERR_NULL_POINTER, QC_ERR_NOT_FINITE,
         QC_ERR_ZERO_QUATERNION, QC_ERR_NOT_UNIT, QC_ERR_ZERO_AXIS, QC_ERR_NOT_ROTATION,
         QC_ERR_OVERFLOW, QC_ERR_INVALID_ARGUMENT, QC_ERR_DOMAIN, QC_ERR_TOO_FEW_SAMPLES,
         QC_ERR_UNSORTED, QC_ERR_OUT_OF_RANGE, QC_ERR_NOMEM, QC_ERR_NOT_CONVERGED,
-        QC_ERR_INTERNAL, QC_ERR_CALLBACK (other values accepted)]
+        QC_ERR_INTERNAL, QC_ERR_CALLBACK (other values accepted).
 
     Returns
     -------
     object
-        a string in static storage; never NULL
+        a string in static storage; never None.
 
     Raises
     ------
@@ -784,14 +784,14 @@ def status_string(code):
 def last_error_message():
     """A sentence about the last failure on the calling thread.
 
-    It names the function, the argument and the value at fault, e.g. `qc_logmap: argument 'q' =
-    [0.5, 0, 0, 0] has norm 0.5, not within 1e-05 of 1`, or is `""` when no call on this thread
-    has failed yet. Never fails.
+    It names the function, the argument and the value at fault, e.g. `qc_logmap: argument
+    'q' = [0.5, 0, 0, 0] has norm 0.5, not within 1e-05 of 1`, or is `""` when no call on
+    this thread has failed yet. Never fails.
 
     Returns
     -------
     object
-        a string that stays valid until the next quatcalc call on the same thread; never NULL
+        a string that stays valid until the next quatcalc call on the same thread; never None.
 
     C function: const char * qc_last_error_message()"""
     return _rt.call(_S_qc_last_error_message, (), None)
@@ -800,28 +800,28 @@ def last_error_message():
 def unit_tolerance():
     """The accepted distance of a rotation quaternion's norm from 1: 1e-5.
 
-    A q with | |q| - 1 | <= this value is treated as q/|q|; one further away is QC_ERR_NOT_UNIT.
-    Loose enough for data normalised in single precision, tight enough to catch a general
-    quaternion passed by mistake. Never fails.
+    A q with | |q| - 1 | <= this value is treated as q/|q|; one further away is
+    QC_ERR_NOT_UNIT. Loose enough for data normalised in single precision, tight enough to
+    catch a general quaternion passed by mistake. Never fails.
 
     Returns
     -------
     object
-        1e-5
+        1e-5.
 
     C function: double qc_unit_tolerance()"""
     return _rt.call(_S_qc_unit_tolerance, (), None)
 
 
 def rotation_matrix_tolerance():
-    """The accepted departure of a matrix from a rotation in qc_from_matrix(): 1e-5.
+    """The accepted departure of a matrix from a rotation in from_matrix(): 1e-5.
 
     Every entry of R^T R - I must be within this value and det R > 0. Never fails.
 
     Returns
     -------
     object
-        1e-5
+        1e-5.
 
     C function: double qc_rotation_matrix_tolerance()"""
     return _rt.call(_S_qc_rotation_matrix_tolerance, (), None)
@@ -840,9 +840,9 @@ def compose(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        left factor [4]
+        left factor.
     p : array_like of real numbers, shape (..., 4)
-        right factor [4]
+        right factor.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -850,7 +850,7 @@ def compose(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the product [4]
+        the product.
 
     Raises
     ------
@@ -886,7 +886,7 @@ def inverse(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion [4]
+        a non-zero quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -894,7 +894,7 @@ def inverse(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        its inverse [4]
+        its inverse.
 
     Raises
     ------
@@ -930,7 +930,7 @@ def conjugate(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        any quaternion [4]
+        any quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -938,7 +938,7 @@ def conjugate(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        its conjugate [4]
+        its conjugate.
 
     Raises
     ------
@@ -964,8 +964,8 @@ def conjugate(q, *, out=None):
 def norm(q, *, out=None):
     """The norm *out = |q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2).
 
-    Without overflow or underflow in the squares: |q| is exact to about 1 ulp for any finite q
-    whose norm is representable.
+    Without overflow or underflow in the squares: |q| is exact to about 1 ulp for any finite
+    q whose norm is representable.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -973,7 +973,7 @@ def norm(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        any quaternion [4]
+        any quaternion.
     out : ndarray of float64, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -981,7 +981,7 @@ def norm(q, *, out=None):
     Returns
     -------
     out : float or ndarray of float64, shape (...)
-        its norm
+        its norm.
 
     Raises
     ------
@@ -1015,7 +1015,7 @@ def normalize(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion [4]
+        a non-zero quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1023,7 +1023,7 @@ def normalize(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q scaled to unit norm [4; unit quaternion]
+        q scaled to unit norm. Unit quaternion.
 
     Raises
     ------
@@ -1053,11 +1053,11 @@ def log(q, *, out=None):
 
            log q = [log |q|, qv/|qv| theta],   theta = atan2(|qv|, q0) in [0, pi]
 
-    eq. 5's acos(q0/|q|), computed through atan2 for accuracy. Eq. 5 divides by |qv|; at qv = 0
-    the library takes the limit: for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0 the
-    logarithm is not unique (any axis works) and the library returns [log |q0|, pi, 0, 0], the x
-    axis. A unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2 of the
-    rotation. No sign flip: log(-q) differs from log(q) (use qc_logmap() for rotations).
+    eq. 5's acos(q0/|q|), computed through atan2 for accuracy. Eq. 5 divides by |qv|; at qv
+    = 0 the library takes the limit: for q0 > 0 the result is [log q0, 0, 0, 0]; for q0 < 0
+    the logarithm is not unique (any axis works) and the library returns [log |q0|, pi, 0,
+    0], the x axis. A unit q gives a pure quaternion [0, phi u] (eq. 12) with phi = theta/2
+    of the rotation. No sign flip: log(-q) differs from log(q) (use logmap() for rotations).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1065,7 +1065,7 @@ def log(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion [4]
+        a non-zero quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1073,7 +1073,7 @@ def log(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        its logarithm [4]
+        its logarithm.
 
     Raises
     ------
@@ -1111,7 +1111,7 @@ def exp(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        any quaternion [4]
+        any quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1119,7 +1119,7 @@ def exp(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        its exponential [4]
+        its exponential.
 
     Raises
     ------
@@ -1147,7 +1147,7 @@ def exp(q, *, out=None):
 def pow(q, t, *, out=None):
     """The power out = q^t = exp(t log q) of a general quaternion, any real t (eq. 7).
 
-    On the branch of qc_log() (for a negative real q, the x axis). qc_pow_unit() is the rotation
+    On the branch of log() (for a negative real q, the x axis). pow_unit() is the rotation
     power on the shortest branch.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -1156,9 +1156,9 @@ def pow(q, t, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion [4]
+        a non-zero quaternion.
     t : float or array_like, shape (...)
-        the exponent
+        the exponent.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1166,7 +1166,7 @@ def pow(q, t, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q^t [4]
+        q^t.
 
     Raises
     ------
@@ -1204,9 +1204,9 @@ def dot(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        first quaternion [4]
+        first quaternion.
     p : array_like of real numbers, shape (..., 4)
-        second quaternion [4]
+        second quaternion.
     out : ndarray of float64, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1214,7 +1214,7 @@ def dot(q, p, *, out=None):
     Returns
     -------
     out : float or ndarray of float64, shape (...)
-        q . p
+        q . p.
 
     Raises
     ------
@@ -1244,9 +1244,9 @@ def expmap(v, *, q=None, out=None):
 
            Exp(v) = exp(v/2) = [cos(theta/2), sin(theta/2) v/theta],   theta = |v|
 
-    The rotation by |v| radians about v/|v|. Any finite v is accepted (no overflow for |v| up to
-    DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps full relative
-    accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
+    The rotation by |v| radians about v/|v|. Any finite v is accepted (no overflow for |v|
+    up to DBL_MAX; v = 0 gives the identity [1, 0, 0, 0]); the vector part keeps full
+    relative accuracy for tiny |v| (Exp(v) ~ [1, v/2]).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1254,7 +1254,7 @@ def expmap(v, *, q=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1262,7 +1262,7 @@ def expmap(v, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -1290,8 +1290,8 @@ def expmap(v, *, q=None, out=None):
 def logmap(q, *, v=None, out=None):
     """The rotation vector of a rotation, v = Log(q), on the shortest branch.
 
-    theta = |v| = 2 atan2(|qv|, |q0|) in [0, pi]; q and -q give the same v. At exactly theta =
-    pi (q0 = 0) both v and -v are valid; the library returns the one whose first non-zero
+    theta = |v| = 2 atan2(|qv|, |q0|) in [0, pi]; q and -q give the same v. At exactly theta
+    = pi (q0 = 0) both v and -v are valid; the library returns the one whose first non-zero
     component is positive, so the result does not depend on the sign of q.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -1300,7 +1300,7 @@ def logmap(q, *, v=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1308,14 +1308,14 @@ def logmap(q, *, v=None, out=None):
     Returns
     -------
     v : ndarray of float64, shape (..., 3)
-        its rotation vector, radians, |v| in [0, pi] [3]
+        its rotation vector, radians, |v| in [0, pi].
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1346,9 +1346,9 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
     Parameters
     ----------
     axis : array_like of real numbers, shape (..., 3)
-        rotation axis, any non-zero length [3]
+        rotation axis, any non-zero length.
     angle : float or array_like, shape (...)
-        rotation angle, radians
+        rotation angle, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1356,7 +1356,7 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -1384,10 +1384,10 @@ def from_axis_angle(axis, angle, *, q=None, out=None):
 
 
 def to_axis_angle(q, *, axis=None, angle=None):
-    """The axis and angle of a rotation, on the shortest branch as in qc_logmap().
+    """The axis and angle of a rotation, on the shortest branch as in logmap().
 
-    For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows qc_logmap()'s
-    sign rule.
+    For the identity (angle 0) the axis is [1, 0, 0]; at angle pi the axis follows
+    logmap()'s sign rule.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1395,7 +1395,7 @@ def to_axis_angle(q, *, axis=None, angle=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     axis : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1406,9 +1406,9 @@ def to_axis_angle(q, *, axis=None, angle=None):
     Returns
     -------
     axis : ndarray of float64, shape (..., 3)
-        unit rotation axis [3]
+        unit rotation axis.
     angle : float or ndarray of float64, shape (...)
-        rotation angle, radians, in [0, pi]
+        rotation angle, radians, in [0, pi].
 
     The outputs come as a tuple in this order.
 
@@ -1417,7 +1417,7 @@ def to_axis_angle(q, *, axis=None, angle=None):
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1446,7 +1446,7 @@ def to_matrix(q, *, R=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1454,14 +1454,14 @@ def to_matrix(q, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        its matrix [3x3 row-major; rotation matrix]
+        its matrix. Rotation matrix.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1484,11 +1484,11 @@ def to_matrix(q, *, R=None, out=None):
 def from_matrix(R, *, q=None, out=None):
     """The quaternion q with R(q) = R of a rotation matrix.
 
-    Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined by
-    one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
-    quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
-    orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then the
-    quaternion of the rotation nearest to R (within ~1 u, Rotations).
+    Shepperd's method (accurate and finite for every rotation, 180 degrees included),
+    refined by one power-iteration step of the 4x4 symmetric matrix whose dominant
+    eigenvector is the quaternion of the rotation nearest to R in the Frobenius norm (Bar-
+    Itzhack). R must be orthonormal within rotation_matrix_tolerance() and have det R > 0;
+    the result is then the quaternion of the rotation nearest to R (within ~1 u, Rotations).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1496,7 +1496,7 @@ def from_matrix(R, *, q=None, out=None):
     Parameters
     ----------
     R : array_like of real numbers, shape (..., 3, 3)
-        the rotation matrix [3x3 row-major; rotation matrix]
+        the rotation matrix. Rotation matrix.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1504,7 +1504,7 @@ def from_matrix(R, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule) [4; unit quaternion]
+        its quaternion, canonical: q0 >= 0 (canonicalize()'s rule) Unit quaternion.
 
     Raises
     ------
@@ -1540,9 +1540,9 @@ def rotate(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1550,14 +1550,14 @@ def rotate(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        the rotated vector [3]
+        the rotated vector.
 
     Raises
     ------
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -1586,9 +1586,9 @@ def rotate_inverse(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1596,14 +1596,14 @@ def rotate_inverse(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        the rotated vector [3]
+        the rotated vector.
 
     Raises
     ------
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -1634,9 +1634,9 @@ def angular_distance(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        first rotation [4; unit quaternion]
+        first rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        second rotation [4; unit quaternion]
+        second rotation. Unit quaternion.
     out : ndarray of float64, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1644,14 +1644,14 @@ def angular_distance(q, p, *, out=None):
     Returns
     -------
     out : float or ndarray of float64, shape (...)
-        the angle, radians, in [0, pi]
+        the angle, radians, in [0, pi].
 
     Raises
     ------
     NotFiniteError
         a component of q or p is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1672,7 +1672,8 @@ def angular_distance(q, p, *, out=None):
 def rotation_equal(q, p, tolerance, *, out=None):
     """Whether q and p are the same rotation within `tolerance` radians.
 
-    *out = 1 when qc_angular_distance(q, p) <= tolerance, whatever the signs of q and p, else 0.
+    *out = 1 when angular_distance(q, p) <= tolerance, whatever the signs of q and p, else
+    0.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1680,11 +1681,11 @@ def rotation_equal(q, p, tolerance, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        first rotation [4; unit quaternion]
+        first rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        second rotation [4; unit quaternion]
+        second rotation. Unit quaternion.
     tolerance : float or array_like, shape (...)
-        radians [in [0, inf]]
+        radians. In [0, inf].
     out : ndarray of bool, shape (...), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1692,14 +1693,14 @@ def rotation_equal(q, p, tolerance, *, out=None):
     Returns
     -------
     out : bool or ndarray of bool, shape (...)
-        1 or 0 [1 or 0: true or false]
+        1 or 0.
 
     Raises
     ------
     NotFiniteError
         q, p or tolerance is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         tolerance < 0.
     TypeError
@@ -1722,8 +1723,8 @@ def rotation_equal(q, p, tolerance, *, out=None):
 def canonicalize(q, *, out=None):
     """The canonical representative of the rotation q: the sign with q0 > 0.
 
-    When q0 = 0, the one whose first non-zero vector component is positive. The same rotation,
-    sign fixed, not renormalised.
+    When q0 = 0, the one whose first non-zero vector component is positive. The same
+    rotation, sign fixed, not renormalised.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1731,7 +1732,7 @@ def canonicalize(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1739,14 +1740,14 @@ def canonicalize(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        +q or -q [4; unit quaternion]
+        +q or -q. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1775,9 +1776,9 @@ def boxplus(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the perturbation, a rotation vector in q's body (local, right) frame, radians [3]
+        the perturbation, a rotation vector in q's body (local, right) frame, radians.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1785,14 +1786,14 @@ def boxplus(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q Exp(v) [4; unit quaternion]
+        q Exp(v) Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1813,11 +1814,11 @@ def boxplus(q, v, *, out=None):
 def boxminus(q, p, *, out=None):
     """The rotation vector from p to q: out = q (-) p = Log(p^-1 q) (eq. 33).
 
-    The rotation vector, in p's body frame, that takes p to q on the shortest path (|out| in [0,
-    pi]); p (+) (q (-) p) = +-q. Same result for either sign of q and p. At exactly pi apart (q
-    . p = 0) both out and -out are valid; the one of qc_logmap()'s sign rule is returned (the
-    first non-zero component of the vector part of the sign-fixed p^-1 q positive),
-    deterministically.
+    The rotation vector, in p's body frame, that takes p to q on the shortest path (|out| in
+    [0, pi]); p (+) (q (-) p) = +-q. Same result for either sign of q and p. At exactly pi
+    apart (q . p = 0) both out and -out are valid; the one of logmap()'s sign rule is
+    returned (the first non-zero component of the vector part of the sign-fixed p^-1 q
+    positive), deterministically.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1825,9 +1826,9 @@ def boxminus(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1835,14 +1836,14 @@ def boxminus(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        q (-) p, radians, |out| in [0, pi] [3]
+        q (-) p, radians, |out| in [0, pi].
 
     Raises
     ------
     NotFiniteError
         a component of q or p is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1871,9 +1872,9 @@ def between(q1, q2, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1881,14 +1882,14 @@ def between(q1, q2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1^-1 q2 [4; unit quaternion]
+        q1^-1 q2. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1911,12 +1912,12 @@ def slerp(q1, q2, eta, *, out=None):
 
            out = q1 (+) eta (q2 (-) q1) = q1 (q1^-1 q2)^eta
 
-    Eq. 37 alone does not take the shortest geodesic (erratum); this function does. Any finite
-    eta: outside [0, 1] the same geodesic is extrapolated (constant body rate q2 (-) q1). eta =
-    0 returns q1 and eta = 1 returns the geodesic's end, which is q2 or -q2 (the one nearer q1),
-    bit for bit. At exactly 180 degrees apart (q1 . q2 = 0) two geodesics exist: the one of
-    qc_boxminus()'s sign rule is taken, deterministically (and eta = 1 then returns the matching
-    sign of q2).
+    Eq. 37 alone does not take the shortest geodesic (erratum); this function does. Any
+    finite eta: outside [0, 1] the same geodesic is extrapolated (constant body rate q2 (-)
+    q1). eta = 0 returns q1 and eta = 1 returns the geodesic's end, which is q2 or -q2 (the
+    one nearer q1), bit for bit. At exactly 180 degrees apart (q1 . q2 = 0) two geodesics
+    exist: the one of boxminus()'s sign rule is taken, deterministically (and eta = 1 then
+    returns the matching sign of q2).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1924,11 +1925,11 @@ def slerp(q1, q2, eta, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 0 [4; unit quaternion]
+        the rotation at eta = 0. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 1 [4; unit quaternion]
+        the rotation at eta = 1. Unit quaternion.
     eta : float or array_like, shape (...)
-        the interpolation parameter, any finite value
+        the interpolation parameter, any finite value.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1936,14 +1937,14 @@ def slerp(q1, q2, eta, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the interpolated rotation [4; unit quaternion]
+        the interpolated rotation. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         q1, q2 or eta is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -1964,8 +1965,8 @@ def slerp(q1, q2, eta, *, out=None):
 def pow_unit(q, t, *, out=None):
     """The rotation power out = q^t = Exp(t Log(q)) on the shortest branch (eq. 14).
 
-    The rotation about q's axis by t times its angle in [0, pi]. Same result for q and -q. Any
-    finite t. (qc_pow() is the general-quaternion power, eq. 7, without the sign rule.)
+    The rotation about q's axis by t times its angle in [0, pi]. Same result for q and -q.
+    Any finite t. (pow() is the general-quaternion power, eq. 7, without the sign rule.)
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -1973,9 +1974,9 @@ def pow_unit(q, t, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     t : float or array_like, shape (...)
-        the exponent
+        the exponent.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -1983,14 +1984,14 @@ def pow_unit(q, t, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q^t [4; unit quaternion]
+        q^t. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         q or t is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2017,7 +2018,7 @@ def hat(v, *, M=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     M : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2025,7 +2026,7 @@ def hat(v, *, M=None, out=None):
     Returns
     -------
     M : ndarray of float64, shape (..., 3, 3)
-        [v x] [3x3 row-major]
+        [v x].
 
     Raises
     ------
@@ -2055,7 +2056,7 @@ def vee(M, *, v=None, out=None):
 
            v = ((M21 - M12)/2, (M02 - M20)/2, (M10 - M01)/2)
 
-    The exact inverse of qc_hat() on skew matrices and, for any other M, the vector of the
+    The exact inverse of hat() on skew matrices and, for any other M, the vector of the
     nearest skew matrix (no error for a non-skew M, by design).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -2064,7 +2065,7 @@ def vee(M, *, v=None, out=None):
     Parameters
     ----------
     M : array_like of real numbers, shape (..., 3, 3)
-        any matrix [3x3 row-major]
+        any matrix.
     v : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2072,7 +2073,7 @@ def vee(M, *, v=None, out=None):
     Returns
     -------
     v : ndarray of float64, shape (..., 3)
-        vee of its skew part [3]
+        vee of its skew part.
 
     Raises
     ------
@@ -2100,7 +2101,7 @@ def vee(M, *, v=None, out=None):
 def adjoint(q, *, Ad=None, out=None):
     """The adjoint of SO(3), Ad(q) = R(q): q Exp(v) q^-1 = Exp(Ad v).
 
-    It takes body-frame vectors to the world frame (R(q) of eq. 16, as qc_to_matrix()).
+    It takes body-frame vectors to the world frame (R(q) of eq. 16, as to_matrix()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2108,7 +2109,7 @@ def adjoint(q, *, Ad=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     Ad : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2116,14 +2117,14 @@ def adjoint(q, *, Ad=None, out=None):
     Returns
     -------
     Ad : ndarray of float64, shape (..., 3, 3)
-        Ad(q) [3x3 row-major; rotation matrix]
+        Ad(q) Rotation matrix.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2154,7 +2155,7 @@ def right_jacobian(v, *, J=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2162,7 +2163,7 @@ def right_jacobian(v, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        J_r(v) [3x3 row-major]
+        J_r(v)
 
     Raises
     ------
@@ -2193,9 +2194,9 @@ def right_jacobian_inverse(v, *, J=None, out=None):
     """The inverse of the right Jacobian, J = J_r(v)^-1.
 
     Singular where |v| = 2 pi k, k >= 1 (J_r has a zero eigenvalue pair there): |v| within a
-    relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed ~1e12 and carry
-    no meaningful digits). So does every |v| > ~3e12, where the multiples of 2 pi lie closer
-    together than that.
+    relative 1e-12 of such a point gives QC_ERR_DOMAIN (the inverse would exceed ~1e12 and
+    carry no meaningful digits). So does every |v| > ~3e12, where the multiples of 2 pi lie
+    closer together than that.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2203,7 +2204,7 @@ def right_jacobian_inverse(v, *, J=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2211,7 +2212,7 @@ def right_jacobian_inverse(v, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        J_r^-1(v) [3x3 row-major]
+        J_r^-1(v)
 
     Raises
     ------
@@ -2249,7 +2250,7 @@ def left_jacobian(v, *, J=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2257,7 +2258,7 @@ def left_jacobian(v, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        J_l(v) [3x3 row-major]
+        J_l(v)
 
     Raises
     ------
@@ -2287,7 +2288,7 @@ def left_jacobian(v, *, J=None, out=None):
 def left_jacobian_inverse(v, *, J=None, out=None):
     """The inverse of the left Jacobian, J = J_l(v)^-1 = J_r^-1(-v).
 
-    Singular at the points of qc_right_jacobian_inverse().
+    Singular at the points of right_jacobian_inverse().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2295,7 +2296,7 @@ def left_jacobian_inverse(v, *, J=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2303,7 +2304,7 @@ def left_jacobian_inverse(v, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        J_l^-1(v) [3x3 row-major]
+        J_l^-1(v)
 
     Raises
     ------
@@ -2341,9 +2342,9 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        left factor [4; unit quaternion]
+        left factor. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        right factor [4; unit quaternion]
+        right factor. Unit quaternion.
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2354,9 +2355,9 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     Returns
     -------
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+        df/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+        df/dq2.
 
     The outputs come as a tuple in this order.
 
@@ -2365,9 +2366,9 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q1 and J_q2 are both NULL.
+        J_q1 and J_q2 are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2386,7 +2387,7 @@ def jacobian_compose(q1, q2, *, J_q1=None, J_q2=None):
 
 
 def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """out = q1 q2 (qc_compose()) and the Jacobians of qc_jacobian_compose().
+    """out = q1 q2 (compose()) and the Jacobians of jacobian_compose().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2394,9 +2395,9 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        left factor [4; unit quaternion]
+        left factor. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        right factor [4; unit quaternion]
+        right factor. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2410,11 +2411,11 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1 q2 [4; unit quaternion]
+        q1 q2. Unit quaternion.
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        R(q2)^T [3x3 row-major; optional: NULL when not wanted]
+        R(q2)^T.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        I [3x3 row-major; optional: NULL when not wanted]
+        I.
 
     The outputs come as a tuple in this order.
 
@@ -2423,7 +2424,7 @@ def compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2450,7 +2451,7 @@ def jacobian_inverse(q, *, J_q=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2458,16 +2459,16 @@ def jacobian_inverse(q, *, J_q=None, out=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        -R(q) [3x3 row-major; optional: NULL when not wanted]
+        -R(q)
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q is NULL.
+        J_q is False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2488,7 +2489,7 @@ def jacobian_inverse(q, *, J_q=None, out=None):
 
 
 def inverse_j(q, *, out=None, J_q=None):
-    """out = q^-1 (qc_inverse()) and the Jacobian of qc_jacobian_inverse().
+    """out = q^-1 (inverse()) and the Jacobian of jacobian_inverse().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2496,7 +2497,7 @@ def inverse_j(q, *, out=None, J_q=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2507,9 +2508,9 @@ def inverse_j(q, *, out=None, J_q=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q^-1 [4; unit quaternion]
+        q^-1. Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3)
-        -R(q) [3x3 row-major; optional: NULL when not wanted]
+        -R(q)
 
     The outputs come as a tuple in this order.
 
@@ -2518,7 +2519,7 @@ def inverse_j(q, *, out=None, J_q=None):
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2537,7 +2538,7 @@ def inverse_j(q, *, out=None, J_q=None):
 
 
 def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
-    """Jacobians of f = q1^-1 q2 (qc_between()): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
+    """Jacobians of f = q1^-1 q2 (between()): J_q1 = -R(q1^-1 q2)^T (eq. 82, 85), J_q2 = I.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2545,9 +2546,9 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2558,9 +2559,9 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     Returns
     -------
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+        df/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+        df/dq2.
 
     The outputs come as a tuple in this order.
 
@@ -2569,9 +2570,9 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q1 and J_q2 are both NULL.
+        J_q1 and J_q2 are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2590,7 +2591,7 @@ def jacobian_between(q1, q2, *, J_q1=None, J_q2=None):
 
 
 def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
-    """out = q1^-1 q2 (qc_between()) and the Jacobians of qc_jacobian_between().
+    """out = q1^-1 q2 (between()) and the Jacobians of jacobian_between().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2598,9 +2599,9 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2614,11 +2615,11 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1^-1 q2 [4; unit quaternion]
+        q1^-1 q2. Unit quaternion.
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        -R(q1^-1 q2)^T [3x3 row-major; optional: NULL when not wanted]
+        -R(q1^-1 q2)^T.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        I [3x3 row-major; optional: NULL when not wanted]
+        I.
 
     The outputs come as a tuple in this order.
 
@@ -2627,7 +2628,7 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -2646,7 +2647,7 @@ def between_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
 
 
 def jacobian_rotate(q, v, *, J_q=None, J_v=None):
-    """Jacobians of f = R(q) v (qc_rotate()): J_q = -R(q) [v x], J_v = R(q).
+    """Jacobians of f = R(q) v (rotate()): J_q = -R(q) [v x], J_v = R(q).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2654,9 +2655,9 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2667,9 +2668,9 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        df/dq [3x3 row-major; optional: NULL when not wanted]
+        df/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        df/dv [3x3 row-major; optional: NULL when not wanted]
+        df/dv.
 
     The outputs come as a tuple in this order.
 
@@ -2678,9 +2679,9 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q and J_v are both NULL.
+        J_q and J_v are both False.
     QuatcalcOverflowError
         an entry of the result overflows (huge v).
     TypeError
@@ -2701,7 +2702,7 @@ def jacobian_rotate(q, v, *, J_q=None, J_v=None):
 
 
 def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
-    """out = R(q) v (qc_rotate()) and the Jacobians of qc_jacobian_rotate().
+    """out = R(q) v (rotate()) and the Jacobians of jacobian_rotate().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2709,9 +2710,9 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2725,11 +2726,11 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        R(q) v [3]
+        R(q) v.
     J_q : ndarray of float64, shape (..., 3, 3)
-        -R(q) [v x] [3x3 row-major; optional: NULL when not wanted]
+        -R(q) [v x].
     J_v : ndarray of float64, shape (..., 3, 3)
-        R(q) [3x3 row-major; optional: NULL when not wanted]
+        R(q)
 
     The outputs come as a tuple in this order.
 
@@ -2738,7 +2739,7 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         an entry of the result overflows (huge v).
     TypeError
@@ -2759,7 +2760,7 @@ def rotate_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
-    """Jacobians of f = R(q)^T v (qc_rotate_inverse()): J_q = [(R(q)^T v) x], J_v = R(q)^T.
+    """Jacobians of f = R(q)^T v (rotate_inverse()): J_q = [(R(q)^T v) x], J_v = R(q)^T.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2767,9 +2768,9 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2780,9 +2781,9 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        df/dq [3x3 row-major; optional: NULL when not wanted]
+        df/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        df/dv [3x3 row-major; optional: NULL when not wanted]
+        df/dv.
 
     The outputs come as a tuple in this order.
 
@@ -2791,9 +2792,9 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q and J_v are both NULL.
+        J_q and J_v are both False.
     QuatcalcOverflowError
         an entry of the result overflows (huge v).
     TypeError
@@ -2814,7 +2815,7 @@ def jacobian_rotate_inverse(q, v, *, J_q=None, J_v=None):
 
 
 def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
-    """out = R(q)^T v (qc_rotate_inverse()) and the Jacobians of qc_jacobian_rotate_inverse().
+    """out = R(q)^T v (rotate_inverse()) and the Jacobians of jacobian_rotate_inverse().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2822,9 +2823,9 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2838,11 +2839,11 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        R(q)^T v [3]
+        R(q)^T v.
     J_q : ndarray of float64, shape (..., 3, 3)
-        [(R(q)^T v) x] [3x3 row-major; optional: NULL when not wanted]
+        [(R(q)^T v) x].
     J_v : ndarray of float64, shape (..., 3, 3)
-        R(q)^T [3x3 row-major; optional: NULL when not wanted]
+        R(q)^T.
 
     The outputs come as a tuple in this order.
 
@@ -2851,7 +2852,7 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         an entry of the result overflows (huge v).
     TypeError
@@ -2872,7 +2873,7 @@ def rotate_inverse_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_expmap(v, *, J_v=None, out=None):
-    """Jacobian of f = Exp(v) (qc_expmap()): J_v = J_r(v).
+    """Jacobian of f = Exp(v) (expmap()): J_v = J_r(v).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2880,7 +2881,7 @@ def jacobian_expmap(v, *, J_v=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     J_v : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2888,14 +2889,14 @@ def jacobian_expmap(v, *, J_v=None, out=None):
     Returns
     -------
     J_v : ndarray of float64, shape (..., 3, 3)
-        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+        J_r(v)
 
     Raises
     ------
     NotFiniteError
         a component of v is not finite.
     InvalidArgumentError
-        J_v is NULL.
+        J_v is False.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -2918,7 +2919,7 @@ def jacobian_expmap(v, *, J_v=None, out=None):
 
 
 def expmap_j(v, *, q=None, J_v=None):
-    """q = Exp(v) (qc_expmap()) and the Jacobian of qc_jacobian_expmap().
+    """q = Exp(v) (expmap()) and the Jacobian of jacobian_expmap().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -2926,7 +2927,7 @@ def expmap_j(v, *, q=None, J_v=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (..., 3)
-        rotation vector, radians [3]
+        rotation vector, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -2937,9 +2938,9 @@ def expmap_j(v, *, q=None, J_v=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        Exp(v) [4; unit quaternion]
+        Exp(v) Unit quaternion.
     J_v : ndarray of float64, shape (..., 3, 3)
-        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+        J_r(v)
 
     The outputs come as a tuple in this order.
 
@@ -2967,7 +2968,7 @@ def expmap_j(v, *, q=None, J_v=None):
 
 
 def jacobian_logmap(q, *, J_q=None, out=None):
-    """Jacobian of f = Log(q) (qc_logmap()): J_q = J_r^-1(Log q).
+    """Jacobian of f = Log(q) (logmap()): J_q = J_r^-1(Log q).
 
     |Log q| <= pi: never singular.
 
@@ -2977,7 +2978,7 @@ def jacobian_logmap(q, *, J_q=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -2985,16 +2986,16 @@ def jacobian_logmap(q, *, J_q=None, out=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        J_r^-1(Log q) [3x3 row-major; optional: NULL when not wanted]
+        J_r^-1(Log q)
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q is NULL.
+        J_q is False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3015,7 +3016,7 @@ def jacobian_logmap(q, *, J_q=None, out=None):
 
 
 def logmap_j(q, *, v=None, J_q=None):
-    """v = Log(q) (qc_logmap()) and the Jacobian of qc_jacobian_logmap().
+    """v = Log(q) (logmap()) and the Jacobian of jacobian_logmap().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3023,7 +3024,7 @@ def logmap_j(q, *, v=None, J_q=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3034,9 +3035,9 @@ def logmap_j(q, *, v=None, J_q=None):
     Returns
     -------
     v : ndarray of float64, shape (..., 3)
-        Log(q), radians [3]
+        Log(q), radians.
     J_q : ndarray of float64, shape (..., 3, 3)
-        J_r^-1(v) [3x3 row-major; optional: NULL when not wanted]
+        J_r^-1(v)
 
     The outputs come as a tuple in this order.
 
@@ -3045,7 +3046,7 @@ def logmap_j(q, *, v=None, J_q=None):
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3064,7 +3065,7 @@ def logmap_j(q, *, v=None, J_q=None):
 
 
 def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
-    """Jacobians of f = q (+) v (qc_boxplus()): J_q = R(Exp v)^T, J_v = J_r(v).
+    """Jacobians of f = q (+) v (boxplus()): J_q = R(Exp v)^T, J_v = J_r(v).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3072,9 +3073,9 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the perturbation, radians [3]
+        the perturbation, radians.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3085,9 +3086,9 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        df/dq [3x3 row-major; optional: NULL when not wanted]
+        df/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        df/dv [3x3 row-major; optional: NULL when not wanted]
+        df/dv.
 
     The outputs come as a tuple in this order.
 
@@ -3096,9 +3097,9 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q and J_v are both NULL.
+        J_q and J_v are both False.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -3119,7 +3120,7 @@ def jacobian_boxplus(q, v, *, J_q=None, J_v=None):
 
 
 def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
-    """out = q (+) v (qc_boxplus()) and the Jacobians of qc_jacobian_boxplus().
+    """out = q (+) v (boxplus()) and the Jacobians of jacobian_boxplus().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3127,9 +3128,9 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the perturbation, radians [3]
+        the perturbation, radians.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3143,11 +3144,11 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q Exp(v) [4; unit quaternion]
+        q Exp(v) Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3)
-        R(Exp v)^T [3x3 row-major; optional: NULL when not wanted]
+        R(Exp v)^T.
     J_v : ndarray of float64, shape (..., 3, 3)
-        J_r(v) [3x3 row-major; optional: NULL when not wanted]
+        J_r(v)
 
     The outputs come as a tuple in this order.
 
@@ -3156,7 +3157,7 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         |v| itself overflows (> DBL_MAX).
     TypeError
@@ -3177,7 +3178,7 @@ def boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
 
 
 def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
-    """Jacobians of f = d = q (-) p (qc_boxminus()): J_q = J_r^-1(d), J_p = -J_l^-1(d).
+    """Jacobians of f = d = q (-) p (boxminus()): J_q = J_r^-1(d), J_p = -J_l^-1(d).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3185,9 +3186,9 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3198,9 +3199,9 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        df/dq [3x3 row-major; optional: NULL when not wanted]
+        df/dq.
     J_p : ndarray of float64, shape (..., 3, 3)
-        df/dp [3x3 row-major; optional: NULL when not wanted]
+        df/dp.
 
     The outputs come as a tuple in this order.
 
@@ -3209,9 +3210,9 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
     NotFiniteError
         a component of q or p is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q and J_p are both NULL.
+        J_q and J_p are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3230,7 +3231,7 @@ def jacobian_boxminus(q, p, *, J_q=None, J_p=None):
 
 
 def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
-    """out = q (-) p (qc_boxminus()) and the Jacobians of qc_jacobian_boxminus().
+    """out = q (-) p (boxminus()) and the Jacobians of jacobian_boxminus().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3238,9 +3239,9 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3254,11 +3255,11 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        d = q (-) p, radians [3]
+        d = q (-) p, radians.
     J_q : ndarray of float64, shape (..., 3, 3)
-        J_r^-1(d) [3x3 row-major; optional: NULL when not wanted]
+        J_r^-1(d)
     J_p : ndarray of float64, shape (..., 3, 3)
-        -J_l^-1(d) [3x3 row-major; optional: NULL when not wanted]
+        -J_l^-1(d)
 
     The outputs come as a tuple in this order.
 
@@ -3267,7 +3268,7 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
     NotFiniteError
         a component of q or p is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3286,7 +3287,7 @@ def boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
 
 
 def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
-    """Jacobians of SLERP, f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (qc_slerp()).
+    """Jacobians of SLERP, f = slerp(q1, q2, eta) = q1 Exp(eta d), d = q2 (-) q1 (slerp()).
 
            J_q1  = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d)
            J_q2  = eta J_r(eta d) J_r^-1(d)
@@ -3298,11 +3299,11 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 0 [4; unit quaternion]
+        the rotation at eta = 0. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 1 [4; unit quaternion]
+        the rotation at eta = 1. Unit quaternion.
     eta : float or array_like, shape (...)
-        the interpolation parameter
+        the interpolation parameter.
     J_q1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3316,11 +3317,11 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     Returns
     -------
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+        df/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+        df/dq2.
     d_eta : ndarray of float64, shape (..., 3)
-        df/deta [3; optional: NULL when not wanted]
+        df/deta.
 
     The outputs come as a tuple in this order.
 
@@ -3329,9 +3330,9 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
     NotFiniteError
         q1, q2 or eta is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q1, J_q2 and d_eta are all NULL.
+        J_q1, J_q2 and d_eta are all False.
     QuatcalcOverflowError
         an entry overflows (huge eta).
     TypeError
@@ -3352,7 +3353,7 @@ def jacobian_slerp(q1, q2, eta, *, J_q1=None, J_q2=None, d_eta=None):
 
 
 def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
-    """out = slerp(q1, q2, eta) (qc_slerp()) and the Jacobians of qc_jacobian_slerp().
+    """out = slerp(q1, q2, eta) (slerp()) and the Jacobians of jacobian_slerp().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3360,11 +3361,11 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 0 [4; unit quaternion]
+        the rotation at eta = 0. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the rotation at eta = 1 [4; unit quaternion]
+        the rotation at eta = 1. Unit quaternion.
     eta : float or array_like, shape (...)
-        the interpolation parameter
+        the interpolation parameter.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3381,13 +3382,13 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the interpolated rotation [4; unit quaternion]
+        the interpolated rotation. Unit quaternion.
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        df/dq1 [3x3 row-major; optional: NULL when not wanted]
+        df/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        df/dq2 [3x3 row-major; optional: NULL when not wanted]
+        df/dq2.
     d_eta : ndarray of float64, shape (..., 3)
-        df/deta = q2 (-) q1 [3; optional: NULL when not wanted]
+        df/deta = q2 (-) q1.
 
     The outputs come as a tuple in this order.
 
@@ -3396,7 +3397,7 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
     NotFiniteError
         q1, q2 or eta is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         an entry overflows (huge eta).
     TypeError
@@ -3417,8 +3418,8 @@ def slerp_j(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
 
 
 def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
-    """Jacobians of the rotation power f = q^t = Exp(t v), v = Log q (qc_pow_unit()): J_q = t J_r(t
-    v) J_r^-1(v), d_t = v.
+    """Jacobians of the rotation power f = q^t = Exp(t v), v = Log q (pow_unit()): J_q = t
+    J_r(t v) J_r^-1(v), d_t = v.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3426,9 +3427,9 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     t : float or array_like, shape (...)
-        the exponent
+        the exponent.
     J_q : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3439,9 +3440,9 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 3, 3)
-        df/dq [3x3 row-major; optional: NULL when not wanted]
+        df/dq.
     d_t : ndarray of float64, shape (..., 3)
-        df/dt = Log q [3; optional: NULL when not wanted]
+        df/dt = Log q.
 
     The outputs come as a tuple in this order.
 
@@ -3450,9 +3451,9 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
     NotFiniteError
         q or t is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
-        J_q and d_t are both NULL.
+        J_q and d_t are both False.
     QuatcalcOverflowError
         an entry overflows (huge t).
     TypeError
@@ -3473,7 +3474,7 @@ def jacobian_pow_unit(q, t, *, J_q=None, d_t=None):
 
 
 def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
-    """out = q^t (qc_pow_unit()) and the Jacobians of qc_jacobian_pow_unit().
+    """out = q^t (pow_unit()) and the Jacobians of jacobian_pow_unit().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3481,9 +3482,9 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     t : float or array_like, shape (...)
-        the exponent
+        the exponent.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3497,11 +3498,11 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q^t [4; unit quaternion]
+        q^t. Unit quaternion.
     J_q : ndarray of float64, shape (..., 3, 3)
-        t J_r(t v) J_r^-1(v) [3x3 row-major; optional: NULL when not wanted]
+        t J_r(t v) J_r^-1(v)
     d_t : ndarray of float64, shape (..., 3)
-        Log q [3; optional: NULL when not wanted]
+        Log q.
 
     The outputs come as a tuple in this order.
 
@@ -3510,7 +3511,7 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
     NotFiniteError
         q or t is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         an entry overflows (huge t).
     TypeError
@@ -3531,14 +3532,14 @@ def pow_unit_j(q, t, *, out=None, J_q=None, d_t=None):
 
 
 def plus_jacobian_raw(q, *, J=None, out=None):
-    """J = d/dd (q (+) d) at d = 0 (eq. 32): the derivative of the four components of q Exp(d) with
-    respect to the rotation vector d, for a unit q.
+    """J = d/dd (q (+) d) at d = 0 (eq. 32): the derivative of the four components of q Exp(d)
+    with respect to the rotation vector d, for a unit q.
 
            q (+) d = q + 1/2 q [0, d] + O(|d|^2),   J = 1/2 [[-qv^T], [q0 I + [qv x]]]
 
-    This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (Ceres' own
-    QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the angle, so its
-    matrix differs).
+    This is what a Ceres-style Manifold::PlusJacobian must return for quatcalc's (+) (Ceres'
+    own QuaternionManifold perturbs on the left, Exp(d) q, and without the 1/2 in the angle,
+    so its matrix differs).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3546,7 +3547,7 @@ def plus_jacobian_raw(q, *, J=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     J : ndarray of float64, shape (..., 4, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3554,14 +3555,14 @@ def plus_jacobian_raw(q, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 4, 3)
-        dq/dd, per radian [4x3 row-major]
+        dq/dd, per radian.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3587,9 +3588,9 @@ def minus_jacobian_raw(q, *, J=None, out=None):
 
            J = 2 [-qv | q0 I - [qv x]]
 
-    A Manifold::MinusJacobian for quatcalc's (-). Log is scale invariant, so J q = 0 (the radial
-    direction is ignored), and J is a left inverse of qc_plus_jacobian_raw(): J_minus J_plus = I
-    (3x3).
+    A Manifold::MinusJacobian for quatcalc's (-). Log is scale invariant, so J q = 0 (the
+    radial direction is ignored), and J is a left inverse of plus_jacobian_raw(): J_minus
+    J_plus = I (3x3).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3597,7 +3598,7 @@ def minus_jacobian_raw(q, *, J=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     J : ndarray of float64, shape (..., 3, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3605,14 +3606,14 @@ def minus_jacobian_raw(q, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 4)
-        d(x (-) q)/dx at x = q [3x4 row-major]
+        d(x (-) q)/dx at x = q.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3633,8 +3634,8 @@ def minus_jacobian_raw(q, *, J=None, out=None):
 
 
 def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
-    """J_q = d(q p)/dq and J_p = d(q p)/dp for general quaternions (eq. 3).
-    The product is bilinear, q p = L(q) p = Rm(p) q, so
+    """J_q = d(q p)/dq and J_p = d(q p)/dp for general quaternions (eq. 3). The product is
+    bilinear, q p = L(q) p = Rm(p) q, so
 
            J_q = Rm(p) = [[p0, -pv^T], [pv, p0 I - [pv x]]]
            J_p = L(q)  = [[q0, -qv^T], [qv, q0 I + [qv x]]]
@@ -3647,9 +3648,9 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        left factor [4]
+        left factor.
     p : array_like of real numbers, shape (..., 4)
-        right factor [4]
+        right factor.
     J_q : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3660,9 +3661,9 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 4, 4)
-        d(q p)/dq [4x4 row-major; optional: NULL when not wanted]
+        d(q p)/dq.
     J_p : ndarray of float64, shape (..., 4, 4)
-        d(q p)/dp [4x4 row-major; optional: NULL when not wanted]
+        d(q p)/dp.
 
     The outputs come as a tuple in this order.
 
@@ -3671,7 +3672,7 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
     NotFiniteError
         a component of q or p is not finite.
     InvalidArgumentError
-        J_q and J_p are both NULL.
+        J_q and J_p are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -3690,17 +3691,17 @@ def jacobian_compose_raw(q, p, *, J_q=None, J_p=None):
 
 
 def jacobian_log_raw(q, *, J=None, out=None):
-    """J = d(log q)/dq for a general non-zero quaternion, on the branch of qc_log() (eq. 5).
-    With n = |q|, s = |qv|, u = qv/s, theta = atan2(s, q0) and g = theta/s:
+    """J = d(log q)/dq for a general non-zero quaternion, on the branch of log() (eq. 5). With
+    n = |q|, s = |qv|, u = qv/s, theta = atan2(s, q0) and g = theta/s:
 
            row 0      = q^T / n^2                                 (d log|q| / dq)
            rows 1..3  = [ -qv / n^2 | g I + (q0/n^2 - g) u u^T ]
 
     (the vector part grows by q0/n^2 along qv and by g across it). At qv = 0 with q0 > 0 the
-    limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0, q0
-    < 0) log is discontinuous (eq. 5's branch cut: qc_log()'s x-axis choice) and has no
-    derivative: QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too large
-    to represent is QC_ERR_OVERFLOW.
+    limit is J = I / q0 (g and q0/n^2 both tend to 1/q0). On the negative real axis (qv = 0,
+    q0 < 0) log is discontinuous (eq. 5's branch cut: log()'s x-axis choice) and has no
+    derivative: QC_ERR_DOMAIN. Near that axis g ~ pi/s grows without bound; a result too
+    large to represent is QC_ERR_OVERFLOW.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3708,7 +3709,7 @@ def jacobian_log_raw(q, *, J=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion off the negative real axis [4]
+        a non-zero quaternion off the negative real axis.
     J : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3716,7 +3717,7 @@ def jacobian_log_raw(q, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 4, 4)
-        d(log q)/dq [4x4 row-major]
+        d(log q)/dq.
 
     Raises
     ------
@@ -3748,8 +3749,8 @@ def jacobian_log_raw(q, *, J=None, out=None):
 
 
 def jacobian_exp_raw(q, *, J=None, out=None):
-    """J = d(exp q)/dq for a general quaternion (eq. 6).
-    With s = |qv|, u = qv/s and sinc(s) = sin(s)/s:
+    """J = d(exp q)/dq for a general quaternion (eq. 6). With s = |qv|, u = qv/s and sinc(s) =
+    sin(s)/s:
 
            column 0                  = exp q
            row 0, columns 1..3       = -e^q0 sinc(s) qv^T
@@ -3763,7 +3764,7 @@ def jacobian_exp_raw(q, *, J=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        any quaternion [4]
+        any quaternion.
     J : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3771,7 +3772,7 @@ def jacobian_exp_raw(q, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 4, 4)
-        d(exp q)/dq [4x4 row-major]
+        d(exp q)/dq.
 
     Raises
     ------
@@ -3800,13 +3801,12 @@ def jacobian_exp_raw(q, *, J=None, out=None):
 
 def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     """J_q = d(q^t)/dq and d_t = d(q^t)/dt for a general non-zero quaternion and real t, q^t =
-    exp(t log q) (eq. 7), on qc_pow()'s branch.
-    By the chain rule, with l = log q:
+    exp(t log q) (eq. 7), on pow()'s branch. By the chain rule, with l = log q:
 
            J_q = t J_exp(t l) J_log(q),   d_t = J_exp(t l) l
 
-    (J_exp, J_log: qc_jacobian_exp_raw(), qc_jacobian_log_raw()). Same domain as
-    qc_jacobian_log_raw(): the negative real axis is QC_ERR_DOMAIN, even for integer t.
+    (J_exp, J_log: jacobian_exp_raw(), jacobian_log_raw()). Same domain as
+    jacobian_log_raw(): the negative real axis is QC_ERR_DOMAIN, even for integer t.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -3814,9 +3814,9 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion off the negative real axis [4]
+        a non-zero quaternion off the negative real axis.
     t : float or array_like, shape (...)
-        the exponent
+        the exponent.
     J_q : ndarray of float64, shape (..., 4, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -3827,9 +3827,9 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     Returns
     -------
     J_q : ndarray of float64, shape (..., 4, 4)
-        d(q^t)/dq [4x4 row-major; optional: NULL when not wanted]
+        d(q^t)/dq.
     d_t : ndarray of float64, shape (..., 4)
-        d(q^t)/dt [4; optional: NULL when not wanted]
+        d(q^t)/dt.
 
     The outputs come as a tuple in this order.
 
@@ -3838,7 +3838,7 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
     NotFiniteError
         q or t is not finite.
     InvalidArgumentError
-        J_q and d_t are both NULL.
+        J_q and d_t are both False.
     ZeroQuaternionError
         q = 0.
     DomainError
@@ -3863,8 +3863,8 @@ def jacobian_pow_raw(q, t, *, J_q=None, d_t=None):
 
 
 def rate_compose(q2, omega1, omega2, *, out=None):
-    """The body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of q2 (eq.
-    52).
+    """The body rate of q1(t) q2(t), given q2 and the body rates omega1 of q1 and omega2 of q2
+    (eq. 52).
 
            d/dt (q1 q2) = q2^-1 omega1 q2 + omega2 = R(q2)^T omega1 + omega2
 
@@ -3876,11 +3876,11 @@ def rate_compose(q2, omega1, omega2, *, out=None):
     Parameters
     ----------
     q2 : array_like of real numbers, shape (..., 4)
-        the right factor [4; unit quaternion]
+        the right factor. Unit quaternion.
     omega1 : array_like of real numbers, shape (..., 3)
-        body rate of q1 [3]
+        body rate of q1.
     omega2 : array_like of real numbers, shape (..., 3)
-        body rate of q2 [3]
+        body rate of q2.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3888,14 +3888,14 @@ def rate_compose(q2, omega1, omega2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        body rate of q1 q2 [3]
+        body rate of q1 q2.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q2 is not within qc_unit_tolerance() of unit norm.
+        q2 is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -3926,9 +3926,9 @@ def rate_inverse(q, omega, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     omega : array_like of real numbers, shape (..., 3)
-        body rate of q [3]
+        body rate of q.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3936,14 +3936,14 @@ def rate_inverse(q, omega, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        body rate of q^-1 [3]
+        body rate of q^-1.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -3964,7 +3964,7 @@ def rate_inverse(q, omega, *, out=None):
 
 
 def rate_between(q1, q2, omega1, omega2, *, out=None):
-    """The body rate of q1(t)^-1 q2(t) (qc_between()'s quaternion), given q1, q2 and their body
+    """The body rate of q1(t)^-1 q2(t) (between()'s quaternion), given q1, q2 and their body
     rates (eq. 58).
 
            d/dt (q1^-1 q2) = omega2 - R(q1^-1 q2)^T omega1
@@ -3975,13 +3975,13 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     omega1 : array_like of real numbers, shape (..., 3)
-        body rate of q1 [3]
+        body rate of q1.
     omega2 : array_like of real numbers, shape (..., 3)
-        body rate of q2 [3]
+        body rate of q2.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -3989,14 +3989,14 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        body rate of q1^-1 q2 [3]
+        body rate of q1^-1 q2.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4018,17 +4018,16 @@ def rate_between(q1, q2, omega1, omega2, *, out=None):
 
 def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     """The plain time derivative of the rotation vector d(t) = q(t) (-) p(t) = Log(p^-1 q) (eq.
-    59), given q, p and their body rates.
-    Argument order as in qc_boxminus(q, p). Since the body rate of Exp(d(t)) is J_r(d) d/dt d
-    (eq. 67) and Exp(d) = +-p^-1 q,
+    59), given q, p and their body rates. Argument order as in boxminus(q, p). Since the
+    body rate of Exp(d(t)) is J_r(d) d/dt d (eq. 67) and Exp(d) = +-p^-1 q,
 
            d/dt d = J_r^-1(d) omega_rel,   omega_rel = omega_q - R(p^-1 q)^T omega_p
 
     (omega_rel: eq. 58 with q1 = p, q2 = q). This is not the quantity of eq. 65, omega_rel
-    itself (qc_rate_boxminus_group()): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
+    itself (rate_boxminus_group()): the two differ by 1/2 d x omega_rel + O(|d|^2) and agree
     only at d = 0. J_r^-1 is finite on the whole branch |d| <= pi; at exactly |d| = pi (two
     shortest branches) d itself jumps, and the result is the derivative of the branch
-    qc_boxminus() returns.
+    boxminus() returns.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -4036,13 +4035,13 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     omega_q : array_like of real numbers, shape (..., 3)
-        body rate of q [3]
+        body rate of q.
     omega_p : array_like of real numbers, shape (..., 3)
-        body rate of p [3]
+        body rate of p.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4050,14 +4049,14 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        d/dt (q (-) p), rad/s [3]
+        d/dt (q (-) p), rad/s.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4078,14 +4077,13 @@ def rate_boxminus(q, p, omega_q, omega_p, *, out=None):
 
 
 def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
-    """The body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes differentiate
-    in eq. 60-65, given q, p and their body rates.
-    It is +-p^-1 q, so the rate equals eq. 58's / eq. 64's (qc_rate_between(p, q, omega_p,
-    omega_q)):
+    """The body rate of 1 (+) (q (-) p) = Exp(Log(p^-1 q)), the quaternion the notes
+    differentiate in eq. 60-65, given q, p and their body rates. It is +-p^-1 q, so the rate
+    equals eq. 58's / eq. 64's (rate_between(p, q, omega_p, omega_q)):
 
            omega_q - R(p^-1 q)^T omega_p
 
-    Use qc_rate_boxminus() for the derivative of the tangent vector itself.
+    Use rate_boxminus() for the derivative of the tangent vector itself.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -4093,13 +4091,13 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     p : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     omega_q : array_like of real numbers, shape (..., 3)
-        body rate of q [3]
+        body rate of q.
     omega_p : array_like of real numbers, shape (..., 3)
-        body rate of p [3]
+        body rate of p.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4107,14 +4105,14 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        body rate of Exp(q (-) p) [3]
+        body rate of Exp(q (-) p)
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q or p is not within qc_unit_tolerance() of unit norm.
+        q or p is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4135,8 +4133,8 @@ def rate_boxminus_group(q, p, omega_q, omega_p, *, out=None):
 
 
 def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
-    """The raw derivative qdot = 1/2 q [0, omega] of the four components of q(t), per unit time,
-    for the body rate omega (eq. 39-41).
+    """The raw derivative qdot = 1/2 q [0, omega] of the four components of q(t), per unit
+    time, for the body rate omega (eq. 39-41).
 
     From q (+) v = q Exp(v) = q [1, v/2] + O(|v|^2).
 
@@ -4146,9 +4144,9 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     omega : array_like of real numbers, shape (..., 3)
-        body rate [3]
+        body rate.
     qdot : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4156,14 +4154,14 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
     Returns
     -------
     qdot : ndarray of float64, shape (..., 4)
-        dq/dt [4]
+        dq/dt.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4186,11 +4184,12 @@ def qdot_from_body_rate(q, omega, *, qdot=None, out=None):
 
 
 def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
-    """The body rate omega = 2 vec(q^-1 qdot) of a trajectory through q with raw derivative qdot.
+    """The body rate omega = 2 vec(q^-1 qdot) of a trajectory through q with raw derivative
+    qdot.
 
-    The dropped scalar part of q^-1 qdot is q . qdot, the norm-changing part of qdot (zero for
-    an exact unit trajectory): qdot is projected on the tangent space of the unit sphere at q,
-    so qc_body_rate_from_qdot(q, qc_qdot_from_body_rate(q, omega)) = omega, and adding any
+    The dropped scalar part of q^-1 qdot is q . qdot, the norm-changing part of qdot (zero
+    for an exact unit trajectory): qdot is projected on the tangent space of the unit sphere
+    at q, so body_rate_from_qdot(q, qdot_from_body_rate(q, omega)) = omega, and adding any
     multiple of q to qdot does not change the result.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -4199,9 +4198,9 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     qdot : array_like of real numbers, shape (..., 4)
-        dq/dt, any finite 4-vector [4]
+        dq/dt, any finite 4-vector.
     omega : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4209,14 +4208,14 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
     Returns
     -------
     omega : ndarray of float64, shape (..., 3)
-        body rate [3]
+        body rate.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4239,8 +4238,8 @@ def body_rate_from_qdot(q, qdot, *, omega=None, out=None):
 
 
 def world_rate_from_body(q, omega, *, omega_world=None, out=None):
-    """The world-frame (spatial) angular velocity omega_world = R(q) omega of q(t) with body rate
-    omega.
+    """The world-frame (spatial) angular velocity omega_world = R(q) omega of q(t) with body
+    rate omega.
 
     q(t + dt) = Exp(omega_world dt) q(t) + O(dt^2), qdot = 1/2 [0, omega_world] q.
 
@@ -4250,9 +4249,9 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     omega : array_like of real numbers, shape (..., 3)
-        body rate [3]
+        body rate.
     omega_world : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4260,14 +4259,14 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
     Returns
     -------
     omega_world : ndarray of float64, shape (..., 3)
-        world rate [3]
+        world rate.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4291,7 +4290,7 @@ def world_rate_from_body(q, omega, *, omega_world=None, out=None):
 
 def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     """The body rate omega = R(q)^T omega_world from the world-frame rate (the inverse of
-    qc_world_rate_from_body()).
+    world_rate_from_body()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -4299,9 +4298,9 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     omega_world : array_like of real numbers, shape (..., 3)
-        world rate [3]
+        world rate.
     omega : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4309,14 +4308,14 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
     Returns
     -------
     omega : ndarray of float64, shape (..., 3)
-        body rate [3]
+        body rate.
 
     Raises
     ------
     NotFiniteError
         an input component is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -4341,9 +4340,8 @@ def body_rate_from_world(q, omega_world, *, omega=None, out=None):
 def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=None):
     """The angular velocity at every sample of (t_i, q_i).
 
-    omega[3*i + k] = component k of the angular velocity (rad per unit of t) at sample i, in the
-    frame `frame`, by `method` (the table of quatcalc_differentiation). The output may overlap
-    the inputs.
+    omega[i, k] = component k of the angular velocity (rad per unit of t) at sample i, in
+    the frame `frame`, by `method`. The output may overlap the inputs.
 
     Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
     fixed-shape argument may have them too), every series has the same n, and the C function
@@ -4352,15 +4350,13 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     Parameters
     ----------
     t : array_like of real numbers, shape (..., n)
-        sample times [n values; strictly increasing]
+        sample times. Strictly increasing.
     q : array_like of real numbers, shape (..., n, 4)
-        sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
+        sample rotations, quaternion i at q[i]. Unit quaternions.
     method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
-        the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
-        QC_DIFF_FOURTH; bindings' default QC_DIFF_CENTRAL]
+        the difference scheme.
     frame : {'body', 'world'} or Frame or int, default 'body'
-        the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
-        QC_FRAME_BODY]
+        the frame of the result.
     omega : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4368,7 +4364,7 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     Returns
     -------
     omega : ndarray of float64, shape (..., n, 3)
-        angular velocity at each sample [n x 3]
+        angular velocity at each sample.
 
     Raises
     ------
@@ -4381,7 +4377,7 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
     UnsortedError
         t not strictly increasing.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     DomainError
         consecutive samples pi apart (within 2^-40 rad).
     NoMemoryError
@@ -4409,10 +4405,10 @@ def angular_velocity(t, q, method='central', frame='body', *, omega=None, out=No
 
 
 def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, out=None):
-    """The angular acceleration at every sample of (t_i, q_i): as qc_angular_velocity(), second
+    """The angular acceleration at every sample of (t_i, q_i): as angular_velocity(), second
     derivative.
 
-    alpha[3*i + k] = component k of the angular acceleration (rad per unit of t squared) at
+    alpha[i, k] = component k of the angular acceleration (rad per unit of t squared) at
     sample i.
 
     Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
@@ -4422,15 +4418,13 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     Parameters
     ----------
     t : array_like of real numbers, shape (..., n)
-        sample times [n values; strictly increasing]
+        sample times. Strictly increasing.
     q : array_like of real numbers, shape (..., n, 4)
-        sample rotations, quaternion i at q + 4*i [n x 4; unit quaternions]
+        sample rotations, quaternion i at q[i]. Unit quaternions.
     method : {'forward', 'backward', 'central', 'fourth'} or Diff or int, default 'central'
-        the difference scheme [one of QC_DIFF_FORWARD, QC_DIFF_BACKWARD, QC_DIFF_CENTRAL,
-        QC_DIFF_FOURTH; bindings' default QC_DIFF_CENTRAL]
+        the difference scheme.
     frame : {'body', 'world'} or Frame or int, default 'body'
-        the frame of the result [one of QC_FRAME_BODY, QC_FRAME_WORLD; bindings' default
-        QC_FRAME_BODY]
+        the frame of the result.
     alpha : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4438,7 +4432,7 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     Returns
     -------
     alpha : ndarray of float64, shape (..., n, 3)
-        angular acceleration at each sample [n x 3]
+        angular acceleration at each sample.
 
     Raises
     ------
@@ -4451,7 +4445,7 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
     UnsortedError
         t not strictly increasing.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     DomainError
         consecutive samples pi apart (within 2^-40 rad).
     NoMemoryError
@@ -4481,10 +4475,10 @@ def angular_acceleration(t, q, method='central', frame='body', *, alpha=None, ou
 def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     """The attitudes at t[i] from body rates sampled at t[i] and a start attitude.
 
-    q[4*i ..] = the attitude at t[i], i < n, from body rates omega[3*i ..] at t[i] (rad per unit
-    of t; e.g. gyroscope samples) and the start q[0 ..] = q0/|q0|, by `method` (the table of
-    quatcalc_integration). t strictly increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID,
-    CONING to do anything; MAGNUS4 needs n >= 4). The output may overlap the inputs.
+    q[i] = the attitude at t[i], i < n, from body rates omega[i] at t[i] (rad per unit of t;
+    e.g. gyroscope samples) and the start q[0] = q0/|q0|, by `method`. t strictly
+    increasing, any spacing. n >= 1 (2 for ZOH, TRAPEZOID, CONING to do anything; MAGNUS4
+    needs n >= 4). The output may overlap the inputs.
 
     Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
     fixed-shape argument may have them too), every series has the same n, and the C function
@@ -4493,14 +4487,13 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     Parameters
     ----------
     t : array_like of real numbers, shape (..., n)
-        sample times [n values; strictly increasing]
+        sample times. Strictly increasing.
     omega : array_like of real numbers, shape (..., n, 3)
-        body rates at the samples [n x 3]
+        body rates at the samples.
     q0 : array_like of real numbers, shape (..., 4)
-        attitude at t[0] [4; unit quaternion]
+        attitude at t[0]. Unit quaternion.
     method : {'zoh', 'trapezoid', 'coning', 'magnus4'} or Integrate or int, default 'coning'
-        the integration rule [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID,
-        QC_INTEGRATE_CONING, QC_INTEGRATE_MAGNUS4; bindings' default QC_INTEGRATE_CONING]
+        the integration rule.
     q : ndarray of float64, shape (..., n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4508,7 +4501,7 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., n, 4)
-        attitudes at the samples [n x 4; unit quaternions]
+        attitudes at the samples. Unit quaternions.
 
     Raises
     ------
@@ -4521,7 +4514,7 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
     UnsortedError
         t not strictly increasing.
     NotUnitError
-        q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within unit_tolerance() of unit norm.
     NoMemoryError
         allocation failed.
     QuatcalcOverflowError
@@ -4548,15 +4541,15 @@ def integrate_samples(t, omega, q0, method='coning', *, q=None, out=None):
 
 def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=None, J_w1=None):
     """One step q1 = q0 (+) Phi(w0, w1, dt) of ZOH, TRAPEZOID or CONING, and the Jacobians an
-    error-state Kalman filter propagates.
-    In the eq. 67 convention, q1(q0 (+) d) (-) q1 = J_q0 d; plain derivatives for the rates:
+    error-state Kalman filter propagates. In the eq. 67 convention, q1(q0 (+) d) (-) q1 =
+    J_q0 d; plain derivatives for the rates:
 
            J_q0 = R(Exp Phi)^T,   J_w0 = J_r(Phi) dPhi/dw0,   J_w1 = J_r(Phi) dPhi/dw1
            dPhi/dw0 = dt I (ZOH),  dt/2 I (TRAPEZOID),  dt/2 I - dt^2/12 [w1 x] (CONING)
            dPhi/dw1 = 0,           dt/2 I,              dt/2 I + dt^2/12 [w0 x]
 
-    J_r is qc_right_jacobian(). Any of q1, J_q0, J_w0, J_w1 may be NULL (not computed), not all.
-    dt may be negative (a backward step).
+    J_r is right_jacobian(). Any of q1, J_q0, J_w0, J_w1 may be False (not computed), not
+    all. dt may be negative (a backward step).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -4564,16 +4557,15 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
     Parameters
     ----------
     q0 : array_like of real numbers, shape (..., 4)
-        attitude at the start of the step [4; unit quaternion]
+        attitude at the start of the step. Unit quaternion.
     w0 : array_like of real numbers, shape (..., 3)
-        body rate at the start [3]
+        body rate at the start.
     w1 : array_like of real numbers, shape (..., 3)
-        body rate at the end [3]
+        body rate at the end.
     dt : float or array_like, shape (...)
-        the step, in units of t
+        the step, in units of t.
     method : {'zoh', 'trapezoid', 'coning', 'magnus4'} or Integrate or int, default 'coning'
-        the integration rule [one of QC_INTEGRATE_ZOH, QC_INTEGRATE_TRAPEZOID,
-        QC_INTEGRATE_CONING; bindings' default QC_INTEGRATE_CONING]
+        the integration rule.
     q1 : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -4590,13 +4582,13 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
     Returns
     -------
     q1 : ndarray of float64, shape (..., 4)
-        attitude at the end [4; unit quaternion; optional: NULL when not wanted]
+        attitude at the end. Unit quaternion.
     J_q0 : ndarray of float64, shape (..., 3, 3)
-        dq1/dq0 [3x3 row-major; optional: NULL when not wanted]
+        dq1/dq0.
     J_w0 : ndarray of float64, shape (..., 3, 3)
-        dq1/dw0 [3x3 row-major; optional: NULL when not wanted]
+        dq1/dw0.
     J_w1 : ndarray of float64, shape (..., 3, 3)
-        dq1/dw1 [3x3 row-major; optional: NULL when not wanted]
+        dq1/dw1.
 
     The outputs come as a tuple in this order.
 
@@ -4605,7 +4597,7 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
     NotFiniteError
         an input is not finite.
     NotUnitError
-        q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         unknown method, QC_INTEGRATE_MAGNUS4, or no output.
     QuatcalcOverflowError
@@ -4628,22 +4620,24 @@ def integrate_step(q0, w0, w1, dt, method='coning', *, q1=None, J_q0=None, J_w0=
 
 
 def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=None):
-    """q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4 with
-    Gauss points.
+    """q1 = q(t1) from q(t0) = q0/|q0| and the body rate omega(t) = fn(t, user), by Magnus-4
+    with Gauss points.
 
     fn is called twice per step, never at t0 or t1 themselves: - steps > 0, tolerance = 0:
-    `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps, h <= |t1 - t0|/16
-    (at least 16 steps). A step is accepted when its error estimate, the larger of |(two half
-    steps) (-) (one step)|/15 and |(two half steps) (-) (Magnus-4 on the step's ends and middle,
-    Simpson's nodes)|, is at most tolerance |h|/|t1 - t0|, so the attitude error at t1 is of the
-    order of `tolerance` radians; the two half steps are kept (no extrapolation, no
-    renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a factor 1/5 to 4. At most
-    10^7 accepted steps. A discontinuity of omega (seen at a step's end) cannot meet a per-
-    length tolerance: QC_ERR_NOT_CONVERGED; integrate piecewise between discontinuities.
-    Features of omega narrower than about h/10 that fall between all nodes are not seen.
+    `steps` equal steps (order 4); - steps = 0, tolerance > 0: adaptive steps, h <= |t1 -
+    t0|/16 (at least 16 steps). A step is accepted when its error estimate, the larger of
+    |(two half steps) (-) (one step)|/15 and |(two half steps) (-) (Magnus-4 on the step's
+    ends and middle, Simpson's nodes)|, is at most tolerance |h|/|t1 - t0|, so the attitude
+    error at t1 is of the order of `tolerance` radians; the two half steps are kept (no
+    extrapolation, no renormalisation); h changes by 0.9 (allowed/error)^(1/5), within a
+    factor 1/5 to 4. At most 10^7 accepted steps. A discontinuity of omega (seen at a step's
+    end) cannot meet a per- length tolerance: QC_ERR_NOT_CONVERGED; integrate piecewise
+    between discontinuities. Features of omega narrower than about h/10 that fall between
+    all nodes are not seen.
 
-    Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a finite t
-    inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a double).
+    Times are offsets from t0 kept in halves: any finite t0, t1 work (fn always gets a
+    finite t inside [t0, t1]; where |t1 - t0| is far below ulp(t0) it gets t rounded to a
+    double).
 
     t1 < t0 integrates backward; t1 = t0 gives q1 = q0/|q0|. fn must be reentrant if this is
     called from several threads. On failure q1 is untouched.
@@ -4651,17 +4645,17 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     Parameters
     ----------
     fn : callable
-        the body rate [callback]
+        the body rate.
     q0 : array_like of real numbers, shape (4),
-        attitude at t0 [4; unit quaternion]
+        attitude at t0. Unit quaternion.
     t0 : float
-        start time
+        start time.
     t1 : float
-        end time
+        end time.
     steps : int
-        number of equal steps, or 0 for adaptive steps
+        number of equal steps, or 0 for adaptive steps.
     tolerance : float
-        attitude error at t1 in radians (adaptive), or 0 [in [0, inf]]
+        attitude error at t1 in radians (adaptive), or 0. In [0, inf].
     q1 : ndarray of float64, shape (4),, optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4672,9 +4666,9 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     Returns
     -------
     q1 : ndarray of float64, shape (4),
-        attitude at t1 [4; unit quaternion]
+        attitude at t1. Unit quaternion.
     steps_taken : int
-        the number of accepted steps, also on failure [optional: NULL when not wanted]
+        the number of accepted steps, also on failure.
 
     The outputs come as a tuple in this order.
 
@@ -4683,7 +4677,7 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
     NotFiniteError
         q0, t0, t1, tolerance, or an omega returned by fn is not finite.
     NotUnitError
-        q0 is not within qc_unit_tolerance() of unit norm.
+        q0 is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         both or neither of steps and tolerance given, negative tolerance.
     CallbackError
@@ -4704,27 +4698,27 @@ def integrate_rate_fn(fn, q0, t0, t1, steps, tolerance, *, q1=None, steps_taken=
 
 
 def trajectory_create(t, q, kind='cubic_c2'):
-    """A new trajectory of kind `kind` through (t[i], q[4*i ..]), i < n, with the policy
+    """A new trajectory of kind `kind` through (t[i], q[i]), i < n, with the policy
     QC_RANGE_ERROR.
 
-    Free it with qc_trajectory_destroy(). On failure *out is untouched and nothing is allocated.
+    Free it with trajectory_destroy(). On failure *out is untouched and nothing is
+    allocated.
 
     A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
 
     Parameters
     ----------
     t : array_like of real numbers, shape (n,)
-        keyframe times [n values; strictly increasing]
+        keyframe times. Strictly increasing.
     q : array_like of real numbers, shape (n, 4)
-        keyframe rotations [n x 4; unit quaternions]
+        keyframe rotations. Unit quaternions.
     kind : {'slerp', 'squad', 'cubic_c2', 'bspline'} or Traj or int, default 'cubic_c2'
-        the interpolation [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2,
-        QC_TRAJ_BSPLINE; bindings' default QC_TRAJ_CUBIC_C2]
+        the interpolation.
 
     Returns
     -------
     out : Trajectory
-        receives the new trajectory
+        receives the new trajectory.
 
     Raises
     ------
@@ -4737,7 +4731,7 @@ def trajectory_create(t, q, kind='cubic_c2'):
     UnsortedError
         t not strictly increasing.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     NoMemoryError
         allocation failed (e.g. a huge n: checked before the arrays are read).
     NotConvergedError
@@ -4764,27 +4758,25 @@ def trajectory_create(t, q, kind='cubic_c2'):
 
 
 def trajectory_create_ex(t, q, kind='cubic_c2', policy='error'):
-    """As qc_trajectory_create(), with an out-of-range policy.
+    """As trajectory_create(), with an out-of-range policy.
 
     A count too large to allocate fails with QC_ERR_NOMEM before any array is read.
 
     Parameters
     ----------
     t : array_like of real numbers, shape (n,)
-        keyframe times [n values; strictly increasing]
+        keyframe times. Strictly increasing.
     q : array_like of real numbers, shape (n, 4)
-        keyframe rotations [n x 4; unit quaternions]
+        keyframe rotations. Unit quaternions.
     kind : {'slerp', 'squad', 'cubic_c2', 'bspline'} or Traj or int, default 'cubic_c2'
-        the interpolation [one of QC_TRAJ_SLERP, QC_TRAJ_SQUAD, QC_TRAJ_CUBIC_C2,
-        QC_TRAJ_BSPLINE; bindings' default QC_TRAJ_CUBIC_C2]
+        the interpolation.
     policy : {'error', 'clamp', 'extrapolate'} or Range or int, default 'error'
-        what evaluation outside the range does [one of QC_RANGE_ERROR, QC_RANGE_CLAMP,
-        QC_RANGE_EXTRAPOLATE; bindings' default QC_RANGE_ERROR]
+        what evaluation outside the range does.
 
     Returns
     -------
     out : Trajectory
-        receives the new trajectory
+        receives the new trajectory.
 
     Raises
     ------
@@ -4797,7 +4789,7 @@ def trajectory_create_ex(t, q, kind='cubic_c2', policy='error'):
     UnsortedError
         t not strictly increasing.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     NoMemoryError
         allocation failed.
     NotConvergedError
@@ -4822,12 +4814,12 @@ def trajectory_create_ex(t, q, kind='cubic_c2', policy='error'):
 
 
 def trajectory_destroy(traj):
-    """Frees a trajectory. NULL is a no-op.
+    """Frees a trajectory. False is a no-op.
     
     Parameters
     ----------
     traj : Trajectory
-        the trajectory, or NULL [handle]
+        the trajectory, or False.
     
     Raises
     ------
@@ -4848,15 +4840,15 @@ def trajectory_destroy(traj):
 def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
     """The attitude q(t), body angular velocity omega(t) and acceleration alpha(t).
 
-    Any of q, omega, alpha may be NULL (not computed), not all three. On a keyframe t_i the
+    Any of q, omega, alpha may be False (not computed), not all three. On a keyframe t_i the
     interval starting at t_i is used (the last one at t_end).
 
     Parameters
     ----------
     traj : Trajectory
-        the trajectory [handle]
+        the trajectory.
     t : float
-        the time [a time in the trajectory's range]
+        the time. A time in the trajectory's range.
     q : ndarray of float64, shape (4),, optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -4870,11 +4862,11 @@ def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
     Returns
     -------
     q : ndarray of float64, shape (4),
-        q(t) [4; unit quaternion; optional: NULL when not wanted]
+        q(t) Unit quaternion.
     omega : ndarray of float64, shape (3),
-        omega(t) [3; optional: NULL when not wanted]
+        omega(t)
     alpha : ndarray of float64, shape (3),
-        alpha(t) [3; optional: NULL when not wanted]
+        alpha(t)
 
     The outputs come as a tuple in this order.
 
@@ -4883,7 +4875,7 @@ def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
     NotFiniteError
         t is not finite.
     InvalidArgumentError
-        q, omega and alpha are all NULL.
+        q, omega and alpha are all False.
     OutOfRangeError
         t outside the range under QC_RANGE_ERROR.
     QuatcalcOverflowError
@@ -4900,17 +4892,17 @@ def trajectory_eval(traj, t, *, q=None, omega=None, alpha=None):
 
 
 def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
-    """qc_trajectory_eval() at t[j], j < m.
+    """trajectory_eval() at t[j], j < m.
 
-    Into q[4*j ..], omega[3*j ..], alpha[3*j ..] (each may be NULL, not all). All times are
-    checked first: on failure nothing is written. m = 0 is a no-op.
+    Into q[j], omega[j], alpha[j] (each may be False, not all). All times are checked first:
+    on failure nothing is written. m = 0 is a no-op.
 
     Parameters
     ----------
     traj : Trajectory
-        the trajectory [handle]
+        the trajectory.
     t : array_like of real numbers, shape (n,)
-        the times [m values; a time in the trajectory's range]
+        the times. A time in the trajectory's range.
     q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -4924,11 +4916,11 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
     Returns
     -------
     q : ndarray of float64, shape (n, 4)
-        q(t_j) [m x 4; unit quaternions; optional: NULL when not wanted]
+        q(t_j) Unit quaternions.
     omega : ndarray of float64, shape (n, 3)
-        omega(t_j) [m x 3; optional: NULL when not wanted]
+        omega(t_j)
     alpha : ndarray of float64, shape (n, 3)
-        alpha(t_j) [m x 3; optional: NULL when not wanted]
+        alpha(t_j)
 
     The outputs come as a tuple in this order.
 
@@ -4937,7 +4929,7 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
     NotFiniteError
         a t_j is not finite.
     InvalidArgumentError
-        q, omega and alpha are all NULL.
+        q, omega and alpha are all False.
     OutOfRangeError
         a t_j outside the range under QC_RANGE_ERROR.
     NoMemoryError
@@ -4968,7 +4960,7 @@ def trajectory_range(traj, *, t_begin=None, t_end=None):
     Parameters
     ----------
     traj : Trajectory
-        the trajectory [handle]
+        the trajectory.
     t_begin : ndarray of float64, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -4979,9 +4971,9 @@ def trajectory_range(traj, *, t_begin=None, t_end=None):
     Returns
     -------
     t_begin : float
-        start of the range
+        start of the range.
     t_end : float
-        end of the range
+        end of the range.
 
     The outputs come as a tuple in this order.
 
@@ -4999,13 +4991,13 @@ def trajectory_range(traj, *, t_begin=None, t_end=None):
 
 
 def trajectory_sample_count(traj, *, n=None, out=None):
-    """The number of keyframes (control rotations for QC_TRAJ_BSPLINE) the trajectory was created
-    with.
+    """The number of keyframes (control rotations for QC_TRAJ_BSPLINE) the trajectory was
+    created with.
 
     Parameters
     ----------
     traj : Trajectory
-        the trajectory [handle]
+        the trajectory.
     n : ndarray of uintp, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5013,7 +5005,7 @@ def trajectory_sample_count(traj, *, n=None, out=None):
     Returns
     -------
     n : int
-        number of keyframes
+        number of keyframes.
 
     Raises
     ------
@@ -5033,12 +5025,12 @@ def trajectory_sample_count(traj, *, n=None, out=None):
 def trajectory_info(traj, *, kind=None, policy=None):
     """The kind and the out-of-range policy of a trajectory.
 
-    Either pointer may be NULL, not both.
+    Either pointer may be False, not both.
 
     Parameters
     ----------
     traj : Trajectory
-        the trajectory [handle]
+        the trajectory.
     kind : ndarray of int32, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -5049,16 +5041,16 @@ def trajectory_info(traj, *, kind=None, policy=None):
     Returns
     -------
     kind : int
-        its `QC_TRAJ_*` kind [optional: NULL when not wanted]
+        its `QC_TRAJ_*` kind.
     policy : int
-        its `QC_RANGE_*` policy [optional: NULL when not wanted]
+        its `QC_RANGE_*` policy.
 
     The outputs come as a tuple in this order.
 
     Raises
     ------
     InvalidArgumentError
-        kind and policy are both NULL.
+        kind and policy are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -5072,24 +5064,23 @@ def trajectory_info(traj, *, kind=None, policy=None):
 
 def trajectory_control_jacobians(traj, t, *, first=None, J=None):
     """For QC_TRAJ_BSPLINE: the Jacobians of q(t) with respect to the 4 control rotations it
-    depends on.
-    q(t) depends on the controls first .. first + 3 (*first = i - 1 on [t_i, t_i+1]); J[9*k ..]
-    (row-major) is the Jacobian of q(t) with respect to control first + k in the eq. 67
-    convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With p_j = q_first+j, A_j =
-    Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
+    depends on. q(t) depends on the controls first .. first + 3 (first = i - 1 on [t_i,
+    t_i+1]); J[k] (row-major) is the Jacobian of q(t) with respect to control first + k in
+    the eq. 67 convention: q(.., p_k (+) d, ..) (-) q = J_k d + O(|d|^2). With p_j =
+    q_first+j, A_j = Exp(l_j d_j), P_j = A_j+1 ... A_3 (P_3 = 1):
 
            J_k = [k = 0] R(P_0)^T + [k >= 1] R(P_k)^T J_r(l_k d_k) l_k J_r^-1(d_k)
                  - [k <= 2] R(P_k+1)^T J_r(l_k+1 d_k+1) l_k+1 J_l^-1(d_k+1)
 
-    by the rules for (+) and (-) and the chain rule (eq. 83-85, The mathematics). Outside the
-    range: the end's Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
+    by the rules for (+) and (-) and the chain rule (eq. 83-85, The mathematics). Outside
+    the range: the end's Jacobians under QC_RANGE_CLAMP, QC_ERR_OUT_OF_RANGE otherwise.
 
     Parameters
     ----------
     traj : Trajectory
-        a QC_TRAJ_BSPLINE trajectory [handle]
+        a QC_TRAJ_BSPLINE trajectory.
     t : float
-        the time [a time in the trajectory's range]
+        the time. A time in the trajectory's range.
     first : ndarray of uintp, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5100,9 +5091,9 @@ def trajectory_control_jacobians(traj, t, *, first=None, J=None):
     Returns
     -------
     first : int
-        index of the first control q(t) depends on
+        index of the first control q(t) depends on.
     J : ndarray of float64, shape (4, 3, 3)
-        J_0 .. J_3, each 3x3 row-major [4 x 3x3 row-major]
+        J_0 .. J_3, each 3x3 row-major.
 
     The outputs come as a tuple in this order.
 
@@ -5130,7 +5121,7 @@ def trajectory_control_jacobians(traj, t, *, first=None, J=None):
 def compose_n(q, p, *, out=None):
     """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i p_i (qc_compose(), eq. 3).
+    out_i = q_i p_i (compose(), eq. 3).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5138,9 +5129,9 @@ def compose_n(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        left factors [n x 4]
+        left factors.
     p : array_like of real numbers, shape (n, 4)
-        right factors [n x 4]
+        right factors.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5148,7 +5139,7 @@ def compose_n(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -5172,7 +5163,7 @@ def compose_n(q, p, *, out=None):
 def compose_1n(q, p, *, out=None):
     """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q p_i (qc_compose(), eq. 3) for one q: one rotation applied after many.
+    out_i = q p_i (compose(), eq. 3) for one q: one rotation applied after many.
 
     With unit quaternions, R(out_i) = R(q) R(p_i).
 
@@ -5182,9 +5173,9 @@ def compose_1n(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the left factor of every product [4]
+        the left factor of every product.
     p : array_like of real numbers, shape (n, 4)
-        right factors [n x 4]
+        right factors.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5192,7 +5183,7 @@ def compose_1n(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -5216,7 +5207,7 @@ def compose_1n(q, p, *, out=None):
 def compose_n1(q, p, *, out=None):
     """The batch form of compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i p (qc_compose(), eq. 3) for one p: many rotations composed with one applied
+    out_i = q_i p (compose(), eq. 3) for one p: many rotations composed with one applied
     first.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -5225,9 +5216,9 @@ def compose_n1(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        left factors [n x 4]
+        left factors.
     p : array_like of real numbers, shape (..., 4)
-        the right factor of every product [4]
+        the right factor of every product.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5235,7 +5226,7 @@ def compose_n1(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -5259,7 +5250,7 @@ def compose_n1(q, p, *, out=None):
 def inverse_n(q, *, out=None):
     """The batch form of inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i^-1 (qc_inverse(), eq. 4).
+    out_i = q_i^-1 (inverse(), eq. 4).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5267,7 +5258,7 @@ def inverse_n(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        quaternions [n x 4]
+        quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5275,7 +5266,7 @@ def inverse_n(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        inverses [n x 4]
+        inverses.
 
     Raises
     ------
@@ -5299,7 +5290,7 @@ def inverse_n(q, *, out=None):
 def normalize_n(q, *, out=None):
     """The batch form of normalize: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i / |q_i| (qc_normalize()).
+    out_i = q_i / |q_i| (normalize()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5307,7 +5298,7 @@ def normalize_n(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        quaternions [n x 4]
+        quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5315,7 +5306,7 @@ def normalize_n(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        unit quaternions [n x 4; unit quaternions]
+        unit quaternions. Unit quaternions.
 
     Raises
     ------
@@ -5339,7 +5330,7 @@ def normalize_n(q, *, out=None):
 def rotate_n(q, v, *, out=None):
     """The batch form of rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i) v_i (qc_rotate(), eq. 17).
+    out_i = R(q_i) v_i (rotate(), eq. 17).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5347,9 +5338,9 @@ def rotate_n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5357,7 +5348,7 @@ def rotate_n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -5381,7 +5372,7 @@ def rotate_n(q, v, *, out=None):
 def rotate_1n(q, v, *, out=None):
     """The batch form of rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q) v_i (qc_rotate(), eq. 17): one rotation applied to n vectors.
+    out_i = R(q) v_i (rotate(), eq. 17): one rotation applied to n vectors.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5389,9 +5380,9 @@ def rotate_1n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5399,7 +5390,7 @@ def rotate_1n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -5423,7 +5414,7 @@ def rotate_1n(q, v, *, out=None):
 def rotate_inverse_n(q, v, *, out=None):
     """The batch form of rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i)^T v_i (qc_rotate_inverse()).
+    out_i = R(q_i)^T v_i (rotate_inverse()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5431,9 +5422,9 @@ def rotate_inverse_n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5441,7 +5432,7 @@ def rotate_inverse_n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -5465,7 +5456,7 @@ def rotate_inverse_n(q, v, *, out=None):
 def rotate_inverse_1n(q, v, *, out=None):
     """The batch form of rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q)^T v_i (qc_rotate_inverse()) for one q.
+    out_i = R(q)^T v_i (rotate_inverse()) for one q.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5473,9 +5464,9 @@ def rotate_inverse_1n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5483,7 +5474,7 @@ def rotate_inverse_1n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -5507,7 +5498,7 @@ def rotate_inverse_1n(q, v, *, out=None):
 def expmap_n(v, *, q=None, out=None):
     """The batch form of expmap: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = Exp(v_i) (qc_expmap(), eq. 13, 15).
+    q_i = Exp(v_i) (expmap(), eq. 13, 15).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5515,7 +5506,7 @@ def expmap_n(v, *, q=None, out=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (n, 3)
-        rotation vectors, radians [n x 3]
+        rotation vectors, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5523,7 +5514,7 @@ def expmap_n(v, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
 
     Raises
     ------
@@ -5549,7 +5540,7 @@ def expmap_n(v, *, q=None, out=None):
 def logmap_n(q, *, v=None, out=None):
     """The batch form of logmap: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    v_i = Log(q_i) (qc_logmap()), shortest branch.
+    v_i = Log(q_i) (logmap()), shortest branch.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5557,7 +5548,7 @@ def logmap_n(q, *, v=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5565,7 +5556,7 @@ def logmap_n(q, *, v=None, out=None):
     Returns
     -------
     v : ndarray of float64, shape (..., 3)
-        rotation vectors, radians [n x 3]
+        rotation vectors, radians.
 
     Raises
     ------
@@ -5591,7 +5582,7 @@ def logmap_n(q, *, v=None, out=None):
 def to_matrix_n(q, *, R=None, out=None):
     """The batch form of to_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    R_i = R(q_i) (qc_to_matrix(), eq. 16), row-major.
+    R_i = R(q_i) (to_matrix(), eq. 16), row-major.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5599,7 +5590,7 @@ def to_matrix_n(q, *, R=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5607,7 +5598,7 @@ def to_matrix_n(q, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        their matrices [n x 3x3 row-major; rotation matrixs]
+        their matrices. Rotation matrixs.
 
     Raises
     ------
@@ -5633,7 +5624,7 @@ def to_matrix_n(q, *, R=None, out=None):
 def from_matrix_n(R, *, q=None, out=None):
     """The batch form of from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the same
+    q_i with R(q_i) = R_i (from_matrix(): Shepperd's method, canonical q0 >= 0, the same
     orthonormality test).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -5642,7 +5633,7 @@ def from_matrix_n(R, *, q=None, out=None):
     Parameters
     ----------
     R : array_like of real numbers, shape (n, 3, 3)
-        rotation matrices [n x 3x3 row-major; rotation matrixs]
+        rotation matrices. Rotation matrixs.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5650,7 +5641,7 @@ def from_matrix_n(R, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        their quaternions [n x 4; unit quaternions]
+        their quaternions. Unit quaternions.
 
     Raises
     ------
@@ -5676,7 +5667,7 @@ def from_matrix_n(R, *, q=None, out=None):
 def boxplus_n(q, v, *, out=None):
     """The batch form of boxplus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i (+) v_i = q_i Exp(v_i) (qc_boxplus(), eq. 32).
+    out_i = q_i (+) v_i = q_i Exp(v_i) (boxplus(), eq. 32).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5684,9 +5675,9 @@ def boxplus_n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        perturbations, radians [n x 3]
+        perturbations, radians.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5694,7 +5685,7 @@ def boxplus_n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        perturbed rotations [n x 4; unit quaternions]
+        perturbed rotations. Unit quaternions.
 
     Raises
     ------
@@ -5718,7 +5709,7 @@ def boxplus_n(q, v, *, out=None):
 def boxminus_n(q, p, *, out=None):
     """The batch form of boxminus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i (-) p_i = Log(p_i^-1 q_i) (qc_boxminus(), eq. 33), shortest branch.
+    out_i = q_i (-) p_i = Log(p_i^-1 q_i) (boxminus(), eq. 33), shortest branch.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5726,9 +5717,9 @@ def boxminus_n(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        end rotations [n x 4; unit quaternions]
+        end rotations. Unit quaternions.
     p : array_like of real numbers, shape (n, 4)
-        start rotations [n x 4; unit quaternions]
+        start rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5736,7 +5727,7 @@ def boxminus_n(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        differences, radians [n x 3]
+        differences, radians.
 
     Raises
     ------
@@ -5760,7 +5751,7 @@ def boxminus_n(q, p, *, out=None):
 def between_n(q1, q2, *, out=None):
     """The batch form of between: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q1_i^-1 q2_i (qc_between(), eq. 57).
+    out_i = q1_i^-1 q2_i (between(), eq. 57).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5768,9 +5759,9 @@ def between_n(q1, q2, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        start rotations [n x 4; unit quaternions]
+        start rotations. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        end rotations [n x 4; unit quaternions]
+        end rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5778,7 +5769,7 @@ def between_n(q1, q2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1_i^-1 q2_i [n x 4; unit quaternions]
+        q1_i^-1 q2_i. Unit quaternions.
 
     Raises
     ------
@@ -5802,7 +5793,7 @@ def between_n(q1, q2, *, out=None):
 def slerp_n(q1, q2, eta, *, out=None):
     """The batch form of slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (qc_slerp(), eq. 35),
+    out_i = slerp(q1_i, q2_i, eta_i) = q1_i (+) eta_i (q2_i (-) q1_i) (slerp(), eq. 35),
     shortest path, any finite eta_i.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -5811,11 +5802,11 @@ def slerp_n(q1, q2, eta, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        rotations at eta = 0 [n x 4; unit quaternions]
+        rotations at eta = 0. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        rotations at eta = 1 [n x 4; unit quaternions]
+        rotations at eta = 1. Unit quaternions.
     eta : array_like of real numbers, shape (n,)
-        interpolation parameters [n values]
+        interpolation parameters.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5823,7 +5814,7 @@ def slerp_n(q1, q2, eta, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        interpolated rotations [n x 4; unit quaternions]
+        interpolated rotations. Unit quaternions.
 
     Raises
     ------
@@ -5847,7 +5838,7 @@ def slerp_n(q1, q2, eta, *, out=None):
 def slerp_n_scalar(q1, q2, eta, *, out=None):
     """The batch form of slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    As qc_slerp_n() with the same eta for every element.
+    As slerp_n() with the same eta for every element.
 
     A non-finite eta fails every element (QC_ERR_NOT_FINITE, *n_bad = n).
 
@@ -5857,11 +5848,11 @@ def slerp_n_scalar(q1, q2, eta, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        rotations at eta = 0 [n x 4; unit quaternions]
+        rotations at eta = 0. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        rotations at eta = 1 [n x 4; unit quaternions]
+        rotations at eta = 1. Unit quaternions.
     eta : float or array_like, shape (...)
-        the interpolation parameter of every element
+        the interpolation parameter of every element.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -5869,7 +5860,7 @@ def slerp_n_scalar(q1, q2, eta, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        interpolated rotations [n x 4; unit quaternions]
+        interpolated rotations. Unit quaternions.
 
     Raises
     ------
@@ -5893,11 +5884,11 @@ def slerp_n_scalar(q1, q2, eta, *, out=None):
 def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
     """The batch form of jacobian_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    Jacobians of q1_i q2_i, element by element qc_jacobian_compose() (eq. 74-75): J1_i =
+    Jacobians of q1_i q2_i, element by element jacobian_compose() (eq. 74-75): J1_i =
     R(q2_i)^T, J2_i = I.
 
-    Either Jacobian may be NULL (not computed) but not both (QC_ERR_INVALID_ARGUMENT before any
-    element, *first_bad = 0, *n_bad = n).
+    Either Jacobian may be False (not computed) but not both (QC_ERR_INVALID_ARGUMENT before
+    any element, *first_bad = 0, *n_bad = n).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5905,9 +5896,9 @@ def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        left factors [n x 4; unit quaternions]
+        left factors. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        right factors [n x 4; unit quaternions]
+        right factors. Unit quaternions.
     J1 : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -5918,16 +5909,16 @@ def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
     Returns
     -------
     J1 : ndarray of float64, shape (..., 3, 3)
-        d(q1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1 q2)/dq1.
     J2 : ndarray of float64, shape (..., 3, 3)
-        d(q1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1 q2)/dq2.
 
     The outputs come as a tuple in this order.
 
     Raises
     ------
     InvalidArgumentError
-        J1 and J2 are both NULL.
+        J1 and J2 are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -5948,11 +5939,11 @@ def jacobian_compose_n(q1, q2, *, J1=None, J2=None):
 def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
     """The batch form of jacobian_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    Jacobians of R(q_i) v_i, element by element qc_jacobian_rotate(): Jq_i = -R(q_i) [v_i x],
+    Jacobians of R(q_i) v_i, element by element jacobian_rotate(): Jq_i = -R(q_i) [v_i x],
     Jv_i = R(q_i).
 
-    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
-    qc_jacobian_compose_n()).
+    Either Jacobian may be False but not both (QC_ERR_INVALID_ARGUMENT, as
+    jacobian_compose_n()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5960,9 +5951,9 @@ def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -5973,16 +5964,16 @@ def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
     Returns
     -------
     Jq : ndarray of float64, shape (..., 3, 3)
-        d(R(q) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q) v)/dq.
     Jv : ndarray of float64, shape (..., 3, 3)
-        d(R(q) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q) v)/dv.
 
     The outputs come as a tuple in this order.
 
     Raises
     ------
     InvalidArgumentError
-        Jq and Jv are both NULL.
+        Jq and Jv are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -6003,11 +5994,11 @@ def jacobian_rotate_n(q, v, *, Jq=None, Jv=None):
 def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
     """The batch form of jacobian_boxplus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    Jacobians of q_i (+) v_i, element by element qc_jacobian_boxplus(): Jq_i = R(Exp(v_i))^T,
+    Jacobians of q_i (+) v_i, element by element jacobian_boxplus(): Jq_i = R(Exp(v_i))^T,
     Jv_i = J_r(v_i).
 
-    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
-    qc_jacobian_compose_n()).
+    Either Jacobian may be False but not both (QC_ERR_INVALID_ARGUMENT, as
+    jacobian_compose_n()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6015,9 +6006,9 @@ def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        perturbations, radians [n x 3]
+        perturbations, radians.
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -6028,16 +6019,16 @@ def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
     Returns
     -------
     Jq : ndarray of float64, shape (..., 3, 3)
-        d(q (+) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (+) v)/dq.
     Jv : ndarray of float64, shape (..., 3, 3)
-        d(q (+) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (+) v)/dv.
 
     The outputs come as a tuple in this order.
 
     Raises
     ------
     InvalidArgumentError
-        Jq and Jv are both NULL.
+        Jq and Jv are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -6058,11 +6049,11 @@ def jacobian_boxplus_n(q, v, *, Jq=None, Jv=None):
 def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
     """The batch form of jacobian_boxminus: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    Jacobians of d_i = q_i (-) p_i, element by element qc_jacobian_boxminus(): Jq_i =
+    Jacobians of d_i = q_i (-) p_i, element by element jacobian_boxminus(): Jq_i =
     J_r^-1(d_i), Jp_i = -J_l^-1(d_i).
 
-    Either Jacobian may be NULL but not both (QC_ERR_INVALID_ARGUMENT, as
-    qc_jacobian_compose_n()).
+    Either Jacobian may be False but not both (QC_ERR_INVALID_ARGUMENT, as
+    jacobian_compose_n()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6070,9 +6061,9 @@ def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        end rotations [n x 4; unit quaternions]
+        end rotations. Unit quaternions.
     p : array_like of real numbers, shape (n, 4)
-        start rotations [n x 4; unit quaternions]
+        start rotations. Unit quaternions.
     Jq : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
@@ -6083,16 +6074,16 @@ def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
     Returns
     -------
     Jq : ndarray of float64, shape (..., 3, 3)
-        d(q (-) p)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (-) p)/dq.
     Jp : ndarray of float64, shape (..., 3, 3)
-        d(q (-) p)/dp [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (-) p)/dp.
 
     The outputs come as a tuple in this order.
 
     Raises
     ------
     InvalidArgumentError
-        Jq and Jp are both NULL.
+        Jq and Jp are both False.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -6113,11 +6104,11 @@ def jacobian_boxminus_n(q, p, *, Jq=None, Jp=None):
 def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     """The batch form of compose_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_compose_j(), eq. 74-75).
+    out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (compose_j(), eq. 74-75).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_compose_j() on every dispatch path.
+    paths); every output is bitwise that of compose_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6125,9 +6116,9 @@ def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        left factors [n x 4; unit quaternions]
+        left factors. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        right factors [n x 4; unit quaternions]
+        right factors. Unit quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6141,11 +6132,11 @@ def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4; unit quaternions]
+        products. Unit quaternions.
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        d(q1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1 q2)/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        d(q1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1 q2)/dq2.
 
     The outputs come as a tuple in this order.
 
@@ -6171,11 +6162,11 @@ def compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
 def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     """The batch form of between_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (qc_between_j(), eq. 82, 85).
+    out_i = q1_i^-1 q2_i with J_q1_i = -R(out_i)^T, J_q2_i = I (between_j(), eq. 82, 85).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_between_j() on every dispatch path.
+    paths); every output is bitwise that of between_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6183,9 +6174,9 @@ def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        reference rotations [n x 4; unit quaternions]
+        reference rotations. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6199,11 +6190,11 @@ def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1^-1 q2 [n x 4; unit quaternions]
+        q1^-1 q2. Unit quaternions.
     J_q1 : ndarray of float64, shape (..., 3, 3)
-        d(q1^-1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1^-1 q2)/dq1.
     J_q2 : ndarray of float64, shape (..., 3, 3)
-        d(q1^-1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q1^-1 q2)/dq2.
 
     The outputs come as a tuple in this order.
 
@@ -6229,11 +6220,11 @@ def between_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
 def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
     """The batch form of rotate_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_rotate_j()).
+    out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (rotate_j()).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_rotate_j() on every dispatch path.
+    paths); every output is bitwise that of rotate_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6241,9 +6232,9 @@ def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6257,11 +6248,11 @@ def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
     J_q : ndarray of float64, shape (..., 3, 3)
-        d(R(q) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q) v)/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        d(R(q) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q) v)/dv.
 
     The outputs come as a tuple in this order.
 
@@ -6287,11 +6278,11 @@ def rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
 def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
     """The batch form of rotate_inverse_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (qc_rotate_inverse_j()).
+    out_i = R(q_i)^T v_i with J_q_i = [out_i x], J_v_i = R(q_i)^T (rotate_inverse_j()).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_rotate_inverse_j() on every dispatch path.
+    paths); every output is bitwise that of rotate_inverse_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6299,9 +6290,9 @@ def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6315,11 +6306,11 @@ def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        vectors rotated by q^-1 [n x 3]
+        vectors rotated by q^-1.
     J_q : ndarray of float64, shape (..., 3, 3)
-        d(R(q)^T v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q)^T v)/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        d(R(q)^T v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        d(R(q)^T v)/dv.
 
     The outputs come as a tuple in this order.
 
@@ -6345,11 +6336,11 @@ def rotate_inverse_j_n(q, v, *, out=None, J_q=None, J_v=None):
 def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
     """The batch form of boxplus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (qc_boxplus_j(), eq. 32).
+    out_i = q_i (+) v_i with J_q_i = R(Exp(v_i))^T, J_v_i = J_r(v_i) (boxplus_j(), eq. 32).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_boxplus_j() on every dispatch path.
+    paths); every output is bitwise that of boxplus_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6357,9 +6348,9 @@ def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        perturbations, radians [n x 3]
+        perturbations, radians.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6373,11 +6364,11 @@ def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        perturbed rotations [n x 4; unit quaternions]
+        perturbed rotations. Unit quaternions.
     J_q : ndarray of float64, shape (..., 3, 3)
-        d(q (+) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (+) v)/dq.
     J_v : ndarray of float64, shape (..., 3, 3)
-        d(q (+) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (+) v)/dv.
 
     The outputs come as a tuple in this order.
 
@@ -6403,12 +6394,12 @@ def boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
 def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
     """The batch form of boxminus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (qc_boxminus_j(), eq.
-    33).
+    out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i) (boxminus_j(),
+    eq. 33).
 
-    The value is required; either Jacobian may be NULL (not computed), both too. Shared
+    The value is required; either Jacobian may be False (not computed), both too. Shared
     intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
-    paths); every output is bitwise that of qc_boxminus_j() on every dispatch path.
+    paths); every output is bitwise that of boxminus_j() on every dispatch path.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6416,9 +6407,9 @@ def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        end rotations [n x 4; unit quaternions]
+        end rotations. Unit quaternions.
     p : array_like of real numbers, shape (n, 4)
-        start rotations [n x 4; unit quaternions]
+        start rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6432,11 +6423,11 @@ def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotation vectors, radians [n x 3]
+        rotation vectors, radians.
     J_q : ndarray of float64, shape (..., 3, 3)
-        d(q (-) p)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (-) p)/dq.
     J_p : ndarray of float64, shape (..., 3, 3)
-        d(q (-) p)/dp [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q (-) p)/dp.
 
     The outputs come as a tuple in this order.
 
@@ -6462,10 +6453,10 @@ def boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
 def inverse_j_n(q, *, out=None, J_q=None):
     """The batch form of inverse_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i^-1 with J_q_i = -R(q_i) (qc_inverse_j(), eq. 80).
+    out_i = q_i^-1 with J_q_i = -R(q_i) (inverse_j(), eq. 80).
 
-    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
-    of qc_inverse_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    The value is required; the Jacobian may be False (not computed). Every output is bitwise
+    that of inverse_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6473,7 +6464,7 @@ def inverse_j_n(q, *, out=None, J_q=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6484,9 +6475,9 @@ def inverse_j_n(q, *, out=None, J_q=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        inverse rotations [n x 4; unit quaternions]
+        inverse rotations. Unit quaternions.
     J_q : ndarray of float64, shape (..., 3, 3)
-        d(q^-1)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        d(q^-1)/dq.
 
     The outputs come as a tuple in this order.
 
@@ -6512,10 +6503,10 @@ def inverse_j_n(q, *, out=None, J_q=None):
 def expmap_j_n(v, *, q=None, J_v=None):
     """The batch form of expmap_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = Exp(v_i) with J_v_i = J_r(v_i) (qc_expmap_j(), eq. 13).
+    q_i = Exp(v_i) with J_v_i = J_r(v_i) (expmap_j(), eq. 13).
 
-    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
-    of qc_expmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    The value is required; the Jacobian may be False (not computed). Every output is bitwise
+    that of expmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6523,7 +6514,7 @@ def expmap_j_n(v, *, q=None, J_v=None):
     Parameters
     ----------
     v : array_like of real numbers, shape (n, 3)
-        rotation vectors, radians [n x 3]
+        rotation vectors, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6534,9 +6525,9 @@ def expmap_j_n(v, *, q=None, J_v=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     J_v : ndarray of float64, shape (..., 3, 3)
-        dExp(v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+        dExp(v)/dv.
 
     The outputs come as a tuple in this order.
 
@@ -6562,10 +6553,10 @@ def expmap_j_n(v, *, q=None, J_v=None):
 def logmap_j_n(q, *, v=None, J_q=None):
     """The batch form of logmap_j: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (qc_logmap_j(), shortest branch).
+    v_i = Log(q_i) with J_q_i = J_r^-1(v_i) (logmap_j(), shortest branch).
 
-    The value is required; the Jacobian may be NULL (not computed). Every output is bitwise that
-    of qc_logmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
+    The value is required; the Jacobian may be False (not computed). Every output is bitwise
+    that of logmap_j() on every dispatch path (SIMD kernels on the AVX2 / AVX-512 paths).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6573,7 +6564,7 @@ def logmap_j_n(q, *, v=None, J_q=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6584,9 +6575,9 @@ def logmap_j_n(q, *, v=None, J_q=None):
     Returns
     -------
     v : ndarray of float64, shape (..., 3)
-        rotation vectors, radians [n x 3]
+        rotation vectors, radians.
     J_q : ndarray of float64, shape (..., 3, 3)
-        dLog(q)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+        dLog(q)/dq.
 
     The outputs come as a tuple in this order.
 
@@ -6615,12 +6606,13 @@ def batch_set_dispatch(name):
     "auto" returns to CPU detection (the environment variable is not re-read). Calls running
     concurrently finish on the path they started with.
 
-    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+    Reads or changes state shared by the whole process (the batch dispatch path); the
+    generic argument tests leave it out.
 
     Parameters
     ----------
     name : str
-        "portable", "avx2", "avx512" or "auto" [NUL-terminated string]
+        "portable", "avx2", "avx512" or "auto".
 
     Raises
     ------
@@ -6641,12 +6633,13 @@ def batch_set_dispatch(name):
 def batch_dispatch_name():
     """The name of the active path: "portable", "avx2" or "avx512".
 
-    Reads or changes state shared by the whole process (the batch dispatch path); the generic argument tests leave it out.
+    Reads or changes state shared by the whole process (the batch dispatch path); the
+    generic argument tests leave it out.
 
     Returns
     -------
     object
-        a string in static storage; never NULL. Never fails.
+        a string in static storage; never None. Never fails.
 
     C function: const char * qc_batch_dispatch_name()"""
     return _rt.call(_S_qc_batch_dispatch_name, (), None)
@@ -6658,7 +6651,7 @@ def batch_dispatch_supported(name, *, out=None):
     Parameters
     ----------
     name : str
-        "portable", "avx2" or "avx512" [NUL-terminated string]
+        "portable", "avx2" or "avx512".
     out : ndarray of bool, shape (), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6666,7 +6659,7 @@ def batch_dispatch_supported(name, *, out=None):
     Returns
     -------
     out : bool
-        1 if it can, else 0 [1 or 0: true or false]
+        1 if it can, else 0.
 
     Raises
     ------
@@ -6689,7 +6682,7 @@ def euler_gimbal_tolerance():
     Returns
     -------
     object
-        1e-6
+        1e-6.
 
     C function: double qc_euler_gimbal_tolerance()"""
     return _rt.call(_S_qc_euler_gimbal_tolerance, (), None)
@@ -6707,17 +6700,9 @@ def from_euler(seq, angles, *, q=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     angles : array_like of real numbers, shape (..., 3)
-        the angles, radians, in the order of the sequence [3]
+        the angles, radians, in the order of the sequence.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6725,7 +6710,7 @@ def from_euler(seq, angles, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -6755,9 +6740,9 @@ def from_euler(seq, angles, *, q=None, out=None):
 def to_euler(seq, q, *, angles=None, gimbal=None):
     """angles = the angles of the rotation q in sequence seq, in the ranges of the group.
 
-    By the direct quaternion method of Bernardes and Viollet (2022, the general algorithm SciPy
-    uses) with the steps that decide the first and third angles in double-double. q and -q give
-    the same angles.
+    By the direct quaternion method of Bernardes and Viollet (2022, the general algorithm
+    SciPy uses) with the steps that decide the first and third angles in double-double. q
+    and -q give the same angles.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6765,17 +6750,9 @@ def to_euler(seq, q, *, angles=None, gimbal=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     angles : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6786,10 +6763,9 @@ def to_euler(seq, q, *, angles=None, gimbal=None):
     Returns
     -------
     angles : ndarray of float64, shape (..., 3)
-        its angles, radians [3]
+        its angles, radians.
     gimbal : int or ndarray of int32, shape (...)
-        1 at gimbal lock (angles[2] may then be 0 by convention), else 0 [optional: NULL when
-        not wanted]
+        1 at gimbal lock (angles[2] may then be 0 by convention), else 0.
 
     The outputs come as a tuple in this order.
 
@@ -6798,7 +6774,7 @@ def to_euler(seq, q, *, angles=None, gimbal=None):
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         unknown seq.
     TypeError
@@ -6829,17 +6805,9 @@ def matrix_from_euler(seq, angles, *, R=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     angles : array_like of real numbers, shape (..., 3)
-        the angles, radians [3]
+        the angles, radians.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6847,7 +6815,7 @@ def matrix_from_euler(seq, angles, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        the rotation matrix [3x3 row-major; rotation matrix]
+        the rotation matrix. Rotation matrix.
 
     Raises
     ------
@@ -6877,7 +6845,7 @@ def matrix_from_euler(seq, angles, *, R=None, out=None):
 def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     """angles = the angles of the rotation matrix R in sequence seq.
 
-    qc_from_matrix()'s quaternion (the rotation nearest to R), then qc_to_euler().
+    from_matrix()'s quaternion (the rotation nearest to R), then to_euler().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6885,17 +6853,9 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     R : array_like of real numbers, shape (..., 3, 3)
-        the rotation matrix [3x3 row-major; rotation matrix]
+        the rotation matrix. Rotation matrix.
     angles : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6906,9 +6866,9 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     Returns
     -------
     angles : ndarray of float64, shape (..., 3)
-        its angles, radians [3]
+        its angles, radians.
     gimbal : int or ndarray of int32, shape (...)
-        1 at gimbal lock, else 0 [optional: NULL when not wanted]
+        1 at gimbal lock, else 0.
 
     The outputs come as a tuple in this order.
 
@@ -6919,7 +6879,7 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     InvalidArgumentError
         unknown seq.
     NotRotationError
-        R is not a rotation within the tolerance (as qc_from_matrix()).
+        R is not a rotation within the tolerance (as from_matrix()).
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -6938,12 +6898,13 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
 
 
 def jacobian_from_euler(seq, angles, *, J=None, out=None):
-    """J = the Jacobian of qc_from_euler() in eq. 67's convention.
+    """J = the Jacobian of from_euler() in eq. 67's convention.
 
-    q(angles + d) (-) q(angles) = J d + O(|d|^2): column n is the axis of angle n in the body
-    frame, for an intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A, R_C(angles[2])^T
-    e_B, e_C. It is the body-frame matrix M of qc_angular_velocity_from_euler_rates(). Defined
-    everywhere; its rank is 2 at exact gimbal lock.
+    q(angles + d) (-) q(angles) = J d + O(|d|^2): column n is the axis of angle n in the
+    body frame, for an intrinsic ABC sequence R_C(angles[2])^T R_B(angles[1])^T e_A,
+    R_C(angles[2])^T e_B, e_C. It is the body-frame matrix M of
+    angular_velocity_from_euler_rates(). Defined everywhere; its rank is 2 at exact gimbal
+    lock.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -6951,17 +6912,9 @@ def jacobian_from_euler(seq, angles, *, J=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     angles : array_like of real numbers, shape (..., 3)
-        the angles, radians [3]
+        the angles, radians.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -6969,7 +6922,7 @@ def jacobian_from_euler(seq, angles, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        the Jacobian [3x3 row-major]
+        the Jacobian.
 
     Raises
     ------
@@ -6997,10 +6950,10 @@ def jacobian_from_euler(seq, angles, *, J=None, out=None):
 
 
 def jacobian_to_euler(seq, q, *, J=None, out=None):
-    """J = the Jacobian of qc_to_euler(): angles(q (+) d) - angles(q) = J d + O(|d|^2).
+    """J = the Jacobian of to_euler(): angles(q (+) d) - angles(q) = J d + O(|d|^2).
 
     The plain difference of the angles, away from the +-pi wrap; the inverse of
-    qc_jacobian_from_euler() at angles(q). Its entries grow like 1/distance near gimbal lock.
+    jacobian_from_euler() at angles(q). Its entries grow like 1/distance near gimbal lock.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7008,17 +6961,9 @@ def jacobian_to_euler(seq, q, *, J=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7026,14 +6971,14 @@ def jacobian_to_euler(seq, q, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        the Jacobian [3x3 row-major]
+        the Jacobian.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         unknown seq.
     DomainError
@@ -7060,11 +7005,11 @@ def jacobian_to_euler(seq, q, *, J=None, out=None):
 def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, out=None):
     """omega = M rates: the angular velocity of Euler angles changing at `rates`.
 
-    The angular velocity of q(t) = qc_from_euler(seq, angles(t)) when the angles change at rates
-    = d angles / dt (rad per unit of time), in the body frame (QC_FRAME_BODY, eq. 41's omega) or
-    the world frame (QC_FRAME_WORLD: R(q) times it). M's columns are the angles' axes in that
-    frame; body frame as qc_jacobian_from_euler(), world frame e_A, R_A(angles[0]) e_B,
-    R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC sequence. For yaw-pitch-roll
+    The angular velocity of q(t) = from_euler(seq, angles(t)) when the angles change at
+    rates = d angles / dt (rad per unit of time), in the body frame (QC_FRAME_BODY, eq. 41's
+    omega) or the world frame (QC_FRAME_WORLD: R(q) times it). M's columns are the angles'
+    axes in that frame; body frame as jacobian_from_euler(), world frame e_A, R_A(angles[0])
+    e_B, R_A(angles[0]) R_B(angles[1]) e_C for an intrinsic ABC sequence. For yaw-pitch-roll
     (QC_EULER_INTRINSIC_ZYX, p = pitch, r = roll) the body frame's M is the aerospace 3-2-1
     matrix [[-sin p, 0, 1], [cos p sin r, cos r, 0], [cos p cos r, -sin r, 0]].
 
@@ -7074,21 +7019,13 @@ def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, 
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     frame : {'body', 'world'} or Frame or int
-        the frame of omega [one of QC_FRAME_BODY, QC_FRAME_WORLD]
+        the frame of omega.
     angles : array_like of real numbers, shape (..., 3)
-        the angles, radians [3]
+        the angles, radians.
     rates : array_like of real numbers, shape (..., 3)
-        their rates, rad per unit of time [3]
+        their rates, rad per unit of time.
     omega : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7096,7 +7033,7 @@ def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, 
     Returns
     -------
     omega : ndarray of float64, shape (..., 3)
-        the angular velocity [3]
+        the angular velocity.
 
     Raises
     ------
@@ -7128,9 +7065,9 @@ def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, 
 def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, out=None):
     """rates = M^-1 omega, the Euler angle rates that give the angular velocity omega.
 
-    omega in frame `frame`, M as in qc_angular_velocity_from_euler_rates(), at the angles
-    `angles`. Singular at gimbal lock: |sin angles[1]| (proper) or |cos angles[1]| (Tait-Bryan)
-    <= qc_euler_gimbal_tolerance() gives QC_ERR_DOMAIN.
+    omega in frame `frame`, M as in angular_velocity_from_euler_rates(), at the angles
+    `angles`. Singular at gimbal lock: |sin angles[1]| (proper) or |cos angles[1]| (Tait-
+    Bryan) <= euler_gimbal_tolerance() gives QC_ERR_DOMAIN.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7138,21 +7075,13 @@ def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, 
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     frame : {'body', 'world'} or Frame or int
-        the frame of omega [one of QC_FRAME_BODY, QC_FRAME_WORLD]
+        the frame of omega.
     angles : array_like of real numbers, shape (..., 3)
-        the angles, radians [3]
+        the angles, radians.
     omega : array_like of real numbers, shape (..., 3)
-        the angular velocity [3]
+        the angular velocity.
     rates : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7160,7 +7089,7 @@ def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, 
     Returns
     -------
     rates : ndarray of float64, shape (..., 3)
-        the angle rates, rad per unit of time [3]
+        the angle rates, rad per unit of time.
 
     Raises
     ------
@@ -7194,7 +7123,7 @@ def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, 
 def from_euler_n(seq, angles, *, q=None, out=None):
     """The batch form of from_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = qc_from_euler(seq, angles_i) (batch conventions of quatcalc_batch_forms).
+    q_i = from_euler(seq, angles_i) (batch conventions of quatcalc_batch_forms).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7202,17 +7131,9 @@ def from_euler_n(seq, angles, *, q=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     angles : array_like of real numbers, shape (n, 3)
-        angles, radians [n x 3]
+        angles, radians.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7220,7 +7141,7 @@ def from_euler_n(seq, angles, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
 
     Raises
     ------
@@ -7246,9 +7167,9 @@ def from_euler_n(seq, angles, *, q=None, out=None):
 def to_euler_n(seq, q, *, angles=None, out=None):
     """The batch form of to_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    angles_i = qc_to_euler(seq, q_i) without the gimbal flags.
+    angles_i = to_euler(seq, q_i) without the gimbal flags.
 
-    Element i is at gimbal lock when its angles[1] is within qc_euler_gimbal_tolerance() of the
+    Element i is at gimbal lock when its angles[1] is within euler_gimbal_tolerance() of the
     singular value.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -7257,17 +7178,9 @@ def to_euler_n(seq, q, *, angles=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     angles : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7275,7 +7188,7 @@ def to_euler_n(seq, q, *, angles=None, out=None):
     Returns
     -------
     angles : ndarray of float64, shape (..., 3)
-        their angles, radians [n x 3]
+        their angles, radians.
 
     Raises
     ------
@@ -7301,7 +7214,7 @@ def to_euler_n(seq, q, *, angles=None, out=None):
 def matrix_from_euler_n(seq, angles, *, R=None, out=None):
     """The batch form of matrix_from_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    R_i = qc_matrix_from_euler(seq, angles_i).
+    R_i = matrix_from_euler(seq, angles_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7309,17 +7222,9 @@ def matrix_from_euler_n(seq, angles, *, R=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     angles : array_like of real numbers, shape (n, 3)
-        angles, radians [n x 3]
+        angles, radians.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7327,7 +7232,7 @@ def matrix_from_euler_n(seq, angles, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        rotation matrices [n x 3x3 row-major; rotation matrixs]
+        rotation matrices. Rotation matrixs.
 
     Raises
     ------
@@ -7353,7 +7258,7 @@ def matrix_from_euler_n(seq, angles, *, R=None, out=None):
 def matrix_to_euler_n(seq, R, *, angles=None, out=None):
     """The batch form of matrix_to_euler: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    angles_i = qc_matrix_to_euler(seq, R_i) without the gimbal flags.
+    angles_i = matrix_to_euler(seq, R_i) without the gimbal flags.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7361,17 +7266,9 @@ def matrix_to_euler_n(seq, R, *, angles=None, out=None):
     Parameters
     ----------
     seq : {'intrinsic_xyz', 'intrinsic_xzy', 'intrinsic_yxz', 'intrinsic_yzx', 'intrinsic_zxy', 'intrinsic_zyx', 'intrinsic_xyx', 'intrinsic_xzx', 'intrinsic_yxy', 'intrinsic_yzy', 'intrinsic_zxz', 'intrinsic_zyz', 'extrinsic_xyz', 'extrinsic_xzy', 'extrinsic_yxz', 'extrinsic_yzx', 'extrinsic_zxy', 'extrinsic_zyx', 'extrinsic_xyx', 'extrinsic_xzx', 'extrinsic_yxy', 'extrinsic_yzy', 'extrinsic_zxz', 'extrinsic_zyz'} or Euler or int
-        the axis sequence [one of QC_EULER_INTRINSIC_XYZ, QC_EULER_INTRINSIC_XZY,
-        QC_EULER_INTRINSIC_YXZ, QC_EULER_INTRINSIC_YZX, QC_EULER_INTRINSIC_ZXY,
-        QC_EULER_INTRINSIC_ZYX, QC_EULER_INTRINSIC_XYX, QC_EULER_INTRINSIC_XZX,
-        QC_EULER_INTRINSIC_YXY, QC_EULER_INTRINSIC_YZY, QC_EULER_INTRINSIC_ZXZ,
-        QC_EULER_INTRINSIC_ZYZ, QC_EULER_EXTRINSIC_XYZ, QC_EULER_EXTRINSIC_XZY,
-        QC_EULER_EXTRINSIC_YXZ, QC_EULER_EXTRINSIC_YZX, QC_EULER_EXTRINSIC_ZXY,
-        QC_EULER_EXTRINSIC_ZYX, QC_EULER_EXTRINSIC_XYX, QC_EULER_EXTRINSIC_XZX,
-        QC_EULER_EXTRINSIC_YXY, QC_EULER_EXTRINSIC_YZY, QC_EULER_EXTRINSIC_ZXZ,
-        QC_EULER_EXTRINSIC_ZYZ]
+        the axis sequence.
     R : array_like of real numbers, shape (n, 3, 3)
-        rotation matrices [n x 3x3 row-major; rotation matrixs]
+        rotation matrices. Rotation matrixs.
     angles : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7379,7 +7276,7 @@ def matrix_to_euler_n(seq, R, *, angles=None, out=None):
     Returns
     -------
     angles : ndarray of float64, shape (..., 3)
-        their angles, radians [n x 3]
+        their angles, radians.
 
     Raises
     ------
@@ -7405,8 +7302,8 @@ def matrix_to_euler_n(seq, R, *, angles=None, out=None):
 def to_mrp(q, mode, *, sigma=None, out=None):
     """sigma = the MRP of the rotation q in the set `mode`.
 
-    qv/(|q| + q0), and for q0 < 0 (QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value without
-    the cancellation of |q| + q0).
+    qv/(|q| + q0), and for q0 < 0 (QC_MRP_AS_GIVEN) qv (|q| - q0)/|qv|^2 (the same value
+    without the cancellation of |q| + q0).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7414,9 +7311,9 @@ def to_mrp(q, mode, *, sigma=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     mode : {'shortest', 'as_given'} or Mrp or int
-        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+        the set.
     sigma : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7424,14 +7321,14 @@ def to_mrp(q, mode, *, sigma=None, out=None):
     Returns
     -------
     sigma : ndarray of float64, shape (..., 3)
-        its MRP [3]
+        its MRP.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         unknown mode.
     DomainError
@@ -7460,8 +7357,8 @@ def to_mrp(q, mode, *, sigma=None, out=None):
 def from_mrp(sigma, *, q=None, out=None):
     """q = [1 - |sigma|^2, 2 sigma] / (1 + |sigma|^2), the unit quaternion of the MRP sigma.
 
-    Any finite sigma; |sigma| > 1 gives q0 < 0, computed from -shadow(sigma) there, so nothing
-    overflows.
+    Any finite sigma; |sigma| > 1 gives q0 < 0, computed from -shadow(sigma) there, so
+    nothing overflows.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7469,7 +7366,7 @@ def from_mrp(sigma, *, q=None, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (..., 3)
-        the MRP [3]
+        the MRP.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7477,7 +7374,7 @@ def from_mrp(sigma, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        its rotation [4; unit quaternion]
+        its rotation. Unit quaternion.
 
     Raises
     ------
@@ -7511,7 +7408,7 @@ def mrp_shadow(sigma, *, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (..., 3)
-        the MRP [3]
+        the MRP.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7519,7 +7416,7 @@ def mrp_shadow(sigma, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        its shadow [3]
+        its shadow.
 
     Raises
     ------
@@ -7547,7 +7444,7 @@ def mrp_shadow(sigma, *, out=None):
 
 
 def jacobian_to_mrp(q, mode, *, J=None, out=None):
-    """J = the Jacobian of qc_to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2).
+    """J = the Jacobian of to_mrp(q, mode): sigma(q (+) d) - sigma(q) = J d + O(|d|^2).
 
     J = B(sigma)/4 with B(sigma) = (1 - |sigma|^2) I + 2 [sigma x] + 2 sigma sigma^T.
     QC_MRP_SHORTEST switches sets at theta = pi, where sigma jumps: J is that of the set
@@ -7559,9 +7456,9 @@ def jacobian_to_mrp(q, mode, *, J=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     mode : {'shortest', 'as_given'} or Mrp or int
-        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+        the set.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7569,14 +7466,14 @@ def jacobian_to_mrp(q, mode, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        the Jacobian [3x3 row-major]
+        the Jacobian.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         unknown mode.
     DomainError
@@ -7603,10 +7500,10 @@ def jacobian_to_mrp(q, mode, *, J=None, out=None):
 
 
 def jacobian_from_mrp(sigma, *, J=None, out=None):
-    """J = the Jacobian of qc_from_mrp() in eq. 67's convention.
+    """J = the Jacobian of from_mrp() in eq. 67's convention.
 
     q(sigma + d) (-) q(sigma) = J d + O(|d|^2): J = 4 B(sigma)^T / (1 + |sigma|^2)^2 = 4
-    B(sigma)^-1, evaluated as 2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with q = qc_from_mrp(sigma)
+    B(sigma)^-1, evaluated as 2 ((1 + q0)(q0 I - [qv x]) + qv qv^T) with q = from_mrp(sigma)
     (bounded for any sigma).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -7615,7 +7512,7 @@ def jacobian_from_mrp(sigma, *, J=None, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (..., 3)
-        the MRP [3]
+        the MRP.
     J : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7623,7 +7520,7 @@ def jacobian_from_mrp(sigma, *, J=None, out=None):
     Returns
     -------
     J : ndarray of float64, shape (..., 3, 3)
-        the Jacobian [3x3 row-major]
+        the Jacobian.
 
     Raises
     ------
@@ -7659,9 +7556,9 @@ def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (..., 3)
-        the MRP [3]
+        the MRP.
     omega : array_like of real numbers, shape (..., 3)
-        the body angular velocity [3]
+        the body angular velocity.
     sigma_dot : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7669,7 +7566,7 @@ def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
     Returns
     -------
     sigma_dot : ndarray of float64, shape (..., 3)
-        the MRP rate [3]
+        the MRP rate.
 
     Raises
     ------
@@ -7699,7 +7596,7 @@ def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
 def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
     """omega = 4 B(sigma)^T sigma_dot / (1 + |sigma|^2)^2, the body rate from an MRP rate.
 
-    qc_jacobian_from_mrp() times sigma_dot: the body rate of q(t) = qc_from_mrp(sigma(t)).
+    jacobian_from_mrp() times sigma_dot: the body rate of q(t) = from_mrp(sigma(t)).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7707,9 +7604,9 @@ def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (..., 3)
-        the MRP [3]
+        the MRP.
     sigma_dot : array_like of real numbers, shape (..., 3)
-        its rate [3]
+        its rate.
     omega : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7717,7 +7614,7 @@ def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
     Returns
     -------
     omega : ndarray of float64, shape (..., 3)
-        the body angular velocity [3]
+        the body angular velocity.
 
     Raises
     ------
@@ -7753,7 +7650,7 @@ def to_gibbs(q, *, g=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     g : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7761,14 +7658,14 @@ def to_gibbs(q, *, g=None, out=None):
     Returns
     -------
     g : ndarray of float64, shape (..., 3)
-        its Gibbs vector [3]
+        its Gibbs vector.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     DomainError
         q0 = 0: a rotation by 180 degrees has no Gibbs vector.
     QuatcalcOverflowError
@@ -7801,7 +7698,7 @@ def from_gibbs(g, *, q=None, out=None):
     Parameters
     ----------
     g : array_like of real numbers, shape (..., 3)
-        the Gibbs vector [3]
+        the Gibbs vector.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7809,7 +7706,7 @@ def from_gibbs(g, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        its rotation [4; unit quaternion]
+        its rotation. Unit quaternion.
 
     Raises
     ------
@@ -7837,7 +7734,7 @@ def from_gibbs(g, *, q=None, out=None):
 def to_mrp_n(q, mode, *, sigma=None, out=None):
     """The batch form of to_mrp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    sigma_i = qc_to_mrp(q_i, mode).
+    sigma_i = to_mrp(q_i, mode).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7845,9 +7742,9 @@ def to_mrp_n(q, mode, *, sigma=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     mode : {'shortest', 'as_given'} or Mrp or int
-        the set [one of QC_MRP_SHORTEST, QC_MRP_AS_GIVEN]
+        the set.
     sigma : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7855,7 +7752,7 @@ def to_mrp_n(q, mode, *, sigma=None, out=None):
     Returns
     -------
     sigma : ndarray of float64, shape (..., 3)
-        their MRP [n x 3]
+        their MRP.
 
     Raises
     ------
@@ -7881,7 +7778,7 @@ def to_mrp_n(q, mode, *, sigma=None, out=None):
 def from_mrp_n(sigma, *, q=None, out=None):
     """The batch form of from_mrp: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = qc_from_mrp(sigma_i).
+    q_i = from_mrp(sigma_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7889,7 +7786,7 @@ def from_mrp_n(sigma, *, q=None, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (n, 3)
-        MRP [n x 3]
+        MRP.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7897,7 +7794,7 @@ def from_mrp_n(sigma, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        their rotations [n x 4; unit quaternions]
+        their rotations. Unit quaternions.
 
     Raises
     ------
@@ -7923,7 +7820,7 @@ def from_mrp_n(sigma, *, q=None, out=None):
 def mrp_shadow_n(sigma, *, out=None):
     """The batch form of mrp_shadow: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = qc_mrp_shadow(sigma_i).
+    out_i = mrp_shadow(sigma_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7931,7 +7828,7 @@ def mrp_shadow_n(sigma, *, out=None):
     Parameters
     ----------
     sigma : array_like of real numbers, shape (n, 3)
-        MRP [n x 3]
+        MRP.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7939,7 +7836,7 @@ def mrp_shadow_n(sigma, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        their shadows [n x 3]
+        their shadows.
 
     Raises
     ------
@@ -7963,7 +7860,7 @@ def mrp_shadow_n(sigma, *, out=None):
 def to_gibbs_n(q, *, g=None, out=None):
     """The batch form of to_gibbs: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    g_i = qc_to_gibbs(q_i).
+    g_i = to_gibbs(q_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -7971,7 +7868,7 @@ def to_gibbs_n(q, *, g=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     g : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -7979,7 +7876,7 @@ def to_gibbs_n(q, *, g=None, out=None):
     Returns
     -------
     g : ndarray of float64, shape (..., 3)
-        their Gibbs vectors [n x 3]
+        their Gibbs vectors.
 
     Raises
     ------
@@ -8005,7 +7902,7 @@ def to_gibbs_n(q, *, g=None, out=None):
 def from_gibbs_n(g, *, q=None, out=None):
     """The batch form of from_gibbs: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = qc_from_gibbs(g_i).
+    q_i = from_gibbs(g_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8013,7 +7910,7 @@ def from_gibbs_n(g, *, q=None, out=None):
     Parameters
     ----------
     g : array_like of real numbers, shape (n, 3)
-        Gibbs vectors [n x 3]
+        Gibbs vectors.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8021,7 +7918,7 @@ def from_gibbs_n(g, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        their rotations [n x 4; unit quaternions]
+        their rotations. Unit quaternions.
 
     Raises
     ------
@@ -8047,12 +7944,12 @@ def from_gibbs_n(g, *, q=None, out=None):
 def rotation_between_vectors(a, b, *, q=None, out=None):
     """q = the shortest-arc rotation taking the direction of a to the direction of b.
 
-    Any non-zero lengths: R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0. The
-    cross and dot products are exact products summed in double-double (within 2 u normwise for
-    nearly parallel vectors, 2.5 u for any pair; no cancellation for nearly opposite ones).
-    Exactly parallel: the identity. Exactly opposite: the half turn about a x e_m / |a x e_m|,
-    e_m the coordinate axis of a's smallest component in magnitude (the first of equal ones), a
-    deterministic perpendicular axis.
+    Any non-zero lengths: R(q) a/|a| = b/|b|, by the smallest angle, about a x b; q0 >= 0.
+    The cross and dot products are exact products summed in double-double (within 2 u
+    normwise for nearly parallel vectors, 2.5 u for any pair; no cancellation for nearly
+    opposite ones). Exactly parallel: the identity. Exactly opposite: the half turn about a
+    x e_m / |a x e_m|, e_m the coordinate axis of a's smallest component in magnitude (the
+    first of equal ones), a deterministic perpendicular axis.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8060,9 +7957,9 @@ def rotation_between_vectors(a, b, *, q=None, out=None):
     Parameters
     ----------
     a : array_like of real numbers, shape (..., 3)
-        the first direction [3]
+        the first direction.
     b : array_like of real numbers, shape (..., 3)
-        the second direction [3]
+        the second direction.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8070,7 +7967,7 @@ def rotation_between_vectors(a, b, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -8100,7 +7997,7 @@ def rotation_between_vectors(a, b, *, q=None, out=None):
 def rotation_between_vectors_n(a, b, *, q=None, out=None):
     """The batch form of rotation_between_vectors: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = qc_rotation_between_vectors(a_i, b_i).
+    q_i = rotation_between_vectors(a_i, b_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8108,9 +8005,9 @@ def rotation_between_vectors_n(a, b, *, q=None, out=None):
     Parameters
     ----------
     a : array_like of real numbers, shape (n, 3)
-        first directions [n x 3]
+        first directions.
     b : array_like of real numbers, shape (n, 3)
-        second directions [n x 3]
+        second directions.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8118,7 +8015,7 @@ def rotation_between_vectors_n(a, b, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
 
     Raises
     ------
@@ -8144,32 +8041,32 @@ def rotation_between_vectors_n(a, b, *, q=None, out=None):
 def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     """Wahba's problem: q = the rotation minimising L(q) = 1/2 sum_i w_i |b_i - R(q) a_i|^2.
 
-    Over n pairs (a_i, b_i) (any lengths) with weights w_i >= 0: R(q) maps the a_i onto the b_i
-    (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same problem is
+    Over n pairs (a_i, b_i) (any lengths) with weights w_i >= 0: R(q) maps the a_i onto the
+    b_i (SciPy's Rotation.align_vectors(a, b) maps its b onto its a: the same problem is
     Rotation.align_vectors(b, a)). q0 >= 0.
 
     Method: B = sum w_i b_i a_i^T in double-double, its SVD by two-sided Jacobi rotations
     (backward stable; the small singular values that fix the rotation about the dominant
     direction of a nearly collinear set are accurate to u sigma1 absolute, where QUEST's
     characteristic polynomial loses up to half the digits), R = U diag(1, 1, det U V^T) V^T,
-    then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in double-
-    double, which remove the SVD's own rounding (of order u sigma1/gap for nearly degenerate
-    sets).
+    then two Newton steps on the optimality condition (M = R^T B symmetric) evaluated in
+    double- double, which remove the SVD's own rounding (of order u sigma1/gap for nearly
+    degenerate sets).
 
-    cov is the covariance of d in q_true = q (+) d (eq. 32's tangent, in the frame of the a_i):
-    cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and Crassidis
-    2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~ N(0, s_i^2 I)
-    and w_i = 1/s_i^2 it is the estimate's covariance to first order.
+    cov is the covariance of d in q_true = q (+) d (eq. 32's tangent, in the frame of the
+    a_i): cov = (tr(M) I - sym(M))^-1, M = R(q)^T B, the inverse Hessian of L (Markley and
+    Crassidis 2014, transformed to the right perturbation); for b_i = R a_i + e_i with e_i ~
+    N(0, s_i^2 I) and w_i = 1/s_i^2 it is the estimate's covariance to first order.
 
-    Degenerate sets (*unique = 0): a single pair with w > 0 and non-zero vectors gives
-    qc_rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
+    Degenerate sets (unique = 0): a single pair with w > 0 and non-zero vectors gives
+    rotation_between_vectors(a_i, b_i) (as SciPy does); collinear sets (all a_i on one line,
     all b_i on one line; detected as sigma2 + d sigma3 <= 2^-45 sigma1) give the minimal
-    solution, the shortest arc between the dominant directions; the rotation about that line is
-    then free, so cov requested gives QC_ERR_DOMAIN.
+    solution, the shortest arc between the dominant directions; the rotation about that line
+    is then free, so cov requested gives QC_ERR_DOMAIN.
 
-    Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative weight)
-    are reported as in the batch API (*first_bad, *n_bad); the call then fails and writes
-    nothing else.
+    Pairs with w_i = 0 or a zero vector take no part. Bad elements (non-finite, negative
+    weight) are reported as in the batch API (*first_bad, *n_bad); the call then fails and
+    writes nothing else.
 
     Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
     fixed-shape argument may have them too), every series has the same n, and the C function
@@ -8178,11 +8075,11 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     Parameters
     ----------
     a : array_like of real numbers, shape (..., n, 3)
-        the vectors a_i [n x 3]
+        the vectors a_i.
     b : array_like of real numbers, shape (..., n, 3)
-        the vectors b_i [n x 3]
+        the vectors b_i.
     w : array_like of real numbers, shape (..., n)
-        the weights, w_i >= 0 [n values; in [0.5, 2]]
+        the weights, w_i >= 0. In [0.5, 2].
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8199,13 +8096,13 @@ def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     loss : float or ndarray of float64, shape (...)
-        L(q), summed directly [optional: NULL when not wanted]
+        L(q), summed directly.
     cov : ndarray of float64, shape (..., 3, 3)
-        the covariance of the estimate, rad^2 [3x3 row-major; optional: NULL when not wanted]
+        the covariance of the estimate, rad^2.
     unique : int or ndarray of int32, shape (...)
-        1 when the minimiser is unique, else 0 [optional: NULL when not wanted]
+        1 when the minimiser is unique, else 0.
 
     The outputs come as a tuple in this order.
 
@@ -8252,9 +8149,9 @@ def mean_chordal(q, w, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., n, 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
     w : array_like of real numbers, shape (..., n)
-        the weights, w_i >= 0 [n values; in [0.5, 2]]
+        the weights, w_i >= 0. In [0.5, 2].
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8262,14 +8159,14 @@ def mean_chordal(q, w, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the mean [4; unit quaternion]
+        the mean. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component or a weight is not finite.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         a negative weight.
     TooFewSamplesError
@@ -8298,11 +8195,12 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     """out = the weighted geodesic (Karcher) mean, minimising sum_i w_i |q_i (-) m|^2.
 
     By Gauss-Newton from the chordal mean: with r_i = q_i (-) m and J_i = J_l^-1(r_i) (the
-    Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r, m <- m
-    (+) d, until |d| <= tolerance or max_iterations steps have been made, or rounding has
-    stopped the descent (a step that leaves m unchanged, or 64 steps in a row without a smaller
-    |d| than the smallest so far: then QC_ERR_NOT_CONVERGED at once). The minimiser is unique
-    when the rotations lie within a ball of radius pi/2; for wider sets this finds a local one.
+    Jacobian of (-) in its second argument, negated), d = (sum w J^T J)^-1 sum w J^T r, m <-
+    m (+) d, until |d| <= tolerance or max_iterations steps have been made, or rounding has
+    stopped the descent (a step that leaves m unchanged, or 64 steps in a row without a
+    smaller |d| than the smallest so far: then QC_ERR_NOT_CONVERGED at once). The minimiser
+    is unique when the rotations lie within a ball of radius pi/2; for wider sets this finds
+    a local one.
 
     Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
     fixed-shape argument may have them too), every series has the same n, and the C function
@@ -8311,13 +8209,13 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., n, 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
     w : array_like of real numbers, shape (..., n)
-        the weights, w_i >= 0 [n values; in [0.5, 2]]
+        the weights, w_i >= 0. In [0.5, 2].
     tolerance : float or array_like, shape (...)
-        the step length that stops, radians, > 0 [in [0, inf]]
+        the step length that stops, radians, > 0. In [0, inf].
     max_iterations : int
-        the most steps made [in [1, 1e+06]]
+        the most steps made. In [1, 1e+06].
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8328,10 +8226,10 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the mean [4; unit quaternion]
+        the mean. Unit quaternion.
     cov : ndarray of float64, shape (..., 3, 3)
         the dispersion sum w_i r_i r_i^T / sum w_i at the mean, rad^2, in m's body frame (q_i =
-        m (+) r_i) [3x3 row-major; optional: NULL when not wanted]
+        m (+) r_i)
 
     The outputs come as a tuple in this order.
 
@@ -8340,13 +8238,13 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
     NotFiniteError
         a component, a weight or the tolerance is not finite.
     NotUnitError
-        a q_i is not within qc_unit_tolerance() of unit norm.
+        a q_i is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         a negative weight, tolerance <= 0, max_iterations out of range.
     TooFewSamplesError
         n = 0 or no positive weight.
     DomainError
-        as qc_mean_chordal(): no unique chordal mean to start from.
+        as mean_chordal(): no unique chordal mean to start from.
     NotConvergedError
         |d| > tolerance after max_iterations steps or when rounding stops the descent (out
         untouched).
@@ -8371,9 +8269,9 @@ def mean_karcher(q, w, tolerance, max_iterations, *, out=None, cov=None):
 def uniform_rotation(u, *, q=None, out=None):
     """q = Shoemake's uniform rotation of three numbers u in [0, 1].
 
-    Uniform and independent u give a uniform rotation: r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]), a1
-    = 2 pi u[1], a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2] (Graphics Gems
-    III, 1992). For users with their own generator.
+    Uniform and independent u give a uniform rotation: r1 = sqrt(1 - u[0]), r2 = sqrt(u[0]),
+    a1 = 2 pi u[1], a2 = 2 pi u[2], q = [r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2]
+    (Graphics Gems III, 1992). For users with their own generator.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8381,7 +8279,7 @@ def uniform_rotation(u, *, q=None, out=None):
     Parameters
     ----------
     u : array_like of real numbers, shape (..., 3)
-        the three numbers [3; in [0, 1]]
+        the three numbers. In [0, 1].
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8389,7 +8287,7 @@ def uniform_rotation(u, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -8419,7 +8317,7 @@ def uniform_rotation(u, *, q=None, out=None):
 def uniform_rotation_n(u, *, q=None, out=None):
     """The batch form of uniform_rotation: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i = qc_uniform_rotation(u_i).
+    q_i = uniform_rotation(u_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8427,7 +8325,7 @@ def uniform_rotation_n(u, *, q=None, out=None):
     Parameters
     ----------
     u : array_like of real numbers, shape (n, 3)
-        the numbers [n x 3; in [0, 1]]
+        the numbers. In [0, 1].
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8435,7 +8333,7 @@ def uniform_rotation_n(u, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
 
     Raises
     ------
@@ -8461,7 +8359,7 @@ def uniform_rotation_n(u, *, q=None, out=None):
 def random_rotation(seed, index, *, q=None, out=None):
     """q = element `index` of the uniform stream `seed`.
 
-    qc_uniform_rotation(u) with u[0], u[1] from Philox block 0 and u[2] from block 1
+    uniform_rotation(u) with u[0], u[1] from Philox block 0 and u[2] from block 1
     (docs/random.md), each the top 53 bits of a 64-bit word times 2^-53.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -8470,9 +8368,9 @@ def random_rotation(seed, index, *, q=None, out=None):
     Parameters
     ----------
     seed : int
-        the stream [every value valid]
+        the stream. Every value valid.
     index : int
-        the element [every value valid]
+        the element. Every value valid.
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8480,7 +8378,7 @@ def random_rotation(seed, index, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
@@ -8498,19 +8396,19 @@ def random_rotation(seed, index, *, q=None, out=None):
 
 
 def random_rotation_n(n, seed, first, *, q=None, out=None):
-    """q_i = qc_random_rotation(seed, first + i) (index modulo 2^64) for i < n.
+    """q_i = random_rotation(seed, first + i) (index modulo 2^64) for i < n.
 
-    Element i does not depend on n, so a stream is the same however it is split into calls. n =
-    0 does nothing.
+    Element i does not depend on n, so a stream is the same however it is split into calls.
+    n = 0 does nothing.
 
     Parameters
     ----------
     n : int
-        number of elements [element count]
+        number of elements.
     seed : int
-        the stream [every value valid]
+        the stream. Every value valid.
     first : int
-        the index of element 0 [every value valid]
+        the index of element 0. Every value valid.
     q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8518,7 +8416,7 @@ def random_rotation_n(n, seed, first, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (n, 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
 
     Raises
     ------
@@ -8544,9 +8442,9 @@ def random_rotation_n(n, seed, first, *, q=None, out=None):
 def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     """q = element `index` of the concentrated stream `seed` around the rotation `mean`.
 
-    q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on Philox
-    blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed as N(0,
-    sigma^2 I) while sigma |n| < pi, the test distribution of filters.
+    q = mean (+) sigma n = mean Exp(sigma n), n ~ N(0, I3) by the Box-Muller transform on
+    Philox blocks 2 and 3 (docs/random.md): the body-frame error q (-) mean is distributed
+    as N(0, sigma^2 I) while sigma |n| < pi, the test distribution of filters.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8554,13 +8452,13 @@ def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     Parameters
     ----------
     seed : int
-        the stream [every value valid]
+        the stream. Every value valid.
     index : int
-        the element [every value valid]
+        the element. Every value valid.
     mean : array_like of real numbers, shape (..., 4)
-        the mean rotation [4; unit quaternion]
+        the mean rotation. Unit quaternion.
     sigma : float or array_like, shape (...)
-        the standard deviation, radians (0 gives mean/|mean|) [in [0, inf]]
+        the standard deviation, radians (0 gives mean/|mean|) In [0, inf].
     q : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8568,14 +8466,14 @@ def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component of mean or sigma is not finite.
     NotUnitError
-        mean is not within qc_unit_tolerance() of unit norm.
+        mean is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         sigma < 0.
     TypeError
@@ -8598,22 +8496,22 @@ def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
 
 
 def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
-    """q_i = qc_random_rotation_near(seed, first + i, mean, sigma) for i < n.
+    """q_i = random_rotation_near(seed, first + i, mean, sigma) for i < n.
 
     Element i does not depend on n. n = 0 does nothing.
 
     Parameters
     ----------
     n : int
-        number of elements [element count]
+        number of elements.
     seed : int
-        the stream [every value valid]
+        the stream. Every value valid.
     first : int
-        the index of element 0 [every value valid]
+        the index of element 0. Every value valid.
     mean : array_like of real numbers, shape (4),
-        the mean rotation [4; unit quaternion]
+        the mean rotation. Unit quaternion.
     sigma : float
-        the standard deviation, radians [in [0, inf]]
+        the standard deviation, radians. In [0, inf].
     q : ndarray of float64, shape (n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8621,14 +8519,14 @@ def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
     Returns
     -------
     q : ndarray of float64, shape (n, 4)
-        the rotations [n x 4; unit quaternions]
+        the rotations. Unit quaternions.
 
     Raises
     ------
     NotFiniteError
         a component of mean or sigma is not finite.
     NotUnitError
-        mean is not within qc_unit_tolerance() of unit norm.
+        mean is not within unit_tolerance() of unit norm.
     InvalidArgumentError
         sigma < 0.
     TypeError
@@ -8653,13 +8551,13 @@ def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
 def swing_twist(q, axis, *, swing=None, twist=None):
     """q = swing twist: twist is the rotation about `axis` nearest to q.
 
-    twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis| (any non-zero length), with
-    twist0 >= 0 (canonical), and swing = q twist^-1 is a rotation about an axis perpendicular to
-    u (R(swing) u = R(q) u: the twist turns about u first, in the body frame, then the swing
-    tilts u). q = swing twist to rounding (a few u). Singular case: q0 = 0 and qv . u = 0
-    exactly (q a half turn about an axis perpendicular to u): every twist about u fits and the
-    convention is twist = [1, 0, 0, 0], swing = q; near it the twist angle is ill-conditioned,
-    as the decomposition itself.
+    twist = [q0, (qv . u) u] / |[q0, (qv . u) u]|, u = axis/|axis| (any non-zero length),
+    with twist0 >= 0 (canonical), and swing = q twist^-1 is a rotation about an axis
+    perpendicular to u (R(swing) u = R(q) u: the twist turns about u first, in the body
+    frame, then the swing tilts u). q = swing twist to rounding (a few u). Singular case: q0
+    = 0 and qv . u = 0 exactly (q a half turn about an axis perpendicular to u): every twist
+    about u fits and the convention is twist = [1, 0, 0, 0], swing = q; near it the twist
+    angle is ill-conditioned, as the decomposition itself.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8667,9 +8565,9 @@ def swing_twist(q, axis, *, swing=None, twist=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     axis : array_like of real numbers, shape (..., 3)
-        the twist axis [3]
+        the twist axis.
     swing : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8680,9 +8578,9 @@ def swing_twist(q, axis, *, swing=None, twist=None):
     Returns
     -------
     swing : ndarray of float64, shape (..., 4)
-        the swing [4; unit quaternion]
+        the swing. Unit quaternion.
     twist : ndarray of float64, shape (..., 4)
-        the twist [4; unit quaternion]
+        the twist. Unit quaternion.
 
     The outputs come as a tuple in this order.
 
@@ -8691,7 +8589,7 @@ def swing_twist(q, axis, *, swing=None, twist=None):
     NotFiniteError
         a component of q or axis is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     ZeroAxisError
         axis is zero.
     TypeError
@@ -8714,7 +8612,7 @@ def swing_twist(q, axis, *, swing=None, twist=None):
 def swing_twist_n(q, axis, *, swing=None, twist=None):
     """The batch form of swing_twist: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    (swing_i, twist_i) = qc_swing_twist(q_i, axis_i).
+    (swing_i, twist_i) = swing_twist(q_i, axis_i).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8722,9 +8620,9 @@ def swing_twist_n(q, axis, *, swing=None, twist=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     axis : array_like of real numbers, shape (n, 3)
-        twist axes [n x 3]
+        twist axes.
     swing : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8735,9 +8633,9 @@ def swing_twist_n(q, axis, *, swing=None, twist=None):
     Returns
     -------
     swing : ndarray of float64, shape (..., 4)
-        the swings [n x 4; unit quaternions]
+        the swings. Unit quaternions.
     twist : ndarray of float64, shape (..., 4)
-        the twists [n x 4; unit quaternions]
+        the twists. Unit quaternions.
 
     The outputs come as a tuple in this order.
 
@@ -8761,7 +8659,7 @@ def swing_twist_n(q, axis, *, swing=None, twist=None):
 
 
 def fast_compose(q, p, *, out=None):
-    """The Hamilton product out = q p (eq. 3) in plain arithmetic (qc_compose()'s contract).
+    """The Hamilton product out = q p (eq. 3) in plain arithmetic (compose()'s contract).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8769,9 +8667,9 @@ def fast_compose(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        left factor [4]
+        left factor.
     p : array_like of real numbers, shape (..., 4)
-        right factor [4]
+        right factor.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8779,7 +8677,7 @@ def fast_compose(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        the product [4]
+        the product.
 
     Raises
     ------
@@ -8805,7 +8703,7 @@ def fast_compose(q, p, *, out=None):
 
 
 def fast_between(q1, q2, *, out=None):
-    """The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (qc_between()'s contract, eq.
+    """The rotation from q1 to q2 in q1's body frame, out = q1^-1 q2 (between()'s contract, eq.
     57), in plain arithmetic.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -8814,9 +8712,9 @@ def fast_between(q1, q2, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (..., 4)
-        the start rotation [4; unit quaternion]
+        the start rotation. Unit quaternion.
     q2 : array_like of real numbers, shape (..., 4)
-        the end rotation [4; unit quaternion]
+        the end rotation. Unit quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8824,14 +8722,14 @@ def fast_between(q1, q2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q1^-1 q2 [4; unit quaternion]
+        q1^-1 q2. Unit quaternion.
 
     Raises
     ------
     NotFiniteError
         a component of q1 or q2 is not finite.
     NotUnitError
-        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+        q1 or q2 is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -8850,8 +8748,8 @@ def fast_between(q1, q2, *, out=None):
 
 
 def fast_rotate(q, v, *, out=None):
-    """The vector v rotated by q, out = R(q) v (qc_rotate()'s contract), through the matrix of
-    qc_fast_to_matrix().
+    """The vector v rotated by q, out = R(q) v (rotate()'s contract), through the matrix of
+    fast_to_matrix().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8859,9 +8757,9 @@ def fast_rotate(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8869,14 +8767,14 @@ def fast_rotate(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        the rotated vector [3]
+        the rotated vector.
 
     Raises
     ------
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -8897,8 +8795,8 @@ def fast_rotate(q, v, *, out=None):
 
 
 def fast_rotate_inverse(q, v, *, out=None):
-    """The vector v rotated by the inverse of q, out = R(q)^T v (qc_rotate_inverse()'s contract),
-    through the matrix of qc_fast_to_matrix().
+    """The vector v rotated by the inverse of q, out = R(q)^T v (rotate_inverse()'s contract),
+    through the matrix of fast_to_matrix().
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -8906,9 +8804,9 @@ def fast_rotate_inverse(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (..., 3)
-        the vector [3]
+        the vector.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8916,14 +8814,14 @@ def fast_rotate_inverse(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        the rotated vector [3]
+        the rotated vector.
 
     Raises
     ------
     NotFiniteError
         a component of q or v is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     QuatcalcOverflowError
         a component of the result overflows.
     TypeError
@@ -8944,7 +8842,7 @@ def fast_rotate_inverse(q, v, *, out=None):
 
 
 def fast_to_matrix(q, *, R=None, out=None):
-    """The rotation matrix R(q) of eq. 16, row-major (qc_to_matrix()'s contract), in plain
+    """The rotation matrix R(q) of eq. 16, row-major (to_matrix()'s contract), in plain
     arithmetic.
 
     The scale 2/|q|^2 of eq. 16 is taken as 2 - 2 (|q|^2 - 1), exact to O(u^2) for the q (or
@@ -8956,7 +8854,7 @@ def fast_to_matrix(q, *, R=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -8964,14 +8862,14 @@ def fast_to_matrix(q, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        its matrix [3x3 row-major; rotation matrix]
+        its matrix. Rotation matrix.
 
     Raises
     ------
     NotFiniteError
         a component of q is not finite.
     NotUnitError
-        q is not within qc_unit_tolerance() of unit norm.
+        q is not within unit_tolerance() of unit norm.
     TypeError
         An argument is None, complex, a string, an object array or otherwise not real numbers,
         or an out= is not a numpy array (the message names it).
@@ -8992,9 +8890,9 @@ def fast_to_matrix(q, *, R=None, out=None):
 
 
 def fast_normalize(q, *, out=None):
-    """The unit quaternion out = q / |q| (qc_normalize()'s contract) as q times 1/|q|.
+    """The unit quaternion out = q / |q| (normalize()'s contract) as q times 1/|q|.
 
-    For a q whose largest component is outside (2^-450, 2^450) the result is qc_normalize()'s
+    For a q whose largest component is outside (2^-450, 2^450) the result is normalize()'s
     (its squares would overflow or underflow).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
@@ -9003,7 +8901,7 @@ def fast_normalize(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        a non-zero quaternion [4]
+        a non-zero quaternion.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9011,7 +8909,7 @@ def fast_normalize(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        q scaled to unit norm [4; unit quaternion]
+        q scaled to unit norm. Unit quaternion.
 
     Raises
     ------
@@ -9039,7 +8937,7 @@ def fast_normalize(q, *, out=None):
 def fast_compose_n(q, p, *, out=None):
     """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i p_i (qc_fast_compose()).
+    out_i = q_i p_i (fast_compose()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9047,9 +8945,9 @@ def fast_compose_n(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        left factors [n x 4]
+        left factors.
     p : array_like of real numbers, shape (n, 4)
-        right factors [n x 4]
+        right factors.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9057,7 +8955,7 @@ def fast_compose_n(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -9081,7 +8979,7 @@ def fast_compose_n(q, p, *, out=None):
 def fast_compose_1n(q, p, *, out=None):
     """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q p_i (qc_fast_compose()) for one q.
+    out_i = q p_i (fast_compose()) for one q.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9089,9 +8987,9 @@ def fast_compose_1n(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the left factor of every product [4]
+        the left factor of every product.
     p : array_like of real numbers, shape (n, 4)
-        right factors [n x 4]
+        right factors.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9099,7 +8997,7 @@ def fast_compose_1n(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -9123,7 +9021,7 @@ def fast_compose_1n(q, p, *, out=None):
 def fast_compose_n1(q, p, *, out=None):
     """The batch form of fast_compose: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i p (qc_fast_compose()) for one p.
+    out_i = q_i p (fast_compose()) for one p.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9131,9 +9029,9 @@ def fast_compose_n1(q, p, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        left factors [n x 4]
+        left factors.
     p : array_like of real numbers, shape (..., 4)
-        the right factor of every product [4]
+        the right factor of every product.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9141,7 +9039,7 @@ def fast_compose_n1(q, p, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        products [n x 4]
+        products.
 
     Raises
     ------
@@ -9165,7 +9063,7 @@ def fast_compose_n1(q, p, *, out=None):
 def fast_between_n(q1, q2, *, out=None):
     """The batch form of fast_between: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q1_i^-1 q2_i (qc_fast_between()).
+    out_i = q1_i^-1 q2_i (fast_between()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9173,9 +9071,9 @@ def fast_between_n(q1, q2, *, out=None):
     Parameters
     ----------
     q1 : array_like of real numbers, shape (n, 4)
-        start rotations [n x 4; unit quaternions]
+        start rotations. Unit quaternions.
     q2 : array_like of real numbers, shape (n, 4)
-        end rotations [n x 4; unit quaternions]
+        end rotations. Unit quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9183,7 +9081,7 @@ def fast_between_n(q1, q2, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        relative rotations [n x 4; unit quaternions]
+        relative rotations. Unit quaternions.
 
     Raises
     ------
@@ -9207,7 +9105,7 @@ def fast_between_n(q1, q2, *, out=None):
 def fast_rotate_n(q, v, *, out=None):
     """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i) v_i (qc_fast_rotate()).
+    out_i = R(q_i) v_i (fast_rotate()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9215,9 +9113,9 @@ def fast_rotate_n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9225,7 +9123,7 @@ def fast_rotate_n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -9249,9 +9147,9 @@ def fast_rotate_n(q, v, *, out=None):
 def fast_rotate_1n(q, v, *, out=None):
     """The batch form of fast_rotate: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q) v_i (qc_fast_rotate()): one rotation, many vectors.
+    out_i = R(q) v_i (fast_rotate()): one rotation, many vectors.
 
-    R(q) is built once (qc_fast_to_matrix()) and applied to every v_i: the point-cloud case.
+    R(q) is built once (fast_to_matrix()) and applied to every v_i: the point-cloud case.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9259,9 +9157,9 @@ def fast_rotate_1n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9269,7 +9167,7 @@ def fast_rotate_1n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -9293,7 +9191,7 @@ def fast_rotate_1n(q, v, *, out=None):
 def fast_rotate_inverse_n(q, v, *, out=None):
     """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q_i)^T v_i (qc_fast_rotate_inverse()).
+    out_i = R(q_i)^T v_i (fast_rotate_inverse()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9301,9 +9199,9 @@ def fast_rotate_inverse_n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9311,7 +9209,7 @@ def fast_rotate_inverse_n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -9335,9 +9233,9 @@ def fast_rotate_inverse_n(q, v, *, out=None):
 def fast_rotate_inverse_1n(q, v, *, out=None):
     """The batch form of fast_rotate_inverse: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = R(q)^T v_i (qc_fast_rotate_inverse()): one rotation, many vectors.
+    out_i = R(q)^T v_i (fast_rotate_inverse()): one rotation, many vectors.
 
-    R(q) is built once (qc_fast_to_matrix()) and its transpose applied to every v_i.
+    R(q) is built once (fast_to_matrix()) and its transpose applied to every v_i.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9345,9 +9243,9 @@ def fast_rotate_inverse_1n(q, v, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (..., 4)
-        the rotation [4; unit quaternion]
+        the rotation. Unit quaternion.
     v : array_like of real numbers, shape (n, 3)
-        vectors [n x 3]
+        vectors.
     out : ndarray of float64, shape (..., 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9355,7 +9253,7 @@ def fast_rotate_inverse_1n(q, v, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 3)
-        rotated vectors [n x 3]
+        rotated vectors.
 
     Raises
     ------
@@ -9379,7 +9277,7 @@ def fast_rotate_inverse_1n(q, v, *, out=None):
 def fast_to_matrix_n(q, *, R=None, out=None):
     """The batch form of fast_to_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    R_i = R(q_i) (qc_fast_to_matrix()).
+    R_i = R(q_i) (fast_to_matrix()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9387,7 +9285,7 @@ def fast_to_matrix_n(q, *, R=None, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        rotations [n x 4; unit quaternions]
+        rotations. Unit quaternions.
     R : ndarray of float64, shape (..., 3, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9395,7 +9293,7 @@ def fast_to_matrix_n(q, *, R=None, out=None):
     Returns
     -------
     R : ndarray of float64, shape (..., 3, 3)
-        their matrices [n x 3x3 row-major; rotation matrixs]
+        their matrices. Rotation matrixs.
 
     Raises
     ------
@@ -9421,7 +9319,7 @@ def fast_to_matrix_n(q, *, R=None, out=None):
 def fast_normalize_n(q, *, out=None):
     """The batch form of fast_normalize: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    out_i = q_i / |q_i| (qc_fast_normalize()).
+    out_i = q_i / |q_i| (fast_normalize()).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9429,7 +9327,7 @@ def fast_normalize_n(q, *, out=None):
     Parameters
     ----------
     q : array_like of real numbers, shape (n, 4)
-        quaternions [n x 4]
+        quaternions.
     out : ndarray of float64, shape (..., 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring).
@@ -9437,7 +9335,7 @@ def fast_normalize_n(q, *, out=None):
     Returns
     -------
     out : ndarray of float64, shape (..., 4)
-        unit quaternions [n x 4; unit quaternions]
+        unit quaternions. Unit quaternions.
 
     Raises
     ------
