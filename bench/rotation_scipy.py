@@ -9,7 +9,7 @@ For each operation and size, three contenders run interleaved in every repetitio
 machine is shared: the order rotates between repetitions): SciPy 1.10, quatcalc.Rotation, and
 the C batch function alone (called through ctypes into a fresh output array, the floor any
 binding returning a new array pays; for as_quat, which makes no C call, a copy of the
-array). A repetition times a loop of calls sized to about 0.05 s; the table gives the
+array). A repetition times a loop of calls sized to about 0.05 s (process time); the table gives the
 minimum and median time per call over the repetitions and the ratios of the medians:
 scipy/Rotation (speed-up) and Rotation/C (the binding's overhead)."""
 import argparse
@@ -108,19 +108,49 @@ def cases(n, rng):
             return q
         table["align_vectors"] = (lambda: SR.align_vectors(a, b),
                                   lambda: Rotation.align_vectors(a, b), align_c)
+        mrp = qs.as_mrp()
+        half = v * 0.5
+        table.update({
+            "from_mrp": (lambda: SR.from_mrp(mrp), lambda: Rotation.from_mrp(mrp),
+                         raw(lib.qc_from_mrp_n, n, mrp, out=(n, 4))),
+            "apply(inverse)": (lambda: qs.apply(v, inverse=True),
+                               lambda: qr.apply(v, inverse=True),
+                               c_floor("qc_rotate_inverse_n", Q, v, o3)),
+            "a ** 0.5": (None, lambda: qr ** 0.5, c_floor("qc_logmap_n", Q, o3)),  # SciPy 1.11
+            "approx_equal": (None, lambda: qr.approx_equal(pr),  # SciPy 1.11
+                             c_floor("qc_compose_n", Q, P, o4)),
+            # beyond SciPy: its nearest formulation as the SciPy contender
+            "boxplus": (lambda: qs * SR.from_rotvec(half), lambda: qr.boxplus(half),
+                        c_floor("qc_boxplus_n", Q, half, o4)),
+            "boxminus": (lambda: (ps.inv() * qs).as_rotvec(), lambda: qr.boxminus(pr),
+                         c_floor("qc_boxminus_n", Q, P, o3)),
+        })
+        if n >= 3:  # the central difference needs 3 samples
+            tq = np.linspace(0.0, 1.0, n)
+            smooth = Rotation.from_rotvec(np.outer(tq, [0.3, -0.2, 0.5]))
+            sq = smooth.as_quat(scalar_first=True)
+
+            def angvel_c(keep=(tq, sq)):
+                o = np.empty((n, 3))
+                lib.qc_angular_velocity(tq.ctypes.data, sq.ctypes.data, n, qc.QC_DIFF_CENTRAL,
+                                        qc.QC_FRAME_BODY, o.ctypes.data)
+                return o
+            # SciPy has no sampled angular velocity: its RotationSpline's first derivative
+            table["angular_velocity"] = (None, lambda: smooth.angular_velocity(tq), angvel_c)
     return table
 
 
 def per_call(f, budget=0.05):
-    """Seconds per call of f, over a loop that lasts about budget seconds."""
+    """Seconds per call of f, over a loop that lasts about budget seconds (process time: the
+    other jobs of a busy machine disturb it less than wall time)."""
     t0 = time.perf_counter()
     f()
     one = max(time.perf_counter() - t0, 1e-7)
     k = max(1, min(100000, int(budget / one)))
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(k):
         f()
-    return (time.perf_counter() - t0) / k
+    return (time.process_time() - t0) / k
 
 
 def fmt(s):
@@ -146,12 +176,15 @@ def main():
             for r in range(args.repeat):
                 for k in range(3):
                     j = (k + r) % 3  # rotate the order: no contender always runs first
-                    times[j].append(per_call(fns[j]))
-            mins = [min(x) for x in times]
-            meds = [float(np.median(x)) for x in times]
-            print("| %s | %d | %s / %s | %s / %s | %s / %s | %.1f | %.2f |" % (
-                op, n, fmt(mins[0]), fmt(meds[0]), fmt(mins[1]), fmt(meds[1]), fmt(mins[2]),
-                fmt(meds[2]), meds[0] / meds[1], meds[1] / meds[2]), flush=True)
+                    if fns[j] is not None:  # None: SciPy has no such method
+                        times[j].append(per_call(fns[j]))
+            mins = [min(x) if x else None for x in times]
+            meds = [float(np.median(x)) if x else None for x in times]
+            scipy = "%s / %s" % (fmt(mins[0]), fmt(meds[0])) if mins[0] else "(none)"
+            ratio = "%.1f" % (meds[0] / meds[1]) if meds[0] else "-"
+            print("| %s | %d | %s | %s / %s | %s / %s | %s | %.2f |" % (
+                op, n, scipy, fmt(mins[1]), fmt(meds[1]), fmt(mins[2]), fmt(meds[2]), ratio,
+                meds[1] / meds[2]), flush=True)
 
 
 if __name__ == "__main__":

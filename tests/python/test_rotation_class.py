@@ -570,3 +570,35 @@ def test_scipy_program_with_the_import_swapped(tmp_path):
         results.append(np.load(out))
     assert results[0].shape == results[1].shape
     assert np.max(np.abs(results[0] - results[1])) <= 1e-12
+
+
+def test_stub_lists_every_public_method():
+    """rotation.pyi declares every public attribute of the three classes, with the same
+    parameter names as the implementation (a method added without its stub fails here), and
+    each has a numpydoc docstring."""
+    import ast
+    import inspect
+    import quatcalc.rotation as mod
+    tree = ast.parse(open(mod.__file__[:-3] + ".pyi", encoding="utf-8").read())
+    stub = {c.name: {f.name: f for f in c.body if isinstance(f, ast.FunctionDef)}
+            for c in tree.body if isinstance(c, ast.ClassDef)}
+    for cls in (Rotation, Slerp, RotationSpline):
+        public = [n for n in dir(cls) if not n.startswith("_") or n in (
+            "__init__", "__call__", "__getitem__", "__setitem__", "__len__", "__mul__",
+            "__pow__") and n in vars(cls)]
+        for name in public:
+            assert name in stub[cls.__name__], "%s.%s has no stub" % (cls.__name__, name)
+            impl = getattr(cls, name)
+            if isinstance(impl, property) or not callable(impl):
+                continue
+            # a numpydoc docstring: its sections, for what the method takes and gives
+            doc = impl.__doc__ or ""
+            sig = inspect.signature(impl)
+            if [p for p in sig.parameters if p not in ("self", "cls")]:
+                assert "\n        Parameters\n        ----------\n" in doc, name
+            if name != "__init__":
+                assert "\n        Returns\n        -------\n" in doc, name
+            args = stub[cls.__name__][name].args
+            declared = [a.arg for a in args.args + args.kwonlyargs]
+            wanted = [p for p in inspect.signature(impl).parameters if p not in ("self", "cls")]
+            assert [d for d in declared if d not in ("self", "cls")] == wanted, name

@@ -42,5 +42,6 @@ for _k in dir(_api):
         globals()[_k] = getattr(_api, _k)
 del _k
 
-__all__ = list(_api_all) + ["from_scalar_last", "to_scalar_last", "from_scipy", "to_scipy",
-                            "blockwise", "FUNCTIONS", "STATUS_CODES", "__version__"]
+__all__ = list(_api_all) + ["Rotation", "Slerp", "RotationSpline", "from_scalar_last",
+                            "to_scalar_last", "from_scipy", "to_scipy", "blockwise", "FUNCTIONS",
+                            "STATUS_CODES", "__version__"]

@@ -21,6 +21,8 @@ _F8 = np.float64
 __all__ = ["Rotation", "Slerp", "RotationSpline"]
 
 _new = object.__new__
+_GIMBAL_TOL = _api.euler_gimbal_tolerance()  # a constant of the library: asked once
+_HALF_PI = np.pi / 2
 _FID = {name: i for i, name in enumerate(_api.FUNCTIONS)}
 
 
@@ -181,6 +183,27 @@ class Rotation:
     __slots__ = ("_q", "_single", "__weakref__")
 
     def __init__(self, quat, normalize=True, copy=True, *, scalar_first=False):
+        """Rotations from quaternions: the same as from_quat (SciPy's constructor).
+
+        Parameters
+        ----------
+        quat : array_like of real numbers, shape (4,) or (N, 4)
+            Quaternions, scalar-last (x, y, z, w) unless scalar_first=True; normalized here.
+        normalize : bool, default True
+            False keeps the given norm (the caller promises unit quaternions).
+        copy : bool, default True
+            Accepted for SciPy's signature; the object always owns a copy.
+        scalar_first : bool, default False
+            True: quat is in quatcalc's order (w, x, y, z).
+
+        Raises
+        ------
+        ZeroQuaternionError
+            A zero quaternion (a ValueError).
+        ValueError
+            A shape other than (4,) or (N, 4).
+        TypeError
+            Not real numbers (complex, strings, objects, None)."""
         q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)", empty=True)
         q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
         if normalize:
@@ -215,6 +238,16 @@ class Rotation:
         return self._single
 
     def __len__(self):
+        """The number of rotations of the stack.
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        TypeError
+            A single rotation has no len."""
         if self._single:
             raise TypeError("Single rotation has no len")
         return self._q.shape[0]
@@ -223,6 +256,21 @@ class Rotation:
         return True
 
     def __getitem__(self, indexer):
+        """Rotations selected by numpy indexing of the stack.
+
+        Parameters
+        ----------
+        indexer : int, slice or array_like of int or bool
+
+        Returns
+        -------
+        Rotation
+            Single for an integer index.
+
+        Raises
+        ------
+        TypeError
+            A single rotation is not subscriptable."""
         if self._single:
             raise TypeError("Single rotation is not subscriptable.")
         q = self._q[indexer]
@@ -231,6 +279,21 @@ class Rotation:
         return type(self)._wrap(np.ascontiguousarray(q), False)
 
     def __setitem__(self, indexer, value):
+        """Replaces the selected rotations (the object takes a modified copy of its array).
+
+        Parameters
+        ----------
+        indexer : int, slice or array_like of int or bool
+        value : Rotation
+
+        Returns
+        -------
+        None
+
+        Raises
+        ------
+        TypeError
+            A single rotation, or value not a Rotation."""
         if self._single:
             raise TypeError("Single rotation is not subscriptable.")
         if not isinstance(value, Rotation):
@@ -248,8 +311,22 @@ class Rotation:
 
     @classmethod
     def concatenate(cls, rotations):
-        """One stack of every rotation of `rotations` (a sequence of Rotation objects); never
-        single. TypeError for anything else in the sequence."""
+        """One stack of every rotation of `rotations`, in order.
+
+        Parameters
+        ----------
+        rotations : sequence of Rotation
+            Single rotations and stacks.
+
+        Returns
+        -------
+        Rotation
+            A stack (never single) of the total length.
+
+        Raises
+        ------
+        TypeError
+            Anything but Rotation objects in the sequence."""
         if not all(isinstance(r, Rotation) for r in rotations):
             raise TypeError("input must contain Rotation objects only")
         return cls._wrap(np.concatenate([r._q for r in rotations]), False)
@@ -260,14 +337,45 @@ class Rotation:
 
     @classmethod
     def from_quat(cls, quat, *, scalar_first=False):
-        """From quaternions, (4,) or (N, 4), normalized here (ZeroQuaternionError, a
-        ValueError, for a zero one). Scalar-last (x, y, z, w) unless scalar_first=True."""
+        """Rotations from quaternions, normalized here.
+
+        Parameters
+        ----------
+        quat : array_like of real numbers, shape (4,) or (N, 4)
+            Scalar-last (x, y, z, w) unless scalar_first=True.
+        scalar_first : bool, default False
+            True: quat is (w, x, y, z), quatcalc's order (the keyword of later SciPy releases).
+
+        Returns
+        -------
+        Rotation
+            Single for a (4,) input.
+
+        Raises
+        ------
+        ZeroQuaternionError
+            A zero quaternion (a ValueError).
+        NotFiniteError
+            A NaN or infinite component (a ValueError).
+        ValueError
+            A shape other than (4,) or (N, 4)."""
         return cls(quat, scalar_first=scalar_first)
 
     def as_quat(self, canonical=False, *, scalar_first=False):
-        """Unit quaternions, (4,) or (N, 4), scalar-last unless scalar_first=True. The sign is
-        the one the rotation was built with (SciPy's where SciPy builds the same one);
-        canonical=True chooses w >= 0."""
+        """The unit quaternions.
+
+        Parameters
+        ----------
+        canonical : bool, default False
+            True: the sign with w >= 0; else the sign the rotation was built with (SciPy's
+            wherever SciPy builds the same one).
+        scalar_first : bool, default False
+            True: (w, x, y, z); else scalar-last (x, y, z, w) as SciPy.
+
+        Returns
+        -------
+        ndarray of float64, shape (4,) or (N, 4)
+            A new array."""
         q = self._q.copy() if scalar_first else self._q.take(_TO_W_LAST, axis=1)
         if canonical:
             w = q[:, 0] if scalar_first else q[:, 3]
@@ -276,9 +384,25 @@ class Rotation:
 
     @classmethod
     def from_matrix(cls, matrix):
-        """From rotation matrices, (3, 3) or (N, 3, 3). Each must be a rotation within
-        quatcalc.rotation_matrix_tolerance() (NotRotationError, a ValueError, otherwise);
-        SciPy also accepts any matrix and returns an approximation."""
+        """Rotations from rotation matrices.
+
+        Parameters
+        ----------
+        matrix : array_like of real numbers, shape (3, 3) or (N, 3, 3)
+            Each a rotation within quatcalc.rotation_matrix_tolerance() (SciPy also takes any
+            matrix and returns an approximation).
+
+        Returns
+        -------
+        Rotation
+            Single for a (3, 3) input.
+
+        Raises
+        ------
+        NotRotationError
+            A matrix that is not a rotation (a ValueError).
+        ValueError
+            Another shape, or N = 0."""
         m = _real(matrix, "matrix")
         if m.shape == (3, 3):
             m, single = m.reshape(1, 3, 3), True
@@ -292,21 +416,49 @@ class Rotation:
         return cls._wrap(_from_matrix(m), single)
 
     def as_matrix(self):
-        """Rotation matrices R (R @ v rotates v), (3, 3) or (N, 3, 3)."""
+        """The rotation matrices R (R @ v rotates v).
+
+        Returns
+        -------
+        ndarray of float64, shape (3, 3) or (N, 3, 3)
+            Written by the C batch call into the array returned (no copy)."""
         m = _to_matrix(self._q)  # written by qc_to_matrix_n into the array returned
         return m[0] if self._single else m
 
     @classmethod
     def from_rotvec(cls, rotvec, degrees=False):
-        """From rotation vectors (axis times angle, radians unless degrees=True), (3,) or
-        (N, 3): the exponential map, w = cos(|v| / 2) as in SciPy."""
+        """Rotations from rotation vectors (axis times angle): the exponential map.
+
+        Parameters
+        ----------
+        rotvec : array_like of real numbers, shape (3,) or (N, 3)
+            Radians unless degrees=True.
+        degrees : bool, default False
+
+        Returns
+        -------
+        Rotation
+            Single for a (3,) input; w = cos(|v| / 2) as in SciPy.
+
+        Raises
+        ------
+        ValueError
+            Another shape, N = 0, or a non-finite component (NotFiniteError)."""
         v, single = _stack(rotvec, "rot_vec", 3, "(3,) or (N, 3)")
         if degrees:
             v = np.deg2rad(v)
         return cls._wrap(_expmap(v), single)
 
     def as_rotvec(self, degrees=False):
-        """Rotation vectors, (3,) or (N, 3): the shortest one, angle in [0, pi]."""
+        """The shortest rotation vectors (angle in [0, pi]).
+
+        Parameters
+        ----------
+        degrees : bool, default False
+
+        Returns
+        -------
+        ndarray of float64, shape (3,) or (N, 3)"""
         v = _logmap(self._q)
         if degrees:
             np.rad2deg(v, out=v)
@@ -314,17 +466,42 @@ class Rotation:
 
     @classmethod
     def identity(cls, num=None):
-        """The identity: one rotation (num None) or a stack of num."""
+        """The identity rotation.
+
+        Parameters
+        ----------
+        num : int or None, default None
+            None: one single rotation; else a stack of num.
+
+        Returns
+        -------
+        Rotation"""
         q = np.zeros((1 if num is None else num, 4))
         q[:, 0] = 1.0
         return cls._wrap(q, num is None)
 
     @classmethod
     def random(cls, num=None, random_state=None, *, seed=None):
-        """Rotations uniform over SO(3): one (num None) or a stack of num. random_state (or
-        its alias seed) is None (numpy's global RandomState), an int seed, a
-        numpy.random.RandomState or a numpy.random.Generator, as in SciPy; for the same state
-        the rotations are SciPy's (normal deviates taken as x, y, z, w, then normalized)."""
+        """Rotations uniformly distributed over SO(3), as SciPy draws them.
+
+        Parameters
+        ----------
+        num : int or None, default None
+            None: one single rotation; else a stack of num.
+        random_state : None, int, numpy.random.RandomState or numpy.random.Generator
+            None: numpy's global RandomState; an int seeds a new RandomState. For the same state
+            the rotations are SciPy's (normal deviates taken as x, y, z, w, then normalized).
+        seed : the same kinds, keyword only
+            An alias of random_state (later SciPy's name).
+
+        Returns
+        -------
+        Rotation
+
+        Raises
+        ------
+        ValueError
+            A state numpy cannot seed from."""
         state = random_state if seed is None else seed
         if state is None:
             state = np.random.mtrand._rand
@@ -343,12 +520,32 @@ class Rotation:
     # ------------------------------------------------------------------------------------------
 
     def inv(self):
-        """The inverse rotations (the conjugate quaternions)."""
+        """The inverse rotations (the conjugate quaternions; SciPy 1.10 negates w instead).
+
+        Returns
+        -------
+        Rotation
+            Single when this one is."""
         return self._out(_inverse(self._q))
 
     def __mul__(self, other):
-        """self * other: other first, then self (the quaternion product self other). Stacks of
-        equal length pair element-wise; a length-1 stack or single rotation pairs with all."""
+        """self * other: other first, then self (the quaternion product self other).
+
+        Parameters
+        ----------
+        other : Rotation
+            Stacks of equal length pair element by element; a single rotation or a stack of
+            length 1 pairs with every rotation of the other.
+
+        Returns
+        -------
+        Rotation
+            Single when both are.
+
+        Raises
+        ------
+        ValueError
+            Lengths that do not pair."""
         if not isinstance(other, Rotation):
             return NotImplemented
         n1, n2 = self._q.shape[0], other._q.shape[0]
@@ -359,8 +556,20 @@ class Rotation:
         return type(self)._wrap(_compose(self._q, other._q), self._single and other._single)
 
     def __pow__(self, n, modulus=None):
-        """The rotation(s) raised to the real power n: angle times n about the same axis, from
-        the shortest rotation vector (n * as_rotvec(), as SciPy); 0, 1 and -1 exactly."""
+        """The rotation(s) raised to the real power n: n times the angle about the same axis.
+
+        From the shortest rotation vector, n * as_rotvec() (SciPy 1.11's definition); 0, 1 and
+        -1 exactly.
+
+        Parameters
+        ----------
+        n : float
+        modulus : None
+            Not supported (NotImplementedError otherwise), as SciPy.
+
+        Returns
+        -------
+        Rotation"""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
         if n == 0:
@@ -376,15 +585,34 @@ class Rotation:
     pow = __pow__
 
     def magnitude(self):
-        """Rotation angles in radians, in [0, pi]: float for a single rotation, else (N,)."""
+        """The rotation angles.
+
+        Returns
+        -------
+        float or ndarray of float64, shape (N,)
+            Radians in [0, pi]; a float for a single rotation."""
         v = _logmap(self._q)
         a = np.sqrt(np.einsum("ij,ij->i", v, v))
         return float(a[0]) if self._single else a
 
     def apply(self, vectors, inverse=False):
-        """Rotates vectors, (3,) or (P, 3): R v, or R^T v with inverse=True. N rotations and P
-        vectors pair when N == P, or when either is 1; the result is (3,) when both this
-        object and vectors are single, else (max(N, P), 3)."""
+        """Rotates vectors: R v, or R^T v with inverse=True.
+
+        Parameters
+        ----------
+        vectors : array_like of real numbers, shape (3,) or (P, 3)
+            N rotations and P vectors pair when N == P or when either is 1.
+        inverse : bool, default False
+
+        Returns
+        -------
+        ndarray of float64, shape (3,) or (max(N, P), 3)
+            (3,) when this object and vectors are both single.
+
+        Raises
+        ------
+        ValueError
+            Another shape, or counts that do not pair."""
         v = _real(vectors, "vectors")
         single_v = v.ndim == 1
         if v.shape[-1:] != (3,) or v.ndim > 2:
@@ -399,8 +627,18 @@ class Rotation:
         return out[0] if self._single and single_v else out
 
     def approx_equal(self, other, atol=None, degrees=False):
-        """Whether self and other are the same rotation(s) within atol (radians, degrees with
-        degrees=True; 1e-8 rad when None): bool, or a bool array for stacks."""
+        """Whether self and other are the same rotations within atol (SciPy 1.11's method).
+
+        Parameters
+        ----------
+        other : Rotation
+        atol : float or None, default None
+            Radians (degrees with degrees=True); None: 1e-8 rad.
+        degrees : bool, default False
+
+        Returns
+        -------
+        bool or ndarray of bool, shape (N,)"""
         if atol is None:
             if degrees:
                 import warnings
@@ -418,11 +656,28 @@ class Rotation:
 
     @classmethod
     def from_euler(cls, seq, angles, degrees=False):
-        """From Euler angles about the axes of seq: 1 to 3 characters of 'xyz' (extrinsic:
-        fixed axes) or 'XYZ' (intrinsic: rotating axes), consecutive axes different; angles
-        in radians (degrees=True: degrees) as SciPy shapes them: a float or (N,) for one
-        axis, (k,) or (N, k) for k axes. Fewer than 3 axes complete the sequence with a zero
-        angle about a remaining axis."""
+        """Rotations from Euler angles about the axes of seq.
+
+        Parameters
+        ----------
+        seq : str
+            1 to 3 characters of 'xyz' (extrinsic: fixed axes) or 'XYZ' (intrinsic: rotating
+            axes), consecutive axes different; fewer than 3 axes are completed with a zero
+            angle about an axis not used yet.
+        angles : float or array_like of real numbers, shape (N,), (k,) or (N, k)
+            As SciPy shapes them: a float or (N,) for one axis, (k,) or (N, k) for k axes.
+            Radians unless degrees=True.
+        degrees : bool, default False
+
+        Returns
+        -------
+        Rotation
+            Single for a float or a (k,) input.
+
+        Raises
+        ------
+        ValueError
+            A bad sequence or shape, N = 0."""
         code, k = _euler_seq(seq, complete=True)
         a = _real(angles, "angles")
         single = False
@@ -444,18 +699,34 @@ class Rotation:
         return cls._wrap(_from_euler(full, ints=(code,)), single)
 
     def as_euler(self, seq, degrees=False):
-        """Euler angles about the axes of seq (3 characters, as from_euler), (3,) or (N, 3):
-        first and last in (-pi, pi], the middle one in [-pi/2, pi/2] (three different axes)
-        or [0, pi] (first axis = last). At gimbal lock (the middle angle within
-        quatcalc.euler_gimbal_tolerance() of its singular value) a UserWarning, as SciPy's:
-        only the sum or difference of the outer angles is determined there."""
+        """Euler angles about the axes of seq (3 characters, as from_euler).
+
+        Parameters
+        ----------
+        seq : str
+        degrees : bool, default False
+
+        Returns
+        -------
+        ndarray of float64, shape (3,) or (N, 3)
+            First and last angle in (-pi, pi], the middle one in [-pi/2, pi/2] (three
+            different axes) or [0, pi] (first axis = last).
+
+        Warns
+        -----
+        UserWarning
+            Gimbal lock: the middle angle within quatcalc.euler_gimbal_tolerance() of its
+            singular value, where only the sum or difference of the outer angles is
+            determined."""
         code, _ = _euler_seq(seq, complete=False)
         a = _to_euler(self._q, outs=(None, False), ints=(code,))  # qc_to_euler_n
-        proper = seq[0].lower() == seq[2].lower()
-        singular = (0.0, np.pi) if proper else (np.pi / 2,)
-        mid = a[:, 1] if proper else np.abs(a[:, 1])
-        tol = _api.euler_gimbal_tolerance()
-        if any(np.any(np.abs(mid - s) <= tol) for s in singular):
+        # the middle angle at its singular value: 0 or pi (first axis = last), else +-pi/2
+        mid = a[:, 1]
+        if seq[0].lower() == seq[2].lower():
+            locked = np.abs(mid - _HALF_PI) >= _HALF_PI - _GIMBAL_TOL
+        else:
+            locked = np.abs(np.abs(mid) - _HALF_PI) <= _GIMBAL_TOL
+        if locked.any():
             import warnings
             warnings.warn("Gimbal lock detected: only the sum or difference of the first and "
                           "third angles is determined.", stacklevel=2)
@@ -465,32 +736,80 @@ class Rotation:
 
     @classmethod
     def from_mrp(cls, mrp):
-        """From modified Rodrigues parameters (axis times tan(angle / 4)), (3,) or (N, 3)."""
+        """Rotations from modified Rodrigues parameters (axis times tan(angle / 4)).
+
+        Parameters
+        ----------
+        mrp : array_like of real numbers, shape (3,) or (N, 3)
+
+        Returns
+        -------
+        Rotation
+            Single for a (3,) input."""
         s, single = _stack(mrp, "mrp", 3, "(3,) or (N, 3)")
         return cls._wrap(_from_mrp(s), single)
 
     def as_mrp(self):
-        """Modified Rodrigues parameters, (3,) or (N, 3): the shortest set (|mrp| <= 1,
-        angle in [0, pi]), as SciPy."""
+        """The shortest modified Rodrigues parameters (|mrp| <= 1, angle in [0, pi]), as SciPy.
+
+        Returns
+        -------
+        ndarray of float64, shape (3,) or (N, 3)"""
         s = _to_mrp(self._q, ints=(_api.QC_MRP_SHORTEST,))
         return s[0] if self._single else s
 
     def mean(self, weights=None):
-        """The weighted chordal mean: the rotation minimising sum_i w_i |R - R_i|_F^2 (single).
-        weights: (N,) non-negative, default all 1. DomainError (a ValueError) when the mean is
-        not unique."""
+        """The weighted chordal mean: the rotation minimising sum_i w_i |R - R_i|_F^2.
+
+        Parameters
+        ----------
+        weights : array_like of real numbers, shape (N,), optional
+            Non-negative; default all 1.
+
+        Returns
+        -------
+        Rotation
+            Single.
+
+        Raises
+        ------
+        DomainError
+            The mean is not unique (a ValueError).
+        ValueError
+            Weights of the wrong shape or negative."""
         w = _weights(weights, self._q.shape[0], "rotations")
         return type(self)._wrap(_mean(self._q, w).reshape(1, 4), True)
 
     @classmethod
     def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
-        """The rotation R that best maps the vectors b onto a (Wahba's problem: minimises
-        1/2 sum_i w_i |a_i - R b_i|^2), as SciPy: returns (R, rssd) with rssd the root of the
-        weighted sum of squared residuals, and with return_sensitivity=True also the
-        sensitivity matrix, mean(w) times the covariance of R's rotation vector error in the
-        frame of a ((3, 3)). a, b: (N, 3) or (3,); weights (N,), non-negative. A set whose
-        rotation is not unique (one pair, collinear vectors) gives the shortest arc with a
-        UserWarning, as SciPy; its sensitivity is refused (DomainError, a ValueError)."""
+        """The rotation R that best maps the vectors b onto a (Wahba's problem).
+
+        Minimises 1/2 sum_i w_i |a_i - R b_i|^2. A set whose rotation is not unique (one pair,
+        collinear vectors) gives the shortest arc with a UserWarning, as SciPy.
+
+        Parameters
+        ----------
+        a, b : array_like of real numbers, shape (N, 3) or (3,)
+        weights : array_like of real numbers, shape (N,), optional
+            Non-negative; default all 1.
+        return_sensitivity : bool, default False
+
+        Returns
+        -------
+        rotation : Rotation
+            Single.
+        rssd : float
+            The root of the weighted sum of squared residuals.
+        sensitivity : ndarray of float64, shape (3, 3)
+            With return_sensitivity=True only: mean(w) times the covariance of R's rotation
+            vector error, in the frame of a.
+
+        Raises
+        ------
+        DomainError
+            The sensitivity of a set whose rotation is not unique (a ValueError).
+        ValueError
+            Shapes that differ or are not (N, 3)."""
         a = np.atleast_2d(_real(a, "a"))
         b = np.atleast_2d(_real(b, "b"))
         if a.ndim != 2 or a.shape[-1] != 3:
@@ -541,14 +860,31 @@ class Rotation:
         return self._q, other._q, self._single and other._single
 
     def boxplus(self, delta):
-        """self (+) delta = self * Rotation.from_rotvec(delta): a body-frame perturbation by
-        the rotation vector delta (radians), (3,) or (N, 3)."""
+        """self (+) delta = self * Rotation.from_rotvec(delta): a body-frame perturbation.
+
+        Parameters
+        ----------
+        delta : array_like of real numbers, shape (3,) or (N, 3)
+            Rotation vectors, radians; pair with the rotations as apply's vectors do.
+
+        Returns
+        -------
+        Rotation"""
         q, v, single = self._vec_pair(delta, "delta")
         return type(self)._wrap(_boxplus(q, v), single)
 
     def boxminus(self, other):
-        """self (-) other = (other.inv() * self).as_rotvec(): the body-frame rotation vector
-        from other to self, (3,) or (N, 3), radians."""
+        """self (-) other = (other.inv() * self).as_rotvec(): the body-frame rotation vector.
+
+        Parameters
+        ----------
+        other : Rotation
+            Pairs with self as in `*`.
+
+        Returns
+        -------
+        ndarray of float64, shape (3,) or (N, 3)
+            Radians."""
         a, b, single = self._rot_pair(other)
         v = _boxminus(a, b)
         return v[0] if single else v
@@ -560,28 +896,92 @@ class Rotation:
         return (J1[0], J2[0]) if single else (J1, J2)
 
     def jacobian_boxplus(self, delta):
-        """(J_self, J_delta) of self (+) delta in quatcalc's right-perturbation convention
-        (d(x (+) e) (-) x / de at e = 0 for each argument), (3, 3) or (N, 3, 3) each."""
+        """The Jacobians (J_self, J_delta) of self (+) delta.
+
+        Right perturbations (quatcalc's convention: d(x (+) e) (-) x / de at e = 0 for each
+        argument).
+
+        Parameters
+        ----------
+        delta : array_like of real numbers, shape (3,) or (N, 3)
+
+        Returns
+        -------
+        J1, J2 : ndarray of float64, shape (3, 3) or (N, 3, 3)
+            J_self, J_delta."""
         return self._jacobians(_jac_boxplus, *self._vec_pair(delta, "delta"))
 
     def jacobian_boxminus(self, other):
-        """(J_self, J_other) of self (-) other, right perturbations, (3, 3) or (N, 3, 3)."""
+        """The Jacobians (J_self, J_other) of self (-) other.
+
+        Right perturbations (quatcalc's convention: d(x (+) e) (-) x / de at e = 0 for each
+        argument).
+
+        Parameters
+        ----------
+        other : Rotation
+
+        Returns
+        -------
+        J1, J2 : ndarray of float64, shape (3, 3) or (N, 3, 3)
+            J_self, J_other."""
         return self._jacobians(_jac_boxminus, *self._rot_pair(other))
 
     def jacobian_compose(self, other):
-        """(J_self, J_other) of self * other, right perturbations, (3, 3) or (N, 3, 3)."""
+        """The Jacobians (J_self, J_other) of self * other.
+
+        Right perturbations (quatcalc's convention: d(x (+) e) (-) x / de at e = 0 for each
+        argument).
+
+        Parameters
+        ----------
+        other : Rotation
+
+        Returns
+        -------
+        J1, J2 : ndarray of float64, shape (3, 3) or (N, 3, 3)
+            J_self, J_other."""
         return self._jacobians(_jac_compose, *self._rot_pair(other))
 
     def jacobian_apply(self, vectors):
-        """(J_rotation, J_vectors) of self.apply(vectors): d(R v) for a right perturbation of
-        the rotation and d(R v)/dv = R, (3, 3) or (N, 3, 3) each."""
+        """The Jacobians (J_rotation, J_vectors) of self.apply(vectors).
+
+        Right perturbations (quatcalc's convention: d(x (+) e) (-) x / de at e = 0 for each
+        argument).
+
+        Parameters
+        ----------
+        vectors : array_like of real numbers, shape (3,) or (N, 3)
+
+        Returns
+        -------
+        J1, J2 : ndarray of float64, shape (3, 3) or (N, 3, 3)
+            J_rotation, and J_vectors = R."""
         return self._jacobians(_jac_rotate, *self._vec_pair(vectors, "vectors"))
 
     def angular_velocity(self, times, method="central", frame="body"):
-        """The angular velocity (rad per unit of times) at each rotation of this stack sampled
-        at `times` (strictly increasing, (N,)), by finite differences on the manifold:
-        method 'forward', 'backward', 'central' (default) or 'fourth'; frame 'body' (default)
-        or 'world'. (N, 3)."""
+        """The angular velocity at each rotation of this stack sampled at `times`.
+
+        By finite differences on the manifold (quatcalc.angular_velocity).
+
+        Parameters
+        ----------
+        times : array_like of real numbers, shape (N,)
+            Strictly increasing.
+        method : {'forward', 'backward', 'central', 'fourth'}, default 'central'
+        frame : {'body', 'world'}, default 'body'
+
+        Returns
+        -------
+        ndarray of float64, shape (N, 3)
+            Radians per unit of times.
+
+        Raises
+        ------
+        TooFewSamplesError, UnsortedError
+            Too few samples for the method, times not increasing (ValueErrors).
+        TypeError
+            A single rotation."""
         if self._single:
             raise TypeError("angular_velocity needs a stack of rotations, not a single one")
         t = _real(times, "times")
@@ -662,9 +1062,38 @@ class Slerp(_Interpolant):
     _kind = _api.QC_TRAJ_SLERP
 
     def __init__(self, times, rotations, *, out_of_range="error"):
+        """Keyframe rotations at strictly increasing times.
+
+        Parameters
+        ----------
+        times : array_like of real numbers, shape (N,)
+        rotations : Rotation
+            A stack of N >= 2.
+        out_of_range : {'error', 'clamp', 'extrapolate'}, default 'error'
+            Beyond SciPy: what a time outside [times[0], times[-1]] gives.
+
+        Raises
+        ------
+        ValueError
+            SciPy's errors for the times and rotations."""
         super().__init__(times, rotations, out_of_range)
 
     def __call__(self, times):
+        """The interpolated rotations at `times`.
+
+        Parameters
+        ----------
+        times : float or array_like of real numbers, shape (M,)
+
+        Returns
+        -------
+        Rotation
+            Single for a float.
+
+        Raises
+        ------
+        OutOfRangeError
+            A time outside the keyframes' with out_of_range='error' (a ValueError)."""
         single, q = self._eval(times, 0)
         return Rotation._wrap(q, single)
 
@@ -682,11 +1111,37 @@ class RotationSpline(_Interpolant):
     _kind = _api.QC_TRAJ_CUBIC_C2
 
     def __init__(self, times, rotations, *, out_of_range="extrapolate"):
+        """Keyframe rotations at strictly increasing times.
+
+        Parameters
+        ----------
+        times : array_like of real numbers, shape (N,)
+        rotations : Rotation
+            A stack of N >= 2.
+        out_of_range : {'error', 'clamp', 'extrapolate'}, default 'extrapolate'
+            Beyond SciPy: what a time outside [times[0], times[-1]] gives.
+
+        Raises
+        ------
+        ValueError
+            SciPy's errors for the times and rotations."""
         if isinstance(rotations, Rotation) and rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations.")
         super().__init__(times, rotations, out_of_range)
 
     def __call__(self, times, order=0):
+        """The spline's rotations, angular velocities or accelerations at `times`.
+
+        Parameters
+        ----------
+        times : float or array_like of real numbers, shape (M,)
+        order : {0, 1, 2}, default 0
+            0: rotations; 1: body-frame angular velocity; 2: its time derivative.
+
+        Returns
+        -------
+        Rotation, or ndarray of float64, shape (3,) or (M, 3)
+            A single rotation / (3,) for a float time."""
         if order not in (0, 1, 2):
             raise ValueError("`order` must be 0, 1 or 2.")
         single, r = self._eval(times, order)
