@@ -592,7 +592,8 @@ class Rotation:
         float or ndarray of float64, shape (N,)
             Radians in [0, pi]; a float for a single rotation."""
         v = _logmap(self._q)
-        a = np.sqrt(np.einsum("ij,ij->i", v, v))
+        a = np.einsum("ij,ij->i", v, v)
+        np.sqrt(a, out=a)
         return float(a[0]) if self._single else a
 
     def apply(self, vectors, inverse=False):
