@@ -53,6 +53,12 @@ def is_series(spec, f):
         len(outs) <= MAX_ARGS and len(ints) <= MAX_ARGS
 
 
+def dims(shape):
+    """An element shape as _ext.c's npy_intp[3] initializer."""
+    shape = tuple(shape or ())
+    return "{%s}" % ", ".join(str(d) for d in shape + (0,) * (3 - len(shape)))
+
+
 def _series_entry(f, spec, i):
     """The caller and the table entry of the series function f (index i)."""
     L = ["typedef %s (*qcx_t%d)(%s);" % (f.ret, i, ", ".join(_ctype(p) for p in f.params)),
@@ -86,9 +92,6 @@ def _series_entry(f, spec, i):
     nint = len([s for s in spec if s[1] in ("i", "hin")])
     pby = {p.name: p for p in f.params}
 
-    def dims(shape):
-        shape = tuple(shape or ())
-        return "{%s}" % ", ".join(str(d) for d in shape + (0,) * (3 - len(shape)))
     entry = ("  [%d] = {\"%s\", %d, %d, %d,\n    {%s},\n    {%s},\n    {%s},\n    \"%s\",\n"
              "    {%s},\n    {%s},\n    {%s},\n    \"%s\", \"%s\", \"%s\", %d, qcx_s%d}," % (
                  i, f.name, len(ins), nint, len(outs),

@@ -230,6 +230,87 @@ static int qcx_overlap(PyArrayObject* a, PyArrayObject* b) {
     return al < bh && bl < ah;
 }
 
+/* numpy's broadcasting of the inputs' leading axes (input k has lnd[k] of them), aligned at the
+   right, into lead[0 .. L); -1 with a ValueError naming the input that does not fit. */
+static int qcx_broadcast(const char* fname, const char* const* names, PyArrayObject* const* a,
+                         const int* lnd, int nin, int L, npy_intp* lead) {
+    for (int j = 0; j < L; ++j) lead[j] = 1;
+    for (int k = 0; k < nin; ++k)
+        for (int j = 0; j < lnd[k]; ++j) {
+            npy_intp d = PyArray_DIMS(a[k])[j], *t = &lead[L - lnd[k] + j];
+            if (d == *t || d == 1) continue;
+            if (*t == 1) {
+                *t = d;
+                continue;
+            }
+            PyObject* shape = PyObject_GetAttrString((PyObject*)a[k], "shape");
+            PyErr_Format(PyExc_ValueError,
+                         "%s: the leading axes of argument %s (shape %S) do not broadcast with "
+                         "the others'",
+                         fname, names[k], shape);
+            Py_XDECREF(shape);
+            return -1;
+        }
+    return 0;
+}
+
+/* Output k (not False): a new array of shape dims[0 .. nd) for None, else the caller's out=
+   checked (a numpy array of the type exactly, C-contiguous, writeable, of that shape or, for a
+   matrix element (the last two axes), flat (..., 9); apart from the outputs before it). A new
+   reference, or NULL with the error. */
+static PyArrayObject* qcx_out(const char* fname, const char* const* onames, int k, PyObject* ob,
+                              char t, int nd, const npy_intp* dims, int matrix,
+                              PyArrayObject* const* o, const int* given) {
+    int typenum = t == 'd' ? NPY_DOUBLE : t == 'b' ? NPY_BOOL : NPY_INT32;
+    if (ob == Py_None) return (PyArrayObject*)PyArray_SimpleNew(nd, (npy_intp*)dims, typenum);
+    const char* nm = onames[k];
+    if (!PyArray_Check(ob)) {
+        PyErr_Format(PyExc_TypeError, "%s: %s= must be a numpy array, not %s", fname, nm,
+                     Py_TYPE(ob)->tp_name);
+        return NULL;
+    }
+    PyArrayObject* oa = (PyArrayObject*)ob;
+    if (PyArray_TYPE(oa) != typenum || !PyArray_ISNOTSWAPPED(oa)) {
+        PyErr_Format(PyExc_ValueError,
+                     "%s: %s= has dtype %S, expected %s (no conversion: the result is written "
+                     "in place)",
+                     fname, nm, (PyObject*)PyArray_DESCR(oa),
+                     t == 'd'   ? "float64"
+                     : t == 'b' ? "bool"
+                                : "int32");
+        return NULL;
+    }
+    if (!PyArray_IS_C_CONTIGUOUS(oa)) {
+        PyErr_Format(PyExc_ValueError, "%s: %s= must be C-contiguous", fname, nm);
+        return NULL;
+    }
+    if (!PyArray_ISWRITEABLE(oa)) {
+        PyErr_Format(PyExc_ValueError, "%s: %s= is read-only", fname, nm);
+        return NULL;
+    }
+    int same = PyArray_NDIM(oa) == nd;
+    for (int j = 0; same && j < nd; ++j) same = PyArray_DIMS(oa)[j] == dims[j];
+    int flat = !same && matrix && PyArray_NDIM(oa) == nd - 1 &&
+               PyArray_DIMS(oa)[nd - 2] == dims[nd - 2] * dims[nd - 1];
+    for (int j = 0; flat && j < nd - 2; ++j) flat = PyArray_DIMS(oa)[j] == dims[j];
+    if (!same && !flat) {
+        PyObject* have = PyObject_GetAttrString(ob, "shape");
+        PyObject* want = PyTuple_New(nd);
+        for (int j = 0; want && j < nd; ++j) PyTuple_SET_ITEM(want, j, PyLong_FromSsize_t(dims[j]));
+        PyErr_Format(PyExc_ValueError, "%s: %s= has shape %S, expected %S", fname, nm, have, want);
+        Py_XDECREF(have);
+        Py_XDECREF(want);
+        return NULL;
+    }
+    for (int j = 0; j < k; ++j)
+        if (given[j] && qcx_overlap(oa, o[j])) {
+            PyErr_Format(PyExc_ValueError, "%s: outputs %s= and %s= overlap", fname, onames[j], nm);
+            return NULL;
+        }
+    Py_INCREF(ob);
+    return oa;
+}
+
 /* An output as returned: a plain Python number (float, bool, int) for a single element
    without out=, else the array. */
 static PyObject* qcx_value(const qcx_entry* e, int k, int L, int given, PyArrayObject* o) {
@@ -294,7 +375,7 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
     PyArrayObject *a[QCX_MAX] = {0}, *o[QCX_MAX] = {0};
     int given[QCX_MAX] = {0}, skip[QCX_MAX] = {0}, nskip = 0;
     PyObject* result = NULL;
-    int lnd[QCX_MAX];
+    int lnd[QCX_MAX] = {0};
     int L = 0;
     npy_intp lead[NPY_MAXDIMS];
     for (int k = 0; k < e->nin; ++k) {
@@ -308,26 +389,7 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
         PyErr_Format(PyExc_ValueError, "%s: too many leading axes", e->name);
         goto done;
     }
-    /* numpy's broadcasting over the leading axes, aligned at the right */
-    for (int j = 0; j < L; ++j) lead[j] = 1;
-    for (int k = 0; k < e->nin; ++k) {
-        for (int j = 0; j < lnd[k]; ++j) {
-            npy_intp d = PyArray_DIMS(a[k])[j];
-            npy_intp* t = &lead[L - lnd[k] + j];
-            if (d == *t || d == 1) continue;
-            if (*t == 1) {
-                *t = d;
-                continue;
-            }
-            PyObject* shape = PyObject_GetAttrString((PyObject*)a[k], "shape");
-            PyErr_Format(PyExc_ValueError,
-                         "%s: the leading axes of argument %s (shape %S) do not "
-                         "broadcast with the others'",
-                         e->name, e->in_names[k], shape);
-            Py_XDECREF(shape);
-            goto done;
-        }
-    }
+    if (qcx_broadcast(e->name, e->in_names, a, lnd, e->nin, L, lead)) goto done;
     npy_intp N = 1;
     for (int j = 0; j < L; ++j) N *= lead[j];
     /* outputs: fresh, or the caller's checked out= */
@@ -335,7 +397,6 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
         PyObject* ob = PyTuple_GET_ITEM(outs, k);
         int nd = e->out_nd[k];
         char t = e->out_types[k];
-        int typenum = t == 'd' ? NPY_DOUBLE : t == 'b' ? NPY_BOOL : NPY_INT32;
         npy_intp dims[NPY_MAXDIMS];
         memcpy(dims, lead, (size_t)L * sizeof(npy_intp));
         for (int j = 0; j < nd; ++j) dims[L + j] = e->out_dims[k][j];
@@ -350,63 +411,9 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
             ++nskip;
             continue;
         }
-        if (ob == Py_None) {
-            o[k] = (PyArrayObject*)PyArray_SimpleNew(L + nd, dims, typenum);
-            if (!o[k]) goto done;
-            continue;
-        }
-        const char* nm = onames[k];
-        if (!PyArray_Check(ob)) {
-            PyErr_Format(PyExc_TypeError, "%s: %s= must be a numpy array, not %s", e->name, nm,
-                         Py_TYPE(ob)->tp_name);
-            goto done;
-        }
-        PyArrayObject* oa = (PyArrayObject*)ob;
-        if (PyArray_TYPE(oa) != typenum || !PyArray_ISNOTSWAPPED(oa)) {
-            PyErr_Format(PyExc_ValueError,
-                         "%s: %s= has dtype %S, expected %s (no conversion: the "
-                         "result is written in place)",
-                         e->name, nm, (PyObject*)PyArray_DESCR(oa),
-                         t == 'd'   ? "float64"
-                         : t == 'b' ? "bool"
-                                    : "int32");
-            goto done;
-        }
-        if (!PyArray_IS_C_CONTIGUOUS(oa)) {
-            PyErr_Format(PyExc_ValueError, "%s: %s= must be C-contiguous", e->name, nm);
-            goto done;
-        }
-        if (!PyArray_ISWRITEABLE(oa)) {
-            PyErr_Format(PyExc_ValueError, "%s: %s= is read-only", e->name, nm);
-            goto done;
-        }
-        int same = PyArray_NDIM(oa) == L + nd;
-        for (int j = 0; same && j < L + nd; ++j) same = PyArray_DIMS(oa)[j] == dims[j];
-        /* matrices may also come flat: (..., 9) for (..., 3, 3) */
-        int flat = !same && nd == 2 && PyArray_NDIM(oa) == L + 1 &&
-                   PyArray_DIMS(oa)[L] == dims[L] * dims[L + 1];
-        for (int j = 0; flat && j < L; ++j) flat = PyArray_DIMS(oa)[j] == dims[j];
-        if (!same && !flat) {
-            PyObject* have = PyObject_GetAttrString(ob, "shape");
-            PyObject* want = PyTuple_New(L + nd);
-            for (int j = 0; want && j < L + nd; ++j)
-                PyTuple_SET_ITEM(want, j, PyLong_FromSsize_t(dims[j]));
-            PyErr_Format(PyExc_ValueError, "%s: %s= has shape %S, expected %S", e->name, nm, have,
-                         want);
-            Py_XDECREF(have);
-            Py_XDECREF(want);
-            goto done;
-        }
-        for (int j = 0; j < k; ++j) {
-            if (given[j] && qcx_overlap(oa, o[j])) {
-                PyErr_Format(PyExc_ValueError, "%s: outputs %s= and %s= overlap", e->name,
-                             onames[j], nm);
-                goto done;
-            }
-        }
-        Py_INCREF(ob);
-        o[k] = oa;
-        given[k] = 1;
+        o[k] = qcx_out(e->name, onames, k, ob, t, L + nd, dims, nd == 2, o, given);
+        if (!o[k]) goto done;
+        given[k] = ob != Py_None;
     }
     /* an input sharing memory with an out= is copied first, unless it is that very array
        (same bytes, same layout: in-place use, element by element) */
@@ -572,7 +579,7 @@ static PyObject* qcx_series(PyObject* self, PyObject* const* args, Py_ssize_t na
         iv[j] = (long)u;
     }
     PyArrayObject *a[QCX_MAX] = {0}, *o[QCX_MAX] = {0};
-    int given[QCX_MAX] = {0}, lnd[QCX_MAX];
+    int given[QCX_MAX] = {0}, lnd[QCX_MAX] = {0};
     PyObject* result = NULL;
     int L = 0;
     npy_intp n = -1, lead[NPY_MAXDIMS];
@@ -601,29 +608,13 @@ static PyObject* qcx_series(PyObject* self, PyObject* const* args, Py_ssize_t na
         PyErr_Format(PyExc_ValueError, "%s: too many leading axes", e->name);
         goto done;
     }
-    for (int j = 0; j < L; ++j) lead[j] = 1;
-    for (int k = 0; k < e->nin; ++k)
-        for (int j = 0; j < lnd[k]; ++j) {
-            npy_intp d = PyArray_DIMS(a[k])[j], *t = &lead[L - lnd[k] + j];
-            if (d == *t || d == 1) continue;
-            if (*t == 1) {
-                *t = d;
-                continue;
-            }
-            PyObject* shape = PyObject_GetAttrString((PyObject*)a[k], "shape");
-            PyErr_Format(PyExc_ValueError,
-                         "%s: the leading axes of argument %s (shape %S) do not broadcast with "
-                         "the others'",
-                         e->name, e->in_names[k], shape);
-            Py_XDECREF(shape);
-            goto done;
-        }
+    if (qcx_broadcast(e->name, e->in_names, a, lnd, e->nin, L, lead)) goto done;
     npy_intp S = 1;
     for (int j = 0; j < L; ++j) S *= lead[j];
     for (int k = 0; k < e->nout; ++k) {
         PyObject* ob = PyTuple_GET_ITEM(outs, k);
         char t = e->out_types[k];
-        int typenum = t == 'd' ? NPY_DOUBLE : NPY_INT32, isn = e->out_n[k] == '1';
+        int isn = e->out_n[k] == '1';
         int nd = L + isn + e->out_nd[k];
         npy_intp dims[NPY_MAXDIMS];
         memcpy(dims, lead, (size_t)L * sizeof(npy_intp));
@@ -637,55 +628,9 @@ static PyObject* qcx_series(PyObject* self, PyObject* const* args, Py_ssize_t na
             }
             continue;
         }
-        if (ob == Py_None) {
-            o[k] = (PyArrayObject*)PyArray_SimpleNew(nd, dims, typenum);
-            if (!o[k]) goto done;
-            continue;
-        }
-        const char* nm = e->out_names[k];
-        if (!PyArray_Check(ob)) {
-            PyErr_Format(PyExc_TypeError, "%s: %s= must be a numpy array, not %s", e->name, nm,
-                         Py_TYPE(ob)->tp_name);
-            goto done;
-        }
-        PyArrayObject* oa = (PyArrayObject*)ob;
-        if (PyArray_TYPE(oa) != typenum || !PyArray_ISNOTSWAPPED(oa)) {
-            PyErr_Format(PyExc_ValueError,
-                         "%s: %s= has dtype %S, expected %s (no conversion: the result is "
-                         "written in place)",
-                         e->name, nm, (PyObject*)PyArray_DESCR(oa), t == 'd' ? "float64" : "int32");
-            goto done;
-        }
-        if (!PyArray_IS_C_CONTIGUOUS(oa)) {
-            PyErr_Format(PyExc_ValueError, "%s: %s= must be C-contiguous", e->name, nm);
-            goto done;
-        }
-        if (!PyArray_ISWRITEABLE(oa)) {
-            PyErr_Format(PyExc_ValueError, "%s: %s= is read-only", e->name, nm);
-            goto done;
-        }
-        int same = PyArray_NDIM(oa) == nd;
-        for (int j = 0; same && j < nd; ++j) same = PyArray_DIMS(oa)[j] == dims[j];
-        if (!same) {
-            PyObject* have = PyObject_GetAttrString(ob, "shape");
-            PyObject* want = PyTuple_New(nd);
-            for (int j = 0; want && j < nd; ++j)
-                PyTuple_SET_ITEM(want, j, PyLong_FromSsize_t(dims[j]));
-            PyErr_Format(PyExc_ValueError, "%s: %s= has shape %S, expected %S", e->name, nm, have,
-                         want);
-            Py_XDECREF(have);
-            Py_XDECREF(want);
-            goto done;
-        }
-        for (int j = 0; j < k; ++j)
-            if (given[j] && qcx_overlap(oa, o[j])) {
-                PyErr_Format(PyExc_ValueError, "%s: outputs %s= and %s= overlap", e->name,
-                             e->out_names[j], nm);
-                goto done;
-            }
-        Py_INCREF(ob);
-        o[k] = oa;
-        given[k] = 1;
+        o[k] = qcx_out(e->name, e->out_names, k, ob, t, nd, dims, e->out_nd[k] == 2, o, given);
+        if (!o[k]) goto done;
+        given[k] = ob != Py_None;
     }
     for (int k = 0; k < e->nout; ++k) {
         if (!given[k]) continue;
