@@ -154,7 +154,7 @@ ext = None   # the extension module, or None (then apply_py does the same throug
 def _load_ext(functions):
     """Imports _ext (QUATCALC_EXTENSION names a built one, e.g. in a build tree; else the one
     bundled in the package) and gives it the addresses of the loaded library's functions."""
-    global ext, apply
+    global ext, apply, series
     path = os.environ.get("QUATCALC_EXTENSION")
     try:
         if path:
@@ -173,11 +173,13 @@ def _load_ext(functions):
     mod.set_fail(fail)
     ext = mod
     apply = mod.apply
+    series = mod.series
 
 
 def apply_py(fid, ins, outs, ints=(), labels=None):
-    """What _ext.apply does, through ctypes and the generic caller: single elements and the C
-    batch forms only (no broadcasting over several leading axes, no element loop)."""
+    """What _ext.apply and _ext.series do, through ctypes and the generic caller: single
+    elements and the C batch forms only (no broadcasting over several leading axes, no
+    element loop), one series (no leading axes)."""
     spec = SPECS[NAMES[fid]]
     ins, ints = list(ins), list(ints)
     args = [ints.pop(0) if p[1] == "i" else ins.pop(0) for p in spec.inputs]
@@ -185,18 +187,27 @@ def apply_py(fid, ins, outs, ints=(), labels=None):
     return r
 
 
-apply = apply_py
+apply = series = apply_py  # series_py would be the same: one series, through ctypes
+
+
+_ENUM_VALUES = {}  # enum class -> {member name: int}: a dict lookup, not Enum's __getitem__
 
 
 def enum_arg(value, cls, name, fn):
     """An enum argument as its int: a member of cls, its name in any case, or an int (the C
     function checks the value)."""
-    if isinstance(value, str):
-        try:
-            return int(cls[value.upper()])
-        except KeyError:
+    t = type(value)
+    if t is str:
+        names = _ENUM_VALUES.get(cls)
+        if names is None:
+            names = _ENUM_VALUES[cls] = {k: int(v) for k, v in cls.__members__.items()}
+        r = names.get(value.upper())
+        if r is None:
             raise ValueError("%s: %s=%r is not one of %s" % (
-                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__))) from None
+                fn, name, value, ", ".join(repr(m.lower()) for m in cls.__members__)))
+        return r
+    if t is cls or (t is int and -2147483648 <= value < 2147483648):
+        return int(value)
     if isinstance(value, enum.Enum) and not isinstance(value, cls):
         raise TypeError("%s: %s must be a %s, not %r" % (fn, name, cls.__name__, value))
     return int_arg(value, name, fn)
