@@ -648,8 +648,11 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
-        angles = (other * self.inv()).magnitude()
-        return bool(angles < atol) if np.ndim(angles) == 0 else angles < atol
+        # the angle of other * self^-1 is that of self^-1 * other: |other (-) self|, one call
+        v = np.atleast_2d(other.boxminus(self))
+        angles = np.einsum("ij,ij->i", v, v)
+        np.sqrt(angles, out=angles)
+        return bool(angles[0] < atol) if self._single and other._single else angles < atol
 
     # ------------------------------------------------------------------------------------------
     # Euler angles, MRP, means, alignment
