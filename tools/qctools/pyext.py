@@ -59,12 +59,12 @@ def dims(shape):
     return "{%s}" % ", ".join(str(d) for d in shape + (0,) * (3 - len(shape)))
 
 
-def _series_entry(f, spec, i):
-    """The caller and the table entry of the series function f (index i)."""
-    L = ["typedef %s (*qcx_t%d)(%s);" % (f.ret, i, ", ".join(_ctype(p) for p in f.params)),
-         "QCX_CHECK_TYPE(qcx_t%d, %s)" % (i, f.name)]
+def _c_args(spec, params):
+    """The C arguments of a call from _ext's arrays: in[k] the k-th input (a double by value
+    or a pointer), iv[k] the k-th integer (an enum, a handle's address), out[k] the k-th
+    output; n, first_bad and n_bad by their names."""
     args, ki, ko, kv = [], 0, 0, 0
-    for (name, kind, shape), p in zip(spec, f.params):
+    for (name, kind, shape), p in zip(spec, params):
         if kind in ("n", "first_bad", "n_bad"):
             args.append(kind)
         elif kind == "i":
@@ -82,6 +82,14 @@ def _series_entry(f, spec, i):
         else:
             args.append("(%s *)out[%d]" % ("double" if kind[3] == "d" else "int32_t", ko))
             ko += 1
+    return args
+
+
+def _series_entry(f, spec, i):
+    """The caller and the table entry of the series function f (index i)."""
+    L = ["typedef %s (*qcx_t%d)(%s);" % (f.ret, i, ", ".join(_ctype(p) for p in f.params)),
+         "QCX_CHECK_TYPE(qcx_t%d, %s)" % (i, f.name)]
+    args = _c_args(spec, f.params)
     L.append("static int32_t qcx_s%d(size_t n, char *const *in, const long *iv, "
              "char *const *out, size_t *first_bad, size_t *n_bad) {" % i)
     L += ["  (void)in;", "  (void)iv;", "  (void)first_bad;", "  (void)n_bad;"]
@@ -197,27 +205,7 @@ def c_table(api, specs, variants, series):
                 continue
             L.append("typedef %s (*qcx_t%d)(%s);" % (b.ret, j, ", ".join(_ctype(p) for p in b.params)))
             L.append("QCX_CHECK_TYPE(qcx_t%d, %s)" % (j, bname))
-            args, ki, ko, kv = [], 0, 0, 0
-            bpar = {p.name: p for p in b.params}
-            for name, kind, shape in bspec:
-                if kind == "i":
-                    args.append("(%s)iv[%d]" % (bpar[name].type, kv))
-                    kv += 1
-                elif kind == "n":
-                    args.append("n")
-                elif kind == "first_bad":
-                    args.append("first_bad")
-                elif kind == "n_bad":
-                    args.append("n_bad")
-                elif kind == "f":
-                    args.append("*(const double *)in[%d]" % ki)
-                    ki += 1
-                elif kind.startswith("in"):
-                    args.append("(const double *)in[%d]" % ki)
-                    ki += 1
-                else:
-                    args.append("(double *)out[%d]" % ko)
-                    ko += 1
+            args = _c_args(bspec, b.params)
             L.append("static int32_t qcx_b%d(size_t n, char *const *in, const long *iv, "
                      "char *const *out, size_t *first_bad, size_t *n_bad) {" % j)
             L.append("  (void)iv;")
