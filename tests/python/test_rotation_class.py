@@ -602,3 +602,64 @@ def test_stub_lists_every_public_method():
             declared = [a.arg for a in args.args + args.kwonlyargs]
             wanted = [p for p in inspect.signature(impl).parameters if p not in ("self", "cls")]
             assert [d for d in declared if d not in ("self", "cls")] == wanted, name
+
+
+NO_EXT_PROGRAM = r"""
+import sys
+import numpy as np
+import quatcalc as qc
+from quatcalc import Rotation, Slerp, RotationSpline
+if qc._runtime.ext is not None:
+    sys.exit(3)  # an installed package with its extension: nothing to compare
+a = Rotation.random(5, random_state=1)
+b = Rotation.random(1, random_state=2)
+s = b[0]
+t = np.linspace(0, 1, 5)
+out = {
+    "mul": (a * b).as_quat(), "mul1": (s * a).as_quat(), "apply": a.apply([1, 2, 3]),
+    "applyinv": s.apply(np.ones((5, 3)), inverse=True), "inv": a.inv().as_quat(),
+    "matrix": Rotation.from_matrix(a.as_matrix()).as_quat(), "rotvec": a.as_rotvec(),
+    "euler": Rotation.from_euler("ZYX", a.as_euler("ZYX")).as_quat(), "mrp": a.as_mrp(),
+    "mean": a.mean().as_quat(), "boxminus": a.boxminus(s), "jac": np.array(a.jacobian_compose(b)),
+    "angvel": Rotation.from_rotvec(np.outer(t, [0.1, 0.2, 0.3])).angular_velocity(t),
+    "slerp": Slerp([0, 1, 2, 3, 4], a)([0.5, 1.5]).as_quat(),
+    "spline": RotationSpline([0, 1, 2, 3, 4], a)([0.5, 3.5], 1),
+}
+np.savez(sys.argv[1], **out)
+"""
+
+
+def test_rotation_without_the_extension(tmp_path):
+    """A package without quatcalc._ext (the source tree, QUATCALC_EXTENSION unset) runs every
+    Rotation path through ctypes and gives the extension's results bit for bit."""
+    import os
+    import subprocess
+    import sys
+    from quatcalc import _runtime
+    if _runtime.ext is None:
+        pytest.skip("this process has no extension to compare with")
+    env = {k: v for k, v in os.environ.items() if k != "QUATCALC_EXTENSION"}
+    path = str(tmp_path / "r.npz")
+    r = subprocess.run([sys.executable, "-c", NO_EXT_PROGRAM, path], env=env, timeout=120)
+    if r.returncode == 3:
+        pytest.skip("the package found its extension without QUATCALC_EXTENSION")
+    assert r.returncode == 0
+    got = np.load(path)
+    a = Rotation.random(5, random_state=1)
+    b = Rotation.random(1, random_state=2)
+    s = b[0]
+    t = np.linspace(0, 1, 5)
+    want = {
+        "mul": (a * b).as_quat(), "mul1": (s * a).as_quat(), "apply": a.apply([1, 2, 3]),
+        "applyinv": s.apply(np.ones((5, 3)), inverse=True), "inv": a.inv().as_quat(),
+        "matrix": Rotation.from_matrix(a.as_matrix()).as_quat(), "rotvec": a.as_rotvec(),
+        "euler": Rotation.from_euler("ZYX", a.as_euler("ZYX")).as_quat(), "mrp": a.as_mrp(),
+        "mean": a.mean().as_quat(), "boxminus": a.boxminus(s),
+        "jac": np.array(a.jacobian_compose(b)),
+        "angvel": Rotation.from_rotvec(np.outer(t, [0.1, 0.2, 0.3])).angular_velocity(t),
+        "slerp": Slerp([0, 1, 2, 3, 4], a)([0.5, 1.5]).as_quat(),
+        "spline": RotationSpline([0, 1, 2, 3, 4], a)([0.5, 3.5], 1),
+    }
+    assert sorted(got.files) == sorted(want)
+    for k, v in want.items():
+        assert np.array_equal(got[k], v), k

@@ -41,7 +41,7 @@ def _broadcast_py(fid, ins, outs, ints=()):
 
 if _rt.ext is not None:
     _apply, _series = _rt.ext.apply, _rt.ext.series
-else:  # pragma: no cover - the package is built with its extension
+else:  # a package without its extension (tests/python/test_rotation_class.py runs it)
     _apply, _series = _broadcast_py, _rt.apply_py
 
 
@@ -1041,11 +1041,14 @@ class _Interpolant:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
         t = t.reshape(-1)
+        want = tuple(None if k == order else False for k in range(3))
+        if _rt.ext is None:  # the generated wrapper holds the handle itself
+            return single, _api.trajectory_eval_many(self._traj, t, q=want[0], omega=want[1],
+                                                     alpha=want[2])
         # the handle stays open while the call runs (another thread may close it)
         ptr = self._traj._enter("qc_trajectory_eval_many", "traj")
         try:
-            r = _eval_many(t, outs=tuple(None if k == order else False for k in range(3)),
-                           ints=(ptr,))
+            r = _eval_many(t, outs=want, ints=(ptr,))
         finally:
             self._traj._exit()
         return single, r
