@@ -127,6 +127,17 @@ const QcRow qc_rows[] = {
     {"boxminus_j", "qc_single",
      QC_LOOP(
          must(qc_boxminus_j(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i, a.J1 + 9 * i, a.J2 + 9 * i)))},
+    {"slerp_j", "qc_n",
+     QC_N(must(qc_slerp_j_n(n, a.q, a.p, a.eta, a.out, a.J1, a.J2, a.out + 4 * n, nullptr,
+                            nullptr)))},
+    {"slerp_j", "qc_single",
+     QC_LOOP(must(qc_slerp_j(a.q + 4 * i, a.p + 4 * i, a.eta[i], a.out + 4 * i, a.J1 + 9 * i,
+                             a.J2 + 9 * i, a.out + 4 * n + 3 * i)))},
+    {"pow_unit_j", "qc_n",
+     QC_N(must(qc_pow_unit_j_n(n, a.q, a.eta, a.out, a.J1, a.out + 4 * n, nullptr, nullptr)))},
+    {"pow_unit_j", "qc_single",
+     QC_LOOP(must(qc_pow_unit_j(a.q + 4 * i, a.eta[i], a.out + 4 * i, a.J1 + 9 * i,
+                                a.out + 4 * n + 3 * i)))},
     // the fast tier (qc_fast_*) and the single-call baseline it is measured against
     {"compose", "fast_n", QC_N(must(qc_fast_compose_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
     {"compose", "fast_single",

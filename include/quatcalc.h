@@ -2609,6 +2609,53 @@ QC_API qc_status qc_expmap_j_n(size_t n, const double *v, double *q, double *J_v
 QC_API qc_status qc_logmap_j_n(size_t n, const double *q, double *v, double *J_q,
                         size_t *first_bad, size_t *n_bad);
 
+/**
+ * \brief out_i = slerp(q1_i, q2_i, eta_i) with the Jacobians and d_eta_i = q2_i (-) q1_i of
+ *        qc_slerp_j() (eq. 35).
+ *
+ * The value is required; the Jacobians and d_eta may each be NULL (not stored). Shared
+ * intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+ * paths); every output is bitwise that of qc_slerp_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} rotations at eta = 0
+ * \param[in]  q2        \qc{n*4,unit} rotations at eta = 1
+ * \param[in]  eta       \qc{n*1} interpolation parameters
+ * \param[out] out       \qc{n*4,unit} interpolated rotations
+ * \param[out] J_q1      \qc{n*3x3,opt} df/dq1
+ * \param[out] J_q2      \qc{n*3x3,opt} df/dq2
+ * \param[out] d_eta     \qc{n*3,opt} df/deta = q2 (-) q1
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_slerp_j())
+ */
+QC_API qc_status qc_slerp_j_n(size_t n, const double *q1, const double *q2, const double *eta,
+                        double *out, double *J_q1, double *J_q2, double *d_eta,
+                        size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i^t_i with J_q_i = t_i J_r(t_i v_i) J_r^-1(v_i) and d_t_i = v_i = Log q_i
+ *        (qc_pow_unit_j(), eq. 14).
+ *
+ * The value is required; J_q and d_t may each be NULL (not stored). Shared intermediate
+ * results are computed once per element (SIMD kernels on the AVX2 / AVX-512 paths); every
+ * output is bitwise that of qc_pow_unit_j() on every dispatch path.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  t         \qc{n*1} exponents
+ * \param[out] out       \qc{n*4,unit} q^t
+ * \param[out] J_q       \qc{n*3x3,opt} d(q^t)/dq
+ * \param[out] d_t       \qc{n*3,opt} d(q^t)/dt = Log q
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_pow_unit_j())
+ */
+QC_API qc_status qc_pow_unit_j_n(size_t n, const double *q, const double *t, double *out,
+                        double *J_q, double *d_t, size_t *first_bad, size_t *n_bad);
+
 /** @} */
 
 /**

@@ -1188,6 +1188,34 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_logmap_j_n_c
+    function qc_slerp_j_n_c(n, q1, q2, eta, out, J_q1, J_q2, d_eta, first_bad, n_bad) &
+        bind(c, name="qc_slerp_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(in), optional :: eta(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q1(*)
+      real(c_double), intent(inout), optional :: J_q2(*)
+      real(c_double), intent(inout), optional :: d_eta(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_slerp_j_n_c
+    function qc_pow_unit_j_n_c(n, q, t, out, J_q, d_t, first_bad, n_bad) &
+        bind(c, name="qc_pow_unit_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: t(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: d_t(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_pow_unit_j_n_c
     function qc_batch_set_dispatch_c(name) &
         bind(c, name="qc_batch_set_dispatch") result(qc_res_)
       import
@@ -1854,6 +1882,8 @@ module quatcalc
   public :: qc_inverse_j_n, qc_inverse_j_n_c
   public :: qc_expmap_j_n, qc_expmap_j_n_c
   public :: qc_logmap_j_n, qc_logmap_j_n_c
+  public :: qc_slerp_j_n, qc_slerp_j_n_c
+  public :: qc_pow_unit_j_n, qc_pow_unit_j_n_c
   public :: qc_batch_set_dispatch, qc_batch_set_dispatch_c
   public :: qc_batch_dispatch_name, qc_batch_dispatch_name_c
   public :: qc_batch_dispatch_supported, qc_batch_dispatch_supported_c
@@ -3758,6 +3788,51 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_logmap_j_n
+
+  subroutine qc_slerp_j_n(n, q1, q2, eta, out, J_q1, J_q2, d_eta, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(in) :: eta(n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q1(3,3,n)
+    real(c_double), intent(inout), optional :: J_q2(3,3,n)
+    real(c_double), intent(inout), optional :: d_eta(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q1_t(:,:,:)
+    real(c_double), allocatable :: J_q2_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q1)) J_q1_t = qc_transpose_each_(J_q1)
+    if (present(J_q2)) J_q2_t = qc_transpose_each_(J_q2)
+    qc_s_ = qc_slerp_j_n_c(n, q1, q2, eta, out, J_q1_t, J_q2_t, d_eta, first_bad, n_bad)
+    if (present(J_q1)) J_q1 = qc_transpose_each_(J_q1_t)
+    if (present(J_q2)) J_q2 = qc_transpose_each_(J_q2_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_slerp_j_n
+
+  subroutine qc_pow_unit_j_n(n, q, t, out, J_q, d_t, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: t(n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: d_t(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    qc_s_ = qc_pow_unit_j_n_c(n, q, t, out, J_q_t, d_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_pow_unit_j_n
 
   subroutine qc_batch_set_dispatch(name, stat, errmsg)
     character(len=*), intent(in) :: name

@@ -195,6 +195,46 @@ QC_BATCH_JOP(BoxplusJOp, false, true, LJ_::boxplus_j_checked<L>(a, b, o, P, Q))
 QC_BATCH_JOP(BoxminusJOp, false, true, LJ_::boxminus_j_checked<L>(a, b, o, P, Q))
 #undef QC_BATCH_JOP
 
+// The same with a scalar per element and the derivative by it (SJKernel), one block at a time.
+template <class L, class A, class B, class Op>
+[[gnu::flatten]] bool sjblock(const double* a, const double* b, const double* s, double* out,
+                              double* J1, double* J2, double* d, std::size_t j) {
+    typename L::V x[A::width], y[B::width], e, o[4], P[9], Q[9], D[3];
+    load<L>(A{}, a, j, x);
+    load<L>(B{}, b, j, y);
+    load<L>(Rows<1>{}, s, j, &e);
+    if (!L::all(Op::template run<L>(x, y, e, o, P, Q, D))) return false;
+    store<L>(Rows<4>{}, out, j, o);
+    if (J1 != nullptr) store<L>(Rows<9>{}, J1, j, P);
+    if (Op::two && J2 != nullptr) store<L>(Rows<9>{}, J2, j, Q);
+    if (d != nullptr) store<L>(Rows<3>{}, d, j, D);
+    return true;
+}
+template <class T, class A, class B, class Op>
+std::size_t sjkernel(std::size_t i, std::size_t n, const double* a, const double* b,
+                     const double* s, double* out, double* J1, double* J2, double* d) {
+    return blocks<T, false>(i, n, [&](auto, std::size_t j) {
+        return sjblock<T, A, B, Op>(a, b, s, out, J1, J2, d, j);
+    });
+}
+struct SlerpJOp {
+    static constexpr bool two = true;
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V e,
+                             typename L::V* o, typename L::V* P, typename L::V* Q,
+                             typename L::V* D) {
+        return quatcalc::lanes::slerp_j_checked<L>(a, b, e, o, P, Q, D);
+    }
+};
+struct PowUnitJOp {
+    static constexpr bool two = false;
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V*, typename L::V e,
+                             typename L::V* o, typename L::V* P, typename L::V*, typename L::V* D) {
+        return quatcalc::lanes::pow_unit_j_checked<L>(a, e, o, P, D);
+    }
+};
+
 // The operations: which lanes function, whether blocks go in pairs, whether flattened.
 #define QC_BATCH_OP(Name, pairs_, flatten_, call)                                \
     struct Name {                                                                \
@@ -253,6 +293,8 @@ constexpr quatcalc::batch::Kernels make_table(const char* name,
     k.logmap_j_n = jkernel<T, Q, None, V3, LogmapJOp>;
     k.boxplus_j_n = jkernel<T, Q, V3, Q, BoxplusJOp>;
     k.boxminus_j_n = jkernel<T, Q, Q, V3, BoxminusJOp>;
+    k.slerp_j_n = sjkernel<T, Q, Q, SlerpJOp>;
+    k.pow_unit_j_n = sjkernel<T, Q, None, PowUnitJOp>;
     k.compose_one = compose_one;
     k.rotate_one = rotate_one;
     return k;

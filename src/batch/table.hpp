@@ -28,6 +28,13 @@ using SlerpKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* 
 using JKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
                                 double* out, double* J1, double* J2);
 
+// (i, n, a, b, s, out, J1, J2, d) -> first index not stored, for the value-and-Jacobian forms
+// with a scalar per element s (an n-array: SLERP's eta, pow's t) and a derivative by it d
+// (n x 3) besides the Jacobians (n x 9); each output but out stored only when non-null (b null
+// and J2 ignored for pow).
+using SJKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
+                                 const double* s, double* out, double* J1, double* J2, double* d);
+
 // Slots are filled by name; an unfilled slot is null.
 struct Kernels {
     const char* name;
@@ -49,15 +56,17 @@ struct Kernels {
     Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
     Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
     // value and Jacobians (eq. 74-85), a_i, b_i rotations as the C layer uses them:
-    JKernel compose_j_n = nullptr;   // a_i b_i; R(b_i)^T, I
-    JKernel between_j_n = nullptr;   // a_i^-1 b_i; -R(a_i^-1 b_i)^T, I
-    JKernel inverse_j_n = nullptr;   // a_i^-1; -R(a_i)
-    JKernel rotate_j_n = nullptr;    // R(a_i) b_i; -R(a_i) [b_i x], R(a_i)
-    JKernel rotinv_j_n = nullptr;    // R(a_i)^T b_i; [out_i x], R(a_i)^T
-    JKernel expmap_j_n = nullptr;    // Exp(a_i); J_r(a_i)
-    JKernel logmap_j_n = nullptr;    // Log(a_i); J_r^-1(out_i)
-    JKernel boxplus_j_n = nullptr;   // a_i (+) b_i; R(Exp b_i)^T, J_r(b_i)
-    JKernel boxminus_j_n = nullptr;  // a_i (-) b_i; J_r^-1(out_i), -J_r^-1(out_i)^T
+    JKernel compose_j_n = nullptr;    // a_i b_i; R(b_i)^T, I
+    JKernel between_j_n = nullptr;    // a_i^-1 b_i; -R(a_i^-1 b_i)^T, I
+    JKernel inverse_j_n = nullptr;    // a_i^-1; -R(a_i)
+    JKernel rotate_j_n = nullptr;     // R(a_i) b_i; -R(a_i) [b_i x], R(a_i)
+    JKernel rotinv_j_n = nullptr;     // R(a_i)^T b_i; [out_i x], R(a_i)^T
+    JKernel expmap_j_n = nullptr;     // Exp(a_i); J_r(a_i)
+    JKernel logmap_j_n = nullptr;     // Log(a_i); J_r^-1(out_i)
+    JKernel boxplus_j_n = nullptr;    // a_i (+) b_i; R(Exp b_i)^T, J_r(b_i)
+    JKernel boxminus_j_n = nullptr;   // a_i (-) b_i; J_r^-1(out_i), -J_r^-1(out_i)^T
+    SJKernel slerp_j_n = nullptr;     // slerp(a_i, b_i, s_i); eq. 35's J_q1, J_q2, d = b_i (-) a_i
+    SJKernel pow_unit_j_n = nullptr;  // a_i^s_i; s_i J_r(s_i d) J_r^-1(d), d = Log a_i
     // Single-element compose for qc_compose: writes out = a b and returns true, or returns
     // false without writing (operands outside the exact-product range, or a non-finite result)
     // for the scalar core to handle.
@@ -89,10 +98,11 @@ bool supported(const char* name, bool* unknown);
 
 // The width-1 form of a kernel slot on the active path: true when it stored out (bitwise the
 // core's result), false (nothing written) for the caller's full checks and the scalar core.
-template <class K>
-inline bool one(K Kernels::*slot, const double* a, const double* b, double* out) {
+// (The value-and-Jacobian slots take their Jacobian outputs after out, null where not wanted.)
+template <class K, class... Out>
+inline bool one(K Kernels::*slot, const double* a, const double* b, Out*... out) {
     const Kernels* s = active().single;
-    return s != nullptr && (s->*slot)(0, 1, a, b, out) == 1;
+    return s != nullptr && (s->*slot)(0, 1, a, b, out...) == 1;
 }
 inline bool one_slerp(const double* q1, const double* q2, double eta, double* out) {
     const Kernels* s = active().single;

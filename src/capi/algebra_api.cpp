@@ -10,7 +10,12 @@ using namespace quatcalc::capi;
 extern "C" {
 
 QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        if (q == nullptr || p == nullptr || out == nullptr) return false;
+        const auto one = batch::active().compose_one;
+        return one != nullptr && one(q, p, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
         if (!a) return a.status;
         // the dispatch path's vector form when it has one: bitwise the core's result; it
@@ -24,7 +29,11 @@ QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4])
 }
 
 QC_API qc_status qc_inverse(const double q[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && out != nullptr &&
+               batch::one(&batch::Kernels::inverse_n, q, nullptr, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out");
         if (!a) return a.status;
@@ -52,7 +61,11 @@ QC_API qc_status qc_norm(const double q[4], double* out) {
 }
 
 QC_API qc_status qc_normalize(const double q[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && out != nullptr &&
+               batch::one(&batch::Kernels::normalize_n, q, nullptr, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out");
         if (!a) return a.status;

@@ -366,6 +366,37 @@ qc_status jacobian_batch(const char* fn, size_t n, JArg a, JArg b, double* out, 
     });
 }
 double* row9(double* J, std::size_t i) { return J != nullptr ? J + 9 * i : nullptr; }
+double* row3(double* d, std::size_t i) { return d != nullptr ? d + 3 * i : nullptr; }
+
+// qc_slerp_j_n and qc_pow_unit_j_n: a (n x 4), b (n x 4, or none for pow), the scalar s and out
+// required; the Jacobians (n x 9) and the derivative by s (n x 3) optional. Whole valid blocks
+// through the kernel k, every other element through elem(i), the single-element qc_<op>_j.
+template <class Elem>
+qc_status scalar_jacobian_batch(const char* fn, size_t n, JArg a, JArg b, JArg s, double* out,
+                                double* J1, const char* n1, double* J2, const char* n2, double* d,
+                                const char* nd, batch::SJKernel k, std::size_t width,
+                                size_t* first_bad, size_t* n_bad, Elem&& elem) {
+    return guard(fn, [&] {
+        qc_status st;
+        const bool unary = b.w == 0;
+        if (precheck(fn, n, first_bad, n_bad,
+                     {{a.p, a.name},
+                      {unary ? a.p : b.p, unary ? a.name : b.name},
+                      {s.p, s.name},
+                      {out, "out"}},
+                     &st))
+            return st;
+        if (overlapping(fn, n, first_bad, n_bad,
+                        {in_n(a.p, a.name, a.w), in_n(unary ? nullptr : b.p, b.name, 4),
+                         in_n(s.p, s.name, 1), out_n(out, "out", 4), out_n(J1, n1, 9),
+                         out_n(J2, n2, 9), out_n(d, nd, 3)},
+                        &st))
+            return st;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, width,
+            [&](std::size_t i) { return k(i, n, a.p, b.p, s.p, out, J1, J2, d); }, elem);
+    });
+}
 
 }  // namespace
 extern "C" {
@@ -449,6 +480,28 @@ QC_JN1(logmap, logmap_j_n, "q", 4, 3, "v", "J_q")
 
 #undef QC_JN2
 #undef QC_JN1
+
+QC_API qc_status qc_slerp_j_n(size_t n, const double* q1, const double* q2, const double* eta,
+                              double* out, double* J_q1, double* J_q2, double* d_eta,
+                              size_t* first_bad, size_t* n_bad) {
+    const batch::Kernels& K = batch::active();
+    return scalar_jacobian_batch(
+        __func__, n, {q1, "q1", 4}, {q2, "q2", 4}, {eta, "eta", 1}, out, J_q1, "J_q1", J_q2, "J_q2",
+        d_eta, "d_eta", K.slerp_j_n, K.width, first_bad, n_bad, [&](std::size_t i) {
+            return qc_slerp_j(q1 + 4 * i, q2 + 4 * i, eta[i], out + 4 * i, row9(J_q1, i),
+                              row9(J_q2, i), row3(d_eta, i));
+        });
+}
+
+QC_API qc_status qc_pow_unit_j_n(size_t n, const double* q, const double* t, double* out,
+                                 double* J_q, double* d_t, size_t* first_bad, size_t* n_bad) {
+    const batch::Kernels& K = batch::active();
+    return scalar_jacobian_batch(
+        __func__, n, {q, "q", 4}, {nullptr, "", 0}, {t, "t", 1}, out, J_q, "J_q", nullptr, "", d_t,
+        "d_t", K.pow_unit_j_n, K.width, first_bad, n_bad, [&](std::size_t i) {
+            return qc_pow_unit_j(q + 4 * i, t[i], out + 4 * i, row9(J_q, i), row3(d_t, i));
+        });
+}
 
 // ---- dispatch -------------------------------------------------------------------------------
 

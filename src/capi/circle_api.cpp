@@ -11,7 +11,11 @@ using namespace quatcalc::capi;
 extern "C" {
 
 QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && v != nullptr && out != nullptr &&
+               batch::one(&batch::Kernels::boxplus_n, q, v, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
@@ -23,7 +27,11 @@ QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4])
 }
 
 QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && p != nullptr && out != nullptr &&
+               batch::one(&batch::Kernels::boxminus_n, q, p, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x, y;
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
         if (!a) return a.status;
@@ -35,7 +43,11 @@ QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]
 }
 
 QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q1 != nullptr && q2 != nullptr && out != nullptr &&
+               batch::one(&batch::Kernels::between_nn, q1, q2, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x, y;
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
         if (!a) return a.status;
@@ -47,7 +59,11 @@ QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4
 }
 
 QC_API qc_status qc_slerp(const double q1[4], const double q2[4], double eta, double out[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q1 != nullptr && q2 != nullptr && out != nullptr &&
+               batch::one_slerp(q1, q2, eta, out);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x, y;
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
         if (!a) return a.status;

@@ -155,11 +155,12 @@ inline qc_status entry(const char* fn, F&& body) noexcept {
     });
 }
 
-// An entry point with a quick path (the fast tier's single calls): quick() either completes a
-// valid call and returns true, or returns false having written nothing, and the entry point
-// then runs as entry(fn, body), whose checks give the status and message. quick() is plain
-// arithmetic on the arguments (nothing that throws or allocates) and runs only in the default
-// floating-point environment; it saves the Args machinery's cost on valid calls.
+// An entry point with a quick path (the single calls that have a kernel, and the fast tier's):
+// quick() either completes a valid call and returns true, or returns false having written
+// nothing, and the entry point then runs as entry(fn, body), whose checks give the status and
+// message. quick() is plain arithmetic on the arguments or a kernel call (nothing that throws
+// or allocates) and runs only in the default floating-point environment; it saves the Args
+// machinery's cost on valid calls.
 // body is taken by value and the checked path kept out of line, so that a valid call does not
 // build body's closure (capture the arguments by value: [=]).
 template <class F>

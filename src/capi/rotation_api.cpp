@@ -10,7 +10,10 @@ using namespace quatcalc::capi;
 extern "C" {
 
 QC_API qc_status qc_expmap(const double v[3], double q[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return v != nullptr && q != nullptr && batch::one(&batch::Kernels::expmap_n, v, nullptr, q);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         a.ptr(v, "v").ptr(q, "q");
         if (!a) return a.status;
         if (batch::one(&batch::Kernels::expmap_n, v, nullptr, q)) return QC_OK;
@@ -21,7 +24,10 @@ QC_API qc_status qc_expmap(const double v[3], double q[4]) {
 }
 
 QC_API qc_status qc_logmap(const double q[4], double v[3]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && v != nullptr && batch::one(&batch::Kernels::logmap_n, q, nullptr, v);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v");
         if (!a) return a.status;
@@ -56,7 +62,11 @@ QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* ang
 }
 
 QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return q != nullptr && R != nullptr &&
+               batch::one(&batch::Kernels::to_matrix_n, q, nullptr, R);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(R, "R");
         if (!a) return a.status;
@@ -77,7 +87,12 @@ QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
 }
 
 QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        if (q == nullptr || v == nullptr || out == nullptr) return false;
+        const auto one = batch::active().rotate_one;
+        return one != nullptr && one(q, v, out, false);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
@@ -91,7 +106,12 @@ QC_API qc_status qc_rotate(const double q[4], const double v[3], double out[3]) 
 }
 
 QC_API qc_status qc_rotate_inverse(const double q[4], const double v[3], double out[3]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        if (q == nullptr || v == nullptr || out == nullptr) return false;
+        const auto one = batch::active().rotate_one;
+        return one != nullptr && one(q, v, out, true);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;

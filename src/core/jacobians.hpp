@@ -157,9 +157,11 @@ inline Quat slerp_j(const Quat& q1, const Quat& q2, double eta, Mat3* J1, Mat3* 
     const Vec3 d = boxminus(q2, q1);
     if (J1 || J2) {
         const Vec3 w = eta * d;
-        const Mat3 Jw = eta * right_jacobian(w);
-        if (J1) *J1 = to_matrix(expmap(w)).transpose() - Jw * left_jacobian_inverse(d);
-        if (J2) *J2 = Jw * right_jacobian_inverse(d);
+        const Mat3 R = to_matrix(expmap(w)), Jr = right_jacobian(w), Ri = right_jacobian_inverse(d);
+        Mat3 A, B;
+        lanes::slerp_jacobians<Scalar>(R.data(), Jr.data(), Ri.data(), eta, A.data(), B.data());
+        if (J1) *J1 = A;
+        if (J2) *J2 = B;
     }
     if (deta) *deta = d;
     return slerp_given(q1, q2, eta, d);
@@ -168,7 +170,10 @@ inline Quat slerp_j(const Quat& q1, const Quat& q2, double eta, Mat3* J1, Mat3* 
 inline Quat pow_unit_j(const Quat& q, double t, Mat3* Jq, Vec3* dt) {
     const Vec3 v = logmap(q);
     const Vec3 tv = t * v;
-    if (Jq) *Jq = t * (right_jacobian(tv) * right_jacobian_inverse(v));
+    if (Jq) {
+        const Mat3 Jr = right_jacobian(tv), Ri = right_jacobian_inverse(v);
+        lanes::mul3<Scalar>(t, Jr.data(), Ri.data(), Jq->data());
+    }
     if (dt) *dt = v;
     return expmap(tv);
 }

@@ -326,6 +326,32 @@ inline void hat3(const typename T::V* v, typename T::V* J) {
     J[3] = v[2], J[4] = z, J[5] = -v[0];
     J[6] = -v[1], J[7] = v[0], J[8] = z;
 }
+// C = s A B (s = 1: A B) in the fixed order of the core's chain rules: entry (i, j) is
+// p_0 + (p_1 + p_2), p_k = (s A_ik) B_kj.
+template <class T>
+inline void mul3(typename T::V s, const typename T::V* A, const typename T::V* B,
+                 typename T::V* C) {
+    for (int i = 0; i < 3; ++i) {
+        const typename T::V a0 = s * A[3 * i], a1 = s * A[3 * i + 1], a2 = s * A[3 * i + 2];
+        for (int j = 0; j < 3; ++j) C[3 * i + j] = a0 * B[j] + (a1 * B[3 + j] + a2 * B[6 + j]);
+    }
+}
+
+// Eq. 35's Jacobians from R = R(Exp(eta d)), Jr = J_r(eta d) and Ri = J_r^-1(d):
+// J_q1 = R^T - (eta Jr) J_l^-1(d) with J_l^-1(d) = Ri^T (bitwise: so3_series_matrix of -d),
+// J_q2 = (eta Jr) Ri.
+template <class T>
+inline void slerp_jacobians(const typename T::V* R, const typename T::V* Jr,
+                            const typename T::V* Ri, typename T::V eta, typename T::V* J1,
+                            typename T::V* J2) {
+    typename T::V Li[9], P[9];
+    transpose3<T>(Ri, Li);
+    mul3<T>(eta, Jr, Li, P);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) J1[3 * i + j] = R[3 * j + i] - P[3 * i + j];
+    mul3<T>(eta, Jr, Ri, J2);
+}
+
 // -R [v x], each entry a difference of two exact products rounded once: row i is
 // (R_i2 v_y - R_i1 v_z, R_i0 v_z - R_i2 v_x, R_i1 v_x - R_i0 v_y). Factors in the exact-product
 // range.
@@ -479,6 +505,56 @@ inline typename T::M boxminus_j_checked(const typename T::V* q, const typename T
     right_jacobian_inverse<T>(out, t, Jq);
     transpose3<T>(Jq, Jp, true);
     return ok;
+}
+
+// qc_slerp_j: the value of qc_slerp, d = q2 (-) q1 (rounded) and eq. 35's Jacobians
+// (slerp_jacobians) at w = eta d. Lanes whose w or d J_r does not take (jacobian_vector_ok) are
+// the core's.
+template <class T>
+inline typename T::M slerp_j_checked(const typename T::V* q1, const typename T::V* q2,
+                                     typename T::V eta, typename T::V* out, typename T::V* J1,
+                                     typename T::V* J2, typename T::V* d) {
+    using V = typename T::V;
+    typename T::M ok = slerp_checked<T>(q1, q2, eta, out, d);
+    if (!T::all(ok)) return ok;
+    const V w[3] = {eta * d[0], eta * d[1], eta * d[2]};
+    V e[4];
+    ok = expmap_checked<T>(w, e);
+    if (!T::all(ok)) return ok;
+    // (after Exp's acceptance: the angles square w's and d's components)
+    const DDv<T> tw = jacobian_angle<T>(w), td = jacobian_angle<T>(d);
+    ok = T::mand(jacobian_vector_ok<T>(w, tw), jacobian_vector_ok<T>(d, td));
+    if (!T::all(ok)) return ok;
+    V R[9], Jr[9], Ri[9];
+    ok = to_matrix_checked<T>(e, R);
+    right_jacobian<T>(w, tw, Jr);
+    right_jacobian_inverse<T>(d, td, Ri);
+    slerp_jacobians<T>(R, Jr, Ri, eta, J1, J2);
+    return T::mand(ok, T::mand(finite<T, 9>(J1), finite<T, 9>(J2)));
+}
+
+// qc_pow_unit_j: q^t = Exp(t v), v = Log q (eq. 14), of the rotation as_rotation(q) and a
+// finite t: J_q = t J_r(t v) J_r^-1(v) (mul3), d_t = v.
+template <class T>
+inline typename T::M pow_unit_j_checked(const typename T::V* a, typename T::V t, typename T::V* out,
+                                        typename T::V* J, typename T::V* v) {
+    using V = typename T::V;
+    V q[4] = {a[0], a[1], a[2], a[3]};
+    typename T::M ok = T::mand(T::eq(t - t, T::set1(0.0)), as_rotation<T>(q));
+    if (!T::all(ok)) return ok;
+    ok = logmap_checked<T>(q, v);
+    if (!T::all(ok)) return ok;
+    const V tv[3] = {t * v[0], t * v[1], t * v[2]};
+    ok = expmap_checked<T>(tv, out);
+    if (!T::all(ok)) return ok;
+    const DDv<T> ttv = jacobian_angle<T>(tv), tv0 = jacobian_angle<T>(v);
+    ok = T::mand(jacobian_vector_ok<T>(tv, ttv), jacobian_vector_ok<T>(v, tv0));
+    if (!T::all(ok)) return ok;
+    V Jr[9], Ri[9];
+    right_jacobian<T>(tv, ttv, Jr);
+    right_jacobian_inverse<T>(v, tv0, Ri);
+    mul3<T>(t, Jr, Ri, J);
+    return finite<T, 9>(J);
 }
 
 }  // namespace lanes

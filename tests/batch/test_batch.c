@@ -108,7 +108,7 @@ S2(s_jm2, qc_jacobian_boxminus(a, b, NULL, o))
 /* Value-and-Jacobian forms: the value and both Jacobians packed per element into one output
  * of WO + 18 doubles (value, J1, J2); MODE bit 1 asks for J1, bit 2 for J2 (an output not
  * asked for keeps the canary in both the batch and the single-element result). */
-#define MAXOUT 22
+#define MAXOUT 25 /* value, two Jacobians and a derivative (slerp_j_n) */
 static void jsplit(double *o, size_t n, int wo, double *v, double *P, double *Q, int back) {
     size_t i;
     for (i = 0; i < n; ++i) {
@@ -171,6 +171,66 @@ JOP1(inverse, qc_inverse_j_n, qc_inverse_j, 4, 0)
 JOP1(expmap, qc_expmap_j_n, qc_expmap_j, 4, 1)
 JOP1(expmap, qc_expmap_j_n, qc_expmap_j, 4, 0)
 JOP1(logmap, qc_logmap_j_n, qc_logmap_j, 3, 1)
+/* The forms with a scalar argument per element (e) and the derivative by it: value, J1, J2 and d
+ * (3 doubles) packed into WO + 21 doubles; MODE bit 4 asks for d. pow_unit has no J2 (its slot
+ * keeps the canary). */
+static void jsplit_d(double *o, size_t n, double *v, double *P, double *Q, double *D, int back) {
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        double *e = o + 25 * i;
+        if (back) {
+            memcpy(e, v + 4 * i, sizeof(double) * 4);
+            memcpy(e + 4, P + 9 * i, sizeof(double) * 9);
+            memcpy(e + 13, Q + 9 * i, sizeof(double) * 9);
+            memcpy(e + 22, D + 3 * i, sizeof(double) * 3);
+        } else {
+            memcpy(v + 4 * i, e, sizeof(double) * 4);
+            memcpy(P + 9 * i, e + 4, sizeof(double) * 9);
+            memcpy(Q + 9 * i, e + 13, sizeof(double) * 9);
+            memcpy(D + 3 * i, e + 22, sizeof(double) * 3);
+        }
+    }
+}
+#define BJD(NAME, MODE, CALL)                                                                  \
+    static qc_status NAME(size_t n, const double *a, const double *b, const double *e,         \
+                          double *o, size_t *f, size_t *c) {                                   \
+        double *v = malloc(sizeof(double) * n * 4), *P = malloc(sizeof(double) * n * 9),       \
+               *Q = malloc(sizeof(double) * n * 9), *D = malloc(sizeof(double) * n * 3), *J1, \
+               *J2, *d;                                                                        \
+        qc_status s;                                                                           \
+        (void)a; (void)b; (void)e;                                                             \
+        jsplit_d(o, n, v, P, Q, D, 0);                                                         \
+        J1 = (MODE & 1) ? P : NULL; J2 = (MODE & 2) ? Q : NULL; d = (MODE & 4) ? D : NULL;     \
+        (void)J2;                                                                              \
+        s = CALL;                                                                              \
+        jsplit_d(o, n, v, P, Q, D, 1);                                                         \
+        free(v); free(P); free(Q); free(D);                                                    \
+        return s;                                                                              \
+    }
+#define SJD(NAME, MODE, CALL)                                                                  \
+    static qc_status NAME(const double *a, const double *b, const double *e, double *o) {     \
+        double *J1 = (MODE & 1) ? o + 4 : NULL, *J2 = (MODE & 2) ? o + 13 : NULL,             \
+               *d = (MODE & 4) ? o + 22 : NULL;                                                \
+        (void)a; (void)b; (void)e; (void)J2;                                                   \
+        return CALL;                                                                           \
+    }
+#define JOPS(MODE)                                                                   \
+    BJD(bj_slerp##MODE, MODE, qc_slerp_j_n(n, a, b, e, v, J1, J2, d, f, c))          \
+    SJD(sj_slerp##MODE, MODE, qc_slerp_j(a, b, *e, o, J1, J2, d))
+#define JOPP(MODE)                                                                   \
+    BJD(bj_pow_unit##MODE, MODE, qc_pow_unit_j_n(n, a, e, v, J1, d, f, c))           \
+    SJD(sj_pow_unit##MODE, MODE, qc_pow_unit_j(a, *e, o, J1, d))
+JOPS(7)
+JOPS(1)
+JOPS(6)
+JOPS(0)
+JOPP(5)
+JOPP(1)
+JOPP(4)
+JOPP(0)
+#define JENTD(OP, KB, MODE) \
+    {#OP "_j_n mode " #MODE, K_UNIT, KB, K_ETA, 25, 0, 0, bj_##OP##MODE, sj_##OP##MODE}
+
 #define JENT(OP, KA, KB, WO, MODE) \
     {#OP "_j_n mode " #MODE, KA, KB, K_NONE, WO + 18, 0, 0, bj_##OP##MODE, sj_##OP##MODE}
 
@@ -211,6 +271,9 @@ static op_t ops[] = {
     JENT(inverse, K_UNIT, K_NONE, 4, 1), JENT(inverse, K_UNIT, K_NONE, 4, 0),
     JENT(expmap, K_VEC, K_NONE, 4, 1), JENT(expmap, K_VEC, K_NONE, 4, 0),
     JENT(logmap, K_UNIT, K_NONE, 3, 1),
+    JENTD(slerp, K_UNIT, 7), JENTD(slerp, K_UNIT, 1), JENTD(slerp, K_UNIT, 6),
+    JENTD(slerp, K_UNIT, 0), JENTD(pow_unit, K_NONE, 5), JENTD(pow_unit, K_NONE, 1),
+    JENTD(pow_unit, K_NONE, 4), JENTD(pow_unit, K_NONE, 0),
 };
 #define N_OPS ((int)(sizeof ops / sizeof ops[0]))
 

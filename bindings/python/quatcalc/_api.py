@@ -295,6 +295,8 @@ FUNCTIONS = {
     'qc_inverse_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'J_q', 'first_bad', 'n_bad')),
     'qc_expmap_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'v', 'q', 'J_v', 'first_bad', 'n_bad')),
     'qc_logmap_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'J_q', 'first_bad', 'n_bad')),
+    'qc_slerp_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'eta', 'out', 'J_q1', 'J_q2', 'd_eta', 'first_bad', 'n_bad')),
+    'qc_pow_unit_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 't', 'out', 'J_q', 'd_t', 'first_bad', 'n_bad')),
     'qc_batch_set_dispatch': (c_int32, (c_char_p,), ('name',)),
     'qc_batch_dispatch_name': (c_char_p, (), ()),
     'qc_batch_dispatch_supported': (c_int32, (c_char_p, c_void_p), ('name', 'out')),
@@ -479,6 +481,8 @@ _c_qc_boxminus_j_n = _lib.qc_boxminus_j_n
 _c_qc_inverse_j_n = _lib.qc_inverse_j_n
 _c_qc_expmap_j_n = _lib.qc_expmap_j_n
 _c_qc_logmap_j_n = _lib.qc_logmap_j_n
+_c_qc_slerp_j_n = _lib.qc_slerp_j_n
+_c_qc_pow_unit_j_n = _lib.qc_pow_unit_j_n
 _c_qc_batch_set_dispatch = _lib.qc_batch_set_dispatch
 _c_qc_batch_dispatch_name = _lib.qc_batch_dispatch_name
 _c_qc_batch_dispatch_supported = _lib.qc_batch_dispatch_supported
@@ -596,9 +600,9 @@ _S_qc_boxplus_j = _rt.Spec('qc_boxplus_j', _c_qc_boxplus_j, [('q', 'ind', (4,)),
 _S_qc_jacobian_boxminus = _rt.Spec('qc_jacobian_boxminus', _c_qc_jacobian_boxminus, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_jacobian_boxminus_n')])
 _S_qc_boxminus_j = _rt.Spec('qc_boxminus_j', _c_qc_boxminus_j, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_boxminus_j_n')])
 _S_qc_jacobian_slerp = _rt.Spec('qc_jacobian_slerp', _c_qc_jacobian_slerp, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3)), ('d_eta', 'outd', (3,))], 'c_int32', True, [])
-_S_qc_slerp_j = _rt.Spec('qc_slerp_j', _c_qc_slerp_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3)), ('d_eta', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_slerp_j = _rt.Spec('qc_slerp_j', _c_qc_slerp_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3)), ('d_eta', 'outd', (3,))], 'c_int32', True, [((True, True, True), 'qc_slerp_j_n')])
 _S_qc_jacobian_pow_unit = _rt.Spec('qc_jacobian_pow_unit', _c_qc_jacobian_pow_unit, [('q', 'ind', (4,)), ('t', 'f', None), ('J_q', 'outd', (3, 3)), ('d_t', 'outd', (3,))], 'c_int32', True, [])
-_S_qc_pow_unit_j = _rt.Spec('qc_pow_unit_j', _c_qc_pow_unit_j, [('q', 'ind', (4,)), ('t', 'f', None), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3)), ('d_t', 'outd', (3,))], 'c_int32', True, [])
+_S_qc_pow_unit_j = _rt.Spec('qc_pow_unit_j', _c_qc_pow_unit_j, [('q', 'ind', (4,)), ('t', 'f', None), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3)), ('d_t', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_pow_unit_j_n')])
 _S_qc_plus_jacobian_raw = _rt.Spec('qc_plus_jacobian_raw', _c_qc_plus_jacobian_raw, [('q', 'ind', (4,)), ('J', 'outd', (4, 3))], 'c_int32', True, [])
 _S_qc_minus_jacobian_raw = _rt.Spec('qc_minus_jacobian_raw', _c_qc_minus_jacobian_raw, [('q', 'ind', (4,)), ('J', 'outd', (3, 4))], 'c_int32', True, [])
 _S_qc_jacobian_compose_raw = _rt.Spec('qc_jacobian_compose_raw', _c_qc_jacobian_compose_raw, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('J_q', 'outd', (4, 4)), ('J_p', 'outd', (4, 4))], 'c_int32', True, [])
@@ -659,6 +663,8 @@ _S_qc_boxminus_j_n = _rt.Spec('qc_boxminus_j_n', _c_qc_boxminus_j_n, [('n', 'n',
 _S_qc_inverse_j_n = _rt.Spec('qc_inverse_j_n', _c_qc_inverse_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_expmap_j_n = _rt.Spec('qc_expmap_j_n', _c_qc_expmap_j_n, [('n', 'n', None), ('v', 'indn', (3,)), ('q', 'outdn', (4,)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_logmap_j_n = _rt.Spec('qc_logmap_j_n', _c_qc_logmap_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_slerp_j_n = _rt.Spec('qc_slerp_j_n', _c_qc_slerp_j_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('eta', 'indn', ()), ('out', 'outdn', (4,)), ('J_q1', 'outdn', (3, 3)), ('J_q2', 'outdn', (3, 3)), ('d_eta', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_pow_unit_j_n = _rt.Spec('qc_pow_unit_j_n', _c_qc_pow_unit_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('t', 'indn', ()), ('out', 'outdn', (4,)), ('J_q', 'outdn', (3, 3)), ('d_t', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_batch_set_dispatch = _rt.Spec('qc_batch_set_dispatch', _c_qc_batch_set_dispatch, [('name', 'str', None)], 'c_int32', True, [])
 _S_qc_batch_dispatch_name = _rt.Spec('qc_batch_dispatch_name', _c_qc_batch_dispatch_name, [], 'c_char_p', False, [])
 _S_qc_batch_dispatch_supported = _rt.Spec('qc_batch_dispatch_supported', _c_qc_batch_dispatch_supported, [('name', 'str', None), ('out', 'outb', ())], 'c_int32', True, [])
@@ -6593,6 +6599,131 @@ def logmap_j_n(q, *, v=None, J_q=None):
     return _ap(51, (q,), (v, J_q), (), ('v', 'J_q',))
 
 
+def slerp_j_n(q1, q2, eta, *, out=None, J_q1=None, J_q2=None, d_eta=None):
+    """The batch form of slerp_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = slerp(q1_i, q2_i, eta_i) with the Jacobians and d_eta_i = q2_i (-) q1_i of
+    qc_slerp_j() (eq. 35).
+
+    The value is required; the Jacobians and d_eta may each be NULL (not stored). Shared
+    intermediate results are computed once per element (SIMD kernels on the AVX2 / AVX-512
+    paths); every output is bitwise that of qc_slerp_j() on every dispatch path.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 0 [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 1 [n x 4; unit quaternions]
+    eta : array_like of real numbers, shape (n,)
+        interpolation parameters [n values]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    d_eta : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        interpolated rotations [n x 4; unit quaternions]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        df/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        df/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+    d_eta : ndarray of float64, shape (..., 3)
+        df/deta = q2 (-) q1 [n x 3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_slerp_j_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, double *J_q1, double *J_q2, double *d_eta, size_t *first_bad, size_t *n_bad)"""
+    return _ap(57, (q1, q2, eta), (out, J_q1, J_q2, d_eta), (), ('out', 'J_q1', 'J_q2', 'd_eta',))
+
+
+def pow_unit_j_n(q, t, *, out=None, J_q=None, d_t=None):
+    """The batch form of pow_unit_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i^t_i with J_q_i = t_i J_r(t_i v_i) J_r^-1(v_i) and d_t_i = v_i = Log q_i
+    (qc_pow_unit_j(), eq. 14).
+
+    The value is required; J_q and d_t may each be NULL (not stored). Shared intermediate
+    results are computed once per element (SIMD kernels on the AVX2 / AVX-512 paths); every
+    output is bitwise that of qc_pow_unit_j() on every dispatch path.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    t : array_like of real numbers, shape (n,)
+        exponents [n values]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    d_t : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q^t [n x 4; unit quaternions]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q^t)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    d_t : ndarray of float64, shape (..., 3)
+        d(q^t)/dt = Log q [n x 3; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_pow_unit_j_n(size_t n, const double *q, const double *t, double *out, double *J_q, double *d_t, size_t *first_bad, size_t *n_bad)"""
+    return _ap(59, (q, t), (out, J_q, d_t), (), ('out', 'J_q', 'd_t',))
+
+
 def batch_set_dispatch(name):
     """Forces a code path for all threads from now on, or returns to the automatic choice.
 
@@ -6733,7 +6864,7 @@ def from_euler(seq, angles, *, q=None, out=None):
     C function: qc_status qc_from_euler(int32_t seq, const double angles[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(124, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler'),))
+    return _ap(126, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler'),))
 
 
 def to_euler(seq, q, *, angles=None, gimbal=None):
@@ -6799,7 +6930,7 @@ def to_euler(seq, q, *, angles=None, gimbal=None):
     are written.
 
     C function: qc_status qc_to_euler(int32_t seq, const double q[4], double angles[3], int32_t *gimbal)"""
-    return _ap(125, (q,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler'),))
+    return _ap(127, (q,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler'),))
 
 
 def matrix_from_euler(seq, angles, *, R=None, out=None):
@@ -6855,7 +6986,7 @@ def matrix_from_euler(seq, angles, *, R=None, out=None):
     C function: qc_status qc_matrix_from_euler(int32_t seq, const double angles[3], double R[9])"""
     if out is not None:
         R = out
-    return _ap(126, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler'),))
+    return _ap(128, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler'),))
 
 
 def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
@@ -6918,7 +7049,7 @@ def matrix_to_euler(seq, R, *, angles=None, gimbal=None):
     are written.
 
     C function: qc_status qc_matrix_to_euler(int32_t seq, const double R[9], double angles[3], int32_t *gimbal)"""
-    return _ap(127, (R,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler'),))
+    return _ap(129, (R,), (angles, gimbal), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler'),))
 
 
 def jacobian_from_euler(seq, angles, *, J=None, out=None):
@@ -6977,7 +7108,7 @@ def jacobian_from_euler(seq, angles, *, J=None, out=None):
     C function: qc_status qc_jacobian_from_euler(int32_t seq, const double angles[3], double J[9])"""
     if out is not None:
         J = out
-    return _ap(128, (angles,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_from_euler'),))
+    return _ap(130, (angles,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_from_euler'),))
 
 
 def jacobian_to_euler(seq, q, *, J=None, out=None):
@@ -7038,7 +7169,7 @@ def jacobian_to_euler(seq, q, *, J=None, out=None):
     C function: qc_status qc_jacobian_to_euler(int32_t seq, const double q[4], double J[9])"""
     if out is not None:
         J = out
-    return _ap(129, (q,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_to_euler'),))
+    return _ap(131, (q,), (J,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_jacobian_to_euler'),))
 
 
 def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, out=None):
@@ -7106,7 +7237,7 @@ def angular_velocity_from_euler_rates(seq, frame, angles, rates, *, omega=None, 
     C function: qc_status qc_angular_velocity_from_euler_rates(int32_t seq, int32_t frame, const double angles[3], const double rates[3], double omega[3])"""
     if out is not None:
         omega = out
-    return _ap(130, (angles, rates), (omega,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_angular_velocity_from_euler_rates'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity_from_euler_rates'),))
+    return _ap(132, (angles, rates), (omega,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_angular_velocity_from_euler_rates'), _rt.enum_arg(frame, Frame, 'frame', 'qc_angular_velocity_from_euler_rates'),))
 
 
 def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, out=None):
@@ -7172,7 +7303,7 @@ def euler_rates_from_angular_velocity(seq, frame, angles, omega, *, rates=None, 
     C function: qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame, const double angles[3], const double omega[3], double rates[3])"""
     if out is not None:
         rates = out
-    return _ap(131, (angles, omega), (rates,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_euler_rates_from_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_euler_rates_from_angular_velocity'),))
+    return _ap(133, (angles, omega), (rates,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_euler_rates_from_angular_velocity'), _rt.enum_arg(frame, Frame, 'frame', 'qc_euler_rates_from_angular_velocity'),))
 
 
 def from_euler_n(seq, angles, *, q=None, out=None):
@@ -7224,7 +7355,7 @@ def from_euler_n(seq, angles, *, q=None, out=None):
     C function: qc_status qc_from_euler_n(size_t n, int32_t seq, const double *angles, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(124, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler_n'),), ('q',))
+    return _ap(126, (angles,), (q,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_from_euler_n'),), ('q',))
 
 
 def to_euler_n(seq, q, *, angles=None, out=None):
@@ -7279,7 +7410,7 @@ def to_euler_n(seq, q, *, angles=None, out=None):
     C function: qc_status qc_to_euler_n(size_t n, int32_t seq, const double *q, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _ap(125, (q,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler_n'),), ('angles', 'gimbal',))
+    return _ap(127, (q,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_to_euler_n'),), ('angles', 'gimbal',))
 
 
 def matrix_from_euler_n(seq, angles, *, R=None, out=None):
@@ -7331,7 +7462,7 @@ def matrix_from_euler_n(seq, angles, *, R=None, out=None):
     C function: qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double *angles, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         R = out
-    return _ap(126, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler_n'),), ('R',))
+    return _ap(128, (angles,), (R,), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_from_euler_n'),), ('R',))
 
 
 def matrix_to_euler_n(seq, R, *, angles=None, out=None):
@@ -7383,7 +7514,7 @@ def matrix_to_euler_n(seq, R, *, angles=None, out=None):
     C function: qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double *R, double *angles, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         angles = out
-    return _ap(127, (R,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler_n'),), ('angles', 'gimbal',))
+    return _ap(129, (R,), (angles, False), (_rt.enum_arg(seq, Euler, 'seq', 'qc_matrix_to_euler_n'),), ('angles', 'gimbal',))
 
 
 def to_mrp(q, mode, *, sigma=None, out=None):
@@ -7438,7 +7569,7 @@ def to_mrp(q, mode, *, sigma=None, out=None):
     C function: qc_status qc_to_mrp(const double q[4], int32_t mode, double sigma[3])"""
     if out is not None:
         sigma = out
-    return _ap(136, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp'),))
+    return _ap(138, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp'),))
 
 
 def from_mrp(sigma, *, q=None, out=None):
@@ -7483,7 +7614,7 @@ def from_mrp(sigma, *, q=None, out=None):
     C function: qc_status qc_from_mrp(const double sigma[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(137, (sigma,), (q,))
+    return _ap(139, (sigma,), (q,))
 
 
 def mrp_shadow(sigma, *, out=None):
@@ -7527,7 +7658,7 @@ def mrp_shadow(sigma, *, out=None):
     are written.
 
     C function: qc_status qc_mrp_shadow(const double sigma[3], double out[3])"""
-    return _ap(138, (sigma,), (out,))
+    return _ap(140, (sigma,), (out,))
 
 
 def jacobian_to_mrp(q, mode, *, J=None, out=None):
@@ -7583,7 +7714,7 @@ def jacobian_to_mrp(q, mode, *, J=None, out=None):
     C function: qc_status qc_jacobian_to_mrp(const double q[4], int32_t mode, double J[9])"""
     if out is not None:
         J = out
-    return _ap(139, (q,), (J,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_jacobian_to_mrp'),))
+    return _ap(141, (q,), (J,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_jacobian_to_mrp'),))
 
 
 def jacobian_from_mrp(sigma, *, J=None, out=None):
@@ -7629,7 +7760,7 @@ def jacobian_from_mrp(sigma, *, J=None, out=None):
     C function: qc_status qc_jacobian_from_mrp(const double sigma[3], double J[9])"""
     if out is not None:
         J = out
-    return _ap(140, (sigma,), (J,))
+    return _ap(142, (sigma,), (J,))
 
 
 def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
@@ -7677,7 +7808,7 @@ def mrp_rate_from_body_rate(sigma, omega, *, sigma_dot=None, out=None):
     C function: qc_status qc_mrp_rate_from_body_rate(const double sigma[3], const double omega[3], double sigma_dot[3])"""
     if out is not None:
         sigma_dot = out
-    return _ap(141, (sigma, omega), (sigma_dot,))
+    return _ap(143, (sigma, omega), (sigma_dot,))
 
 
 def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
@@ -7725,7 +7856,7 @@ def body_rate_from_mrp_rate(sigma, sigma_dot, *, omega=None, out=None):
     C function: qc_status qc_body_rate_from_mrp_rate(const double sigma[3], const double sigma_dot[3], double omega[3])"""
     if out is not None:
         omega = out
-    return _ap(142, (sigma, sigma_dot), (omega,))
+    return _ap(144, (sigma, sigma_dot), (omega,))
 
 
 def to_gibbs(q, *, g=None, out=None):
@@ -7773,7 +7904,7 @@ def to_gibbs(q, *, g=None, out=None):
     C function: qc_status qc_to_gibbs(const double q[4], double g[3])"""
     if out is not None:
         g = out
-    return _ap(143, (q,), (g,))
+    return _ap(145, (q,), (g,))
 
 
 def from_gibbs(g, *, q=None, out=None):
@@ -7815,7 +7946,7 @@ def from_gibbs(g, *, q=None, out=None):
     C function: qc_status qc_from_gibbs(const double g[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(144, (g,), (q,))
+    return _ap(146, (g,), (q,))
 
 
 def to_mrp_n(q, mode, *, sigma=None, out=None):
@@ -7859,7 +7990,7 @@ def to_mrp_n(q, mode, *, sigma=None, out=None):
     C function: qc_status qc_to_mrp_n(size_t n, const double *q, int32_t mode, double *sigma, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         sigma = out
-    return _ap(136, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp_n'),), ('sigma',))
+    return _ap(138, (q,), (sigma,), (_rt.enum_arg(mode, Mrp, 'mode', 'qc_to_mrp_n'),), ('sigma',))
 
 
 def from_mrp_n(sigma, *, q=None, out=None):
@@ -7901,7 +8032,7 @@ def from_mrp_n(sigma, *, q=None, out=None):
     C function: qc_status qc_from_mrp_n(size_t n, const double *sigma, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(137, (sigma,), (q,), (), ('q',))
+    return _ap(139, (sigma,), (q,), (), ('q',))
 
 
 def mrp_shadow_n(sigma, *, out=None):
@@ -7941,7 +8072,7 @@ def mrp_shadow_n(sigma, *, out=None):
     are written.
 
     C function: qc_status qc_mrp_shadow_n(size_t n, const double *sigma, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(138, (sigma,), (out,), (), ('out',))
+    return _ap(140, (sigma,), (out,), (), ('out',))
 
 
 def to_gibbs_n(q, *, g=None, out=None):
@@ -7983,7 +8114,7 @@ def to_gibbs_n(q, *, g=None, out=None):
     C function: qc_status qc_to_gibbs_n(size_t n, const double *q, double *g, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         g = out
-    return _ap(143, (q,), (g,), (), ('g',))
+    return _ap(145, (q,), (g,), (), ('g',))
 
 
 def from_gibbs_n(g, *, q=None, out=None):
@@ -8025,7 +8156,7 @@ def from_gibbs_n(g, *, q=None, out=None):
     C function: qc_status qc_from_gibbs_n(size_t n, const double *g, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(144, (g,), (q,), (), ('q',))
+    return _ap(146, (g,), (q,), (), ('q',))
 
 
 def rotation_between_vectors(a, b, *, q=None, out=None):
@@ -8078,7 +8209,7 @@ def rotation_between_vectors(a, b, *, q=None, out=None):
     C function: qc_status qc_rotation_between_vectors(const double a[3], const double b[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(150, (a, b), (q,))
+    return _ap(152, (a, b), (q,))
 
 
 def rotation_between_vectors_n(a, b, *, q=None, out=None):
@@ -8122,7 +8253,7 @@ def rotation_between_vectors_n(a, b, *, q=None, out=None):
     C function: qc_status qc_rotation_between_vectors_n(size_t n, const double *a, const double *b, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(150, (a, b), (q,), (), ('q',))
+    return _ap(152, (a, b), (q,), (), ('q',))
 
 
 def align_vectors(a, b, w, *, q=None, loss=None, cov=None, unique=None):
@@ -8382,7 +8513,7 @@ def uniform_rotation(u, *, q=None, out=None):
     C function: qc_status qc_uniform_rotation(const double u[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(155, (u,), (q,))
+    return _ap(157, (u,), (q,))
 
 
 def uniform_rotation_n(u, *, q=None, out=None):
@@ -8424,7 +8555,7 @@ def uniform_rotation_n(u, *, q=None, out=None):
     C function: qc_status qc_uniform_rotation_n(size_t n, const double *u, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(155, (u,), (q,), (), ('q',))
+    return _ap(157, (u,), (q,), (), ('q',))
 
 
 def random_rotation(seed, index, *, q=None, out=None):
@@ -8463,7 +8594,7 @@ def random_rotation(seed, index, *, q=None, out=None):
     C function: qc_status qc_random_rotation(uint64_t seed, uint64_t index, double q[4])"""
     if out is not None:
         q = out
-    return _ap(157, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation', 'uint64_t'),))
+    return _ap(159, (), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation', 'uint64_t'),))
 
 
 def random_rotation_n(n, seed, first, *, q=None, out=None):
@@ -8563,7 +8694,7 @@ def random_rotation_near(seed, index, mean, sigma, *, q=None, out=None):
     C function: qc_status qc_random_rotation_near(uint64_t seed, uint64_t index, const double mean[4], double sigma, double q[4])"""
     if out is not None:
         q = out
-    return _ap(159, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation_near', 'uint64_t'),))
+    return _ap(161, (mean, sigma), (q,), (_rt.int_arg(seed, 'seed', 'qc_random_rotation_near', 'uint64_t'), _rt.int_arg(index, 'index', 'qc_random_rotation_near', 'uint64_t'),))
 
 
 def random_rotation_near_n(n, seed, first, mean, sigma, *, q=None, out=None):
@@ -8677,7 +8808,7 @@ def swing_twist(q, axis, *, swing=None, twist=None):
     are written.
 
     C function: qc_status qc_swing_twist(const double q[4], const double axis[3], double swing[4], double twist[4])"""
-    return _ap(161, (q, axis), (swing, twist))
+    return _ap(163, (q, axis), (swing, twist))
 
 
 def swing_twist_n(q, axis, *, swing=None, twist=None):
@@ -8726,7 +8857,7 @@ def swing_twist_n(q, axis, *, swing=None, twist=None):
     are written.
 
     C function: qc_status qc_swing_twist_n(size_t n, const double *q, const double *axis, double *swing, double *twist, size_t *first_bad, size_t *n_bad)"""
-    return _ap(161, (q, axis), (swing, twist), (), ('swing', 'twist',))
+    return _ap(163, (q, axis), (swing, twist), (), ('swing', 'twist',))
 
 
 def fast_compose(q, p, *, out=None):
@@ -8770,7 +8901,7 @@ def fast_compose(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_compose(const double q[4], const double p[4], double out[4])"""
-    return _ap(163, (q, p), (out,))
+    return _ap(165, (q, p), (out,))
 
 
 def fast_between(q1, q2, *, out=None):
@@ -8815,7 +8946,7 @@ def fast_between(q1, q2, *, out=None):
     are written.
 
     C function: qc_status qc_fast_between(const double q1[4], const double q2[4], double out[4])"""
-    return _ap(164, (q1, q2), (out,))
+    return _ap(166, (q1, q2), (out,))
 
 
 def fast_rotate(q, v, *, out=None):
@@ -8862,7 +8993,7 @@ def fast_rotate(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate(const double q[4], const double v[3], double out[3])"""
-    return _ap(165, (q, v), (out,))
+    return _ap(167, (q, v), (out,))
 
 
 def fast_rotate_inverse(q, v, *, out=None):
@@ -8909,7 +9040,7 @@ def fast_rotate_inverse(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate_inverse(const double q[4], const double v[3], double out[3])"""
-    return _ap(166, (q, v), (out,))
+    return _ap(168, (q, v), (out,))
 
 
 def fast_to_matrix(q, *, R=None, out=None):
@@ -8957,7 +9088,7 @@ def fast_to_matrix(q, *, R=None, out=None):
     C function: qc_status qc_fast_to_matrix(const double q[4], double R[9])"""
     if out is not None:
         R = out
-    return _ap(167, (q,), (R,))
+    return _ap(169, (q,), (R,))
 
 
 def fast_normalize(q, *, out=None):
@@ -9002,7 +9133,7 @@ def fast_normalize(q, *, out=None):
     are written.
 
     C function: qc_status qc_fast_normalize(const double q[4], double out[4])"""
-    return _ap(168, (q,), (out,))
+    return _ap(170, (q,), (out,))
 
 
 def fast_compose_n(q, p, *, out=None):
@@ -9044,7 +9175,7 @@ def fast_compose_n(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_compose_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(163, (q, p), (out,), (), ('out',))
+    return _ap(165, (q, p), (out,), (), ('out',))
 
 
 def fast_compose_1n(q, p, *, out=None):
@@ -9086,7 +9217,7 @@ def fast_compose_1n(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_compose_1n(size_t n, const double q[4], const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(163, (q, p), (out,), (), ('out',))
+    return _ap(165, (q, p), (out,), (), ('out',))
 
 
 def fast_compose_n1(q, p, *, out=None):
@@ -9128,7 +9259,7 @@ def fast_compose_n1(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_compose_n1(size_t n, const double *q, const double p[4], double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(163, (q, p), (out,), (), ('out',))
+    return _ap(165, (q, p), (out,), (), ('out',))
 
 
 def fast_between_n(q1, q2, *, out=None):
@@ -9170,7 +9301,7 @@ def fast_between_n(q1, q2, *, out=None):
     are written.
 
     C function: qc_status qc_fast_between_n(size_t n, const double *q1, const double *q2, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(164, (q1, q2), (out,), (), ('out',))
+    return _ap(166, (q1, q2), (out,), (), ('out',))
 
 
 def fast_rotate_n(q, v, *, out=None):
@@ -9212,7 +9343,7 @@ def fast_rotate_n(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(165, (q, v), (out,), (), ('out',))
+    return _ap(167, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_1n(q, v, *, out=None):
@@ -9256,7 +9387,7 @@ def fast_rotate_1n(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(165, (q, v), (out,), (), ('out',))
+    return _ap(167, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_inverse_n(q, v, *, out=None):
@@ -9298,7 +9429,7 @@ def fast_rotate_inverse_n(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate_inverse_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(166, (q, v), (out,), (), ('out',))
+    return _ap(168, (q, v), (out,), (), ('out',))
 
 
 def fast_rotate_inverse_1n(q, v, *, out=None):
@@ -9342,7 +9473,7 @@ def fast_rotate_inverse_1n(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_rotate_inverse_1n(size_t n, const double q[4], const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(166, (q, v), (out,), (), ('out',))
+    return _ap(168, (q, v), (out,), (), ('out',))
 
 
 def fast_to_matrix_n(q, *, R=None, out=None):
@@ -9384,7 +9515,7 @@ def fast_to_matrix_n(q, *, R=None, out=None):
     C function: qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         R = out
-    return _ap(167, (q,), (R,), (), ('R',))
+    return _ap(169, (q,), (R,), (), ('R',))
 
 
 def fast_normalize_n(q, *, out=None):
@@ -9424,7 +9555,7 @@ def fast_normalize_n(q, *, out=None):
     are written.
 
     C function: qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(168, (q,), (out,), (), ('out',))
+    return _ap(170, (q,), (out,), (), ('out',))
 
 
 class Trajectory(_rt.Handle):
