@@ -104,16 +104,29 @@ inline bool block(const Operand<L, A>& a, const Operand<L, B>& b, double* out, s
     store<L>(Out{}, out, j, o);
     return true;
 }
-// The same with everything it calls inlined into it (faster for the circle operators).
+// The same with everything it calls inlined into it (faster for the circle operators), as a
+// function of its own (inlined into the loop, the pair and single blocks' code would share
+// registers).
 template <class L, class A, class B, class Out, class Op>
-[[gnu::flatten]] bool block_flat(const Operand<L, A>& a, const Operand<L, B>& b, double* out,
-                                 std::size_t j) {
+[[gnu::flatten, gnu::noinline]] bool block_flat(const Operand<L, A>& a, const Operand<L, B>& b,
+                                                double* out, std::size_t j) {
     return block<L, A, B, Out, Op>(a, b, out, j);
 }
 
+// Whether an operation's blocks go in pairs: never, always (for SIMD traits), or only where the
+// traits have registers for both blocks (AVX-512's 32, not AVX2's 16).
+enum class Pairs { no, yes, wide };
+template <class T, Pairs p>
+constexpr bool paired() {
+    return p == Pairs::yes ? T::W > 1 : p == Pairs::wide ? T::W >= 8 : false;
+}
+
+// Everything but block_flat inlined into the loop, whatever the unit's inlining budget
+// (as a call per block, the operands and results pass through memory).
 template <class T, class A, class B, class Out, class Op>
-std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* b, double* out) {
-    if constexpr (Op::pairs && T::W > 1) {
+[[gnu::flatten]] std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* b,
+                                    double* out) {
+    if constexpr (paired<T, Op::pairs>()) {
         return blocks<T, true>(i, n, [&](auto tag, std::size_t j) {
             using L = typename decltype(tag)::type;
             const Operand<L, A> oa(a);
@@ -135,8 +148,7 @@ std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* 
 template <class T>
 std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const double* q2,
                          const double* eta, double eta1, double* out) {
-    // Pairs where the traits have registers for both blocks (AVX-512's 32, not AVX2's 16).
-    return blocks<T, (T::W >= 8)>(i, n, [&](auto tag, std::size_t j) {
+    return blocks<T, paired<T, Pairs::wide>()>(i, n, [&](auto tag, std::size_t j) {
         using L = typename decltype(tag)::type;
         typename L::V a[4], b[4], e, o[4];
         load<L>(Rows<4>{}, q1, j, a);
@@ -195,10 +207,11 @@ QC_BATCH_JOP(BoxplusJOp, false, true, LJ_::boxplus_j_checked<L>(a, b, o, P, Q))
 QC_BATCH_JOP(BoxminusJOp, false, true, LJ_::boxminus_j_checked<L>(a, b, o, P, Q))
 #undef QC_BATCH_JOP
 
-// The operations: which lanes function, whether blocks go in pairs, whether flattened.
+// The operations: which lanes function, whether blocks go in pairs (Pairs), whether flattened.
 #define QC_BATCH_OP(Name, pairs_, flatten_, call)                                \
     struct Name {                                                                \
-        static constexpr bool pairs = pairs_, flatten = flatten_;                \
+        static constexpr Pairs pairs = Pairs::pairs_;                            \
+        static constexpr bool flatten = flatten_;                                \
         template <class L>                                                       \
         static typename L::M run(const typename L::V* a, const typename L::V* b, \
                                  typename L::V* o) {                             \
@@ -207,17 +220,17 @@ QC_BATCH_JOP(BoxminusJOp, false, true, LJ_::boxminus_j_checked<L>(a, b, o, P, Q)
         }                                                                        \
     };
 namespace L_ = quatcalc::lanes;
-QC_BATCH_OP(ComposeOp, false, false, L_::compose_checked<L>(a, b, o))
-QC_BATCH_OP(BetweenOp, false, false, L_::between_checked<L>(a, b, o))
-QC_BATCH_OP(RotateOp, false, false, (L_::rotate_checked<L, false>(a, b, o)))
-QC_BATCH_OP(RotateInverseOp, false, false, (L_::rotate_checked<L, true>(a, b, o)))
-QC_BATCH_OP(ToMatrixOp, false, false, L_::to_matrix_checked<L>(a, o))
-QC_BATCH_OP(InverseOp, false, false, (L_::inverse_checked<L, true>(a, o)))
-QC_BATCH_OP(NormalizeOp, false, false, (L_::inverse_checked<L, false>(a, o)))
-QC_BATCH_OP(ExpmapOp, false, false, L_::expmap_checked<L>(a, o))
-QC_BATCH_OP(LogmapOp, true, true, L_::logmap_checked<L>(a, o))
-QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
-QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
+QC_BATCH_OP(ComposeOp, no, false, L_::compose_checked<L>(a, b, o))
+QC_BATCH_OP(BetweenOp, no, false, L_::between_checked<L>(a, b, o))
+QC_BATCH_OP(RotateOp, no, false, (L_::rotate_checked<L, false>(a, b, o)))
+QC_BATCH_OP(RotateInverseOp, no, false, (L_::rotate_checked<L, true>(a, b, o)))
+QC_BATCH_OP(ToMatrixOp, no, false, L_::to_matrix_checked<L>(a, o))
+QC_BATCH_OP(InverseOp, no, false, (L_::inverse_checked<L, true>(a, o)))
+QC_BATCH_OP(NormalizeOp, no, false, (L_::inverse_checked<L, false>(a, o)))
+QC_BATCH_OP(ExpmapOp, no, false, L_::expmap_checked<L>(a, o))
+QC_BATCH_OP(LogmapOp, yes, true, L_::logmap_checked<L>(a, o))
+QC_BATCH_OP(BoxminusOp, yes, true, L_::boxminus_checked<L>(a, b, o))
+QC_BATCH_OP(BoxplusOp, wide, true, L_::boxplus_checked<L>(a, b, o))
 #undef QC_BATCH_OP
 
 // single: the width-1 table of the same path (for the single-element entry points), or null.

@@ -5,7 +5,8 @@
 
 // An operation of blocks.hpp's kernel(): Fn::run<L>(a, b, o) -> mask, one block at a time.
 struct FastOp {
-    static constexpr bool pairs = false, flatten = false;
+    static constexpr Pairs pairs = Pairs::no;
+    static constexpr bool flatten = false;
 };
 struct FastComposeOp : FastOp {
     template <class L>

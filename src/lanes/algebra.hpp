@@ -26,10 +26,8 @@ struct Quat4 {
 // factors are used as they are. Both products are exact, hence equal.
 template <class T, bool split = T::kSplitProducts>
 struct Factors4 {
-    typename T::V x[4];
-    explicit Factors4(const typename T::V* a) {
-        for (int i = 0; i < 4; ++i) x[i] = a[i];
-    }
+    const typename T::V* x;  // (a copy would go through memory for Pair's vectors)
+    explicit Factors4(const typename T::V* a) : x(a) {}
     // sg a_i b_j: the sign on the factor (negation is exact, so either place gives these bits)
     DDv<T> prod(int i, const Factors4& b, int j, int sg = 1) const {
         return two_prod<T>(sgn<T>(sg, x[i]), b.x[j]);
@@ -55,7 +53,8 @@ struct Factors4<T, true> {
 // b (nullptr: none). Every component's 4 products exact and summed with their errors (Dot2: a
 // two_sum chain, the errors added in order); a_i bl_j enters the error term plainly (it is O(u)
 // of the result); h + l is a fast_two_sum, so h is the once-rounded product. Error <= u |r_i| +
-// 2 gamma_4^2 sum |terms| (+ O(u^2) from bl). Components below 2^995 (the split).
+// 2 gamma_4^2 sum |terms| (+ O(u^2) from bl). Components below 2^995 (the split). h and l must
+// not overlap a or b.
 template <class T>
 [[gnu::always_inline]] inline void compose_dd(const typename T::V* a, const typename T::V* b,
                                               const typename T::V* bl, typename T::V* h,
@@ -104,12 +103,13 @@ inline void normalize(const typename T::V* q, typename T::V n, typename T::V* ou
 }
 
 // qc_compose per lane: lanes whose factors are all in the exact-product range (products below
-// 2^800: finite results).
+// 2^800: finite results). (The test first: faster, measured.)
 template <class T>
 inline typename T::M compose_checked(const typename T::V* a, const typename T::V* b,
                                      typename T::V* out) {
+    const typename T::M ok = T::product_range8(a, b);
     compose<T>(a, b, out);
-    return T::product_range8(a, b);
+    return ok;
 }
 
 // qc_inverse and qc_normalize per lane: |q| by the plain norm where the core's scaled norm takes
@@ -179,20 +179,35 @@ inline Quat4<T> exp_pure_dd(const typename T::V* a) {
     return {t.cos.hi + t.cos.lo, comp(a[0]), comp(a[1]), comp(a[2])};
 }
 
-// The regimes by h0 = |a| rounded (h0 <= kTrigMax): the series below 1/16, else the
-// double-double form. a = 0 gives the identity exactly (w = 1, each +-0 - 0 (+-0) is +0).
+// The regimes by h0 = |a| rounded (h0 <= kTrigMax): the series in the lanes of series (h0 <
+// 1/16), else the double-double form. a = 0 gives the identity exactly (w = 1, each +-0 - 0 (+-0)
+// is +0).
 template <class T>
-inline Quat4<T> exp_pure(const typename T::V* a, typename T::V h0) {
-    const typename T::M series = T::lt(h0, T::set1(0.0625));
+inline Quat4<T> exp_pure_regimes(const typename T::V* a, typename T::V h0, typename T::M series) {
     return choose<T, Quat4<T>>(
         series, T::mnot(series), [&] { return exp_pure_series<T>(a, h0); },
         [&] {
-            // the series lanes (a = 0 among them) take a = [1, 0, 0] here: no 1/|a| = 1/0
-            const typename T::V one = T::set1(1.0), zero = T::set1(0.0);
-            const typename T::V b[3] = {T::select(series, one, a[0]), T::select(series, zero, a[1]),
-                                        T::select(series, zero, a[2])};
+            // the series lanes (a = 0 among them) take a_0 = 1 here: |a| >= 1, no 1/|a| = 1/0
+            const typename T::V b[3] = {T::select(series, T::set1(1.0), a[0]), a[1], a[2]};
             return exp_pure_dd<T>(b);
         });
+}
+template <class T>
+inline Quat4<T> exp_pure(const typename T::V* a, typename T::V h0) {
+    return exp_pure_regimes<T>(a, h0, T::lt(h0, T::set1(0.0625)));
+}
+// exp_pure for the kernels, from s = |a|^2 (plain sum): h0 = sqrt(s) is only needed where a
+// lane may take the series, and h0 < 1/16 implies s < 2^-8 (sqrt is monotone and exact at
+// 2^-8), so the square root waits for such a lane.
+template <class T>
+inline Quat4<T> exp_pure_sq(const typename T::V* a, typename T::V s) {
+    typename T::M series = T::lt(s, T::set1(0x1p-8));
+    typename T::V h0 = T::set1(0.0);
+    if (T::any(series)) {
+        h0 = T::sqrt(s);
+        series = T::lt(h0, T::set1(0.0625));
+    }
+    return exp_pure_regimes<T>(a, h0, series);
 }
 
 // The kernels' s = |a|^2 by the plain sum with each |a_i| clamped at 2^25: a lane with a larger

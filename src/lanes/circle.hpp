@@ -288,7 +288,7 @@ inline typename T::M boxplus_checked(const typename T::V* q_in, const typename T
     const V s = sum_squares_clamped<T>(a);
     ok = T::mand(ok, exp_pure_accepts<T>(a, s));
     if (!T::all(ok)) return ok;
-    const Quat4<T> r = exp_pure<T>(a, T::sqrt(s));
+    const Quat4<T> r = exp_pure_sq<T>(a, s);
     e[0] = r.w;
     e[1] = r.x;
     e[2] = r.y;

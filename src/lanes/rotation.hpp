@@ -69,7 +69,8 @@ inline DDv<T> log_k_atan(typename T::V w, typename T::V wl, typename T::V rw, co
 // a double-double (error O(u^2) plus <= 0.015 u of phi), k = 2 phi/|qv| a double-double
 // multiplied exactly, so v_i is one rounding from k's value. Small angles (|qv| < w/128):
 // k = 2/w (1 - t^2/3 + ...), relative accuracy of v down to the smallest angle.
-template <class T>
+// nonzero: the caller has qv != 0 in every lane (the zero-vector lanes' selects are left out).
+template <class T, bool nonzero = false>
 inline void logmap(const typename T::V* q_in, const DDv<T>& nv, typename T::V* v) {
     using V = typename T::V;
     const typename T::M flip = canonical_flip<T>(q_in[0], q_in[1], q_in[2], q_in[3]);
@@ -80,14 +81,19 @@ inline void logmap(const typename T::V* q_in, const DDv<T>& nv, typename T::V* v
     // overflow for a subnormal w, so those lanes take 1/1
     const V zero = T::set1(0.0), one = T::set1(1.0);
     const V w = q[0], rw = one / T::select(T::gt(w, T::set1(0x1p-1000)), w, one);
-    const typename T::M zv = T::eq(nv.hi, zero);
     const typename T::M ser = log_series_regime<T>(w, nv.hi);
+    typename T::M zv = T::eq(zero, one), atan = T::mnot(ser);
+    if (!nonzero) {
+        zv = T::eq(nv.hi, zero);
+        atan = T::mnot(T::mor(ser, zv));
+    }
     const DDv<T> k = choose<T, DDv<T>>(
-        ser, T::mnot(T::mor(ser, zv)), [&] { return log_k_series<T>(w, zero, rw, nv.hi); },
+        ser, atan, [&] { return log_k_series<T>(w, zero, rw, nv.hi); },
         [&] { return log_k_atan<T>(w, zero, rw, nv, T::set1(1.0) / nv.hi); });
     for (int i = 0; i < 3; ++i) {
         const DDv<T> p = two_prod<T>(k.hi, q[i + 1]);  // v_i = k x_i, one rounding from k's value
-        v[i] = T::select(zv, zero, p.hi + (p.lo + k.lo * q[i + 1]));
+        const V r = p.hi + (p.lo + k.lo * q[i + 1]);
+        v[i] = nonzero ? r : T::select(zv, zero, r);
     }
 }
 
@@ -100,7 +106,7 @@ inline typename T::M logmap_checked(const typename T::V* q, typename T::V* v) {
     typename T::M ok = T::mand(clearly_unit<T>(q), not_tiny<T, 4>(q));
     ok = T::mand(ok, T::gt(max_abs<T, 3>(q + 1), T::set1(0.0)));
     if (!T::all(ok)) return ok;
-    logmap<T>(q, dd_sqrt<T>(dd_sum_squares<T, 3>(q + 1)), v);
+    logmap<T, true>(q, dd_sqrt<T>(dd_sum_squares<T, 3>(q + 1)), v);
     return ok;
 }
 
@@ -116,7 +122,7 @@ inline typename T::M expmap_checked(const typename T::V* v, typename T::V* q) {
     const V s = sum_squares_clamped<T>(a);
     const typename T::M ok = exp_pure_accepts<T>(a, s);
     if (!T::all(ok)) return ok;
-    const Quat4<T> r = exp_pure<T>(a, T::sqrt(s));
+    const Quat4<T> r = exp_pure_sq<T>(a, s);
     q[0] = r.w;
     q[1] = r.x;
     q[2] = r.y;
@@ -217,20 +223,27 @@ inline void matrix_near_unit(typename T::V w, typename T::V x, typename T::V y, 
     R[7] = off(yz, wx);
 }
 
+// sl: rodrigues_scale(w, x, y, z).
 template <class T>
-inline void rotate_rodrigues(typename T::V w, typename T::V x, typename T::V y, typename T::V z,
-                             typename T::V vx, typename T::V vy, typename T::V vz,
-                             typename T::V& ox, typename T::V& oy, typename T::V& oz) {
+inline void rotate_rodrigues_scaled(typename T::V w, typename T::V x, typename T::V y,
+                                    typename T::V z, typename T::V sl, typename T::V vx,
+                                    typename T::V vy, typename T::V vz, typename T::V& ox,
+                                    typename T::V& oy, typename T::V& oz) {
     using D = DDv<T>;
     const D cx = rodrigues_cross<T>(y, vz, z, vy), cy = rodrigues_cross<T>(z, vx, x, vz),
             cz = rodrigues_cross<T>(x, vy, y, vx);
     const D dx = rodrigues_d<T>(w, cx, y, cz, z, cy);
     const D dy = rodrigues_d<T>(w, cy, z, cx, x, cz);
     const D dz = rodrigues_d<T>(w, cz, x, cy, y, cx);
-    const typename T::V sl = rodrigues_scale<T>(w, x, y, z);
     ox = rodrigues_out<T>(vx, dx, sl);
     oy = rodrigues_out<T>(vy, dy, sl);
     oz = rodrigues_out<T>(vz, dz, sl);
+}
+template <class T>
+inline void rotate_rodrigues(typename T::V w, typename T::V x, typename T::V y, typename T::V z,
+                             typename T::V vx, typename T::V vy, typename T::V vz,
+                             typename T::V& ox, typename T::V& oy, typename T::V& oz) {
+    rotate_rodrigues_scaled<T>(w, x, y, z, rodrigues_scale<T>(w, x, y, z), vx, vy, vz, ox, oy, oz);
 }
 
 // qc_rotate (INV: qc_rotate_inverse, the rotation by the conjugate) per lane. Lanes are
@@ -244,12 +257,16 @@ inline typename T::M rotate_checked(const typename T::V* q_in, const typename T:
     const V q[4] = {q_in[0], INV ? -q_in[1] : q_in[1], INV ? -q_in[2] : q_in[2],
                     INV ? -q_in[3] : q_in[3]};
     typename T::M ok = T::mand(in_product_range<T, 4>(q), clearly_unit<T>(q));
-    const V m = max_abs<T, 3>(v);
-    ok = T::mand(ok, T::mand(T::gt(m, T::set1(kProductMin)), T::lt(m, T::set1(kProductMax))));
-    ok = T::mand(ok, in_product_range<T, 3>(v));
-    // (declined before the arithmetic: a huge v would overflow there, inf - inf)
+    // (declined before the arithmetic: a huge q or v would overflow there, inf - inf)
     if (!T::all(ok)) return ok;
-    rotate_rodrigues<T>(q[0], q[1], q[2], q[3], v[0], v[1], v[2], out[0], out[1], out[2]);
+    // q's part before v's test: for one q and many v it stays out of the loop
+    const V sl = rodrigues_scale<T>(q[0], q[1], q[2], q[3]);
+    const V m = max_abs<T, 3>(v);
+    ok = T::mand(T::gt(m, T::set1(kProductMin)), T::lt(m, T::set1(kProductMax)));
+    ok = T::mand(ok, in_product_range<T, 3>(v));
+    if (!T::all(ok)) return ok;
+    rotate_rodrigues_scaled<T>(q[0], q[1], q[2], q[3], sl, v[0], v[1], v[2], out[0], out[1],
+                               out[2]);
     return ok;
 }
 
