@@ -126,3 +126,23 @@ def test_enum_batch_forms_equal_element_calls(rng):
     for i in range(64):
         assert np.array_equal(back[i], qc.from_euler("extrinsic_xyz", euler[i]))
     assert np.array_equal(qc.to_euler_n("extrinsic_xyz", q), euler)
+
+
+def test_trajectory_eval_many_over_leading_axes(rng):
+    t = np.linspace(0.0, 3.0, 4)
+    traj = qc.trajectory_create(t, unit(rng, 4), "cubic_c2")
+    tt = rng.uniform(0.0, 3.0, size=(2, 3, 5))
+    q, w, a = qc.trajectory_eval_many(traj, tt)
+    assert q.shape == (2, 3, 5, 4) and w.shape == a.shape == (2, 3, 5, 3)
+    for i in range(2):
+        for j in range(3):
+            q1, w1, a1 = qc.trajectory_eval_many(traj, tt[i, j])
+            assert np.array_equal(q[i, j], q1) and np.array_equal(w[i, j], w1)
+            assert np.array_equal(a[i, j], a1)
+    only = qc.trajectory_eval_many(traj, tt, omega=False, alpha=False)  # q alone
+    assert np.array_equal(only, q)
+    with pytest.raises(TypeError, match="qc_trajectory"):
+        qc.trajectory_eval_many("traj", tt)
+    traj.close()
+    with pytest.raises(TypeError, match="closed"):
+        qc.trajectory_eval_many(traj, tt)

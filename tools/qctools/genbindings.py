@@ -576,9 +576,8 @@ def py_elem_of_batch(api, f, specs):
 
 def py_series(api, specs):
     """The functions _ext.series calls (pyext.is_series), except the batch forms of element-wise
-    functions (those go through _ext.apply). The wrappers of those taking a handle keep the
-    generic caller, which holds the handle object while the C call runs; the Rotation module
-    passes a handle's address to _ext.series itself."""
+    functions (those go through _ext.apply). The wrappers of those taking a handle call
+    _rt.series_h, which holds the handle object while the C call runs."""
     return [f.name for f in api.functions if pyext.is_series(specs[f.name], f) and
             py_elem_of_batch(api, f, specs) is None]
 
@@ -609,9 +608,9 @@ def py_function(api, f, fid, elem_of_batch, specs):
                     (["*"] if kw else []) + ["%s=None" % k for k in kw] +
                     (["out=None"] if alias else []))
     L = ["def %s(%s):" % (pyn, sig)]
-    # a series function over any leading axes (_ext.series); with a handle: the generic caller
-    series = not elementwise and f.name in py_series(api, specs) and \
-        not any(k == "hin" for _, k, _ in spec)
+    # a series function over any leading axes (_ext.series; with a handle through
+    # _rt.series_h, which holds it during the call)
+    series = not elementwise and f.name in py_series(api, specs)
     doc = pyext.numpydoc(api, f, spec, elementwise, params, enums, errs, series)
     if elem_of_batch:
         doc = ("The batch form of %s: the same function (any leading shape broadcasts), kept "
@@ -647,10 +646,14 @@ def py_function(api, f, fid, elem_of_batch, specs):
         return L
     if series:
         ins = [n for n, k, sh, d in params if k in ("indn", "ind", "f")]
-        ints = [conv[n] for n, k, sh, d in params if k == "i"]
-        L.append("    return _sr(%d, (%s%s), (%s%s), (%s%s))" % (
-            fid[f.name], ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(kw),
-            "," if len(kw) == 1 else "", ", ".join(ints), "," if len(ints) == 1 else ""))
+        ints = [conv[n] if k == "i" else n for n, k, sh, d in params if k in ("i", "hin")]
+        hpos = [j for j, (n, k, sh, d) in enumerate(
+            x for x in params if x[1] in ("i", "hin")) if k == "hin"]
+        call = "_sr(%d, " % fid[f.name] if not hpos else "_rt.series_h(%d, " % fid[f.name]
+        L.append("    return %s(%s%s), (%s%s), (%s%s)%s)" % (
+            call, ", ".join(ins), "," if len(ins) == 1 else "", ", ".join(kw),
+            "," if len(kw) == 1 else "", ", ".join(ints), "," if len(ints) == 1 else "",
+            ", (%s,)" % ", ".join(str(j) for j in hpos) if hpos else ""))
         return L
     args = ", ".join(conv.get(n, n) for n, k, sh, d in params)
     kws = "{%s}" % ", ".join("%r: %s" % (k, k) for k in kw) if kw else "None"

@@ -4897,29 +4897,33 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
     Into q[j], omega[j], alpha[j] (each may be False, not all). All times are checked first:
     on failure nothing is written. m = 0 is a no-op.
 
+    Leading axes before the n axis are a batch of series: they broadcast by numpy's rules (a
+    fixed-shape argument may have them too), every series has the same n, and the C function
+    runs once per series, in C. The outputs get the broadcast leading shape.
+
     Parameters
     ----------
     traj : Trajectory
         the trajectory.
-    t : array_like of real numbers, shape (n,)
+    t : array_like of real numbers, shape (..., n)
         the times. A time in the trajectory's range.
-    q : ndarray of float64, shape (n, 4), optional
+    q : ndarray of float64, shape (..., n, 4), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
-    omega : ndarray of float64, shape (n, 3), optional
+    omega : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
-    alpha : ndarray of float64, shape (n, 3), optional
+    alpha : ndarray of float64, shape (..., n, 3), optional
         Written in place and returned instead of a new array (keyword only; see the out= rules
         in the package docstring). False: not computed (NULL to C) and left out of the result.
 
     Returns
     -------
-    q : ndarray of float64, shape (n, 4)
+    q : ndarray of float64, shape (..., n, 4)
         q(t_j) Unit quaternions.
-    omega : ndarray of float64, shape (n, 3)
+    omega : ndarray of float64, shape (..., n, 3)
         omega(t_j)
-    alpha : ndarray of float64, shape (n, 3)
+    alpha : ndarray of float64, shape (..., n, 3)
         alpha(t_j)
 
     The outputs come as a tuple in this order.
@@ -4945,12 +4949,13 @@ def trajectory_eval_many(traj, t, *, q=None, omega=None, alpha=None):
 
     Notes
     -----
-    On a failure in a batch the exception's index is the first failing element (flat, C order
-    over the leading axes) and count the number of failures; the other elements of a given out=
-    are written.
+    On a failure in a single series the exception's index and count are the C function's (first
+    failing element, number of failures) where it reports them; with leading axes the index is
+    the first failing series (flat, C order) and count the number of failing series, and the
+    other series' outputs are written.
 
     C function: qc_status qc_trajectory_eval_many(const qc_trajectory *traj, const double *t, size_t m, double *q, double *omega, double *alpha)"""
-    return _rt.call(_S_qc_trajectory_eval_many, (traj, t), {'q': q, 'omega': omega, 'alpha': alpha})
+    return _rt.series_h(84, (t,), (q, omega, alpha), (traj,), (0,))
 
 
 def trajectory_range(traj, *, t_begin=None, t_end=None):

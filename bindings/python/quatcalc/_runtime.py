@@ -182,12 +182,35 @@ def apply_py(fid, ins, outs, ints=(), labels=None):
     element loop), one series (no leading axes)."""
     spec = SPECS[NAMES[fid]]
     ins, ints = list(ins), list(ints)
-    args = [ints.pop(0) if p[1] == "i" else ins.pop(0) for p in spec.inputs]
+    args = [ints.pop(0) if p[1] in ("i", "hin") else ins.pop(0) for p in spec.inputs]
     r = call(spec, args, {p[0]: o for p, o in zip(spec.outputs, outs)})
     return r
 
 
 apply = series = apply_py  # series_py would be the same: one series, through ctypes
+
+
+def series_h(fid, ins, outs, ints, hpos):
+    """_ext.series for a function taking handles: ints holds them (at the positions hpos) as
+    Handle objects, each held open (counted in flight) while the C call runs and passed as its
+    address. Without _ext, the generic caller (one series)."""
+    if ext is None:
+        return apply_py(fid, ins, outs, ints)
+    fn = NAMES[fid]
+    hins = [p for p in SPECS[fn].inputs if p[1] == "hin"]
+    vals, held = list(ints), []
+    try:
+        for (name, _, ctype), k in zip(hins, hpos):
+            h = vals[k]
+            if not isinstance(h, Handle):
+                raise TypeError("%s: %s must be an open %s, not %s"
+                                % (fn, name, ctype, type(h).__name__))
+            vals[k] = h._enter(fn, name)
+            held.append(h)
+        return ext.series(fid, ins, outs, tuple(vals))
+    finally:
+        for h in held:
+            h._exit()
 
 
 _ENUM_VALUES = {}  # enum class -> {member name: int}: a dict lookup, not Enum's __getitem__

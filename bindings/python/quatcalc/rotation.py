@@ -7,7 +7,8 @@ A Rotation holds an (n, 4) C-contiguous float64 array of unit quaternions in qua
 returns a copy), so slices may share it, plus SciPy's `single` flag.
 Every operation is one call of quatcalc._ext on that array: apply() for the element-wise
 functions (it picks the C batch form, _1n / _n1 for a length-1 operand, and writes into the
-array it returns), series() for the means, Wahba's problem and the trajectories, with numpy
+array it returns), series() for the means, Wahba's problem and the trajectories (through the generated
+trajectory_eval_many, which holds the handle during the call), with numpy
 only for reordering, scaling and reductions. No ctypes call in these paths: one Rotation
 operation costs what a batch call of the package does. The differences from SciPy are listed
 in docs/python_rotation.md."""
@@ -71,7 +72,7 @@ _jac_compose, _jac_rotate = _c("jacobian_compose"), _c("jacobian_rotate")
 _from_euler, _to_euler = _c("from_euler"), _c("to_euler")
 _from_mrp, _to_mrp = _c("from_mrp"), _c("to_mrp")
 _mean, _align = _c("mean_chordal", True), _c("align_vectors", True)
-_angular_velocity, _eval_many = _c("angular_velocity", True), _c("trajectory_eval_many", True)
+_angular_velocity = _c("angular_velocity", True)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -1041,16 +1042,9 @@ class _Interpolant:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
         t = t.reshape(-1)
-        want = tuple(None if k == order else False for k in range(3))
-        if _rt.ext is None:  # the generated wrapper holds the handle itself
-            return single, _api.trajectory_eval_many(self._traj, t, q=want[0], omega=want[1],
-                                                     alpha=want[2])
-        # the handle stays open while the call runs (another thread may close it)
-        ptr = self._traj._enter("qc_trajectory_eval_many", "traj")
-        try:
-            r = _eval_many(t, outs=want, ints=(ptr,))
-        finally:
-            self._traj._exit()
+        want = [None if k == order else False for k in range(3)]
+        # the generated wrapper holds the handle open during the call (_ext.series)
+        r = _api.trajectory_eval_many(self._traj, t, q=want[0], omega=want[1], alpha=want[2])
         return single, r
 
 
