@@ -196,16 +196,16 @@ def series_h(fid, ins, outs, ints, hpos):
     address. Without _ext, the generic caller (one series)."""
     if ext is None:
         return apply_py(fid, ins, outs, ints)
-    fn = NAMES[fid]
-    hins = [p for p in SPECS[fn].inputs if p[1] == "hin"]
     vals, held = list(ints), []
     try:
-        for (name, _, ctype), k in zip(hins, hpos):
+        for j, k in enumerate(hpos):
             h = vals[k]
             if not isinstance(h, Handle):
+                fn = NAMES[fid]
+                name, _, ctype = [p for p in SPECS[fn].inputs if p[1] == "hin"][j]
                 raise TypeError("%s: %s must be an open %s, not %s"
                                 % (fn, name, ctype, type(h).__name__))
-            vals[k] = h._enter(fn, name)
+            vals[k] = h._enter(NAMES[fid])
             held.append(h)
         return ext.series(fid, ins, outs, tuple(vals))
     finally:

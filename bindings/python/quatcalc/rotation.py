@@ -1037,11 +1037,14 @@ class _Interpolant:
     def _eval(self, times, order):
         """(single, the rotations (order 0), angular velocities (1) or accelerations (2)):
         only that output is computed (NULL for the others)."""
-        t = _real(times, "times")
-        if t.ndim > 1:
-            raise ValueError("`times` must be at most 1-dimensional.")
-        single = t.ndim == 0
-        t = t.reshape(-1)
+        if type(times) is float:  # one time: the common single call, without numpy's checks
+            t, single = np.array((times,)), True
+        else:
+            t = _real(times, "times")
+            if t.ndim > 1:
+                raise ValueError("`times` must be at most 1-dimensional.")
+            single = t.ndim == 0
+            t = t.reshape(-1)
         want = [None if k == order else False for k in range(3)]
         # the generated wrapper holds the handle open during the call (_ext.series)
         r = _api.trajectory_eval_many(self._traj, t, q=want[0], omega=want[1], alpha=want[2])
