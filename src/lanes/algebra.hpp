@@ -26,11 +26,23 @@ struct Quat4 {
 // factors are used as they are. Both products are exact, hence equal.
 template <class T, bool split = T::kSplitProducts>
 struct Factors4 {
-    const typename T::V* x;  // (a copy would go through memory for Pair's vectors)
-    explicit Factors4(const typename T::V* a) : x(a) {}
+    // The caller's array, or a copy for traits wider than 8 lanes (measured: a copy of
+    // Pair<Avx2>'s vectors goes through memory, boxminus 197 -> 188 instructions without it;
+    // Pair<Avx512>'s slerp is faster with it, 25 -> 22 ns).
+    static constexpr bool kCopy = T::W > 8;
+    const typename T::V* p;
+    typename T::V c[kCopy ? 4 : 1];
+    explicit Factors4(const typename T::V* a) : p(a) {
+        if constexpr (kCopy)
+            for (int i = 0; i < 4; ++i) c[i] = a[i];
+    }
+    const typename T::V& x(int i) const {
+        if constexpr (kCopy) return c[i];
+        return p[i];
+    }
     // sg a_i b_j: the sign on the factor (negation is exact, so either place gives these bits)
     DDv<T> prod(int i, const Factors4& b, int j, int sg = 1) const {
-        return two_prod<T>(sgn<T>(sg, x[i]), b.x[j]);
+        return two_prod<T>(sgn<T>(sg, x(i)), b.x(j));
     }
 };
 template <class T>
