@@ -141,6 +141,16 @@ const QcRow qc_rows[] = {
      QC_LOOP(must(qc_fast_rotate_inverse(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
     {"to_matrix", "fast_n", QC_N(must(qc_fast_to_matrix_n(n, a.q, a.out, nullptr, nullptr)))},
     {"to_matrix", "fast_single", QC_LOOP(must(qc_fast_to_matrix(a.q + 4 * i, a.out + 9 * i)))},
+    {"compose_j", "fast_n",
+     QC_N(must(qc_fast_compose_j_n(n, a.q, a.p, a.out, a.J1, a.J2, nullptr, nullptr)))},
+    {"compose_j", "fast_single",
+     QC_LOOP(must(qc_fast_compose_j(a.q + 4 * i, a.p + 4 * i, a.out + 4 * i, a.J1 + 9 * i,
+                                    a.J2 + 9 * i)))},
+    {"rotate_j", "fast_n",
+     QC_N(must(qc_fast_rotate_j_n(n, a.q, a.v, a.out, a.J1, a.J2, nullptr, nullptr)))},
+    {"rotate_j", "fast_single",
+     QC_LOOP(must(qc_fast_rotate_j(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i, a.J1 + 9 * i,
+                                   a.J2 + 9 * i)))},
 };
 #undef QC_LOOP
 #undef QC_N

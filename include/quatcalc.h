@@ -3779,6 +3779,102 @@ QC_API qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_
 QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad,
                                      size_t *n_bad);
 
+/**
+ * \defgroup quatcalc_fast_jacobians Fast tier: values with Jacobians
+ * \brief `qc_fast_<op>_j`: the value of `qc_fast_<op>` and the Jacobians of the accurate
+ *        `qc_<op>_j` (convention of eq. 67), in plain double arithmetic.
+ *
+ * The Jacobians are the accurate tier's (\ref quatcalc_op_jacobians): compose J_q1 = R(q2)^T
+ * (eq. 74), J_q2 = I (eq. 75); rotate J_q = -R(q) [v x], J_v = R(q), with R(q) the matrix of
+ * qc_fast_to_matrix() (J_v is its bits). The value is required, either Jacobian may be NULL
+ * (not written). Inputs are rotations (::QC_ERR_NOT_UNIT otherwise), used as q/|q| unless unit
+ * to rounding, as in qc_compose_j(). The bound each test asserts (113-bit reference, every
+ * angle regime; normwise relative, matrices in the Frobenius norm, the rotated vector
+ * relative to |v|), and the worst measured:
+ * \verbatim
+   function             value           J_q1 / J_q           J_q2 / J_v
+   compose_j (and _n)   2.5 u (2.4 u)   R^T: 3 u (2.7 u)     I: exact
+   rotate_j (and _n)    4 u (3.8 u)     4 u (3.6 u)          R: 3 u (2.6 u)
+   \endverbatim
+ * Results are bitwise the same on every dispatch path and between a batch form and its
+ * single-element function.
+ * @{
+ */
+
+/**
+ * \brief out = q1 q2 (qc_fast_compose() of the rotations) with J_q1 = R(q2)^T, J_q2 = I
+ *        (qc_compose_j()'s contract, eq. 74-75), in plain arithmetic.
+ * \param[in]  q1   \qc{4,unit} left factor
+ * \param[in]  q2   \qc{4,unit} right factor
+ * \param[out] out  \qc{4,unit} q1 q2
+ * \param[out] J_q1 \qc{3x3,opt} R(q2)^T
+ * \param[out] J_q2 \qc{3x3,opt} I
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q1, q2 or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q1 or q2 is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_compose_j(const double q1[4], const double q2[4], double out[4],
+                                   double J_q1[9], double J_q2[9]);
+
+/**
+ * \brief out = R(q) v (qc_fast_rotate()) with J_q = -R(q) [v x], J_v = R(q)
+ *        (qc_rotate_j()'s contract), in plain arithmetic.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the vector
+ * \param[out] out \qc{3} R(q) v
+ * \param[out] J_q \qc{3x3,opt} -R(q) [v x]
+ * \param[out] J_v \qc{3x3,opt} R(q)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, v or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     an entry of the result or of J_q overflows (huge v)
+ */
+QC_API qc_status qc_fast_rotate_j(const double q[4], const double v[3], double out[3],
+                                  double J_q[9], double J_v[9]);
+
+/**
+ * \brief out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_fast_compose_j()).
+ *
+ * Either Jacobian may be NULL (not computed), both too.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} left factors
+ * \param[in]  q2        \qc{n*4,unit} right factors
+ * \param[out] out       \qc{n*4,unit} products
+ * \param[out] J_q1      \qc{n*3x3,opt} d(q1 q2)/dq1
+ * \param[out] J_q2      \qc{n*3x3,opt} d(q1 q2)/dq2
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_compose_j())
+ */
+QC_API qc_status qc_fast_compose_j_n(size_t n, const double *q1, const double *q2, double *out,
+                                     double *J_q1, double *J_q2, size_t *first_bad,
+                                     size_t *n_bad);
+
+/**
+ * \brief out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_fast_rotate_j()).
+ *
+ * Either Jacobian may be NULL (not computed), both too.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} vectors
+ * \param[out] out       \qc{n*3} rotated vectors
+ * \param[out] J_q       \qc{n*3x3,opt} d(R(q) v)/dq
+ * \param[out] J_v       \qc{n*3x3,opt} d(R(q) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_rotate_j())
+ */
+QC_API qc_status qc_fast_rotate_j_n(size_t n, const double *q, const double *v, double *out,
+                                    double *J_q, double *J_v, size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
 /** @} */
 
 

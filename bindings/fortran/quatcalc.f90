@@ -1732,6 +1732,52 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_fast_normalize_n_c
+    function qc_fast_compose_j_c(q1, q2, out, J_q1, J_q2) &
+        bind(c, name="qc_fast_compose_j") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q1(4)
+      real(c_double), intent(in), optional :: q2(4)
+      real(c_double), intent(inout), optional :: out(4)
+      real(c_double), intent(inout), optional :: J_q1(9)
+      real(c_double), intent(inout), optional :: J_q2(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_j_c
+    function qc_fast_rotate_j_c(q, v, out, J_q, J_v) &
+        bind(c, name="qc_fast_rotate_j") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: out(3)
+      real(c_double), intent(inout), optional :: J_q(9)
+      real(c_double), intent(inout), optional :: J_v(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_j_c
+    function qc_fast_compose_j_n_c(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad) &
+        bind(c, name="qc_fast_compose_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q1(*)
+      real(c_double), intent(inout), optional :: J_q2(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_compose_j_n_c
+    function qc_fast_rotate_j_n_c(n, q, v, out, J_q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_fast_rotate_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_rotate_j_n_c
   end interface
 
   public :: qc_version_number, qc_version_number_c
@@ -1913,6 +1959,10 @@ module quatcalc
   public :: qc_fast_rotate_inverse_1n, qc_fast_rotate_inverse_1n_c
   public :: qc_fast_to_matrix_n, qc_fast_to_matrix_n_c
   public :: qc_fast_normalize_n, qc_fast_normalize_n_c
+  public :: qc_fast_compose_j, qc_fast_compose_j_c
+  public :: qc_fast_rotate_j, qc_fast_rotate_j_c
+  public :: qc_fast_compose_j_n, qc_fast_compose_j_n_c
+  public :: qc_fast_rotate_j_n, qc_fast_rotate_j_n_c
 
 contains
 
@@ -4565,5 +4615,91 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_fast_normalize_n
+
+  subroutine qc_fast_compose_j(q1, q2, out, J_q1, J_q2, stat, errmsg)
+    real(c_double), intent(in) :: q1(4)
+    real(c_double), intent(in) :: q2(4)
+    real(c_double), intent(inout), optional :: out(4)
+    real(c_double), intent(inout), optional :: J_q1(3,3)
+    real(c_double), intent(inout), optional :: J_q2(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q1_t(:,:)
+    real(c_double), allocatable :: J_q2_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q1)) J_q1_t = transpose(J_q1)
+    if (present(J_q2)) J_q2_t = transpose(J_q2)
+    qc_s_ = qc_fast_compose_j_c(q1, q2, out, J_q1_t, J_q2_t)
+    if (present(J_q1)) J_q1 = transpose(J_q1_t)
+    if (present(J_q2)) J_q2 = transpose(J_q2_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose_j
+
+  subroutine qc_fast_rotate_j(q, v, out, J_q, J_v, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout), optional :: out(3)
+    real(c_double), intent(inout), optional :: J_q(3,3)
+    real(c_double), intent(inout), optional :: J_v(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:)
+    real(c_double), allocatable :: J_v_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = transpose(J_q)
+    if (present(J_v)) J_v_t = transpose(J_v)
+    qc_s_ = qc_fast_rotate_j_c(q, v, out, J_q_t, J_v_t)
+    if (present(J_q)) J_q = transpose(J_q_t)
+    if (present(J_v)) J_v = transpose(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_j
+
+  subroutine qc_fast_compose_j_n(n, q1, q2, out, J_q1, J_q2, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q1(3,3,n)
+    real(c_double), intent(inout), optional :: J_q2(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q1_t(:,:,:)
+    real(c_double), allocatable :: J_q2_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q1)) J_q1_t = qc_transpose_each_(J_q1)
+    if (present(J_q2)) J_q2_t = qc_transpose_each_(J_q2)
+    qc_s_ = qc_fast_compose_j_n_c(n, q1, q2, out, J_q1_t, J_q2_t, first_bad, n_bad)
+    if (present(J_q1)) J_q1 = qc_transpose_each_(J_q1_t)
+    if (present(J_q2)) J_q2 = qc_transpose_each_(J_q2_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_compose_j_n
+
+  subroutine qc_fast_rotate_j_n(n, q, v, out, J_q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: out(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_fast_rotate_j_n_c(n, q, v, out, J_q_t, J_v_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_rotate_j_n
 
 end module quatcalc

@@ -46,6 +46,37 @@ struct FastNormalizeOp : FastOp {
     }
 };
 
+// The value-and-Jacobian operations of blocks.hpp's jkernel(): Fn::run<L>(a, b, o, P, Q).
+struct FastComposeJOp {
+    static constexpr bool pairs = false, two = true;
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o,
+                             typename L::V* P, typename L::V* Q) {
+        return L_::fast_compose_j_checked<L>(a, b, o, P, Q);
+    }
+};
+struct FastRotateJOp {
+    static constexpr bool pairs = false, two = true;
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V* o,
+                             typename L::V* P, typename L::V* Q) {
+        return L_::fast_rotate_j_checked<L>(a, b, o, P, Q);
+    }
+};
+
+// qc_fast_compose in one AVX2 vector, lane r component r: ((a0 b0 + a1 b1) + a2 b2) + a3 b3 of
+// single.hpp's compose_terms are lanes::fast_compose's operations for that component (x - y
+// there, x + (-y) here: the same IEEE result), so the single-element function's bits. False,
+// nothing written, for a product that is not finite.
+inline bool fast_compose_one(const double* q, const double* p, double* out) {
+    Avx2::V a[4], b[4];
+    compose_terms(_mm256_loadu_pd(q), _mm256_loadu_pd(p), a, b);
+    const Avx2::V r = ((a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]) + a[3] * b[3];
+    if (!Avx2::all(L_::finite<Avx2, 1>(&r))) return false;
+    _mm256_storeu_pd(out, r);
+    return true;
+}
+
 template <class T>
 constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     quatcalc::batch::fast::Kernels k{name, T::W};
@@ -61,5 +92,8 @@ constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     k.applyt_1n = kernel<T, One<9>, V3, V3, FastApplyOp<true>>;
     k.to_matrix_n = kernel<T, Q, None, Rows<9>, FastToMatrixOp>;
     k.normalize_n = kernel<T, Q, None, Q, FastNormalizeOp>;
+    k.compose_j_nn = jkernel<T, Q, Q, Q, FastComposeJOp>;
+    k.rotate_j_nn = jkernel<T, Q, V3, V3, FastRotateJOp>;
+    k.compose_one = fast_compose_one;
     return k;
 }

@@ -15,17 +15,21 @@ namespace fast {
 
 struct Kernels {
     const char* name;
-    std::size_t width;             // elements per block
-    Kernel compose_nn = nullptr;   // out_i = a_i b_i
-    Kernel compose_1n = nullptr;   // out_i = a b_i
-    Kernel compose_n1 = nullptr;   // out_i = a_i b
-    Kernel between_nn = nullptr;   // out_i = a_i^* b_i
-    Kernel rotate_nn = nullptr;    // out_i = R(a_i) b_i
-    Kernel apply_1n = nullptr;     // out_i = R b_i, a = R (9 doubles, row-major)
-    Kernel rotinv_nn = nullptr;    // out_i = R(a_i)^T b_i
-    Kernel applyt_1n = nullptr;    // out_i = R^T b_i, a = R
-    Kernel to_matrix_n = nullptr;  // out_i = R(a_i) (n x 9), b unused
-    Kernel normalize_n = nullptr;  // out_i = a_i / |a_i| (direct range), b unused
+    std::size_t width;               // elements per block
+    Kernel compose_nn = nullptr;     // out_i = a_i b_i
+    Kernel compose_1n = nullptr;     // out_i = a b_i
+    Kernel compose_n1 = nullptr;     // out_i = a_i b
+    Kernel between_nn = nullptr;     // out_i = a_i^* b_i
+    Kernel rotate_nn = nullptr;      // out_i = R(a_i) b_i
+    Kernel apply_1n = nullptr;       // out_i = R b_i, a = R (9 doubles, row-major)
+    Kernel rotinv_nn = nullptr;      // out_i = R(a_i)^T b_i
+    Kernel applyt_1n = nullptr;      // out_i = R^T b_i, a = R
+    Kernel to_matrix_n = nullptr;    // out_i = R(a_i) (n x 9), b unused
+    Kernel normalize_n = nullptr;    // out_i = a_i / |a_i| (direct range), b unused
+    JKernel compose_j_nn = nullptr;  // a_i b_i; R(b_i)^T, I
+    JKernel rotate_j_nn = nullptr;   // R(a_i) b_i; -R(a_i) [b_i x], R(a_i)
+    // qc_fast_compose's quick path in one vector: true when it stored out (the same bits)
+    bool (*compose_one)(const double* a, const double* b, double* out) = nullptr;
 };
 
 // The table of the active dispatch path (never null).

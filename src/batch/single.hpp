@@ -57,6 +57,20 @@ struct Fma1 : quatcalc::lanes::ScalarTraits<Fma1Tag> {
 // (compose_dd's table):
 //   w: q0 p0 - q1 p1 - q2 p2 - q3 p3      x: q0 p1 + q1 p0 + q2 p3 - q3 p2
 //   y: q0 p2 + q2 p0 + q3 p1 - q1 p3      z: q0 p3 + q3 p0 + q1 p2 - q2 p1
+// The operands of that table: component r is a[0] b[0] + a[1] b[1] + a[2] b[2] + a[3] b[3] in
+// lane r, the terms in the order of the sums above (also qc_fast_compose's).
+inline void compose_terms(Avx2::V qv, Avx2::V pv, Avx2::V* a, Avx2::V* b) {
+    using V = Avx2::V;
+    const V neg0 = _mm256_set_pd(0.0, 0.0, 0.0, -0.0), neg = _mm256_set1_pd(-0.0);
+    a[0] = _mm256_permute4x64_pd(qv, 0x00);
+    b[0] = pv;
+    a[1] = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0xe5), neg0);  // -q1 q1 q2 q3
+    b[1] = _mm256_permute4x64_pd(pv, 0x01);                       //  p1 p0 p0 p0
+    a[2] = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0x7a), neg0);  // -q2 q2 q3 q1
+    b[2] = _mm256_permute4x64_pd(pv, 0x9e);                       //  p2 p3 p1 p2
+    a[3] = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0x9f), neg);   // -q3 -q3 -q1 -q2
+    b[3] = _mm256_permute4x64_pd(pv, 0x7b);                       //  p3 p2 p3 p1
+}
 inline bool compose_one(const double* q, const double* p, double* out) {
     using T = Avx2;
     using V = T::V;
@@ -64,17 +78,10 @@ inline bool compose_one(const double* q, const double* p, double* out) {
     const V qv = _mm256_loadu_pd(q), pv = _mm256_loadu_pd(p);
     if (!T::all(T::mand(L::in_product_range<T, 1>(&qv), L::in_product_range<T, 1>(&pv))))
         return false;
-    const V neg0 = _mm256_set_pd(0.0, 0.0, 0.0, -0.0), neg = _mm256_set1_pd(-0.0);
-    const V a0 = _mm256_permute4x64_pd(qv, 0x00);
-    const V b0 = pv;
-    const V a1 = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0xe5), neg0);  // -q1 q1 q2 q3
-    const V b1 = _mm256_permute4x64_pd(pv, 0x01);                       //  p1 p0 p0 p0
-    const V a2 = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0x7a), neg0);  // -q2 q2 q3 q1
-    const V b2 = _mm256_permute4x64_pd(pv, 0x9e);                       //  p2 p3 p1 p2
-    const V a3 = _mm256_xor_pd(_mm256_permute4x64_pd(qv, 0x9f), neg);   // -q3 -q3 -q1 -q2
-    const V b3 = _mm256_permute4x64_pd(pv, 0x7b);                       //  p3 p2 p3 p1
-    const L::DDv<T> s = L::sum4_dd<T>(L::two_prod<T>(a0, b0), L::two_prod<T>(a1, b1),
-                                      L::two_prod<T>(a2, b2), L::two_prod<T>(a3, b3));
+    V a[4], b[4];
+    compose_terms(qv, pv, a, b);
+    const L::DDv<T> s = L::sum4_dd<T>(L::two_prod<T>(a[0], b[0]), L::two_prod<T>(a[1], b[1]),
+                                      L::two_prod<T>(a[2], b[2]), L::two_prod<T>(a[3], b[3]));
     const V r = s.hi + s.lo;  // compose_dd's fast_two_sum(s.hi, s.lo).hi
     if (!T::all(L::finite<T, 1>(&r))) return false;
     _mm256_storeu_pd(out, r);

@@ -154,6 +154,40 @@ inline qc_status batch_call(const char* fn, std::size_t n, std::size_t* first_ba
     });
 }
 
+// The value-and-Jacobian forms qc_<op>_j_n: a (wa per element), b (wb, 0 for unary
+// operations), out (wo) required; J1, J2 (9 per element) optional. Whole valid blocks go
+// through the kernel k, every other element through elem(i), the single-element qc_<op>_j
+// (both tiers).
+struct JArg {
+    const double* p;
+    const char* name;
+    std::size_t w;
+};
+template <class Elem>
+inline qc_status jacobian_batch(const char* fn, size_t n, JArg a, JArg b, double* out,
+                                const char* nout, std::size_t wo, double* J1, const char* n1,
+                                double* J2, const char* n2, quatcalc::batch::JKernel k,
+                                std::size_t width, size_t* first_bad, size_t* n_bad, Elem&& elem) {
+    return guard(fn, [&] {
+        qc_status st;
+        const bool unary = b.w == 0;
+        if (precheck(fn, n, first_bad, n_bad,
+                     {{a.p, a.name}, {unary ? a.p : b.p, unary ? a.name : b.name}, {out, nout}},
+                     &st))
+            return st;
+        if (overlapping(
+                fn, n, first_bad, n_bad,
+                {in_n(a.p, a.name, a.w), in_n(unary ? nullptr : b.p, b.name, unary ? 1 : b.w),
+                 out_n(out, nout, wo), out_n(J1, n1, 9), out_n(J2, n2, 9)},
+                &st))
+            return st;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, width,
+            [&](std::size_t i) { return k(i, n, a.p, b.p, out, J1, J2); }, elem);
+    });
+}
+inline double* row9(double* J, std::size_t i) { return J != nullptr ? J + 9 * i : nullptr; }
+
 }  // namespace batch_entry
 }  // namespace capi
 }  // namespace quatcalc

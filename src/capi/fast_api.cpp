@@ -4,10 +4,12 @@
 // width 1, and the fast kernel table for whole blocks. Each single-element function first
 // tries the lanes form's own mask (what a kernel would store) on a quick path (quick_entry)
 // and only runs the argument checks, for their status and message, when it declines: valid
-// calls pay for the checks of that mask alone.
+// calls pay for the checks of that mask alone. The value-and-Jacobian forms likewise, with the
+// checks of the accurate qc_compose_j / qc_rotate_j.
 #include "../batch/fast_table.hpp"
 #include "../core/algebra.hpp"
 #include "../lanes/fast.hpp"
+#include "../lanes/fast_jacobians.hpp"
 #include "batch_entry.hpp"
 #include "entry.hpp"
 
@@ -90,6 +92,59 @@ qc_status fast_rotate_common(const char* fn, size_t n, const double* q, const do
     });
 }
 
+// ---- the value-and-Jacobian forms (src/lanes/fast_jacobians.hpp) ---------------------------
+
+// The value (n doubles) and the Jacobians asked for, written by the quick path.
+inline void write(double* out, const double* o, int n, double* J1, const double* P, double* J2,
+                  const double* Q) {
+    copy(out, o, n);
+    if (J1 != nullptr) copy(J1, P, 9);
+    if (J2 != nullptr) copy(J2, Q, 9);
+}
+
+// The lanes forms at width 1: quick (-> mask) and full.
+using JForm = bool (*)(const double*, const double*, double*, double*, double*);
+bool compose_j_quick(const double* a, const double* b, double* o, double* P, double* Q) {
+    return lanes::fast_compose_j_checked<Scalar>(a, b, o, P, Q);
+}
+bool compose_j_full(const double* a, const double* b, double* o, double* P, double* Q) {
+    lanes::fast_compose_j<Scalar>(a, b, o, P, Q);
+    return true;
+}
+bool rotate_j_quick(const double* a, const double* b, double* o, double* P, double* Q) {
+    return lanes::fast_rotate_j_checked<Scalar>(a, b, o, P, Q);
+}
+bool rotate_j_full(const double* a, const double* b, double* o, double* P, double* Q) {
+    lanes::fast_rotate_j<Scalar>(a, b, o, P, Q);
+    return true;
+}
+
+// f: the quick form, full: the full form; N: doubles of the value (4: a quaternion).
+template <int N, JForm f, JForm full>
+qc_status fast_j(const char* fn, const double* a, const char* na, const double* b, int nb,
+                 const char* nbn, double* out, double* J1, double* J2) {
+    auto quick = [&]() noexcept {
+        double o[4], P[9], Q[9];
+        if (a == nullptr || b == nullptr || out == nullptr || !f(a, b, o, P, Q)) return false;
+        write(out, o, N, J1, P, J2, Q);
+        return true;
+    };
+    return quick_entry(fn, quick, [=](Args& g) {
+        g.ptr(a, na).ptr(b, nbn).ptr(out, "out");
+        if (!g) return g.status;
+        Quat x, y;
+        g.finite(a, 4, na).finite(b, nb, nbn).unit(a, na, x);
+        if (nb == 4) g.unit(b, nbn, y);
+        if (!g) return g.status;
+        double o[4], P[9], Q[9];
+        full(a, b, o, P, Q);
+        const Mat3 A = Eigen::Map<const Mat3>(P), B = Eigen::Map<const Mat3>(Q);
+        const Vec3 v3(o[0], o[1], o[2]);  // (an Out of a vector refers to it)
+        const Out value = N == 4 ? Out(out, Quat::load(o)) : Out(out, v3);
+        return g.commit(value, Out(J1, A), Out(J2, B));
+    });
+}
+
 }  // namespace
 
 extern "C" {
@@ -98,10 +153,11 @@ extern "C" {
 
 QC_API qc_status qc_fast_compose(const double q[4], const double p[4], double out[4]) {
     auto quick = [&]() noexcept {
+        if (q == nullptr || p == nullptr || out == nullptr) return false;
+        // the dispatch path's one-vector form when it has one
+        if (const auto one = batch::fast::active().compose_one) return one(q, p, out);
         double o[4];
-        if (q == nullptr || p == nullptr || out == nullptr ||
-            !lanes::fast_compose_checked<Scalar>(q, p, o))
-            return false;
+        if (!lanes::fast_compose_checked<Scalar>(q, p, o)) return false;
         copy(out, o, 4);
         return true;
     };
@@ -244,6 +300,40 @@ QC_API qc_status qc_fast_normalize_n(size_t n, const double* q, double* out, siz
     return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)},
                       K.normalize_n, K.width, q, nullptr, out,
                       [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
+}
+
+// ---- value and Jacobians -------------------------------------------------------------------
+
+QC_API qc_status qc_fast_compose_j(const double q1[4], const double q2[4], double out[4],
+                                   double J_q1[9], double J_q2[9]) {
+    return fast_j<4, compose_j_quick, compose_j_full>(__func__, q1, "q1", q2, 4, "q2", out, J_q1,
+                                                      J_q2);
+}
+
+QC_API qc_status qc_fast_rotate_j(const double q[4], const double v[3], double out[3],
+                                  double J_q[9], double J_v[9]) {
+    return fast_j<3, rotate_j_quick, rotate_j_full>(__func__, q, "q", v, 3, "v", out, J_q, J_v);
+}
+
+QC_API qc_status qc_fast_compose_j_n(size_t n, const double* q1, const double* q2, double* out,
+                                     double* J_q1, double* J_q2, size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return jacobian_batch(__func__, n, {q1, "q1", 4}, {q2, "q2", 4}, out, "out", 4, J_q1, "J_q1",
+                          J_q2, "J_q2", K.compose_j_nn, K.width, first_bad, n_bad,
+                          [&](std::size_t i) {
+                              return qc_fast_compose_j(q1 + 4 * i, q2 + 4 * i, out + 4 * i,
+                                                       row9(J_q1, i), row9(J_q2, i));
+                          });
+}
+
+QC_API qc_status qc_fast_rotate_j_n(size_t n, const double* q, const double* v, double* out,
+                                    double* J_q, double* J_v, size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return jacobian_batch(__func__, n, {q, "q", 4}, {v, "v", 3}, out, "out", 3, J_q, "J_q", J_v,
+                          "J_v", K.rotate_j_nn, K.width, first_bad, n_bad, [&](std::size_t i) {
+                              return qc_fast_rotate_j(q + 4 * i, v + 3 * i, out + 3 * i,
+                                                      row9(J_q, i), row9(J_v, i));
+                          });
 }
 
 }  // extern "C"

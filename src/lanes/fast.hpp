@@ -5,7 +5,8 @@
 // the SIMD instances give the same bits for every input, without the range limits of the
 // accurate kernels. Quaternions are arrays w, x, y, z of lanes values, vectors x, y, z,
 // matrices row-major. Each operation has a *_checked form: the operation and the mask of the
-// lanes a kernel may store (the ones whose single-element call succeeds with that value).
+// lanes a kernel may store (the ones whose single-element call succeeds with that value); the
+// single-element calls run it first and the argument checks only where it declines.
 #pragma once
 
 #include "dd.hpp"
@@ -25,24 +26,21 @@ template <class T>
 }
 
 // The rotation a fast function uses for an accepted q: as_rotation's q or q/|q| (the same
-// convention as the accurate tier), copied. Returns clearly_unit of q: lanes that every C-layer
-// unit test accepts.
+// convention as the accurate tier), copied.
 template <class T>
-[[gnu::always_inline]] inline typename T::M fast_rotation(const typename T::V* q,
-                                                          typename T::V* r) {
+[[gnu::always_inline]] inline void fast_rotation(const typename T::V* q, typename T::V* r) {
     for (int i = 0; i < 4; ++i) r[i] = q[i];
-    const typename T::M ok = clearly_unit<T>(q);
     as_rotation<T>(r);
-    return ok;
 }
 
 // Eq. 16 for r = q or q/|q| from fast_rotation, as the matrix of r/|r|: with n = |r|^2, whose
 // defect d = n - 1 is a few u, 1/n = h = 2 - n to O(d^2) (~1e-30; 2 - n is exact), rather than
 // taking r as exactly unit (which adds about 2 u to every entry). The diagonal is
 // (w^2 + x^2 - y^2 - z^2)/n and its like: every rounding at the magnitude of the result or of
-// 1, where 1 - 2 (y^2 + z^2) would round terms of up to 2 near a half turn.
+// 1, where 1 - 2 (y^2 + z^2) would round terms of up to 2 near a half turn. Returns |r|^2 in
+// sum_squares_plain's order (as_rotation's bits, for fast_as_is) from the same squares.
 template <class T>
-[[gnu::always_inline]] inline void fast_matrix(const typename T::V* r, typename T::V* R) {
+[[gnu::always_inline]] inline typename T::V fast_matrix(const typename T::V* r, typename T::V* R) {
     using V = typename T::V;
     const V w = r[0], x = r[1], y = r[2], z = r[3];
     const V ww = w * w, xx = x * x, yy = y * y, zz = z * z;
@@ -58,6 +56,15 @@ template <class T>
     R[6] = s * (xz - wy);
     R[7] = s * (yz + wx);
     R[8] = ((ww + zz) - (xx + yy)) * h;
+    return (wx2 + yy) + zz;
+}
+
+// The lanes whose q as_rotation keeps as it is, given n = |q|^2 in sum_squares_plain's order:
+// the quick forms (*_checked) compute on q directly, without the square root, and leave the
+// other lanes (q/|q|, or not a rotation) to the C layer. Also false for a non-finite q.
+template <class T>
+[[gnu::always_inline]] inline typename T::M fast_as_is(typename T::V n) {
+    return T::le(T::abs(n - T::set1(1.0)), T::set1(kSquaredUnitToRounding));
 }
 
 // R v (INV: R^T v), each component a dot product of three, left to right.
@@ -86,56 +93,62 @@ inline typename T::M fast_compose_checked(const typename T::V* a, const typename
 
 // qc_fast_between: (a/|a|)^* (b/|b|) for the rotations a and b, as a^* b (1 - e) with
 // e = (d_a + d_b)/2, d = |r|^2 - 1 (exact subtraction; O(d^2) dropped): the correction for
-// inputs off the unit sphere by their rounding, which would otherwise add up to 2 u.
+// inputs off the unit sphere by their rounding, which would otherwise add up to 2 u. na, nb:
+// the squared norms of ra, rb.
 template <class T>
-inline typename T::M fast_between(const typename T::V* a, const typename T::V* b,
-                                  typename T::V* o) {
+[[gnu::always_inline]] inline void fast_between_of(const typename T::V* ra, const typename T::V* rb,
+                                                   typename T::V na, typename T::V nb,
+                                                   typename T::V* o) {
     using V = typename T::V;
-    V ra[4], rb[4];
-    const typename T::M ok = T::mand(fast_rotation<T>(a, ra), fast_rotation<T>(b, rb));
     const V one = T::set1(1.0);
-    const V e =
-        ((sum_squares_plain<T, 4>(ra) - one) + (sum_squares_plain<T, 4>(rb) - one)) * T::set1(0.5);
-    for (int i = 1; i < 4; ++i) ra[i] = -ra[i];
-    fast_compose<T>(ra, rb, o);
+    const V e = ((na - one) + (nb - one)) * T::set1(0.5);
+    const V c[4] = {ra[0], -ra[1], -ra[2], -ra[3]};
+    fast_compose<T>(c, rb, o);
     for (int i = 0; i < 4; ++i) o[i] = o[i] - o[i] * e;
-    return ok;
+}
+template <class T>
+inline void fast_between(const typename T::V* a, const typename T::V* b, typename T::V* o) {
+    typename T::V ra[4], rb[4];
+    fast_rotation<T>(a, ra);
+    fast_rotation<T>(b, rb);
+    fast_between_of<T>(ra, rb, sum_squares_plain<T, 4>(ra), sum_squares_plain<T, 4>(rb), o);
 }
 template <class T>
 inline typename T::M fast_between_checked(const typename T::V* a, const typename T::V* b,
                                           typename T::V* o) {
-    const typename T::M unit = fast_between<T>(a, b, o);
-    return T::mand(unit, finite<T, 4>(o));
+    const typename T::V na = sum_squares_plain<T, 4>(a), nb = sum_squares_plain<T, 4>(b);
+    fast_between_of<T>(a, b, na, nb, o);
+    return T::mand(fast_as_is<T>(na), fast_as_is<T>(nb));
 }
 
-// qc_fast_to_matrix.
+// qc_fast_to_matrix: the full form, for any q the C layer accepts, and the quick form (a
+// rotation's matrix is finite: no test of R).
 template <class T>
-inline typename T::M fast_to_matrix(const typename T::V* q, typename T::V* R) {
+inline void fast_to_matrix(const typename T::V* q, typename T::V* R) {
     typename T::V r[4];
-    const typename T::M ok = fast_rotation<T>(q, r);
+    fast_rotation<T>(q, r);
     fast_matrix<T>(r, R);
-    return ok;
 }
 template <class T>
 inline typename T::M fast_to_matrix_checked(const typename T::V* q, typename T::V* R) {
-    const typename T::M unit = fast_to_matrix<T>(q, R);
-    return T::mand(unit, finite<T, 9>(R));
+    return fast_as_is<T>(fast_matrix<T>(q, R));
 }
 
 // qc_fast_rotate / qc_fast_rotate_inverse: through the matrix, so that the broadcast forms,
 // which build it once, give the same bits as the single-element call.
 template <class T, bool INV>
-inline typename T::M fast_rotate(const typename T::V* q, const typename T::V* v, typename T::V* o) {
+inline void fast_rotate(const typename T::V* q, const typename T::V* v, typename T::V* o) {
     typename T::V R[9];
-    const typename T::M ok = fast_to_matrix<T>(q, R);
+    fast_to_matrix<T>(q, R);
     fast_apply<T, INV>(R, v, o);
-    return ok;
 }
 template <class T, bool INV>
 inline typename T::M fast_rotate_checked(const typename T::V* q, const typename T::V* v,
                                          typename T::V* o) {
-    const typename T::M unit = fast_rotate<T, INV>(q, v, o);
-    return T::mand(unit, finite<T, 3>(o));
+    typename T::V R[9];
+    const typename T::M as_is = fast_to_matrix_checked<T>(q, R);
+    fast_apply<T, INV>(R, v, o);
+    return T::mand(as_is, finite<T, 3>(o));
 }
 // The broadcast forms: R from fast_to_matrix of the one q, built before the loop.
 template <class T, bool INV>

@@ -16,6 +16,9 @@ constexpr double kUnitTolerance = 1e-5;
 constexpr double kRotationMatrixTolerance = 1e-5;
 // | |q| - 1 | up to this is "unit to rounding": such a q is used as it is, not as q/|q|.
 constexpr double kUnitToRounding = 4.0 * 0x1p-52;
+// | |q|^2 - 1 | up to this implies | |q| - 1 | <= 3 eps (eps = 2^-52), inside kUnitToRounding:
+// such a q is used as it is without the square root (as_rotation, the fast kernels).
+constexpr double kSquaredUnitToRounding = 6.0 * 0x1p-52;
 // Rotations in compensated arithmetic need | |q|^2 - 1 | below this; every
 // rotation within kUnitTolerance is inside.
 constexpr double kNearUnitSquaredNorm = 2.5e-5;
@@ -53,13 +56,13 @@ inline typename T::M near_unit(const typename T::V* q) {
     return T::lt(T::abs(e), T::set1(kNearUnitSquaredNorm));
 }
 // The rotation the calculus functions use for an accepted q: q itself when it is unit to
-// rounding, else q/|q|. Returns unit_norm_ok of the same norm. | |q|^2 - 1 | <= 6 eps
-// implies | |q| - 1 | <= 3 eps: such lanes pass both tests without the square root.
+// rounding, else q/|q|. Returns unit_norm_ok of the same norm. Lanes within
+// kSquaredUnitToRounding pass both tests without the square root.
 template <class T>
 inline typename T::M as_rotation(typename T::V* q) {
     using V = typename T::V;
     const V s = sum_squares_plain<T, 4>(q);
-    const typename T::M near = T::le(T::abs(s - T::set1(1.0)), T::set1(6.0 * 0x1p-52));
+    const typename T::M near = T::le(T::abs(s - T::set1(1.0)), T::set1(kSquaredUnitToRounding));
     if (T::all(near)) return near;
     const V n = T::sqrt(s);
     const V e = T::abs(n - T::set1(1.0));

@@ -151,6 +151,43 @@ START_TEST(test_batch_equals_single_on_every_path) {
 }
 END_TEST
 
+/* A single call gives the same status and bits on every path (qc_fast_compose has a
+ * one-vector form on the SIMD paths): each path's results against the portable path's. */
+START_TEST(test_single_same_on_every_path) {
+    enum { M = 2000 };
+    static double q[M][4], p[M][4], want[M][4], got[M][4];
+    static qc_status st[M];
+    char saved[32];
+    size_t k, i;
+    tk_rng g = {123};
+    snprintf(saved, sizeof saved, "%s", qc_batch_dispatch_name());
+    for (i = 0; i < M; ++i) {
+        draw_q(&g, q[i]);
+        draw_q(&g, p[i]);
+        if (i % 7 == 0) p[i][i % 4] = -0.0; /* signed zeros */
+    }
+    for (k = 0; k < sizeof k_paths / sizeof *k_paths; ++k) {
+        int32_t ok = 0;
+        ck_assert_int_eq(qc_batch_dispatch_supported(k_paths[k], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(k_paths[k]), QC_OK);
+        tk_fill(&got[0][0], 4 * M);
+        for (i = 0; i < M; ++i) {
+            qc_status s = qc_fast_compose(q[i], p[i], k == 0 ? want[i] : got[i]);
+            if (k == 0) st[i] = s;
+            else ck_assert_int_eq(s, st[i]);
+        }
+        if (k > 0)
+            for (i = 0; i < M; ++i)
+                ck_assert_msg(st[i] != QC_OK ? tk_untouched(got[i], 4)
+                                             : memcmp(got[i], want[i], sizeof want[i]) == 0,
+                              "compose (%s): element %zu differs from the portable path's",
+                              k_paths[k], i);
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+}
+END_TEST
+
 /* In-place use (out the same array as an input of the same shape) gives the same results. */
 START_TEST(test_in_place) {
     tk_rng g = {5};
@@ -200,6 +237,7 @@ int main(void) {
     TCase *tc = tcase_create("paths");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_batch_equals_single_on_every_path);
+    tcase_add_test(tc, test_single_same_on_every_path);
     tcase_add_test(tc, test_in_place);
     tcase_add_test(tc, test_single_contract);
     suite_add_tcase(s, tc);

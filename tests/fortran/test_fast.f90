@@ -9,7 +9,8 @@ program test_fast
   integer(c_size_t), parameter :: nn = n
   real(c_double), parameter :: u = 2d0**(-53)
   real(c_double) :: q(4, n), p(4, n), v(3, n), o4(4, n), o3(3, n), M(3, 3, n)
-  real(c_double) :: r4(4), a4(4), r3(3), a3(3), R(3, 3), A(3, 3)
+  real(c_double) :: r4(4), a4(4), r3(3), a3(3), R(3, 3), A(3, 3), B(3, 3), C(3, 3)
+  real(c_double) :: JN(3, 3, n), JM(3, 3, n)
   logical :: ok
   integer :: k
   integer(c_int32_t) :: st
@@ -47,6 +48,28 @@ program test_fast
   call qc_fast_to_matrix_n(nn, q, M)
   call qc_fast_to_matrix(q(:, 4), R)
   call check(all(M(:, :, 4) == R), 'fast_to_matrix_n column = fast_to_matrix')
+
+  ! the value-and-Jacobian forms: within a few u of the accurate ones, batch = single
+  call qc_fast_compose_j(q(:, 5), p(:, 5), r4, R, B)
+  call qc_compose_j(q(:, 5), p(:, 5), a4, A, C)
+  call check_close(r4, a4, 4 * u, 'fast_compose_j value ~ compose_j')
+  call check_close(R, A, 4 * u, 'fast_compose_j J_q1 ~ compose_j')
+  call check(all(B == C), 'fast_compose_j J_q2 = I')
+  call qc_fast_rotate_j(q(:, 6), v(:, 6), r3, R, B)
+  call qc_rotate_j(q(:, 6), v(:, 6), a3, A, C)
+  call check_close(r3, a3, 6 * u * norm2(v(:, 6)), 'fast_rotate_j value ~ rotate_j')
+  call check_close(R, A, 6 * u * norm2(v(:, 6)), 'fast_rotate_j J_q ~ rotate_j')
+  call check_close(B, C, 4 * u, 'fast_rotate_j J_v ~ rotate_j')
+  call qc_fast_rotate_j_n(nn, q, v, o3, J_q=JN, J_v=JM)
+  call qc_fast_rotate_j(q(:, 7), v(:, 7), r3, R, B)
+  call check(all(o3(:, 7) == r3) .and. all(JN(:, :, 7) == R) .and. all(JM(:, :, 7) == B), &
+             'fast_rotate_j_n column = fast_rotate_j')
+  call qc_fast_compose_j_n(nn, q, p, o4, J_q1=JN)
+  call qc_fast_compose_j(q(:, 8), p(:, 8), r4, J_q1=R)
+  call check(all(o4(:, 8) == r4) .and. all(JN(:, :, 8) == R), &
+             'fast_compose_j_n column = fast_compose_j')
+  call qc_fast_compose_j(q(:, 1), [2d0, 0d0, 0d0, 0d0], r4, stat=st)
+  call check(st == QC_ERR_NOT_UNIT, 'fast_compose_j: QC_ERR_NOT_UNIT')
 
   call qc_fast_rotate([2d0, 0d0, 0d0, 0d0], v(:, 1), r3, stat=st)
   call check(st == QC_ERR_NOT_UNIT, 'fast_rotate: QC_ERR_NOT_UNIT')

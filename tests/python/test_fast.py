@@ -47,3 +47,26 @@ def test_errors_like_the_accurate_tier():
         qc.rotate(np.array([2.0, 0, 0, 0]), np.array([1.0, 0, 0]))
     assert type(e_fast.value) is type(e_acc.value)
     assert "qc_fast_rotate" in str(e_fast.value)
+
+
+@pytest.mark.parametrize("name", ["compose_j", "rotate_j"])
+def test_jacobian_forms(rng, name):
+    q, p, v = unit(rng, 100), unit(rng, 100), rng.normal(size=(100, 3))
+    b = p if name == "compose_j" else v
+    got, ref = getattr(fast, name)(q, b), getattr(qc, name)(q, b)
+    assert len(got) == len(ref) == 3
+    scale = [1.0, 1.0, 1.0] if name == "compose_j" else [np.linalg.norm(v, axis=1)] * 2 + [1.0]
+    for g, r, s, bound in zip(got, ref, scale, (4, 4, 4) if name == "compose_j" else (6, 6, 4)):
+        assert g.shape == r.shape
+        err = np.linalg.norm((g - r).reshape(100, -1), axis=1) / s
+        assert err.max() <= bound * U
+    # the batch call gives the single calls' bits, every output
+    for i in (0, 37, 99):
+        single = getattr(fast, name)(q[i], b[i])
+        assert all(np.array_equal(s, g[i]) for s, g in zip(single, got))
+    # a Jacobian may be left out (J=False: not computed)
+    keys = ("J_q1", "J_q2") if name == "compose_j" else ("J_q", "J_v")
+    part = getattr(fast, name)(q, b, **{keys[0]: False})
+    assert len(part) == 2 and np.array_equal(part[0], got[0]) and np.array_equal(part[1], got[2])
+    with pytest.raises(qc.QuatcalcError):
+        getattr(fast, name)(np.array([2.0, 0, 0, 0]), b[0])

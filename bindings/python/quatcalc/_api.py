@@ -354,6 +354,10 @@ FUNCTIONS = {
     'qc_fast_rotate_inverse_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
     'qc_fast_to_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'R', 'first_bad', 'n_bad')),
     'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_compose_j': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('q1', 'q2', 'out', 'J_q1', 'J_q2')),
+    'qc_fast_rotate_j': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'v', 'out', 'J_q', 'J_v')),
+    'qc_fast_compose_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'J_q1', 'J_q2', 'first_bad', 'n_bad')),
+    'qc_fast_rotate_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
 }
 
 # the ctypes calls release the GIL (batches, callbacks, handles)
@@ -538,6 +542,10 @@ _c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
 _c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
 _c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
 _c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
+_c_qc_fast_compose_j = _lib.qc_fast_compose_j
+_c_qc_fast_rotate_j = _lib.qc_fast_rotate_j
+_c_qc_fast_compose_j_n = _lib.qc_fast_compose_j_n
+_c_qc_fast_rotate_j_n = _lib.qc_fast_rotate_j_n
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -718,6 +726,10 @@ _S_qc_fast_rotate_inverse_n = _rt.Spec('qc_fast_rotate_inverse_n', _c_qc_fast_ro
 _S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_rotate_inverse_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_compose_j = _rt.Spec('qc_fast_compose_j', _c_qc_fast_compose_j, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('out', 'outd', (4,)), ('J_q1', 'outd', (3, 3)), ('J_q2', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_fast_compose_j_n')])
+_S_qc_fast_rotate_j = _rt.Spec('qc_fast_rotate_j', _c_qc_fast_rotate_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_fast_rotate_j_n')])
+_S_qc_fast_compose_j_n = _rt.Spec('qc_fast_compose_j_n', _c_qc_fast_compose_j_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q1', 'outdn', (3, 3)), ('J_q2', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_rotate_j_n = _rt.Spec('qc_fast_rotate_j_n', _c_qc_fast_rotate_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 
 def version_number():
@@ -9427,6 +9439,234 @@ def fast_normalize_n(q, *, out=None):
     return _ap(168, (q,), (out,), (), ('out',))
 
 
+def fast_compose_j(q1, q2, *, out=None, J_q1=None, J_q2=None):
+    """out = q1 q2 (qc_fast_compose() of the rotations) with J_q1 = R(q2)^T, J_q2 = I
+    (qc_compose_j()'s contract, eq. 74-75), in plain arithmetic.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        left factor [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        right factor [4; unit quaternion]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q1 q2 [4; unit quaternion]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        R(q2)^T [3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        I [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q1 or q2 is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_j(const double q1[4], const double q2[4], double out[4], double J_q1[9], double J_q2[9])"""
+    return _ap(179, (q1, q2), (out, J_q1, J_q2))
+
+
+def fast_rotate_j(q, v, *, out=None, J_q=None, J_v=None):
+    """out = R(q) v (qc_fast_rotate()) with J_q = -R(q) [v x], J_v = R(q) (qc_rotate_j()'s
+    contract), in plain arithmetic.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the vector [3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        R(q) v [3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        -R(q) [v x] [3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        R(q) [3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        an entry of the result or of J_q overflows (huge v).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_j(const double q[4], const double v[3], double out[3], double J_q[9], double J_v[9])"""
+    return _ap(180, (q, v), (out, J_q, J_v))
+
+
+def fast_compose_j_n(q1, q2, *, out=None, J_q1=None, J_q2=None):
+    """The batch form of fast_compose_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q1_i q2_i with J_q1_i = R(q2_i)^T, J_q2_i = I (qc_fast_compose_j()).
+
+    Either Jacobian may be NULL (not computed), both too.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        left factors [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        right factors [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q1 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_q2 : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        products [n x 4; unit quaternions]
+    J_q1 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq1 [n x 3x3 row-major; optional: NULL when not wanted]
+    J_q2 : ndarray of float64, shape (..., 3, 3)
+        d(q1 q2)/dq2 [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_compose_j_n(size_t n, const double *q1, const double *q2, double *out, double *J_q1, double *J_q2, size_t *first_bad, size_t *n_bad)"""
+    return _ap(179, (q1, q2), (out, J_q1, J_q2), (), ('out', 'J_q1', 'J_q2',))
+
+
+def fast_rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
+    """The batch form of fast_rotate_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = R(q_i) v_i with J_q_i = -R(q_i) [v_i x], J_v_i = R(q_i) (qc_fast_rotate_j()).
+
+    Either Jacobian may be NULL (not computed), both too.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        vectors [n x 3]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotated vectors [n x 3]
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dq [n x 3x3 row-major; optional: NULL when not wanted]
+    J_v : ndarray of float64, shape (..., 3, 3)
+        d(R(q) v)/dv [n x 3x3 row-major; optional: NULL when not wanted]
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_rotate_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(180, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -9486,10 +9726,11 @@ __all__ = [
     'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
     'uniform_rotation', 'random_rotation', 'random_rotation_n', 'random_rotation_near',
     'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
-    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'Diff', 'Euler', 'Frame',
-    'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
-    'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError', 'NotRotationError',
-    'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError', 'TooFewSamplesError',
-    'UnsortedError', 'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError',
-    'CallbackError', 'Trajectory',
+    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_compose_j',
+    'fast_rotate_j', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj',
+    'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
+    'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
+    'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
+    'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
+    'Trajectory',
 ]
