@@ -303,13 +303,14 @@ inline typename T::M boxplus_checked(const typename T::V* q_in, const typename T
     return boxplus_checked<T>(q_in, v, out, e);
 }
 
-// qc_slerp: d = q2 (-) q1 rounded (also to dv), then the plan and compose_exp_scaled, for the
-// rotations as_rotation(q1), as_rotation(q2) and a finite eta. Lanes with |s| below kProductMin
-// (s d's products could underflow) or at or above kSlerpScaleMax (the core's plain form) are the
-// core's.
+// qc_slerp: d = q2 (-) q1 rounded (also to dv unless null), then the plan and
+// compose_exp_scaled, for the rotations as_rotation(q1), as_rotation(q2) and a finite eta. Lanes
+// with |s| below kProductMin (s d's products could underflow) or at or above kSlerpScaleMax (the
+// core's plain form) are the core's.
 template <class T>
 inline typename T::M slerp_checked(const typename T::V* q1_in, const typename T::V* q2_in,
-                                   typename T::V eta, typename T::V* out, typename T::V* dv) {
+                                   typename T::V eta, typename T::V* out,
+                                   typename T::V* dv = nullptr) {
     using V = typename T::V;
     V a[4] = {q1_in[0], q1_in[1], q1_in[2], q1_in[3]};
     V b[4] = {q2_in[0], q2_in[1], q2_in[2], q2_in[3]};
@@ -322,10 +323,9 @@ inline typename T::M slerp_checked(const typename T::V* q1_in, const typename T:
     typename T::M flip;
     ok = boxminus_dd<T>(b, a, d, flip);
     if (!T::all(ok)) return ok;
-    for (int i = 0; i < 3; ++i) {
-        d[i].lo = zero;  // the C layer's d is rounded
-        dv[i] = d[i].hi;
-    }
+    for (int i = 0; i < 3; ++i) d[i].lo = zero;  // the C layer's d is rounded
+    if (dv != nullptr)
+        for (int i = 0; i < 3; ++i) dv[i] = d[i].hi;
     const SlerpPlan<T> P = slerp_plan<T>(a, b, eta, d, [&] { return flip; });
     const V as = T::abs(P.s.hi);
     typename T::M good =
@@ -337,12 +337,6 @@ inline typename T::M slerp_checked(const typename T::V* q1_in, const typename T:
                              P.base, s, d, P.c, [](const V* x) { return plain_norm<T, 3>(x); }, o));
     for (int i = 0; i < 4; ++i) out[i] = T::select(P.trivial, P.base[i], o[i]);
     return T::mand(T::mor(good, P.trivial), finite<T, 4>(out));
-}
-template <class T>
-inline typename T::M slerp_checked(const typename T::V* q1, const typename T::V* q2,
-                                   typename T::V eta, typename T::V* out) {
-    typename T::V d[3];
-    return slerp_checked<T>(q1, q2, eta, out, d);
 }
 
 }  // namespace lanes
