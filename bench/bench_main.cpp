@@ -141,6 +141,20 @@ const QcRow qc_rows[] = {
      QC_LOOP(must(qc_fast_rotate_inverse(a.q + 4 * i, a.v + 3 * i, a.out + 3 * i)))},
     {"to_matrix", "fast_n", QC_N(must(qc_fast_to_matrix_n(n, a.q, a.out, nullptr, nullptr)))},
     {"to_matrix", "fast_single", QC_LOOP(must(qc_fast_to_matrix(a.q + 4 * i, a.out + 9 * i)))},
+    {"expmap", "fast_n", QC_N(must(qc_fast_expmap_n(n, a.v, a.out, nullptr, nullptr)))},
+    {"expmap", "fast_single", QC_LOOP(must(qc_fast_expmap(a.v + 3 * i, a.out + 4 * i)))},
+    {"logmap", "fast_n", QC_N(must(qc_fast_logmap_n(n, a.q, a.out, nullptr, nullptr)))},
+    {"logmap", "fast_single", QC_LOOP(must(qc_fast_logmap(a.q + 4 * i, a.out + 3 * i)))},
+    {"boxplus", "fast_n", QC_N(must(qc_fast_boxplus_n(n, a.q, a.v, a.out, nullptr, nullptr)))},
+    {"boxplus", "fast_single",
+     QC_LOOP(must(qc_fast_boxplus(a.q + 4 * i, a.v + 3 * i, a.out + 4 * i)))},
+    {"boxminus", "fast_n", QC_N(must(qc_fast_boxminus_n(n, a.q, a.p, a.out, nullptr, nullptr)))},
+    {"boxminus", "fast_single",
+     QC_LOOP(must(qc_fast_boxminus(a.q + 4 * i, a.p + 4 * i, a.out + 3 * i)))},
+    {"slerp", "fast_n",
+     QC_N(must(qc_fast_slerp_n(n, a.q, a.p, a.eta, a.out, nullptr, nullptr)))},
+    {"slerp", "fast_single",
+     QC_LOOP(must(qc_fast_slerp(a.q + 4 * i, a.p + 4 * i, a.eta[i], a.out + 4 * i)))},
 };
 #undef QC_LOOP
 #undef QC_N

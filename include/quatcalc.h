@@ -3779,6 +3779,198 @@ QC_API qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_
 QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad,
                                      size_t *n_bad);
 
+/**
+ * \defgroup quatcalc_fast_circle Fast Exp, Log, circle operators and SLERP
+ * \brief qc_fast_expmap(), qc_fast_logmap(), qc_fast_boxplus(), qc_fast_boxminus(),
+ *        qc_fast_slerp() and their batch forms, with polynomial sin, cos and atan2.
+ *
+ * The contracts of qc_expmap(), qc_logmap(), qc_boxplus(), qc_boxminus() and qc_slerp()
+ * (conventions, shortest branch and its sign rule at exactly pi, statuses, untouched outputs
+ * on failure, batch contract). sin, cos, sin(x)/x and atan2 are polynomials in plain double
+ * arithmetic (Cody-Waite reduction by pi/2, a table reduction of the arctangent), the same
+ * operations on every dispatch path: results are bitwise the same on the portable, AVX2 and
+ * AVX-512 paths and between a batch form and its single-element function. Beyond the range of
+ * those formulas (a component of v of magnitude 2^24 or more in Exp and (+), |eta| of 2^20 or
+ * more in SLERP) the result is the accurate function's.
+ *
+ * Error bounds asserted by the tests (113-bit reference, every angle regime of \ref rotation
+ * "Rotations", normwise relative, units u = 2^-53), with the worst measured:
+ * \verbatim
+   function                        bound   measured
+   expmap                          3 u     2.2 u (2.1 u for |v| up to 2^24)
+   logmap                          3 u     2.6 u
+   boxplus                         4 u     3.6 u
+   boxminus                        4 u     3.5 u (relative to max(|out|, 1 rad))
+   slerp                           3 u     2.4 u (eta in [-0.25, 1.25])
+   \endverbatim
+ * Unit-norm defect | |out| - 1 | of the quaternion results (bound, measured): expmap 2.5 u,
+ * 2.0 u; boxplus 4 u, 3.5 u (q's own rounding included); slerp 2.5 u, 1.6 u.
+ * Not promised, as for the rest of the fast tier: the relative accuracy of a small q (-) p
+ * with p close to q (p^-1 q carries an absolute error of about 1 u, so a difference of size
+ * theta keeps only about 2 u / theta relative, as compose above); the accurate qc_boxminus()
+ * keeps 2.3 u there.
+ * @{
+ */
+
+/**
+ * \brief q = Exp(v) (qc_expmap()'s contract, eq. 13, 15) with polynomial sin and cos.
+ * \param[in]  v \qc{3} rotation vector, radians
+ * \param[out] q \qc{4,unit} the rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of v is not finite
+ */
+QC_API qc_status qc_fast_expmap(const double v[3], double q[4]);
+
+/**
+ * \brief v = Log(q) (qc_logmap()'s contract, shortest branch) with a polynomial atan2.
+ * \param[in]  q \qc{4,unit} the rotation
+ * \param[out] v \qc{3} its rotation vector, radians, |v| in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_logmap(const double q[4], double v[3]);
+
+/**
+ * \brief out = q (+) v = q Exp(v) (qc_boxplus()'s contract, eq. 32) in plain arithmetic.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the perturbation in q's body frame, radians
+ * \param[out] out \qc{4,unit} q Exp(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_boxplus(const double q[4], const double v[3], double out[4]);
+
+/**
+ * \brief out = q (-) p = Log(p^-1 q) (qc_boxminus()'s contract, eq. 33, shortest branch) in
+ *        plain arithmetic.
+ * \param[in]  q   \qc{4,unit} the end rotation
+ * \param[in]  p   \qc{4,unit} the start rotation
+ * \param[out] out \qc{3} q (-) p, radians, |out| in [0, pi]
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_boxminus(const double q[4], const double p[4], double out[3]);
+
+/**
+ * \brief SLERP on the shortest geodesic (qc_slerp()'s contract, eq. 35-37) in plain arithmetic.
+ *
+ * Computed as a q1 + b q2 (the sign of q2 nearer q1) with the angle Omega between them from
+ * 2 atan2(|q1 - q2|, |q1 + q2|) and a, b from sin(x)/x, the same curve as q1 (+) eta (q2 (-) q1).
+ * Any finite eta (extrapolated outside [0, 1]); eta = 0 returns q1 and eta = 1 the geodesic's
+ * end (q2 or -q2), bit for bit; at exactly 180 degrees apart (q1 . q2 = 0) the geodesic of
+ * qc_boxminus()'s sign rule.
+ * \param[in]  q1  \qc{4,unit} the rotation at eta = 0
+ * \param[in]  q2  \qc{4,unit} the rotation at eta = 1
+ * \param[in]  eta the interpolation parameter, any finite value
+ * \param[out] out \qc{4,unit} the interpolated rotation
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE   q1, q2 or eta is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q1 or q2 is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_slerp(const double q1[4], const double q2[4], double eta, double out[4]);
+
+/**
+ * \brief q_i = Exp(v_i) (qc_fast_expmap()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  v         \qc{n*3} rotation vectors, radians
+ * \param[out] q         \qc{n*4,unit} rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_expmap())
+ */
+QC_API qc_status qc_fast_expmap_n(size_t n, const double *v, double *q, size_t *first_bad,
+                                  size_t *n_bad);
+
+/**
+ * \brief v_i = Log(q_i) (qc_fast_logmap()), shortest branch.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[out] v         \qc{n*3} rotation vectors, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_logmap())
+ */
+QC_API qc_status qc_fast_logmap_n(size_t n, const double *q, double *v, size_t *first_bad,
+                                  size_t *n_bad);
+
+/**
+ * \brief out_i = q_i (+) v_i (qc_fast_boxplus()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} perturbations, radians
+ * \param[out] out       \qc{n*4,unit} perturbed rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_boxplus())
+ */
+QC_API qc_status qc_fast_boxplus_n(size_t n, const double *q, const double *v, double *out,
+                                   size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = q_i (-) p_i (qc_fast_boxminus()), shortest branch.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} end rotations
+ * \param[in]  p         \qc{n*4,unit} start rotations
+ * \param[out] out       \qc{n*3} differences, radians
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_boxminus())
+ */
+QC_API qc_status qc_fast_boxminus_n(size_t n, const double *q, const double *p, double *out,
+                                    size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out_i = slerp(q1_i, q2_i, eta_i) (qc_fast_slerp()), shortest path, any finite eta_i.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} rotations at eta = 0
+ * \param[in]  q2        \qc{n*4,unit} rotations at eta = 1
+ * \param[in]  eta       \qc{n*1} interpolation parameters
+ * \param[out] out       \qc{n*4,unit} interpolated rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_slerp())
+ */
+QC_API qc_status qc_fast_slerp_n(size_t n, const double *q1, const double *q2, const double *eta,
+                                 double *out, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief As qc_fast_slerp_n() with the same eta for every element.
+ *
+ * A non-finite eta fails every element (::QC_ERR_NOT_FINITE, *n_bad = n).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q1        \qc{n*4,unit} rotations at eta = 0
+ * \param[in]  q2        \qc{n*4,unit} rotations at eta = 1
+ * \param[in]  eta       the interpolation parameter of every element
+ * \param[out] out       \qc{n*4,unit} interpolated rotations
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_slerp())
+ */
+QC_API qc_status qc_fast_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta,
+                                        double *out, size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
 /** @} */
 
 

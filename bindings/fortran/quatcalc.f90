@@ -1732,6 +1732,111 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_fast_normalize_n_c
+    function qc_fast_expmap_c(v, q) &
+        bind(c, name="qc_fast_expmap") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_expmap_c
+    function qc_fast_logmap_c(q, v) &
+        bind(c, name="qc_fast_logmap") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(inout), optional :: v(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_logmap_c
+    function qc_fast_boxplus_c(q, v, out) &
+        bind(c, name="qc_fast_boxplus") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxplus_c
+    function qc_fast_boxminus_c(q, p, out) &
+        bind(c, name="qc_fast_boxminus") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: p(4)
+      real(c_double), intent(inout), optional :: out(3)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxminus_c
+    function qc_fast_slerp_c(q1, q2, eta, out) &
+        bind(c, name="qc_fast_slerp") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q1(4)
+      real(c_double), intent(in), optional :: q2(4)
+      real(c_double), value :: eta
+      real(c_double), intent(inout), optional :: out(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_slerp_c
+    function qc_fast_expmap_n_c(n, v, q, first_bad, n_bad) &
+        bind(c, name="qc_fast_expmap_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_expmap_n_c
+    function qc_fast_logmap_n_c(n, q, v, first_bad, n_bad) &
+        bind(c, name="qc_fast_logmap_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(inout), optional :: v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_logmap_n_c
+    function qc_fast_boxplus_n_c(n, q, v, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_boxplus_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxplus_n_c
+    function qc_fast_boxminus_n_c(n, q, p, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_boxminus_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: p(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxminus_n_c
+    function qc_fast_slerp_n_c(n, q1, q2, eta, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_slerp_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), intent(in), optional :: eta(*)
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_slerp_n_c
+    function qc_fast_slerp_n_scalar_c(n, q1, q2, eta, out, first_bad, n_bad) &
+        bind(c, name="qc_fast_slerp_n_scalar") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q1(*)
+      real(c_double), intent(in), optional :: q2(*)
+      real(c_double), value :: eta
+      real(c_double), intent(inout), optional :: out(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_slerp_n_scalar_c
   end interface
 
   public :: qc_version_number, qc_version_number_c
@@ -1913,6 +2018,17 @@ module quatcalc
   public :: qc_fast_rotate_inverse_1n, qc_fast_rotate_inverse_1n_c
   public :: qc_fast_to_matrix_n, qc_fast_to_matrix_n_c
   public :: qc_fast_normalize_n, qc_fast_normalize_n_c
+  public :: qc_fast_expmap, qc_fast_expmap_c
+  public :: qc_fast_logmap, qc_fast_logmap_c
+  public :: qc_fast_boxplus, qc_fast_boxplus_c
+  public :: qc_fast_boxminus, qc_fast_boxminus_c
+  public :: qc_fast_slerp, qc_fast_slerp_c
+  public :: qc_fast_expmap_n, qc_fast_expmap_n_c
+  public :: qc_fast_logmap_n, qc_fast_logmap_n_c
+  public :: qc_fast_boxplus_n, qc_fast_boxplus_n_c
+  public :: qc_fast_boxminus_n, qc_fast_boxminus_n_c
+  public :: qc_fast_slerp_n, qc_fast_slerp_n_c
+  public :: qc_fast_slerp_n_scalar, qc_fast_slerp_n_scalar_c
 
 contains
 
@@ -4565,5 +4681,154 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_fast_normalize_n
+
+  subroutine qc_fast_expmap(v, q, stat, errmsg)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_expmap_c(v, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_expmap
+
+  subroutine qc_fast_logmap(q, v, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(inout) :: v(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_logmap_c(q, v)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_logmap
+
+  subroutine qc_fast_boxplus(q, v, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_boxplus_c(q, v, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxplus
+
+  subroutine qc_fast_boxminus(q, p, out, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: p(4)
+    real(c_double), intent(inout) :: out(3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_boxminus_c(q, p, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxminus
+
+  subroutine qc_fast_slerp(q1, q2, eta, out, stat, errmsg)
+    real(c_double), intent(in) :: eta
+    real(c_double), intent(in) :: q1(4)
+    real(c_double), intent(in) :: q2(4)
+    real(c_double), intent(inout) :: out(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_slerp_c(q1, q2, eta, out)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_slerp
+
+  subroutine qc_fast_expmap_n(n, v, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_expmap_n_c(n, v, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_expmap_n
+
+  subroutine qc_fast_logmap_n(n, q, v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(inout) :: v(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_logmap_n_c(n, q, v, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_logmap_n
+
+  subroutine qc_fast_boxplus_n(n, q, v, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_boxplus_n_c(n, q, v, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxplus_n
+
+  subroutine qc_fast_boxminus_n(n, q, p, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: p(4,n)
+    real(c_double), intent(inout) :: out(3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_boxminus_n_c(n, q, p, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxminus_n
+
+  subroutine qc_fast_slerp_n(n, q1, q2, eta, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(in) :: eta(n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_slerp_n_c(n, q1, q2, eta, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_slerp_n
+
+  subroutine qc_fast_slerp_n_scalar(n, q1, q2, eta, out, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: eta
+    real(c_double), intent(in) :: q1(4,n)
+    real(c_double), intent(in) :: q2(4,n)
+    real(c_double), intent(inout) :: out(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    integer(c_int32_t) :: qc_s_
+    qc_s_ = qc_fast_slerp_n_scalar_c(n, q1, q2, eta, out, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_slerp_n_scalar
 
 end module quatcalc

@@ -131,8 +131,16 @@ std::size_t kernel(std::size_t i, std::size_t n, const double* a, const double* 
     }
 }
 
-// SLERP: eta an n-array, or eta1 for every element (eta null).
-template <class T>
+// SLERP: eta an n-array, or eta1 for every element (eta null); Op::run<L>(q1, q2, eta, out) ->
+// mask, the lanes function of a tier.
+struct SlerpOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V* b, typename L::V e,
+                             typename L::V* o) {
+        return quatcalc::lanes::slerp_checked<L>(a, b, e, o);
+    }
+};
+template <class T, class Op = SlerpOp>
 std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const double* q2,
                          const double* eta, double eta1, double* out) {
     // Pairs where the traits have registers for both blocks (AVX-512's 32, not AVX2's 16).
@@ -145,7 +153,7 @@ std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const d
             load<L>(Rows<1>{}, eta, j, &e);
         else
             e = L::set1(eta1);
-        if (!L::all(quatcalc::lanes::slerp_checked<L>(a, b, e, o))) return false;
+        if (!L::all(Op::template run<L>(a, b, e, o))) return false;
         store<L>(Rows<4>{}, out, j, o);
         return true;
     });
@@ -218,7 +226,7 @@ QC_BATCH_OP(ExpmapOp, false, false, L_::expmap_checked<L>(a, o))
 QC_BATCH_OP(LogmapOp, true, true, L_::logmap_checked<L>(a, o))
 QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
 QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
-#undef QC_BATCH_OP
+// (QC_BATCH_OP stays defined for fast_circle_blocks.hpp, which undefines it)
 
 // single: the width-1 table of the same path (for the single-element entry points), or null.
 template <class T>

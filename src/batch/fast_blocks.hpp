@@ -61,5 +61,6 @@ constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     k.applyt_1n = kernel<T, One<9>, V3, V3, FastApplyOp<true>>;
     k.to_matrix_n = kernel<T, Q, None, Rows<9>, FastToMatrixOp>;
     k.normalize_n = kernel<T, Q, None, Q, FastNormalizeOp>;
+    fill_fast_circle<T>(k);
     return k;
 }

@@ -26,6 +26,12 @@ struct Kernels {
     Kernel applyt_1n = nullptr;    // out_i = R^T b_i, a = R
     Kernel to_matrix_n = nullptr;  // out_i = R(a_i) (n x 9), b unused
     Kernel normalize_n = nullptr;  // out_i = a_i / |a_i| (direct range), b unused
+    // the circle functions (src/lanes/fast_circle.hpp)
+    Kernel expmap_n = nullptr;      // out_i = Exp(a_i) (a: n x 3), b unused
+    Kernel logmap_n = nullptr;      // out_i = Log(a_i) (out: n x 3), b unused
+    Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
+    Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
+    SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
 };
 
 // The table of the active dispatch path (never null).

@@ -9,6 +9,7 @@
 
 #include "../lanes/circle.hpp"
 #include "../lanes/fast.hpp"
+#include "../lanes/fast_circle.hpp"
 #include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"
@@ -22,6 +23,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
 

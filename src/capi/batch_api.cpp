@@ -292,27 +292,9 @@ namespace {
 qc_status slerp_common(const char* fn, size_t n, const double* q1, const double* q2,
                        const double* eta, double eta1, double* out, size_t* first_bad,
                        size_t* n_bad) {
-    return guard(fn, [&] {
-        qc_status st;
-        if (precheck(fn, n, first_bad, n_bad,
-                     {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}},
-                     &st))
-            return st;
-        if (overlapping(
-                fn, n, first_bad, n_bad,
-                {in_n(q1, "q1", 4), in_n(q2, "q2", 4), in_n(eta, "eta", 1), out_n(out, "out", 4)},
-                &st))
-            return st;
-        const batch::Kernels& K = batch::active();
-        const batch::SlerpKernel k = K.slerp_n;
-        return run_blocks(
-            fn, n, first_bad, n_bad, k != nullptr, K.width,
-            [&](std::size_t i) { return k(i, n, q1, q2, eta, eta1, out); },
-            [&](std::size_t i) {
-                return qc_slerp(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i],
-                                out + 4 * i);
-            });
-    });
+    const batch::Kernels& K = batch::active();
+    return slerp_batch(fn, n, q1, q2, eta, eta1, out, first_bad, n_bad, K.slerp_n, K.width,
+                       qc_slerp);
 }
 
 // The Jacobian pairs: F(a_i, b_i, J1_i or NULL, J2_i or NULL).
@@ -372,15 +354,7 @@ extern "C" {
 
 QC_API qc_status qc_slerp_n(size_t n, const double* q1, const double* q2, const double* eta,
                             double* out, size_t* first_bad, size_t* n_bad) {
-    if (n > 0 && eta == nullptr) {
-        // eta is an array here: NULL is an error, not "use the scalar".
-        const char* const fn = __func__;
-        return guard(fn, [&] {
-            qc_status st;
-            precheck(fn, n, first_bad, n_bad, {{nullptr, "eta"}}, &st);
-            return st;
-        });
-    }
+    if (n > 0 && eta == nullptr) return null_eta(__func__, n, first_bad, n_bad);
     return slerp_common(__func__, n, q1, q2, eta, 0.0, out, first_bad, n_bad);
 }
 

@@ -154,6 +154,43 @@ inline qc_status batch_call(const char* fn, std::size_t n, std::size_t* first_ba
     });
 }
 
+// The SLERP batch forms (qc_slerp_n, qc_slerp_n_scalar and the fast tier's): eta an n-array,
+// or eta1 for every element (eta null); kernel k (may be null) for whole blocks, single(q1, q2,
+// eta, out) for every other element.
+template <class Single>
+inline qc_status slerp_batch(const char* fn, std::size_t n, const double* q1, const double* q2,
+                             const double* eta, double eta1, double* out, std::size_t* first_bad,
+                             std::size_t* n_bad, quatcalc::batch::SlerpKernel k, std::size_t width,
+                             Single&& single) {
+    return guard(fn, [&] {
+        qc_status st;
+        if (precheck(fn, n, first_bad, n_bad,
+                     {{q1, "q1"}, {q2, "q2"}, {eta == nullptr ? &eta1 : eta, "eta"}, {out, "out"}},
+                     &st))
+            return st;
+        if (overlapping(
+                fn, n, first_bad, n_bad,
+                {in_n(q1, "q1", 4), in_n(q2, "q2", 4), in_n(eta, "eta", 1), out_n(out, "out", 4)},
+                &st))
+            return st;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, width,
+            [&](std::size_t i) { return k(i, n, q1, q2, eta, eta1, out); },
+            [&](std::size_t i) {
+                return single(q1 + 4 * i, q2 + 4 * i, eta == nullptr ? eta1 : eta[i], out + 4 * i);
+            });
+    });
+}
+// eta NULL with n > 0 in the array forms: an error, not "use the scalar".
+inline qc_status null_eta(const char* fn, std::size_t n, std::size_t* first_bad,
+                          std::size_t* n_bad) {
+    return guard(fn, [&] {
+        qc_status st;
+        precheck(fn, n, first_bad, n_bad, {{nullptr, "eta"}}, &st);
+        return st;
+    });
+}
+
 }  // namespace batch_entry
 }  // namespace capi
 }  // namespace quatcalc

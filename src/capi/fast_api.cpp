@@ -5,9 +5,14 @@
 // tries the lanes form's own mask (what a kernel would store) on a quick path (quick_entry)
 // and only runs the argument checks, for their status and message, when it declines: valid
 // calls pay for the checks of that mask alone.
+#include <cmath>
+
 #include "../batch/fast_table.hpp"
 #include "../core/algebra.hpp"
+#include "../core/circle.hpp"
+#include "../core/rotation.hpp"
 #include "../lanes/fast.hpp"
+#include "../lanes/fast_circle.hpp"
 #include "batch_entry.hpp"
 #include "entry.hpp"
 
@@ -244,6 +249,162 @@ QC_API qc_status qc_fast_normalize_n(size_t n, const double* q, double* out, siz
     return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)},
                       K.normalize_n, K.width, q, nullptr, out,
                       [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
+}
+
+// ---- the circle functions (src/lanes/fast_circle.hpp) ----------------------------------------
+// Beyond the range of the fast formulas (|v_i| >= kTrigMax in Exp and (+)) the accurate
+// function's formula, so that every finite input still has its result.
+
+QC_API qc_status qc_fast_expmap(const double v[3], double q[4]) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (v == nullptr || q == nullptr || !lanes::fast_expmap_checked<Scalar>(v, o)) return false;
+        copy(q, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        a.ptr(v, "v").ptr(q, "q").finite(v, 3, "v");
+        if (!a) return a.status;
+        if (!(lanes::max_abs<Scalar, 3>(v) < lanes::kTrigMax))
+            return a.commit(Out(q, expmap(load3(v))));
+        double o[4];
+        lanes::fast_expmap<Scalar>(v, o);
+        return put(a, q, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_logmap(const double q[4], double v[3]) {
+    auto quick = [&]() noexcept {
+        double o[3];
+        if (q == nullptr || v == nullptr || !lanes::fast_logmap_checked<Scalar>(q, o)) return false;
+        copy(v, o, 3);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Quat x;
+        a.ptr(q, "q").ptr(v, "v").finite(q, 4, "q").unit(q, "q", x);
+        if (!a) return a.status;
+        double o[3];
+        lanes::fast_logmap<Scalar>(q, o);
+        return put(a, v, o, 3);
+    });
+}
+
+QC_API qc_status qc_fast_boxplus(const double q[4], const double v[3], double out[4]) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (q == nullptr || v == nullptr || out == nullptr ||
+            !lanes::fast_boxplus_checked<Scalar>(q, v, o))
+            return false;
+        copy(out, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Quat x;
+        a.ptr(q, "q").ptr(v, "v").ptr(out, "out").finite(q, 4, "q").finite(v, 3, "v");
+        a.unit(q, "q", x);
+        if (!a) return a.status;
+        if (!(lanes::max_abs<Scalar, 3>(v) < lanes::kTrigMax))
+            return a.commit(Out(out, boxplus(as_rotation(x), load3(v))));
+        double o[4];
+        lanes::fast_boxplus<Scalar>(q, v, o);
+        return put(a, out, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_boxminus(const double q[4], const double p[4], double out[3]) {
+    auto quick = [&]() noexcept {
+        double o[3];
+        if (q == nullptr || p == nullptr || out == nullptr ||
+            !lanes::fast_boxminus_checked<Scalar>(q, p, o))
+            return false;
+        copy(out, o, 3);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Quat x, y;
+        a.ptr(q, "q").ptr(p, "p").ptr(out, "out").finite(q, 4, "q").finite(p, 4, "p");
+        a.unit(q, "q", x).unit(p, "p", y);
+        if (!a) return a.status;
+        double o[3];
+        lanes::fast_boxminus<Scalar>(q, p, o);
+        return put(a, out, o, 3);
+    });
+}
+
+QC_API qc_status qc_fast_expmap_n(size_t n, const double* v, double* q, size_t* first_bad,
+                                  size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(v, "v", 3), out_n(q, "q", 4)},
+                      K.expmap_n, K.width, v, nullptr, q,
+                      [&](std::size_t i) { return qc_fast_expmap(v + 3 * i, q + 4 * i); });
+}
+
+QC_API qc_status qc_fast_logmap_n(size_t n, const double* q, double* v, size_t* first_bad,
+                                  size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(v, "v", 3)},
+                      K.logmap_n, K.width, q, nullptr, v,
+                      [&](std::size_t i) { return qc_fast_logmap(q + 4 * i, v + 3 * i); });
+}
+
+QC_API qc_status qc_fast_boxplus_n(size_t n, const double* q, const double* v, double* out,
+                                   size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(
+        __func__, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(v, "v", 3), out_n(out, "out", 4)},
+        K.boxplus_n, K.width, q, v, out,
+        [&](std::size_t i) { return qc_fast_boxplus(q + 4 * i, v + 3 * i, out + 4 * i); });
+}
+
+QC_API qc_status qc_fast_boxminus_n(size_t n, const double* q, const double* p, double* out,
+                                    size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(
+        __func__, n, first_bad, n_bad, {in_n(q, "q", 4), in_n(p, "p", 4), out_n(out, "out", 3)},
+        K.boxminus_n, K.width, q, p, out,
+        [&](std::size_t i) { return qc_fast_boxminus(q + 4 * i, p + 4 * i, out + 3 * i); });
+}
+
+QC_API qc_status qc_fast_slerp(const double q1[4], const double q2[4], double eta, double out[4]) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (q1 == nullptr || q2 == nullptr || out == nullptr ||
+            !lanes::fast_slerp_checked<Scalar>(q1, q2, eta, o))
+            return false;
+        copy(out, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Quat x, y;
+        a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
+        if (!a) return a.status;
+        a.finite(q1, 4, "q1").finite(q2, 4, "q2").finite(eta, "eta");
+        a.unit(q1, "q1", x).unit(q2, "q2", y);
+        if (!a) return a.status;
+        if (!(std::fabs(eta) < lanes::kFastEtaMax)) {
+            const Quat r1 = as_rotation(x), r2 = as_rotation(y);
+            return a.commit(Out(out, slerp_given(r1, r2, eta, boxminus(r2, r1))));
+        }
+        double o[4];
+        lanes::fast_slerp<Scalar>(q1, q2, eta, o);
+        return put(a, out, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_slerp_n(size_t n, const double* q1, const double* q2, const double* eta,
+                                 double* out, size_t* first_bad, size_t* n_bad) {
+    if (n > 0 && eta == nullptr) return null_eta(__func__, n, first_bad, n_bad);
+    const batch::fast::Kernels& K = batch::fast::active();
+    return slerp_batch(__func__, n, q1, q2, eta, 0.0, out, first_bad, n_bad, K.slerp_n, K.width,
+                       qc_fast_slerp);
+}
+
+QC_API qc_status qc_fast_slerp_n_scalar(size_t n, const double* q1, const double* q2, double eta,
+                                        double* out, size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return slerp_batch(__func__, n, q1, q2, nullptr, eta, out, first_bad, n_bad, K.slerp_n, K.width,
+                       qc_fast_slerp);
 }
 
 }  // extern "C"

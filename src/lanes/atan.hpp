@@ -79,6 +79,19 @@ inline constexpr double kAtanCoLo[16] = {3.061616997868383e-17,
                                          0.0,
                                          0.0};
 
+// p(z) = sum_{k=1..10} (-1)^k z^(k-1)/(2k+1), atan r = r + r z p(r^2) through r^21 (Estrin's
+// scheme; also the fast tier's, src/lanes/fast_circle.hpp).
+template <class T>
+inline typename T::V atan_tail(typename T::V z) {
+    using V = typename T::V;
+    auto c = [](double x) { return T::set1(x); };
+    const V z2 = z * z, z4 = z2 * z2;
+    const V p01 = c(-1.0 / 3.0) + z * c(1.0 / 5.0), p23 = c(-1.0 / 7.0) + z * c(1.0 / 9.0);
+    const V p45 = c(-1.0 / 11.0) + z * c(1.0 / 13.0), p67 = c(-1.0 / 15.0) + z * c(1.0 / 17.0);
+    const V p89 = c(-1.0 / 19.0) + z * c(1.0 / 21.0);
+    return (p01 + z2 * p23) + z4 * ((p45 + z2 * p67) + z4 * p89);
+}
+
 // atan(r) for a double-double r = rh + rl with |r| <= 3 - 2 sqrt 2 = 0.1716 (the reduction's
 // bound, at y/x = 1/sqrt 2), as a double-double. Taylor series atan r = r - r^3/3 + r^5/5 ...
 // through r^21/21: the series alternates with decreasing terms, so the truncation is below
@@ -89,13 +102,8 @@ inline constexpr double kAtanCoLo[16] = {3.061616997868383e-17,
 template <class T>
 inline DDv<T> atan_reduced(const DDv<T>& r) {
     using V = typename T::V;
-    auto c = [](double x) { return T::set1(x); };
-    const V z = r.hi * r.hi, z2 = z * z, z4 = z2 * z2;
-    // p(z) = sum_{k=1..10} (-1)^k z^(k-1)/(2k+1)
-    const V p01 = c(-1.0 / 3.0) + z * c(1.0 / 5.0), p23 = c(-1.0 / 7.0) + z * c(1.0 / 9.0);
-    const V p45 = c(-1.0 / 11.0) + z * c(1.0 / 13.0), p67 = c(-1.0 / 15.0) + z * c(1.0 / 17.0);
-    const V p89 = c(-1.0 / 19.0) + z * c(1.0 / 21.0);
-    const V p = (p01 + z2 * p23) + z4 * ((p45 + z2 * p67) + z4 * p89);
+    const V z = r.hi * r.hi;
+    const V p = atan_tail<T>(z);
     const V d = r.hi * (z * p);
     return fast_two_sum<T>(r.hi, d + (r.lo - r.lo * z));
 }

@@ -37,6 +37,38 @@ constexpr double kPi = 3.14159265358979323846;
 
 // The bound B on |hi|: k C1, k C2 stay exact for k < 2^24.
 constexpr double kTrigMax = 0x1p24;
+// 2/pi rounded, and pi/2 = kPiHalf1 + kPiHalf2 + kPiHalf3 + d (|d| < 2^-114; the first two of
+// 29 significant bits) for the Cody-Waite reduction (also the fast tier's).
+constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+constexpr double kPiHalf1 = 0x1.921fb54p+0, kPiHalf2 = 0x1.10b4612p-30,
+                 kPiHalf3 = -0x1.676733ae8fe48p-60;
+
+// The tails of the Taylor series of sin and cos in z = r^2 (|r| <= pi/4 + 2^-27), in double
+// (also the fast tier's, src/lanes/fast_circle.hpp): sin r = r + r z (-1/6 + z Sp(z)),
+// Sp = 1/5! - z/7! + ... + z^6/17!; cos r = 1 + z (-1/2 + z (1/24 + z U(z))),
+// U = -1/6! + z/8! - ... - z^6/18! (rounded coefficients).
+template <class T>
+inline typename T::V sin_tail(typename T::V zh) {
+    typename T::V Sp = T::set1(0x1.952c77030ad4ap-49);
+    Sp = T::set1(-0x1.ae7f3e733b81fp-41) + zh * Sp;
+    Sp = T::set1(0x1.6124613a86d09p-33) + zh * Sp;
+    Sp = T::set1(-0x1.ae64567f544e4p-26) + zh * Sp;
+    Sp = T::set1(0x1.71de3a556c734p-19) + zh * Sp;
+    Sp = T::set1(-0x1.a01a01a01a01ap-13) + zh * Sp;
+    Sp = T::set1(0x1.1111111111111p-7) + zh * Sp;
+    return Sp;
+}
+template <class T>
+inline typename T::V cos_tail(typename T::V zh) {
+    typename T::V U = T::set1(-0x1.6827863b97d97p-53);
+    U = T::set1(0x1.ae7f3e733b81fp-45) + zh * U;
+    U = T::set1(-0x1.93974a8c07c9dp-37) + zh * U;
+    U = T::set1(0x1.1eed8eff8d898p-29) + zh * U;
+    U = T::set1(-0x1.27e4fb7789f5cp-22) + zh * U;
+    U = T::set1(0x1.a01a01a01a01ap-16) + zh * U;
+    U = T::set1(-0x1.6c16c16c16c17p-10) + zh * U;
+    return U;
+}
 
 template <class T>
 struct SinCos {
@@ -50,10 +82,10 @@ inline SinCos<T> sin_cos(const DDv<T>& x) {
     using V = typename T::V;
     using D = DDv<T>;
     // k = round(hi 2/pi); r = ((hi - k C1) - k C2) + (lo - k C3), pi/2 = C1 + C2 + C3 + d
-    const V k = round_int<T>(x.hi * T::set1(0x1.45f306dc9c883p-1));
-    const V t = x.hi - k * T::set1(0x1.921fb54p+0);               // exact
-    const D r1 = two_sum<T>(t, -(k * T::set1(0x1.10b4612p-30)));  // exact
-    const D r2 = two_sum<T>(r1.hi, x.lo - k * T::set1(-0x1.676733ae8fe48p-60));
+    const V k = round_int<T>(x.hi * T::set1(kTwoOverPi));
+    const V t = x.hi - k * T::set1(kPiHalf1);              // exact
+    const D r1 = two_sum<T>(t, -(k * T::set1(kPiHalf2)));  // exact
+    const D r2 = two_sum<T>(r1.hi, x.lo - k * T::set1(kPiHalf3));
     const D r{r2.hi, r2.lo + r1.lo};
 
     const D p = two_prod<T>(r.hi, r.hi);
@@ -61,26 +93,14 @@ inline SinCos<T> sin_cos(const DDv<T>& x) {
     const V zh = z.hi;
 
     // sin r = r + r (z P), P = -1/6 + z Sp, Sp = 1/5! - z/7! + ... + z^6/17! (rounded coefficients)
-    V Sp = T::set1(0x1.952c77030ad4ap-49);
-    Sp = T::set1(-0x1.ae7f3e733b81fp-41) + zh * Sp;
-    Sp = T::set1(0x1.6124613a86d09p-33) + zh * Sp;
-    Sp = T::set1(-0x1.ae64567f544e4p-26) + zh * Sp;
-    Sp = T::set1(0x1.71de3a556c734p-19) + zh * Sp;
-    Sp = T::set1(-0x1.a01a01a01a01ap-13) + zh * Sp;
-    Sp = T::set1(0x1.1111111111111p-7) + zh * Sp;
+    const V Sp = sin_tail<T>(zh);
     const D P = add_const<T>(-0x1.5555555555555p-3, -0x1.5555555555555p-57, zh * Sp);
     const D rzp = mul_dd<T>(r, mul_dd<T>(z, P));  // |r z P| <= 0.103 |r|
     const D s0 = fast_two_sum<T>(r.hi, rzp.hi);
     const D s{s0.hi, s0.lo + (r.lo + rzp.lo)};
 
     // cos r = 1 + z (-1/2 + z Q), Q = 1/24 + z U, U = -1/6! + z/8! - ... - z^6/18!
-    V U = T::set1(-0x1.6827863b97d97p-53);
-    U = T::set1(0x1.ae7f3e733b81fp-45) + zh * U;
-    U = T::set1(-0x1.93974a8c07c9dp-37) + zh * U;
-    U = T::set1(0x1.1eed8eff8d898p-29) + zh * U;
-    U = T::set1(-0x1.27e4fb7789f5cp-22) + zh * U;
-    U = T::set1(0x1.a01a01a01a01ap-16) + zh * U;
-    U = T::set1(-0x1.6c16c16c16c17p-10) + zh * U;
+    const V U = cos_tail<T>(zh);
     const D Q = add_const<T>(0x1.5555555555555p-5, 0x1.5555555555555p-59, zh * U);
     const D Pc = add_const<T>(-0.5, mul_dd<T>(z, Q));
     const D c = add_const<T>(1.0, mul_dd<T>(z, Pc));

@@ -5,8 +5,11 @@
  * rotate: |r - ref| / |v|. Rotations are quad rotations rounded to double (not exactly unit),
  * the reference that of q/|q|; half the quaternions have their sign flipped. Also measured:
  * the unit-norm defect of the outputs, and the relative error of the vector part of
- * compose(q, ~q^-1), which the fast tier does not promise (header: Fast tier). Prints the
- * table and asserts the bounds the header documents. */
+ * compose(q, ~q^-1), which the fast tier does not promise (header: Fast tier). The circle
+ * functions: expmap of theta u (and a row of huge |v|), logmap of q, q (+) theta u, q (-) p
+ * (error relative to max(|ref|, 1): absolute below 1 rad; "bxm rel" is the plain relative
+ * error, not promised), slerp(p, q, eta) for eta in [-0.25, 1.25]. Prints the table and
+ * asserts the bounds the header documents. */
 #include <check.h>
 #include <stdio.h>
 
@@ -18,17 +21,24 @@
 #define N_SAMPLES 4000
 
 enum { F_COMPOSE, F_BETWEEN, F_TOMAT, F_ROTATE, F_ROTINV, F_NORMALIZE, D_COMPOSE, D_BETWEEN,
-       D_NORMALIZE, D_TOMAT, C_VEC, N_F };
+       D_NORMALIZE, D_TOMAT, C_VEC, F_EXPMAP, F_LOGMAP, F_BOXPLUS, F_BOXMINUS, D_EXPMAP,
+       D_BOXPLUS, C_BOXMINUS, F_SLERP, D_SLERP, N_F };
 static const char *const f_name[N_F] = {"compose", "between", "to_mat", "rotate", "rot_inv",
                                         "normlz", "|cmp|-1", "|btw|-1", "|nrm|-1", "RtR-I",
-                                        "cancel"};
+                                        "cancel", "expmap", "logmap", "boxplus", "boxminus",
+                                        "|exp|-1", "|bxp|-1", "bxm rel", "slerp",
+                                        "|slp|-1"};
 /* The bounds the header documents (u; defects: u of | |out| - 1 |, u per entry of R^T R - I). */
-static const double k_bound[N_F] = {2.5, 3.5, 3.0, 4.0, 4.0, 3.5, 4.5, 3.5, 3.5, 7.5, 0.0};
+static const double k_bound[N_F] = {2.5, 3.5, 3.0, 4.0, 4.0, 3.5, 4.5, 3.5, 3.5, 7.5, 0.0,
+                                    3.0, 3.0, 4.0, 4.0, 2.5, 4.0, 0.0, 3.0, 2.5};
 
 /* The cancellation regimes: angles 1e-12 to 1e-2 (below, p rounds to q^-1 itself). */
 static int reg_cancel(int r) { return r >= 2 && reg_small(r); }
 
-static double err_max[N_REG][N_F];
+/* The huge-|v| row of Exp and (+): |v| log-uniform in [4, 2^24] (the fast formulas' range;
+ * beyond, a component of 2^24 or more takes the accurate formula: test_huge_accurate). */
+#define HUGE_ROW N_REG
+static double err_max[N_REG + 1][N_F];
 static int n_call_failures;
 
 static double maxd(double a, double b) { return a > b ? a : b; }
@@ -55,7 +65,7 @@ static double orth_defect(const double *R) {
 }
 
 static void measure(void) {
-    tk_rng g = {20261217};
+    tk_rng g = {20261217}, g2 = {20261218};
     int r, k, i;
     for (r = 0; r < N_REG; ++r) {
         r128 th = reg_angle(r);
@@ -110,6 +120,74 @@ static void measure(void) {
             err_max[r][F_NORMALIZE] = maxd(err_max[r][F_NORMALIZE], r128_err_rel(out, ref, 4));
             err_max[r][D_NORMALIZE] = maxd(err_max[r][D_NORMALIZE], unit_defect(out));
 
+            /* expmap of v = theta u (rounded), reference from that exact v */
+            rand_axis(&g2, a);
+            for (i = 0; i < 3; ++i) v[i] = (double)(th * a[i]);
+            r128_load(vr, v, 3);
+            r128_expmap(vr, ref);
+            if (qc_fast_expmap(v, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_EXPMAP] = maxd(err_max[r][F_EXPMAP], r128_err_rel(out, ref, 4));
+            err_max[r][D_EXPMAP] = maxd(err_max[r][D_EXPMAP], unit_defect(out));
+
+            /* logmap of q (either sign; scale-invariant, so of the double q itself) */
+            r128_logmap(Q, ref);
+            if (qc_fast_logmap(q, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_LOGMAP] = maxd(err_max[r][F_LOGMAP], r128_err_rel(out, ref, 3));
+
+            /* q (+) v: q/|q| Exp(v) */
+            r128_expmap(vr, t);
+            r128_compose(Qn, t, ref);
+            if (qc_fast_boxplus(q, v, out) != QC_OK) ++n_call_failures;
+            err_max[r][F_BOXPLUS] = maxd(err_max[r][F_BOXPLUS], r128_err_rel(out, ref, 4));
+            err_max[r][D_BOXPLUS] = maxd(err_max[r][D_BOXPLUS], unit_defect(out));
+
+            /* q (-) p = Log(p^* q) (scale-invariant) */
+            r128_conjugate(P, t);
+            r128_compose(t, Q, dr);
+            r128_logmap(dr, ref);
+            if (qc_fast_boxminus(q, p, out) != QC_OK) ++n_call_failures;
+            {
+                r128 nr = r128_norm(ref, 3);
+                err_max[r][F_BOXMINUS] =
+                    maxd(err_max[r][F_BOXMINUS], r128_err(out, ref, 3, nr > 1 ? nr : 1));
+                err_max[r][C_BOXMINUS] = maxd(err_max[r][C_BOXMINUS], r128_err(out, ref, 3, nr));
+            }
+
+            /* slerp(p, q, eta), eta in [-0.25, 1.25]: p/|p| Exp(eta Log(p^* q)) */
+            {
+                double eta = tk_range(&g2, -0.25, 1.25);
+                r128 w[4], d[3];
+                r128_conjugate(Pn, t);
+                r128_compose(t, Qn, w);
+                r128_logmap(w, d);
+                for (i = 0; i < 3; ++i) d[i] *= eta;
+                r128_expmap(d, w);
+                r128_compose(Pn, w, ref);
+                if (qc_fast_slerp(p, q, eta, out) != QC_OK) ++n_call_failures;
+                err_max[r][F_SLERP] = maxd(err_max[r][F_SLERP], r128_err_rel_sign(out, ref));
+                err_max[r][D_SLERP] = maxd(err_max[r][D_SLERP], unit_defect(out));
+            }
+
+            /* the huge-|v| row, once per sample of the first regime */
+            if (r == 0) {
+                r128 w[4];
+                double m = exp(tk_range(&g2, log(4.0), log(0x1p24)));
+                rand_axis(&g2, a);
+                for (i = 0; i < 3; ++i) v[i] = m * a[i];
+                r128_load(vr, v, 3);
+                r128_expmap(vr, ref);
+                if (qc_fast_expmap(v, out) != QC_OK) ++n_call_failures;
+                err_max[HUGE_ROW][F_EXPMAP] =
+                    maxd(err_max[HUGE_ROW][F_EXPMAP], r128_err_rel(out, ref, 4));
+                err_max[HUGE_ROW][D_EXPMAP] = maxd(err_max[HUGE_ROW][D_EXPMAP], unit_defect(out));
+                r128_compose(Qn, ref, w);
+                if (qc_fast_boxplus(q, v, out) != QC_OK) ++n_call_failures;
+                err_max[HUGE_ROW][F_BOXPLUS] =
+                    maxd(err_max[HUGE_ROW][F_BOXPLUS], r128_err_rel(out, w, 4));
+                err_max[HUGE_ROW][D_BOXPLUS] =
+                    maxd(err_max[HUGE_ROW][D_BOXPLUS], unit_defect(out));
+            }
+
             /* cancellation: q composed with p ~ q^-1 d, d a rotation by the regime's angle; the
              * product's vector part (size ~ theta / 2) measured on its own; q turns by 2 radians */
             if (reg_cancel(r)) {
@@ -135,10 +213,13 @@ static void print_table(void) {
     printf("%-9s", "angle");
     for (i = 0; i < N_F; ++i) printf(" %8s", f_name[i]);
     printf("\n");
-    for (r = 0; r < N_REG; ++r) {
-        printf("%-9s", reg_name[r]);
+    for (r = 0; r <= HUGE_ROW; ++r) {
+        printf("%-9s", r == HUGE_ROW ? "huge |v|" : reg_name[r]);
         for (i = 0; i < N_F; ++i) {
-            if (i == C_VEC && !reg_cancel(r)) printf(" %8s", "-");
+            if (r == HUGE_ROW && i != F_EXPMAP && i != D_EXPMAP && i != F_BOXPLUS && i != D_BOXPLUS)
+                printf(" %8s", "-");
+            else if (i == C_VEC && !reg_cancel(r)) printf(" %8s", "-");
+            else if (i == C_BOXMINUS) printf(" %8.2g", err_max[r][i]);
             else if (i == C_VEC) printf(" %8.2g", err_max[r][i]);
             else printf(" %8.3f", err_max[r][i]);
         }
@@ -150,7 +231,7 @@ static void print_table(void) {
 static double worst(int f) {
     double m = 0.0;
     int r;
-    for (r = 0; r < N_REG; ++r) m = maxd(m, err_max[r][f]);
+    for (r = 0; r <= HUGE_ROW; ++r) m = maxd(m, err_max[r][f]);
     return m;
 }
 
@@ -158,8 +239,8 @@ START_TEST(test_all_calls_ok) { ck_assert_int_eq(n_call_failures, 0); }
 END_TEST
 START_TEST(test_bounds) {
     int f;
-    for (f = 0; f < C_VEC; ++f)
-        ck_assert_msg(worst(f) <= k_bound[f], "%s: %.3f u > the documented %.1f u", f_name[f],
+    for (f = 0; f < N_F; ++f)
+        if (f != C_VEC && f != C_BOXMINUS) ck_assert_msg(worst(f) <= k_bound[f], "%s: %.3f u > the documented %.1f u", f_name[f],
                       worst(f), k_bound[f]);
 }
 END_TEST
@@ -180,6 +261,26 @@ START_TEST(test_cancellation_absolute) {
 }
 END_TEST
 
+/* Beyond the fast formulas' range (a component of v of 2^24 or more) Exp and (+) are the
+ * accurate functions' results, bit for bit. */
+START_TEST(test_huge_accurate) {
+    tk_rng g = {77};
+    int k, i;
+    for (k = 0; k < 200; ++k) {
+        double v[3], q[4], a[4], b[4];
+        tk_unit_vector(&g, v);
+        for (i = 0; i < 3; ++i) v[i] *= exp(tk_range(&g, log(0x1p25), log(1e300)));
+        tk_unit_quat(&g, q);
+        ck_assert_int_eq(qc_fast_expmap(v, a), QC_OK);
+        ck_assert_int_eq(qc_expmap(v, b), QC_OK);
+        ck_assert_mem_eq(a, b, sizeof a);
+        ck_assert_int_eq(qc_fast_boxplus(q, v, a), QC_OK);
+        ck_assert_int_eq(qc_boxplus(q, v, b), QC_OK);
+        ck_assert_mem_eq(a, b, sizeof a);
+    }
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("fast_accuracy");
     TCase *tc = tcase_create("bounds");
@@ -188,6 +289,7 @@ int main(void) {
     tcase_add_test(tc, test_all_calls_ok);
     tcase_add_test(tc, test_bounds);
     tcase_add_test(tc, test_cancellation_absolute);
+    tcase_add_test(tc, test_huge_accurate);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -39,6 +39,10 @@ static void draw_v(tk_rng *g, double v[3]) {
     for (i = 0; i < 3; ++i) v[i] = tk_normal(g) * 3.0;
     if (r == 0) v[0] = NAN;
     else if (r == 1) for (i = 0; i < 3; ++i) v[i] = (i & 1 ? -1 : 1) * 1.7e308; /* overflows */
+    else if (r == 2) v[1] = 0x1p24;               /* Exp: the accurate formula */
+    else if (r == 3) for (i = 0; i < 3; ++i) v[i] *= 1e-160; /* squares underflow */
+    else if (r == 4) v[2] = 1e-300;                /* one tiny component */
+    else if (r == 5) for (i = 0; i < 3; ++i) v[i] = 0.0;
 }
 
 static int n_paths_run;
@@ -98,6 +102,22 @@ static void run_unary(const char *fn, const char *path, un_n f_n, un_1 f, size_t
     check_batch(fn, path, n, st, fb, nb, got, want, est, ko);
 }
 
+/* slerp_n (eta_i) and slerp_n_scalar (one eta) against slerp */
+static void run_slerp(const char *path, size_t n, const double *a, const double *b,
+                      const double *eta, double eta1) {
+    static double got[NMAX * 4], want[NMAX * 4];
+    static qc_status est[NMAX];
+    size_t i, fb = 12345, nb = 12345;
+    qc_status st;
+    tk_fill(want, NMAX * 4);
+    for (i = 0; i < n; ++i)
+        est[i] = qc_fast_slerp(a + 4 * i, b + 4 * i, eta ? eta[i] : eta1, want + 4 * i);
+    tk_fill(got, NMAX * 4);
+    st = eta ? qc_fast_slerp_n(n, a, b, eta, got, &fb, &nb)
+             : qc_fast_slerp_n_scalar(n, a, b, eta1, got, &fb, &nb);
+    check_batch(eta ? "slerp_n" : "slerp_n_scalar", path, n, st, fb, nb, got, want, est, 4);
+}
+
 START_TEST(test_batch_equals_single_on_every_path) {
     char saved[32];
     size_t p;
@@ -143,6 +163,23 @@ START_TEST(test_batch_equals_single_on_every_path) {
                            qc_fast_rotate_inverse, n, q1, 4, 1, v, 3, 0, 3);
                 run_unary("to_matrix_n", P, qc_fast_to_matrix_n, qc_fast_to_matrix, n, q, 4, 9);
                 run_unary("normalize_n", P, qc_fast_normalize_n, qc_fast_normalize, n, q, 4, 4);
+                run_unary("expmap_n", P, qc_fast_expmap_n, qc_fast_expmap, n, v, 3, 4);
+                run_unary("logmap_n", P, qc_fast_logmap_n, qc_fast_logmap, n, q, 4, 3);
+                run_binary("boxplus_n", P, qc_fast_boxplus_n, qc_fast_boxplus, n, q, 4, 0, v, 3,
+                           0, 4);
+                run_binary("boxminus_n", P, qc_fast_boxminus_n, qc_fast_boxminus, n, q, 4, 0, q2,
+                           4, 0, 3);
+                {
+                    static double eta[NMAX];
+                    static const double special[] = {0.0, 1.0, -0.5, 2.5, 0x1p21, NAN, 1e6};
+                    for (i = 0; i < n; ++i) {
+                        uint64_t k = tk_next(&g) % 16;
+                        eta[i] = k < 7 ? special[k] : tk_range(&g, -0.5, 1.5);
+                    }
+                    run_slerp(P, n, q, q2, eta, 0.0);
+                    run_slerp(P, n, q, q2, NULL, eta[0]);
+                    run_slerp(P, n, q, q2, NULL, 0.3);
+                }
             }
         }
     }
@@ -195,6 +232,39 @@ START_TEST(test_single_contract) {
 }
 END_TEST
 
+/* SLERP's conventions: eta = 0 gives q1 and eta = 1 the nearer sign of q2, bit for bit; at
+ * exactly 180 degrees apart the accurate function's geodesic. */
+START_TEST(test_slerp_contract) {
+    tk_rng g = {11};
+    int k, i;
+    for (k = 0; k < 100; ++k) {
+        double a[4], b[4], o[4], r[4], nb[4];
+        tk_unit_quat(&g, a);
+        tk_unit_quat(&g, b);
+        ck_assert_int_eq(qc_fast_slerp(a, b, 0.0, o), QC_OK);
+        ck_assert_mem_eq(o, a, sizeof o);
+        ck_assert_int_eq(qc_fast_slerp(a, b, 1.0, o), QC_OK);
+        ck_assert_int_eq(qc_slerp(a, b, 1.0, r), QC_OK);
+        ck_assert_mem_eq(o, r, sizeof o);
+        for (i = 0; i < 4; ++i) nb[i] = -b[i];
+        ck_assert_int_eq(qc_fast_slerp(a, nb, 1.0, o), QC_OK);
+        ck_assert_mem_eq(o, r, sizeof o);
+    }
+    {
+        const double one[4] = {1, 0, 0, 0}, y[4] = {0, 0, -1, 0}, z[4] = {0, 0, 0, 1};
+        double o[4], r[4];
+        ck_assert_int_eq(qc_fast_slerp(one, y, 0.5, o), QC_OK);
+        ck_assert_int_eq(qc_slerp(one, y, 0.5, r), QC_OK);
+        for (i = 0; i < 4; ++i) ck_assert(fabs(o[i] - r[i]) <= 4 * TK_U);
+        ck_assert_int_eq(qc_fast_slerp(z, y, 0.25, o), QC_OK);
+        ck_assert_int_eq(qc_slerp(z, y, 0.25, r), QC_OK);
+        for (i = 0; i < 4; ++i) ck_assert(fabs(o[i] - r[i]) <= 4 * TK_U);
+        ck_assert_int_eq(qc_fast_slerp(one, y, NAN, o), QC_ERR_NOT_FINITE);
+        ck_assert_int_eq(qc_fast_slerp_n(2, one, one, NULL, o, NULL, NULL), QC_ERR_NULL_POINTER);
+    }
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("fast_paths");
     TCase *tc = tcase_create("paths");
@@ -202,6 +272,7 @@ int main(void) {
     tcase_add_test(tc, test_batch_equals_single_on_every_path);
     tcase_add_test(tc, test_in_place);
     tcase_add_test(tc, test_single_contract);
+    tcase_add_test(tc, test_slerp_contract);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -30,6 +30,35 @@ program test_fast
   call qc_to_matrix(q(:, 3), A)
   call check_close(R, A, 4 * u, 'fast_to_matrix ~ to_matrix')
 
+  call qc_fast_expmap(v(:, 5), r4)
+  call qc_expmap(v(:, 5), a4)
+  call check_close(r4, a4, 6 * u, 'fast_expmap ~ expmap')
+  call qc_fast_logmap(q(:, 5), r3)
+  call qc_logmap(q(:, 5), a3)
+  call check_close(r3, a3, 6 * u * max(1d0, norm2(a3)), 'fast_logmap ~ logmap')
+  call qc_fast_boxplus(q(:, 6), v(:, 6), r4)
+  call qc_boxplus(q(:, 6), v(:, 6), a4)
+  call check_close(r4, a4, 6 * u, 'fast_boxplus ~ boxplus')
+  call qc_fast_boxminus(q(:, 7), p(:, 7), r3)
+  call qc_boxminus(q(:, 7), p(:, 7), a3)
+  call check_close(r3, a3, 7 * u * max(1d0, norm2(a3)), 'fast_boxminus ~ boxminus')
+  call qc_fast_expmap_n(nn, v, o4)
+  ok = .true.
+  do k = 1, n
+    call qc_fast_expmap(v(:, k), r4)
+    ok = ok .and. all(o4(:, k) == r4)
+  end do
+  call check(ok, 'fast_expmap_n = fast_expmap')
+  call qc_fast_boxminus_n(nn, q, p, o3)
+  ok = .true.
+  do k = 1, n
+    call qc_fast_boxminus(q(:, k), p(:, k), r3)
+    ok = ok .and. all(o3(:, k) == r3)
+  end do
+  call check(ok, 'fast_boxminus_n = fast_boxminus')
+  call qc_fast_logmap([2d0, 0d0, 0d0, 0d0], r3, stat=st)
+  call check(st == QC_ERR_NOT_UNIT, 'fast_logmap: QC_ERR_NOT_UNIT')
+
   call qc_fast_compose_n(nn, q, p, o4)
   ok = .true.
   do k = 1, n

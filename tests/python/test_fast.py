@@ -26,6 +26,10 @@ def test_names_are_the_fast_functions():
     ("rotate_inverse", lambda q, p, v: (q, v), 6),
     ("to_matrix", lambda q, p, v: (q,), 5),
     ("normalize", lambda q, p, v: (3.0 * q,), 5),
+    ("expmap", lambda q, p, v: (v,), 6),
+    ("logmap", lambda q, p, v: (q,), 6),
+    ("boxplus", lambda q, p, v: (q, v), 6),
+    ("boxminus", lambda q, p, v: (q, p), 7),
 ])
 def test_close_to_the_accurate_tier(rng, name, args, bound):
     q, p, v = unit(rng, 200), unit(rng, 200), rng.normal(size=(200, 3))
@@ -33,6 +37,8 @@ def test_close_to_the_accurate_tier(rng, name, args, bound):
     got, ref = getattr(fast, name)(*a), getattr(qc, name)(*a)
     assert got.shape == ref.shape
     scale = np.linalg.norm(v, axis=1) if name.startswith("rotate") else 1.0
+    if name in ("logmap", "boxminus"):  # rotation vectors: relative, absolute below 1 rad
+        scale = np.maximum(np.linalg.norm(ref, axis=1), 1.0)
     err = np.linalg.norm((got - ref).reshape(200, -1), axis=1) / scale
     assert err.max() <= bound * U
     # the batch call gives the single calls' bits

@@ -354,6 +354,17 @@ FUNCTIONS = {
     'qc_fast_rotate_inverse_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
     'qc_fast_to_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'R', 'first_bad', 'n_bad')),
     'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_expmap': (c_int32, (c_void_p, c_void_p), ('v', 'q')),
+    'qc_fast_logmap': (c_int32, (c_void_p, c_void_p), ('q', 'v')),
+    'qc_fast_boxplus': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
+    'qc_fast_boxminus': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'p', 'out')),
+    'qc_fast_slerp': (c_int32, (c_void_p, c_void_p, c_double, c_void_p), ('q1', 'q2', 'eta', 'out')),
+    'qc_fast_expmap_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'v', 'q', 'first_bad', 'n_bad')),
+    'qc_fast_logmap_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'first_bad', 'n_bad')),
+    'qc_fast_boxplus_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_boxminus_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_slerp_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'eta', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_slerp_n_scalar': (c_int32, (c_size_t, c_void_p, c_void_p, c_double, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'eta', 'out', 'first_bad', 'n_bad')),
 }
 
 # the ctypes calls release the GIL (batches, callbacks, handles)
@@ -538,6 +549,17 @@ _c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
 _c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
 _c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
 _c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
+_c_qc_fast_expmap = _lib.qc_fast_expmap
+_c_qc_fast_logmap = _lib.qc_fast_logmap
+_c_qc_fast_boxplus = _lib.qc_fast_boxplus
+_c_qc_fast_boxminus = _lib.qc_fast_boxminus
+_c_qc_fast_slerp = _lib.qc_fast_slerp
+_c_qc_fast_expmap_n = _lib.qc_fast_expmap_n
+_c_qc_fast_logmap_n = _lib.qc_fast_logmap_n
+_c_qc_fast_boxplus_n = _lib.qc_fast_boxplus_n
+_c_qc_fast_boxminus_n = _lib.qc_fast_boxminus_n
+_c_qc_fast_slerp_n = _lib.qc_fast_slerp_n
+_c_qc_fast_slerp_n_scalar = _lib.qc_fast_slerp_n_scalar
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -718,6 +740,17 @@ _S_qc_fast_rotate_inverse_n = _rt.Spec('qc_fast_rotate_inverse_n', _c_qc_fast_ro
 _S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_rotate_inverse_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_expmap = _rt.Spec('qc_fast_expmap', _c_qc_fast_expmap, [('v', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_expmap_n')])
+_S_qc_fast_logmap = _rt.Spec('qc_fast_logmap', _c_qc_fast_logmap, [('q', 'ind', (4,)), ('v', 'outd', (3,))], 'c_int32', True, [((True,), 'qc_fast_logmap_n')])
+_S_qc_fast_boxplus = _rt.Spec('qc_fast_boxplus', _c_qc_fast_boxplus, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_boxplus_n')])
+_S_qc_fast_boxminus = _rt.Spec('qc_fast_boxminus', _c_qc_fast_boxminus, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,))], 'c_int32', True, [((True, True), 'qc_fast_boxminus_n')])
+_S_qc_fast_slerp = _rt.Spec('qc_fast_slerp', _c_qc_fast_slerp, [('q1', 'ind', (4,)), ('q2', 'ind', (4,)), ('eta', 'f', None), ('out', 'outd', (4,))], 'c_int32', True, [((True, True, True), 'qc_fast_slerp_n'), ((True, True, False), 'qc_fast_slerp_n_scalar')])
+_S_qc_fast_expmap_n = _rt.Spec('qc_fast_expmap_n', _c_qc_fast_expmap_n, [('n', 'n', None), ('v', 'indn', (3,)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_logmap_n = _rt.Spec('qc_fast_logmap_n', _c_qc_fast_logmap_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_boxplus_n = _rt.Spec('qc_fast_boxplus_n', _c_qc_fast_boxplus_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_boxminus_n = _rt.Spec('qc_fast_boxminus_n', _c_qc_fast_boxminus_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_slerp_n = _rt.Spec('qc_fast_slerp_n', _c_qc_fast_slerp_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('eta', 'indn', ()), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_slerp_n_scalar = _rt.Spec('qc_fast_slerp_n_scalar', _c_qc_fast_slerp_n_scalar, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('eta', 'f', None), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 
 def version_number():
@@ -9427,6 +9460,491 @@ def fast_normalize_n(q, *, out=None):
     return _ap(168, (q,), (out,), (), ('out',))
 
 
+def fast_expmap(v, *, q=None, out=None):
+    """q = Exp(v) (qc_expmap()'s contract, eq. 13, 15) with polynomial sin and cos.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (..., 3)
+        rotation vector, radians [3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        the rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of v is not finite.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_expmap(const double v[3], double q[4])"""
+    if out is not None:
+        q = out
+    return _ap(179, (v,), (q,))
+
+
+def fast_logmap(q, *, v=None, out=None):
+    """v = Log(q) (qc_logmap()'s contract, shortest branch) with a polynomial atan2.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        its rotation vector, radians, |v| in [0, pi] [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_logmap(const double q[4], double v[3])"""
+    if out is not None:
+        v = out
+    return _ap(180, (q,), (v,))
+
+
+def fast_boxplus(q, v, *, out=None):
+    """out = q (+) v = q Exp(v) (qc_boxplus()'s contract, eq. 32) in plain arithmetic.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation [4; unit quaternion]
+    v : array_like of real numbers, shape (..., 3)
+        the perturbation in q's body frame, radians [3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q Exp(v) [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxplus(const double q[4], const double v[3], double out[4])"""
+    return _ap(181, (q, v), (out,))
+
+
+def fast_boxminus(q, p, *, out=None):
+    """out = q (-) p = Log(p^-1 q) (qc_boxminus()'s contract, eq. 33, shortest branch) in plain
+    arithmetic.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation [4; unit quaternion]
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation [4; unit quaternion]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        q (-) p, radians, |out| in [0, pi] [3]
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxminus(const double q[4], const double p[4], double out[3])"""
+    return _ap(182, (q, p), (out,))
+
+
+def fast_slerp(q1, q2, eta, *, out=None):
+    """SLERP on the shortest geodesic (qc_slerp()'s contract, eq. 35-37) in plain arithmetic.
+
+    Computed as a q1 + b q2 (the sign of q2 nearer q1) with the angle Omega between them from 2
+    atan2(|q1 - q2|, |q1 + q2|) and a, b from sin(x)/x, the same curve as q1 (+) eta (q2 (-)
+    q1). Any finite eta (extrapolated outside [0, 1]); eta = 0 returns q1 and eta = 1 the
+    geodesic's end (q2 or -q2), bit for bit; at exactly 180 degrees apart (q1 . q2 = 0) the
+    geodesic of qc_boxminus()'s sign rule.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 0 [4; unit quaternion]
+    q2 : array_like of real numbers, shape (..., 4)
+        the rotation at eta = 1 [4; unit quaternion]
+    eta : float or array_like, shape (...)
+        the interpolation parameter, any finite value
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        the interpolated rotation [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        q1, q2 or eta is not finite.
+    NotUnitError
+        q1 or q2 is not within qc_unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_slerp(const double q1[4], const double q2[4], double eta, double out[4])"""
+    return _ap(183, (q1, q2, eta), (out,))
+
+
+def fast_expmap_n(v, *, q=None, out=None):
+    """The batch form of fast_expmap: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    q_i = Exp(v_i) (qc_fast_expmap()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    v : array_like of real numbers, shape (n, 3)
+        rotation vectors, radians [n x 3]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_expmap_n(size_t n, const double *v, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _ap(179, (v,), (q,), (), ('q',))
+
+
+def fast_logmap_n(q, *, v=None, out=None):
+    """The batch form of fast_logmap: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    v_i = Log(q_i) (qc_fast_logmap()), shortest branch.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    v : ndarray of float64, shape (..., 3)
+        rotation vectors, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_logmap_n(size_t n, const double *q, double *v, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        v = out
+    return _ap(180, (q,), (v,), (), ('v',))
+
+
+def fast_boxplus_n(q, v, *, out=None):
+    """The batch form of fast_boxplus: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (+) v_i (qc_fast_boxplus()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations [n x 4; unit quaternions]
+    v : array_like of real numbers, shape (n, 3)
+        perturbations, radians [n x 3]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        perturbed rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxplus_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(181, (q, v), (out,), (), ('out',))
+
+
+def fast_boxminus_n(q, p, *, out=None):
+    """The batch form of fast_boxminus: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (-) p_i (qc_fast_boxminus()), shortest branch.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        end rotations [n x 4; unit quaternions]
+    p : array_like of real numbers, shape (n, 4)
+        start rotations [n x 4; unit quaternions]
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        differences, radians [n x 3]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxminus_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(182, (q, p), (out,), (), ('out',))
+
+
+def fast_slerp_n(q1, q2, eta, *, out=None):
+    """The batch form of fast_slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = slerp(q1_i, q2_i, eta_i) (qc_fast_slerp()), shortest path, any finite eta_i.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 0 [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 1 [n x 4; unit quaternions]
+    eta : array_like of real numbers, shape (n,)
+        interpolation parameters [n values]
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        interpolated rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_slerp_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(183, (q1, q2, eta), (out,), (), ('out',))
+
+
+def fast_slerp_n_scalar(q1, q2, eta, *, out=None):
+    """The batch form of fast_slerp: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    As qc_fast_slerp_n() with the same eta for every element.
+
+    A non-finite eta fails every element (QC_ERR_NOT_FINITE, *n_bad = n).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q1 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 0 [n x 4; unit quaternions]
+    q2 : array_like of real numbers, shape (n, 4)
+        rotations at eta = 1 [n x 4; unit quaternions]
+    eta : float or array_like, shape (...)
+        the interpolation parameter of every element
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        interpolated rotations [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta, double *out, size_t *first_bad, size_t *n_bad)"""
+    return _ap(183, (q1, q2, eta), (out,), (), ('out',))
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -9486,8 +10004,9 @@ __all__ = [
     'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
     'uniform_rotation', 'random_rotation', 'random_rotation_n', 'random_rotation_near',
     'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
-    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'Diff', 'Euler', 'Frame',
-    'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
+    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_expmap', 'fast_logmap',
+    'fast_boxplus', 'fast_boxminus', 'fast_slerp', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp',
+    'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
     'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError', 'NotRotationError',
     'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError', 'TooFewSamplesError',
     'UnsortedError', 'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError',
