@@ -96,5 +96,6 @@ constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     k.compose_j_nn = jkernel<T, Q, Q, Q, FastComposeJOp>;
     k.rotate_j_nn = jkernel<T, Q, V3, V3, FastRotateJOp>;
     k.compose_one = fast_compose_one;
+    fill_fast_circle<T>(k);
     return k;
 }

@@ -30,6 +30,12 @@ struct Kernels {
     JKernel rotate_j_nn = nullptr;   // R(a_i) b_i; -R(a_i) [b_i x], R(a_i)
     // qc_fast_compose's quick path in one vector: true when it stored out (the same bits)
     bool (*compose_one)(const double* a, const double* b, double* out) = nullptr;
+    // the circle functions (src/lanes/fast_circle.hpp)
+    Kernel expmap_n = nullptr;      // out_i = Exp(a_i) (a: n x 3), b unused
+    Kernel logmap_n = nullptr;      // out_i = Log(a_i) (out: n x 3), b unused
+    Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
+    Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
+    SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
 };
 
 // The table of the active dispatch path (never null).
