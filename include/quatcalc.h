@@ -479,11 +479,15 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]);
 /**
  * \brief The quaternion q with R(q) = R of a rotation matrix.
  *
- * Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined
- * by one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
- * quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
- * orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then
- * the quaternion of the rotation nearest to R (within ~1 u, \ref rotation "Rotations").
+ * R must be orthonormal within qc_rotation_matrix_tolerance() (every entry of R^T R - I,
+ * computed with exact products) and have det R > 0; the result is then the quaternion of the
+ * rotation nearest to R in the Frobenius norm, within 1.5 u (measured 0.85 u, \ref rotation
+ * "Rotations"), for every rotation, 180 degrees included. Method: Shepperd's estimate (the
+ * column of largest diagonal of the 4x4 symmetric matrix whose dominant eigenvector is that
+ * quaternion, Bar-Itzhack) corrected to first order for the defect E = R^T R - I. Where
+ * max |E| <= 2^-30 (every matrix rounded from an exact rotation, and any within ~1e-9 of
+ * orthonormal) that is the result; matrices further from orthonormal are refined by power
+ * iteration (up to three steps), which costs several times more.
  * \param[in]  R \qc{3x3,rot} the rotation matrix
  * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
  * \retval ::QC_OK                success
@@ -2246,8 +2250,8 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *fi
                                 size_t *n_bad);
 
 /**
- * \brief q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the
- *        same orthonormality test).
+ * \brief q_i with R(q_i) = R_i (qc_from_matrix(): the quaternion of the nearest rotation,
+ *        canonical q0 >= 0, the same orthonormality test).
  * \param[in]  n         \qc{count} number of elements
  * \param[in]  R         \qc{n*3x3,rot} rotation matrices
  * \param[out] q         \qc{n*4,unit} their quaternions

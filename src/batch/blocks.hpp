@@ -53,6 +53,15 @@ template <class L>
 inline void load(Rows<1>, const double* p, std::size_t j, typename L::V* x) {
     std::memcpy(x, p + j, sizeof *x);
 }
+// 3x3 matrices: transposed through the stack (a Pair's V is its two halves in order)
+template <class L>
+inline void load(Rows<9>, const double* p, std::size_t j, typename L::V* x) {
+    alignas(64) double t[9][L::W];
+    const double* a = p + 9 * j;
+    for (std::size_t l = 0; l < L::W; ++l)
+        for (int k = 0; k < 9; ++k) t[k][l] = a[9 * l + k];
+    for (int k = 0; k < 9; ++k) std::memcpy(&x[k], t[k], sizeof x[k]);
+}
 template <class L, int N>
 inline void load(One<N>, const double* p, std::size_t, typename L::V* x) {
     for (int k = 0; k < N; ++k) x[k] = L::set1(p[k]);
@@ -218,6 +227,7 @@ QC_BATCH_OP(ExpmapOp, false, false, L_::expmap_checked<L>(a, o))
 QC_BATCH_OP(LogmapOp, true, true, L_::logmap_checked<L>(a, o))
 QC_BATCH_OP(BoxminusOp, true, true, L_::boxminus_checked<L>(a, b, o))
 QC_BATCH_OP(BoxplusOp, true, true, L_::boxplus_checked<L>(a, b, o))
+QC_BATCH_OP(FromMatrixOp, false, false, L_::from_matrix_checked<L>(a, o))
 #undef QC_BATCH_OP
 
 // single: the width-1 table of the same path (for the single-element entry points), or null.
@@ -244,6 +254,7 @@ constexpr quatcalc::batch::Kernels make_table(const char* name,
     k.slerp_n = slerp_kernel<T>;
     k.boxminus_n = kernel<T, Q, Q, V3, BoxminusOp>;
     k.boxplus_n = kernel<T, Q, V3, Q, BoxplusOp>;
+    k.from_matrix_n = kernel<T, Rows<9>, None, Q, FromMatrixOp>;
     k.compose_j_n = jkernel<T, Q, Q, Q, ComposeJOp>;
     k.between_j_n = jkernel<T, Q, Q, Q, BetweenJOp>;
     k.inverse_j_n = jkernel<T, Q, None, Q, InverseJOp>;

@@ -48,6 +48,8 @@ struct Kernels {
     SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
     Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
     Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
+    // out_i = the quaternion of the rotation nearest to a_i (a: n x 9), b unused
+    Kernel from_matrix_n = nullptr;
     // value and Jacobians (eq. 74-85), a_i, b_i rotations as the C layer uses them:
     JKernel compose_j_n = nullptr;   // a_i b_i; R(b_i)^T, I
     JKernel between_j_n = nullptr;   // a_i^-1 b_i; -R(a_i^-1 b_i)^T, I

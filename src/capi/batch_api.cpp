@@ -246,9 +246,15 @@ QC_API qc_status qc_from_matrix_n(size_t n, const double* R, double* q, size_t* 
         if (precheck(fn, n, first_bad, n_bad, {{R, "R"}, {q, "q"}}, &st)) return st;
         if (overlapping(fn, n, first_bad, n_bad, {in_n(R, "R", 9), out_n(q, "q", 4)}, &st))
             return st;
-        // The element is qc_from_matrix itself (its rotation test lives there).
-        return run_scalar(fn, n, first_bad, n_bad,
-                          [&](std::size_t i) { return qc_from_matrix(R + 9 * i, q + 4 * i); });
+        const batch::Kernels& K = batch::active();
+        return run(fn, n, first_bad, n_bad, K.from_matrix_n, K.width, R, nullptr, q,
+                   [&](std::size_t i) {
+                       Args a(fn);
+                       Mat3 M;
+                       a.finite(R + 9 * i, 9, "R").rotation(R + 9 * i, "R", M);
+                       if (!a) return a.status;
+                       return a.commit(Out(q + 4 * i, from_matrix(M)));
+                   });
     });
 }
 

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "../lanes/rotation.hpp"
+
 namespace quatcalc {
 namespace capi {
 thread_local char t_message[640];
@@ -56,17 +58,21 @@ Args& Args::unit(const double* q, const char* name, Quat& out) {
 
 Args& Args::rotation(const double* R, const char* name, Mat3& out) {
     if (status != QC_OK) return *this;
-    const Mat3 M = Eigen::Map<const Mat3>(R);
-    const double worst = (M.transpose() * M - Mat3::Identity()).cwiseAbs().maxCoeff();
-    const double det = M.determinant();
-    if (!(worst <= kRotationMatrixTolerance && det > 0.0)) {
+    // the kernels' check at width 1 (lanes::rotation_matrix_ok)
+    double e[6];
+    lanes::gram_defect<lanes::Scalar>(R, e);
+    const double det = lanes::det3<lanes::Scalar>(R);
+    if (!lanes::rotation_matrix_ok<lanes::Scalar>(e, det)) {
+        double worst = 0.0;
+        for (const double x : e)
+            if (!(std::fabs(x) <= worst)) worst = std::fabs(x);  // (NaN stays)
         status = fail(fn, QC_ERR_NOT_ROTATION,
                       "argument '%s' is not a rotation: max |R^T R - I| = %.3g (tolerance %g), "
                       "det R = %.17g",
                       name, worst, kRotationMatrixTolerance, det);
         return *this;
     }
-    out = M;
+    out = Eigen::Map<const Mat3>(R);
     return *this;
 }
 

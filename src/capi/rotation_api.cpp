@@ -70,7 +70,10 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
 QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
     return entry(__func__, [&](Args& a) {
         Mat3 M;
-        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R").rotation(R, "R", M);
+        a.ptr(R, "R").ptr(q, "q");
+        if (!a) return a.status;
+        if (batch::one(&batch::Kernels::from_matrix_n, R, nullptr, q)) return QC_OK;
+        a.finite(R, 9, "R").rotation(R, "R", M);
         if (!a) return a.status;
         return a.commit(Out(q, from_matrix(M)));
     });

@@ -102,73 +102,15 @@ inline Mat3 to_matrix(const Quat& q) {
     return hi;
 }
 
-// Shepperd's method gives a first estimate c: the column of M(R) with the largest diagonal,
-// where M is the symmetric 4x4 with M(R(q)) = 4 q q^T, linear in R (m00 = 1 + tr R,
-// m01 = R21 - R12, ...), so the square root is never taken of a cancelled small number.
-// Then one step of power iteration, q = M c / |M c|: since q^T M q = tr(R(q)^T R) + 1, M's
-// dominant eigenvector is the quaternion of the rotation nearest to R (Frobenius norm,
-// Bar-Itzhack), and M's other eigenvalues are O(|R^T R - I|) against ~4, so the step removes
-// the first-order error of Shepperd's estimate (of the order of the rounding of R's entries,
-// up to ~2 u; more steps for a matrix further from orthonormal). The step is evaluated in
-// double-double (M's entries are exact sums of R's, products exact) so that its own rounding does
-// not bring back what it removes. Result canonical, unit.
+// The quaternion (canonical, unit) of the rotation nearest to R (Frobenius norm), R within
+// the rotation-matrix tolerance of orthonormal: lanes::nearest_rotation (Shepperd's estimate with
+// its first-order correction, power iteration only for matrices further from orthonormal than
+// kMatrixFirstOrder) at width 1.
 inline Quat from_matrix(const Mat3& R) {
-    auto sum3 = [](double a, double b, double c, double d) {  // a + b + c + d, double-double
-        return dd_add(dd_add(two_sum(a, b), c), d);
-    };
-    const double r00 = R(0, 0), r11 = R(1, 1), r22 = R(2, 2);
-    DD m[4][4];
-    m[0][0] = sum3(1.0, r00, r11, r22);
-    m[1][1] = sum3(1.0, r00, -r11, -r22);
-    m[2][2] = sum3(1.0, -r00, r11, -r22);
-    m[3][3] = sum3(1.0, -r00, -r11, r22);
-    m[0][1] = m[1][0] = two_sum(R(2, 1), -R(1, 2));
-    m[0][2] = m[2][0] = two_sum(R(0, 2), -R(2, 0));
-    m[0][3] = m[3][0] = two_sum(R(1, 0), -R(0, 1));
-    m[1][2] = m[2][1] = two_sum(R(0, 1), R(1, 0));
-    m[1][3] = m[3][1] = two_sum(R(0, 2), R(2, 0));
-    m[2][3] = m[3][2] = two_sum(R(1, 2), R(2, 1));
-    int k = 0;
-    for (int i = 1; i < 4; ++i)
-        if (m[i][i].hi > m[k][k].hi) k = i;
-    // one power-iteration step from the unit estimate c: M c / |M c|
-    auto step = [&m](const double* c, double* out) {
-        Split sc[4];
-        DD p[4];
-        double ph[4];
-        for (int j = 0; j < 4; ++j) sc[j] = split(c[j]);
-        for (int i = 0; i < 4; ++i) {
-            DD s{0.0, 0.0};
-            for (int j = 0; j < 4; ++j) {
-                const DD t = two_prod(split(m[i][j].hi), sc[j]);
-                s = dd_add(s, DD{t.hi, t.lo + m[i][j].lo * c[j]});
-            }
-            p[i] = s;
-            ph[i] = s.hi;
-        }
-        // |p| with p's low parts: |p_hi + p_lo| = |p_hi| + p_hi.p_lo/|p_hi| + O(u^2)
-        DD n = dd_norm<4>(ph);
-        n = fast_two_sum(
-            n.hi,
-            n.lo + (ph[0] * p[0].lo + ph[1] * p[1].lo + ph[2] * p[2].lo + ph[3] * p[3].lo) / n.hi);
-        for (int i = 0; i < 4; ++i) out[i] = dd_div(p[i], n).hi;
-    };
-    double c[4] = {m[0][k].hi, m[1][k].hi, m[2][k].hi, m[3][k].hi};
-    const double cn = scaled_norm<4>(c);
-    for (double& ci : c) ci /= cn;
-    // Each step shrinks the error by ~|R^T R - I|/4: one step suffices for a matrix that is
-    // orthonormal to rounding; one further from it (up to the accepted tolerance) takes up to
-    // two more, detected by how far the step moved.
-    double r[4];
-    for (int it = 0; it < 3; ++it) {
-        step(c, r);
-        const double d = std::fabs(r[0] - c[0]) + std::fabs(r[1] - c[1]) + std::fabs(r[2] - c[2]) +
-                         std::fabs(r[3] - c[3]);
-        for (int i = 0; i < 4; ++i) c[i] = r[i];
-        if (d < 0x1p-30) break;
-    }
-    const Quat q(c[0], c[1], c[2], c[3]);
-    return canonical(q);
+    double e[6], q[4];
+    lanes::gram_defect<Scalar>(R.data(), e);
+    lanes::nearest_rotation<Scalar>(R.data(), e, q);
+    return Quat(q[0], q[1], q[2], q[3]);
 }
 
 // Eq. 17: R(q) v = q v q^-1 for q/|q|, within ~0.5 ulp of |v| per component however v and

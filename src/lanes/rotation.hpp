@@ -260,5 +260,189 @@ inline typename T::M to_matrix_checked(const typename T::V* q, typename T::V* R)
     return T::mand(in_product_range<T, 4>(q), clearly_unit<T>(q));
 }
 
+// ---- Eq. 16 inverted: the quaternion of the rotation nearest to a matrix ---------------------
+// Matrices row-major. M(R) is the symmetric 4x4 with M(R(q)) = 4 q q^T, affine in R:
+//   m00 = 1 + R00 + R11 + R22   m11 = 1 + R00 - R11 - R22   m22 = 1 - R00 + R11 - R22
+//   m33 = 1 - R00 - R11 + R22   m01 = R21 - R12   m02 = R02 - R20   m03 = R10 - R01
+//   m12 = R01 + R10             m13 = R02 + R20   m23 = R12 + R21
+// Since q^T M q = tr(R(q)^T R) + 1, M's dominant eigenvector is the quaternion of the rotation
+// nearest to R in the Frobenius norm (Bar-Itzhack); for an exact rotation every column of M is
+// a multiple of q.
+
+// E = R^T R - I, upper triangle e = E00 E01 E02 E11 E12 E22: exact products, their high parts
+// summed by two_sums with every error added, one rounding (the 1 of E_ii subtracted exactly, by
+// Sterbenz, near orthonormal): within ~u |E_ij| + O(u^2), so that a defect of a few u is seen
+// as it is. Entries in the exact-product range.
+template <class T>
+inline void gram_defect(const typename T::V* R, typename T::V* e) {
+    using D = DDv<T>;
+    int n = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i; j < 3; ++j) {
+            const D p0 = two_prod<T>(R[i], R[j]), p1 = two_prod<T>(R[3 + i], R[3 + j]),
+                    p2 = two_prod<T>(R[6 + i], R[6 + j]);
+            const D s1 = two_sum<T>(p0.hi, p1.hi), s2 = two_sum<T>(s1.hi, p2.hi);
+            const typename T::V hi = i == j ? s2.hi - T::set1(1.0) : s2.hi;
+            e[n++] = hi + ((s1.lo + s2.lo) + ((p0.lo + p1.lo) + p2.lo));
+        }
+}
+// det R by cofactors of the first row (its sign is all the check reads).
+template <class T>
+inline typename T::V det3(const typename T::V* R) {
+    return (R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6])) +
+           R[2] * (R[3] * R[7] - R[4] * R[6]);
+}
+
+// M(R) without its constant (linear in X): diagonal d, off-diagonal o (m01 m02 m03 m12 m13 m23).
+template <class T>
+inline void matrix_m_linear(const typename T::V* X, typename T::V* d, typename T::V* o) {
+    d[0] = (X[0] + X[4]) + X[8];
+    d[1] = (X[0] - X[4]) - X[8];
+    d[2] = (X[4] - X[0]) - X[8];
+    d[3] = (X[8] - X[0]) - X[4];
+    o[0] = X[7] - X[5];
+    o[1] = X[2] - X[6];
+    o[2] = X[3] - X[1];
+    o[3] = X[1] + X[3];
+    o[4] = X[2] + X[6];
+    o[5] = X[5] + X[7];
+}
+// M(R) exactly, as double-doubles (two_sums of R's entries).
+template <class T>
+inline void matrix_m(const typename T::V* R, DDv<T>* d, DDv<T>* o) {
+    using D = DDv<T>;
+    const typename T::V one = T::set1(1.0);
+    auto diag = [&](typename T::V a, typename T::V b, typename T::V c) {
+        const D s1 = two_sum<T>(one, a), s2 = two_sum<T>(s1.hi, b), s3 = two_sum<T>(s2.hi, c);
+        return D{s3.hi, (s1.lo + s2.lo) + s3.lo};
+    };
+    d[0] = diag(R[0], R[4], R[8]);
+    d[1] = diag(R[0], -R[4], -R[8]);
+    d[2] = diag(-R[0], R[4], -R[8]);
+    d[3] = diag(-R[0], -R[4], R[8]);
+    o[0] = two_sum<T>(R[7], -R[5]);
+    o[1] = two_sum<T>(R[2], -R[6]);
+    o[2] = two_sum<T>(R[3], -R[1]);
+    o[3] = two_sum<T>(R[1], R[3]);
+    o[4] = two_sum<T>(R[2], R[6]);
+    o[5] = two_sum<T>(R[5], R[7]);
+}
+// Entry (i, j) of M from its diagonal d and off-diagonal o.
+template <class X>
+inline const X& m_entry(const X* d, const X* o, int i, int j) {
+    static constexpr int k[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {1, 3, 0, 5}, {2, 4, 5, 0}};
+    return i == j ? d[i] : o[k[i][j]];
+}
+
+// One power-iteration step c -> M c / |M c| in double-double (M exact, products exact, Dot2
+// sums), rounded to double.
+template <class T>
+inline void nearest_rotation_step(const DDv<T>* d, const DDv<T>* o, const typename T::V* c,
+                                  typename T::V* out) {
+    using V = typename T::V;
+    using D = DDv<T>;
+    D p[4];
+    V ph[4];
+    for (int i = 0; i < 4; ++i) {
+        D t[4];
+        for (int j = 0; j < 4; ++j) {
+            const D& m = m_entry(d, o, i, j);
+            t[j] = two_prod<T>(m.hi, c[j]);
+            t[j].lo = t[j].lo + m.lo * c[j];
+        }
+        p[i] = sum4_dd<T>(t[0], t[1], t[2], t[3]);
+        ph[i] = p[i].hi;
+    }
+    // |p| with p's low parts: |p_hi + p_lo| = |p_hi| + p_hi.p_lo/|p_hi| + O(u^2)
+    D n = dd_sqrt<T>(dd_sum_squares<T, 4>(ph));
+    const V pl = ((ph[0] * p[0].lo + ph[1] * p[1].lo) + ph[2] * p[2].lo) + ph[3] * p[3].lo;
+    n = fast_two_sum<T>(n.hi, n.lo + pl / n.hi);
+    for (int i = 0; i < 4; ++i) out[i] = dd_div<T>(p[i], n).hi;
+}
+
+// The quaternion (canonical, unit) of the rotation nearest to R, given e = gram_defect(R), for
+// max |E| <= kRotationMatrixTolerance.
+// Shepperd's estimate is M's column k of largest diagonal (m_kk >= 1, so nothing cancelled is
+// divided by), normalised. It is off from the nearest rotation by the symmetric part of R's
+// defect: R = Rn P with P = (R^T R)^(1/2) = I + E/2 + O(E^2), and one column of M(R) is that of
+// M(Rn) (a multiple of the answer) plus one of M(Rn (P - I)), which is not. So the column is
+// taken of M(R) - M(R E/2) = M(Rn) + O(E^2): exact M(R) in double-double, the correction (of
+// the order of E) plainly, and the double-double column normalised with its low parts. For
+// max |E| <= kMatrixFirstOrder the O(E^2) left is below 2^-60 and the result is within ~0.9 u
+// of the nearest rotation; beyond, up to three power-iteration steps follow: each shrinks the
+// error by ~|E|/4 <= 2.5e-6, so a step that moved the estimate by less than 2^-40 leaves less
+// than 2^-58 and is the last (two steps from the corrected estimate, whose error is O(E^2)).
+// Operands: R's entries 0 or in the exact-product range.
+template <class T>
+inline void nearest_rotation(const typename T::V* R, const typename T::V* e, typename T::V* q) {
+    using V = typename T::V;
+    using D = DDv<T>;
+    D d[4], o[6];
+    matrix_m<T>(R, d, o);
+    // X = R E/2 and its part of M
+    const V h = T::set1(0.5);
+    const V E[9] = {e[0], e[1], e[2], e[1], e[3], e[4], e[2], e[4], e[5]};
+    V X[9], xd[4], xo[6];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            X[3 * i + j] =
+                h * ((R[3 * i] * E[j] + R[3 * i + 1] * E[3 + j]) + R[3 * i + 2] * E[6 + j]);
+    matrix_m_linear<T>(X, xd, xo);
+    // column k of the largest diagonal (the first of equal ones)
+    V ch[4], cl[4], best = d[0].hi;
+    for (int i = 0; i < 4; ++i) {
+        ch[i] = m_entry(d, o, i, 0).hi;
+        cl[i] = m_entry(d, o, i, 0).lo - m_entry(xd, xo, i, 0);
+    }
+    for (int k = 1; k < 4; ++k) {
+        const typename T::M take = T::gt(d[k].hi, best);
+        best = T::select(take, d[k].hi, best);
+        for (int i = 0; i < 4; ++i) {
+            ch[i] = T::select(take, m_entry(d, o, i, k).hi, ch[i]);
+            cl[i] = T::select(take, m_entry(d, o, i, k).lo - m_entry(xd, xo, i, k), cl[i]);
+        }
+    }
+    // c / |c| for c = ch + cl: |c|^2 = S + 2 ch.cl to O(u^2) (S exact squares), |c| = n + ne,
+    // and each q_i = c_i / |c| as r c_i corrected by its exact remainder (r = 1/n)
+    const D S = sum_squares<T, 4>(ch);
+    const V sl =
+        S.lo + T::set1(2.0) * (((ch[0] * cl[0] + ch[1] * cl[1]) + ch[2] * cl[2]) + ch[3] * cl[3]);
+    const V n = T::sqrt(S.hi), r = T::set1(1.0) / n;
+    const D nn = two_prod<T>(n, n);
+    const V ne = (((S.hi - nn.hi) - nn.lo) + sl) * (h * r);
+    for (int i = 0; i < 4; ++i) {
+        const V qi = ch[i] * r;
+        const D t = two_prod<T>(qi, n);
+        q[i] = qi + ((((ch[i] - t.hi) - t.lo) + cl[i]) - qi * ne) * r;
+    }
+    // matrices further from orthonormal: power iteration from there
+    typename T::M more = T::gt(max_abs<T, 6>(e), T::set1(kMatrixFirstOrder));
+    for (int it = 0; it < 3 && T::any(more); ++it) {
+        V s[4];
+        nearest_rotation_step<T>(d, o, q, s);
+        const V moved = ((T::abs(s[0] - q[0]) + T::abs(s[1] - q[1])) + T::abs(s[2] - q[2])) +
+                        T::abs(s[3] - q[3]);
+        for (int i = 0; i < 4; ++i) q[i] = T::select(more, s[i], q[i]);
+        more = T::mand(more, T::mnot(T::lt(moved, T::set1(0x1p-40))));
+    }
+    const typename T::M flip = canonical_flip<T>(q[0], q[1], q[2], q[3]);
+    for (int i = 0; i < 4; ++i) q[i] = T::select(flip, -q[i], q[i]);
+}
+
+// qc_from_matrix per lane. Lanes are reproduced when every entry of R is 0 or in the
+// exact-product range (then every exact product of gram_defect and nearest_rotation is one in
+// every traits; this excludes non-finite entries) and R passes the C layer's check.
+template <class T>
+inline typename T::M from_matrix_checked(const typename T::V* R, typename T::V* q) {
+    typename T::M ok = in_product_range<T, 9>(R);
+    if (!T::all(ok)) return ok;
+    typename T::V e[6];
+    gram_defect<T>(R, e);
+    ok = rotation_matrix_ok<T>(e, det3<T>(R));
+    if (!T::all(ok)) return ok;
+    nearest_rotation<T>(R, e, q);
+    return ok;
+}
+
 }  // namespace lanes
 }  // namespace quatcalc

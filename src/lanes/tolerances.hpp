@@ -14,6 +14,11 @@ namespace lanes {
 constexpr double kUnitTolerance = 1e-5;
 // A rotation matrix may have entries of R^T R - I this large (qc_from_matrix).
 constexpr double kRotationMatrixTolerance = 1e-5;
+// from_matrix: up to this max |R^T R - I| its first-order correction of Shepperd's estimate is
+// the nearest rotation to well within the accuracy limit (the neglected term is of the order of
+// the square of the defect: 2^-60 here); matrices further from orthonormal are refined by
+// power iteration.
+constexpr double kMatrixFirstOrder = 0x1p-30;
 // | |q| - 1 | up to this is "unit to rounding": such a q is used as it is, not as q/|q|.
 constexpr double kUnitToRounding = 4.0 * 0x1p-52;
 // Rotations in compensated arithmetic need | |q|^2 - 1 | below this; every
@@ -66,6 +71,16 @@ inline typename T::M as_rotation(typename T::V* q) {
     const typename T::M keep = T::le(e, T::set1(kUnitToRounding));
     for (int i = 0; i < 4; ++i) q[i] = T::select(keep, q[i], q[i] / n);
     return unit_norm_ok<T>(n);
+}
+// A rotation matrix as the C layer accepts it (qc_from_matrix): every entry of E = R^T R - I
+// (its upper triangle e, see lanes::gram_defect) at most kRotationMatrixTolerance in magnitude,
+// and det R > 0 (false for NaN).
+template <class T>
+inline typename T::M rotation_matrix_ok(const typename T::V* e, typename T::V det) {
+    const typename T::V tol = T::set1(kRotationMatrixTolerance);
+    typename T::M ok = T::gt(det, T::set1(0.0));
+    for (int i = 0; i < 6; ++i) ok = T::mand(ok, T::le(T::abs(e[i]), tol));
+    return ok;
 }
 // Every x_i is 0 or of magnitude >= kProductMin (a quick test first: none below the bound).
 template <class T, int N>

@@ -257,8 +257,14 @@ static void gen(tk_rng *g, int kind, double *x) {
         }
         case K_MAT: {
             double q[4];
+            /* rounded rotations and, moved entrywise, both sides of from_matrix's first-order
+             * test (2^-30), up to and beyond the tolerance; now and then a reflection */
+            static const double pert[] = {0.0, 0.0, 0.0, 1e-15, 1e-10, 1e-7, 3e-6, 2e-5};
+            double d;
             do unit_quat(g, q); while (qc_to_matrix(q, x) != QC_OK);
-            if ((tk_next(g) & 3) == 0) for (i = 0; i < 9; ++i) x[i] += tk_range(g, -1e-7, 1e-7);
+            d = pert[tk_next(g) % 8];
+            if (d > 0.0) for (i = 0; i < 9; ++i) x[i] += tk_range(g, -d, d);
+            if ((tk_next(g) % 16) == 0) for (i = 6; i < 9; ++i) x[i] = -x[i];
             break;
         }
         case K_ETA: {

@@ -157,6 +157,70 @@ START_TEST(test_small_angle_vector_part) {
 }
 END_TEST
 
+
+/* from_matrix on both sides of its decision (max |R^T R - I| <= 2^-30: Shepperd's estimate with
+ * its first-order correction; above: power iteration): matrices rounded from exact rotations of
+ * every regime, and the same with every entry moved by up to d (d from a few u to the
+ * accepted tolerance), against the quaternion of the rotation nearest to the double matrix.
+ * The defect is computed in quad to tell the sides apart; both must hold samples. */
+#define N_PERT 9
+static const double k_pert[N_PERT] = {0.0, 2e-16, 1e-14, 1e-12, 1e-10, 3e-10,
+                                      3e-9, 1e-7, 3e-6};
+static double fm_err[N_PERT][2];
+static int fm_count[N_PERT][2];
+
+static r128 defect128(const double *R) {
+    r128 m = 0, s;
+    int i, j, k;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            s = i == j ? -1 : 0;
+            for (k = 0; k < 3; ++k) s += (r128)R[3 * k + i] * R[3 * k + j];
+            if (fabsq(s) > m) m = fabsq(s);
+        }
+    return m;
+}
+
+static void measure_from_matrix(void) {
+    tk_rng g = {777};
+    int r, k, p, i;
+    for (p = 0; p < N_PERT; ++p)
+        for (r = 0; r < N_REG; ++r)
+            for (k = 0; k < 400; ++k) {
+                double q[4], R[9], out[4];
+                r128 qr[4], Rr[9], ref[4];
+                int side;
+                rand_rotation(&g, reg_angle(r), k & 1, qr, q);
+                r128_to_matrix(qr, Rr);
+                r128_store(R, Rr, 9);
+                for (i = 0; i < 9; ++i) R[i] += k_pert[p] * tk_range(&g, -1.0, 1.0);
+                if ((double)defect128(R) > qc_rotation_matrix_tolerance()) continue;
+                side = (double)defect128(R) > 0x1p-30;
+                r128_load(Rr, R, 9);
+                r128_from_matrix(Rr, ref);
+                if (qc_from_matrix(R, out) != QC_OK) { ++n_call_failures; continue; }
+                fm_err[p][side] = maxd(fm_err[p][side], r128_err_rel_sign(out, ref));
+                ++fm_count[p][side];
+            }
+    printf("from_matrix of perturbed matrices: max error in u (samples) by side of the test\n");
+    for (p = 0; p < N_PERT; ++p)
+        printf("  entries moved <= %-7g  corrected Shepperd %.3f (%d)  iterated %.3f (%d)\n",
+               k_pert[p], fm_err[p][0], fm_count[p][0], fm_err[p][1], fm_count[p][1]);
+}
+
+START_TEST(test_from_matrix_perturbed) {
+    int p, n0 = 0, n1 = 0;
+    for (p = 0; p < N_PERT; ++p) {
+        ck_assert_double_le(fm_err[p][0], 1.5);
+        ck_assert_double_le(fm_err[p][1], 1.5);
+        n0 += fm_count[p][0];
+        n1 += fm_count[p][1];
+    }
+    ck_assert_int_gt(n0, 1000);
+    ck_assert_int_gt(n1, 1000);
+}
+END_TEST
+
 /* Any finite input gives a finite output: |v| up to 1e300 in expmap and rotate. */
 START_TEST(test_huge_inputs_finite) {
     tk_rng g = {7};
@@ -190,12 +254,14 @@ int main(void) {
     TCase *tc = tcase_create("goals");
     measure();
     print_table();
+    measure_from_matrix();
     tcase_add_test(tc, test_all_calls_ok);
     tcase_add_test(tc, test_expmap_goal);
     tcase_add_test(tc, test_logmap_goal);
     tcase_add_test(tc, test_compose_goal);
     tcase_add_test(tc, test_to_matrix_goal);
     tcase_add_test(tc, test_from_matrix_goal);
+    tcase_add_test(tc, test_from_matrix_perturbed);
     tcase_add_test(tc, test_rotate_goal);
     tcase_add_test(tc, test_small_angle_vector_part);
     tcase_add_test(tc, test_huge_inputs_finite);

@@ -1483,11 +1483,15 @@ def to_matrix(q, *, R=None, out=None):
 def from_matrix(R, *, q=None, out=None):
     """The quaternion q with R(q) = R of a rotation matrix.
 
-    Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined by
-    one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
-    quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
-    orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then the
-    quaternion of the rotation nearest to R (within ~1 u, Rotations).
+    R must be orthonormal within qc_rotation_matrix_tolerance() (every entry of R^T R - I,
+    computed with exact products) and have det R > 0; the result is then the quaternion of the
+    rotation nearest to R in the Frobenius norm, within 1.5 u (measured 0.85 u, Rotations), for
+    every rotation, 180 degrees included. Method: Shepperd's estimate (the column of largest
+    diagonal of the 4x4 symmetric matrix whose dominant eigenvector is that quaternion, Bar-
+    Itzhack) corrected to first order for the defect E = R^T R - I. Where max |E| <= 2^-30
+    (every matrix rounded from an exact rotation, and any within ~1e-9 of orthonormal) that is
+    the result; matrices further from orthonormal are refined by power iteration (up to three
+    steps), which costs several times more.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
