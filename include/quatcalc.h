@@ -3783,6 +3783,47 @@ QC_API qc_status qc_fast_to_matrix_n(size_t n, const double *q, double *R, size_
 QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, size_t *first_bad,
                                      size_t *n_bad);
 
+/**
+ * \defgroup quatcalc_fast_rotation Rotations from matrices (fast tier)
+ * \brief qc_fast_from_matrix() and its batch form: qc_from_matrix()'s method in plain double.
+ * @{
+ */
+
+/**
+ * \brief The quaternion q with R(q) = R in plain arithmetic (qc_from_matrix()'s contract).
+ *
+ * qc_from_matrix()'s method in plain double operations: Shepperd's estimate corrected to first
+ * order for the defect E = R^T R - I, and two power-iteration steps where max |E| > 2^-30.
+ * Within 4 u (measured 2.9 u) of the quaternion of the rotation nearest to R, for every
+ * rotation and every accepted defect; | |q| - 1 | within 3.5 u (measured 2.8 u). The check is qc_from_matrix()'s
+ * (every entry of R^T R - I within qc_rotation_matrix_tolerance(), det R > 0) with R^T R - I
+ * computed plainly first, so a matrix within rounding (about 2e-16) of the tolerance may be
+ * accepted here and rejected by qc_from_matrix().
+ * \param[in]  R \qc{3x3,rot} the rotation matrix
+ * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
+ * \retval ::QC_OK                success
+ * \retval ::QC_ERR_NULL_POINTER  a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE    an entry of R is not finite
+ * \retval ::QC_ERR_NOT_ROTATION  R is not orthonormal within the tolerance, or a reflection
+ */
+QC_API qc_status qc_fast_from_matrix(const double R[9], double q[4]);
+
+/**
+ * \brief q_i with R(q_i) = R_i (qc_fast_from_matrix()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  R         \qc{n*3x3,rot} rotation matrices
+ * \param[out] q         \qc{n*4,unit} their quaternions
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_from_matrix())
+ */
+QC_API qc_status qc_fast_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad,
+                                       size_t *n_bad);
+
+/** @} */
+
 /** @} */
 
 

@@ -1732,6 +1732,23 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_fast_normalize_n_c
+    function qc_fast_from_matrix_c(R, q) &
+        bind(c, name="qc_fast_from_matrix") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: R(9)
+      real(c_double), intent(inout), optional :: q(4)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_from_matrix_c
+    function qc_fast_from_matrix_n_c(n, R, q, first_bad, n_bad) &
+        bind(c, name="qc_fast_from_matrix_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: R(*)
+      real(c_double), intent(inout), optional :: q(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_from_matrix_n_c
   end interface
 
   public :: qc_version_number, qc_version_number_c
@@ -1913,6 +1930,8 @@ module quatcalc
   public :: qc_fast_rotate_inverse_1n, qc_fast_rotate_inverse_1n_c
   public :: qc_fast_to_matrix_n, qc_fast_to_matrix_n_c
   public :: qc_fast_normalize_n, qc_fast_normalize_n_c
+  public :: qc_fast_from_matrix, qc_fast_from_matrix_c
+  public :: qc_fast_from_matrix_n, qc_fast_from_matrix_n_c
 
 contains
 
@@ -4565,5 +4584,34 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_fast_normalize_n
+
+  subroutine qc_fast_from_matrix(R, q, stat, errmsg)
+    real(c_double), intent(in) :: R(3,3)
+    real(c_double), intent(inout) :: q(4)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double) :: R_t(3,3)
+    integer(c_int32_t) :: qc_s_
+    R_t = transpose(R)
+    qc_s_ = qc_fast_from_matrix_c(R_t, q)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_from_matrix
+
+  subroutine qc_fast_from_matrix_n(n, R, q, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: R(3,3,n)
+    real(c_double), intent(inout) :: q(4,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: R_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    R_t = qc_transpose_each_(R)
+    qc_s_ = qc_fast_from_matrix_n_c(n, R_t, q, first_bad, n_bad)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_from_matrix_n
 
 end module quatcalc

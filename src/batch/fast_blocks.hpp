@@ -46,6 +46,13 @@ struct FastNormalizeOp : FastOp {
     }
 };
 
+struct FastFromMatrixOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V*, typename L::V* o) {
+        return L_::fast_from_matrix_checked<L>(a, o);
+    }
+};
+
 template <class T>
 constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     quatcalc::batch::fast::Kernels k{name, T::W};
@@ -61,5 +68,6 @@ constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     k.applyt_1n = kernel<T, One<9>, V3, V3, FastApplyOp<true>>;
     k.to_matrix_n = kernel<T, Q, None, Rows<9>, FastToMatrixOp>;
     k.normalize_n = kernel<T, Q, None, Q, FastNormalizeOp>;
+    k.from_matrix_n = kernel<T, Rows<9>, None, Q, FastFromMatrixOp>;
     return k;
 }

@@ -26,6 +26,8 @@ struct Kernels {
     Kernel applyt_1n = nullptr;    // out_i = R^T b_i, a = R
     Kernel to_matrix_n = nullptr;  // out_i = R(a_i) (n x 9), b unused
     Kernel normalize_n = nullptr;  // out_i = a_i / |a_i| (direct range), b unused
+    // out_i = the quaternion of the rotation nearest to a_i (a: n x 9), b unused
+    Kernel from_matrix_n = nullptr;
 };
 
 // The table of the active dispatch path (never null).

@@ -9,6 +9,7 @@
 
 #include "../lanes/circle.hpp"
 #include "../lanes/fast.hpp"
+#include "../lanes/fast_rotation.hpp"
 #include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"

@@ -8,6 +8,7 @@
 #include "../batch/fast_table.hpp"
 #include "../core/algebra.hpp"
 #include "../lanes/fast.hpp"
+#include "../lanes/fast_rotation.hpp"
 #include "batch_entry.hpp"
 #include "entry.hpp"
 
@@ -244,6 +245,36 @@ QC_API qc_status qc_fast_normalize_n(size_t n, const double* q, double* out, siz
     return batch_call(__func__, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(out, "out", 4)},
                       K.normalize_n, K.width, q, nullptr, out,
                       [&](std::size_t i) { return qc_fast_normalize(q + 4 * i, out + 4 * i); });
+}
+
+// ---- rotations from matrices ----------------------------------------------------------------
+
+QC_API qc_status qc_fast_from_matrix(const double R[9], double q[4]) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (R == nullptr || q == nullptr || !lanes::fast_from_matrix_checked<Scalar>(R, o))
+            return false;
+        copy(q, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Mat3 M;
+        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R").rotation(R, "R", M);
+        if (!a) return a.status;
+        // (accepted by the accurate check only: within rounding of the tolerance)
+        double e[6], o[4];
+        lanes::fast_gram_defect<Scalar>(R, e);
+        lanes::fast_nearest_rotation<Scalar>(R, e, o);
+        return put(a, q, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_from_matrix_n(size_t n, const double* R, double* q, size_t* first_bad,
+                                       size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(R, "R", 9), out_n(q, "q", 4)},
+                      K.from_matrix_n, K.width, R, nullptr, q,
+                      [&](std::size_t i) { return qc_fast_from_matrix(R + 9 * i, q + 4 * i); });
 }
 
 }  // extern "C"

@@ -180,14 +180,51 @@ START_TEST(test_cancellation_absolute) {
 }
 END_TEST
 
+/* from_matrix (fast): matrices rounded from exact rotations of every regime, moved entrywise by
+ * up to d (both sides of the first-order test, up to the tolerance), against the quaternion of
+ * the nearest rotation; with the unit-norm defect of the result. */
+#define FM_BOUND 4.0
+#define FM_DEFECT_BOUND 3.5
+static double fm_err, fm_defect;
+static void measure_from_matrix(void) {
+    static const double pert[] = {0.0, 2e-16, 1e-12, 1e-10, 3e-9, 1e-7, 3e-6};
+    tk_rng g = {4711};
+    int r, k, p, i;
+    for (p = 0; p < (int)(sizeof pert / sizeof pert[0]); ++p)
+        for (r = 0; r < N_REG; ++r)
+            for (k = 0; k < 400; ++k) {
+                double q[4], R[9], out[4];
+                r128 qr[4], Rr[9], ref[4];
+                rand_rotation(&g, reg_angle(r), k & 1, qr, q);
+                r128_to_matrix(qr, Rr);
+                r128_store(R, Rr, 9);
+                for (i = 0; i < 9; ++i) R[i] += pert[p] * tk_range(&g, -1.0, 1.0);
+                if (orth_defect(R) * 0x1p-53 > 0.9 * qc_rotation_matrix_tolerance()) continue;
+                r128_load(Rr, R, 9);
+                r128_from_matrix(Rr, ref);
+                if (qc_fast_from_matrix(R, out) != QC_OK) { ++n_call_failures; continue; }
+                fm_err = maxd(fm_err, r128_err_rel_sign(out, ref));
+                fm_defect = maxd(fm_defect, unit_defect(out));
+            }
+    printf("from_matrix (fast, rounded and perturbed matrices): max %.3f u, | |q| - 1 | %.3f u\n",
+           fm_err, fm_defect);
+}
+START_TEST(test_from_matrix_bound) {
+    ck_assert_double_le(fm_err, FM_BOUND);
+    ck_assert_double_le(fm_defect, FM_DEFECT_BOUND);
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("fast_accuracy");
     TCase *tc = tcase_create("bounds");
     measure();
     print_table();
+    measure_from_matrix();
     tcase_add_test(tc, test_all_calls_ok);
     tcase_add_test(tc, test_bounds);
     tcase_add_test(tc, test_cancellation_absolute);
+    tcase_add_test(tc, test_from_matrix_bound);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -41,6 +41,23 @@ static void draw_v(tk_rng *g, double v[3]) {
     else if (r == 1) for (i = 0; i < 3; ++i) v[i] = (i & 1 ? -1 : 1) * 1.7e308; /* overflows */
 }
 
+/* A matrix: a rounded rotation, moved entrywise (both sides of from_matrix's first-order test,
+ * up to and beyond the tolerance), a reflection, or non-finite. */
+static void draw_m(tk_rng *g, double R[9]) {
+    static const double pert[] = {0.0, 0.0, 1e-15, 1e-10, 1e-7, 3e-6, 2e-5, 0.0};
+    double q[4], d;
+    uint64_t r = tk_next(g) % 32;
+    int i;
+    tk_unit_quat(g, q);
+    ck_assert_int_eq(qc_to_matrix(q, R), QC_OK);
+    d = pert[tk_next(g) % 8];
+    for (i = 0; i < 9; ++i) R[i] += d * tk_range(g, -1.0, 1.0);
+    if (r == 0) R[4] = NAN;
+    else if (r == 1) R[8] = -INFINITY;
+    else if (r == 2) for (i = 0; i < 3; ++i) R[i] = -R[i];
+    else if (r == 3) R[2] = 1e300;
+}
+
 static int n_paths_run;
 
 /* One batch call checked against the expected per-element results. */
@@ -114,7 +131,7 @@ START_TEST(test_batch_equals_single_on_every_path) {
         ck_assert_int_eq(qc_batch_set_dispatch(k_paths[p]), QC_OK);
         ++n_paths_run;
         for (n = 0; n <= NMAX; ++n) {
-            static double q[NMAX * 4], q2[NMAX * 4], v[NMAX * 3];
+            static double q[NMAX * 4], q2[NMAX * 4], v[NMAX * 3], m[NMAX * 9];
             double q1[4];
             const char *P = k_paths[p];
             size_t i, rep;
@@ -123,6 +140,7 @@ START_TEST(test_batch_equals_single_on_every_path) {
                     draw_q(&g, q + 4 * i);
                     draw_q(&g, q2 + 4 * i);
                     draw_v(&g, v + 3 * i);
+                    draw_m(&g, m + 9 * i);
                 }
                 draw_q(&g, q1);
                 run_binary("compose_n", P, qc_fast_compose_n, qc_fast_compose, n, q, 4, 0, q2,
@@ -143,6 +161,8 @@ START_TEST(test_batch_equals_single_on_every_path) {
                            qc_fast_rotate_inverse, n, q1, 4, 1, v, 3, 0, 3);
                 run_unary("to_matrix_n", P, qc_fast_to_matrix_n, qc_fast_to_matrix, n, q, 4, 9);
                 run_unary("normalize_n", P, qc_fast_normalize_n, qc_fast_normalize, n, q, 4, 4);
+                run_unary("from_matrix_n", P, qc_fast_from_matrix_n, qc_fast_from_matrix, n, m, 9,
+                          4);
             }
         }
     }
@@ -178,6 +198,16 @@ START_TEST(test_single_contract) {
     ck_assert_int_eq(qc_fast_to_matrix(bad, out), QC_ERR_NOT_UNIT);
     ck_assert_int_eq(qc_fast_between(q, bad, out), QC_ERR_NOT_UNIT);
     ck_assert_int_eq(qc_fast_normalize((double[4]){0, 0, 0, 0}, out), QC_ERR_ZERO_QUATERNION);
+    {
+        double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        R[4] = NAN;
+        ck_assert_int_eq(qc_fast_from_matrix(R, out), QC_ERR_NOT_FINITE);
+        R[4] = -1; /* a reflection */
+        ck_assert_int_eq(qc_fast_from_matrix(R, out), QC_ERR_NOT_ROTATION);
+        R[4] = 1.001;
+        ck_assert_int_eq(qc_fast_from_matrix(R, out), QC_ERR_NOT_ROTATION);
+        ck_assert_int_eq(qc_fast_from_matrix(R, NULL), QC_ERR_NULL_POINTER);
+    }
     ck_assert(tk_untouched(out, 9));
     {
         double big[4] = {1e300, 1e300, 0, 0};

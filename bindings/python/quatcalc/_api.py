@@ -354,6 +354,8 @@ FUNCTIONS = {
     'qc_fast_rotate_inverse_1n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'first_bad', 'n_bad')),
     'qc_fast_to_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'R', 'first_bad', 'n_bad')),
     'qc_fast_normalize_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_from_matrix': (c_int32, (c_void_p, c_void_p), ('R', 'q')),
+    'qc_fast_from_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'R', 'q', 'first_bad', 'n_bad')),
 }
 
 # the ctypes calls release the GIL (batches, callbacks, handles)
@@ -538,6 +540,8 @@ _c_qc_fast_rotate_inverse_n = _lib.qc_fast_rotate_inverse_n
 _c_qc_fast_rotate_inverse_1n = _lib.qc_fast_rotate_inverse_1n
 _c_qc_fast_to_matrix_n = _lib.qc_fast_to_matrix_n
 _c_qc_fast_normalize_n = _lib.qc_fast_normalize_n
+_c_qc_fast_from_matrix = _lib.qc_fast_from_matrix
+_c_qc_fast_from_matrix_n = _lib.qc_fast_from_matrix_n
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -718,6 +722,8 @@ _S_qc_fast_rotate_inverse_n = _rt.Spec('qc_fast_rotate_inverse_n', _c_qc_fast_ro
 _S_qc_fast_rotate_inverse_1n = _rt.Spec('qc_fast_rotate_inverse_1n', _c_qc_fast_rotate_inverse_1n, [('n', 'n', None), ('q', 'ind', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_to_matrix_n = _rt.Spec('qc_fast_to_matrix_n', _c_qc_fast_to_matrix_n, [('n', 'n', None), ('q', 'indn', (4,)), ('R', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_normalize_n = _rt.Spec('qc_fast_normalize_n', _c_qc_fast_normalize_n, [('n', 'n', None), ('q', 'indn', (4,)), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_from_matrix = _rt.Spec('qc_fast_from_matrix', _c_qc_fast_from_matrix, [('R', 'ind', (3, 3)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_from_matrix_n')])
+_S_qc_fast_from_matrix_n = _rt.Spec('qc_fast_from_matrix_n', _c_qc_fast_from_matrix_n, [('n', 'n', None), ('R', 'indn', (3, 3)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 
 def version_number():
@@ -5621,8 +5627,8 @@ def to_matrix_n(q, *, R=None, out=None):
 def from_matrix_n(R, *, q=None, out=None):
     """The batch form of from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the same
-    orthonormality test).
+    q_i with R(q_i) = R_i (qc_from_matrix(): the quaternion of the nearest rotation, canonical
+    q0 >= 0, the same orthonormality test).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -9431,6 +9437,100 @@ def fast_normalize_n(q, *, out=None):
     return _ap(168, (q,), (out,), (), ('out',))
 
 
+def fast_from_matrix(R, *, q=None, out=None):
+    """The quaternion q with R(q) = R in plain arithmetic (qc_from_matrix()'s contract).
+
+    qc_from_matrix()'s method in plain double operations: Shepperd's estimate corrected to first
+    order for the defect E = R^T R - I, and two power-iteration steps where max |E| > 2^-30.
+    Within 4 u (measured 2.9 u) of the quaternion of the rotation nearest to R, for every
+    rotation and every accepted defect; | |q| - 1 | within 3.5 u (measured 2.8 u). The check is
+    qc_from_matrix()'s (every entry of R^T R - I within qc_rotation_matrix_tolerance(), det R >
+    0) with R^T R - I computed plainly first, so a matrix within rounding (about 2e-16) of the
+    tolerance may be accepted here and rejected by qc_from_matrix().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (..., 3, 3)
+        the rotation matrix [3x3 row-major; rotation matrix]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule) [4; unit quaternion]
+
+    Raises
+    ------
+    NotFiniteError
+        an entry of R is not finite.
+    NotRotationError
+        R is not orthonormal within the tolerance, or a reflection.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_from_matrix(const double R[9], double q[4])"""
+    if out is not None:
+        q = out
+    return _ap(179, (R,), (q,))
+
+
+def fast_from_matrix_n(R, *, q=None, out=None):
+    """The batch form of fast_from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    q_i with R(q_i) = R_i (qc_fast_from_matrix()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (n, 3, 3)
+        rotation matrices [n x 3x3 row-major; rotation matrixs]
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        their quaternions [n x 4; unit quaternions]
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _ap(179, (R,), (q,), (), ('q',))
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -9490,10 +9590,10 @@ __all__ = [
     'from_gibbs', 'rotation_between_vectors', 'align_vectors', 'mean_chordal', 'mean_karcher',
     'uniform_rotation', 'random_rotation', 'random_rotation_n', 'random_rotation_near',
     'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
-    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'Diff', 'Euler', 'Frame',
-    'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
-    'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError', 'NotRotationError',
-    'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError', 'TooFewSamplesError',
-    'UnsortedError', 'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError',
-    'CallbackError', 'Trajectory',
+    'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_from_matrix', 'Diff',
+    'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError',
+    'NotFiniteError', 'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError',
+    'NotRotationError', 'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError',
+    'TooFewSamplesError', 'UnsortedError', 'OutOfRangeError', 'NoMemoryError',
+    'NotConvergedError', 'InternalError', 'CallbackError', 'Trajectory',
 ]
