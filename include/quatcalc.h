@@ -479,11 +479,15 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]);
 /**
  * \brief The quaternion q with R(q) = R of a rotation matrix.
  *
- * Shepperd's method (accurate and finite for every rotation, 180 degrees included), refined
- * by one power-iteration step of the 4x4 symmetric matrix whose dominant eigenvector is the
- * quaternion of the rotation nearest to R in the Frobenius norm (Bar-Itzhack). R must be
- * orthonormal within qc_rotation_matrix_tolerance() and have det R > 0; the result is then
- * the quaternion of the rotation nearest to R (within ~1 u, \ref rotation "Rotations").
+ * R must be orthonormal within qc_rotation_matrix_tolerance() (every entry of R^T R - I,
+ * computed with exact products) and have det R > 0; the result is then the quaternion of the
+ * rotation nearest to R in the Frobenius norm, within 1.5 u (measured 0.85 u, \ref rotation
+ * "Rotations"), for every rotation, 180 degrees included. Method: Shepperd's estimate (the
+ * column of largest diagonal of the 4x4 symmetric matrix whose dominant eigenvector is that
+ * quaternion, Bar-Itzhack) corrected to first order for the defect E = R^T R - I. Where
+ * max |E| <= 2^-30 (every matrix rounded from an exact rotation, and any within ~1e-9 of
+ * orthonormal) that is the result; matrices further from orthonormal are refined by power
+ * iteration (up to three steps), which costs several times more.
  * \param[in]  R \qc{3x3,rot} the rotation matrix
  * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
  * \retval ::QC_OK                success
@@ -2246,8 +2250,8 @@ QC_API qc_status qc_to_matrix_n(size_t n, const double *q, double *R, size_t *fi
                                 size_t *n_bad);
 
 /**
- * \brief q_i with R(q_i) = R_i (qc_from_matrix(): Shepperd's method, canonical q0 >= 0, the
- *        same orthonormality test).
+ * \brief q_i with R(q_i) = R_i (qc_from_matrix(): the quaternion of the nearest rotation,
+ *        canonical q0 >= 0, the same orthonormality test).
  * \param[in]  n         \qc{count} number of elements
  * \param[in]  R         \qc{n*3x3,rot} rotation matrices
  * \param[out] q         \qc{n*4,unit} their quaternions
@@ -4111,6 +4115,47 @@ QC_API qc_status qc_fast_slerp_n(size_t n, const double *q1, const double *q2, c
  */
 QC_API qc_status qc_fast_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta,
                                         double *out, size_t *first_bad, size_t *n_bad);
+
+/** @} */
+
+/**
+ * \defgroup quatcalc_fast_rotation Rotations from matrices (fast tier)
+ * \brief qc_fast_from_matrix() and its batch form: qc_from_matrix()'s method in plain double.
+ * @{
+ */
+
+/**
+ * \brief The quaternion q with R(q) = R in plain arithmetic (qc_from_matrix()'s contract).
+ *
+ * qc_from_matrix()'s method in plain double operations: Shepperd's estimate corrected to first
+ * order for the defect E = R^T R - I, and two power-iteration steps where max |E| > 2^-30.
+ * Within 4 u (measured 2.9 u) of the quaternion of the rotation nearest to R, for every
+ * rotation and every accepted defect; | |q| - 1 | within 3.5 u (measured 2.8 u). The check is qc_from_matrix()'s
+ * (every entry of R^T R - I within qc_rotation_matrix_tolerance(), det R > 0) with R^T R - I
+ * computed plainly first, so a matrix within rounding (about 2e-16) of the tolerance may be
+ * accepted here and rejected by qc_from_matrix().
+ * \param[in]  R \qc{3x3,rot} the rotation matrix
+ * \param[out] q \qc{4,unit} its quaternion, canonical: q0 >= 0 (qc_canonicalize()'s rule)
+ * \retval ::QC_OK                success
+ * \retval ::QC_ERR_NULL_POINTER  a pointer argument is NULL
+ * \retval ::QC_ERR_NOT_FINITE    an entry of R is not finite
+ * \retval ::QC_ERR_NOT_ROTATION  R is not orthonormal within the tolerance, or a reflection
+ */
+QC_API qc_status qc_fast_from_matrix(const double R[9], double q[4]);
+
+/**
+ * \brief q_i with R(q_i) = R_i (qc_fast_from_matrix()).
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  R         \qc{n*3x3,rot} rotation matrices
+ * \param[out] q         \qc{n*4,unit} their quaternions
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an array is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_from_matrix())
+ */
+QC_API qc_status qc_fast_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad,
+                                       size_t *n_bad);
 
 /** @} */
 

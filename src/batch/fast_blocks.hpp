@@ -78,6 +78,13 @@ inline bool fast_compose_one(const double* q, const double* p, double* out) {
     return true;
 }
 
+struct FastFromMatrixOp : FastOp {
+    template <class L>
+    static typename L::M run(const typename L::V* a, const typename L::V*, typename L::V* o) {
+        return L_::fast_from_matrix_checked<L>(a, o);
+    }
+};
+
 template <class T>
 constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     quatcalc::batch::fast::Kernels k{name, T::W};
@@ -97,5 +104,6 @@ constexpr quatcalc::batch::fast::Kernels make_fast_table(const char* name) {
     k.rotate_j_nn = jkernel<T, Q, V3, V3, FastRotateJOp>;
     k.compose_one = fast_compose_one;
     fill_fast_circle<T>(k);
+    k.from_matrix_n = kernel<T, Rows<9>, None, Q, FastFromMatrixOp>;
     return k;
 }

@@ -36,6 +36,8 @@ struct Kernels {
     Kernel boxplus_n = nullptr;     // out_i = a_i (+) b_i (b: n x 3)
     Kernel boxminus_n = nullptr;    // out_i = a_i (-) b_i (out: n x 3)
     SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
+    // out_i = the quaternion of the rotation nearest to a_i (a: n x 9), b unused
+    Kernel from_matrix_n = nullptr;
 };
 
 // The table of the active dispatch path (never null).

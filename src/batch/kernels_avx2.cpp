@@ -11,6 +11,7 @@
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
+#include "../lanes/fast_rotation.hpp"
 #include "../lanes/jacobians.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"

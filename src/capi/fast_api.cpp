@@ -15,6 +15,7 @@
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
+#include "../lanes/fast_rotation.hpp"
 #include "batch_entry.hpp"
 #include "entry.hpp"
 
@@ -495,6 +496,36 @@ QC_API qc_status qc_fast_slerp_n_scalar(size_t n, const double* q1, const double
     const batch::fast::Kernels& K = batch::fast::active();
     return slerp_batch(__func__, n, q1, q2, nullptr, eta, out, first_bad, n_bad, K.slerp_n, K.width,
                        qc_fast_slerp);
+}
+
+// ---- rotations from matrices ----------------------------------------------------------------
+
+QC_API qc_status qc_fast_from_matrix(const double R[9], double q[4]) {
+    auto quick = [&]() noexcept {
+        double o[4];
+        if (R == nullptr || q == nullptr || !lanes::fast_from_matrix_checked<Scalar>(R, o))
+            return false;
+        copy(q, o, 4);
+        return true;
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
+        Mat3 M;
+        a.ptr(R, "R").ptr(q, "q").finite(R, 9, "R").rotation(R, "R", M);
+        if (!a) return a.status;
+        // (accepted by the accurate check only: within rounding of the tolerance)
+        double e[6], o[4];
+        lanes::fast_gram_defect<Scalar>(R, e);
+        lanes::fast_nearest_rotation<Scalar>(R, e, o);
+        return put(a, q, o, 4);
+    });
+}
+
+QC_API qc_status qc_fast_from_matrix_n(size_t n, const double* R, double* q, size_t* first_bad,
+                                       size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return batch_call(__func__, n, first_bad, n_bad, {in_n(R, "R", 9), out_n(q, "q", 4)},
+                      K.from_matrix_n, K.width, R, nullptr, q,
+                      [&](std::size_t i) { return qc_fast_from_matrix(R + 9 * i, q + 4 * i); });
 }
 
 }  // extern "C"

@@ -371,6 +371,8 @@ FUNCTIONS = {
     'qc_fast_boxminus_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'first_bad', 'n_bad')),
     'qc_fast_slerp_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'eta', 'out', 'first_bad', 'n_bad')),
     'qc_fast_slerp_n_scalar': (c_int32, (c_size_t, c_void_p, c_void_p, c_double, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'eta', 'out', 'first_bad', 'n_bad')),
+    'qc_fast_from_matrix': (c_int32, (c_void_p, c_void_p), ('R', 'q')),
+    'qc_fast_from_matrix_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'R', 'q', 'first_bad', 'n_bad')),
 }
 
 # the ctypes calls release the GIL (batches, callbacks, handles)
@@ -573,6 +575,8 @@ _c_qc_fast_boxplus_n = _lib.qc_fast_boxplus_n
 _c_qc_fast_boxminus_n = _lib.qc_fast_boxminus_n
 _c_qc_fast_slerp_n = _lib.qc_fast_slerp_n
 _c_qc_fast_slerp_n_scalar = _lib.qc_fast_slerp_n_scalar
+_c_qc_fast_from_matrix = _lib.qc_fast_from_matrix
+_c_qc_fast_from_matrix_n = _lib.qc_fast_from_matrix_n
 
 _S_qc_version_number = _rt.Spec('qc_version_number', _c_qc_version_number, [], 'c_uint32', False, [])
 _S_qc_version_string = _rt.Spec('qc_version_string', _c_qc_version_string, [], 'c_char_p', False, [])
@@ -770,6 +774,8 @@ _S_qc_fast_boxplus_n = _rt.Spec('qc_fast_boxplus_n', _c_qc_fast_boxplus_n, [('n'
 _S_qc_fast_boxminus_n = _rt.Spec('qc_fast_boxminus_n', _c_qc_fast_boxminus_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (3,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_slerp_n = _rt.Spec('qc_fast_slerp_n', _c_qc_fast_slerp_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('eta', 'indn', ()), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_slerp_n_scalar = _rt.Spec('qc_fast_slerp_n_scalar', _c_qc_fast_slerp_n_scalar, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('eta', 'f', None), ('out', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_from_matrix = _rt.Spec('qc_fast_from_matrix', _c_qc_fast_from_matrix, [('R', 'ind', (3, 3)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_from_matrix_n')])
+_S_qc_fast_from_matrix_n = _rt.Spec('qc_fast_from_matrix_n', _c_qc_fast_from_matrix_n, [('n', 'n', None), ('R', 'indn', (3, 3)), ('q', 'outdn', (4,)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 
 
 def version_number():
@@ -1535,11 +1541,15 @@ def to_matrix(q, *, R=None, out=None):
 def from_matrix(R, *, q=None, out=None):
     """The quaternion q with R(q) = R of a rotation matrix.
 
-    Shepperd's method (accurate and finite for every rotation, 180 degrees included),
-    refined by one power-iteration step of the 4x4 symmetric matrix whose dominant
-    eigenvector is the quaternion of the rotation nearest to R in the Frobenius norm (Bar-
-    Itzhack). R must be orthonormal within rotation_matrix_tolerance() and have det R > 0;
-    the result is then the quaternion of the rotation nearest to R (within ~1 u, Rotations).
+    R must be orthonormal within rotation_matrix_tolerance() (every entry of R^T R - I,
+    computed with exact products) and have det R > 0; the result is then the quaternion of
+    the rotation nearest to R in the Frobenius norm, within 1.5 u (measured 0.85 u,
+    Rotations), for every rotation, 180 degrees included. Method: Shepperd's estimate (the
+    column of largest diagonal of the 4x4 symmetric matrix whose dominant eigenvector is
+    that quaternion, Bar- Itzhack) corrected to first order for the defect E = R^T R - I.
+    Where max |E| <= 2^-30 (every matrix rounded from an exact rotation, and any within
+    ~1e-9 of orthonormal) that is the result; matrices further from orthonormal are refined
+    by power iteration (up to three steps), which costs several times more.
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -5680,8 +5690,8 @@ def to_matrix_n(q, *, R=None, out=None):
 def from_matrix_n(R, *, q=None, out=None):
     """The batch form of from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
 
-    q_i with R(q_i) = R_i (from_matrix(): Shepperd's method, canonical q0 >= 0, the same
-    orthonormality test).
+    q_i with R(q_i) = R_i (from_matrix(): the quaternion of the nearest rotation, canonical
+    q0 >= 0, the same orthonormality test).
 
     Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
     of leading axes, the result has the broadcast leading shape.
@@ -10250,6 +10260,100 @@ def fast_slerp_n_scalar(q1, q2, eta, *, out=None):
     return _ap(189, (q1, q2, eta), (out,), (), ('out',))
 
 
+def fast_from_matrix(R, *, q=None, out=None):
+    """The quaternion q with R(q) = R in plain arithmetic (from_matrix()'s contract).
+
+    from_matrix()'s method in plain double operations: Shepperd's estimate corrected to
+    first order for the defect E = R^T R - I, and two power-iteration steps where max |E| >
+    2^-30. Within 4 u (measured 2.9 u) of the quaternion of the rotation nearest to R, for
+    every rotation and every accepted defect; | |q| - 1 | within 3.5 u (measured 2.8 u). The
+    check is from_matrix()'s (every entry of R^T R - I within rotation_matrix_tolerance(),
+    det R > 0) with R^T R - I computed plainly first, so a matrix within rounding (about
+    2e-16) of the tolerance may be accepted here and rejected by from_matrix().
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (..., 3, 3)
+        the rotation matrix. Rotation matrix.
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        its quaternion, canonical: q0 >= 0 (canonicalize()'s rule) Unit quaternion.
+
+    Raises
+    ------
+    NotFiniteError
+        an entry of R is not finite.
+    NotRotationError
+        R is not orthonormal within the tolerance, or a reflection.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_from_matrix(const double R[9], double q[4])"""
+    if out is not None:
+        q = out
+    return _ap(196, (R,), (q,))
+
+
+def fast_from_matrix_n(R, *, q=None, out=None):
+    """The batch form of fast_from_matrix: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    q_i with R(q_i) = R_i (fast_from_matrix()).
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    R : array_like of real numbers, shape (n, 3, 3)
+        rotation matrices. Rotation matrixs.
+    q : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+
+    Returns
+    -------
+    q : ndarray of float64, shape (..., 4)
+        their quaternions. Unit quaternions.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
+    if out is not None:
+        q = out
+    return _ap(196, (R,), (q,), (), ('q',))
+
+
 class Trajectory(_rt.Handle):
     """The C qc_trajectory handle: immutable, safe to share between threads. Create it
     with the create functions, use it as a context manager or call close();
@@ -10311,8 +10415,8 @@ __all__ = [
     'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
     'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_compose_j',
     'fast_rotate_j', 'fast_expmap', 'fast_logmap', 'fast_boxplus', 'fast_boxminus',
-    'fast_slerp', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range', 'Traj',
-    'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
+    'fast_slerp', 'fast_from_matrix', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range',
+    'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
     'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
     'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
     'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
