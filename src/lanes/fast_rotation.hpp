@@ -47,11 +47,11 @@ inline void fast_nearest_rotation(const typename T::V* R, const typename T::V* e
     for (int i = 0; i < 4; ++i) d[i] = one + d[i];
     // column k of the largest diagonal (the first of equal ones)
     V c[4], best = d[0];
-    for (int i = 0; i < 4; ++i) c[i] = m_entry(d, o, i, 0);
+    for (int i = 0; i < 4; ++i) c[i] = m_entry<T>(d, o, i, 0);
     for (int k = 1; k < 4; ++k) {
         const typename T::M take = T::gt(d[k], best);
         best = T::select(take, d[k], best);
-        for (int i = 0; i < 4; ++i) c[i] = T::select(take, m_entry(d, o, i, k), c[i]);
+        for (int i = 0; i < 4; ++i) c[i] = T::select(take, m_entry<T>(d, o, i, k), c[i]);
     }
     fast_unit4<T>(c, q);
     const typename T::M more = T::gt(max_abs<T, 6>(e), T::set1(kMatrixFirstOrder));
@@ -61,9 +61,9 @@ inline void fast_nearest_rotation(const typename T::V* R, const typename T::V* e
         for (int it = 0; it < 2; ++it) {
             V t[4], s[4];
             for (int i = 0; i < 4; ++i)
-                t[i] = ((m_entry(d, o, i, 0) * q[0] + m_entry(d, o, i, 1) * q[1]) +
-                        m_entry(d, o, i, 2) * q[2]) +
-                       m_entry(d, o, i, 3) * q[3];
+                t[i] = ((m_entry<T>(d, o, i, 0) * q[0] + m_entry<T>(d, o, i, 1) * q[1]) +
+                        m_entry<T>(d, o, i, 2) * q[2]) +
+                       m_entry<T>(d, o, i, 3) * q[3];
             fast_unit4<T>(t, s);
             for (int i = 0; i < 4; ++i) q[i] = T::select(more, s[i], q[i]);
         }

@@ -344,8 +344,9 @@ inline void matrix_m(const typename T::V* R, DDv<T>* d, DDv<T>* o) {
     o[4] = two_sum<T>(R[2], R[6]);
     o[5] = two_sum<T>(R[5], R[7]);
 }
-// Entry (i, j) of M from its diagonal d and off-diagonal o.
-template <class X>
+// Entry (i, j) of M from its diagonal d and off-diagonal o (X: T::V or DDv<T>; keyed on the
+// traits T so that each ISA unit has its own instance).
+template <class T, class X>
 inline const X& m_entry(const X* d, const X* o, int i, int j) {
     static constexpr int k[4][4] = {{0, 0, 1, 2}, {0, 0, 3, 4}, {1, 3, 0, 5}, {2, 4, 5, 0}};
     return i == j ? d[i] : o[k[i][j]];
@@ -363,7 +364,7 @@ inline void nearest_rotation_step(const DDv<T>* d, const DDv<T>* o, const typena
     for (int i = 0; i < 4; ++i) {
         D t[4];
         for (int j = 0; j < 4; ++j) {
-            const D& m = m_entry(d, o, i, j);
+            const D& m = m_entry<T>(d, o, i, j);
             t[j] = two_prod<T>(m.hi, c[j]);
             t[j].lo = t[j].lo + m.lo * c[j];
         }
@@ -408,15 +409,15 @@ inline void nearest_rotation(const typename T::V* R, const typename T::V* e, typ
     // column k of the largest diagonal (the first of equal ones)
     V ch[4], cl[4], best = d[0].hi;
     for (int i = 0; i < 4; ++i) {
-        ch[i] = m_entry(d, o, i, 0).hi;
-        cl[i] = m_entry(d, o, i, 0).lo - m_entry(xd, xo, i, 0);
+        ch[i] = m_entry<T>(d, o, i, 0).hi;
+        cl[i] = m_entry<T>(d, o, i, 0).lo - m_entry<T>(xd, xo, i, 0);
     }
     for (int k = 1; k < 4; ++k) {
         const typename T::M take = T::gt(d[k].hi, best);
         best = T::select(take, d[k].hi, best);
         for (int i = 0; i < 4; ++i) {
-            ch[i] = T::select(take, m_entry(d, o, i, k).hi, ch[i]);
-            cl[i] = T::select(take, m_entry(d, o, i, k).lo - m_entry(xd, xo, i, k), cl[i]);
+            ch[i] = T::select(take, m_entry<T>(d, o, i, k).hi, ch[i]);
+            cl[i] = T::select(take, m_entry<T>(d, o, i, k).lo - m_entry<T>(xd, xo, i, k), cl[i]);
         }
     }
     // c / |c| for c = ch + cl: |c|^2 = S + 2 ch.cl to O(u^2) (S exact squares), |c| = n + ne,
