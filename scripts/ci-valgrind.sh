@@ -9,6 +9,9 @@
 # "ERROR SUMMARY: 0 errors" line (which also proves that it ran under memcheck). Logs:
 # <build>/valgrind/<test>.vg (memcheck) and <test>.log (the test's output). Uses the normal
 # build (build-test/, from scripts/test.sh; BUILD_DIR overrides) and builds it if needed.
+# test_fpenv is left out: valgrind does not emulate floating-point traps, rounding modes or
+# FTZ/DAZ, which are what it tests (its trap case fails under memcheck for that reason alone);
+# the test, asan and tsan stages run it.
 # Local use: scripts/ci-valgrind.sh; one test: VG_TESTS=test_mean scripts/ci-valgrind.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +22,7 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$dir" -j"$jobs" >/dev/null
 mkdir -p "$dir/valgrind"
 rm -f "$dir"/valgrind/*.log "$dir"/valgrind/*.vg
-ctest --test-dir "$dir" -L '^c$' ${VG_TESTS:+-R "$VG_TESTS"} --show-only=json-v1 >"$dir/valgrind/tests.json"
+ctest --test-dir "$dir" -L '^c$' -E '^test_fpenv$' ${VG_TESTS:+-R "$VG_TESTS"} --show-only=json-v1 >"$dir/valgrind/tests.json"
 export QC_TEST_SCALE=${QC_TEST_SCALE:-0.05}
 /usr/bin/python3 - "$dir/valgrind" "$jobs" <<'EOF'
 import concurrent.futures, json, os, re, subprocess, sys, time
