@@ -11,7 +11,10 @@
 # build (build-test/, from scripts/test.sh; BUILD_DIR overrides) and builds it if needed.
 # test_fpenv is left out: valgrind does not emulate floating-point traps, rounding modes or
 # FTZ/DAZ, which are what it tests (its trap case fails under memcheck for that reason alone);
-# the test, asan and tsan stages run it.
+# the test, asan and tsan stages run it. test_euler_accuracy (MPFR at 256 bits and more) and
+# test_expmap_sweep (a fixed sweep of multiples of pi/2 up to 2^25) are left out for time: under
+# memcheck they took 100 s and 65 s checking MPFR's memory more than the library's, whose calls
+# there the API, batch and property tests make under memcheck too (and asan runs them all).
 # Local use: scripts/ci-valgrind.sh; one test: VG_TESTS=test_mean scripts/ci-valgrind.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +25,7 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$dir" -j"$jobs" >/dev/null
 mkdir -p "$dir/valgrind"
 rm -f "$dir"/valgrind/*.log "$dir"/valgrind/*.vg
-ctest --test-dir "$dir" -L '^c$' -E '^test_fpenv$' ${VG_TESTS:+-R "$VG_TESTS"} --show-only=json-v1 >"$dir/valgrind/tests.json"
+ctest --test-dir "$dir" -L '^c$' -E '^(test_fpenv|test_euler_accuracy|test_expmap_sweep)$' ${VG_TESTS:+-R "$VG_TESTS"} --show-only=json-v1 >"$dir/valgrind/tests.json"
 export QC_TEST_SCALE=${QC_TEST_SCALE:-0.05}
 /usr/bin/python3 - "$dir/valgrind" "$jobs" <<'EOF'
 import concurrent.futures, json, os, re, subprocess, sys, time
