@@ -318,11 +318,10 @@ qc_status jacobian_common(const char* fn, size_t n, const double* a, const char*
             return st;
         if (no_output(fn, J1, J2, names, &st, n, first_bad, n_bad)) return st;
         return run_scalar(fn, n, first_bad, n_bad, [&](std::size_t i) {
-            return f(a + wa * i, b + wb * i, J1 ? J1 + 9 * i : nullptr, J2 ? J2 + 9 * i : nullptr);
+            return f(a + wa * i, b + wb * i, row9(J1, i), row9(J2, i));
         });
     });
 }
-double* row3(double* d, std::size_t i) { return d != nullptr ? d + 3 * i : nullptr; }
 
 // qc_slerp_j_n and qc_pow_unit_j_n: a (n x 4), b (n x 4, or none for pow), the scalar s and out
 // required; the Jacobians (n x 9) and the derivative by s (n x 3) optional. Whole valid blocks

@@ -186,7 +186,9 @@ inline qc_status jacobian_batch(const char* fn, size_t n, JArg a, JArg b, double
             [&](std::size_t i) { return k(i, n, a.p, b.p, out, J1, J2); }, elem);
     });
 }
+// Element i of an optional per-element output (NULL stays NULL): a 3x3 matrix, a 3-vector.
 inline double* row9(double* J, std::size_t i) { return J != nullptr ? J + 9 * i : nullptr; }
+inline double* row3(double* d, std::size_t i) { return d != nullptr ? d + 3 * i : nullptr; }
 
 // The SLERP batch forms (qc_slerp_n, qc_slerp_n_scalar and the fast tier's): eta an n-array,
 // or eta1 for every element (eta null); kernel k (may be null) for whole blocks, single(q1, q2,
