@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/euler.hpp"
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
@@ -25,6 +26,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "euler_blocks.hpp"
 #include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
@@ -35,7 +37,7 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx2");
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx2 = make_table<Avx2>("avx2", &kSingle);
+const Kernels kAvx2 = with_euler<Avx2>(make_table<Avx2>("avx2", &kSingle));
 const fast::Kernels fast::kAvx2 = make_fast_table<Avx2>("avx2");
 }  // namespace batch
 }  // namespace quatcalc

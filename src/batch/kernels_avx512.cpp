@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "../lanes/circle.hpp"
+#include "../lanes/euler.hpp"
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
@@ -29,6 +30,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "euler_blocks.hpp"
 #include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
@@ -39,7 +41,7 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx512");
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx512 = make_table<Avx512>("avx512", &kSingle);
+const Kernels kAvx512 = with_euler<Avx512>(make_table<Avx512>("avx512", &kSingle));
 const fast::Kernels fast::kAvx512 = make_fast_table<Avx512>("avx512");
 }  // namespace batch
 }  // namespace quatcalc

@@ -35,6 +35,12 @@ using JKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, c
 using SJKernel = std::size_t (*)(std::size_t i, std::size_t n, const double* a, const double* b,
                                  const double* s, double* out, double* J1, double* J2, double* d);
 
+// (i, n, seq, in, out) -> first index not stored, for the Euler-angle conversions of a valid
+// sequence code seq (src/lanes/euler.hpp): in and out n-arrays of angles (3), quaternions (4) or
+// matrices (9).
+using EulerKernel = std::size_t (*)(std::size_t i, std::size_t n, int seq, const double* in,
+                                    double* out);
+
 // Slots are filled by name; an unfilled slot is null.
 struct Kernels {
     const char* name;
@@ -78,6 +84,12 @@ struct Kernels {
     // The same kernels at width 1 (the single-element entry points call them with i = 0,
     // n = 1: 1 when stored, 0 when declined), or null (portable: the scalar core).
     const Kernels* single = nullptr;
+    // Euler angles of sequence seq (qc_*_euler_n): angles (n x 3) to quaternions (n x 4) or
+    // matrices (n x 9), and unit quaternions or rotation matrices to angles.
+    EulerKernel from_euler_n = nullptr;
+    EulerKernel to_euler_n = nullptr;
+    EulerKernel matrix_from_euler_n = nullptr;
+    EulerKernel matrix_to_euler_n = nullptr;
 };
 
 namespace detail {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of Euler and Tait-Bryan angles: check, convert, call
 // src/core/euler.hpp.
+#include "../batch/table.hpp"
 #include "../core/euler.hpp"
+#include "batch_entry.hpp"
 #include "elements.hpp"
 #include "entry.hpp"
 
@@ -62,6 +64,31 @@ qc_status matrix_to_euler_one(Args& a, int32_t seq, const double* R, double* ang
     check_sequence(a, seq).rotation(R, "R", M);
     if (!a) return a.status;
     return commit_angles(a, euler::to_euler(seq, from_matrix(M)), angles, gimbal);
+}
+
+// A batch form: the batch checks, whole valid blocks through the active path's kernel k (none
+// for an invalid seq: every element then fails as the single call does), the rest through
+// one(Args&, x, y), the single call's body.
+template <class One>
+qc_status euler_batch(const char* fn, size_t n, int32_t seq, const double* x, const char* nx,
+                      size_t kx, double* y, const char* ny, size_t ky, size_t* first_bad,
+                      size_t* n_bad, batch::EulerKernel batch::Kernels::*slot, One one) {
+    using namespace batch_entry;
+    return guard(fn, [&] {
+        qc_status st;
+        const std::initializer_list<Span> arrays{in_n(x, nx, kx), out_n(y, ny, ky)};
+        if (precheck(fn, n, first_bad, n_bad, arrays, &st)) return st;
+        if (overlapping(fn, n, first_bad, n_bad, arrays, &st)) return st;
+        const batch::Kernels& K = batch::active();
+        const batch::EulerKernel k = euler::valid_sequence(seq) ? K.*slot : nullptr;
+        return run_blocks(
+            fn, n, first_bad, n_bad, k != nullptr, K.width,
+            [&](std::size_t i) { return k(i, n, seq, x, y); },
+            [&](std::size_t i) {
+                Args a(fn);
+                return one(a, x + kx * i, y + ky * i);
+            });
+    });
 }
 
 }  // namespace
@@ -150,31 +177,35 @@ QC_API qc_status qc_euler_rates_from_angular_velocity(int32_t seq, int32_t frame
 
 QC_API qc_status qc_from_euler_n(size_t n, int32_t seq, const double* angles, double* q,
                                  size_t* first_bad, size_t* n_bad) {
-    return over_elements(
-        __func__, n, angles, "angles", 3, q, "q", 4, first_bad, n_bad,
-        [&](Args& a, const double* x, double* y) { return from_euler_one(a, seq, x, y); });
+    return euler_batch(__func__, n, seq, angles, "angles", 3, q, "q", 4, first_bad, n_bad,
+                       &batch::Kernels::from_euler_n, [&](Args& a, const double* x, double* y) {
+                           return from_euler_one(a, seq, x, y);
+                       });
 }
 
 QC_API qc_status qc_to_euler_n(size_t n, int32_t seq, const double* q, double* angles,
                                size_t* first_bad, size_t* n_bad) {
-    return over_elements(
-        __func__, n, q, "q", 4, angles, "angles", 3, first_bad, n_bad,
-        [&](Args& a, const double* x, double* y) { return to_euler_one(a, seq, x, y, nullptr); });
+    return euler_batch(__func__, n, seq, q, "q", 4, angles, "angles", 3, first_bad, n_bad,
+                       &batch::Kernels::to_euler_n, [&](Args& a, const double* x, double* y) {
+                           return to_euler_one(a, seq, x, y, nullptr);
+                       });
 }
 
 QC_API qc_status qc_matrix_from_euler_n(size_t n, int32_t seq, const double* angles, double* R,
                                         size_t* first_bad, size_t* n_bad) {
-    return over_elements(
-        __func__, n, angles, "angles", 3, R, "R", 9, first_bad, n_bad,
+    return euler_batch(
+        __func__, n, seq, angles, "angles", 3, R, "R", 9, first_bad, n_bad,
+        &batch::Kernels::matrix_from_euler_n,
         [&](Args& a, const double* x, double* y) { return matrix_from_euler_one(a, seq, x, y); });
 }
 
 QC_API qc_status qc_matrix_to_euler_n(size_t n, int32_t seq, const double* R, double* angles,
                                       size_t* first_bad, size_t* n_bad) {
-    return over_elements(__func__, n, R, "R", 9, angles, "angles", 3, first_bad, n_bad,
-                         [&](Args& a, const double* x, double* y) {
-                             return matrix_to_euler_one(a, seq, x, y, nullptr);
-                         });
+    return euler_batch(__func__, n, seq, R, "R", 9, angles, "angles", 3, first_bad, n_bad,
+                       &batch::Kernels::matrix_to_euler_n,
+                       [&](Args& a, const double* x, double* y) {
+                           return matrix_to_euler_one(a, seq, x, y, nullptr);
+                       });
 }
 
 }  // extern "C"

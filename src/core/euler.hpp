@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "../lanes/euler.hpp"
 #include "../lanes/trig.hpp"
 #include "numerics.hpp"
 #include "rotation.hpp"
@@ -17,7 +18,7 @@
 namespace quatcalc {
 namespace euler {
 
-constexpr int kSequenceCount = 24;
+constexpr int kSequenceCount = lanes::kEulerSequences;
 // Gimbal lock: the middle angle within this many radians of its singular value (0 or pi for
 // proper Euler sequences, +-pi/2 for Tait-Bryan ones). There the first and third angles are
 // ill-conditioned (a change e of the rotation moves them by up to ~e / distance), the
@@ -28,23 +29,14 @@ constexpr double kGimbalTolerance = 1e-6;
 // third angle is then set to 0 (the convention), the first takes the whole turn.
 constexpr double kLockSplit = 0x1p-61;
 
-struct Sequence {
-    int axis[3];  // axes of t0, t1, t2 (0 = x, 1 = y, 2 = z)
-    bool extrinsic;
-    bool proper;  // axis[0] == axis[2] (proper Euler); otherwise Tait-Bryan
-};
+// axis[3], extrinsic, proper, and the direct method's extrinsic form (i, j, k) with its sign e.
+using Sequence = lanes::EulerSeq;
 
 inline bool valid_sequence(int code) { return code >= 0 && code < kSequenceCount; }
 
 // Codes 0..11: XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ intrinsic; 12..23 the same
 // axes extrinsic (quatcalc.h, QC_EULER_*).
-inline Sequence sequence(int code) {
-    static constexpr int kAxes[12][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0},
-                                         {2, 0, 1}, {2, 1, 0}, {0, 1, 0}, {0, 2, 0},
-                                         {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
-    const int* a = kAxes[code % 12];
-    return {{a[0], a[1], a[2]}, code >= 12, a[0] == a[2]};
-}
+inline Sequence sequence(int code) { return lanes::euler_seq<lanes::Scalar>(code); }
 
 // sin and cos of x in double-double (trig.hpp, no libm) while |x| <= 2^24; beyond, where x
 // mod 2 pi is lost in x's own rounding, libm's.
@@ -53,75 +45,25 @@ inline lanes::SinCos<lanes::Scalar> sin_cos(double x) {
     return {DD{std::sin(x), 0.0}, DD{std::cos(x), 0.0}};
 }
 
-// A quaternion with double-double components w, x, y, z.
-struct QuatDD {
-    DD c[4];
-};
+using QuatDD = lanes::QuatDDv<lanes::Scalar>;
+using MatDD = lanes::MatDDv<lanes::Scalar>;
 
-// E_a(t) = [cos(t/2), sin(t/2) e_a] (eq. 15); t/2 is exact.
-inline QuatDD axis_quat(int axis, double angle) {
-    const lanes::SinCos<lanes::Scalar> sc = sin_cos(0.5 * angle);
-    QuatDD q{{sc.cos, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}}};
-    q.c[1 + axis] = sc.sin;
-    return q;
-}
-
-// Eq. 3 in double-double (every product and sum with error O(u^2)).
-inline QuatDD mul(const QuatDD& p, const QuatDD& q) {
-    auto m = [&](int a, int b) { return dd_mul(p.c[a], q.c[b]); };
-    QuatDD r;
-    r.c[0] = dd_sub(dd_sub(m(0, 0), m(1, 1)), dd_add(m(2, 2), m(3, 3)));
-    r.c[1] = dd_add(dd_add(m(0, 1), m(1, 0)), dd_sub(m(2, 3), m(3, 2)));
-    r.c[2] = dd_add(dd_sub(m(0, 2), m(1, 3)), dd_add(m(2, 0), m(3, 1)));
-    r.c[3] = dd_add(dd_add(m(0, 3), m(1, 2)), dd_sub(m(3, 0), m(2, 1)));
-    return r;
-}
-
-// The product of the sequence's three axis factors make(axis, angle) in its order: intrinsic
-// F0 F1 F2, extrinsic F2 F1 F0 (for quaternions and matrices alike).
-template <class Make>
-inline auto sequence_product(int code, const Vec3& t, Make make) {
-    const Sequence s = sequence(code);
-    const auto f0 = make(s.axis[0], t[0]), f1 = make(s.axis[1], t[1]), f2 = make(s.axis[2], t[2]);
-    return s.extrinsic ? mul(mul(f2, f1), f0) : mul(mul(f0, f1), f2);
-}
-
-// The quaternion of the angles t in sequence code: the three axis quaternions multiplied in
-// double-double and each component rounded once (error <= 0.5 ulp + ~0.02 u per component).
+// The quaternion of the angles t in sequence code: the three axis quaternions E_a(t/2) (eq. 15;
+// t/2 is exact) multiplied in double-double (eq. 3) and each component rounded once (error
+// <= 0.5 ulp + ~0.02 u per component).
 inline Quat from_euler(int code, const Vec3& t) {
-    const QuatDD q = sequence_product(code, t, axis_quat);
+    const QuatDD q = lanes::euler_product<lanes::Scalar>(sequence(code), [&](int axis, int n) {
+        return lanes::euler_axis_quat<lanes::Scalar>(axis, sin_cos(0.5 * t[n]));
+    });
     return Quat(dd_round(q.c[0]), dd_round(q.c[1]), dd_round(q.c[2]), dd_round(q.c[3]));
 }
 
-// R_a(t), the rotation matrix about coordinate axis a, in double-double.
-struct MatDD {
-    DD m[3][3];
-};
-inline MatDD axis_matrix(int a, double angle) {
-    const lanes::SinCos<lanes::Scalar> sc = sin_cos(angle);
-    MatDD r;
-    for (auto& row : r.m)
-        for (DD& e : row) e = {0.0, 0.0};
-    const int j = (a + 1) % 3, k = (a + 2) % 3;
-    r.m[a][a] = {1.0, 0.0};
-    r.m[j][j] = r.m[k][k] = sc.cos;
-    r.m[j][k] = dd_neg(sc.sin);
-    r.m[k][j] = sc.sin;
-    return r;
-}
-inline MatDD mul(const MatDD& a, const MatDD& b) {
-    MatDD r;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            r.m[i][j] = dd_add(dd_add(dd_mul(a.m[i][0], b.m[0][j]), dd_mul(a.m[i][1], b.m[1][j])),
-                               dd_mul(a.m[i][2], b.m[2][j]));
-    return r;
-}
-
-// The rotation matrix of the angles: the three axis matrices (full angles) multiplied in
-// double-double, each entry rounded once.
+// The rotation matrix of the angles: the three axis matrices R_a(t) (full angles) multiplied
+// in double-double, each entry rounded once.
 inline Mat3 matrix_from_euler(int code, const Vec3& t) {
-    const MatDD r = sequence_product(code, t, axis_matrix);
+    const MatDD r = lanes::euler_product<lanes::Scalar>(sequence(code), [&](int axis, int n) {
+        return lanes::euler_axis_matrix<lanes::Scalar>(axis, sin_cos(t[n]));
+    });
     Mat3 R;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) R(i, j) = dd_round(r.m[i][j]);
@@ -150,26 +92,13 @@ struct Angles {
 // the angles returned are those of the given q to ~1 u, and so reproduce it, at any distance.
 inline Angles to_euler(int code, const Quat& q_in) {
     const Sequence s = sequence(code);
-    const Quat q = canonical(q_in);
-    int i = s.axis[0], j = s.axis[1], k = s.axis[2];
-    if (!s.extrinsic) {
-        i = s.axis[2];
-        k = s.axis[0];
-    }
-    if (s.proper) k = 3 - i - j;
-    const double e = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;  // Levi-Civita of (i, j, k)
-    const double c4[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
-    const double q0 = c4[0], qi = c4[1 + i], qj = c4[1 + j], qk = e * c4[1 + k];
-    DD a{q0, 0.0}, b{qi, 0.0}, c{qj, 0.0}, d{qk, 0.0};
-    if (!s.proper) {
-        a = two_sum(q0, -qj);
-        b = two_sum(qi, qk);
-        c = two_sum(qj, q0);
-        d = two_sum(qk, -qi);
-    }
+    const double qc[4] = {q_in.w, q_in.v.x(), q_in.v.y(), q_in.v.z()};
+    DD p[4];
+    lanes::euler_pairs<Scalar>(s, qc, p);
+    const DD &a = p[0], &b = p[1], &c = p[2], &d = p[3];
     const DD nab = dd_hypot(a, b), ncd = dd_hypot(c, d);
     const DD half2 = dd_atan2(ncd, nab);
-    DD h2{2.0 * half2.hi, 2.0 * half2.lo};
+    const DD h2{2.0 * half2.hi, 2.0 * half2.lo};
     const double lo = nab.hi < ncd.hi ? nab.hi : ncd.hi, hi = nab.hi < ncd.hi ? ncd.hi : nab.hi;
     Angles r;
     r.distance = 2.0 * std::atan2(lo, hi);
@@ -187,33 +116,11 @@ inline Angles to_euler(int code, const Quat& q_in) {
         h1 = s.extrinsic ? dd_wrap_pi(dd_neg(two)) : zero;
         h3 = s.extrinsic ? zero : dd_wrap_pi(two);
     } else {
-        // Rounded together: the rotation depends most on h1 + h3 (h2 < pi/2) or h3 - h1 (all
-        // of it at the singularity), and the two roundings of h1 and h3 would add up in it
-        // (measured: 2.3 u in the round trip). So one angle is rounded first and the other is
-        // formed from it and the exact 2 s or 2 m: that combination then carries one rounding.
-        // First: an angle that is a double already (nothing moves into the other), else the one
-        // of the larger magnitude (the combination then carries the smaller one's rounding).
-        const DD sp = dd_atan2(b, a), mp = dd_atan2(d, c);
-        h1 = dd_wrap_pi(dd_sub(sp, mp));
-        h3 = dd_wrap_pi(dd_add(sp, mp));
-        const bool sum = ncd.hi < nab.hi;
-        const DD two{2.0 * (sum ? sp.hi : mp.hi), 2.0 * (sum ? sp.lo : mp.lo)};  // h3 +- h1
-        const bool first1 = h1.lo == 0.0 || (h3.lo != 0.0 && std::fabs(h1.hi) >= std::fabs(h3.hi));
-        if (first1) {
-            h1 = DD{dd_round(h1), 0.0};
-            h3 = dd_wrap_pi(sum ? dd_sub(two, h1) : dd_add(two, h1));
-        } else {
-            h3 = DD{dd_round(h3), 0.0};
-            h1 = dd_wrap_pi(sum ? dd_sub(two, h3) : dd_sub(h3, two));
-        }
+        lanes::euler_split<Scalar>(dd_atan2(b, a), dd_atan2(d, c), ncd.hi < nab.hi, h1, h3);
     }
-    if (!s.proper) {
-        h2 = dd_sub(h2, kHalfPiDD);
-        if (e < 0.0) h3 = dd_wrap_pi(dd_neg(h3));
-    }
-    // (+ 0.0: a zero angle is +0)
-    const double t1 = dd_round(h1) + 0.0, t2 = dd_round(h2) + 0.0, t3 = dd_round(h3) + 0.0;
-    r.t = s.extrinsic ? Vec3(t1, t2, t3) : Vec3(t3, t2, t1);
+    double t[3];
+    lanes::euler_finish<Scalar>(s, h1, h2, h3, t);
+    r.t = Vec3(t[0], t[1], t[2]);
     return r;
 }
 

@@ -139,25 +139,20 @@ inline DD dd_norm(const double* x) {
 // (Euler's first and third angles are half-sums of atan2 results) is rounded once.
 
 // pi, pi/2 and 2 pi as double-doubles (hi the rounded value, lo the next 53 bits).
-constexpr DD kPiDD{3.141592653589793116, 1.2246467991473532e-16};
-constexpr DD kHalfPiDD{1.5707963267948966192, 6.123233995736766e-17};
-constexpr DD kTwoPiDD{6.283185307179586232, 2.4492935982947064e-16};
+constexpr DD kPiDD{lanes::kPiHi, lanes::kPiLo};
+constexpr DD kHalfPiDD{lanes::kHalfPiHi, lanes::kHalfPiLo};
+constexpr DD kTwoPiDD{lanes::kTwoPiHi, lanes::kTwoPiLo};
 
 inline DD dd_neg(const DD& x) { return lanes::neg<Scalar>(x); }
-inline DD dd_sub(const DD& x, const DD& y) { return dd_add(x, dd_neg(y)); }
+inline DD dd_sub(const DD& x, const DD& y) { return lanes::dd_sub<Scalar>(x, y); }
 // x y, normalised, relative error O(u^2) (products exact while |x.hi y.hi| >= 2^-969; below
 // that the error is absolute, under 2^-1074).
-inline DD dd_mul(const DD& x, const DD& y) {
-    const DD p = lanes::mul_dd<Scalar>(x, y);
-    return fast_two_sum(p.hi, p.lo);
-}
+inline DD dd_mul(const DD& x, const DD& y) { return lanes::dd_mul<Scalar>(x, y); }
 inline double dd_round(const DD& x) { return x.hi + x.lo; }
 // x 2^e (exact while neither part underflows).
 inline DD dd_ldexp(const DD& x, int e) { return {std::ldexp(x.hi, e), std::ldexp(x.lo, e)}; }
-inline bool dd_less(const DD& x, const DD& y) {
-    return x.hi < y.hi || (x.hi == y.hi && x.lo < y.lo);
-}
-inline DD dd_abs(const DD& x) { return x.hi < 0.0 ? dd_neg(x) : x; }
+inline bool dd_less(const DD& x, const DD& y) { return lanes::dd_less<Scalar>(x, y); }
+inline DD dd_abs(const DD& x) { return lanes::dd_abs<Scalar>(x); }
 
 // The exponent e with 2^(e-1) <= m < 2^e (m > 0 finite; 0 for m = 0), for exact rescaling.
 inline int exponent_of(double m) {
@@ -172,36 +167,24 @@ inline DD dd_hypot(const DD& x, const DD& y) {
     const double m = std::fabs(x.hi) > std::fabs(y.hi) ? std::fabs(x.hi) : std::fabs(y.hi);
     if (m == 0.0) return {0.0, 0.0};
     const int e = exponent_of(m);
-    const DD a = dd_ldexp(x, -e), b = dd_ldexp(y, -e);
-    return dd_ldexp(dd_sqrt(dd_add(dd_mul(a, a), dd_mul(b, b))), e);
+    return dd_ldexp(lanes::dd_hypot_direct<Scalar>(dd_ldexp(x, -e), dd_ldexp(y, -e)), e);
 }
 
 // atan2(y, x) in (-pi, pi] for double-doubles not both zero, as a double-double with error
 // O(u^2) plus atan_ratio's <= 0.015 u of the result. The operands are rescaled together (the
 // angle does not change) so that the larger is in [1/2, 1), where atan_ratio's products are
-// exact; the octant is folded onto 0 <= y <= x and unfolded with pi/2 and pi in double-double.
-// Signed zeros as std::atan2: atan2(-0, x < 0) = -pi.
+// exact. Signed zeros as std::atan2: atan2(-0, x < 0) = -pi.
 inline DD dd_atan2(const DD& y_in, const DD& x_in) {
     const double m =
         std::fabs(y_in.hi) > std::fabs(x_in.hi) ? std::fabs(y_in.hi) : std::fabs(x_in.hi);
     if (m == 0.0) return {std::atan2(y_in.hi, x_in.hi), 0.0};
     const int e = exponent_of(m);
-    const DD y = dd_abs(dd_ldexp(y_in, -e)), x = dd_abs(dd_ldexp(x_in, -e));
-    DD a;
-    if (!dd_less(x, y))
-        a = lanes::atan_ratio<Scalar>(y.hi, y.lo, x.hi, x.lo, 1.0 / x.hi, false);
-    else
-        a = lanes::atan_ratio<Scalar>(x.hi, x.lo, y.hi, y.lo, 1.0 / y.hi, true);
-    if (std::signbit(x_in.hi)) a = dd_sub(kPiDD, a);
-    return std::signbit(y_in.hi) ? dd_neg(a) : a;
+    return lanes::dd_atan2_direct<Scalar>(dd_ldexp(y_in, -e), dd_ldexp(x_in, -e),
+                                          std::signbit(x_in.hi), std::signbit(y_in.hi));
 }
 
-// x reduced to (-pi, pi] by adding a multiple of 2 pi (exact in double-double for |x| < 4 pi).
-inline DD dd_wrap_pi(DD x) {
-    while (dd_less(kPiDD, x)) x = dd_sub(x, kTwoPiDD);
-    while (!dd_less(dd_neg(kPiDD), x)) x = dd_add(x, kTwoPiDD);
-    return x;
-}
+// x reduced to (-pi, pi] by adding a multiple of 2 pi, for |x| < 4 pi (exact in double-double).
+inline DD dd_wrap_pi(const DD& x) { return lanes::dd_wrap_pi<Scalar>(x); }
 
 // [v x], the cross-product matrix: hat(v) u = v x u.
 inline Mat3 hat(const Vec3& v) {

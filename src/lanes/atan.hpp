@@ -8,6 +8,11 @@
 namespace quatcalc {
 namespace lanes {
 
+// pi, pi/2 and 2 pi as double-doubles (hi the rounded value, lo the next 53 bits).
+constexpr double kPiHi = 3.141592653589793116, kPiLo = 1.2246467991473532e-16;
+constexpr double kHalfPiHi = 1.5707963267948966192, kHalfPiLo = 6.123233995736766e-17;
+constexpr double kTwoPiHi = 6.283185307179586232, kTwoPiLo = 2.4492935982947064e-16;
+
 // Reduction table of atan_ratio, index j: T_j = 2^-j, atan(T_j) and pi/2 - atan(T_j) as
 // double-doubles (rounded from quad) for j = 0..8; j = 9 is T = 0 (ratios below 2^-8.5, no
 // reduction); padded to 16 entries for lookup16.
@@ -143,6 +148,35 @@ inline DDv<T> atan_ratio(typename T::V yh, typename T::V yl, typename T::V xh, t
     const V cl = T::select(co, T::lookup16(kAtanCoLo, j), T::lookup16(kAtanLo, j));
     const DDv<T> c = fast_two_sum<T>(ch, a.hi);
     return fast_two_sum<T>(c.hi, (c.lo + a.lo) + cl);
+}
+
+// atan2(y, x) in (-pi, pi] for double-doubles not both zero (the core rescales them so that the
+// larger is in [1/2, 1), where atan_ratio's products are exact), with xneg, yneg the sign bits
+// of x.hi and y.hi: the octant folded onto 0 <= y <= x and unfolded with pi in double-double.
+template <class T>
+inline DDv<T> dd_atan2_direct(const DDv<T>& y_in, const DDv<T>& x_in, typename T::M xneg,
+                              typename T::M yneg) {
+    const DDv<T> y = dd_abs<T>(y_in), x = dd_abs<T>(x_in);
+    const typename T::M co = dd_less<T>(x, y);
+    const DDv<T> n = DDv<T>::select(co, x, y), d = DDv<T>::select(co, y, x);
+    DDv<T> a = atan_ratio<T>(n.hi, n.lo, d.hi, d.lo, T::set1(1.0) / d.hi, co);
+    a = DDv<T>::select(xneg, dd_sub<T>(dd_const<T>(kPiHi, kPiLo), a), a);
+    return DDv<T>::select(yneg, neg<T>(a), a);
+}
+// x reduced to (-pi, pi] by adding a multiple of 2 pi, for |x| < 4 pi (at most two steps each
+// way; exact in double-double).
+template <class T>
+inline DDv<T> dd_wrap_pi(DDv<T> x) {
+    const DDv<T> pi = dd_const<T>(kPiHi, kPiLo), two_pi = dd_const<T>(kTwoPiHi, kTwoPiLo);
+    for (int k = 0; k < 2; ++k) {
+        const typename T::M m = dd_less<T>(pi, x);
+        if (T::any(m)) x = DDv<T>::select(m, dd_sub<T>(x, two_pi), x);
+    }
+    for (int k = 0; k < 2; ++k) {
+        const typename T::M m = T::mnot(dd_less<T>(neg<T>(pi), x));
+        if (T::any(m)) x = DDv<T>::select(m, dd_add<T>(x, two_pi), x);
+    }
+    return x;
 }
 
 }  // namespace lanes

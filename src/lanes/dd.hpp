@@ -127,6 +127,34 @@ inline typename T::V round_scaled(typename T::V h, typename T::V l, typename T::
     return h + (l + c * h);
 }
 
+template <class T>
+inline DDv<T> dd_const(double hi, double lo) {
+    return {T::set1(hi), T::set1(lo)};
+}
+template <class T>
+inline DDv<T> dd_sub(const DDv<T>& x, const DDv<T>& y) {
+    return dd_add<T>(x, neg<T>(y));
+}
+// x y, normalised, relative error O(u^2).
+template <class T>
+inline DDv<T> dd_mul(const DDv<T>& x, const DDv<T>& y) {
+    const DDv<T> p = mul_dd<T>(x, y);
+    return fast_two_sum<T>(p.hi, p.lo);
+}
+template <class T>
+inline typename T::M dd_less(const DDv<T>& x, const DDv<T>& y) {
+    return T::mor(T::lt(x.hi, y.hi), T::mand(T::eq(x.hi, y.hi), T::lt(x.lo, y.lo)));
+}
+template <class T>
+inline DDv<T> dd_abs(const DDv<T>& x) {
+    return DDv<T>::select(T::lt(x.hi, T::set1(0.0)), neg<T>(x), x);
+}
+// sqrt(x^2 + y^2), x or y non-zero, relative error O(u^2), for operands whose squares neither
+// overflow nor underflow (the core rescales by a power of two around it).
+template <class T>
+inline DDv<T> dd_hypot_direct(const DDv<T>& x, const DDv<T>& y) {
+    return dd_sqrt<T>(dd_add<T>(dd_mul<T>(x, x), dd_mul<T>(y, y)));
+}
 // Dot2's sum of four exact products t_k = p_k + e_k (signs already applied): the high parts by a
 // two_sum chain, every error added in order; hi + lo is the sum to O(u^2). lo is not normalised
 // against hi.

@@ -369,6 +369,110 @@ START_TEST(test_batches_match_single_calls) {
 }
 END_TEST
 
+/* The batch forms on every dispatch path the CPU supports, for all 24 sequences: every element
+ * bitwise the single call's (so the paths agree with each other), over inputs that the SIMD
+ * kernels take and inputs they leave to the scalar core, mixed within blocks: random, at and near
+ * gimbal lock, zero and -0 components or angles, tiny and huge angles, unit to ~1e-13 only. */
+enum { NK = 203 };
+static void kernel_inputs(int code, double *t, double *q, double *R) {
+    static const double dist[] = {0.3, 1e-3, 0x1p-28, 0x1p-31, 1e-9, 1e-13, 1e-17, 0.0};
+    static const double odd_t[][3] = {
+        {0, 0, 0},       {-0.0, 0.5, -0.0}, {1e-300, 0.2, -1e-100}, {0x1p-291, -0x1p-289, 0x1p-290},
+        {1e6, -3e5, 2e7}, {3e7, 1, -2},      {0x1p24, 0x1p25, -0x1p24}, {PI, -PI, PI / 2},
+        {1e-20, 1e-10, 1e-5}};
+    static const double odd_q[][4] = {{1, 0, 0, 0},  {0, 1, 0, 0},    {0, 0, -1, 0},
+                                      {0, 0, 0, 1},  {0.5, -0.5, 0.5, -0.5},
+                                      {0.6, -0.0, 0.8, 0}, {-0.0, 0.6, 0.0, -0.8},
+                                      {1, 1e-200, 0, -1e-300}, {0.8, 0x1p-1070, 0.6, 0}};
+    tk_rng r = {1000 + (unsigned)code};
+    const double sing = proper(code) ? 0.0 : PI / 2;
+    size_t i;
+    for (i = 0; i < NK; ++i) {
+        double *ti = t + 3 * i, *qi = q + 4 * i;
+        const size_t kind = i % 4;
+        random_angles(&r, code, ti);
+        if (kind == 1) { /* near a singular value, either side */
+            const double d = dist[(i / 4) % 8], sg = (i / 32) % 2 ? -1.0 : 1.0;
+            ti[1] = proper(code) && ((i / 64) % 2) ? PI - d : sing + sg * d;
+            if (proper(code) && !((i / 64) % 2)) ti[1] = d;
+        } else if (kind == 2 && (i / 4) % 2 == 0) {
+            memcpy(ti, odd_t[(i / 8) % 9], sizeof odd_t[0]);
+        }
+        ck_assert_int_eq(qc_from_euler(code, ti, qi), QC_OK);
+        if (kind == 3 && (i / 4) % 2 == 0) {
+            memcpy(qi, odd_q[(i / 8) % 9], sizeof odd_q[0]);
+        } else if (kind == 3) { /* off unit by ~1e-13, or the other sign */
+            int c;
+            for (c = 0; c < 4; ++c) qi[c] *= (i / 8) % 2 ? 1.0 + 1e-13 : -1.0;
+        }
+        ck_assert_int_eq(qc_to_matrix(qi, R + 9 * i), QC_OK);
+        if (kind == 2) R[9 * i + 1] += 1e-12; /* not quite orthogonal */
+    }
+}
+START_TEST(test_batch_kernels_on_every_path) {
+    static const char *const paths[] = {"portable", "avx2", "avx512"};
+    static double t[3 * NK], q[4 * NK], R[9 * NK], o4[4 * NK], o3[3 * NK], o9[9 * NK];
+    const char *saved = qc_batch_dispatch_name();
+    double one[9];
+    size_t fb, nb, i;
+    int p, code, ok, ran = 0;
+    for (p = 0; p < 3; ++p) {
+        ck_assert_int_eq(qc_batch_dispatch_supported(paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(paths[p]), QC_OK);
+        ++ran;
+        for (code = 0; code < 24; ++code) {
+            kernel_inputs(code, t, q, R);
+            ck_assert_int_eq(qc_from_euler_n(NK, code, t, o4, &fb, &nb), QC_OK);
+            ck_assert_int_eq(qc_to_euler_n(NK, code, q, o3, &fb, &nb), QC_OK);
+            for (i = 0; i < NK; ++i) {
+                ck_assert_int_eq(qc_from_euler(code, t + 3 * i, one), QC_OK);
+                if (memcmp(one, o4 + 4 * i, 32))
+                    ck_abort_msg("%s from_euler code %d element %zu", paths[p], code, i);
+                ck_assert_int_eq(qc_to_euler(code, q + 4 * i, one, NULL), QC_OK);
+                if (memcmp(one, o3 + 3 * i, 24))
+                    ck_abort_msg("%s to_euler code %d element %zu", paths[p], code, i);
+            }
+            ck_assert_int_eq(qc_matrix_from_euler_n(NK, code, t, o9, &fb, &nb), QC_OK);
+            ck_assert_int_eq(qc_matrix_to_euler_n(NK, code, R, o3, &fb, &nb), QC_OK);
+            for (i = 0; i < NK; ++i) {
+                ck_assert_int_eq(qc_matrix_from_euler(code, t + 3 * i, one), QC_OK);
+                if (memcmp(one, o9 + 9 * i, 72))
+                    ck_abort_msg("%s matrix_from_euler code %d element %zu", paths[p], code, i);
+                ck_assert_int_eq(qc_matrix_to_euler(code, R + 9 * i, one, NULL), QC_OK);
+                if (memcmp(one, o3 + 3 * i, 24))
+                    ck_abort_msg("%s matrix_to_euler code %d element %zu", paths[p], code, i);
+            }
+        }
+        /* bad elements inside a block: statuses, counts, outputs untouched, neighbours kept */
+        code = QC_EULER_EXTRINSIC_XZY;
+        kernel_inputs(code, t, q, R);
+        t[3 * 41 + 1] = INFINITY;
+        t[3 * 42] = NAN;
+        tk_fill(o4, 4 * NK);
+        ck_assert_int_eq(qc_from_euler_n(NK, code, t, o4, &fb, &nb), QC_ERR_NOT_FINITE);
+        ck_assert(fb == 41 && nb == 2);
+        ck_assert(tk_untouched(o4 + 4 * 41, 8) && !tk_untouched(o4 + 4 * 40, 4) &&
+                  !tk_untouched(o4 + 4 * 43, 4));
+        tk_fill(o9, 9 * NK);
+        ck_assert_int_eq(qc_matrix_from_euler_n(NK, code, t, o9, &fb, &nb), QC_ERR_NOT_FINITE);
+        ck_assert(fb == 41 && nb == 2 && tk_untouched(o9 + 9 * 41, 18));
+        for (i = 0; i < 4; ++i) q[4 * 50 + i] *= 1.01;
+        tk_fill(o3, 3 * NK);
+        ck_assert_int_eq(qc_to_euler_n(NK, code, q, o3, &fb, &nb), QC_ERR_NOT_UNIT);
+        ck_assert(fb == 50 && nb == 1 && tk_untouched(o3 + 150, 3) && !tk_untouched(o3 + 147, 3));
+        qc_to_euler(code, q + 4 * 51, one, NULL);
+        ck_assert(!memcmp(one, o3 + 153, 24));
+        R[9 * 60 + 4] = 3.0;
+        tk_fill(o3, 3 * NK);
+        ck_assert_int_eq(qc_matrix_to_euler_n(NK, code, R, o3, &fb, &nb), QC_ERR_NOT_ROTATION);
+        ck_assert(fb == 60 && nb == 1 && tk_untouched(o3 + 180, 3) && !tk_untouched(o3 + 183, 3));
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    printf("euler batch kernels: %d dispatch paths tested\n", ran);
+}
+END_TEST
+
 START_TEST(test_errors) {
     const double t[3] = {0.1, 0.2, 0.3}, q[4] = {1, 0, 0, 0};
     double out[9];
@@ -399,6 +503,7 @@ int main(void) {
     tcase_add_test(tc, test_yaw_pitch_roll);
     tcase_add_test(tc, test_matrix_to_euler);
     tcase_add_test(tc, test_batches_match_single_calls);
+    tcase_add_test(tc, test_batch_kernels_on_every_path);
     tcase_add_test(tc, test_errors);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
