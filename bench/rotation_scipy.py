@@ -110,15 +110,22 @@ def cases(n, rng):
                                   lambda: Rotation.align_vectors(a, b), align_c)
         mrp = qs.as_mrp()
         half = v * 0.5
+        exps = np.full(n, 0.5)
+
+        def pow_c(keep=(Q, exps)):  # the value only: the Jacobian outputs NULL
+            o = np.empty((n, 4))
+            lib.qc_pow_unit_j_n(n, Q.ctypes.data, exps.ctypes.data, o.ctypes.data, None, None,
+                                None, None)
+            return o
         table.update({
             "from_mrp": (lambda: SR.from_mrp(mrp), lambda: Rotation.from_mrp(mrp),
                          raw(lib.qc_from_mrp_n, n, mrp, out=(n, 4))),
             "apply(inverse)": (lambda: qs.apply(v, inverse=True),
                                lambda: qr.apply(v, inverse=True),
                                c_floor("qc_rotate_inverse_n", Q, v, o3)),
-            "a ** 0.5": (None, lambda: qr ** 0.5, c_floor("qc_logmap_n", Q, o3)),  # SciPy 1.11
+            "a ** 0.5": (None, lambda: qr ** 0.5, pow_c),  # SciPy 1.11
             "approx_equal": (None, lambda: qr.approx_equal(pr),  # SciPy 1.11
-                             c_floor("qc_compose_n", Q, P, o4)),
+                             c_floor("qc_boxminus_n", P, Q, o3)),
             # beyond SciPy: its nearest formulation as the SciPy contender
             "boxplus": (lambda: qs * SR.from_rotvec(half), lambda: qr.boxplus(half),
                         c_floor("qc_boxplus_n", Q, half, o4)),

@@ -143,3 +143,21 @@ def test_dispatch_paths(data):
             qc.batch_set_dispatch("sse9")
     finally:
         qc.batch_set_dispatch(name)
+
+
+@needs("qc_pow_unit_j_n", "qc_slerp_j_n")
+def test_batch_forms_with_optional_outputs_not_wanted(data):
+    # False for an optional output: the batch form runs with NULL there (no Jacobians
+    # computed); the values stay those of the single calls and of the full batch call
+    q, p, eta = data["q"], data["p"], data["eta"]
+    t = np.linspace(-3.0, 3.0, N)
+    got = qc.pow_unit_j(q, t, J_q=False, d_t=False)
+    assert np.array_equal(got, np.array([qc.pow_unit(q[i], t[i]) for i in range(N)]))
+    full = qc.pow_unit_j(q, t)
+    assert np.array_equal(got, full[0])
+    val, d_t = qc.pow_unit_j(q, t, J_q=False)
+    assert np.array_equal(val, full[0]) and np.array_equal(d_t, full[2])
+    val, K1 = qc.slerp_j(q, p, eta, J_q2=False, d_eta=False)
+    want = qc.slerp_j(q, p, eta)
+    assert np.array_equal(val, want[0]) and np.array_equal(K1, want[1])
+    assert np.array_equal(val, np.array([qc.slerp(q[i], p[i], eta[i]) for i in range(N)]))

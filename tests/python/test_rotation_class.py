@@ -68,6 +68,38 @@ def test_quat_orders_and_signs(rng):
     assert np.max(np.abs(s.as_quat() - SR.from_quat(x[0]).as_quat())) <= TOL
 
 
+def test_quat_reordering_inputs_and_failures(rng):
+    # from_quat reorders and normalizes in one C pass: any layout or real dtype the caller
+    # has, the same rotations as SciPy's; as_quat is an exact permutation of the components
+    x = rng.normal(size=(N, 8))
+    for q in (x[:, ::2], x[:, :4].astype(np.float32), x[:, :4].astype(np.float32)[::3],
+              np.asfortranarray(x[:, :4]), x[:, :4].tolist(), x[::-1, 4:] * 1e200):
+        a = Rotation.from_quat(q)
+        q = np.asarray(q, dtype=float)
+        b = SR.from_quat(q / np.max(np.abs(q)))  # SciPy's norm overflows at 1e200
+        assert close(a.as_quat(), b.as_quat(), TOL)
+        w = a.as_quat(scalar_first=True)
+        assert np.array_equal(a.as_quat(), w[:, [1, 2, 3, 0]])
+        assert np.array_equal(Rotation(w, normalize=False, scalar_first=True)
+                              .as_quat(), a.as_quat())
+    ints = Rotation.from_quat(np.array([[0, 0, 0, 2], [0, 3, 0, 0]]))
+    assert np.array_equal(ints.as_quat(), [[0, 0, 0, 1], [0, 1, 0, 0]])
+    kept = Rotation([0.0, 0.0, 0.6, 0.6], normalize=False)  # the norm kept
+    assert np.array_equal(kept.as_quat(), [0.0, 0.0, 0.6, 0.6])
+    assert kept.as_quat(scalar_first=True).tolist() == [0.6, 0.0, 0.0, 0.6]
+    empty = Rotation.from_quat(np.empty((0, 4)))
+    assert len(empty) == 0 and empty.as_quat().shape == (0, 4)
+    # a failing element beyond the first block of the C loop: its index and the count
+    y = rng.normal(size=(3000, 4))
+    y[[1700, 2900]] = 0.0
+    with pytest.raises(qc.ZeroQuaternionError) as e:
+        Rotation.from_quat(y)
+    assert e.value.index == 1700 and e.value.count == 2
+    y[[1700, 2900]] = (0.0, np.inf, 0.0, 1.0)
+    with pytest.raises(qc.NotFiniteError):
+        Rotation.from_quat(y)
+
+
 def test_conversions_match_scipy(rng):
     a, b = pair(1)
     assert np.max(np.abs(a.as_matrix() - b.as_matrix())) <= TOL
@@ -103,9 +135,16 @@ def test_operations_match_scipy(rng):
             got, want = x.apply(w, inverse=inverse), y.apply(w, inverse=inverse)
             assert got.shape == want.shape
             assert np.max(np.abs(got - want)) <= TOL
-    for n in (0, 1, -1, 2, 0.5, -2.7, 1e-3):
-        want = SR.from_rotvec(n * b.as_rotvec())  # SciPy 1.11's definition of **
-        assert np.max(np.abs((a ** n).as_rotvec() - want.as_rotvec())) <= TOL
+    # rotations near a half turn and quaternions with w < 0 (the shortest branch of each)
+    near_pi = SR.from_rotvec(rng.normal(size=(N, 3)) * 1e-7 + [np.pi, 0, 0])
+    for x, y in ((a, b), (Rotation.from_quat(near_pi.as_quat()), near_pi),
+                 (Rotation.from_quat(-b.as_quat()), SR.from_quat(-b.as_quat())),
+                 (a[3], b[3])):
+        for n in (0, 1, -1, 2, 0.5, -2.7, 1e-3, 3):
+            want = SR.from_rotvec(n * y.as_rotvec())  # SciPy 1.11's definition of **
+            assert np.max(np.abs((x ** n).as_rotvec() - want.as_rotvec())) <= TOL
+            if n not in (1, -1):  # SciPy 1.11's sign (w = cos(n angle / 2)); 1, -1 keep ours
+                assert np.max(np.abs((x ** n).as_quat() - want.as_quat())) <= TOL
     assert (a[0] ** 2).single and len(a ** 0) == N and a.pow(3).approx_equal(a * a * a).all()
 
 
@@ -140,6 +179,33 @@ def test_approx_equal(rng):
     assert a.approx_equal(b, atol=1.0, degrees=True).all()
     with pytest.warns(UserWarning):
         a.approx_equal(b, degrees=True)
+
+
+def test_angles_blockwise_match_scipy(rng):
+    # magnitude and approx_equal keep only each row's norm of Log q / q (-) p, computed
+    # block by block in C: several blocks, a length-1 side paired with a stack, and the
+    # angle against SciPy's magnitude of other * self^-1
+    n = 1300
+    a, b = pair(11, n)
+    c, d = pair(12, n)
+    assert np.max(np.abs(a.magnitude() - b.magnitude())) <= TOL
+    for x, y, sx, sy in ((a, c, b, d), (a[:1], c, b[:1], d), (a, c[5:6], b, d[5:6]),
+                         (a[7], c[7], b[7], d[7])):
+        want = (sy * sx.inv()).magnitude()
+        atols = (0.5, 1.5, 2.5)
+        assert np.min(np.abs(np.subtract.outer(want, atols))) > 1e-9  # no angle at an atol
+        for atol in atols:
+            got = x.approx_equal(y, atol=atol)
+            assert np.array_equal(got, want < atol) and np.shape(got) == np.shape(want)
+    # a failing row (not unit) named by its index beyond the first block, and the count
+    ext = qc._runtime.ext
+    if ext is not None:
+        q = a.as_quat(scalar_first=True)
+        q[[900, 1200]] *= 2.0
+        from quatcalc import rotation as rot
+        with pytest.raises(qc.NotUnitError) as e:
+            ext.row_norms(rot._LOGMAP, (q,))
+        assert e.value.index == 900 and e.value.count == 2
 
 
 ERRORS = [  # (callable of a Rotation class, what SciPy raises for it)

@@ -212,7 +212,10 @@ def c_table(api, specs, variants, series):
             L.append("  return ((qcx_t%d)qcx_fn[%d])(%s);" % (j, j, ", ".join(args)))
             L.append("}")
             mask = sum(1 << k for k, bit in enumerate(pattern) if bit)
-            vs.append("{%d, %d, %d, qcx_b%d}" % (mask, j, bnout, j))
+            # the batch form's outputs that take NULL (not wanted: no work, no array)
+            bouts = [p for (n_, k_, _), p in zip(bspec, b.params) if k_.startswith("out")]
+            opt = sum(1 << k for k, p in enumerate(bouts) if is_opt(p))
+            vs.append("{%d, %d, %d, %d, qcx_b%d}" % (mask, j, bnout, opt, j))
         ins = [s for s in spec if s[1] in ("ind", "f")]
         ints = [s for s in spec if s[1] == "i"]
         outs = [s for s in spec if s[1].startswith("out")]

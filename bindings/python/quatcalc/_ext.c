@@ -12,10 +12,16 @@
  * receives their addresses from the ctypes-loaded library, so QUATCALC_LIBRARY decides which
  * library runs. A failing status calls the hook set by set_fail(), which raises the package's
  * exception. The per-function parts (signatures, kernels, shapes) are _ext_table.h, generated
- * from include/quatcalc.h. */
+ * from include/quatcalc.h.
+ *
+ * Two fused forms spare quatcalc.Rotation a numpy pass over the whole array (at n = 1e6 a pass
+ * costs as much as the C call): reorder() converts scalar-last <-> scalar-first while it copies
+ * and then normalizes each block in cache; row_norms() keeps only the norm of each row of a
+ * vector output (the rotation angle |Log q|). */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <math.h>
 #include <numpy/arrayobject.h>
 #include <stdint.h>
 #include <string.h>
@@ -37,7 +43,8 @@ typedef int32_t (*qcx_batch)(size_t n, char* const* in, const long* iv, char* co
 typedef struct {
     unsigned mask; /* bit k: input k is batched (n elements), else one element */
     int fid;       /* the batch function's index (its address must be bound) */
-    int nout; /* the outputs it writes: the element function's first nout (the rest optional) */
+    int nout;     /* the outputs it writes: the element function's first nout (the rest optional) */
+    unsigned opt; /* bit k: its output k may be NULL (not wanted) */
     qcx_batch call;
 } qcx_variant;
 typedef struct {
@@ -452,11 +459,13 @@ static PyObject* qcx_apply(PyObject* self, PyObject* const* args, Py_ssize_t nar
                 for (int d = 0; fits && d < L; ++d) fits = PyArray_DIMS(a[k])[d] == lead[d];
                 mask |= 1u << k;
             }
-            /* a batch form writes its nout outputs, all of them: the element function's
-               others must be the ones not wanted */
+            /* a batch form writes its first nout outputs except the optional ones not
+               wanted (NULL); the element function's others must be the ones not wanted */
             for (int i = 0; fits && i < e->nvar; ++i) {
                 int outs_ok = 1;
-                for (int k = 0; k < e->nout; ++k) outs_ok &= skip[k] == (k >= e->var[i].nout);
+                for (int k = 0; k < e->nout; ++k)
+                    outs_ok &=
+                        k >= e->var[i].nout ? skip[k] : !skip[k] || ((e->var[i].opt >> k) & 1u);
                 if (e->var[i].mask == mask && outs_ok && qcx_fn[e->var[i].fid]) v = &e->var[i];
             }
         }
@@ -725,6 +734,232 @@ done:
     return result;
 }
 
+/* reorder(quat, scalar_last, fid): quaternions (..., 4) as a new C-contiguous float64 array in
+   the other component order: scalar_last true reads (x, y, z, w) and writes (w, x, y, z), false
+   the reverse. fid >= 0: the element-wise function of that index (one (4,) input, one (4,)
+   output, a batch form over whole arrays: qc_normalize) then runs on the result in place, block
+   by block while the block is in cache, so converting and normalizing is one pass over the
+   memory (a numpy column permutation is a pass of its own, as long as the C call). A failure
+   raises through the hook with the first failing element (flat index) and the count. */
+#define QCX_BLOCK 512
+static PyObject* qcx_reorder(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "reorder(quat, scalar_last, fid)");
+        return NULL;
+    }
+    int last = PyObject_IsTrue(args[1]);
+    long fid = PyLong_AsLong(args[2]);
+    if (last < 0 || (fid == -1 && PyErr_Occurred())) return NULL;
+    const qcx_variant* v = NULL;
+    const char* name = "reorder";
+    if (fid >= 0) {
+        const qcx_entry* e = fid < QCX_NFUNCTIONS ? &qcx_table[fid] : NULL;
+        if (!e || !e->elem || e->nin != 1 || e->nout != 1 || e->nint || e->in_nd[0] != 1 ||
+            e->in_dims[0][0] != 4 || e->out_nd[0] != 1 || e->out_dims[0][0] != 4) {
+            PyErr_SetString(PyExc_ValueError, "reorder: not a quaternion -> quaternion function");
+            return NULL;
+        }
+        for (int i = 0; i < e->nvar; ++i)
+            if (e->var[i].mask == 1u && e->var[i].nout == 1 && qcx_fn[e->var[i].fid])
+                v = &e->var[i];
+        if (!v) {
+            PyErr_Format(PyExc_NotImplementedError, "quatcalc: %s's batch form is not loaded",
+                         e->name);
+            return NULL;
+        }
+        name = e->name;
+    }
+    static const npy_intp four[1] = {4};
+    PyArrayObject* x = qcx_input(args[0], name, "quat", 1, four, 0);
+    if (!x) return NULL;
+    PyArrayObject* a = (PyArrayObject*)PyArray_GETCONTIGUOUS(x);
+    Py_DECREF(x);
+    if (!a) return NULL;
+    PyArrayObject* o =
+        (PyArrayObject*)PyArray_SimpleNew(PyArray_NDIM(a), PyArray_DIMS(a), NPY_DOUBLE);
+    if (!o) {
+        Py_DECREF(a);
+        return NULL;
+    }
+    const size_t n = (size_t)(PyArray_SIZE(a) / 4);
+    const double* in = (const double*)PyArray_DATA(a);
+    double* out = (double*)PyArray_DATA(o);
+    /* the component written at j is read at src[j] */
+    const int src[4] = {last ? 3 : 1, last ? 0 : 2, last ? 1 : 3, last ? 2 : 0};
+    int32_t status = 0;
+    size_t first_bad = 0, n_bad = 0;
+    Py_BEGIN_ALLOW_THREADS for (size_t b = 0; b < n; b += QCX_BLOCK) {
+        const size_t m = n - b < QCX_BLOCK ? n - b : QCX_BLOCK;
+        const double* s = in + 4 * b;
+        double* d = out + 4 * b;
+        for (size_t i = 0; i < m; ++i) {
+            d[4 * i] = s[4 * i + src[0]];
+            d[4 * i + 1] = s[4 * i + src[1]];
+            d[4 * i + 2] = s[4 * i + src[2]];
+            d[4 * i + 3] = s[4 * i + src[3]];
+        }
+        if (v) {
+            char* ip[1] = {(char*)d};
+            char* op[1] = {(char*)d};
+            size_t fb = 0, nb = 0;
+            int32_t st = v->call(m, ip, NULL, op, &fb, &nb);
+            if (st && !n_bad) {
+                status = st;
+                first_bad = b + fb;
+            }
+            n_bad += st ? nb : 0;
+        }
+    }
+    Py_END_ALLOW_THREADS Py_DECREF(a);
+    if (status) {
+        PyObject* r = PyObject_CallFunction(qcx_fail_hook, "isnn", (int)status, name,
+                                            (Py_ssize_t)first_bad, (Py_ssize_t)n_bad);
+        Py_XDECREF(r);
+        if (!PyErr_Occurred()) PyErr_Format(PyExc_RuntimeError, "%s failed: %d", name, (int)status);
+        Py_DECREF(o);
+        return NULL;
+    }
+    return (PyObject*)o;
+}
+
+/* The number of doubles of one element of a (nd, dims) argument. */
+static npy_intp qcx_elem_size(int nd, const npy_intp* dims) {
+    npy_intp m = 1;
+    for (int j = 0; j < nd; ++j) m *= dims[j];
+    return m;
+}
+
+/* row_norms(fid, inputs): the Euclidean norm of each row of the element-wise function fid's one
+   vector output (|Log q| is the rotation angle, |q (-) p| the angle between two rotations),
+   without the (n, 3) array: the batch form runs block by block into a buffer in cache. Each
+   input is (m, ...element) with m = n or 1 (a length-1 stack pairs with all n: copied once
+   into a block of n-element layout, so the batch form taking every input as n elements runs);
+   the result is (n,) float64. A failure raises through the hook with the first failing
+   element and the count. */
+static PyObject* qcx_row_norms(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
+    (void)self;
+    if (nargs != 2 || !PyTuple_Check(args[1])) {
+        PyErr_SetString(PyExc_TypeError, "row_norms(fid, inputs)");
+        return NULL;
+    }
+    long fid = PyLong_AsLong(args[0]);
+    const qcx_entry* e = fid >= 0 && fid < QCX_NFUNCTIONS ? &qcx_table[fid] : NULL;
+    if (!e || !e->elem || e->nout != 1 || e->nint || e->out_nd[0] != 1 || e->out_dims[0][0] > 4 ||
+        e->out_types[0] != 'd') {
+        if (!PyErr_Occurred())
+            PyErr_SetString(PyExc_ValueError, "row_norms: not a function with one vector output");
+        return NULL;
+    }
+    if (!qcx_fn[fid]) {
+        PyErr_Format(PyExc_NotImplementedError, "quatcalc: %s is not in the loaded library",
+                     e->name);
+        return NULL;
+    }
+    if (PyTuple_GET_SIZE(args[1]) != e->nin) {
+        PyErr_Format(PyExc_TypeError, "%s: %d inputs expected", e->name, e->nin);
+        return NULL;
+    }
+    PyArrayObject* a[QCX_MAX] = {0};
+    double* rep[QCX_MAX] = {0}; /* a length-1 input repeated over one block */
+    PyObject* result = NULL;
+    npy_intp n = 1, m[QCX_MAX], esz[QCX_MAX];
+    for (int k = 0; k < e->nin; ++k) {
+        PyArrayObject* x = qcx_input(PyTuple_GET_ITEM(args[1], k), e->name, e->in_names[k],
+                                     e->in_nd[k], e->in_dims[k], 1);
+        if (!x) goto done;
+        a[k] = (PyArrayObject*)PyArray_GETCONTIGUOUS(x);
+        Py_DECREF(x);
+        if (!a[k]) goto done;
+        if (PyArray_NDIM(a[k]) != e->in_nd[k] + 1) {
+            PyErr_Format(PyExc_ValueError, "%s: argument %s must be a stack (n, ...element)",
+                         e->name, e->in_names[k]);
+            goto done;
+        }
+        m[k] = PyArray_DIMS(a[k])[0];
+        esz[k] = qcx_elem_size(e->in_nd[k], e->in_dims[k]);
+        if (m[k] != 1) {
+            if (n != 1 && m[k] != n) {
+                PyErr_Format(PyExc_ValueError,
+                             "%s: argument %s has %zd elements, expected %zd "
+                             "or 1",
+                             e->name, e->in_names[k], (Py_ssize_t)m[k], (Py_ssize_t)n);
+                goto done;
+            }
+            n = m[k];
+        }
+    }
+    const qcx_variant* v = NULL;
+    for (int i = 0; i < e->nvar; ++i)
+        if (e->var[i].mask == (1u << e->nin) - 1u && e->var[i].nout == 1 && qcx_fn[e->var[i].fid])
+            v = &e->var[i];
+    for (int k = 0; v && k < e->nin; ++k) {
+        if (m[k] == n) continue;
+        rep[k] = (double*)PyMem_RawMalloc((size_t)(QCX_BLOCK * esz[k]) * sizeof(double));
+        if (!rep[k]) {
+            PyErr_NoMemory();
+            goto done;
+        }
+        for (npy_intp i = 0; i < QCX_BLOCK; ++i)
+            memcpy(rep[k] + i * esz[k], PyArray_DATA(a[k]), (size_t)esz[k] * sizeof(double));
+    }
+    result = PyArray_SimpleNew(1, &n, NPY_DOUBLE);
+    if (!result) goto done;
+    const npy_intp w = e->out_dims[0][0];
+    double* res = (double*)PyArray_DATA((PyArrayObject*)result);
+    int32_t status = 0;
+    size_t first_bad = 0, n_bad = 0;
+    Py_BEGIN_ALLOW_THREADS double buf[QCX_BLOCK * 4];
+    for (npy_intp b = 0; b < n; b += QCX_BLOCK) {
+        const npy_intp cnt = n - b < QCX_BLOCK ? n - b : QCX_BLOCK;
+        char *ip[QCX_MAX], *op[1] = {(char*)buf};
+        for (int k = 0; k < e->nin; ++k)
+            ip[k] = rep[k] ? (char*)rep[k]
+                           : PyArray_BYTES(a[k]) +
+                                 (m[k] == n ? b * esz[k] * (npy_intp)sizeof(double) : 0);
+        size_t fb = 0, nb = 0;
+        int32_t st = 0;
+        if (v) {
+            st = v->call((size_t)cnt, ip, NULL, op, &fb, &nb);
+        } else { /* no batch form: the element kernel */
+            for (npy_intp i = 0; i < cnt; ++i) {
+                char *ep[QCX_MAX], *eo[1] = {(char*)(buf + i * w)};
+                for (int k = 0; k < e->nin; ++k)
+                    ep[k] = ip[k] + (m[k] == n ? i * esz[k] * (npy_intp)sizeof(double) : 0);
+                int32_t s1 = e->elem(ep, NULL, eo);
+                if (s1 && !nb++) {
+                    st = s1;
+                    fb = (size_t)i;
+                }
+            }
+        }
+        if (st && !n_bad) {
+            status = st;
+            first_bad = (size_t)b + fb;
+        }
+        n_bad += st ? nb : 0;
+        for (npy_intp i = 0; i < cnt; ++i) {
+            double sq = 0.0;
+            for (npy_intp j = 0; j < w; ++j) sq += buf[i * w + j] * buf[i * w + j];
+            res[b + i] = sqrt(sq);
+        }
+    }
+    Py_END_ALLOW_THREADS if (status) {
+        PyObject* r = PyObject_CallFunction(qcx_fail_hook, "isnn", (int)status, e->name,
+                                            (Py_ssize_t)first_bad, (Py_ssize_t)n_bad);
+        Py_XDECREF(r);
+        if (!PyErr_Occurred())
+            PyErr_Format(PyExc_RuntimeError, "%s failed: %d", e->name, (int)status);
+        Py_CLEAR(result);
+    }
+done:
+    for (int k = 0; k < QCX_MAX; ++k) {
+        Py_XDECREF(a[k]);
+        if (rep[k]) PyMem_RawFree(rep[k]);
+    }
+    return result;
+}
+
 static PyObject* qcx_bind(PyObject* self, PyObject* arg) {
     (void)self;
     if (!PyTuple_Check(arg) || PyTuple_GET_SIZE(arg) != QCX_NFUNCTIONS) {
@@ -766,6 +1001,11 @@ static PyMethodDef qcx_methods[] = {
      "apply(fid, inputs, outs[, ints]): one element-wise call with numpy semantics."},
     {"series", (PyCFunction)(void (*)(void))qcx_series, METH_FASTCALL,
      "series(fid, inputs, outs, ints): a series function over any leading axes."},
+    {"reorder", (PyCFunction)(void (*)(void))qcx_reorder, METH_FASTCALL,
+     "reorder(quat, scalar_last, fid): (..., 4) quaternions in the other component order, "
+     "then the function fid (-1: none) in place."},
+    {"row_norms", (PyCFunction)(void (*)(void))qcx_row_norms, METH_FASTCALL,
+     "row_norms(fid, inputs): the norm of each row of fid's vector output, blockwise."},
     {"bind", qcx_bind, METH_O, "bind(addresses): the C functions' addresses, by function index."},
     {"set_fail", qcx_set_fail, METH_O, "set_fail(fn): fn(status, name[, index, count]) raises."},
     {"elementwise", qcx_elementwise, METH_NOARGS,

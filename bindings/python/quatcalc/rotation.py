@@ -8,9 +8,11 @@ returns a copy), so slices may share it, plus SciPy's `single` flag.
 Every operation is one call of quatcalc._ext on that array: apply() for the element-wise
 functions (it picks the C batch form, _1n / _n1 for a length-1 operand, and writes into the
 array it returns), series() for the means, Wahba's problem and the trajectories (through the generated
-trajectory_eval_many, which holds the handle during the call), with numpy
-only for reordering, scaling and reductions. No ctypes call in these paths: one Rotation
-operation costs what a batch call of the package does. The differences from SciPy are listed
+trajectory_eval_many, which holds the handle during the call); the component reordering
+of SciPy's scalar-last quaternions and the row norms of magnitude and approx_equal run in
+_ext's fused loops (reorder, row_norms), numpy only for scaling and small reductions. No
+ctypes call in these paths: one Rotation operation costs what a batch call of the package
+does. The differences from SciPy are listed
 in docs/python_rotation.md."""
 import numpy as np
 
@@ -73,6 +75,8 @@ _from_euler, _to_euler = _c("from_euler"), _c("to_euler")
 _from_mrp, _to_mrp = _c("from_mrp"), _c("to_mrp")
 _mean, _align = _c("mean_chordal", True), _c("align_vectors", True)
 _angular_velocity = _c("angular_velocity", True)
+_pow_unit_j = _c("pow_unit_j")  # q^t, shortest branch: SciPy 1.11's **, through its _n form
+_NORMALIZE = _FID["qc_normalize"]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -104,14 +108,42 @@ def _stack(x, name, width, label, empty=False):
     raise ValueError("Expected `%s` to have shape %s, got %s" % (name, label, a.shape))
 
 
-# Column orders for ndarray.take(axis=1), one pass at the speed of a copy (measured against
-# concatenation, slice assignment, fancy indexing and np.roll: 2-7 times slower at n = 1e6)
+# Without _ext: column orders for ndarray.take(axis=1), one pass at the speed of a copy
+# (concatenation, slice assignment, fancy indexing and np.roll are 2-7 times slower)
 _TO_W_FIRST, _TO_W_LAST = np.array([3, 0, 1, 2]), np.array([1, 2, 3, 0])
 
 
-def _scalar_first(q, scalar_first):
-    """(n, 4) quaternions in the caller's order -> a new (n, 4) array in w, x, y, z."""
-    return q.copy() if scalar_first else q.take(_TO_W_FIRST, axis=1)
+def _reorder_py(q, scalar_last, fid):
+    q = q.take(_TO_W_FIRST if scalar_last else _TO_W_LAST, axis=1)
+    if fid >= 0:
+        _apply(fid, (q,), (q,))
+    return q
+
+
+# reorder(q, scalar_last, fid): a new array in the other component order (scalar_last: from
+# x, y, z, w to w, x, y, z), then qc_normalize in place when fid is its index; _ext does both
+# in one pass over the memory, block by block
+_reorder = _rt.ext.reorder if _rt.ext is not None else _reorder_py
+
+
+def _row_norms_py(fid, ins):
+    v = _apply(fid, ins, (None,))
+    a = np.einsum("ij,ij->i", v, v)
+    return np.sqrt(a, out=a)
+
+
+# row_norms(fid, inputs): |f(inputs)| per element of a function with one vector output;
+# _ext runs the batch form block by block into a buffer in cache (no (n, 3) array)
+_row_norms = _rt.ext.row_norms if _rt.ext is not None else _row_norms_py
+_LOGMAP, _BOXMINUS = _FID["qc_logmap"], _FID["qc_boxminus"]
+
+
+def _w_first(q, scalar_first, normalize):
+    """(n, 4) quaternions in the caller's order -> a new (n, 4) array in w, x, y, z, normalized
+    when asked (one C pass either way)."""
+    if not scalar_first:
+        return _reorder(q, True, _NORMALIZE if normalize else -1)
+    return _normalize(q) if normalize else q.copy()
 
 
 def _pair_count(n1, n2):
@@ -206,10 +238,7 @@ class Rotation:
         TypeError
             Not real numbers (complex, strings, objects, None)."""
         q, single = _stack(quat, "quat", 4, "(4,) or (N, 4)", empty=True)
-        q = _scalar_first(q, scalar_first)  # always a new array: copy is implied
-        if normalize:
-            _normalize(q, outs=(q,))
-        self._q = q
+        self._q = _w_first(q, scalar_first, normalize)  # always a new array: copy is implied
         self._single = single
 
     @classmethod
@@ -377,7 +406,7 @@ class Rotation:
         -------
         ndarray of float64, shape (4,) or (N, 4)
             A new array."""
-        q = self._q.copy() if scalar_first else self._q.take(_TO_W_LAST, axis=1)
+        q = self._q.copy() if scalar_first else _reorder(self._q, False, -1)
         if canonical:
             w = q[:, 0] if scalar_first else q[:, 3]
             q[w < 0] *= -1.0
@@ -512,9 +541,7 @@ class Rotation:
             raise ValueError("%r cannot be used to seed a numpy.random.RandomState instance"
                              % (state,))
         sample = state.normal(size=(1 if num is None else num, 4))
-        q = _scalar_first(sample, False)
-        _normalize(q, outs=(q,))
-        return cls._wrap(q, num is None)
+        return cls._wrap(_w_first(sample, False, True), num is None)
 
     # ------------------------------------------------------------------------------------------
     # Operations
@@ -579,9 +606,8 @@ class Rotation:
             return self.inv()
         if n == 1:
             return self._out(self._q.copy())
-        v = _logmap(self._q)
-        v *= n
-        return self._out(_expmap(v))
+        t = np.full(self._q.shape[0], float(n))  # qc_pow_unit_j_n takes an exponent per element
+        return self._out(_pow_unit_j(self._q, t, outs=(None, False, False)))
 
     pow = __pow__
 
@@ -592,9 +618,7 @@ class Rotation:
         -------
         float or ndarray of float64, shape (N,)
             Radians in [0, pi]; a float for a single rotation."""
-        v = _logmap(self._q)
-        a = np.einsum("ij,ij->i", v, v)
-        np.sqrt(a, out=a)
+        a = _row_norms(_LOGMAP, (self._q,))  # |Log q|
         return float(a[0]) if self._single else a
 
     def apply(self, vectors, inverse=False):
@@ -650,10 +674,9 @@ class Rotation:
         elif degrees:
             atol = np.deg2rad(atol)
         # the angle of other * self^-1 is that of self^-1 * other: |other (-) self|, one call
-        v = np.atleast_2d(other.boxminus(self))
-        angles = np.einsum("ij,ij->i", v, v)
-        np.sqrt(angles, out=angles)
-        return bool(angles[0] < atol) if self._single and other._single else angles < atol
+        b, a, single = other._rot_pair(self)
+        angles = _row_norms(_BOXMINUS, (b, a))
+        return bool(angles[0] < atol) if single else angles < atol
 
     # ------------------------------------------------------------------------------------------
     # Euler angles, MRP, means, alignment
