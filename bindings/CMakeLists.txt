@@ -25,7 +25,10 @@ if(NOT QC_BUILD_PYTHON_EXT STREQUAL "OFF" AND QC_LIBRARY_TYPE STREQUAL "SHARED")
     target_include_directories(quatcalc_pyext PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/python/quatcalc
       $<TARGET_PROPERTY:quatcalc,INTERFACE_INCLUDE_DIRECTORIES>)
     target_link_libraries(quatcalc_pyext PRIVATE Python3::NumPy)
-    target_compile_options(quatcalc_pyext PRIVATE $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+    # -fno-math-errno: _ext's sqrt of a sum of squares never sets errno, and without the errno
+    # branch its row-norm loop vectorizes
+    target_compile_options(quatcalc_pyext PRIVATE
+      $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -fno-math-errno>)
     add_dependencies(quatcalc_pyext quatcalc)
     set(QC_PYTHON_EXT $<TARGET_FILE:quatcalc_pyext> PARENT_SCOPE)
   else()

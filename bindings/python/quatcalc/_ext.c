@@ -741,7 +741,8 @@ done:
    by block while the block is in cache, so converting and normalizing is one pass over the
    memory (a numpy column permutation is a pass of its own, as long as the C call). A failure
    raises through the hook with the first failing element (flat index) and the count. */
-#define QCX_BLOCK 512
+/* elements per fused block: 4 KB of quaternions stay in L1 between the two steps */
+#define QCX_BLOCK 128
 static PyObject* qcx_reorder(PyObject* self, PyObject* const* args, Py_ssize_t nargs) {
     (void)self;
     if (nargs != 3) {
@@ -938,11 +939,19 @@ static PyObject* qcx_row_norms(PyObject* self, PyObject* const* args, Py_ssize_t
             first_bad = (size_t)b + fb;
         }
         n_bad += st ? nb : 0;
-        for (npy_intp i = 0; i < cnt; ++i) {
-            double sq = 0.0;
-            for (npy_intp j = 0; j < w; ++j) sq += buf[i * w + j] * buf[i * w + j];
-            res[b + i] = sqrt(sq);
+        double* r = res + b;
+        if (w == 3) { /* the rotation vectors: a loop the compiler vectorizes */
+            for (npy_intp i = 0; i < cnt; ++i)
+                r[i] = buf[3 * i] * buf[3 * i] + buf[3 * i + 1] * buf[3 * i + 1] +
+                       buf[3 * i + 2] * buf[3 * i + 2];
+        } else {
+            for (npy_intp i = 0; i < cnt; ++i) {
+                double sq = 0.0;
+                for (npy_intp j = 0; j < w; ++j) sq += buf[i * w + j] * buf[i * w + j];
+                r[i] = sq;
+            }
         }
+        for (npy_intp i = 0; i < cnt; ++i) r[i] = sqrt(r[i]);
     }
     Py_END_ALLOW_THREADS if (status) {
         PyObject* r = PyObject_CallFunction(qcx_fail_hook, "isnn", (int)status, e->name,
