@@ -112,10 +112,18 @@ def cases(n, rng):
         half = v * 0.5
         exps = np.full(n, 0.5)
 
-        def pow_c(keep=(Q, exps)):  # the value only: the Jacobian outputs NULL
+        def pow_c(keep=(Q, exps)):  # the library's batch power, value only (Jacobians NULL)
             o = np.empty((n, 4))
             lib.qc_pow_unit_j_n(n, Q.ctypes.data, exps.ctypes.data, o.ctypes.data, None, None,
                                 None, None)
+            return o
+
+        def log_exp_c(keep=Q):  # what ** runs: Exp(0.5 Log q) by the logmap / expmap kernels
+            v = np.empty((n, 3))
+            lib.qc_logmap_n(n, Q.ctypes.data, v.ctypes.data, None, None)
+            v *= 0.5
+            o = np.empty((n, 4))
+            lib.qc_expmap_n(n, v.ctypes.data, o.ctypes.data, None, None)
             return o
         table.update({
             "from_mrp": (lambda: SR.from_mrp(mrp), lambda: Rotation.from_mrp(mrp),
@@ -123,7 +131,8 @@ def cases(n, rng):
             "apply(inverse)": (lambda: qs.apply(v, inverse=True),
                                lambda: qr.apply(v, inverse=True),
                                c_floor("qc_rotate_inverse_n", Q, v, o3)),
-            "a ** 0.5": (None, lambda: qr ** 0.5, pow_c),  # SciPy 1.11
+            "a ** 0.5": (None, lambda: qr ** 0.5, log_exp_c),  # SciPy 1.11
+            "qc_pow_unit_j_n(q, 0.5)": (None, pow_c, log_exp_c),  # the batch power, for scale
             "approx_equal": (None, lambda: qr.approx_equal(pr),  # SciPy 1.11
                              c_floor("qc_boxminus_n", P, Q, o3)),
             # beyond SciPy: its nearest formulation as the SciPy contender

@@ -75,7 +75,6 @@ _from_euler, _to_euler = _c("from_euler"), _c("to_euler")
 _from_mrp, _to_mrp = _c("from_mrp"), _c("to_mrp")
 _mean, _align = _c("mean_chordal", True), _c("align_vectors", True)
 _angular_velocity = _c("angular_velocity", True)
-_pow_unit_j = _c("pow_unit_j")  # q^t, shortest branch: SciPy 1.11's **, through its _n form
 _NORMALIZE = _FID["qc_normalize"]
 
 
@@ -606,8 +605,11 @@ class Rotation:
             return self.inv()
         if n == 1:
             return self._out(self._q.copy())
-        t = np.full(self._q.shape[0], float(n))  # qc_pow_unit_j_n takes an exponent per element
-        return self._out(_pow_unit_j(self._q, t, outs=(None, False, False)))
+        # Exp(n Log q) by the two SIMD batch kernels (qc_pow_unit_j_n, the library's batch
+        # power, measured 2.8x slower at n = 1e6 even with its Jacobians NULL)
+        v = _logmap(self._q)
+        v *= n
+        return self._out(_expmap(v))
 
     pow = __pow__
 
