@@ -282,6 +282,30 @@ void sophus_boxminus_j(const Arrays& a, std::size_t n) {
         MOut(a.J2 + 9 * i) = -S::leftJacobianInverse(d);
     }
 }
+// SLERP and pow have no Jacobians in Sophus: a user chains its pieces (eq. 35), d = q2 (-) q1,
+// w = eta d: J_q1 = R(Exp w)^T - eta J_r(w) J_l^-1(d), J_q2 = eta J_r(w) J_r^-1(d), d_eta = d;
+// pow: v = Log q, J_q = t J_r(t v) J_r^-1(v), d_t = v.
+void sophus_slerp_j(const Arrays& a, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const S q1(SMap(a.q + 4 * i));
+        const V d = (q1.inverse() * SMap(a.p + 4 * i)).log(), w = a.eta[i] * d;
+        const S e = S::exp(w);
+        SOut(a.out + 4 * i) = q1 * e;
+        const Eigen::Matrix3d ej = a.eta[i] * S::leftJacobian(-w);
+        MOut(a.J1 + 9 * i) = e.inverse().matrix() - ej * S::leftJacobianInverse(d);
+        MOut(a.J2 + 9 * i) = ej * S::leftJacobianInverse(-d);
+        VOut(a.out + 4 * n + 3 * i) = d;
+    }
+}
+void sophus_pow_unit_j(const Arrays& a, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = a.eta[i];
+        const V v = SMap(a.q + 4 * i).log(), w = t * v;
+        SOut(a.out + 4 * i) = S::exp(w);
+        MOut(a.J1 + 9 * i) = t * S::leftJacobian(-w) * S::leftJacobianInverse(-v);
+        VOut(a.out + 4 * n + 3 * i) = v;
+    }
+}
 #endif
 
 #ifdef QC_HAVE_MANIF
@@ -368,6 +392,31 @@ void manif_boxminus_j(const Arrays& a, std::size_t n) {
         MOut(a.J1 + 9 * i) = j1, MOut(a.J2 + 9 * i) = j2;
     }
 }
+// manif has no SLERP and no pow: its pieces with their Jacobians, chained as a user would
+// (d = q2 (-) q1, out = q1 (+) eta d; pow: v = Log q, out = Exp(t v)). d_eta = d, d_t = v.
+void manif_slerp_j(const Arrays& a, std::size_t n) {
+    J3 jd2, jd1, jo1, jow;
+    for (std::size_t i = 0; i < n; ++i) {
+        const FMap q1(a.q + 4 * i);
+        const T d = FMap(a.p + 4 * i).minus(q1, jd2, jd1);
+        const double eta = a.eta[i];
+        FOut(a.out + 4 * i) = q1.plus(d * eta, jo1, jow);
+        const J3 ej = eta * jow;
+        MOut(a.J1 + 9 * i) = jo1 + ej * jd1;
+        MOut(a.J2 + 9 * i) = ej * jd2;
+        VOut(a.out + 4 * n + 3 * i) = d.coeffs();
+    }
+}
+void manif_pow_unit_j(const Arrays& a, std::size_t n) {
+    J3 jv, jo;
+    for (std::size_t i = 0; i < n; ++i) {
+        const T v = FMap(a.q + 4 * i).log(jv);
+        const double t = a.eta[i];
+        FOut(a.out + 4 * i) = (v * t).exp(jo);
+        MOut(a.J1 + 9 * i) = t * jo * jv;
+        VOut(a.out + 4 * n + 3 * i) = v.coeffs();
+    }
+}
 #endif
 
 const Peer table[] = {
@@ -406,6 +455,8 @@ const Peer table[] = {
     {"logmap_j", "sophus", sophus_logmap_j},
     {"boxplus_j", "sophus", sophus_boxplus_j},
     {"boxminus_j", "sophus", sophus_boxminus_j},
+    {"slerp_j", "sophus", sophus_slerp_j},
+    {"pow_unit_j", "sophus", sophus_pow_unit_j},
 #endif
 #ifdef QC_HAVE_MANIF
     {"compose", "manif", manif_compose},
@@ -423,6 +474,8 @@ const Peer table[] = {
     {"logmap_j", "manif", manif_logmap_j},
     {"boxplus_j", "manif", manif_boxplus_j},
     {"boxminus_j", "manif", manif_boxminus_j},
+    {"slerp_j", "manif", manif_slerp_j},
+    {"pow_unit_j", "manif", manif_pow_unit_j},
 #endif
 };
 }  // namespace

@@ -22,7 +22,8 @@ using Loop = void (*)(const Arrays&, std::size_t n);
 
 // op: compose, rotate, rotate_inverse, to_matrix, from_matrix, expmap, logmap, slerp,
 // boxplus, boxminus, and the value + Jacobian calls compose_j, rotate_j, expmap_j, logmap_j,
-// boxplus_j, boxminus_j. who: eigen, eigen_tmp, plain, sophus, manif.
+// boxplus_j, boxminus_j, slerp_j, pow_unit_j (their d_eta or d_t at out + 4 n). who: eigen,
+// eigen_tmp, plain, sophus, manif.
 struct Peer {
     const char* op;
     const char* who;
