@@ -77,13 +77,10 @@ template <class L>
 inline void store(Rows<3>, double* p, std::size_t j, const typename L::V* x) {
     L::store3(p + 3 * j, x[0], x[1], x[2]);
 }
+// 3x3 matrices: the traits' block store (transposes, no pass through the stack)
 template <class L>
 inline void store(Rows<9>, double* p, std::size_t j, const typename L::V* x) {
-    alignas(64) double t[9][L::W];
-    for (int k = 0; k < 9; ++k) L::store(t[k], x[k]);
-    double* o = p + 9 * j;
-    for (std::size_t l = 0; l < L::W; ++l)
-        for (int k = 0; k < 9; ++k) o[9 * l + k] = t[k][l];
+    L::store9(p + 9 * j, x);
 }
 
 // An operand of one block in lanes of L: an array of Rows loaded per block, One element

@@ -63,4 +63,10 @@ struct Pair {
         T::store4(p, w.a, x.a, y.a, z.a);
         T::store4(p + 4 * T::W, w.b, x.b, y.b, z.b);
     }
+    static void store9(double* p, const V* x) {
+        typename T::V a[9], b[9];
+        for (int k = 0; k < 9; ++k) a[k] = x[k].a, b[k] = x[k].b;
+        T::store9(p, a);
+        T::store9(p + 9 * T::W, b);
+    }
 };

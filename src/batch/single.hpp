@@ -51,6 +51,9 @@ struct Fma1 : quatcalc::lanes::ScalarTraits<Fma1Tag> {
         p[1] = y;
         p[2] = z;
     }
+    static void store9(double* p, const V* x) {
+        for (int k = 0; k < 9; ++k) p[k] = x[k];
+    }
 };
 
 // qc_compose: lane r is component r of eq. 3, a0 b0 + a1 b1 + a2 b2 + a3 b3 with the signs on a

@@ -109,4 +109,20 @@ struct Avx2 {
         _mm256_storeu_pd(p + 4, _mm256_blend_pd(_mm256_blend_pd(ty, tz, 0x2), tx, 0x4));
         _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(tz, tx, 0x2), ty, 0x4));
     }
+    // 4 row-major 3x3 matrices (element k at p + 9 k) from their 9 entries: entries 0-3 and 4-7
+    // by two 4 x 4 transposes, the ninth lane by lane.
+    static void store9(double* p, const V* x) {
+        V a[4], b[4];
+        transpose4(x[0], x[1], x[2], x[3], a[0], a[1], a[2], a[3]);
+        transpose4(x[4], x[5], x[6], x[7], b[0], b[1], b[2], b[3]);
+        for (int k = 0; k < 4; ++k) {
+            _mm256_storeu_pd(p + 9 * k, a[k]);
+            _mm256_storeu_pd(p + 9 * k + 4, b[k]);
+        }
+        const __m128d lo = _mm256_castpd256_pd128(x[8]), hi = _mm256_extractf128_pd(x[8], 1);
+        _mm_storel_pd(p + 8, lo);
+        _mm_storeh_pd(p + 17, lo);
+        _mm_storel_pd(p + 26, hi);
+        _mm_storeh_pd(p + 35, hi);
+    }
 };

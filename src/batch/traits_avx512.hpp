@@ -110,6 +110,32 @@ struct Avx512 {
         _mm512_storeu_pd(p + 16, r2);
         _mm512_storeu_pd(p + 24, r3);
     }
+    // 8 row-major 3x3 matrices (element k at p + 9 k) from their 9 entries: entries 0-3 and 4-7
+    // by store4's shuffles, stored in 4-double halves, the ninth lane by lane.
+    static void store9(double* p, const V* x) {
+        V r[8];
+        split(_mm512_shuffle_f64x2(x[0], x[1], 0x44), _mm512_shuffle_f64x2(x[2], x[3], 0x44), r[0],
+              r[1]);
+        split(_mm512_shuffle_f64x2(x[0], x[1], 0xee), _mm512_shuffle_f64x2(x[2], x[3], 0xee), r[2],
+              r[3]);
+        split(_mm512_shuffle_f64x2(x[4], x[5], 0x44), _mm512_shuffle_f64x2(x[6], x[7], 0x44), r[4],
+              r[5]);
+        split(_mm512_shuffle_f64x2(x[4], x[5], 0xee), _mm512_shuffle_f64x2(x[6], x[7], 0xee), r[6],
+              r[7]);
+        for (int k = 0; k < 4; ++k) {
+            _mm256_storeu_pd(p + 18 * k, _mm512_castpd512_pd256(r[k]));
+            _mm256_storeu_pd(p + 18 * k + 9, _mm512_extractf64x4_pd(r[k], 1));
+            _mm256_storeu_pd(p + 18 * k + 4, _mm512_castpd512_pd256(r[k + 4]));
+            _mm256_storeu_pd(p + 18 * k + 13, _mm512_extractf64x4_pd(r[k + 4], 1));
+        }
+        // (the lane index of an extract must be a constant)
+        const __m128d h[4] = {_mm512_extractf64x2_pd(x[8], 0), _mm512_extractf64x2_pd(x[8], 1),
+                              _mm512_extractf64x2_pd(x[8], 2), _mm512_extractf64x2_pd(x[8], 3)};
+        for (int k = 0; k < 4; ++k) {
+            _mm_storel_pd(p + 18 * k + 8, h[k]);
+            _mm_storeh_pd(p + 18 * k + 17, h[k]);
+        }
+    }
     // 8 vectors in 3 registers: element k of component c is double 3 k + c.
     static void load3(const double* p, V& x, V& y, V& z) {
         const V r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16);
