@@ -132,17 +132,18 @@ START_TEST(test_accuracy_table) {
 }
 END_TEST
 
-/* ---- the Jacobians of the operations ------------------------------------------------------
+/* ---- the values and Jacobians of the operations ------------------------------------------
  * Same regimes and pairs, through the combined forms qc_<op>_j (bitwise those of the batch
- * forms qc_<op>_j_n on every dispatch path, tests/batch). References in quad at the exact
- * inputs: compose J_q1 = R(q2)^T; boxplus J_q = R(Exp v)^T, J_v = J_r(v); boxminus
+ * forms qc_<op>_j_n on every dispatch path, tests/batch): each value (relative to its norm) and
+ * each Jacobian. References in quad at the exact inputs: the values as in the first table
+ * (compose q1 q2, logmap Log q); compose J_q1 = R(q2)^T; boxplus J_q = R(Exp v)^T, J_v = J_r(v); boxminus
  * J_q = J_r^-1(d), J_p = -J_r^-1(d)^T with d = Log(p^-1 q) in quad; logmap J = J_r^-1(Log q);
  * slerp J_q1 = R(Exp(eta d))^T - eta J_r(eta d) J_l^-1(d), J_q2 = eta J_r(eta d) J_r^-1(d).
  * Normwise relative errors (Frobenius); the slerp pair relative to the norm of both matrices
  * together, since J_q1 alone vanishes at eta = 1 (J_r(d) J_r^-1(d)^T = R(Exp d)^T) and J_q2 at
  * eta = 0. */
-#define NJCOL 8
-static const double JBOUND[NJCOL] = {2, 2, 2, 2, 2, 2, 3, 3};
+#define NJCOL 13
+static const double JBOUND[NJCOL] = {2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3};
 
 /* J_r (inverse = 0) or J_r^-1 (1) of a quad vector */
 static void ref_jr(const r128 *v, int inverse, r128 *J) {
@@ -174,8 +175,11 @@ static void ref_mul(const r128 *A, const r128 *B, r128 *C) {
 }
 
 START_TEST(test_operation_jacobians_table) {
-    static const char *COLS[NJCOL] = {"compose", "bplus Jq", "bplus Jv", "bminus Jq",
-                                      "bminus Jp", "logmap", "slerp Jq1", "slerp Jq2"};
+    /* column order: compose value, J_q1; boxplus value, J_q, J_v; boxminus value, J_q, J_p;
+     * logmap value, J; slerp value, J_q1, J_q2 */
+    static const char *COLS[NJCOL] = {"cmp", "cmp Jq1", "bpl", "bpl Jq", "bpl Jv",
+                                      "bmi", "bmi Jq", "bmi Jp", "log", "log J",
+                                      "slp", "slp Jq1", "slp Jq2"};
     double worst[NREG][NJCOL] = {{0}};
     int k, n, c, i, fails = 0;
     for (k = 0; k < NREG; ++k) {
@@ -183,7 +187,7 @@ START_TEST(test_operation_jacobians_table) {
         for (n = 0; n < tk_samples(PER_REGIME); ++n) {
             double ang = regime_angle(&r, k), v[3], q[4], p[4], o[4], d[3], eta, J1[9], J2[9];
             r128 vr[3], qr[4], pr[4], er[4], inv[4], bt[4], dr[3], R1[9], R2[9], A[9], B[9];
-            r128 w[3], s2;
+            r128 w[3], s2, ref[4];
             tk_rotvec(&r, v, ang);
             r128_load(vr, v, 3);
             if (k < 3) {
@@ -197,40 +201,49 @@ START_TEST(test_operation_jacobians_table) {
             /* boxplus (p, v) and its Jacobians */
             ck_assert_int_eq(qc_boxplus_j(p, v, q, J1, J2), QC_OK);
             r128_expmap(vr, er);
+            r128_compose(pr, er, ref);
+            worst[k][2] = fmax(worst[k][2], r128_err_rel(q, ref, 4));
             r128_to_matrix(er, R1);
             ref_transpose(R1);
-            worst[k][1] = fmax(worst[k][1], r128_err_rel(J1, R1, 9));
+            worst[k][3] = fmax(worst[k][3], r128_err_rel(J1, R1, 9));
             ref_jr(vr, 0, R1);
-            worst[k][2] = fmax(worst[k][2], r128_err_rel(J2, R1, 9));
+            worst[k][4] = fmax(worst[k][4], r128_err_rel(J2, R1, 9));
             /* compose (v's rotation, p): J_q1 = R(p)^T */
             ck_assert_int_eq(qc_expmap(v, o), QC_OK);
+            r128_load(er, o, 4);
+            r128_compose(er, pr, ref);
             ck_assert_int_eq(qc_compose_j(o, p, o, J1, NULL), QC_OK);
+            worst[k][0] = fmax(worst[k][0], r128_err_rel(o, ref, 4));
             r128_to_matrix(pr, R1);
             ref_transpose(R1);
-            worst[k][0] = fmax(worst[k][0], r128_err_rel(J1, R1, 9));
+            worst[k][1] = fmax(worst[k][1], r128_err_rel(J1, R1, 9));
             /* boxminus (q, p) */
             ck_assert_int_eq(qc_boxminus_j(q, p, d, J1, J2), QC_OK);
             r128_load(qr, q, 4);
             r128_conjugate(pr, inv);
             r128_compose(inv, qr, bt);
             r128_logmap(bt, dr);
+            worst[k][5] = fmax(worst[k][5], r128_err_rel(d, dr, 3));
             ref_jr(dr, 1, R1);
-            worst[k][3] = fmax(worst[k][3], r128_err_rel(J1, R1, 9));
+            worst[k][6] = fmax(worst[k][6], r128_err_rel(J1, R1, 9));
             ref_transpose(R1);
             for (i = 0; i < 9; ++i) R1[i] = -R1[i];
-            worst[k][4] = fmax(worst[k][4], r128_err_rel(J2, R1, 9));
+            worst[k][7] = fmax(worst[k][7], r128_err_rel(J2, R1, 9));
             /* logmap of q = Exp(v) rounded */
             ck_assert_int_eq(qc_expmap(v, o), QC_OK);
             ck_assert_int_eq(qc_logmap_j(o, d, J1), QC_OK);
             r128_load(er, o, 4);
             r128_logmap(er, w);
+            worst[k][8] = fmax(worst[k][8], r128_err_rel(d, w, 3));
             ref_jr(w, 1, R1);
-            worst[k][5] = fmax(worst[k][5], r128_err_rel(J1, R1, 9));
+            worst[k][9] = fmax(worst[k][9], r128_err_rel(J1, R1, 9));
             /* slerp(p, q, eta), eta in [-0.25, 1.25]; d = dr */
             eta = tk_range(&r, -0.25, 1.25);
             ck_assert_int_eq(qc_slerp_j(p, q, eta, o, J1, J2, NULL), QC_OK);
             for (c = 0; c < 3; ++c) w[c] = eta * dr[c];
             r128_expmap(w, er);
+            r128_compose(pr, er, ref);
+            worst[k][10] = fmax(worst[k][10], r128_err_rel(o, ref, 4));
             r128_to_matrix(er, R1);
             ref_transpose(R1);
             ref_jr(w, 0, A);
@@ -242,21 +255,22 @@ START_TEST(test_operation_jacobians_table) {
             ref_jr(dr, 1, B);
             ref_mul(A, B, R2);
             s2 = sqrtq(r128_dot(R1, R1, 9) + r128_dot(R2, R2, 9));
-            worst[k][6] = fmax(worst[k][6], r128_err(J1, R1, 9, s2));
-            worst[k][7] = fmax(worst[k][7], r128_err(J2, R2, 9, s2));
+            worst[k][11] = fmax(worst[k][11], r128_err(J1, R1, 9, s2));
+            worst[k][12] = fmax(worst[k][12], r128_err(J2, R2, 9, s2));
         }
     }
-    printf("Jacobians of the operations: max normwise relative error in u = 2^-53 (%ld points "
+    printf("Values and Jacobians of the operations: max normwise relative error in u = 2^-53 "
+           "(%ld points "
            "per regime; slerp: relative to |(J_q1, J_q2)|)\n", tk_samples(PER_REGIME));
     printf("%-20s", "|v| or angle");
-    for (c = 0; c < NJCOL; ++c) printf(" %9s", COLS[c]);
+    for (c = 0; c < NJCOL; ++c) printf(" %7s", COLS[c]);
     printf("\n%-20s", "bound");
-    for (c = 0; c < NJCOL; ++c) printf(" %8.0f ", JBOUND[c]);
+    for (c = 0; c < NJCOL; ++c) printf(" %6.0f ", JBOUND[c]);
     printf("\n");
     for (k = 0; k < NREG; ++k) {
         printf("%-20s", NAMES[k]);
         for (c = 0; c < NJCOL; ++c) {
-            printf(" %8.2f%s", worst[k][c], worst[k][c] > JBOUND[c] ? "*" : " ");
+            printf(" %6.2f%s", worst[k][c], worst[k][c] > JBOUND[c] ? "*" : " ");
             if (worst[k][c] > JBOUND[c]) ++fails;
         }
         printf("\n");
