@@ -26,8 +26,9 @@ constexpr std::size_t kSmall = 1000, kBig = 1000000;
 struct Data {
     std::vector<double> q, p, v, m, eta, out, J1, J2, src;
     Arrays a{};
-    // The matrices and Jacobians only for the small size (the big one runs compose, rotate
-    // and to_matrix); src feeds the streaming copy (13 doubles per 2 elements at most).
+    // The matrices and Jacobians only for the small size (the big one runs compose, rotate,
+    // rotate_inverse and to_matrix); src feeds the streaming copy (13 doubles per 2 elements at
+    // most).
     explicit Data(std::size_t n)
         : q(4 * n),
           p(4 * n),
@@ -194,10 +195,11 @@ struct CopyRow {
     const char* op;
     std::size_t doubles_per_2;
 };
-const CopyRow copy_rows[] = {{"compose", 12}, {"rotate", 10}, {"to_matrix", 13}};
+const CopyRow copy_rows[] = {
+    {"compose", 12}, {"rotate", 10}, {"rotate_inverse", 10}, {"to_matrix", 13}};
 
 bool big_size(const std::string& op) {
-    return op == "compose" || op == "rotate" || op == "to_matrix";
+    return op == "compose" || op == "rotate" || op == "rotate_inverse" || op == "to_matrix";
 }
 
 // Runs one contender; `path` forces a quatcalc code path for its duration, `upward` runs it
