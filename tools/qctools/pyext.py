@@ -211,7 +211,11 @@ def c_table(api, specs, variants, series):
             L.append("  (void)iv;")
             L.append("  return ((qcx_t%d)qcx_fn[%d])(%s);" % (j, j, ", ".join(args)))
             L.append("}")
-            mask = sum(1 << k for k, bit in enumerate(pattern) if bit)
+            # bit k: the k-th array input (ind, f) is batched; the integers (enums) are
+            # passed by value and take no bit
+            kinds = [k_ for _, k_, _ in spec if not k_.startswith("out")]
+            arrays = [bit for bit, k_ in zip(pattern, kinds) if k_ != "i"]
+            mask = sum(1 << k for k, bit in enumerate(arrays) if bit)
             # the batch form's outputs that take NULL (not wanted: no work, no array)
             bouts = [p for (n_, k_, _), p in zip(bspec, b.params) if k_.startswith("out")]
             opt = sum(1 << k for k, p in enumerate(bouts) if is_opt(p))
