@@ -3837,16 +3837,22 @@ QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, siz
  *
  * The Jacobians are the accurate tier's (\ref quatcalc_op_jacobians): compose J_q1 = R(q2)^T
  * (eq. 74), J_q2 = I (eq. 75); rotate J_q = -R(q) [v x], J_v = R(q), with R(q) the matrix of
- * qc_fast_to_matrix() (J_v is its bits). The value is required, either Jacobian may be NULL
+ * qc_fast_to_matrix() (J_v is its bits); boxplus J_q = R(Exp v)^T, J_v = J_r(v); boxminus
+ * J_q = J_r^-1(d), J_p = -J_l^-1(d) (eq. 32-33), J_r and J_r^-1 from the sin and cos (Exp) or
+ * the arctangent (Log) the value computes. The value is required, either Jacobian may be NULL
  * (not written). Inputs are rotations (::QC_ERR_NOT_UNIT otherwise), used as q/|q| unless unit
  * to rounding, as in qc_compose_j(). The bound each test asserts (113-bit reference, every
- * angle regime; normwise relative, matrices in the Frobenius norm, the rotated vector
- * relative to |v|), and the worst measured:
+ * angle regime, for boxplus also |v| from 4 to 2^24; normwise relative, matrices in the
+ * Frobenius norm, the rotated vector relative to |v|, d relative to max(|d|, 1 rad)), and the
+ * worst measured:
  * \verbatim
-   function             value           J_q1 / J_q           J_q2 / J_v
+   function             value           J_q1 / J_q           J_q2 / J_v / J_p
    compose_j (and _n)   2.5 u (2.4 u)   R^T: 3 u (2.7 u)     I: exact
    rotate_j (and _n)    4 u (3.8 u)     4 u (3.6 u)          R: 3 u (2.6 u)
+   boxplus_j (and _n)   4 u (3.6 u)     3.5 u (3.1 u)        J_r: 3.5 u (3.2 u)
+   boxminus_j (and _n)  4 u (3.6 u)     4 u (3.7 u)          4 u (3.7 u)
    \endverbatim
+ * The Jacobians of boxminus are evaluated at the rounded d, whose error (above) they carry.
  * Results are bitwise the same on every dispatch path and between a batch form and its
  * single-element function.
  * @{
@@ -3923,6 +3929,91 @@ QC_API qc_status qc_fast_compose_j_n(size_t n, const double *q1, const double *q
  */
 QC_API qc_status qc_fast_rotate_j_n(size_t n, const double *q, const double *v, double *out,
                                     double *J_q, double *J_v, size_t *first_bad, size_t *n_bad);
+
+/**
+ * \brief out = q (+) v (qc_fast_boxplus()) with J_q = R(Exp v)^T, J_v = J_r(v)
+ *        (qc_boxplus_j()'s contract, eq. 32), in plain arithmetic.
+ *
+ * J_r(v) = I - a [v x] + b [v x]^2 with a = (1 - cos t)/t^2, b = (t - sin t)/t^3, t = |v|
+ * (convention of eq. 67), from the polynomial sin and cos of t/2 that the value uses. Beyond
+ * the range of the fast formulas (a component of v of magnitude 2^24 or more) the value is
+ * qc_fast_boxplus()'s there and the Jacobians are qc_boxplus_j()'s.
+ * \param[in]  q   \qc{4,unit} the rotation
+ * \param[in]  v   \qc{3} the perturbation in q's body frame, radians
+ * \param[out] out \qc{4,unit} q Exp(v), bitwise qc_fast_boxplus()
+ * \param[out] J_q \qc{3x3,opt} R(Exp v)^T
+ * \param[out] J_v \qc{3x3,opt} J_r(v)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, v or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or v is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q is not within qc_unit_tolerance() of unit norm
+ * \retval ::QC_ERR_OVERFLOW     |v| itself overflows (> DBL_MAX)
+ */
+QC_API qc_status qc_fast_boxplus_j(const double q[4], const double v[3], double out[4],
+                                   double J_q[9], double J_v[9]);
+
+/**
+ * \brief out = d = q (-) p (qc_fast_boxminus()) with J_q = J_r^-1(d), J_p = -J_l^-1(d) =
+ *        -J_r^-1(d)^T (qc_boxminus_j()'s contract, eq. 33), in plain arithmetic.
+ *
+ * J_r^-1(d) = I + 1/2 [d x] + c [d x]^2, c = 1/t^2 - (1 + cos t)/(2 t sin t), t = |d| <= pi,
+ * with c from its series and the diagonal 1 - c t^2 = (t/2) cot(t/2) from the Log's own
+ * quotient near pi. As qc_fast_boxminus(), a small d of p close to q keeps only an absolute
+ * accuracy of about 1 u; its Jacobians, near I there, keep theirs.
+ * \param[in]  q   \qc{4,unit} the end rotation
+ * \param[in]  p   \qc{4,unit} the start rotation
+ * \param[out] out \qc{3} d = q (-) p, radians, bitwise qc_fast_boxminus()
+ * \param[out] J_q \qc{3x3,opt} J_r^-1(d)
+ * \param[out] J_p \qc{3x3,opt} -J_l^-1(d)
+ * \retval ::QC_OK               success
+ * \retval ::QC_ERR_NULL_POINTER q, p or out is NULL
+ * \retval ::QC_ERR_NOT_FINITE   a component of q or p is not finite
+ * \retval ::QC_ERR_NOT_UNIT     q or p is not within qc_unit_tolerance() of unit norm
+ */
+QC_API qc_status qc_fast_boxminus_j(const double q[4], const double p[4], double out[3],
+                                    double J_q[9], double J_p[9]);
+
+/**
+ * \brief out_i = q_i (+) v_i with J_q_i = R(Exp v_i)^T, J_v_i = J_r(v_i)
+ *        (qc_fast_boxplus_j()).
+ *
+ * Either Jacobian may be NULL (not computed), both too.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} rotations
+ * \param[in]  v         \qc{n*3} perturbations, radians
+ * \param[out] out       \qc{n*4,unit} perturbed rotations
+ * \param[out] J_q       \qc{n*3x3,opt} d(q (+) v)/dq
+ * \param[out] J_v       \qc{n*3x3,opt} d(q (+) v)/dv
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_boxplus_j())
+ */
+QC_API qc_status qc_fast_boxplus_j_n(size_t n, const double *q, const double *v, double *out,
+                                     double *J_q, double *J_v, size_t *first_bad,
+                                     size_t *n_bad);
+
+/**
+ * \brief out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i)
+ *        (qc_fast_boxminus_j()).
+ *
+ * Either Jacobian may be NULL (not computed), both too.
+ * \param[in]  n         \qc{count} number of elements
+ * \param[in]  q         \qc{n*4,unit} end rotations
+ * \param[in]  p         \qc{n*4,unit} start rotations
+ * \param[out] out       \qc{n*3} rotation vectors, radians
+ * \param[out] J_q       \qc{n*3x3,opt} d(q (-) p)/dq
+ * \param[out] J_p       \qc{n*3x3,opt} d(q (-) p)/dp
+ * \param[out] first_bad \qc{1,first_bad,opt} first failing element
+ * \param[out] n_bad     \qc{1,n_bad,opt} number of failing elements
+ * \retval ::QC_OK               every element succeeded
+ * \retval ::QC_ERR_NULL_POINTER an input array or out is NULL with n > 0
+ * \retval other                 the status of the first failing element (qc_fast_boxminus_j())
+ */
+QC_API qc_status qc_fast_boxminus_j_n(size_t n, const double *q, const double *p, double *out,
+                                      double *J_q, double *J_p, size_t *first_bad,
+                                      size_t *n_bad);
 
 /** @} */
 

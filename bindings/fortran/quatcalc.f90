@@ -1806,6 +1806,52 @@ module quatcalc
       integer(c_size_t), intent(inout), optional :: n_bad
       integer(c_int32_t) :: qc_res_
     end function qc_fast_rotate_j_n_c
+    function qc_fast_boxplus_j_c(q, v, out, J_q, J_v) &
+        bind(c, name="qc_fast_boxplus_j") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: v(3)
+      real(c_double), intent(inout), optional :: out(4)
+      real(c_double), intent(inout), optional :: J_q(9)
+      real(c_double), intent(inout), optional :: J_v(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxplus_j_c
+    function qc_fast_boxminus_j_c(q, p, out, J_q, J_p) &
+        bind(c, name="qc_fast_boxminus_j") result(qc_res_)
+      import
+      real(c_double), intent(in), optional :: q(4)
+      real(c_double), intent(in), optional :: p(4)
+      real(c_double), intent(inout), optional :: out(3)
+      real(c_double), intent(inout), optional :: J_q(9)
+      real(c_double), intent(inout), optional :: J_p(9)
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxminus_j_c
+    function qc_fast_boxplus_j_n_c(n, q, v, out, J_q, J_v, first_bad, n_bad) &
+        bind(c, name="qc_fast_boxplus_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: v(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_v(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxplus_j_n_c
+    function qc_fast_boxminus_j_n_c(n, q, p, out, J_q, J_p, first_bad, n_bad) &
+        bind(c, name="qc_fast_boxminus_j_n") result(qc_res_)
+      import
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), optional :: q(*)
+      real(c_double), intent(in), optional :: p(*)
+      real(c_double), intent(inout), optional :: out(*)
+      real(c_double), intent(inout), optional :: J_q(*)
+      real(c_double), intent(inout), optional :: J_p(*)
+      integer(c_size_t), intent(inout), optional :: first_bad
+      integer(c_size_t), intent(inout), optional :: n_bad
+      integer(c_int32_t) :: qc_res_
+    end function qc_fast_boxminus_j_n_c
     function qc_fast_expmap_c(v, q) &
         bind(c, name="qc_fast_expmap") result(qc_res_)
       import
@@ -2115,6 +2161,10 @@ module quatcalc
   public :: qc_fast_rotate_j, qc_fast_rotate_j_c
   public :: qc_fast_compose_j_n, qc_fast_compose_j_n_c
   public :: qc_fast_rotate_j_n, qc_fast_rotate_j_n_c
+  public :: qc_fast_boxplus_j, qc_fast_boxplus_j_c
+  public :: qc_fast_boxminus_j, qc_fast_boxminus_j_c
+  public :: qc_fast_boxplus_j_n, qc_fast_boxplus_j_n_c
+  public :: qc_fast_boxminus_j_n, qc_fast_boxminus_j_n_c
   public :: qc_fast_expmap, qc_fast_expmap_c
   public :: qc_fast_logmap, qc_fast_logmap_c
   public :: qc_fast_boxplus, qc_fast_boxplus_c
@@ -4911,6 +4961,92 @@ contains
     if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
     call qc_check_(qc_s_, stat)
   end subroutine qc_fast_rotate_j_n
+
+  subroutine qc_fast_boxplus_j(q, v, out, J_q, J_v, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: v(3)
+    real(c_double), intent(inout), optional :: out(4)
+    real(c_double), intent(inout), optional :: J_q(3,3)
+    real(c_double), intent(inout), optional :: J_v(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:)
+    real(c_double), allocatable :: J_v_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = transpose(J_q)
+    if (present(J_v)) J_v_t = transpose(J_v)
+    qc_s_ = qc_fast_boxplus_j_c(q, v, out, J_q_t, J_v_t)
+    if (present(J_q)) J_q = transpose(J_q_t)
+    if (present(J_v)) J_v = transpose(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxplus_j
+
+  subroutine qc_fast_boxminus_j(q, p, out, J_q, J_p, stat, errmsg)
+    real(c_double), intent(in) :: q(4)
+    real(c_double), intent(in) :: p(4)
+    real(c_double), intent(inout), optional :: out(3)
+    real(c_double), intent(inout), optional :: J_q(3,3)
+    real(c_double), intent(inout), optional :: J_p(3,3)
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:)
+    real(c_double), allocatable :: J_p_t(:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = transpose(J_q)
+    if (present(J_p)) J_p_t = transpose(J_p)
+    qc_s_ = qc_fast_boxminus_j_c(q, p, out, J_q_t, J_p_t)
+    if (present(J_q)) J_q = transpose(J_q_t)
+    if (present(J_p)) J_p = transpose(J_p_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxminus_j
+
+  subroutine qc_fast_boxplus_j_n(n, q, v, out, J_q, J_v, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: v(3,n)
+    real(c_double), intent(inout), optional :: out(4,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_v(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_v_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_v)) J_v_t = qc_transpose_each_(J_v)
+    qc_s_ = qc_fast_boxplus_j_n_c(n, q, v, out, J_q_t, J_v_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_v)) J_v = qc_transpose_each_(J_v_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxplus_j_n
+
+  subroutine qc_fast_boxminus_j_n(n, q, p, out, J_q, J_p, first_bad, n_bad, stat, errmsg)
+    integer(c_size_t), intent(in) :: n
+    real(c_double), intent(in) :: q(4,n)
+    real(c_double), intent(in) :: p(4,n)
+    real(c_double), intent(inout), optional :: out(3,n)
+    real(c_double), intent(inout), optional :: J_q(3,3,n)
+    real(c_double), intent(inout), optional :: J_p(3,3,n)
+    integer(c_size_t), intent(inout), optional :: first_bad
+    integer(c_size_t), intent(inout), optional :: n_bad
+    integer(c_int32_t), intent(out), optional :: stat
+    character(len=:), allocatable, intent(out), optional :: errmsg
+    real(c_double), allocatable :: J_q_t(:,:,:)
+    real(c_double), allocatable :: J_p_t(:,:,:)
+    integer(c_int32_t) :: qc_s_
+    if (present(J_q)) J_q_t = qc_transpose_each_(J_q)
+    if (present(J_p)) J_p_t = qc_transpose_each_(J_p)
+    qc_s_ = qc_fast_boxminus_j_n_c(n, q, p, out, J_q_t, J_p_t, first_bad, n_bad)
+    if (present(J_q)) J_q = qc_transpose_each_(J_q_t)
+    if (present(J_p)) J_p = qc_transpose_each_(J_p_t)
+    if (present(errmsg)) errmsg = qc_errmsg_(qc_s_)
+    call qc_check_(qc_s_, stat)
+  end subroutine qc_fast_boxminus_j_n
 
   subroutine qc_fast_expmap(v, q, stat, errmsg)
     real(c_double), intent(in) :: v(3)

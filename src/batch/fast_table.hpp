@@ -38,6 +38,8 @@ struct Kernels {
     SlerpKernel slerp_n = nullptr;  // out_i = slerp(a_i, b_i, eta_i or eta1)
     // out_i = the quaternion of the rotation nearest to a_i (a: n x 9), b unused
     Kernel from_matrix_n = nullptr;
+    JKernel boxplus_j_nn = nullptr;   // a_i (+) b_i; R(Exp b_i)^T, J_r(b_i)
+    JKernel boxminus_j_nn = nullptr;  // a_i (-) b_i; J_r^-1(out_i), -J_r^-1(out_i)^T
 };
 
 // The table of the active dispatch path (never null).

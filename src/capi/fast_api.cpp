@@ -11,6 +11,7 @@
 #include "../batch/fast_table.hpp"
 #include "../core/algebra.hpp"
 #include "../core/circle.hpp"
+#include "../core/jacobians.hpp"
 #include "../core/rotation.hpp"
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
@@ -526,6 +527,73 @@ QC_API qc_status qc_fast_from_matrix_n(size_t n, const double* R, double* q, siz
     return batch_call(__func__, n, first_bad, n_bad, {in_n(R, "R", 9), out_n(q, "q", 4)},
                       K.from_matrix_n, K.width, R, nullptr, q,
                       [&](std::size_t i) { return qc_fast_from_matrix(R + 9 * i, q + 4 * i); });
+}
+
+}  // extern "C"
+
+// ---- (+) and (-) with Jacobians (src/lanes/fast_jacobians.hpp) -------------------------------
+
+namespace {
+
+bool boxplus_j_quick(const double* a, const double* b, double* o, double* P, double* Q) {
+    return lanes::fast_boxplus_j_checked<Scalar>(a, b, o, P, Q);
+}
+// Beyond the range of the fast formulas (|v_i| >= kTrigMax) qc_fast_boxplus's value there (the
+// accurate formula) with the accurate Jacobians.
+bool boxplus_j_full(const double* a, const double* b, double* o, double* P, double* Q) {
+    if (lanes::max_abs<Scalar, 3>(b) < lanes::kTrigMax) {
+        lanes::fast_boxplus_j<Scalar>(a, b, o, P, Q);
+        return true;
+    }
+    const Quat r = as_rotation(Quat::load(a));
+    const Vec3 v = load3(b);
+    Mat3 A, B;
+    boxplus_j(r, v, &A, &B).store(o);  // (the value is core boxplus's)
+    Eigen::Map<Mat3> mp(P), mq(Q);
+    mp = A;
+    mq = B;
+    return true;
+}
+bool boxminus_j_quick(const double* a, const double* b, double* o, double* P, double* Q) {
+    return lanes::fast_boxminus_j_checked<Scalar>(a, b, o, P, Q);
+}
+bool boxminus_j_full(const double* a, const double* b, double* o, double* P, double* Q) {
+    lanes::fast_boxminus_j<Scalar>(a, b, o, P, Q);
+    return true;
+}
+
+}  // namespace
+
+extern "C" {
+
+QC_API qc_status qc_fast_boxplus_j(const double q[4], const double v[3], double out[4],
+                                   double J_q[9], double J_v[9]) {
+    return fast_j<4, boxplus_j_quick, boxplus_j_full>(__func__, q, "q", v, 3, "v", out, J_q, J_v);
+}
+
+QC_API qc_status qc_fast_boxminus_j(const double q[4], const double p[4], double out[3],
+                                    double J_q[9], double J_p[9]) {
+    return fast_j<3, boxminus_j_quick, boxminus_j_full>(__func__, q, "q", p, 4, "p", out, J_q, J_p);
+}
+
+QC_API qc_status qc_fast_boxplus_j_n(size_t n, const double* q, const double* v, double* out,
+                                     double* J_q, double* J_v, size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return jacobian_batch(__func__, n, {q, "q", 4}, {v, "v", 3}, out, "out", 4, J_q, "J_q", J_v,
+                          "J_v", K.boxplus_j_nn, K.width, first_bad, n_bad, [&](std::size_t i) {
+                              return qc_fast_boxplus_j(q + 4 * i, v + 3 * i, out + 4 * i,
+                                                       row9(J_q, i), row9(J_v, i));
+                          });
+}
+
+QC_API qc_status qc_fast_boxminus_j_n(size_t n, const double* q, const double* p, double* out,
+                                      double* J_q, double* J_p, size_t* first_bad, size_t* n_bad) {
+    const batch::fast::Kernels& K = batch::fast::active();
+    return jacobian_batch(__func__, n, {q, "q", 4}, {p, "p", 4}, out, "out", 3, J_q, "J_q", J_p,
+                          "J_p", K.boxminus_j_nn, K.width, first_bad, n_bad, [&](std::size_t i) {
+                              return qc_fast_boxminus_j(q + 4 * i, p + 4 * i, out + 3 * i,
+                                                        row9(J_q, i), row9(J_p, i));
+                          });
 }
 
 }  // extern "C"

@@ -85,18 +85,32 @@ template <class T>
 // Components below this are left out of |v|^2 (their squares, < 2^-800, are below its last
 // bit), so that no exact square underflows and every traits class forms the same sum.
 constexpr double kFastSquareMin = 0x1p-400;
+// x with the components below kFastSquareMin set to 0.
+template <class T>
+[[gnu::always_inline]] inline void fast_drop_tiny(const typename T::V* x, typename T::V* o) {
+    for (int i = 0; i < 3; ++i)
+        o[i] = T::select(T::lt(T::abs(x[i]), T::set1(kFastSquareMin)), T::set1(0.0), x[i]);
+}
 
 // q = Exp(v) = [cos h, sin(h)/h v/2], h = |v|/2, for max |v_i| < kTrigMax. The weight of h's
 // error in q is 1, and a plainly rounded |v| is off by up to about 1.5 u of h (6 u at h = 4):
 // h is taken from exact squares (sum_squares, as a double-double) and one Newton correction
 // of the square root, so that only fast_sin_cos's roundings and the final products are left.
+//
+// What J_r(v) takes from it (fast_right_jacobian): the trig of h, |v|^2 and v with the
+// components left out of |v|^2 set to 0.
 template <class T>
-[[gnu::always_inline]] inline void fast_expmap(const typename T::V* v, typename T::V* q) {
+struct FastExpParts {
+    FastTrig<T> f;
+    typename T::V t2, v[3];
+};
+template <class T>
+[[gnu::always_inline]] inline FastExpParts<T> fast_expmap_parts(const typename T::V* v,
+                                                                typename T::V* q) {
     using V = typename T::V;
     const V zero = T::set1(0.0), one = T::set1(1.0), half = T::set1(0.5);
     V a[3];
-    for (int i = 0; i < 3; ++i)
-        a[i] = T::select(T::lt(T::abs(v[i]), T::set1(kFastSquareMin)), zero, v[i]);
+    fast_drop_tiny<T>(v, a);
     const DDv<T> S = sum_squares<T, 3>(a);
     const typename T::M nz = T::gt(S.hi, zero);
     const V s = T::select(nz, S.hi, one);  // (v = 0 takes 1: no 0/0 below)
@@ -107,6 +121,11 @@ template <class T>
     const FastTrig<T> f = fast_sin_cos<T>(h, hl);
     q[0] = f.cos;
     for (int i = 0; i < 3; ++i) q[i + 1] = f.sinc * (half * v[i]);
+    return {f, S.hi, {a[0], a[1], a[2]}};
+}
+template <class T>
+[[gnu::always_inline]] inline void fast_expmap(const typename T::V* v, typename T::V* q) {
+    fast_expmap_parts<T>(v, q);
 }
 template <class T>
 inline typename T::M fast_expmap_checked(const typename T::V* v, typename T::V* q) {
@@ -123,9 +142,15 @@ inline typename T::M fast_expmap_checked(const typename T::V* v, typename T::V* 
 // |qv| < w/128 (log_series_regime) k = (2 + 2 z p(z))/w with z = |qv|^2/w^2 (atan(t)/t =
 // 1 + z p, atan.hpp's tail), which needs no |qv| and keeps relative accuracy for the smallest
 // angles (whose squares underflow); elsewhere phi by fast_atan_ratio of min(|qv|, w) over
-// max(|qv|, w). Scale-invariant: q need not be unit.
+// max(|qv|, w). Scale-invariant: q need not be unit. Returns k and the canonical w (for
+// J_r^-1(v), fast_right_jacobian_inverse: (phi) cot(phi) = k w / 2).
 template <class T>
-[[gnu::always_inline]] inline void fast_logmap(const typename T::V* q_in, typename T::V* v) {
+struct FastLogParts {
+    typename T::V k, w;
+};
+template <class T>
+[[gnu::always_inline]] inline FastLogParts<T> fast_logmap_parts(const typename T::V* q_in,
+                                                                typename T::V* v) {
     using V = typename T::V;
     const typename T::M flip = canonical_flip<T>(q_in[0], q_in[1], q_in[2], q_in[3]);
     V q[4];
@@ -146,6 +171,11 @@ template <class T>
         k = T::select(ser, (T::set1(2.0) + (z + z) * atan_tail<T>(z)) / ws, k);
     }
     for (int i = 0; i < 3; ++i) v[i] = k * q[i + 1];
+    return {k, w};
+}
+template <class T>
+[[gnu::always_inline]] inline void fast_logmap(const typename T::V* q, typename T::V* v) {
+    fast_logmap_parts<T>(q, v);
 }
 // Lanes whose q is clearly unit (every unit test of the C layer accepts them).
 template <class T>
@@ -160,36 +190,57 @@ inline typename T::M fast_logmap_checked(const typename T::V* q, typename T::V* 
 
 // q (+) v = r Exp(v), r the rotation of q (fast_rotation), times 1 - d/2 with d = |r|^2 - 1
 // (exact subtraction): the product of r/|r| to O(d^2), as in fast_between. max |v_i| <
-// kTrigMax.
+// kTrigMax. Also writes e = Exp(v) and returns its parts (for qc_fast_boxplus_j).
 template <class T>
-[[gnu::always_inline]] inline void fast_boxplus(const typename T::V* q, const typename T::V* v,
-                                                typename T::V* o) {
+[[gnu::always_inline]] inline FastExpParts<T> fast_boxplus_parts(const typename T::V* q,
+                                                                 const typename T::V* v,
+                                                                 typename T::V* o,
+                                                                 typename T::V* e) {
     using V = typename T::V;
-    V r[4], e[4];
+    V r[4];
     fast_rotation<T>(q, r);
-    fast_expmap<T>(v, e);
+    const FastExpParts<T> x = fast_expmap_parts<T>(v, e);
     fast_compose<T>(r, e, o);
     const V hd = (sum_squares_plain<T, 4>(r) - T::set1(1.0)) * T::set1(0.5);
     for (int i = 0; i < 4; ++i) o[i] = o[i] - o[i] * hd;
+    return x;
+}
+template <class T>
+[[gnu::always_inline]] inline void fast_boxplus(const typename T::V* q, const typename T::V* v,
+                                                typename T::V* o) {
+    typename T::V e[4];
+    fast_boxplus_parts<T>(q, v, o, e);
+}
+// The lanes the quick forms of (+) compute (q clearly unit, max |v_i| < kTrigMax).
+template <class T>
+inline typename T::M fast_boxplus_ok(const typename T::V* q, const typename T::V* v) {
+    const typename T::M ok = T::mand(clearly_unit<T>(q), finite<T, 3>(v));
+    return T::mand(ok, T::lt(max_abs<T, 3>(v), T::set1(kTrigMax)));
 }
 template <class T>
 inline typename T::M fast_boxplus_checked(const typename T::V* q, const typename T::V* v,
                                           typename T::V* o) {
-    typename T::M ok = T::mand(clearly_unit<T>(q), finite<T, 3>(v));
-    ok = T::mand(ok, T::lt(max_abs<T, 3>(v), T::set1(kTrigMax)));
+    const typename T::M ok = fast_boxplus_ok<T>(q, v);
     if (!T::all(ok)) return ok;
     fast_boxplus<T>(q, v, o);
     return ok;
 }
 
 // q (-) p = Log(p^* q): Log is scale-invariant, so neither input is normalised.
+// Returns the Log's parts (for qc_fast_boxminus_j).
 template <class T>
-[[gnu::always_inline]] inline void fast_boxminus(const typename T::V* q, const typename T::V* p,
-                                                 typename T::V* o) {
+[[gnu::always_inline]] inline FastLogParts<T> fast_boxminus_parts(const typename T::V* q,
+                                                                  const typename T::V* p,
+                                                                  typename T::V* o) {
     const typename T::V pc[4] = {p[0], -p[1], -p[2], -p[3]};
     typename T::V r[4];
     fast_compose<T>(pc, q, r);
-    fast_logmap<T>(r, o);
+    return fast_logmap_parts<T>(r, o);
+}
+template <class T>
+[[gnu::always_inline]] inline void fast_boxminus(const typename T::V* q, const typename T::V* p,
+                                                 typename T::V* o) {
+    fast_boxminus_parts<T>(q, p, o);
 }
 template <class T>
 inline typename T::M fast_boxminus_checked(const typename T::V* q, const typename T::V* p,

@@ -76,3 +76,26 @@ def test_jacobian_forms(rng, name):
     assert len(part) == 2 and np.array_equal(part[0], got[0]) and np.array_equal(part[1], got[2])
     with pytest.raises(qc.QuatcalcError):
         getattr(fast, name)(np.array([2.0, 0, 0, 0]), b[0])
+
+
+@pytest.mark.parametrize("name", ["boxplus_j", "boxminus_j"])
+def test_box_jacobian_forms(rng, name):
+    q, p, v = unit(rng, 100), unit(rng, 100), rng.normal(size=(100, 3))
+    b = v if name == "boxplus_j" else p
+    got, ref = getattr(fast, name)(q, b), getattr(qc, name)(q, b)
+    assert len(got) == len(ref) == 3
+    # the value is the plain function's bits; rotation vectors relative above 1 rad
+    assert np.array_equal(got[0], getattr(fast, name[:-2])(q, b))
+    scale = 1.0 if name == "boxplus_j" else np.maximum(np.linalg.norm(ref[0], axis=1), 1.0)
+    for g, r, s in zip(got, ref, (scale, 1.0, 1.0)):
+        assert g.shape == r.shape
+        err = np.linalg.norm((g - r).reshape(100, -1), axis=1) / s
+        assert err.max() <= 7 * U
+    for i in (0, 37, 99):
+        single = getattr(fast, name)(q[i], b[i])
+        assert all(np.array_equal(s, g[i]) for s, g in zip(single, got))
+    keys = ("J_q", "J_v") if name == "boxplus_j" else ("J_q", "J_p")
+    part = getattr(fast, name)(q, b, **{keys[1]: False})
+    assert len(part) == 2 and np.array_equal(part[0], got[0]) and np.array_equal(part[1], got[1])
+    with pytest.raises(qc.NotUnitError):
+        getattr(fast, name)(np.array([2.0, 0, 0, 0]), b[0])

@@ -360,6 +360,10 @@ FUNCTIONS = {
     'qc_fast_rotate_j': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'v', 'out', 'J_q', 'J_v')),
     'qc_fast_compose_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q1', 'q2', 'out', 'J_q1', 'J_q2', 'first_bad', 'n_bad')),
     'qc_fast_rotate_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_fast_boxplus_j': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'v', 'out', 'J_q', 'J_v')),
+    'qc_fast_boxminus_j': (c_int32, (c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('q', 'p', 'out', 'J_q', 'J_p')),
+    'qc_fast_boxplus_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'v', 'out', 'J_q', 'J_v', 'first_bad', 'n_bad')),
+    'qc_fast_boxminus_j_n': (c_int32, (c_size_t, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p, c_void_p), ('n', 'q', 'p', 'out', 'J_q', 'J_p', 'first_bad', 'n_bad')),
     'qc_fast_expmap': (c_int32, (c_void_p, c_void_p), ('v', 'q')),
     'qc_fast_logmap': (c_int32, (c_void_p, c_void_p), ('q', 'v')),
     'qc_fast_boxplus': (c_int32, (c_void_p, c_void_p, c_void_p), ('q', 'v', 'out')),
@@ -564,6 +568,10 @@ _c_qc_fast_compose_j = _lib.qc_fast_compose_j
 _c_qc_fast_rotate_j = _lib.qc_fast_rotate_j
 _c_qc_fast_compose_j_n = _lib.qc_fast_compose_j_n
 _c_qc_fast_rotate_j_n = _lib.qc_fast_rotate_j_n
+_c_qc_fast_boxplus_j = _lib.qc_fast_boxplus_j
+_c_qc_fast_boxminus_j = _lib.qc_fast_boxminus_j
+_c_qc_fast_boxplus_j_n = _lib.qc_fast_boxplus_j_n
+_c_qc_fast_boxminus_j_n = _lib.qc_fast_boxminus_j_n
 _c_qc_fast_expmap = _lib.qc_fast_expmap
 _c_qc_fast_logmap = _lib.qc_fast_logmap
 _c_qc_fast_boxplus = _lib.qc_fast_boxplus
@@ -763,6 +771,10 @@ _S_qc_fast_compose_j = _rt.Spec('qc_fast_compose_j', _c_qc_fast_compose_j, [('q1
 _S_qc_fast_rotate_j = _rt.Spec('qc_fast_rotate_j', _c_qc_fast_rotate_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_fast_rotate_j_n')])
 _S_qc_fast_compose_j_n = _rt.Spec('qc_fast_compose_j_n', _c_qc_fast_compose_j_n, [('n', 'n', None), ('q1', 'indn', (4,)), ('q2', 'indn', (4,)), ('out', 'outdn', (4,)), ('J_q1', 'outdn', (3, 3)), ('J_q2', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_rotate_j_n = _rt.Spec('qc_fast_rotate_j_n', _c_qc_fast_rotate_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_boxplus_j = _rt.Spec('qc_fast_boxplus_j', _c_qc_fast_boxplus_j, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,)), ('J_q', 'outd', (3, 3)), ('J_v', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_fast_boxplus_j_n')])
+_S_qc_fast_boxminus_j = _rt.Spec('qc_fast_boxminus_j', _c_qc_fast_boxminus_j, [('q', 'ind', (4,)), ('p', 'ind', (4,)), ('out', 'outd', (3,)), ('J_q', 'outd', (3, 3)), ('J_p', 'outd', (3, 3))], 'c_int32', True, [((True, True), 'qc_fast_boxminus_j_n')])
+_S_qc_fast_boxplus_j_n = _rt.Spec('qc_fast_boxplus_j_n', _c_qc_fast_boxplus_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('v', 'indn', (3,)), ('out', 'outdn', (4,)), ('J_q', 'outdn', (3, 3)), ('J_v', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
+_S_qc_fast_boxminus_j_n = _rt.Spec('qc_fast_boxminus_j_n', _c_qc_fast_boxminus_j_n, [('n', 'n', None), ('q', 'indn', (4,)), ('p', 'indn', (4,)), ('out', 'outdn', (3,)), ('J_q', 'outdn', (3, 3)), ('J_p', 'outdn', (3, 3)), ('first_bad', 'first_bad', None), ('n_bad', 'n_bad', None)], 'c_int32', True, [])
 _S_qc_fast_expmap = _rt.Spec('qc_fast_expmap', _c_qc_fast_expmap, [('v', 'ind', (3,)), ('q', 'outd', (4,))], 'c_int32', True, [((True,), 'qc_fast_expmap_n')])
 _S_qc_fast_logmap = _rt.Spec('qc_fast_logmap', _c_qc_fast_logmap, [('q', 'ind', (4,)), ('v', 'outd', (3,))], 'c_int32', True, [((True,), 'qc_fast_logmap_n')])
 _S_qc_fast_boxplus = _rt.Spec('qc_fast_boxplus', _c_qc_fast_boxplus, [('q', 'ind', (4,)), ('v', 'ind', (3,)), ('out', 'outd', (4,))], 'c_int32', True, [((True, True), 'qc_fast_boxplus_n')])
@@ -9775,6 +9787,245 @@ def fast_rotate_j_n(q, v, *, out=None, J_q=None, J_v=None):
     return _ap(182, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
 
 
+def fast_boxplus_j(q, v, *, out=None, J_q=None, J_v=None):
+    """out = q (+) v (fast_boxplus()) with J_q = R(Exp v)^T, J_v = J_r(v) (boxplus_j()'s
+    contract, eq. 32), in plain arithmetic.
+
+    J_r(v) = I - a [v x] + b [v x]^2 with a = (1 - cos t)/t^2, b = (t - sin t)/t^3, t = |v|
+    (convention of eq. 67), from the polynomial sin and cos of t/2 that the value uses.
+    Beyond the range of the fast formulas (a component of v of magnitude 2^24 or more) the
+    value is fast_boxplus()'s there and the Jacobians are boxplus_j()'s.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the rotation. Unit quaternion.
+    v : array_like of real numbers, shape (..., 3)
+        the perturbation in q's body frame, radians.
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        q Exp(v), bitwise fast_boxplus() Unit quaternion.
+    J_q : ndarray of float64, shape (..., 3, 3)
+        R(Exp v)^T.
+    J_v : ndarray of float64, shape (..., 3, 3)
+        J_r(v)
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or v is not finite.
+    NotUnitError
+        q is not within unit_tolerance() of unit norm.
+    QuatcalcOverflowError
+        |v| itself overflows (> DBL_MAX).
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxplus_j(const double q[4], const double v[3], double out[4], double J_q[9], double J_v[9])"""
+    return _ap(185, (q, v), (out, J_q, J_v))
+
+
+def fast_boxminus_j(q, p, *, out=None, J_q=None, J_p=None):
+    """out = d = q (-) p (fast_boxminus()) with J_q = J_r^-1(d), J_p = -J_l^-1(d) =
+    -J_r^-1(d)^T (boxminus_j()'s contract, eq. 33), in plain arithmetic.
+
+    J_r^-1(d) = I + 1/2 [d x] + c [d x]^2, c = 1/t^2 - (1 + cos t)/(2 t sin t), t = |d| <=
+    pi, with c from its series and the diagonal 1 - c t^2 = (t/2) cot(t/2) from the Log's
+    own quotient near pi. As fast_boxminus(), a small d of p close to q keeps only an
+    absolute accuracy of about 1 u; its Jacobians, near I there, keep theirs.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (..., 4)
+        the end rotation. Unit quaternion.
+    p : array_like of real numbers, shape (..., 4)
+        the start rotation. Unit quaternion.
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_p : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        d = q (-) p, radians, bitwise fast_boxminus()
+    J_q : ndarray of float64, shape (..., 3, 3)
+        J_r^-1(d)
+    J_p : ndarray of float64, shape (..., 3, 3)
+        -J_l^-1(d)
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    NotFiniteError
+        a component of q or p is not finite.
+    NotUnitError
+        q or p is not within unit_tolerance() of unit norm.
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxminus_j(const double q[4], const double p[4], double out[3], double J_q[9], double J_p[9])"""
+    return _ap(186, (q, p), (out, J_q, J_p))
+
+
+def fast_boxplus_j_n(q, v, *, out=None, J_q=None, J_v=None):
+    """The batch form of fast_boxplus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (+) v_i with J_q_i = R(Exp v_i)^T, J_v_i = J_r(v_i) (fast_boxplus_j()).
+
+    Either Jacobian may be False (not computed), both too.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        rotations. Unit quaternions.
+    v : array_like of real numbers, shape (n, 3)
+        perturbations, radians.
+    out : ndarray of float64, shape (..., 4), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_v : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 4)
+        perturbed rotations. Unit quaternions.
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dq.
+    J_v : ndarray of float64, shape (..., 3, 3)
+        d(q (+) v)/dv.
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxplus_j_n(size_t n, const double *q, const double *v, double *out, double *J_q, double *J_v, size_t *first_bad, size_t *n_bad)"""
+    return _ap(185, (q, v), (out, J_q, J_v), (), ('out', 'J_q', 'J_v',))
+
+
+def fast_boxminus_j_n(q, p, *, out=None, J_q=None, J_p=None):
+    """The batch form of fast_boxminus_j: the same function (any leading shape broadcasts), kept under this name and these output names.
+
+    out_i = q_i (-) p_i with J_q_i = J_r^-1(out_i), J_p_i = -J_l^-1(out_i)
+    (fast_boxminus_j()).
+
+    Either Jacobian may be False (not computed), both too.
+
+    Broadcasts over leading axes (numpy's rules): the element shapes below follow any number
+    of leading axes, the result has the broadcast leading shape.
+
+    Parameters
+    ----------
+    q : array_like of real numbers, shape (n, 4)
+        end rotations. Unit quaternions.
+    p : array_like of real numbers, shape (n, 4)
+        start rotations. Unit quaternions.
+    out : ndarray of float64, shape (..., 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring).
+    J_q : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+    J_p : ndarray of float64, shape (..., 3, 3), optional
+        Written in place and returned instead of a new array (keyword only; see the out= rules
+        in the package docstring). False: not computed (NULL to C) and left out of the result.
+
+    Returns
+    -------
+    out : ndarray of float64, shape (..., 3)
+        rotation vectors, radians.
+    J_q : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dq.
+    J_p : ndarray of float64, shape (..., 3, 3)
+        d(q (-) p)/dp.
+
+    The outputs come as a tuple in this order.
+
+    Raises
+    ------
+    TypeError
+        An argument is None, complex, a string, an object array or otherwise not real numbers,
+        or an out= is not a numpy array (the message names it).
+    ValueError
+        Shapes that do not broadcast, or an out= of the wrong shape or dtype, read-only or not
+        C-contiguous.
+
+    Notes
+    -----
+    On a failure in a batch the exception's index is the first failing element (flat, C order
+    over the leading axes) and count the number of failures; the other elements of a given out=
+    are written.
+
+    C function: qc_status qc_fast_boxminus_j_n(size_t n, const double *q, const double *p, double *out, double *J_q, double *J_p, size_t *first_bad, size_t *n_bad)"""
+    return _ap(186, (q, p), (out, J_q, J_p), (), ('out', 'J_q', 'J_p',))
+
+
 def fast_expmap(v, *, q=None, out=None):
     """q = Exp(v) (expmap()'s contract, eq. 13, 15) with polynomial sin and cos.
 
@@ -9814,7 +10065,7 @@ def fast_expmap(v, *, q=None, out=None):
     C function: qc_status qc_fast_expmap(const double v[3], double q[4])"""
     if out is not None:
         q = out
-    return _ap(185, (v,), (q,))
+    return _ap(189, (v,), (q,))
 
 
 def fast_logmap(q, *, v=None, out=None):
@@ -9858,7 +10109,7 @@ def fast_logmap(q, *, v=None, out=None):
     C function: qc_status qc_fast_logmap(const double q[4], double v[3])"""
     if out is not None:
         v = out
-    return _ap(186, (q,), (v,))
+    return _ap(190, (q,), (v,))
 
 
 def fast_boxplus(q, v, *, out=None):
@@ -9902,7 +10153,7 @@ def fast_boxplus(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_boxplus(const double q[4], const double v[3], double out[4])"""
-    return _ap(187, (q, v), (out,))
+    return _ap(191, (q, v), (out,))
 
 
 def fast_boxminus(q, p, *, out=None):
@@ -9947,7 +10198,7 @@ def fast_boxminus(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_boxminus(const double q[4], const double p[4], double out[3])"""
-    return _ap(188, (q, p), (out,))
+    return _ap(192, (q, p), (out,))
 
 
 def fast_slerp(q1, q2, eta, *, out=None):
@@ -9999,7 +10250,7 @@ def fast_slerp(q1, q2, eta, *, out=None):
     are written.
 
     C function: qc_status qc_fast_slerp(const double q1[4], const double q2[4], double eta, double out[4])"""
-    return _ap(189, (q1, q2, eta), (out,))
+    return _ap(193, (q1, q2, eta), (out,))
 
 
 def fast_expmap_n(v, *, q=None, out=None):
@@ -10041,7 +10292,7 @@ def fast_expmap_n(v, *, q=None, out=None):
     C function: qc_status qc_fast_expmap_n(size_t n, const double *v, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(185, (v,), (q,), (), ('q',))
+    return _ap(189, (v,), (q,), (), ('q',))
 
 
 def fast_logmap_n(q, *, v=None, out=None):
@@ -10083,7 +10334,7 @@ def fast_logmap_n(q, *, v=None, out=None):
     C function: qc_status qc_fast_logmap_n(size_t n, const double *q, double *v, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         v = out
-    return _ap(186, (q,), (v,), (), ('v',))
+    return _ap(190, (q,), (v,), (), ('v',))
 
 
 def fast_boxplus_n(q, v, *, out=None):
@@ -10125,7 +10376,7 @@ def fast_boxplus_n(q, v, *, out=None):
     are written.
 
     C function: qc_status qc_fast_boxplus_n(size_t n, const double *q, const double *v, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(187, (q, v), (out,), (), ('out',))
+    return _ap(191, (q, v), (out,), (), ('out',))
 
 
 def fast_boxminus_n(q, p, *, out=None):
@@ -10167,7 +10418,7 @@ def fast_boxminus_n(q, p, *, out=None):
     are written.
 
     C function: qc_status qc_fast_boxminus_n(size_t n, const double *q, const double *p, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(188, (q, p), (out,), (), ('out',))
+    return _ap(192, (q, p), (out,), (), ('out',))
 
 
 def fast_slerp_n(q1, q2, eta, *, out=None):
@@ -10211,7 +10462,7 @@ def fast_slerp_n(q1, q2, eta, *, out=None):
     are written.
 
     C function: qc_status qc_fast_slerp_n(size_t n, const double *q1, const double *q2, const double *eta, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(189, (q1, q2, eta), (out,), (), ('out',))
+    return _ap(193, (q1, q2, eta), (out,), (), ('out',))
 
 
 def fast_slerp_n_scalar(q1, q2, eta, *, out=None):
@@ -10257,7 +10508,7 @@ def fast_slerp_n_scalar(q1, q2, eta, *, out=None):
     are written.
 
     C function: qc_status qc_fast_slerp_n_scalar(size_t n, const double *q1, const double *q2, double eta, double *out, size_t *first_bad, size_t *n_bad)"""
-    return _ap(189, (q1, q2, eta), (out,), (), ('out',))
+    return _ap(193, (q1, q2, eta), (out,), (), ('out',))
 
 
 def fast_from_matrix(R, *, q=None, out=None):
@@ -10309,7 +10560,7 @@ def fast_from_matrix(R, *, q=None, out=None):
     C function: qc_status qc_fast_from_matrix(const double R[9], double q[4])"""
     if out is not None:
         q = out
-    return _ap(196, (R,), (q,))
+    return _ap(200, (R,), (q,))
 
 
 def fast_from_matrix_n(R, *, q=None, out=None):
@@ -10351,7 +10602,7 @@ def fast_from_matrix_n(R, *, q=None, out=None):
     C function: qc_status qc_fast_from_matrix_n(size_t n, const double *R, double *q, size_t *first_bad, size_t *n_bad)"""
     if out is not None:
         q = out
-    return _ap(196, (R,), (q,), (), ('q',))
+    return _ap(200, (R,), (q,), (), ('q',))
 
 
 class Trajectory(_rt.Handle):
@@ -10414,11 +10665,11 @@ __all__ = [
     'uniform_rotation', 'random_rotation', 'random_rotation_n', 'random_rotation_near',
     'random_rotation_near_n', 'swing_twist', 'fast_compose', 'fast_between', 'fast_rotate',
     'fast_rotate_inverse', 'fast_to_matrix', 'fast_normalize', 'fast_compose_j',
-    'fast_rotate_j', 'fast_expmap', 'fast_logmap', 'fast_boxplus', 'fast_boxminus',
-    'fast_slerp', 'fast_from_matrix', 'Diff', 'Euler', 'Frame', 'Integrate', 'Mrp', 'Range',
-    'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError', 'ZeroQuaternionError',
-    'NotUnitError', 'ZeroAxisError', 'NotRotationError', 'QuatcalcOverflowError',
-    'InvalidArgumentError', 'DomainError', 'TooFewSamplesError', 'UnsortedError',
-    'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError', 'CallbackError',
-    'Trajectory',
+    'fast_rotate_j', 'fast_boxplus_j', 'fast_boxminus_j', 'fast_expmap', 'fast_logmap',
+    'fast_boxplus', 'fast_boxminus', 'fast_slerp', 'fast_from_matrix', 'Diff', 'Euler', 'Frame',
+    'Integrate', 'Mrp', 'Range', 'Traj', 'QuatcalcError', 'NullPointerError', 'NotFiniteError',
+    'ZeroQuaternionError', 'NotUnitError', 'ZeroAxisError', 'NotRotationError',
+    'QuatcalcOverflowError', 'InvalidArgumentError', 'DomainError', 'TooFewSamplesError',
+    'UnsortedError', 'OutOfRangeError', 'NoMemoryError', 'NotConvergedError', 'InternalError',
+    'CallbackError', 'Trajectory',
 ]
