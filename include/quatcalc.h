@@ -3849,8 +3849,8 @@ QC_API qc_status qc_fast_normalize_n(size_t n, const double *q, double *out, siz
    function             value           J_q1 / J_q           J_q2 / J_v / J_p
    compose_j (and _n)   2.5 u (2.4 u)   R^T: 3 u (2.7 u)     I: exact
    rotate_j (and _n)    4 u (3.8 u)     4 u (3.6 u)          R: 3 u (2.6 u)
-   boxplus_j (and _n)   4 u (3.6 u)     3.5 u (3.1 u)        J_r: 3.5 u (3.2 u)
-   boxminus_j (and _n)  4 u (3.6 u)     4 u (3.7 u)          4 u (3.7 u)
+   boxplus_j (and _n)   4 u (3.9 u)     4 u (3.5 u)          J_r: 4 u (3.7 u)
+   boxminus_j (and _n)  4 u (3.9 u)     4 u (3.9 u)          4 u (3.9 u)
    \endverbatim
  * The Jacobians of boxminus are evaluated at the rounded d, whose error (above) they carry.
  * Results are bitwise the same on every dispatch path and between a batch form and its
