@@ -122,6 +122,14 @@ template <class L, class A, class B, class Out, class Op>
     return block<L, A, B, Out, Op>(a, b, out, j);
 }
 
+// The one-element form of kernel<T, A, B, Out, Op> (Kernels::One, T of width 1): its block run
+// once, without the block loop, everything inlined.
+template <class T, class A, class B, class Out, class Op>
+[[gnu::flatten]] bool one_kernel(const double* a, const double* b, double* out) {
+    static_assert(T::W == 1, "one element");
+    return block<T, A, B, Out, Op>(Operand<T, A>(a), Operand<T, B>(b), out, 0);
+}
+
 // Whether an operation's blocks go in pairs: never, always (for SIMD traits), or only where the
 // traits have registers for both blocks (AVX-512's 32, not AVX2's 16).
 enum class Pairs { no, yes, wide };
@@ -162,22 +170,33 @@ struct SlerpOp {
         return quatcalc::lanes::slerp_checked<L>(a, b, e, o);
     }
 };
+template <class L, class Op>
+inline bool slerp_block(const double* q1, const double* q2, const double* eta, double eta1,
+                        double* out, std::size_t j) {
+    typename L::V a[4], b[4], e, o[4];
+    load<L>(Rows<4>{}, q1, j, a);
+    load<L>(Rows<4>{}, q2, j, b);
+    if (eta != nullptr)
+        load<L>(Rows<1>{}, eta, j, &e);
+    else
+        e = L::set1(eta1);
+    if (!L::all(Op::template run<L>(a, b, e, o))) return false;
+    store<L>(Rows<4>{}, out, j, o);
+    return true;
+}
 template <class T, class Op = SlerpOp>
 std::size_t slerp_kernel(std::size_t i, std::size_t n, const double* q1, const double* q2,
                          const double* eta, double eta1, double* out) {
     return blocks<T, paired<T, Pairs::wide>()>(i, n, [&](auto tag, std::size_t j) {
         using L = typename decltype(tag)::type;
-        typename L::V a[4], b[4], e, o[4];
-        load<L>(Rows<4>{}, q1, j, a);
-        load<L>(Rows<4>{}, q2, j, b);
-        if (eta != nullptr)
-            load<L>(Rows<1>{}, eta, j, &e);
-        else
-            e = L::set1(eta1);
-        if (!L::all(Op::template run<L>(a, b, e, o))) return false;
-        store<L>(Rows<4>{}, out, j, o);
-        return true;
+        return slerp_block<L, Op>(q1, q2, eta, eta1, out, j);
     });
+}
+// Its one-element form (T of width 1), for qc_slerp.
+template <class T, class Op = SlerpOp>
+[[gnu::flatten]] bool slerp_one(const double* q1, const double* q2, double eta, double* out) {
+    static_assert(T::W == 1, "one element");
+    return slerp_block<T, Op>(q1, q2, nullptr, eta, out, 0);
 }
 
 // The value-and-Jacobian forms: one block loads a and b, runs Op::run (value o, Jacobians P, Q,
@@ -329,5 +348,15 @@ constexpr quatcalc::batch::Kernels make_table(const char* name,
     k.pow_unit_j_n = sjkernel<T, Q, None, PowUnitJOp>;
     k.compose_one = compose_one;
     k.rotate_one = rotate_one;
+    k.between_one = one_kernel<Fma1, Q, Q, Q, BetweenOp>;
+    k.to_matrix_one = to_matrix_one;
+    k.inverse_one = one_kernel<Fma1, Q, None, Q, InverseOp>;
+    k.normalize_one = one_kernel<Fma1, Q, None, Q, NormalizeOp>;
+    k.expmap_one = one_kernel<Fma1, V3, None, Q, ExpmapOp>;
+    k.logmap_one = one_kernel<Fma1, Q, None, V3, LogmapOp>;
+    k.boxminus_one = one_kernel<Fma1, Q, Q, V3, BoxminusOp>;
+    k.boxplus_one = one_kernel<Fma1, Q, V3, Q, BoxplusOp>;
+    k.from_matrix_one = one_kernel<Fma1, Rows<9>, None, Q, FromMatrixOp>;
+    k.slerp_one = slerp_one<Fma1>;
     return k;
 }

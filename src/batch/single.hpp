@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Single-element compose and rotate in one 4-lane AVX2 vector, one output component per lane,
-// with the operands permuted into place so that each lane performs the core's operations for
+// Single-element compose, rotate and to_matrix in 4-lane AVX2 vectors, one output component per
+// lane, with the operands permuted into place so that each lane performs the core's operations for
 // its component. Included by the ISA units (both compiled with AVX2 and FMA) inside
-// their anonymous namespace, after traits_avx2.hpp. Both return false without writing unless
+// their anonymous namespace, after traits_avx2.hpp. Each returns false without writing unless
 // the core would take the same path.
 
 // The width-1 traits of this unit (their instantiations stay inside it).
@@ -121,5 +121,55 @@ inline bool rotate_one(const double* q, const double* v, double* out, bool inver
     out[0] = t[0];
     out[1] = t[1];
     out[2] = t[2];
+    return true;
+}
+
+// A double-double's lanes permuted as _mm256_permute4x64_pd(x, I) does (lane r from lane
+// (I >> 2r) & 3), and with the sign of the lanes set in sign flipped (neg per lane).
+template <int I>
+inline quatcalc::lanes::DDv<Avx2> permute_dd(const quatcalc::lanes::DDv<Avx2>& x) {
+    return {_mm256_permute4x64_pd(x.hi, I), _mm256_permute4x64_pd(x.lo, I)};
+}
+inline quatcalc::lanes::DDv<Avx2> flip_dd(const quatcalc::lanes::DDv<Avx2>& x, Avx2::V sign) {
+    return {_mm256_xor_pd(x.hi, sign), _mm256_xor_pd(x.lo, sign)};
+}
+
+// qc_to_matrix: eq. 16's entries (matrix_near_unit's table) one per lane, the diagonal R00 R11
+// R22 in one vector, the off-diagonal R01 R10 R02 R20 and R12 R21 in two; the ten exact products
+// in three vectors (each component squared; x y, x z, y z; w z, w y, w x), permuted into place.
+// The core takes that path when q is in the exact-product range and clearly unit.
+inline bool to_matrix_one(const double* q, const double*, double* R) {
+    using T = Avx2;
+    using V = T::V;
+    namespace L = quatcalc::lanes;
+    using D = L::DDv<T>;
+    const V qv = _mm256_loadu_pd(q);  // w x y z
+    if (!T::all(L::in_product_range<T, 1>(&qv)) || !L::clearly_unit<Width1>(q)) return false;
+    const V h = T::set1(0.5 * L::rodrigues_scale<Fma1>(q[0], q[1], q[2], q[3]));  // 1/|q|^2 - 1
+    const D sq = L::two_prod<T>(qv, qv);                                          // ww xx yy zz
+    const D uv = L::two_prod<T>(_mm256_permute4x64_pd(qv, 0x25),                  // x x y w
+                                _mm256_permute4x64_pd(qv, 0x3e));                 // y z z w
+    const D wu = L::two_prod<T>(_mm256_permute4x64_pd(qv, 0x00),                  // w w w w
+                                _mm256_permute4x64_pd(qv, 0x1b));                 // z y x w
+    // yy + zz, xx + zz, xx + yy (and a spare lane) into 1 - 2 (a + b)(1 + h)
+    const V d = L::matrix_diag<T>(permute_dd<0x16>(sq), permute_dd<0x2f>(sq), h);
+    const V s03 = _mm256_set_pd(-0.0, 0.0, 0.0, -0.0), s0 = _mm256_set_pd(0.0, 0.0, 0.0, -0.0);
+    // xy - wz, xy + wz, xz + wy, xz - wy
+    const V o1 = L::matrix_off<T>(permute_dd<0x50>(uv), flip_dd(permute_dd<0x50>(wu), s03), h);
+    // yz - wx, yz + wx (and two spare lanes)
+    const V o2 = L::matrix_off<T>(permute_dd<0xaa>(uv), flip_dd(permute_dd<0xaa>(wu), s0), h);
+    alignas(32) double td[4], t1[4], t2[4];
+    _mm256_store_pd(td, d);
+    _mm256_store_pd(t1, o1);
+    _mm256_store_pd(t2, o2);
+    R[0] = td[0];
+    R[1] = t1[0];
+    R[2] = t1[2];
+    R[3] = t1[1];
+    R[4] = td[1];
+    R[5] = t2[0];
+    R[6] = t1[3];
+    R[7] = t2[1];
+    R[8] = td[2];
     return true;
 }

@@ -75,6 +75,21 @@ struct Kernels {
     bool (*compose_one)(const double* a, const double* b, double* out) = nullptr;
     // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
     bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse) = nullptr;
+    // One-element forms of the kernels above for the single-element entry points: the block of
+    // the path's width-1 kernel (the same lanes function, on Fma1) run once, with no block loop;
+    // true when out was stored (bitwise the batch element), false (nothing written) to decline.
+    // Null on the portable path (the scalar core). Arguments as the slot of the same name.
+    using One = bool (*)(const double* a, const double* b, double* out);
+    One between_one = nullptr;
+    One to_matrix_one = nullptr;
+    One inverse_one = nullptr;
+    One normalize_one = nullptr;
+    One expmap_one = nullptr;
+    One logmap_one = nullptr;
+    One boxminus_one = nullptr;
+    One boxplus_one = nullptr;
+    One from_matrix_one = nullptr;
+    bool (*slerp_one)(const double* q1, const double* q2, double eta, double* out) = nullptr;
     // The same kernels at width 1 (the single-element entry points call them with i = 0,
     // n = 1: 1 when stored, 0 when declined), or null (portable: the scalar core).
     const Kernels* single = nullptr;
@@ -106,9 +121,15 @@ inline bool one(K Kernels::*slot, const double* a, const double* b, Out*... out)
     const Kernels* s = active().single;
     return s != nullptr && (s->*slot)(0, 1, a, b, out...) == 1;
 }
+// The one-element form of a slot (Kernels::One) on the active path: true when it stored out,
+// false (nothing written) as for one().
+inline bool one_elem(Kernels::One Kernels::*slot, const double* a, const double* b, double* out) {
+    const Kernels::One f = active().*slot;
+    return f != nullptr && f(a, b, out);
+}
 inline bool one_slerp(const double* q1, const double* q2, double eta, double* out) {
-    const Kernels* s = active().single;
-    return s != nullptr && s->slerp_n(0, 1, q1, q2, nullptr, eta, out) == 1;
+    const auto f = active().slerp_one;
+    return f != nullptr && f(q1, q2, eta, out);
 }
 
 #if defined(__x86_64__) || defined(_M_X64)

@@ -31,13 +31,13 @@ QC_API qc_status qc_compose(const double q[4], const double p[4], double out[4])
 QC_API qc_status qc_inverse(const double q[4], double out[4]) {
     auto quick = [&]() noexcept {
         return q != nullptr && out != nullptr &&
-               batch::one(&batch::Kernels::inverse_n, q, nullptr, out);
+               batch::one_elem(&batch::Kernels::inverse_one, q, nullptr, out);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::inverse_n, q, nullptr, out)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::inverse_one, q, nullptr, out)) return QC_OK;
         a.finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, inverse(x)));
@@ -63,13 +63,13 @@ QC_API qc_status qc_norm(const double q[4], double* out) {
 QC_API qc_status qc_normalize(const double q[4], double out[4]) {
     auto quick = [&]() noexcept {
         return q != nullptr && out != nullptr &&
-               batch::one(&batch::Kernels::normalize_n, q, nullptr, out);
+               batch::one_elem(&batch::Kernels::normalize_one, q, nullptr, out);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(out, "out");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::normalize_n, q, nullptr, out)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::normalize_one, q, nullptr, out)) return QC_OK;
         a.finite(q, 4, "q").nonzero(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, normalized(x)));

@@ -13,13 +13,13 @@ extern "C" {
 QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4]) {
     auto quick = [&]() noexcept {
         return q != nullptr && v != nullptr && out != nullptr &&
-               batch::one(&batch::Kernels::boxplus_n, q, v, out);
+               batch::one_elem(&batch::Kernels::boxplus_one, q, v, out);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v").ptr(out, "out");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::boxplus_n, q, v, out)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::boxplus_one, q, v, out)) return QC_OK;
         a.finite(q, 4, "q").finite(v, 3, "v").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(out, boxplus(as_rotation(x), load3(v))));
@@ -29,13 +29,13 @@ QC_API qc_status qc_boxplus(const double q[4], const double v[3], double out[4])
 QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]) {
     auto quick = [&]() noexcept {
         return q != nullptr && p != nullptr && out != nullptr &&
-               batch::one(&batch::Kernels::boxminus_n, q, p, out);
+               batch::one_elem(&batch::Kernels::boxminus_one, q, p, out);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x, y;
         a.ptr(q, "q").ptr(p, "p").ptr(out, "out");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::boxminus_n, q, p, out)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::boxminus_one, q, p, out)) return QC_OK;
         a.finite(q, 4, "q").finite(p, 4, "p").unit(q, "q", x).unit(p, "p", y);
         if (!a) return a.status;
         return a.commit(Out(out, boxminus(as_rotation(x), as_rotation(y))));
@@ -45,13 +45,13 @@ QC_API qc_status qc_boxminus(const double q[4], const double p[4], double out[3]
 QC_API qc_status qc_between(const double q1[4], const double q2[4], double out[4]) {
     auto quick = [&]() noexcept {
         return q1 != nullptr && q2 != nullptr && out != nullptr &&
-               batch::one(&batch::Kernels::between_nn, q1, q2, out);
+               batch::one_elem(&batch::Kernels::between_one, q1, q2, out);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x, y;
         a.ptr(q1, "q1").ptr(q2, "q2").ptr(out, "out");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::between_nn, q1, q2, out)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::between_one, q1, q2, out)) return QC_OK;
         a.finite(q1, 4, "q1").finite(q2, 4, "q2").unit(q1, "q1", x).unit(q2, "q2", y);
         if (!a) return a.status;
         return a.commit(Out(out, between(as_rotation(x), as_rotation(y))));

@@ -11,12 +11,13 @@ extern "C" {
 
 QC_API qc_status qc_expmap(const double v[3], double q[4]) {
     auto quick = [&]() noexcept {
-        return v != nullptr && q != nullptr && batch::one(&batch::Kernels::expmap_n, v, nullptr, q);
+        return v != nullptr && q != nullptr &&
+               batch::one_elem(&batch::Kernels::expmap_one, v, nullptr, q);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         a.ptr(v, "v").ptr(q, "q");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::expmap_n, v, nullptr, q)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::expmap_one, v, nullptr, q)) return QC_OK;
         a.finite(v, 3, "v");
         if (!a) return a.status;
         return a.commit(Out(q, expmap(load3(v))));
@@ -25,13 +26,14 @@ QC_API qc_status qc_expmap(const double v[3], double q[4]) {
 
 QC_API qc_status qc_logmap(const double q[4], double v[3]) {
     auto quick = [&]() noexcept {
-        return q != nullptr && v != nullptr && batch::one(&batch::Kernels::logmap_n, q, nullptr, v);
+        return q != nullptr && v != nullptr &&
+               batch::one_elem(&batch::Kernels::logmap_one, q, nullptr, v);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(v, "v");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::logmap_n, q, nullptr, v)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::logmap_one, q, nullptr, v)) return QC_OK;
         a.finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(v, logmap(x)));
@@ -64,13 +66,13 @@ QC_API qc_status qc_to_axis_angle(const double q[4], double axis[3], double* ang
 QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
     auto quick = [&]() noexcept {
         return q != nullptr && R != nullptr &&
-               batch::one(&batch::Kernels::to_matrix_n, q, nullptr, R);
+               batch::one_elem(&batch::Kernels::to_matrix_one, q, nullptr, R);
     };
     return quick_entry(__func__, quick, [=](Args& a) {
         Quat x;
         a.ptr(q, "q").ptr(R, "R");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::to_matrix_n, q, nullptr, R)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::to_matrix_one, q, nullptr, R)) return QC_OK;
         a.finite(q, 4, "q").unit(q, "q", x);
         if (!a) return a.status;
         return a.commit(Out(R, to_matrix(x)));
@@ -78,11 +80,15 @@ QC_API qc_status qc_to_matrix(const double q[4], double R[9]) {
 }
 
 QC_API qc_status qc_from_matrix(const double R[9], double q[4]) {
-    return entry(__func__, [&](Args& a) {
+    auto quick = [&]() noexcept {
+        return R != nullptr && q != nullptr &&
+               batch::one_elem(&batch::Kernels::from_matrix_one, R, nullptr, q);
+    };
+    return quick_entry(__func__, quick, [=](Args& a) {
         Mat3 M;
         a.ptr(R, "R").ptr(q, "q");
         if (!a) return a.status;
-        if (batch::one(&batch::Kernels::from_matrix_n, R, nullptr, q)) return QC_OK;
+        if (batch::one_elem(&batch::Kernels::from_matrix_one, R, nullptr, q)) return QC_OK;
         a.finite(R, 9, "R").rotation(R, "R", M);
         if (!a) return a.status;
         return a.commit(Out(q, from_matrix(M)));

@@ -186,6 +186,21 @@ inline typename T::V rodrigues_out(typename T::V v, const DDv<T>& d, typename T:
     return r.hi + (r.lo + (two * d.lo + sl * d.hi));
 }
 
+// Eq. 16's entries from their exact products' sums a + b and h = 1/|q|^2 - 1 (see
+// matrix_near_unit): a diagonal entry 1 - 2 (a + b)(1 + h), an off-diagonal one 2 (a + b)(1 + h).
+template <class T>
+inline typename T::V matrix_diag(const DDv<T>& a, const DDv<T>& b, typename T::V h) {
+    const typename T::V one = T::set1(1.0), two = T::set1(2.0);
+    const DDv<T> t = dd_add<T>(a, b);
+    const DDv<T> r = two_sum<T>(one, -two * t.hi);
+    return r.hi + (r.lo - two * (t.lo + t.hi * h));
+}
+template <class T>
+inline typename T::V matrix_off(const DDv<T>& a, const DDv<T>& b, typename T::V h) {
+    const DDv<T> t = dd_add<T>(a, b);
+    return T::set1(2.0) * (t.hi + (t.lo + t.hi * h));
+}
+
 // Eq. 16 for q/|q|: R = I - (2/|q|^2)([u x]^2 - w [u x]) written entry by entry as
 // R_ii = 1 - 2 (u_j^2 + u_k^2)/|q|^2 and R_ij = 2 (u_i u_j -+ w u_k)/|q|^2, with the ten
 // products exact, the sums double-doubles, and 1/|q|^2 = 1 + s_l/2: each entry is one
@@ -200,18 +215,8 @@ inline void matrix_near_unit(typename T::V w, typename T::V x, typename T::V y, 
     const D xy = two_prod<T>(x, y), xz = two_prod<T>(x, z), yz = two_prod<T>(y, z);
     const D wx = two_prod<T>(w, x), wy = two_prod<T>(w, y), wz = two_prod<T>(w, z);
     const V h = T::set1(0.5) * rodrigues_scale<T>(w, x, y, z);  // 1/|q|^2 - 1
-    const V one = T::set1(1.0), two = T::set1(2.0);
-    // 1 - 2 (a + b)(1 + h)
-    auto diag = [&](const D& a, const D& b) {
-        const D t = dd_add<T>(a, b);
-        const D r = two_sum<T>(one, -two * t.hi);
-        return r.hi + (r.lo - two * (t.lo + t.hi * h));
-    };
-    // 2 (a + b)(1 + h)
-    auto off = [&](const D& a, const D& b) {
-        const D t = dd_add<T>(a, b);
-        return two * (t.hi + (t.lo + t.hi * h));
-    };
+    auto diag = [&](const D& a, const D& b) { return matrix_diag<T>(a, b, h); };
+    auto off = [&](const D& a, const D& b) { return matrix_off<T>(a, b, h); };
     R[0] = diag(yy, zz);
     R[4] = diag(xx, zz);
     R[8] = diag(xx, yy);

@@ -490,10 +490,10 @@ START_TEST(test_all_paths_equal_single) {
 }
 END_TEST
 
-/* Single-element calls take the dispatch path's vector or width-1 form when it has one:
+/* Single-element calls take the dispatch path's vector or one-element form when it has one:
  * statuses and results must be those of the portable path (the scalar core) bit for bit, for
- * every operation with a single-element function, and a failing call must leave its output
- * untouched. Inputs: each kind's generator with NaN, infinite and non-unit entries mixed in. */
+ * every operation with a single-element function, in place too, and a failing call must leave
+ * its output untouched. Inputs: each kind's generator with NaN, infinite and non-unit entries mixed in. */
 START_TEST(test_single_calls_equal_on_every_path) {
     enum { M = 1500 };
     enum { OUT_MAX = 32 }; /* the widest output element: value + two 3x3 Jacobians */
@@ -531,6 +531,24 @@ START_TEST(test_single_calls_equal_on_every_path) {
                     for (j = 0; j < op->nout; ++j)
                         ck_assert_msg(o[j] == -7.0, "%s [%s] element %d: status %d wrote output %d",
                                       op->name, k_paths[p], i, st, j);
+                /* in place (out = a, or out = b), where the shapes allow: the same status, the
+                 * same result, or the input untouched on failure */
+                for (j = 0; j < 2; ++j) {
+                    double io[OUT_MAX];
+                    const int kind = j == 0 ? op->ka : op->kb;
+                    int st2, c;
+                    if (kind == K_NONE || width(kind) != op->nout) continue;
+                    memcpy(io, in[j][i], sizeof(double) * (size_t)op->nout);
+                    st2 = j == 0 ? op->sf(io, in[1][i], in[2][i], io)
+                                 : op->sf(in[0][i], io, in[2][i], io);
+                    ck_assert_msg(st2 == st, "%s [%s] element %d in place (%d): status %d vs %d",
+                                  op->name, k_paths[p], i, j, st2, st);
+                    for (c = 0; c < op->nout; ++c)
+                        ck_assert_msg(memcmp(&io[c], st == QC_OK ? &o[c] : &in[j][i][c],
+                                             sizeof(double)) == 0,
+                                      "%s [%s] element %d in place (%d): component %d differs",
+                                      op->name, k_paths[p], i, j, c);
+                }
                 if (p == 0) {
                     st_ref[i] = st;
                     memcpy(ref[i], o, sizeof o);
