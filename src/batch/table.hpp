@@ -76,9 +76,10 @@ struct Kernels {
     // The same for qc_rotate (inverse = false) and qc_rotate_inverse (inverse = true).
     bool (*rotate_one)(const double* q, const double* v, double* out, bool inverse) = nullptr;
     // One-element forms of the kernels above for the single-element entry points: the block of
-    // the path's width-1 kernel (the same lanes function, on Fma1) run once, with no block loop;
-    // true when out was stored (bitwise the batch element), false (nothing written) to decline.
-    // Null on the portable path (the scalar core). Arguments as the slot of the same name.
+    // the path's width-1 kernel (the same lanes function, on Fma1) run once, with no block loop
+    // (to_matrix_one: single.hpp's 4-lane form); true when out was stored (bitwise the batch
+    // element), false (nothing written) to decline. Null on the portable path (the scalar
+    // core). Arguments as the slot of the same name (b unused for the unary ones).
     using One = bool (*)(const double* a, const double* b, double* out);
     One between_one = nullptr;
     One to_matrix_one = nullptr;
@@ -90,7 +91,7 @@ struct Kernels {
     One boxplus_one = nullptr;
     One from_matrix_one = nullptr;
     bool (*slerp_one)(const double* q1, const double* q2, double eta, double* out) = nullptr;
-    // The same kernels at width 1 (the single-element entry points call them with i = 0,
+    // The same kernels at width 1 (the value-and-Jacobian entry points call them with i = 0,
     // n = 1: 1 when stored, 0 when declined), or null (portable: the scalar core).
     const Kernels* single = nullptr;
 };
