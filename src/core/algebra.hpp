@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../lanes/algebra.hpp"
+#include "huge_trig.hpp"
 #include "numerics.hpp"
 #include "types.hpp"
 
@@ -91,14 +92,28 @@ inline Quat log(const Quat& q) {
     return Quat(ln, q.v * (theta / nv));
 }
 
+// exp([0, a]) beyond kTrigMax: sin and cos of the exact |a| (sin_cos_of_norm), then
+// sin(h)/h b with b = a 2^-e, e the exponent of max |a_i| (exact; keeps the products in range),
+// |b| a double-double: each component rounded about once, as below kTrigMax.
+inline Quat exp_pure_huge(const Vec3& a) {
+    const lanes::SinCos<Scalar> sc = sin_cos_of_norm(a.data(), 3);
+    const int e = exponent_of(max_abs(a.data(), 3));
+    const double b[3] = {std::ldexp(a.x(), -e), std::ldexp(a.y(), -e), std::ldexp(a.z(), -e)};
+    const DD k = dd_div(sc.sin, dd_norm<3>(b));  // sin(h) / |b|
+    double c[3];
+    for (int i = 0; i < 3; ++i) c[i] = lanes::dd_scale<Scalar>(k, b[i], 0.0).hi;
+    return Quat(dd_round(sc.cos), c[0], c[1], c[2]);
+}
+
 // exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion; eq. 13: Exp(v) is
-// exp_pure(v/2)): the regimes of lanes::exp_pure up to kTrigMax; above it a plain formula (h mod
-// 2 pi is lost in h's rounding there: no point in a low part, and a's components may be beyond
-// the split's range; still a finite unit quaternion).
+// exp_pure(v/2)): the regimes of lanes::exp_pure up to kTrigMax, exp_pure_huge above it.
 inline Quat exp_pure(const Vec3& a) {
-    if (max_abs(a.data(), 3) == 0.0) return Quat::identity();
+    const double m = max_abs(a.data(), 3);
+    if (m == 0.0) return Quat::identity();
+    // (a component beyond kTrigMax first: |a| of components near DBL_MAX would overflow)
+    if (m > lanes::kTrigMax) return exp_pure_huge(a);
     const double h0 = norm(a);
-    if (h0 > lanes::kTrigMax) return Quat(std::cos(h0), a * (std::sin(h0) / h0));
+    if (h0 > lanes::kTrigMax) return exp_pure_huge(a);
     const lanes::Quat4<Scalar> r = lanes::exp_pure<Scalar>(a.data(), h0);
     return Quat(r.w, r.x, r.y, r.z);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "../lanes/trig.hpp"
+#include "huge_trig.hpp"
 #include "numerics.hpp"
 #include "rotation.hpp"
 #include "types.hpp"
@@ -46,12 +47,8 @@ inline Sequence sequence(int code) {
     return {{a[0], a[1], a[2]}, code >= 12, a[0] == a[2]};
 }
 
-// sin and cos of x in double-double (trig.hpp, no libm) while |x| <= 2^24; beyond, where x
-// mod 2 pi is lost in x's own rounding, libm's.
-inline lanes::SinCos<lanes::Scalar> sin_cos(double x) {
-    if (std::fabs(x) <= lanes::kTrigMax) return lanes::sin_cos<lanes::Scalar>(DD{x, 0.0});
-    return {DD{std::sin(x), 0.0}, DD{std::cos(x), 0.0}};
-}
+// sin and cos of x in double-double, no libm (trig.hpp while |x| <= 2^24, huge_trig.hpp beyond).
+inline lanes::SinCos<lanes::Scalar> sin_cos(double x) { return sin_cos_any(x); }
 
 // A quaternion with double-double components w, x, y, z.
 struct QuatDD {

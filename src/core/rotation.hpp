@@ -9,6 +9,7 @@
 
 #include "../lanes/rotation.hpp"
 #include "algebra.hpp"
+#include "huge_trig.hpp"
 #include "numerics.hpp"
 #include "types.hpp"
 
@@ -35,9 +36,14 @@ inline Vec3 logmap(const Quat& q) {
     return Vec3(v[0], v[1], v[2]);
 }
 
-// Eq. 15: rotation by angle about axis (any non-zero length).
+// Eq. 15: rotation by angle about axis (any non-zero length). Beyond kTrigMax the core's one
+// reduction of huge angles (libm's below, as always).
 inline Quat from_axis_angle(const Vec3& axis, double angle) {
     const double h = 0.5 * angle;
+    if (std::fabs(h) > lanes::kTrigMax) {
+        const lanes::SinCos<Scalar> sc = sin_cos_any(h);
+        return Quat(dd_round(sc.cos), unit_vector(axis) * dd_round(sc.sin));
+    }
     return Quat(std::cos(h), unit_vector(axis) * std::sin(h));
 }
 

@@ -75,19 +75,14 @@ struct SinCos {
     DDv<T> sin, cos;
 };
 
-// (The callers have |hi| >= 1/16, so no product here underflows: two_prod is exact in every
-// traits class, and the scalar and SIMD results agree bitwise.)
+// sin and cos of r + j pi/2 given the reduced argument r (|r| <= pi/4 + 2^-27, a double-double
+// not necessarily normalised) and j = k mod 4 in {-2, ..., 2}: steps 2 and 3 above, for this
+// file's reduction and for the core's beyond kTrigMax (src/core/huge_trig.hpp). (Products of r
+// do not underflow while |r| >= 2^-480; r = 0 is exact too.)
 template <class T>
-inline SinCos<T> sin_cos(const DDv<T>& x) {
+inline SinCos<T> sin_cos_reduced(const DDv<T>& r, typename T::V j) {
     using V = typename T::V;
     using D = DDv<T>;
-    // k = round(hi 2/pi); r = ((hi - k C1) - k C2) + (lo - k C3), pi/2 = C1 + C2 + C3 + d
-    const V k = round_int<T>(x.hi * T::set1(kTwoOverPi));
-    const V t = x.hi - k * T::set1(kPiHalf1);              // exact
-    const D r1 = two_sum<T>(t, -(k * T::set1(kPiHalf2)));  // exact
-    const D r2 = two_sum<T>(r1.hi, x.lo - k * T::set1(kPiHalf3));
-    const D r{r2.hi, r2.lo + r1.lo};
-
     const D p = two_prod<T>(r.hi, r.hi);
     const D z{p.hi, p.lo + T::set1(2.0) * (r.hi * r.lo)};  // r^2
     const V zh = z.hi;
@@ -105,9 +100,8 @@ inline SinCos<T> sin_cos(const DDv<T>& x) {
     const D Pc = add_const<T>(-0.5, mul_dd<T>(z, Q));
     const D c = add_const<T>(1.0, mul_dd<T>(z, Pc));
 
-    // x = r + j pi/2, j = k mod 4 in {-2, ..., 2}: sin x = sin r, cos r, -sin r, -cos r for
-    // j = 0, 1, +-2, -1; cos x = cos r, -sin r, -cos r, sin r.
-    const V j = k - T::set1(4.0) * round_int<T>(T::set1(0.25) * k);
+    // x = r + j pi/2: sin x = sin r, cos r, -sin r, -cos r for j = 0, 1, +-2, -1;
+    // cos x = cos r, -sin r, -cos r, sin r.
     const V aj = T::abs(j);
     const typename T::M odd = T::eq(aj, T::set1(1.0)), two = T::eq(aj, T::set1(2.0));
     const typename T::M sneg = T::mor(two, T::eq(j, T::set1(-1.0)));
@@ -116,6 +110,21 @@ inline SinCos<T> sin_cos(const DDv<T>& x) {
     const D co{T::select(odd, s.hi, c.hi), T::select(odd, s.lo, c.lo)};
     return {D{T::select(sneg, -so.hi, so.hi), T::select(sneg, -so.lo, so.lo)},
             D{T::select(cneg, -co.hi, co.hi), T::select(cneg, -co.lo, co.lo)}};
+}
+
+// (The callers have |hi| >= 1/16, so no product here underflows: two_prod is exact in every
+// traits class, and the scalar and SIMD results agree bitwise.)
+template <class T>
+inline SinCos<T> sin_cos(const DDv<T>& x) {
+    using V = typename T::V;
+    using D = DDv<T>;
+    // k = round(hi 2/pi); r = ((hi - k C1) - k C2) + (lo - k C3), pi/2 = C1 + C2 + C3 + d
+    const V k = round_int<T>(x.hi * T::set1(kTwoOverPi));
+    const V t = x.hi - k * T::set1(kPiHalf1);              // exact
+    const D r1 = two_sum<T>(t, -(k * T::set1(kPiHalf2)));  // exact
+    const D r2 = two_sum<T>(r1.hi, x.lo - k * T::set1(kPiHalf3));
+    const D r{r2.hi, r2.lo + r1.lo};
+    return sin_cos_reduced<T>(r, k - T::set1(4.0) * round_int<T>(T::set1(0.25) * k));
 }
 
 }  // namespace lanes
