@@ -45,23 +45,19 @@ inline Quat inverse(const Quat& q) {
     return Quat(r[0], r[1], r[2], r[3]);
 }
 
+// q/|q|, idempotent (lanes::normalize). Outside the direct range q is first scaled by a power
+// of two into [1/2, 1) (exact but for components whose quotient is below the normal range
+// anyway), so that |q| is finite and normal and lanes::normalize's exact squares are in range;
+// the quotients are those of the unscaled q.
 inline Quat normalized(const Quat& q) {
-    double n = norm(q);
-    if (!std::isfinite(n)) {
-        // |q| > DBL_MAX (components near it): normalise q 2^-600 instead (exact scaling)
-        const Quat r = q * 0x1p-600;
-        n = norm(r);
-        return Quat(r.w / n, r.v / n);
+    double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    const double m = max_abs(c, 4);
+    if (!in_direct_range(m)) {
+        const int e = exponent_of(m);
+        for (double& x : c) x = std::ldexp(x, -e);
     }
-    if (n < 0x1p-500) {
-        // a tiny |q| is rounded (subnormal) or close to it: rescale exactly first
-        const Quat r = q * 0x1p600;
-        n = norm(r);
-        return Quat(r.w / n, r.v / n);
-    }
-    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     double r[4];
-    lanes::normalize<Scalar>(c, n, r);
+    lanes::normalize<Scalar>(c, scaled_norm<4>(c), r);
     return Quat(r[0], r[1], r[2], r[3]);
 }
 

@@ -109,9 +109,26 @@ inline void inverse(const typename T::V* q, typename T::V n, typename T::V* out)
     out[0] = (q[0] * r) * r;
     for (int i = 1; i < 4; ++i) out[i] = (-(q[i] * r)) * r;
 }
+// Whether q is within kUnitBand of unit norm.
+template <class T>
+inline typename T::M in_unit_band(const typename T::V* q) {
+    const DDv<T> s = sum_squares<T, 4>(q);
+    return T::le(T::abs((s.hi - T::set1(1.0)) + s.lo), T::set1(kUnitBand));
+}
+// q/|q| idempotently: q itself in the unit band; otherwise q/n, which is in the band unless n's
+// rounding and the divisions' add up (measured in about 4% of random q), and there each
+// component of q/|q| rounded once from |q| in double-double (within the band by its definition).
 template <class T>
 inline void normalize(const typename T::V* q, typename T::V n, typename T::V* out) {
     for (int i = 0; i < 4; ++i) out[i] = q[i] / n;
+    const typename T::M keep = in_unit_band<T>(q);
+    const typename T::M redo = T::mnot(T::mor(keep, in_unit_band<T>(out)));
+    if (T::any(redo)) {
+        const DDv<T> nn = dd_sqrt<T>(sum_squares<T, 4>(q));
+        for (int i = 0; i < 4; ++i)
+            out[i] = T::select(redo, dd_div<T>(DDv<T>{q[i], T::set1(0.0)}, nn).hi, out[i]);
+    }
+    for (int i = 0; i < 4; ++i) out[i] = T::select(keep, q[i], out[i]);
 }
 
 // qc_compose per lane: lanes whose factors are all in the exact-product range (products below
@@ -141,7 +158,10 @@ inline typename T::M inverse_checked(const typename T::V* q, typename T::V* out)
         inverse<T>(s, n, out);
     else
         normalize<T>(s, n, out);
-    return T::mand(direct, finite<T, 4>(out));
+    // (normalize's exact squares and products: tiny components, whose products could underflow
+    // and differ between Dekker's and the FMA's, are the core's)
+    const typename T::M ok = INV ? direct : T::mand(direct, not_tiny<T, 4>(q));
+    return T::mand(ok, finite<T, 4>(out));
 }
 
 // ---- exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion) --------------

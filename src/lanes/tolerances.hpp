@@ -24,6 +24,11 @@ constexpr double kUnitToRounding = 4.0 * 0x1p-52;
 // | |q|^2 - 1 | up to this implies | |q| - 1 | <= 3 eps (eps = 2^-52), inside kUnitToRounding:
 // such a q is used as it is without the square root (as_rotation, the fast kernels).
 constexpr double kSquaredUnitToRounding = 6.0 * 0x1p-52;
+// | |q|^2 - 1 | up to this (exact squares summed in double-double) is the rounding of a unit
+// quaternion: a correctly rounded unit p has | |p|^2 - 1 | <= sum |p_i| ulp(p_i) <= 2^-52 (plus
+// O(u^2); the margin here covers that). Normalisation returns such a q as it is, so that it is
+// idempotent; the cost in accuracy is | |q| - 1 | <= ~u.
+constexpr double kUnitBand = 0x1.00001p-52;
 // Rotations in compensated arithmetic need | |q|^2 - 1 | below this; every
 // rotation within kUnitTolerance is inside.
 constexpr double kNearUnitSquaredNorm = 2.5e-5;
