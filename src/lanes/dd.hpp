@@ -180,7 +180,10 @@ template <class T>
 inline typename T::V dot3(const typename T::V* x, const typename T::V* y) {
     return (x[0] * y[0] + x[1] * y[1]) + x[2] * y[2];
 }
-// max |x_i| by comparisons.
+// max |x_i| by comparisons. Not NaN-propagating (vmax drops a NaN unless it is the last x_i):
+// every caller either tests finiteness on its own (finite, in_product_range, clearly_unit,
+// as_rotation, rotation_matrix_ok reject NaN lanes) or has finite operands, or its result mask
+// includes finite() of the outputs (inverse_checked); docs/errors.md lists them.
 template <class T, int N>
 inline typename T::V max_abs(const typename T::V* x) {
     typename T::V m = T::abs(x[0]);

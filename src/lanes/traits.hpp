@@ -12,7 +12,8 @@
 //   V, M, W                       value, mask, lanes
 //   kSplitProducts                whether two_prod is Dekker's (splits worth reusing)
 //   set1(x)                       broadcast
-//   sqrt, abs, vmax, vmin         IEEE sqrt, |x|, max/min of non-NaN values
+//   sqrt, abs, vmax, vmin         IEEE sqrt, |x|, max/min (a > b ? a : b, a < b ? a : b: b
+//                                 where either is NaN, as maxpd/minpd; a NaN in a is dropped)
 //   lt, le, gt, ge, eq            ordered comparisons -> M (false for NaN)
 //   mand, mor, mnot, any, all     mask logic
 //   select(m, a, b)               m ? a : b per lane

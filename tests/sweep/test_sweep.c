@@ -10,7 +10,8 @@
  *   n = 0, and n = SIZE_MAX with NULL arrays; huge finite inputs (success => finite outputs);
  *   every output aliasing every same-shape input (same result as without aliasing).
  * Batch functions with first_bad / n_bad follow their element-wise rules: a bad element i keeps
- * its outputs, the others are computed, *first_bad = i, *n_bad = 1. */
+ * its outputs, the others are computed, *first_bad = i, *n_bad = 1. CTest runs it once more on
+ * each dispatch path (QUATCALC_DISPATCH). */
 #include <check.h>
 #include <stdio.h>
 
@@ -180,18 +181,23 @@ static void sweep(const qa_func *f, tk_rng *r) {
         expect_fail(x, "every optional output NULL", QC_ERR_INVALID_ARGUMENT, (size_t)-1);
     }
 
-    /* 3. NaN / inf in each double position (element 1 of per-element arrays) */
+    /* 3. NaN / inf in each double position (of per-element arrays: NaN in each of the 8
+     * elements, i.e. in every lane of a SIMD block, infinities in element 1) */
     for (i = 0; i < f->np; ++i) {
         const qa_param *p = &f->p[i];
         size_t lo = 0, hi = 1, e = (size_t)-1, pos;
         if (p->role == QA_IN || p->role == QA_TIMES) {
             hi = (size_t)p->k;
-            if (p->per_n) { lo = (size_t)p->k; hi = 2 * (size_t)p->k; e = 1; }
+            if (p->per_n) { lo = 0; hi = c->n * (size_t)p->k; }
         } else if (p->role != QA_SCALAR) {
             continue;
         }
         for (pos = lo; pos < hi; ++pos)
             for (j = 0; j < 3; ++j) {
+                if (p->per_n) {
+                    e = pos / (size_t)p->k;
+                    if (j > 0 && e != 1) continue;
+                }
                 restore(x);
                 if (p->role == QA_SCALAR) c->dv[i] = bad[j]; else c->buf[i][pos] = bad[j];
                 snprintf(what, sizeof what, "%s[%zu] = %s", p->name, pos, badname[j]);
