@@ -106,7 +106,9 @@ struct Operand<L, One<N>> {
 // One block: load, the lanes function Op::run, store when every lane is reproduced.
 template <class L, class A, class B, class Out, class Op>
 inline bool block(const Operand<L, A>& a, const Operand<L, B>& b, double* out, std::size_t j) {
-    typename L::V x[A::width], y[B::width], o[Out::width];
+    // (o zeroed: Op::run leaves it unwritten in blocks it declines, which are not stored, but
+    // GCC cannot see that and warns)
+    typename L::V x[A::width], y[B::width], o[Out::width] = {};
     a.get(j, x);
     b.get(j, y);
     if (!L::all(Op::template run<L>(x, y, o))) return false;
