@@ -2,16 +2,16 @@
 // sin and cos of h = |a| (a vector of 1 to 3 finite doubles, h taken exactly, not rounded) for
 // any h, as double-doubles: the one argument reduction of the core for angles beyond the reach
 // of lanes::sin_cos (kTrigMax). Why exactly: the rounding of |a| to a double is up to
-// ulp(h)/2, which is an angle of 2^-30 at h = 2^24 and of 2^970 at h = 1e300; sin h of the
+// ulp(h)/2, which is an angle of 2^-29 at h = 2^24 and of 2^943 at h = 1e300; sin h of the
 // exact input needs h mod pi/2 to ~2^-110 whatever h is.
 //
 // Method, in unsigned integers of 64-bit limbs (no floating point but the final conversion):
 // 1. Fixed point: A_i = floor(|a_i| 2^128) exactly (components below 2^-75 lose bits below
 //    2^-128: the error they cause in h is below 2^-127), S = sum A_i^2 exactly, X = floor(sqrt S)
-//    digit by digit: X = h 2^128 - e, 0 <= e < 2 (h < 2^1025, X < 2^1153, 19 limbs).
+//    digit by digit: X = h 2^128 - e, 0 <= e < 3 (h < 2^1025, X < 2^1153, 19 limbs).
 // 2. Payne-Hanek: X C with C = floor(2^1216 2/pi) (19 limbs) is h (2/pi) 2^1344 to within
-//    2^1154 (from e and C's truncation): bits 1344 up give the quadrant k mod 4, the 128 bits
-//    below the fraction f with an error below 2^-126 (in turns of pi/2).
+//    2^1218 (from e and C's truncation): bits 1344 up give the quadrant k mod 4, the 128 bits
+//    below the fraction f with an error below 2^-125 (in turns of pi/2; 117 of them are used).
 // 3. r = (f - [f >= 1/2]) pi/2 in double-double (|r| <= pi/4, error < 2^-104 absolute), then
 //    lanes::sin_cos_reduced, which also does the quadrant: relative error 0.017 u + 2^-104
 //    absolute, as within kTrigMax.

@@ -116,6 +116,12 @@ static int bits_equal(const double *a, const double *b, int n) {
     return memcmp(a, b, (size_t)n * sizeof *a) == 0;
 }
 
+/* prints and asserts a function's maximum error */
+static void report(const char *name, double worst, double bound, long n) {
+    printf("huge angles: %s max %.3f u (%ld samples)\n", name, worst, n);
+    ck_assert_msg(worst <= bound, "%s %.3f u > %.2f u", name, worst, bound);
+}
+
 /* Exp(v): qc_expmap within 1.25 u; qc_expmap_n, qc_fast_expmap (beyond its range) and
  * qc_fast_expmap_n bit for bit the same */
 START_TEST(test_expmap_huge) {
@@ -147,8 +153,7 @@ START_TEST(test_expmap_huge) {
         worst = fmax(worst, err_u(q, ref, 4));
     }
     mp_clear(ref, 4);
-    printf("huge angles: qc_expmap max %.3f u (%ld samples)\n", worst, n);
-    ck_assert_msg(worst <= 1.25, "qc_expmap %.3f u", worst);
+    report("qc_expmap", worst, 1.25, n);
 }
 END_TEST
 
@@ -175,8 +180,7 @@ START_TEST(test_exp_huge) {
     }
     mp_clear(ref, 4);
     mpfr_clear(e);
-    printf("huge angles: qc_exp max %.3f u (%ld samples)\n", worst, n);
-    ck_assert_msg(worst <= 2.5, "qc_exp %.3f u", worst);
+    report("qc_exp", worst, 2.5, n);
 }
 END_TEST
 
@@ -211,8 +215,7 @@ START_TEST(test_boxplus_huge) {
     mp_clear(e, 4);
     mp_clear(p, 4);
     mp_clear(ref, 4);
-    printf("huge angles: qc_boxplus max %.3f u (%ld samples)\n", worst, n);
-    ck_assert_msg(worst <= 2.0, "qc_boxplus %.3f u", worst);
+    report("qc_boxplus", worst, 2.0, n);
 }
 END_TEST
 
@@ -255,8 +258,7 @@ START_TEST(test_axis_angle_huge) {
         worst = fmax(worst, err_u(q, ref, 4));
     }
     mp_clear(ref, 4);
-    printf("huge angles: qc_from_axis_angle max %.3f u (%ld samples)\n", worst, n);
-    ck_assert_msg(worst <= 2.5, "qc_from_axis_angle %.3f u", worst);
+    report("qc_from_axis_angle", worst, 2.5, n);
 }
 END_TEST
 
@@ -299,8 +301,7 @@ START_TEST(test_euler_huge) {
     for (j = 0; j < 3; ++j) mp_clear(f[j], 4);
     mp_clear(acc, 4);
     mp_clear(tmp, 4);
-    printf("huge angles: qc_from_euler max %.3f u (%ld samples)\n", worst, n);
-    ck_assert_msg(worst <= 2.0, "qc_from_euler %.3f u", worst);
+    report("qc_from_euler", worst, 2.0, n);
 }
 END_TEST
 
