@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../lanes/algebra.hpp"
+#include "huge_trig.hpp"
 #include "numerics.hpp"
 #include "types.hpp"
 
@@ -44,23 +45,19 @@ inline Quat inverse(const Quat& q) {
     return Quat(r[0], r[1], r[2], r[3]);
 }
 
+// q/|q|, idempotent (lanes::normalize). Outside the direct range q is first scaled by a power
+// of two into [1/2, 1) (exact but for components whose quotient is below the normal range
+// anyway), so that |q| is finite and normal and lanes::normalize's exact squares are in range;
+// the quotients are those of the unscaled q.
 inline Quat normalized(const Quat& q) {
-    double n = norm(q);
-    if (!std::isfinite(n)) {
-        // |q| > DBL_MAX (components near it): normalise q 2^-600 instead (exact scaling)
-        const Quat r = q * 0x1p-600;
-        n = norm(r);
-        return Quat(r.w / n, r.v / n);
+    double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    const double m = max_abs(c, 4);
+    if (!in_direct_range(m)) {
+        const int e = exponent_of(m);
+        for (double& x : c) x = std::ldexp(x, -e);
     }
-    if (n < 0x1p-500) {
-        // a tiny |q| is rounded (subnormal) or close to it: rescale exactly first
-        const Quat r = q * 0x1p600;
-        n = norm(r);
-        return Quat(r.w / n, r.v / n);
-    }
-    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
     double r[4];
-    lanes::normalize<Scalar>(c, n, r);
+    lanes::normalize<Scalar>(c, scaled_norm<4>(c), r);
     return Quat(r[0], r[1], r[2], r[3]);
 }
 
@@ -91,14 +88,28 @@ inline Quat log(const Quat& q) {
     return Quat(ln, q.v * (theta / nv));
 }
 
+// exp([0, a]) beyond kTrigMax: sin and cos of the exact |a| (sin_cos_of_norm), then
+// sin(h)/h b with b = a 2^-e, e the exponent of max |a_i| (exact; keeps the products in range),
+// |b| a double-double: each component rounded about once, as below kTrigMax.
+inline Quat exp_pure_huge(const Vec3& a) {
+    const lanes::SinCos<Scalar> sc = sin_cos_of_norm(a.data(), 3);
+    const int e = exponent_of(max_abs(a.data(), 3));
+    const double b[3] = {std::ldexp(a.x(), -e), std::ldexp(a.y(), -e), std::ldexp(a.z(), -e)};
+    const DD k = dd_div(sc.sin, dd_norm<3>(b));  // sin(h) / |b|
+    double c[3];
+    for (int i = 0; i < 3; ++i) c[i] = lanes::dd_scale<Scalar>(k, b[i], 0.0).hi;
+    return Quat(dd_round(sc.cos), c[0], c[1], c[2]);
+}
+
 // exp([0, a]) = [cos h, sin(h)/h a], h = |a| (eq. 6 for a pure quaternion; eq. 13: Exp(v) is
-// exp_pure(v/2)): the regimes of lanes::exp_pure up to kTrigMax; above it a plain formula (h mod
-// 2 pi is lost in h's rounding there: no point in a low part, and a's components may be beyond
-// the split's range; still a finite unit quaternion).
+// exp_pure(v/2)): the regimes of lanes::exp_pure up to kTrigMax, exp_pure_huge above it.
 inline Quat exp_pure(const Vec3& a) {
-    if (max_abs(a.data(), 3) == 0.0) return Quat::identity();
+    const double m = max_abs(a.data(), 3);
+    if (m == 0.0) return Quat::identity();
+    // (a component beyond kTrigMax first: |a| of components near DBL_MAX would overflow)
+    if (m > lanes::kTrigMax) return exp_pure_huge(a);
     const double h0 = norm(a);
-    if (h0 > lanes::kTrigMax) return Quat(std::cos(h0), a * (std::sin(h0) / h0));
+    if (h0 > lanes::kTrigMax) return exp_pure_huge(a);
     const lanes::Quat4<Scalar> r = lanes::exp_pure<Scalar>(a.data(), h0);
     return Quat(r.w, r.x, r.y, r.z);
 }

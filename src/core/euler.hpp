@@ -11,6 +11,7 @@
 
 #include "../lanes/euler.hpp"
 #include "../lanes/trig.hpp"
+#include "huge_trig.hpp"
 #include "numerics.hpp"
 #include "rotation.hpp"
 #include "types.hpp"
@@ -38,12 +39,8 @@ inline bool valid_sequence(int code) { return code >= 0 && code < kSequenceCount
 // axes extrinsic (quatcalc.h, QC_EULER_*).
 inline Sequence sequence(int code) { return lanes::euler_seq<lanes::Scalar>(code); }
 
-// sin and cos of x in double-double (trig.hpp, no libm) while |x| <= 2^24; beyond, where x
-// mod 2 pi is lost in x's own rounding, libm's.
-inline lanes::SinCos<lanes::Scalar> sin_cos(double x) {
-    if (std::fabs(x) <= lanes::kTrigMax) return lanes::sin_cos<lanes::Scalar>(DD{x, 0.0});
-    return {DD{std::sin(x), 0.0}, DD{std::cos(x), 0.0}};
-}
+// sin and cos of x in double-double, no libm (trig.hpp while |x| <= 2^24, huge_trig.hpp beyond).
+inline lanes::SinCos<lanes::Scalar> sin_cos(double x) { return sin_cos_any(x); }
 
 using QuatDD = lanes::QuatDDv<lanes::Scalar>;
 using MatDD = lanes::MatDDv<lanes::Scalar>;
