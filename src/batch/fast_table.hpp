@@ -40,13 +40,22 @@ struct Kernels {
     Kernel from_matrix_n = nullptr;
 };
 
-// The table of the active dispatch path (never null).
-const Kernels& active();
-
+extern const Kernels kPortable;
 #if defined(__x86_64__) || defined(_M_X64)
 extern const Kernels kAvx2;
 extern const Kernels kAvx512;
 #endif
+
+// The table of the active dispatch path (never null). Inline, so that a single call reads it
+// with the accurate table's one load and two compares (no call).
+inline const Kernels& active() {
+#if defined(__x86_64__) || defined(_M_X64)
+    const batch::Kernels* k = &batch::active();
+    if (k == &batch::kAvx512) return kAvx512;
+    if (k == &batch::kAvx2) return kAvx2;
+#endif
+    return kPortable;
+}
 
 }  // namespace fast
 }  // namespace batch
