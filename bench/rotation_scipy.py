@@ -3,7 +3,8 @@
 """quatcalc.Rotation against SciPy's Rotation and against the C batch call it makes.
 
     QUATCALC_LIBRARY=build/libquatcalc.so.1 PYTHONPATH=bindings/python \\
-        /usr/bin/python3 bench/rotation_scipy.py [--sizes 1,1000,1000000] [--repeat 7]
+        /usr/bin/python3 bench/rotation_scipy.py [--sizes 1,1000,1000000] [--repeat 7] \\
+        [--ops as_mrp,mean]
 
 For each operation and size, three contenders run interleaved in every repetition (the
 machine is shared: the order rotates between repetitions): SciPy 1.10, quatcalc.Rotation, and
@@ -164,7 +165,9 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", default="1,1000,1000000")
     ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--ops", default="", help="comma-separated subset of the ops (default: all)")
     args = ap.parse_args()
+    only = set(args.ops.split(",")) if args.ops else None
     rng = np.random.default_rng(0)
     print("| op | n | SciPy min / median | Rotation min / median | C call min / median "
           "| SciPy / Rotation | Rotation / C |")
@@ -172,6 +175,8 @@ def main():
     for n in (int(s) for s in args.sizes.split(",")):
         table = cases(n, rng)
         for op, fns in table.items():
+            if only is not None and op not in only:
+                continue
             times = [[], [], []]
             for r in range(args.repeat):
                 for k in range(3):

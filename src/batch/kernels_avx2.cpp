@@ -6,13 +6,17 @@
 
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 
+#include "../lanes/alignment.hpp"
 #include "../lanes/circle.hpp"
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
 #include "../lanes/fast_rotation.hpp"
 #include "../lanes/jacobians.hpp"
+#include "../lanes/mean.hpp"
+#include "../lanes/rodrigues.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"
 #include "table.hpp"
@@ -25,6 +29,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "rodrigues_blocks.hpp"
 #include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
@@ -35,7 +40,7 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx2");
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx2 = make_table<Avx2>("avx2", &kSingle);
+const Kernels kAvx2 = with_rodrigues<Avx2>(make_table<Avx2>("avx2", &kSingle));
 const fast::Kernels fast::kAvx2 = make_fast_table<Avx2>("avx2");
 }  // namespace batch
 }  // namespace quatcalc

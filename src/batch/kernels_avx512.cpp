@@ -9,13 +9,17 @@
 
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 
+#include "../lanes/alignment.hpp"
 #include "../lanes/circle.hpp"
 #include "../lanes/fast.hpp"
 #include "../lanes/fast_circle.hpp"
 #include "../lanes/fast_jacobians.hpp"
 #include "../lanes/fast_rotation.hpp"
 #include "../lanes/jacobians.hpp"
+#include "../lanes/mean.hpp"
+#include "../lanes/rodrigues.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"
 #include "table.hpp"
@@ -29,6 +33,7 @@ namespace {
 #include "pair.hpp"
 #include "single.hpp"
 #include "blocks.hpp"
+#include "rodrigues_blocks.hpp"
 #include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
@@ -39,7 +44,7 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx512");
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx512 = make_table<Avx512>("avx512", &kSingle);
+const Kernels kAvx512 = with_rodrigues<Avx512>(make_table<Avx512>("avx512", &kSingle));
 const fast::Kernels fast::kAvx512 = make_fast_table<Avx512>("avx512");
 }  // namespace batch
 }  // namespace quatcalc

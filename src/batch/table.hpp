@@ -78,6 +78,33 @@ struct Kernels {
     // The same kernels at width 1 (the single-element entry points call them with i = 0,
     // n = 1: 1 when stored, 0 when declined), or null (portable: the scalar core).
     const Kernels* single = nullptr;
+    // Rodrigues parameters (src/batch/rodrigues_blocks.hpp), b unused:
+    Kernel to_mrp_n = nullptr;        // out_i = sigma(a_i), QC_MRP_SHORTEST (out: n x 3)
+    Kernel to_mrp_given_n = nullptr;  // out_i = sigma(a_i), QC_MRP_AS_GIVEN (out: n x 3)
+    Kernel from_mrp_n = nullptr;      // out_i = q(a_i) (a: n x 3)
+    Kernel mrp_shadow_n = nullptr;    // out_i = -a_i/|a_i|^2 (a, out: n x 3)
+    Kernel to_gibbs_n = nullptr;      // out_i = g(a_i) (out: n x 3)
+    Kernel from_gibbs_n = nullptr;    // out_i = q(a_i) (a: n x 3)
+    // The means' element check: stores nothing, stops at the first block with an element that
+    // lanes::mean_element_ok does not accept (a: q, n x 4; b: w, n).
+    Kernel mean_ok_n = nullptr;
+    // The chordal mean's scatter over the first `blocks` blocks of kReductionLanes elements (q,
+    // w, the largest weight wm), added to the partial sums acc (kScatterEntries x
+    // kReductionLanes, row-major): lanes::scatter_add per lane.
+    void (*scatter_n)(std::size_t blocks, const double* q, const double* w, double wm,
+                      double* acc) = nullptr;
+    // qc_align_vectors' element check (a, b: n x 3, w: n): stores nothing, stops at the first
+    // block with an element that lanes::align_element_ok does not accept.
+    std::size_t (*align_ok_n)(std::size_t i, std::size_t n, const double* a, const double* b,
+                              const double* w) = nullptr;
+    // Wahba's profile (lanes::profile_add per lane) from pair i (a multiple of
+    // kReductionLanes) on, in whole blocks of kReductionLanes pairs while profile_exact holds,
+    // the data scaled by scale = {2^-ea, 2^-eb, 2^-ew}: the partial sums hi, lo (9 x
+    // kReductionLanes each, row-major) updated, *effective and *last as the core counts them.
+    // Returns the first pair not added.
+    std::size_t (*profile_n)(std::size_t i, std::size_t n, const double* a, const double* b,
+                             const double* w, const double* scale, double* hi, double* lo,
+                             std::size_t* effective, std::size_t* last) = nullptr;
 };
 
 namespace detail {

@@ -1,12 +1,18 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of rotations from vectors: the shortest arc and Wahba's problem.
 // Check, convert, call src/core/alignment.hpp.
+#include <algorithm>
+#include <cstdlib>
+
+#include "../batch/table.hpp"
 #include "../core/alignment.hpp"
+#include "batch_entry.hpp"
 #include "elements.hpp"
 #include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
+using namespace quatcalc::capi::batch_entry;
 
 namespace {
 
@@ -49,21 +55,42 @@ QC_API qc_status qc_align_vectors(size_t n, const double* a, const double* b, co
                                   size_t* first_bad, size_t* n_bad) {
     const char* const fn = __func__;
     return guard(fn, [&] {
-        const qc_status st = for_each_element(
-            fn, n, first_bad, n_bad,
-            {in_n(a, "a", 3), in_n(b, "b", 3), in_n(w, "w", 1), out_1(q, "q", 4),
-             opt_out_1(loss, "loss", 1), opt_out_1(cov, "cov", 9)},
-            [&](size_t i) {
-                Args g(fn);
-                g.finite(a + 3 * i, 3, "a").finite(b + 3 * i, 3, "b").finite(w[i], "w");
-                if (g && w[i] < 0.0)
-                    g.fail_with(QC_ERR_INVALID_ARGUMENT, "argument 'w' = %.17g is negative", w[i]);
-                return g.status;
-            });
+        const batch::Kernels& K = batch::active();
+        const std::initializer_list<Span> arrays = {in_n(a, "a", 3),
+                                                    in_n(b, "b", 3),
+                                                    in_n(w, "w", 1),
+                                                    out_1(q, "q", 4),
+                                                    opt_out_1(loss, "loss", 1),
+                                                    opt_out_1(cov, "cov", 9)};
+        qc_status st;
+        if (!precheck(fn, n, first_bad, n_bad, arrays, &st) &&
+            !overlapping(fn, n, first_bad, n_bad, arrays, &st))
+            // whole blocks the kernel accepts pass every check below
+            st = run_blocks(
+                fn, n, first_bad, n_bad, K.align_ok_n != nullptr, K.width,
+                [&](size_t i) { return K.align_ok_n(i, n, a, b, w); },
+                [&](size_t i) {
+                    Args g(fn);
+                    g.finite(a + 3 * i, 3, "a").finite(b + 3 * i, 3, "b").finite(w[i], "w");
+                    if (g && w[i] < 0.0)
+                        g.fail_with(QC_ERR_INVALID_ARGUMENT, "argument 'w' = %.17g is negative",
+                                    w[i]);
+                    return g.status;
+                });
         if (st != QC_OK) return st;
         Args g(fn);
         if (n == 0) return g.fail_with(QC_ERR_TOO_FEW_SAMPLES, "no pairs (n = 0)").status;
-        const alignment::WahbaResult r = alignment::wahba(n, a, b, w, loss != nullptr);
+        // the kernel's blocks while every scale is a normal power of two (then the product
+        // by it is the core's ldexp)
+        auto blocks = [&](size_t i, int ea, int eb, int ew, alignment::ProfileSums& S) {
+            const int e = std::max(std::abs(ea), std::max(std::abs(eb), std::abs(ew)));
+            if (K.profile_n == nullptr || e > 1000) return i;
+            const double scale[3] = {std::ldexp(1.0, -ea), std::ldexp(1.0, -eb),
+                                     std::ldexp(1.0, -ew)};
+            return K.profile_n(i, n, a, b, w, scale, &S.hi[0][0], &S.lo[0][0], &S.effective,
+                               &S.last);
+        };
+        const alignment::WahbaResult r = alignment::wahba(n, a, b, w, loss != nullptr, blocks);
         if (r.effective == 0)
             return g
                 .fail_with(QC_ERR_TOO_FEW_SAMPLES,

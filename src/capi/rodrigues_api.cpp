@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 // extern "C" entry points of Rodrigues parameters: modified Rodrigues parameters and Gibbs
 // vectors. Check, convert, call src/core/rodrigues.hpp.
+#include "../batch/table.hpp"
 #include "../core/rodrigues.hpp"
+#include "batch_entry.hpp"
 #include "elements.hpp"
 #include "entry.hpp"
 
 using namespace quatcalc;
 using namespace quatcalc::capi;
+using namespace quatcalc::capi::batch_entry;
 
 namespace {
 
@@ -134,32 +137,65 @@ QC_API qc_status qc_from_gibbs(const double g[3], double q[4]) {
     return entry(__func__, [&](Args& a) { return from_gibbs_one(a, g, q); });
 }
 
+// The batch forms: whole valid blocks through the dispatch path's kernel (bitwise the core's
+// results), every other element through the single-element body.
 QC_API qc_status qc_to_mrp_n(size_t n, const double* q, int32_t mode, double* sigma,
                              size_t* first_bad, size_t* n_bad) {
-    return over_elements(
-        __func__, n, q, "q", 4, sigma, "sigma", 3, first_bad, n_bad,
-        [&](Args& a, const double* x, double* y) { return to_mrp_one(a, x, mode, y); });
+    const char* const fn = __func__;
+    const batch::Kernels& K = batch::active();
+    // (an unknown mode fails in every element)
+    const batch::Kernel k = mode == QC_MRP_SHORTEST   ? K.to_mrp_n
+                            : mode == QC_MRP_AS_GIVEN ? K.to_mrp_given_n
+                                                      : nullptr;
+    return batch_call(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(sigma, "sigma", 3)}, k,
+                      K.width, q, nullptr, sigma, [&](std::size_t i) {
+                          Args a(fn);
+                          return to_mrp_one(a, q + 4 * i, mode, sigma + 3 * i);
+                      });
 }
 
 QC_API qc_status qc_from_mrp_n(size_t n, const double* sigma, double* q, size_t* first_bad,
                                size_t* n_bad) {
-    return over_elements(__func__, n, sigma, "sigma", 3, q, "q", 4, first_bad, n_bad, from_mrp_one);
+    const char* const fn = __func__;
+    const batch::Kernels& K = batch::active();
+    return batch_call(fn, n, first_bad, n_bad, {in_n(sigma, "sigma", 3), out_n(q, "q", 4)},
+                      K.from_mrp_n, K.width, sigma, nullptr, q, [&](std::size_t i) {
+                          Args a(fn);
+                          return from_mrp_one(a, sigma + 3 * i, q + 4 * i);
+                      });
 }
 
 QC_API qc_status qc_mrp_shadow_n(size_t n, const double* sigma, double* out, size_t* first_bad,
                                  size_t* n_bad) {
-    return over_elements(__func__, n, sigma, "sigma", 3, out, "out", 3, first_bad, n_bad,
-                         mrp_shadow_one);
+    const char* const fn = __func__;
+    const batch::Kernels& K = batch::active();
+    return batch_call(fn, n, first_bad, n_bad, {in_n(sigma, "sigma", 3), out_n(out, "out", 3)},
+                      K.mrp_shadow_n, K.width, sigma, nullptr, out, [&](std::size_t i) {
+                          Args a(fn);
+                          return mrp_shadow_one(a, sigma + 3 * i, out + 3 * i);
+                      });
 }
 
 QC_API qc_status qc_to_gibbs_n(size_t n, const double* q, double* g, size_t* first_bad,
                                size_t* n_bad) {
-    return over_elements(__func__, n, q, "q", 4, g, "g", 3, first_bad, n_bad, to_gibbs_one);
+    const char* const fn = __func__;
+    const batch::Kernels& K = batch::active();
+    return batch_call(fn, n, first_bad, n_bad, {in_n(q, "q", 4), out_n(g, "g", 3)}, K.to_gibbs_n,
+                      K.width, q, nullptr, g, [&](std::size_t i) {
+                          Args a(fn);
+                          return to_gibbs_one(a, q + 4 * i, g + 3 * i);
+                      });
 }
 
 QC_API qc_status qc_from_gibbs_n(size_t n, const double* g, double* q, size_t* first_bad,
                                  size_t* n_bad) {
-    return over_elements(__func__, n, g, "g", 3, q, "q", 4, first_bad, n_bad, from_gibbs_one);
+    const char* const fn = __func__;
+    const batch::Kernels& K = batch::active();
+    return batch_call(fn, n, first_bad, n_bad, {in_n(g, "g", 3), out_n(q, "q", 4)}, K.from_gibbs_n,
+                      K.width, g, nullptr, q, [&](std::size_t i) {
+                          Args a(fn);
+                          return from_gibbs_one(a, g + 3 * i, q + 4 * i);
+                      });
 }
 
 }  // extern "C"

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "../lanes/alignment.hpp"
 #include "circle.hpp"
 #include "numerics.hpp"
 #include "rotation.hpp"
@@ -89,16 +90,50 @@ struct Profile {
     std::size_t last = 0;       // index of the last effective pair
 };
 
-inline void accumulate(Profile& P, std::size_t i, double w, const Vec3& a, const Vec3& b) {
-    if (!(w > 0.0) || a.isZero(0.0) || b.isZero(0.0)) return;
-    ++P.effective;
-    P.last = i;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            const DD wb = two_prod(w, b[r]);
-            const DD t = two_prod(wb.hi, a[c]);
-            P.B[r][c] = dd_add(P.B[r][c], DD{t.hi, t.lo + wb.lo * a[c]});
+// B's entries (row-major) in lanes::profile_add's interleaved partial sums (hi and lo parts
+// apart, as the batch kernels load them), with the count and the last index of the pairs that
+// count.
+struct ProfileSums {
+    double hi[9][lanes::kReductionLanes] = {}, lo[9][lanes::kReductionLanes] = {};
+    std::size_t effective = 0, last = 0;
+};
+
+// Adds pairs [from, to) one at a time (pair i to partial sum i mod kReductionLanes), the data
+// scaled by 2^-ea, 2^-eb, 2^-ew.
+inline void profile_elements(ProfileSums& S, std::size_t from, std::size_t to, const double* a,
+                             const double* b, const double* w, int ea, int eb, int ew) {
+    for (std::size_t i = from; i < to; ++i) {
+        const std::size_t l = i % lanes::kReductionLanes;
+        // (the scales fit the pairs with w > 0 only: the others are not scaled)
+        double ai[3] = {0.0, 0.0, 0.0}, bi[3] = {0.0, 0.0, 0.0}, wi = 0.0;
+        if (w[i] > 0.0) {
+            for (int k = 0; k < 3; ++k) {
+                ai[k] = std::ldexp(a[3 * i + k], -ea);
+                bi[k] = std::ldexp(b[3 * i + k], -eb);
+            }
+            wi = std::ldexp(w[i], -ew);
         }
+        if (lanes::profile_keep<Scalar>(ai, bi, wi)) {
+            ++S.effective;
+            S.last = i;
+        }
+        DD B[9];
+        for (int k = 0; k < 9; ++k) B[k] = DD{S.hi[k][l], S.lo[k][l]};
+        lanes::profile_add<Scalar>(ai, bi, wi, B);
+        for (int k = 0; k < 9; ++k) S.hi[k][l] = B[k].hi, S.lo[k][l] = B[k].lo;
+    }
+}
+
+inline Profile profile_total(const ProfileSums& S) {
+    Profile P;
+    for (int k = 0; k < 9; ++k) {
+        DD p[lanes::kReductionLanes];
+        for (int l = 0; l < lanes::kReductionLanes; ++l) p[l] = DD{S.hi[k][l], S.lo[k][l]};
+        P.B[k / 3][k % 3] = lanes::tree_total_dd<Scalar>(p);
+    }
+    P.effective = S.effective;
+    P.last = S.last;
+    return P;
 }
 
 // A singular value sum sigma2 + d sigma3 (the eigen-gap of Davenport's matrix, the smallest
@@ -199,8 +234,11 @@ inline double loss(std::size_t n, const double* a, const double* b, const double
 // weights are first scaled by common powers of two (exact; the rotation does not depend on
 // them), so that B's products neither overflow nor underflow; the covariance is scaled back.
 // The loss (of the unscaled data) only when want_loss. effective = 0: no usable pair, q not set.
+// blocks(i, ea, eb, ew, S) may add whole blocks of kReductionLanes pairs from i (a batch
+// kernel: the same sums) and returns the first pair it did not add (i: none).
+template <class Blocks>
 inline WahbaResult wahba(std::size_t n, const double* a, const double* b, const double* w,
-                         bool want_loss) {
+                         bool want_loss, Blocks&& blocks) {
     double wmax = 0.0, amax = 0.0, bmax = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         if (!(w[i] > 0.0)) continue;
@@ -210,15 +248,14 @@ inline WahbaResult wahba(std::size_t n, const double* a, const double* b, const 
         bmax = mb > bmax ? mb : bmax;
     }
     const int ea = exponent_of(amax), eb = exponent_of(bmax), ew = exponent_of(wmax);
-    Profile P;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!(w[i] > 0.0)) continue;
-        const Vec3 ai(std::ldexp(a[3 * i], -ea), std::ldexp(a[3 * i + 1], -ea),
-                      std::ldexp(a[3 * i + 2], -ea));
-        const Vec3 bi(std::ldexp(b[3 * i], -eb), std::ldexp(b[3 * i + 1], -eb),
-                      std::ldexp(b[3 * i + 2], -eb));
-        accumulate(P, i, std::ldexp(w[i], -ew), ai, bi);
+    ProfileSums S;
+    for (std::size_t i = 0; i < n;) {
+        i = blocks(i, ea, eb, ew, S);
+        const std::size_t end = i + lanes::kReductionLanes < n ? i + lanes::kReductionLanes : n;
+        profile_elements(S, i, end, a, b, w, ea, eb, ew);
+        i = end;
     }
+    const Profile P = profile_total(S);
     WahbaResult r;
     if (P.effective == 0) return r;
     r = solve(P, a, b);

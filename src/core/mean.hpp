@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "../lanes/mean.hpp"
 #include "circle.hpp"
 #include "jacobians.hpp"
 #include "numerics.hpp"
@@ -29,15 +30,28 @@ inline double weight_max(std::size_t n, const double* w) {
     return m;
 }
 
-// M = sum w_i q_i q_i^T / |q_i|^2, each q_i taken as q_i/|q_i| (the unit-tolerance contract).
-inline Eigen::Matrix4d scatter(std::size_t n, const double* q, const double* w) {
-    const double wm = weight_max(n, w);
-    Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!(w[i] > 0.0)) continue;
-        const Eigen::Vector4d x(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-        M.noalias() += (w[i] / wm / x.squaredNorm()) * (x * x.transpose());
+// M = sum w_i q_i q_i^T / |q_i|^2, each q_i taken as q_i/|q_i| (the unit-tolerance contract),
+// in lanes::scatter_add's interleaved partial sums (the batch kernels' order: they may do the
+// first whole blocks of kReductionLanes elements, then scatter_elements the rest).
+struct ScatterSums {
+    double s[lanes::kScatterEntries][lanes::kReductionLanes] = {};
+};
+// Adds elements [from, n) one at a time, element i to partial sum i mod kReductionLanes.
+inline void scatter_elements(ScatterSums& S, std::size_t from, std::size_t n, const double* q,
+                             const double* w, double wm) {
+    for (std::size_t i = from; i < n; ++i) {
+        const std::size_t l = i % lanes::kReductionLanes;
+        double acc[lanes::kScatterEntries];
+        for (int k = 0; k < lanes::kScatterEntries; ++k) acc[k] = S.s[k][l];
+        lanes::scatter_add<Scalar>(q + 4 * i, w[i], wm, acc);
+        for (int k = 0; k < lanes::kScatterEntries; ++k) S.s[k][l] = acc[k];
     }
+}
+inline Eigen::Matrix4d scatter_matrix(const ScatterSums& S) {
+    Eigen::Matrix4d M;
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = i; j < 4; ++j, ++k) M(i, j) = M(j, i) = lanes::tree_total<Scalar>(S.s[k]);
     return M;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "../lanes/rodrigues.hpp"
 #include "algebra.hpp"
 #include "numerics.hpp"
 #include "rotation.hpp"
@@ -15,43 +16,41 @@
 namespace quatcalc {
 namespace rodrigues {
 
-// sigma of q/|q| as given (no sign change): qv/(|q| + q0). For q0 < 0 the denominator cancels;
-// there |q| + q0 = |qv|^2/(|q| - q0) (both terms of |q| - q0 positive), sigma =
-// qv (|q| - q0)/|qv|^2. Needs qv != 0 when q0 < 0 (q = -1 has no MRP: |sigma| infinite).
+// The formulas are lanes' (src/lanes/rodrigues.hpp, shared with the batch kernels) at width
+// 1; here the norms and the ranges the kernels leave to the core.
+
+// sigma of q/|q| as given (no sign change); needs qv != 0 when q0 < 0 (q = -1 has no MRP:
+// |sigma| infinite).
 inline Vec3 mrp_as_given(const Quat& q) {
-    const double n = norm(q);
-    if (q.w >= 0.0) return q.v / (n + q.w);
-    const double nv = norm(q.v);
-    return (q.v / nv) * ((n - q.w) / nv);
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    Vec3 s;
+    lanes::mrp_as_given<Scalar>(c, norm(q), q.w < 0.0 ? norm(q.v) : 1.0, s.data());
+    return s;
 }
 
-// The MRP with |sigma| <= 1: that of the representative with q0 >= 0 (canonical; at q0 = 0
-// both sigma and its shadow have norm 1 and the canonical sign rule picks one).
-inline Vec3 mrp_shortest(const Quat& q) { return mrp_as_given(canonical(q)); }
+// The MRP with |sigma| <= 1: that of the representative with q0 >= 0 (canonical).
+inline Vec3 mrp_shortest(const Quat& q) {
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    Vec3 s;
+    lanes::mrp_shortest<Scalar>(c, norm(q), s.data());
+    return s;
+}
 
-// The shadow MRP -sigma/|sigma|^2 (the MRP of -q), for sigma != 0; written as
-// -(sigma/|sigma|)/|sigma| so that no square overflows or underflows.
+// The shadow MRP -sigma/|sigma|^2 (the MRP of -q), for sigma != 0.
 inline Vec3 mrp_shadow(const Vec3& s) {
-    const double n = norm(s);
-    return -(s / n) / n;
+    Vec3 r;
+    lanes::mrp_shadow<Scalar>(s.data(), norm(s), r.data());
+    return r;
 }
 
-// q = [1 - |s|^2, 2 s]/(1 + |s|^2), with |s|^2 an exact sum of squares and the quotients
-// formed in double-double (each component rounded once) while |s| <= 2^500. Beyond, the same
-// quaternion from t = s/|s|^2 (the negated shadow): [|t|^2 - 1, 2 t]/(1 + |t|^2), so that
-// nothing overflows (there q0 = -1 to rounding and the vector part is below 2^-499).
+// q = [1 - |s|^2, 2 s]/(1 + |s|^2) in double-double while |s| <= 2^500 (lanes::from_mrp_direct).
+// Beyond, the same quaternion from t = s/|s|^2 (the negated shadow): [|t|^2 - 1, 2 t]/(1 + |t|^2),
+// so that nothing overflows (there q0 = -1 to rounding and the vector part is below 2^-499).
 inline Quat from_mrp(const Vec3& s) {
-    const double m = max_abs(s.data(), 3);
-    if (m <= 0x1p500) {
-        const DD s2 = m < 0x1p-450 ? DD{0.0, 0.0} : lanes::dd_sum_squares<Scalar, 3>(s.data());
-        const DD d = dd_add(s2, 1.0);
-        const DD w = dd_div(dd_add(dd_neg(s2), 1.0), d);
-        const DD k = dd_div(DD{2.0, 0.0}, d);
-        auto comp = [&](double x) {
-            const DD p = two_prod(k.hi, x);
-            return p.hi + (p.lo + k.lo * x);
-        };
-        return Quat(w.hi + w.lo, comp(s.x()), comp(s.y()), comp(s.z()));
+    if (max_abs(s.data(), 3) <= 0x1p500) {
+        double q[4];
+        lanes::from_mrp_direct<Scalar>(s.data(), lanes::small_or_squares<Scalar>(s.data()), q);
+        return Quat(q[0], q[1], q[2], q[3]);
     }
     const double n = norm(s);
     const Vec3 t = (s / n) / n;
@@ -74,22 +73,22 @@ inline Mat3 mrp_b_inverse_times_4(const Quat& q) {
 }
 
 // Gibbs vector g = qv/q0 (q0 != 0; the same for q and -q).
-inline Vec3 to_gibbs(const Quat& q) { return q.v / q.w; }
+inline Vec3 to_gibbs(const Quat& q) {
+    const double c[4] = {q.w, q.v.x(), q.v.y(), q.v.z()};
+    Vec3 g;
+    lanes::to_gibbs<Scalar>(c, g.data());
+    return g;
+}
 
-// q = [1, g]/sqrt(1 + |g|^2) (q0 > 0): 1 + |g|^2 from exact squares, its square root and
-// reciprocal in double-double, each component rounded once, while |g| <= 2^500; beyond, as
-// [1/|g|, g/|g|]/sqrt(1 + 1/|g|^2) with |g| = m |g/m| (m = max |g_i|), so that a |g| beyond
-// DBL_MAX still gives the unit direction (and 1/|g| = 0).
+// q = [1, g]/sqrt(1 + |g|^2) (q0 > 0) in double-double while |g| <= 2^500
+// (lanes::from_gibbs_direct); beyond, as [1/|g|, g/|g|]/sqrt(1 + 1/|g|^2) with |g| = m |g/m|
+// (m = max |g_i|), so that a |g| beyond DBL_MAX still gives the unit direction (and 1/|g| = 0).
 inline Quat from_gibbs(const Vec3& g) {
     const double m = max_abs(g.data(), 3);
     if (m <= 0x1p500) {
-        const DD g2 = m < 0x1p-450 ? DD{0.0, 0.0} : lanes::dd_sum_squares<Scalar, 3>(g.data());
-        const DD k = dd_div(DD{1.0, 0.0}, dd_sqrt(dd_add(g2, 1.0)));
-        auto comp = [&](double x) {
-            const DD p = two_prod(k.hi, x);
-            return p.hi + (p.lo + k.lo * x);
-        };
-        return Quat(k.hi + k.lo, comp(g.x()), comp(g.y()), comp(g.z()));
+        double q[4];
+        lanes::from_gibbs_direct<Scalar>(g.data(), lanes::small_or_squares<Scalar>(g.data()), q);
+        return Quat(q[0], q[1], q[2], q[3]);
     }
     const Vec3 s = g / m;
     const double n = norm(s);

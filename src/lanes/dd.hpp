@@ -187,6 +187,21 @@ inline typename T::V max_abs(const typename T::V* x) {
     for (int i = 1; i < N; ++i) m = T::vmax(m, T::abs(x[i]));
     return m;
 }
+// Reductions over the elements of a batch (the means' scatter, Wahba's profile) keep
+// kReductionLanes interleaved partial sums, element i in partial sum i mod kReductionLanes in
+// order of i, and add the partial sums in a fixed tree (tree_total): one summation order
+// whichever code path does the elements (kReductionLanes lanes at once, or one at a time).
+constexpr int kReductionLanes = 8;
+template <class T>
+inline typename T::V tree_total(const typename T::V* p) {
+    return ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
+}
+template <class T>
+inline DDv<T> tree_total_dd(const DDv<T>* p) {
+    return dd_add<T>(dd_add<T>(dd_add<T>(p[0], p[1]), dd_add<T>(p[2], p[3])),
+                     dd_add<T>(dd_add<T>(p[4], p[5]), dd_add<T>(p[6], p[7])));
+}
+
 // The nearest integer to x (ties to even) for |x| < 2^51, by IEEE additions only. Only in
 // round-to-nearest, which every entry point establishes (src/capi/fpenv.hpp): in a directed mode
 // the two roundings give floor or ceil.

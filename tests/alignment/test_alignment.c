@@ -11,6 +11,7 @@
  * scales; errors. (tests/python/test_alignment.py compares with SciPy and numpy's SVD.) */
 #include <check.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "check_main.h"
 #include "ref128.h"
@@ -362,6 +363,80 @@ START_TEST(test_arc_batch) {
 }
 END_TEST
 
+/* Many pairs on every dispatch path: the kernels' blocks and the core's give the same result
+ * bitwise (q, loss, cov), within 4 u of the quad reference for a nearly collinear set; pairs that
+ * do not count (zero weight, zero vector) and pairs with tiny components (left to the core) in
+ * the middle of blocks; bad elements reported alike with nothing written. */
+START_TEST(test_wahba_every_path) {
+    static const char *const paths[3] = {"portable", "avx2", "avx512"};
+    enum { N = 1003 };
+    static double a[3 * N], b[3 * N], w[N];
+    const char *saved = qc_batch_dispatch_name();
+    double qt[4], q[4], loss, cov[9], ref_q[4], ref_loss = 0, ref_cov[9];
+    tk_rng r = {44};
+    size_t fb, nb, i;
+    int p, n_run = 0;
+    tk_unit_quat(&r, qt);
+    make_set(&r, N, 1e-4, 1e-3, qt, a, b, w);
+    for (i = 5; i < N; i += 37) w[i] = 0.0;
+    a[3 * 100] = a[3 * 100 + 1] = a[3 * 100 + 2] = 0.0;
+    b[3 * 201 + 1] = 1e-200;
+    a[3 * 333 + 2] *= 0x1p-700;
+    for (p = 0; p < 3; ++p) {
+        int32_t ok = 0, unique = -1;
+        ck_assert_int_eq(qc_batch_dispatch_supported(paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(paths[p]), QC_OK);
+        fb = nb = 1;
+        ck_assert_int_eq(qc_align_vectors(N, a, b, w, q, &loss, cov, &unique, &fb, &nb), QC_OK);
+        ck_assert(fb == N && nb == 0 && unique == 1);
+        if (n_run == 0) {
+            r128 Q[4];
+            double e;
+            ref_wahba(N, a, b, w, q, Q);
+            e = r128_err_rel_sign(q, Q);
+            printf("Wahba, %d nearly collinear pairs: %.3f u from the quad reference\n", N, e);
+            ck_assert_double_le(e, 4.0);
+            memcpy(ref_q, q, sizeof q), memcpy(ref_cov, cov, sizeof cov), ref_loss = loss;
+        }
+        ck_assert_msg(memcmp(q, ref_q, sizeof q) == 0 && memcmp(cov, ref_cov, sizeof cov) == 0 &&
+                          memcmp(&loss, &ref_loss, sizeof loss) == 0,
+                      "Wahba differs on %s", paths[p]);
+        {
+            const double a500 = a[3 * 500], w700 = w[700];
+            a[3 * 500] = NAN;
+            w[700] = -1.0;
+            tk_fill(q, 4);
+            ck_assert_int_eq(qc_align_vectors(N, a, b, w, q, NULL, NULL, NULL, &fb, &nb),
+                             QC_ERR_NOT_FINITE);
+            ck_assert(fb == 500 && nb == 2 && tk_untouched(q, 4));
+            a[3 * 500] = a500, w[700] = w700;
+        }
+        ++n_run;
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    ck_assert_int_ge(n_run, 1);
+    /* tiny data (scaled up by 2^~1000) beside a pair of weight 0 with huge vectors: that pair
+     * takes no part (it is not scaled), the result is that of the set without it */
+    {
+        enum { M = 20 };
+        double ta[3 * (M + 1)], tb[3 * (M + 1)], tw[M + 1], q1[4], q2[4];
+        int j;
+        make_set(&r, M, 1.0, 1e-3, qt, ta, tb, tw);
+        for (j = 0; j < 3 * M; ++j) ta[j] *= 1e-300, tb[j] *= 1e-300;
+        ck_assert_int_eq(qc_align_vectors(M, ta, tb, tw, q1, NULL, NULL, NULL, NULL, NULL),
+                         QC_OK);
+        memmove(ta + 3 * 10, ta + 3 * 9, sizeof(double) * 3 * (M - 9));
+        memmove(tb + 3 * 10, tb + 3 * 9, sizeof(double) * 3 * (M - 9));
+        memmove(tw + 10, tw + 9, sizeof(double) * (M - 9));
+        ta[27] = ta[28] = ta[29] = 1e300, tb[27] = tb[28] = tb[29] = -1e300, tw[9] = 0.0;
+        ck_assert_int_eq(qc_align_vectors(M + 1, ta, tb, tw, q2, NULL, NULL, NULL, NULL, NULL),
+                         QC_OK);
+        ck_assert(tk_dist(q1, q2, 4) < 1e-15);
+    }
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("alignment");
     TCase *tc = tcase_create("alignment");
@@ -371,6 +446,7 @@ int main(void) {
     tcase_add_test(tc, test_wahba_covariance);
     tcase_add_test(tc, test_wahba_degenerate_and_rules);
     tcase_add_test(tc, test_arc_batch);
+    tcase_add_test(tc, test_wahba_every_path);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -6,6 +6,7 @@
  * weight scaling, dispersion, non-convergence, ties, bad-element reporting. */
 #include <check.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "check_main.h"
 #include "ref128.h"
@@ -75,18 +76,21 @@ START_TEST(test_chordal_mean) {
         ck_assert_int_eq(qc_mean_chordal(N, q, w2, m2, NULL, NULL), QC_OK);
         ck_assert(!memcmp(m, m2, sizeof m));
     }
-    /* two rotations, equal weights: normalize(q1 + q2) with aligned signs */
+    /* two rotations, equal weights: normalize(q1 + q2) with aligned signs. M's eigenvalues are
+     * 1 + c, 1 - c (c = |q1.q2|), so its top eigenvector moves by ~u/c under M's rounding
+     * (measured at most 3.4 u/c over 1e5 draws) */
     {
-        double q[8], w[2] = {1, 1}, m[4], s[4];
+        double q[8], w[2] = {1, 1}, m[4], s[4], c;
         tk_unit_quat(&r, q);
         tk_unit_quat(&r, q + 4);
-        if (q[0] * q[4] + q[1] * q[5] + q[2] * q[6] + q[3] * q[7] < 0)
+        c = q[0] * q[4] + q[1] * q[5] + q[2] * q[6] + q[3] * q[7];
+        if (c < 0)
             for (j = 4; j < 8; ++j) q[j] = -q[j];
         for (j = 0; j < 4; ++j) s[j] = q[j] + q[4 + j];
         qc_normalize(s, s);
         qc_canonicalize(s, s);
         ck_assert_int_eq(qc_mean_chordal(2, q, w, m, NULL, NULL), QC_OK);
-        ck_assert(tk_dist(m, s, 4) < 1e-15);
+        ck_assert(tk_dist(m, s, 4) * fabs(c) < 1e-15);
     }
 }
 END_TEST
@@ -178,6 +182,71 @@ START_TEST(test_failures) {
 }
 END_TEST
 
+/* Large sets on every dispatch path: the kernels' blocks and the core's tail give the same
+ * result bitwise (chordal and Karcher), the chordal mean is optimal against the quad cost, and
+ * bad elements in the middle of blocks are reported alike with nothing written. */
+START_TEST(test_every_path) {
+    static const char *const paths[3] = {"portable", "avx2", "avx512"};
+    enum { N = 1003 };
+    static double q[4 * N], w[N];
+    const char *saved = qc_batch_dispatch_name();
+    double ref_c[4], ref_k[4], ref_cov[9], m[4], cov[9];
+    tk_rng r = {57};
+    size_t fb, nb, i;
+    int p, j, n_run = 0;
+    spread_set(&r, N, 1.5, q, w);
+    for (i = 0; i < N; i += 17) w[i] = 0.0;
+    for (i = 0; i < 4; ++i) q[4 * 9 + i] *= 1.000008; /* accepted, not clearly unit */
+    for (p = 0; p < 3; ++p) {
+        int32_t ok = 0;
+        ck_assert_int_eq(qc_batch_dispatch_supported(paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(paths[p]), QC_OK);
+        fb = nb = 1;
+        ck_assert_int_eq(qc_mean_chordal(N, q, w, m, &fb, &nb), QC_OK);
+        ck_assert(fb == N && nb == 0);
+        if (n_run == 0) {
+            r128 M[4], best;
+            memcpy(ref_c, m, sizeof m);
+            r128_load(M, m, 4);
+            best = chordal_cost(N, q, w, M);
+            for (j = 0; j < 6; ++j) {
+                double v[3], e[4];
+                r128 P[4];
+                tk_rotvec(&r, v, 1e-6);
+                qc_boxplus(m, v, e);
+                r128_load(P, e, 4);
+                ck_assert(chordal_cost(N, q, w, P) > best);
+            }
+        }
+        ck_assert_msg(memcmp(m, ref_c, sizeof m) == 0, "chordal mean differs on %s", paths[p]);
+        ck_assert_int_eq(qc_mean_karcher(N, q, w, 1e-12, 100, m, cov, &fb, &nb), QC_OK);
+        if (n_run == 0) memcpy(ref_k, m, sizeof m), memcpy(ref_cov, cov, sizeof cov);
+        ck_assert_msg(memcmp(m, ref_k, sizeof m) == 0 && memcmp(cov, ref_cov, sizeof cov) == 0,
+                      "Karcher mean differs on %s", paths[p]);
+        /* bad elements in the middle of blocks */
+        {
+            const double w700 = w[700];
+            int c;
+            for (c = 0; c < 4; ++c) q[4 * 500 + c] *= 2.0; /* (exact both ways) */
+            w[700] = NAN;
+            tk_fill(m, 4);
+            ck_assert_int_eq(qc_mean_chordal(N, q, w, m, &fb, &nb), QC_ERR_NOT_UNIT);
+            ck_assert(fb == 500 && nb == 2 && tk_untouched(m, 4));
+            ck_assert_int_eq(qc_mean_karcher(N, q, w, 1e-12, 100, m, NULL, &fb, &nb),
+                             QC_ERR_NOT_UNIT);
+            ck_assert(fb == 500 && nb == 2 && tk_untouched(m, 4));
+            for (c = 0; c < 4; ++c) q[4 * 500 + c] *= 0.5;
+            w[700] = w700;
+        }
+        ++n_run;
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    printf("means of %d rotations: equal bitwise on %d dispatch paths\n", N, n_run);
+    ck_assert_int_ge(n_run, 1);
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("mean");
     TCase *tc = tcase_create("mean");
@@ -185,6 +254,7 @@ int main(void) {
     tcase_add_test(tc, test_chordal_mean);
     tcase_add_test(tc, test_karcher_mean);
     tcase_add_test(tc, test_failures);
+    tcase_add_test(tc, test_every_path);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }

@@ -4,7 +4,9 @@
  * against finite differences and against each other, extreme magnitudes, batches. */
 #include <check.h>
 #include <float.h>
+#include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "check_main.h"
 #include "ref128.h"
@@ -218,6 +220,110 @@ START_TEST(test_batches) {
 }
 END_TEST
 
+/* ---- batch forms on every dispatch path ------------------------------------------------------
+ * Inputs: a run of plain draws (whole blocks for the kernels), then plain draws with the hard
+ * and bad cases interleaved (so that they fall in the middle of blocks, at several offsets).
+ * Each batch call, on every path the CPU supports, must equal the single calls element by
+ * element, bitwise, leave the outputs of failing elements untouched and count them exactly. */
+enum { NB = 600 };
+static double bq[4 * NB], bs[3 * NB];
+
+static void make_batch_inputs(void) {
+    static const double hq[][4] = {
+        {-1, 0, 0, 0},           {-1, 1e-320, 0, 0},        {-1, 0x1p-451, 0, 0},
+        {0, 0, 1, 0},            {-0.0, 0, -1, 0},          {1e-300, 0, 1, 0},
+        {0x1p-401, 1, 0, 0},     {1.000008, 0, 0, 0},       {0.6, 0.8 * 1.000004, 0, 0},
+        {1.1, 0, 0, 0},          {NAN, 0, 0, 1},            {INFINITY, 0, 0, 0},
+        {-0.6, 0, 0.8, 0},       {-0.6, 1e-200, 0.8, 0},    {-0.0, 0, 0, 0x1p-460},
+        {1, 0, 0, 0},            {-1e-310, 0, 1, 0},        {0.5, -0.5, 0.5, -0.5}};
+    static const double hs[][3] = {
+        {0, 0, 0},       {1e-300, 0, 0},     {0x1p-400, 0, 0},  {0x1p-401, 1, 0},
+        {1e300, 0, 0},   {0x1p400, 0, 0},    {0x1p399, 1, -1},  {1e-310, 0, 0},
+        {NAN, 0, 0},     {0, -INFINITY, 0},  {-0.0, 0, 0},      {0x1p-451, 0x1p-451, 0},
+        {0x1p449, 0, 0}, {0x1p-449, 0, 0},   {1, 1, 1},         {-DBL_MAX, 1, 0}};
+    const int nhq = (int)(sizeof hq / sizeof hq[0]), nhs = (int)(sizeof hs / sizeof hs[0]);
+    tk_rng r = {25};
+    int i, k = 0, j = 0;
+    for (i = 0; i < NB; ++i) {
+        tk_unit_quat(&r, bq + 4 * i);
+        if (tk_uniform(&r) < 0.5)
+            for (int c = 0; c < 4; ++c) bq[4 * i + c] = -bq[4 * i + c];
+        for (int c = 0; c < 3; ++c)
+            bs[3 * i + c] = tk_range(&r, -3, 3) * (tk_uniform(&r) < 0.2 ? 1e-3 : 1.0);
+        if (i >= 200 && i % 7 == 3) memcpy(bq + 4 * i, hq[k++ % nhq], sizeof hq[0]);
+        if (i >= 200 && i % 5 == 2) memcpy(bs + 3 * i, hs[j++ % nhs], sizeof hs[0]);
+    }
+}
+
+typedef qc_status (*one_fn)(const double *, double *);
+typedef qc_status (*batch_fn)(size_t, const double *, double *, size_t *, size_t *);
+static int32_t g_mode;
+static qc_status to_mrp_mode(const double *q, double *s) { return qc_to_mrp(q, g_mode, s); }
+static qc_status to_mrp_mode_n(size_t n, const double *q, double *s, size_t *fb, size_t *nb) {
+    return qc_to_mrp_n(n, q, g_mode, s, fb, nb);
+}
+
+/* Returns the number of paths run. */
+static int check_batch(const char *name, one_fn one, batch_fn batch, const double *in, int kin,
+                       int kout) {
+    static const char *const paths[3] = {"portable", "avx2", "avx512"};
+    const char *saved = qc_batch_dispatch_name();
+    static double ref[4 * NB], out[4 * NB];
+    static qc_status st[NB];
+    size_t n_fail = 0, first = NB;
+    int i, p, n_run = 0;
+    tk_fill(ref, 4 * NB);
+    for (i = 0; i < NB; ++i) {
+        st[i] = one(in + kin * i, ref + kout * i);
+        if (st[i] != QC_OK && n_fail++ == 0) first = (size_t)i;
+    }
+    ck_assert_msg(n_fail > 0 && n_fail < NB / 4, "%s: %zu failing draws", name, n_fail);
+    for (p = 0; p < 3; ++p) {
+        int32_t ok = 0;
+        size_t fb = 1, nb = 1;
+        ck_assert_int_eq(qc_batch_dispatch_supported(paths[p], &ok), QC_OK);
+        if (!ok) continue;
+        ck_assert_int_eq(qc_batch_set_dispatch(paths[p]), QC_OK);
+        tk_fill(out, 4 * NB);
+        ck_assert_int_eq(batch(NB, in, out, &fb, &nb), st[first]);
+        ck_assert_msg(fb == first && nb == n_fail, "%s on %s: first_bad %zu n_bad %zu", name,
+                      paths[p], fb, nb);
+        for (i = 0; i < NB; ++i)
+            ck_assert_msg(memcmp(out + kout * i, ref + kout * i, sizeof(double) * kout) == 0,
+                          "%s on %s: element %d (%a %a %a ...) differs from the single call",
+                          name, paths[p], i, in[kin * i], in[kin * i + 1], in[kin * i + 2]);
+        ++n_run;
+    }
+    ck_assert_int_eq(qc_batch_set_dispatch(saved), QC_OK);
+    return n_run;
+}
+
+START_TEST(test_batches_every_path) {
+    int n_run;
+    make_batch_inputs();
+    g_mode = QC_MRP_SHORTEST;
+    n_run = check_batch("to_mrp_n shortest", to_mrp_mode, to_mrp_mode_n, bq, 4, 3);
+    g_mode = QC_MRP_AS_GIVEN;
+    check_batch("to_mrp_n as given", to_mrp_mode, to_mrp_mode_n, bq, 4, 3);
+    g_mode = 7; /* every element fails alike */
+    {
+        double o[3 * 20];
+        size_t fb = 1, nb = 1;
+        tk_fill(o, 60);
+        ck_assert_int_eq(qc_to_mrp_n(20, bq, 7, o, &fb, &nb), QC_ERR_INVALID_ARGUMENT);
+        ck_assert(fb == 0 && nb == 20 && tk_untouched(o, 60));
+    }
+    check_batch("from_mrp_n", qc_from_mrp, qc_from_mrp_n, bs, 3, 4);
+    check_batch("mrp_shadow_n", qc_mrp_shadow, qc_mrp_shadow_n, bs, 3, 3);
+    check_batch("to_gibbs_n", qc_to_gibbs, qc_to_gibbs_n, bq, 4, 3);
+    check_batch("from_gibbs_n", qc_from_gibbs, qc_from_gibbs_n, bs, 3, 4);
+    printf("rodrigues batches: equal to the single calls bitwise on %d inputs, %d dispatch "
+           "paths\n",
+           NB, n_run);
+    ck_assert_int_ge(n_run, 1);
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("rodrigues");
     TCase *tc = tcase_create("rodrigues");
@@ -226,6 +332,7 @@ int main(void) {
     tcase_add_test(tc, test_extremes_and_domain);
     tcase_add_test(tc, test_jacobians_and_kinematics);
     tcase_add_test(tc, test_batches);
+    tcase_add_test(tc, test_batches_every_path);
     suite_add_tcase(s, tc);
     return tk_run_suite(s, 0);
 }
