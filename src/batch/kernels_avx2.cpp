@@ -6,7 +6,9 @@
 
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 
+#include "../lanes/alignment.hpp"
 #include "../lanes/circle.hpp"
 #include "../lanes/euler.hpp"
 #include "../lanes/fast.hpp"
@@ -14,6 +16,8 @@
 #include "../lanes/fast_jacobians.hpp"
 #include "../lanes/fast_rotation.hpp"
 #include "../lanes/jacobians.hpp"
+#include "../lanes/mean.hpp"
+#include "../lanes/rodrigues.hpp"
 #include "../lanes/rotation.hpp"
 #include "fast_table.hpp"
 #include "table.hpp"
@@ -27,6 +31,7 @@ namespace {
 #include "single.hpp"
 #include "blocks.hpp"
 #include "euler_blocks.hpp"
+#include "rodrigues_blocks.hpp"
 #include "fast_circle_blocks.hpp"
 #include "fast_blocks.hpp"
 // clang-format on
@@ -37,7 +42,7 @@ const quatcalc::batch::Kernels kSingle = make_table<Fma1>("avx2");
 
 namespace quatcalc {
 namespace batch {
-const Kernels kAvx2 = with_euler<Avx2>(make_table<Avx2>("avx2", &kSingle));
+const Kernels kAvx2 = with_rodrigues<Avx2>(with_euler<Avx2>(make_table<Avx2>("avx2", &kSingle)));
 const fast::Kernels fast::kAvx2 = make_fast_table<Avx2>("avx2");
 }  // namespace batch
 }  // namespace quatcalc
