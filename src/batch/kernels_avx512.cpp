@@ -2,9 +2,12 @@
 // AVX-512 batch kernels (compiled with -mavx512f -mavx512dq -mavx512vl; -ffp-contract=off
 // keeps FMA out, so results stay bitwise those of the scalar core). Blocks of 8 elements;
 // array-of-structures data is transposed in registers with two-source permutes.
-// GCC 12 warns falsely about _mm512_undefined_pd() inside its own intrinsics.
+// GCC 12 warns falsely about _mm512_undefined_pd() inside its own intrinsics (clang knows
+// neither the warning nor the false positive).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 #include <immintrin.h>
 
 #include <cstddef>
