@@ -135,12 +135,13 @@ inline typename T::M to_mrp_checked(const typename T::V* q, typename T::V* s) {
     return ok;
 }
 
-// qc_mrp_shadow per lane: max |sigma_i| in (kDirectMin, kDirectMax) (|sigma| the plain norm;
-// no zero, the domain error, and no quotient beyond 2^451).
+// qc_mrp_shadow per lane: sigma finite, max |sigma_i| in (kDirectMin, kDirectMax) (|sigma| the
+// plain norm; no zero, the domain error, and no quotient beyond 2^451).
 template <class T>
 inline typename T::M mrp_shadow_checked(const typename T::V* s, typename T::V* out) {
-    const typename T::V m = max_abs<T, 3>(s);
-    const typename T::M ok = T::mand(T::gt(m, T::set1(kDirectMin)), T::lt(m, T::set1(kDirectMax)));
+    const typename T::V m = max_abs<T, 3>(s);  // (T::vmax may drop a NaN: finite first)
+    const typename T::M ok = T::mand(
+        finite<T, 3>(s), T::mand(T::gt(m, T::set1(kDirectMin)), T::lt(m, T::set1(kDirectMax))));
     if (!T::all(ok)) return ok;
     mrp_shadow<T>(s, plain_norm<T, 3>(s), out);
     return ok;
