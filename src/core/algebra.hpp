@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "../lanes/algebra.hpp"
 #include "huge_trig.hpp"
@@ -106,6 +107,12 @@ inline Quat exp_pure_huge(const Vec3& a) {
 inline Quat exp_pure(const Vec3& a) {
     const double m = max_abs(a.data(), 3);
     if (m == 0.0) return Quat::identity();
+    // A non-finite a (t log q overflowing in pow) has no angle to reduce: a quiet NaN result,
+    // which the C layer reports as an overflow (no FP exception, no reduction of an infinity).
+    if (!(std::isfinite(a.x()) && std::isfinite(a.y()) && std::isfinite(a.z()))) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return Quat(nan, nan, nan, nan);
+    }
     // (a component beyond kTrigMax first: |a| of components near DBL_MAX would overflow)
     if (m > lanes::kTrigMax) return exp_pure_huge(a);
     const double h0 = norm(a);

@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "../lanes/trig.hpp"
 #include "numerics.hpp"
@@ -156,6 +157,10 @@ inline lanes::SinCos<Scalar> sin_cos_of_norm(const double* a, int n) {
 // sin and cos of x in double-double for any finite x.
 inline lanes::SinCos<Scalar> sin_cos_any(double x) {
     if (std::fabs(x) <= lanes::kTrigMax) return lanes::sin_cos<Scalar>(DD{x, 0.0});
+    if (!std::isfinite(x)) {  // (no reduction of an infinity: quiet NaNs, no FP exception)
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return lanes::SinCos<Scalar>{DD{nan, nan}, DD{nan, nan}};
+    }
     lanes::SinCos<Scalar> sc = sin_cos_of_norm(&x, 1);
     if (x < 0.0) sc.sin = dd_neg(sc.sin);
     return sc;
