@@ -404,12 +404,12 @@ START_TEST(test_normalize_idempotent) {
             {
                 r128 n = 0, e = 0, d;
                 for (k = 0; k < 4; ++k) n += (r128)x[k] * x[k];
-                n = sqrtq(n);
+                n = r128_sqrt(n);
                 for (k = 0; k < 4; ++k) {
                     d = (r128)a[4 * i + k] - (r128)x[k] / n;
                     e += d * d;
                 }
-                worst = fmax(worst, (double)sqrtq(e) / TK_U);
+                worst = fmax(worst, (double)r128_sqrt(e) / TK_U);
             }
             if (i % 3 == 0) {
                 /* a rounded unit quaternion (tk_unit_quat's) in the band is kept as it is */
